@@ -1,0 +1,1 @@
+lens4d_program(bench_core bench_core.cpp)

@@ -1,0 +1,1 @@
+lens4d_program(magnify_grid magnify_grid.cpp)

@@ -1,0 +1,70 @@
+// Copyright (c) 2026 CGAL_Lens4D developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Distortion of a magnification (paper Sec. 6, DESIGN Sec. 3).
+//
+// Per cell, A = d p_out / d phi (3 x 3) maps the texture to the output. Its singular values
+// s1 >= s2 >= s3 give the conformal distortion s1 / s3 (1 for a similarity) and the local
+// linear magnification det(A)^(1/3) (negative for an inverted cell).
+//
+// Regions of each lens, by the normalized distance d of a cell's centroid: focus d < 0.5,
+// transition 0.5 <= d < 1, context d >= 1 for every lens. They are computed twice: by where the
+// cell ends up in the output (what a viewer sees, the primary figures) and by its texture
+// position phi (which part of the data it shows).
+
+#ifndef CGAL_LENS4D_DISTORTION_H
+#define CGAL_LENS4D_DISTORTION_H
+
+#include <CGAL_Lens4D/Lens_3.h>
+
+#include <string>
+
+namespace CGAL {
+namespace Lens4D {
+
+struct Region_statistics {
+  std::size_t cells = 0;
+  double distortion_mean = 0, distortion_max = 0;        ///< of s1/s3
+  double magnification_mean = 0;                          ///< of det(A)^(1/3), volume-weighted in phi
+  double magnification_min = 0, magnification_max = 0;
+};
+
+struct Lens_statistics {
+  Region_statistics focus, transition;                    ///< by output position
+  Region_statistics focus_by_texture, transition_by_texture;
+  /// Mean det(A)^(1/3) over the cells whose phi-centroid lies within
+  /// centre_radius_fraction (default 0.1) of the lens core; when no centroid is that close,
+  /// over the cell whose phi-centroid is closest.
+  double centre_magnification = 0;
+  std::size_t centre_cells = 0;
+};
+
+struct Distortion_report {
+  // per cell
+  std::vector<double> distortion;     ///< s1/s3 (0 for a cell degenerate in phi)
+  std::vector<double> magnification;  ///< det(A)^(1/3), signed
+  std::vector<signed char> region;    ///< 0 focus, 1 transition, 2 context (output position)
+  // summaries
+  std::vector<Lens_statistics> lenses;
+  Region_statistics context, context_by_texture, all;
+  std::size_t inverted_in_texture = 0; ///< cells with det(phi edges) <= 0: folds of the harmonic map
+  std::size_t inverted_in_output = 0;  ///< cells with det(output edges) <= 0
+  std::size_t degenerate_in_texture = 0; ///< |det(phi edges)| ~ 0: excluded from the statistics
+  /// max |p_out(v) - phi(v)| over vertices whose phi lies in the context: how far context
+  /// content moved on screen (0 for a lens that is the identity outside its border).
+  double max_context_displacement = 0;
+  double bbox_diagonal = 0;            ///< of the output points, for relative figures
+
+  std::string to_string() const;       ///< a readable multi-line summary
+};
+
+/// Measures the distortion of the map phi -> out over `cells`.
+/// Throws `Error` (INVALID_MESH) when sizes disagree and (INVALID_LENS) for an empty lens set.
+Distortion_report measure_distortion(const std::vector<Cell>& cells, const std::vector<Point_3>& phi,
+                                     const std::vector<Point_3>& out, const Lens_set_3& lenses,
+                                     double centre_radius_fraction = 0.1);
+
+} // namespace Lens4D
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,57 @@
+// Copyright (c) 2026 CGAL_Lens4D developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Flattening of a 4D tetrahedral mesh back to R^3 (paper Sec. 5, Algorithm 1).
+//
+// Every 4D cell gets an isometric 3D copy t^F. Starting from the projection (x, y, z), each
+// iteration computes per cell the rotation R (det +1) closest to the cell's Jacobian, then
+// solves the global sparse system minimising
+//     E = sum_cells sum_edges w ||(v_m - v_n) - R (v_m^F - v_n^F)||^2
+// with the outer-boundary vertices fixed at their input positions. The system matrix does not
+// change between iterations and is set up (and, for direct solvers, factorized) once.
+// Iterations stop when the largest vertex move divided by the bounding-box diagonal is below
+// the convergence threshold, or after `number_of_iterations`.
+
+#ifndef CGAL_LENS4D_FLATTEN_4D_MESH_H
+#define CGAL_LENS4D_FLATTEN_4D_MESH_H
+
+#include <CGAL_Lens4D/texture_transfer.h>
+
+namespace CGAL {
+namespace Lens4D {
+
+struct Flattening_result {
+  std::vector<Point_3> points;  ///< flattened positions, one per vertex
+  int iterations = 0;           ///< global solves done
+  bool converged = false;       ///< the move criterion was met before the iteration limit
+  /// energies[k] = E(X_k, R(X_k)) for k = 0 .. iterations (X_0: the projection). For the
+  /// COTANGENT and SCALED_COTANGENT weights this sequence never increases.
+  std::vector<double> energies;
+  std::vector<double> moves;    ///< largest move / bbox diagonal, per iteration
+  Solve_statistics solve;       ///< statistics of the last solve
+};
+
+namespace internal {
+Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vector<Point_4>& points4,
+                                  const Options& o);
+}
+
+/// Flattens `points4` (with the cells of `mesh`) to R^3; boundary vertices stay at `mesh.points`.
+///
+/// Named parameters:
+/// - `flattening_weights(Flattening_weights)`: default `COTANGENT` (standard cotangent ARAP).
+/// - `convergence_threshold(double)`: largest move / bbox diagonal, default 1e-4.
+/// - `number_of_iterations(int)` (CGAL's): iteration limit, default 100.
+/// - `linear_solver(Linear_solver)`, `solver_tolerance(double)`: as for the texture transfer.
+///
+/// Throws `Error`: NO_FIXED_VERTEX, SOLVER_FAILED, DEGENERATE_CELL, INVALID_PARAMETER.
+template <typename NP = parameters::Default_named_parameters>
+Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vector<Point_4>& points4,
+                                  const NP& np = parameters::default_values()) {
+  return internal::flatten_4d_mesh(mesh, points4, internal::read_options(np));
+}
+
+} // namespace Lens4D
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,79 @@
+// Copyright (c) 2026 CGAL_Lens4D developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Internal: the one place where the default of every named parameter is set, and the one
+// function that reads a named-parameter pack into it (at the top of every public function).
+
+#ifndef CGAL_LENS4D_INTERNAL_OPTIONS_H
+#define CGAL_LENS4D_INTERNAL_OPTIONS_H
+
+#include <CGAL_Lens4D/named_parameters.h>
+#include <CGAL_Lens4D/Lens_3.h>
+#include <CGAL_Lens4D/options_enums.h>
+
+#include <iosfwd>
+
+namespace CGAL {
+namespace Lens4D {
+namespace internal {
+
+struct Options {
+  Lens_profile profile = Lens_profile::SMOOTH_BUMP;
+  double lens_height = -1.0; // < 0: each lens's radius
+  Profile_shape shape;
+  Laplacian_weights laplacian_weights = Laplacian_weights::FEM;
+  Flattening_weights flattening_weights = Flattening_weights::COTANGENT;
+  Linear_solver linear_solver = Linear_solver::AUTOMATIC;
+  double solver_tolerance = 1e-10;
+  double convergence_threshold = 1e-4;
+  int number_of_iterations = 100;
+  bool texture_transfer = true;
+  double centre_radius_fraction = 0.1;
+  double magnification = -1.0; // <= 0: not asked, use lens_height
+  double magnification_tolerance = 0.02;
+  std::ostream* progress = nullptr;
+
+  /// Throws `Error` (INVALID_PARAMETER or NON_FINITE_INPUT) naming the bad parameter.
+  void validate() const;
+};
+
+template <typename NP>
+Options read_options(const NP& np) {
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  const Options d;
+  Options o;
+  o.profile = choose_parameter(get_parameter(np, internal_np::lens_profile), d.profile);
+  o.lens_height = choose_parameter(get_parameter(np, internal_np::lens_height), d.lens_height);
+  o.shape.gaussian_width =
+      choose_parameter(get_parameter(np, internal_np::gaussian_width), d.shape.gaussian_width);
+  o.shape.plateau_fraction =
+      choose_parameter(get_parameter(np, internal_np::plateau_fraction), d.shape.plateau_fraction);
+  o.laplacian_weights =
+      choose_parameter(get_parameter(np, internal_np::laplacian_weights), d.laplacian_weights);
+  o.flattening_weights =
+      choose_parameter(get_parameter(np, internal_np::flattening_weights), d.flattening_weights);
+  o.linear_solver = choose_parameter(get_parameter(np, internal_np::linear_solver), d.linear_solver);
+  o.solver_tolerance =
+      choose_parameter(get_parameter(np, internal_np::solver_tolerance), d.solver_tolerance);
+  o.convergence_threshold =
+      choose_parameter(get_parameter(np, internal_np::convergence_threshold), d.convergence_threshold);
+  o.number_of_iterations =
+      choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), d.number_of_iterations);
+  o.texture_transfer =
+      choose_parameter(get_parameter(np, internal_np::texture_transfer), d.texture_transfer);
+  o.centre_radius_fraction = choose_parameter(get_parameter(np, internal_np::centre_radius_fraction),
+                                              d.centre_radius_fraction);
+  o.magnification = choose_parameter(get_parameter(np, internal_np::magnification), d.magnification);
+  o.magnification_tolerance = choose_parameter(
+      get_parameter(np, internal_np::magnification_tolerance), d.magnification_tolerance);
+  o.progress = choose_parameter(get_parameter(np, internal_np::progress_stream), d.progress);
+  o.validate();
+  return o;
+}
+
+} // namespace internal
+} // namespace Lens4D
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,69 @@
+// Copyright (c) 2026 CGAL_Lens4D developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// The one-call 4D geometry lens: heights -> 4D lift -> harmonic texture transfer ->
+// flattening -> distortion.
+
+#ifndef CGAL_LENS4D_MAGNIFY_H
+#define CGAL_LENS4D_MAGNIFY_H
+
+#include <CGAL_Lens4D/distortion.h>
+#include <CGAL_Lens4D/flatten_4d_mesh.h>
+
+namespace CGAL {
+namespace Lens4D {
+
+/// Wall-clock seconds of each stage of `magnify()`.
+struct Stage_times {
+  double check = 0, lift = 0, weights = 0, transfer = 0, flatten = 0, distortion = 0, total = 0;
+};
+
+struct Magnification_result {
+  std::vector<Point_3> points;   ///< output positions (the magnified mesh), one per vertex
+  std::vector<Point_3> texture;  ///< texture parameters phi shown at each output vertex
+  std::vector<double> heights;   ///< lens heights h of the 4D lift
+  Distortion_report distortion;
+  Flattening_result flattening;  ///< iterations, energy per iteration (its `points` is moved out)
+  Solve_statistics transfer_solve;
+  Stage_times times;
+  double lens_height_used = 0;   ///< H actually used (of the first lens when H defaults)
+
+  /// Centre magnification of lens i (see `Lens_statistics::centre_magnification`).
+  double centre_magnification(std::size_t i = 0) const {
+    return distortion.lenses.at(i).centre_magnification;
+  }
+};
+
+namespace internal {
+Magnification_result magnify(const Tetrahedral_mesh_3& mesh, const Lens_set_3& lenses, const Options& o);
+}
+
+/// Magnifies the lens region(s) of `mesh`.
+///
+/// The input mesh must be valid (`check_tetrahedral_mesh`, conformity excepted, which is not
+/// re-checked here); its outer boundary (`mesh.is_boundary`, computed when absent) is fixed.
+///
+/// Named parameters (all optional; each default is shown):
+/// - `lens_profile(Lens_profile)`: `SMOOTH_BUMP`.
+/// - `lens_height(double)`: H, in mesh length units; default (or < 0): each lens's radius.
+/// - `gaussian_width(double)`: 0.5 (CUT_GAUSSIAN); `plateau_fraction(double)`: 0.5 (PLATEAU).
+/// - `texture_transfer(bool)`: true; false skips the harmonic transfer (paper Fig. 4 ablation).
+/// - `laplacian_weights(Laplacian_weights)`: `FEM`.
+/// - `flattening_weights(Flattening_weights)`: `COTANGENT`.
+/// - `linear_solver(Linear_solver)`: `AUTOMATIC`; `solver_tolerance(double)`: 1e-10.
+/// - `convergence_threshold(double)`: 1e-4; `number_of_iterations(int)` (CGAL's): 100.
+/// - `centre_radius_fraction(double)`: 0.1 (ball of the centre magnification, in radii).
+/// - `progress_stream(std::ostream*)`: nullptr; when set, one line per stage with its time.
+///
+/// Throws `Error` for an empty or invalid mesh, inverted or degenerate cells, NaN, a bad lens,
+/// a bad parameter, no boundary vertex or a failing solver. Never returns NaN.
+template <typename NP = parameters::Default_named_parameters>
+Magnification_result magnify(const Tetrahedral_mesh_3& mesh, const Lens_set_3& lenses,
+                             const NP& np = parameters::default_values()) {
+  return internal::magnify(mesh, lenses, internal::read_options(np));
+}
+
+} // namespace Lens4D
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,107 @@
+// Copyright (c) 2026 CGAL_Lens4D developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Named parameters of CGAL_Lens4D, in CGAL's style.
+//
+// `CGAL::Lens4D::parameters::xxx(v)` starts a pack; packs chain in any order with CGAL's own
+// named parameters (`lens_height(0.3).number_of_iterations(20)` and
+// `number_of_iterations(20).lens_height(0.3)` are the same pack), and such a pack can be passed
+// unchanged to CGAL functions, which ignore the parameters they do not know (and we ignore
+// CGAL parameters that we do not use).
+//
+// How: our pack type derives from `CGAL::Named_function_parameters<T,Tag,Base>` (so CGAL's
+// `get_parameter()` and every CGAL function accept it), re-declares CGAL's chaining members
+// from CGAL's own X-macro list so that they return *our* type, and adds our own members.
+
+#ifndef CGAL_LENS4D_NAMED_PARAMETERS_H
+#define CGAL_LENS4D_NAMED_PARAMETERS_H
+
+#include <CGAL/Named_function_parameters.h>
+
+// X-macro list of the parameters that CGAL_Lens4D adds: (tag type, tag value, function name).
+#define CGAL_LENS4D_NAMED_PARAMETER_LIST(X)                                                        \
+  X(lens_height_t, lens_height, lens_height)                                                       \
+  X(lens_profile_t, lens_profile, lens_profile)                                                    \
+  X(plateau_fraction_t, plateau_fraction, plateau_fraction)                                        \
+  X(gaussian_width_t, gaussian_width, gaussian_width)                                              \
+  X(laplacian_weights_t, laplacian_weights, laplacian_weights)                                     \
+  X(flattening_weights_t, flattening_weights, flattening_weights)                                  \
+  X(linear_solver_t, linear_solver, linear_solver)                                                 \
+  X(solver_tolerance_t, solver_tolerance, solver_tolerance)                                        \
+  X(convergence_threshold_t, convergence_threshold, convergence_threshold)                         \
+  X(texture_transfer_t, texture_transfer, texture_transfer)                                        \
+  X(centre_radius_fraction_t, centre_radius_fraction, centre_radius_fraction)                      \
+  X(magnification_t, magnification, magnification)                                                 \
+  X(magnification_tolerance_t, magnification_tolerance, magnification_tolerance)                  \
+  X(progress_stream_t, progress_stream, progress_stream)
+
+namespace CGAL {
+namespace Lens4D {
+namespace internal_np {
+#define CGAL_LENS4D_DECLARE_TAG(X, Y, Z) enum X { Y };
+CGAL_LENS4D_NAMED_PARAMETER_LIST(CGAL_LENS4D_DECLARE_TAG)
+#undef CGAL_LENS4D_DECLARE_TAG
+} // namespace internal_np
+
+/// The named-parameter pack of CGAL_Lens4D: a `CGAL::Named_function_parameters` that also
+/// knows the members of CGAL_Lens4D.
+template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
+struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base> {
+  typedef CGAL::Named_function_parameters<T, Tag, Base> CGAL_pack;
+  typedef Named_function_parameters<T, Tag, Base> self;
+
+  Named_function_parameters() : CGAL_pack() {}
+  explicit Named_function_parameters(const T& v) : CGAL_pack(v) {}
+  Named_function_parameters(const T& v, const Base& b) : CGAL_pack(v, b) {}
+
+  // CGAL's own parameters, chaining into our pack type.
+#define CGAL_add_named_parameter(X, Y, Z)                                                          \
+  template <typename K>                                                                            \
+  Named_function_parameters<K, CGAL::internal_np::X, self> Z(const K& k) const {                  \
+    return Named_function_parameters<K, CGAL::internal_np::X, self>(k, *this);                    \
+  }
+#include <CGAL/STL_Extension/internal/parameters_interface.h>
+#undef CGAL_add_named_parameter
+
+  // Ours.
+#define CGAL_LENS4D_MEMBER(X, Y, Z)                                                                \
+  template <typename K>                                                                            \
+  Named_function_parameters<K, internal_np::X, self> Z(const K& k) const {                        \
+    return Named_function_parameters<K, internal_np::X, self>(k, *this);                          \
+  }
+  CGAL_LENS4D_NAMED_PARAMETER_LIST(CGAL_LENS4D_MEMBER)
+#undef CGAL_LENS4D_MEMBER
+};
+
+namespace parameters {
+
+typedef Named_function_parameters<bool, CGAL::internal_np::all_default_t> Default_named_parameters;
+
+/// The empty pack: every parameter takes its documented default.
+inline Default_named_parameters default_values() { return Default_named_parameters(); }
+
+#define CGAL_add_named_parameter(X, Y, Z)                                                          \
+  template <typename K>                                                                            \
+  Named_function_parameters<K, CGAL::internal_np::X> Z(const K& p) {                              \
+    return Named_function_parameters<K, CGAL::internal_np::X>(p);                                 \
+  }
+#include <CGAL/STL_Extension/internal/parameters_interface.h>
+#undef CGAL_add_named_parameter
+
+#define CGAL_LENS4D_FREE_FUNCTION(X, Y, Z)                                                         \
+  template <typename K>                                                                            \
+  Named_function_parameters<K, internal_np::X> Z(const K& p) {                                    \
+    return Named_function_parameters<K, internal_np::X>(p);                                       \
+  }
+CGAL_LENS4D_NAMED_PARAMETER_LIST(CGAL_LENS4D_FREE_FUNCTION)
+#undef CGAL_LENS4D_FREE_FUNCTION
+
+using CGAL::parameters::choose_parameter;
+using CGAL::parameters::get_parameter;
+using CGAL::parameters::is_default_parameter;
+
+} // namespace parameters
+} // namespace Lens4D
+} // namespace CGAL
+
+#endif // CGAL_LENS4D_NAMED_PARAMETERS_H

@@ -1,0 +1,47 @@
+// Copyright (c) 2026 CGAL_Lens4D developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// The typed choices that the named parameters take.
+
+#ifndef CGAL_LENS4D_OPTIONS_ENUMS_H
+#define CGAL_LENS4D_OPTIONS_ENUMS_H
+
+#include <string>
+
+namespace CGAL {
+namespace Lens4D {
+
+/// Edge weights of the Laplacian of the texture transfer (named parameter `laplacian_weights`).
+enum class Laplacian_weights {
+  FEM,          ///< (1/6) sum l_opp cot(theta_opp): the P1 finite-element Laplacian (default)
+  PAPER_STRING  ///< the paper's string energy sum cot(theta_opp): not linearly precise
+};
+
+/// Weights of the flattening energy (named parameter `flattening_weights`).
+enum class Flattening_weights {
+  COTANGENT,        ///< each cell's FEM stiffness; weighted local step: standard ARAP (default)
+  SCALED_COTANGENT, ///< the same scaled per cell by (1 + mean height)
+  PAPER,            ///< the paper's (1 + h) V k_uv per edge, unweighted 6-edge local step
+  UNIFORM           ///< 1 per edge and cell, unweighted local step
+};
+
+/// Sparse solver of the harmonic and flattening systems (named parameter `linear_solver`).
+enum class Linear_solver {
+  AUTOMATIC,          ///< CONJUGATE_GRADIENT for the (positive definite) FEM systems, else LDLT
+  CONJUGATE_GRADIENT, ///< Eigen CG, diagonal preconditioner, warm-started
+  SIMPLICIAL_LDLT,    ///< Eigen SimplicialLDLT, factorized once per system
+  SPARSE_LU           ///< Eigen SparseLU: for systems that are not positive definite
+};
+
+const char* laplacian_weights_name(Laplacian_weights w);
+const char* flattening_weights_name(Flattening_weights w);
+const char* linear_solver_name(Linear_solver s);
+/// Inverses of the names above; throw `Error` (INVALID_PARAMETER) for an unknown name.
+Laplacian_weights laplacian_weights_from_name(const std::string& s);
+Flattening_weights flattening_weights_from_name(const std::string& s);
+Linear_solver linear_solver_from_name(const std::string& s);
+
+} // namespace Lens4D
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,156 @@
+// Copyright (c) 2026 CGAL_Lens4D developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#include <CGAL_Lens4D/distortion.h>
+
+#include <Eigen/Dense>
+#include <Eigen/SVD>
+
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+namespace CGAL {
+namespace Lens4D {
+
+namespace {
+
+struct Accumulator {
+  std::size_t n = 0;
+  double sum_d = 0, max_d = 0, sum_m_w = 0, sum_w = 0;
+  double min_m = std::numeric_limits<double>::infinity(), max_m = -std::numeric_limits<double>::infinity();
+  void add(double d, double m, double weight) {
+    ++n;
+    sum_d += d;
+    max_d = std::max(max_d, d);
+    sum_m_w += m * weight;
+    sum_w += weight;
+    min_m = std::min(min_m, m);
+    max_m = std::max(max_m, m);
+  }
+  Region_statistics get() const {
+    Region_statistics r;
+    r.cells = n;
+    if (n) {
+      r.distortion_mean = sum_d / double(n);
+      r.distortion_max = max_d;
+      r.magnification_mean = sum_w > 0 ? sum_m_w / sum_w : 0.0;
+      r.magnification_min = min_m;
+      r.magnification_max = max_m;
+    }
+    return r;
+  }
+};
+
+int region_of(double d) { return d < 0.5 ? 0 : (d < 1.0 ? 1 : 2); }
+
+void print_region(std::ostream& s, const char* name, const Region_statistics& r) {
+  s << "  " << std::left << std::setw(22) << name << std::right << " cells " << std::setw(8) << r.cells
+    << "  s1/s3 mean " << std::setw(6) << r.distortion_mean << " max " << std::setw(6) << r.distortion_max
+    << "  zoom mean " << std::setw(6) << r.magnification_mean << " [" << r.magnification_min << ", "
+    << r.magnification_max << "]\n";
+}
+
+} // namespace
+
+Distortion_report measure_distortion(const std::vector<Cell>& cells, const std::vector<Point_3>& phi,
+                                     const std::vector<Point_3>& out, const Lens_set_3& lenses,
+                                     double centre_fraction) {
+  if (phi.size() != out.size())
+    throw Error(Error_code::INVALID_MESH, "distortion: texture and output have different vertex counts");
+  if (lenses.empty()) throw Error(Error_code::INVALID_LENS, "distortion: no lens given");
+  const std::size_t nc = cells.size(), nl = lenses.size();
+  Distortion_report r;
+  r.distortion.assign(nc, 0.0);
+  r.magnification.assign(nc, 0.0);
+  r.region.assign(nc, 2);
+  std::vector<Accumulator> focus(nl), trans(nl), focus_t(nl), trans_t(nl), centre(nl);
+  Accumulator ctx, ctx_t, all;
+  std::vector<double> nearest_d(nl, std::numeric_limits<double>::infinity()), nearest_m(nl, 0.0);
+
+  for (std::size_t ci = 0; ci < nc; ++ci) {
+    const Cell& c = cells[ci];
+    for (Index v : c)
+      if (v >= phi.size()) throw Error(Error_code::INVALID_MESH, "distortion: vertex index out of range");
+    Eigen::Matrix3d Dp, Do;
+    Dp << phi[c[1]] - phi[c[0]], phi[c[2]] - phi[c[0]], phi[c[3]] - phi[c[0]];
+    Do << out[c[1]] - out[c[0]], out[c[2]] - out[c[0]], out[c[3]] - out[c[0]];
+    const double det_p = Dp.determinant(), det_o = Do.determinant();
+    const double scale = Dp.colwise().norm().prod();
+    if (det_o <= 0) ++r.inverted_in_output;
+    if (!(std::abs(det_p) > 1e-14 * scale)) { ++r.degenerate_in_texture; ++r.inverted_in_texture; continue; }
+    if (det_p <= 0) ++r.inverted_in_texture;
+    const Eigen::Matrix3d A = Do * Dp.inverse();
+    Eigen::JacobiSVD<Eigen::Matrix3d> svd(A);
+    const Eigen::Vector3d s = svd.singularValues();
+    const double dist = s[2] > 0 ? s[0] / s[2] : std::numeric_limits<double>::max();
+    const double mag = std::cbrt(A.determinant());
+    r.distortion[ci] = dist;
+    r.magnification[ci] = mag;
+    const double weight = std::abs(det_p);
+
+    const Point_3 co = 0.25 * (out[c[0]] + out[c[1]] + out[c[2]] + out[c[3]]);
+    const Point_3 cp = 0.25 * (phi[c[0]] + phi[c[1]] + phi[c[2]] + phi[c[3]]);
+    std::size_t lo = 0, lp = 0;
+    const double d_out = lenses.normalized_distance(co, &lo);
+    const double d_phi = lenses.normalized_distance(cp, &lp);
+    const int ro = region_of(d_out), rp = region_of(d_phi);
+    r.region[ci] = static_cast<signed char>(ro);
+    all.add(dist, mag, weight);
+    if (ro == 0) focus[lo].add(dist, mag, weight);
+    else if (ro == 1) trans[lo].add(dist, mag, weight);
+    else ctx.add(dist, mag, weight);
+    if (rp == 0) focus_t[lp].add(dist, mag, weight);
+    else if (rp == 1) trans_t[lp].add(dist, mag, weight);
+    else ctx_t.add(dist, mag, weight);
+    for (std::size_t l = 0; l < nl; ++l) {
+      const double dl = nl == 1 ? d_phi : lenses[l].lens->normalized_distance(cp);
+      if (dl < centre_fraction) centre[l].add(dist, mag, 1.0);
+      if (dl < nearest_d[l]) { nearest_d[l] = dl; nearest_m[l] = mag; }
+    }
+  }
+  r.lenses.resize(nl);
+  for (std::size_t l = 0; l < nl; ++l) {
+    Lens_statistics& s = r.lenses[l];
+    s.focus = focus[l].get();
+    s.transition = trans[l].get();
+    s.focus_by_texture = focus_t[l].get();
+    s.transition_by_texture = trans_t[l].get();
+    s.centre_cells = centre[l].n;
+    s.centre_magnification = centre[l].n ? centre[l].sum_m_w / centre[l].sum_w : nearest_m[l];
+  }
+  r.context = ctx.get();
+  r.context_by_texture = ctx_t.get();
+  r.all = all.get();
+  for (std::size_t v = 0; v < phi.size(); ++v)
+    if (lenses.normalized_distance(phi[v]) >= 1.0)
+      r.max_context_displacement = std::max(r.max_context_displacement, (out[v] - phi[v]).norm());
+  const auto bb = bounding_box(out);
+  r.bbox_diagonal = out.empty() ? 0.0 : (bb.second - bb.first).norm();
+  return r;
+}
+
+std::string Distortion_report::to_string() const {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(3);
+  for (std::size_t l = 0; l < lenses.size(); ++l) {
+    const Lens_statistics& L = lenses[l];
+    s << "lens " << l << ": centre magnification " << L.centre_magnification << " (" << L.centre_cells
+      << " cells)\n";
+    print_region(s, "focus (output)", L.focus);
+    print_region(s, "transition (output)", L.transition);
+    print_region(s, "focus (texture)", L.focus_by_texture);
+    print_region(s, "transition (texture)", L.transition_by_texture);
+  }
+  print_region(s, "context (output)", context);
+  print_region(s, "context (texture)", context_by_texture);
+  print_region(s, "all cells", all);
+  s << "inverted cells: " << inverted_in_texture << " in texture, " << inverted_in_output << " in output\n";
+  s << "max context displacement: " << max_context_displacement << " ("
+    << (bbox_diagonal > 0 ? 100.0 * max_context_displacement / bbox_diagonal : 0.0) << "% of the diagonal)\n";
+  return s.str();
+}
+
+} // namespace Lens4D
+} // namespace CGAL

@@ -1,0 +1,174 @@
+// Copyright (c) 2026 CGAL_Lens4D developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#include <CGAL_Lens4D/flatten_4d_mesh.h>
+#include <CGAL_Lens4D/internal/dirichlet.h>
+#include <CGAL_Lens4D/internal/sparse_solver.h>
+
+#include <Eigen/Dense>
+#include <Eigen/SVD>
+
+#include <cmath>
+
+namespace CGAL {
+namespace Lens4D {
+namespace internal {
+
+namespace {
+
+typedef std::array<Point_3, 4> Copy;
+typedef std::array<double, 6> Weights6;
+
+// Paper's per-edge weight (1 + h_bar) * V_bar * k_uv, k_uv the string energy summed over cells.
+std::vector<Weights6> paper_edge_weights(const Tetrahedral_mesh_3& mesh, const std::vector<Point_4>& p4) {
+  const Eigen::Index n = Eigen::Index(p4.size());
+  std::vector<Eigen::Triplet<double>> tk, tv, tc;
+  tk.reserve(mesh.cells.size() * 6);
+  tv.reserve(mesh.cells.size() * 6);
+  tc.reserve(mesh.cells.size() * 6);
+  std::vector<Weights6> k_cells(mesh.cells.size());
+  for (std::size_t ci = 0; ci < mesh.cells.size(); ++ci) {
+    const Cell& c = mesh.cells[ci];
+    const std::array<Point_4, 4> p = {p4[c[0]], p4[c[1]], p4[c[2]], p4[c[3]]};
+    const Weights6 k = cell_cotangent_weights_4(p, Laplacian_weights::PAPER_STRING);
+    const double V = cell_volume_4(p);
+    for (int e = 0; e < 6; ++e) {
+      Index i = c[cell_edge_vertices[e][0]], j = c[cell_edge_vertices[e][1]];
+      if (i > j) std::swap(i, j);
+      tk.emplace_back(i, j, k[e]);
+      tv.emplace_back(i, j, V);
+      tc.emplace_back(i, j, 1.0);
+    }
+  }
+  Eigen::SparseMatrix<double> K(n, n), Vs(n, n), C(n, n);
+  K.setFromTriplets(tk.begin(), tk.end());
+  Vs.setFromTriplets(tv.begin(), tv.end());
+  C.setFromTriplets(tc.begin(), tc.end());
+  for (std::size_t ci = 0; ci < mesh.cells.size(); ++ci) {
+    const Cell& c = mesh.cells[ci];
+    for (int e = 0; e < 6; ++e) {
+      Index i = c[cell_edge_vertices[e][0]], j = c[cell_edge_vertices[e][1]];
+      if (i > j) std::swap(i, j);
+      const double h_bar = 0.5 * (p4[i][3] + p4[j][3]);
+      const double v_bar = Vs.coeff(i, j) / C.coeff(i, j);
+      k_cells[ci][e] = (1.0 + h_bar) * v_bar * K.coeff(i, j);
+    }
+  }
+  return k_cells;
+}
+
+} // namespace
+
+Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vector<Point_4>& p4, const Options& o) {
+  const std::size_t n = mesh.points.size(), nc = mesh.cells.size();
+  if (p4.size() != n) throw Error(Error_code::INVALID_MESH, "flattening: one 4D point per vertex needed");
+  for (const Point_4& p : p4)
+    if (!p.allFinite()) throw Error(Error_code::NON_FINITE_INPUT, "flattening: a 4D point is not finite");
+  const std::vector<char> fixed = boundary_flags_or_compute(mesh);
+
+  // Isometric 3D copies t^F and the weights of every (cell, edge).
+  std::vector<Copy> copies(nc);
+  std::vector<Weights6> w(nc);
+  const bool weighted_local =
+      o.flattening_weights == Flattening_weights::COTANGENT || o.flattening_weights == Flattening_weights::SCALED_COTANGENT;
+  for (std::size_t ci = 0; ci < nc; ++ci) {
+    const Cell& c = mesh.cells[ci];
+    copies[ci] = isometric_copy_3({p4[c[0]], p4[c[1]], p4[c[2]], p4[c[3]]});
+    switch (o.flattening_weights) {
+    case Flattening_weights::COTANGENT: w[ci] = fem_weights_from_copy(copies[ci]); break;
+    case Flattening_weights::SCALED_COTANGENT: {
+      w[ci] = fem_weights_from_copy(copies[ci]);
+      const double s = 1.0 + 0.25 * (p4[c[0]][3] + p4[c[1]][3] + p4[c[2]][3] + p4[c[3]][3]);
+      if (!(s > 0))
+        throw Error(Error_code::INVALID_PARAMETER, "scaled cotangent flattening weights need heights > -1");
+      for (double& x : w[ci]) x *= s;
+      break;
+    }
+    case Flattening_weights::UNIFORM: w[ci].fill(1.0); break;
+    case Flattening_weights::PAPER: break;
+    }
+  }
+  if (o.flattening_weights == Flattening_weights::PAPER) w = paper_edge_weights(mesh, p4);
+
+  std::vector<Point_3> fixed_pos = mesh.points;
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(nc * 24);
+  for (std::size_t ci = 0; ci < nc; ++ci) {
+    const Cell& c = mesh.cells[ci];
+    for (int e = 0; e < 6; ++e) {
+      const Index i = c[cell_edge_vertices[e][0]], j = c[cell_edge_vertices[e][1]];
+      entries.emplace_back(i, i, w[ci][e]);
+      entries.emplace_back(j, j, w[ci][e]);
+      entries.emplace_back(i, j, -w[ci][e]);
+      entries.emplace_back(j, i, -w[ci][e]);
+    }
+  }
+  Dirichlet_system sys = make_dirichlet_system(n, entries, fixed, fixed_pos);
+  entries.clear();
+  entries.shrink_to_fit();
+  const bool spd = o.flattening_weights != Flattening_weights::PAPER;
+  Sparse_system_solver solver(sys.A, o.linear_solver, spd, o.solver_tolerance, "flattening");
+
+  // Initial guess: drop the fourth coordinate (paper Sec. 5); fixed vertices at the input.
+  Eigen::MatrixX3d X(Eigen::Index(n), 3);
+  for (std::size_t i = 0; i < n; ++i)
+    X.row(Eigen::Index(i)) = (fixed[i] ? mesh.points[i] : Point_3(p4[i].head<3>())).transpose();
+  const auto bb = bounding_box(mesh.points);
+  const double diag = (bb.second - bb.first).norm();
+  if (!(diag > 0)) throw Error(Error_code::DEGENERATE_CELL, "flattening: the mesh has a zero bounding box");
+
+  std::vector<Eigen::Matrix3d> R(nc);
+  auto local_step = [&]() { // rotations and the energy E(X, R(X))
+    double energy = 0;
+    for (std::size_t ci = 0; ci < nc; ++ci) {
+      const Cell& c = mesh.cells[ci];
+      Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
+      Eigen::Vector3d d[6], f[6];
+      for (int e = 0; e < 6; ++e) {
+        const int a = cell_edge_vertices[e][0], b = cell_edge_vertices[e][1];
+        d[e] = (X.row(Eigen::Index(c[a])) - X.row(Eigen::Index(c[b]))).transpose();
+        f[e] = copies[ci][a] - copies[ci][b];
+        S += (weighted_local ? w[ci][e] : 1.0) * d[e] * f[e].transpose();
+      }
+      Eigen::JacobiSVD<Eigen::Matrix3d> svd(S, Eigen::ComputeFullU | Eigen::ComputeFullV);
+      Eigen::Matrix3d U = svd.matrixU();
+      const Eigen::Matrix3d Vt = svd.matrixV().transpose();
+      if ((U * Vt).determinant() < 0) U.col(2) = -U.col(2);
+      R[ci] = U * Vt;
+      for (int e = 0; e < 6; ++e) energy += w[ci][e] * (d[e] - R[ci] * f[e]).squaredNorm();
+    }
+    return energy;
+  };
+
+  Flattening_result res;
+  Eigen::MatrixX3d B(Eigen::Index(n), 3);
+  res.energies.push_back(local_step());
+  for (int it = 0; it < o.number_of_iterations; ++it) {
+    B = sys.fixed_rhs;
+    for (std::size_t ci = 0; ci < nc; ++ci) {
+      const Cell& c = mesh.cells[ci];
+      for (int e = 0; e < 6; ++e) {
+        const int a = cell_edge_vertices[e][0], b = cell_edge_vertices[e][1];
+        const Eigen::Vector3d t = w[ci][e] * (R[ci] * (copies[ci][a] - copies[ci][b]));
+        if (!fixed[c[a]]) B.row(Eigen::Index(c[a])) += t.transpose();
+        if (!fixed[c[b]]) B.row(Eigen::Index(c[b])) -= t.transpose();
+      }
+    }
+    Eigen::MatrixX3d Xn = X;
+    solver.solve(B, Xn, &res.solve);
+    const double move = (Xn - X).rowwise().norm().maxCoeff() / diag;
+    X.swap(Xn);
+    ++res.iterations;
+    res.moves.push_back(move);
+    res.energies.push_back(local_step());
+    if (move < o.convergence_threshold) { res.converged = true; break; }
+  }
+  if (!X.allFinite()) throw Error(Error_code::SOLVER_FAILED, "flattening produced non-finite positions");
+  res.points.resize(n);
+  for (std::size_t i = 0; i < n; ++i) res.points[i] = X.row(Eigen::Index(i)).transpose();
+  return res;
+}
+
+} // namespace internal
+} // namespace Lens4D
+} // namespace CGAL
