@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <ostream>
 #include <sstream>
 
 namespace CGAL {
@@ -21,6 +22,8 @@ const char* profile_name(Lens_profile p) {
   }
   return "unknown";
 }
+
+std::ostream& operator<<(std::ostream& s, Lens_profile p) { return s << profile_name(p); }
 
 Lens_profile profile_from_name(const std::string& s) {
   for (Lens_profile p : {Lens_profile::PAPER, Lens_profile::CUT_GAUSSIAN, Lens_profile::SPHERICAL_CAP,

@@ -4,6 +4,7 @@
 #include <CGAL_Lens4D/internal/options.h>
 
 #include <cmath>
+#include <ostream>
 #include <sstream>
 
 namespace CGAL {
@@ -63,6 +64,10 @@ Linear_solver linear_solver_from_name(const std::string& s) {
                     Linear_solver::SPARSE_LU},
                    "linear solver");
 }
+
+std::ostream& operator<<(std::ostream& s, Laplacian_weights w) { return s << laplacian_weights_name(w); }
+std::ostream& operator<<(std::ostream& s, Flattening_weights w) { return s << flattening_weights_name(w); }
+std::ostream& operator<<(std::ostream& s, Linear_solver v) { return s << linear_solver_name(v); }
 
 namespace internal {
 

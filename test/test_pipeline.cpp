@@ -1,1 +1,160 @@
-#include <boost/test/unit_test.hpp>
+// Texture transfer, flattening and the one-call pipeline: invariants and analytic cases.
+#include "test_support.h"
+
+#include <CGAL_Lens4D/magnify.h>
+
+using namespace lens4d_test;
+namespace P = CGAL::Lens4D::parameters;
+
+namespace {
+bool all_finite(const std::vector<L4::Point_3>& v) {
+  for (const auto& p : v)
+    if (!p.allFinite()) return false;
+  return true;
+}
+const L4::Tetrahedral_mesh_3& grid30() {
+  static const L4::Tetrahedral_mesh_3 m = L4::make_grid_tetrahedral_mesh({0, 0, 0}, {1, 1, 1}, 30, 30, 30);
+  return m;
+}
+} // namespace
+
+BOOST_AUTO_TEST_SUITE(pipeline)
+
+BOOST_AUTO_TEST_CASE(zero_height_returns_the_input_exactly) {
+  const L4::Tetrahedral_mesh_3 m = jittered_grid(10, 0.2);
+  BOOST_TEST_REQUIRE(L4::check_tetrahedral_mesh(m).is_valid());
+  for (L4::Flattening_weights w : {L4::Flattening_weights::COTANGENT, L4::Flattening_weights::SCALED_COTANGENT,
+                                   L4::Flattening_weights::UNIFORM}) {
+    L4::Magnification_result r =
+        L4::magnify(m, L4::Sphere_lens_3({0.5, 0.5, 0.5}, 0.3), P::lens_height(0.0).flattening_weights(w));
+    BOOST_TEST(r.flattening.iterations == 1);
+    for (std::size_t i = 0; i < m.points.size(); ++i) {
+      BOOST_TEST((r.points[i] - m.points[i]).norm() == 0.0);
+      BOOST_TEST((r.texture[i] - m.texture[i]).norm() == 0.0);
+    }
+    BOOST_TEST(r.distortion.inverted_in_output == 0u);
+    BOOST_TEST(r.distortion.all.distortion_max == 1.0, boost::test_tools::tolerance(1e-9));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(rigid_motion_of_a_flat_mesh_flattens_back) {
+  // The 4D mesh is the flat mesh rotated into a tilted 3-flat of R^4 and translated; the
+  // flattening (boundary fixed at the input) must give the input back.
+  const L4::Tetrahedral_mesh_3 m = jittered_grid(8, 0.25);
+  // a rotation mixing x and h by 25 degrees, and y and z by 10 degrees, plus a translation
+  Eigen::Matrix4d Rot = Eigen::Matrix4d::Identity();
+  const double a = 25 * M_PI / 180, b = 10 * M_PI / 180;
+  Rot(0, 0) = std::cos(a); Rot(0, 3) = -std::sin(a); Rot(3, 0) = std::sin(a); Rot(3, 3) = std::cos(a);
+  Eigen::Matrix4d Rot2 = Eigen::Matrix4d::Identity();
+  Rot2(1, 1) = std::cos(b); Rot2(1, 2) = -std::sin(b); Rot2(2, 1) = std::sin(b); Rot2(2, 2) = std::cos(b);
+  const Eigen::Matrix<double, 4, 3> Q = (Rot * Rot2).leftCols<3>();
+  const std::vector<L4::Point_4> p4 = embed(m.points, Q, L4::Point_4(0.1, -0.2, 0.05, 0.3));
+  L4::Flattening_result f = L4::flatten_4d_mesh(m, p4, P::convergence_threshold(1e-10).number_of_iterations(300));
+  double err = 0;
+  for (std::size_t i = 0; i < m.points.size(); ++i) err = std::max(err, (f.points[i] - m.points[i]).norm());
+  BOOST_TEST_MESSAGE("rigid motion: " << f.iterations << " iterations, max error " << err);
+  BOOST_TEST(f.converged);
+  BOOST_TEST(err < 1e-7);
+  BOOST_TEST(f.energies.back() < 1e-12);
+}
+
+BOOST_AUTO_TEST_CASE(boundary_fixed_and_energy_never_increases) {
+  const L4::Tetrahedral_mesh_3 m = L4::make_grid_tetrahedral_mesh({0, 0, 0}, {1, 1, 1}, 16, 16, 16);
+  for (L4::Flattening_weights w : {L4::Flattening_weights::COTANGENT, L4::Flattening_weights::SCALED_COTANGENT}) {
+    for (L4::Lens_profile prof : {L4::Lens_profile::SMOOTH_BUMP, L4::Lens_profile::SPHERICAL_CAP}) {
+      L4::Magnification_result r = L4::magnify(m, L4::Sphere_lens_3({0.5, 0.45, 0.55}, 0.3),
+                                               P::lens_height(0.3).lens_profile(prof).flattening_weights(w)
+                                                   .convergence_threshold(1e-6));
+      BOOST_TEST(r.flattening.energies.size() == std::size_t(r.flattening.iterations) + 1);
+      for (std::size_t k = 1; k < r.flattening.energies.size(); ++k)
+        BOOST_TEST(r.flattening.energies[k] <= r.flattening.energies[k - 1] * (1 + 1e-12) + 1e-15);
+      for (std::size_t i = 0; i < m.points.size(); ++i)
+        if (m.is_boundary[i]) {
+          BOOST_TEST((r.points[i] - m.points[i]).norm() == 0.0);
+          BOOST_TEST((r.texture[i] - m.texture[i]).norm() == 0.0);
+        }
+    }
+  }
+  // the paper's and uniform weights keep the boundary too
+  for (L4::Flattening_weights w : {L4::Flattening_weights::PAPER, L4::Flattening_weights::UNIFORM}) {
+    L4::Magnification_result r = L4::magnify(m, L4::Sphere_lens_3({0.5, 0.5, 0.5}, 0.3),
+                                             P::lens_height(0.2).flattening_weights(w));
+    for (std::size_t i = 0; i < m.points.size(); ++i)
+      if (m.is_boundary[i]) BOOST_TEST((r.points[i] - m.points[i]).norm() == 0.0);
+    BOOST_TEST(all_finite(r.points));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(texture_transfer_makes_the_magnification) {
+  // 30^3 grid, r = 0.3, smooth bump: the transfer magnifies the centre, without it it shrinks.
+  const L4::Sphere_lens_3 lens({0.5, 0.5, 0.5}, 0.3);
+  L4::Magnification_result with = L4::magnify(grid30(), lens, P::lens_profile(L4::Lens_profile::SMOOTH_BUMP));
+  L4::Magnification_result without =
+      L4::magnify(grid30(), lens, P::lens_profile(L4::Lens_profile::SMOOTH_BUMP).texture_transfer(false));
+  BOOST_TEST_MESSAGE("centre magnification with transfer " << with.centre_magnification() << ", without "
+                                                           << without.centre_magnification());
+  BOOST_TEST(with.centre_magnification() > 1.5);
+  BOOST_TEST(without.centre_magnification() < 1.0);
+  for (const L4::Magnification_result* r : {&with, &without}) {
+    BOOST_TEST(r->distortion.inverted_in_output == 0u);
+    BOOST_TEST(r->distortion.inverted_in_texture == 0u);
+    BOOST_TEST(all_finite(r->points));
+    BOOST_TEST(all_finite(r->texture));
+    for (double d : r->distortion.distortion) BOOST_TEST_REQUIRE(std::isfinite(d));
+    for (double x : r->distortion.magnification) BOOST_TEST_REQUIRE(std::isfinite(x));
+    for (double h : r->heights) BOOST_TEST_REQUIRE(std::isfinite(h));
+    for (double e : r->flattening.energies) BOOST_TEST_REQUIRE(std::isfinite(e));
+    BOOST_TEST(std::isfinite(r->distortion.max_context_displacement));
+  }
+  // the focus is magnified, the context is not (much)
+  BOOST_TEST(with.distortion.lenses[0].focus.magnification_mean > 1.2);
+  BOOST_TEST(with.distortion.context.magnification_mean < 1.02);
+  BOOST_TEST(with.distortion.context.magnification_mean > 0.95);
+}
+
+BOOST_AUTO_TEST_CASE(bad_inputs_raise_their_error) {
+  const L4::Tetrahedral_mesh_3 good = L4::make_grid_tetrahedral_mesh({0, 0, 0}, {1, 1, 1}, 6, 6, 6);
+  const L4::Sphere_lens_3 lens({0.5, 0.5, 0.5}, 0.3);
+  check_error([&] { L4::magnify(L4::Tetrahedral_mesh_3(), lens); }, L4::Error_code::EMPTY_MESH);
+  {
+    L4::Tetrahedral_mesh_3 m = good;
+    std::swap(m.cells[10][1], m.cells[10][2]);
+    check_error([&] { L4::magnify(m, lens); }, L4::Error_code::INVERTED_CELL);
+  }
+  {
+    L4::Tetrahedral_mesh_3 m = good;
+    const L4::Cell c = m.cells[40];
+    m.points[c[3]] = m.points[c[0]] + 0.5 * (m.points[c[1]] - m.points[c[0]]); // degenerate (and more)
+    check_error([&] { L4::magnify(m, lens); }, L4::Error_code::DEGENERATE_CELL);
+  }
+  {
+    L4::Tetrahedral_mesh_3 m = good;
+    m.points[50][2] = std::numeric_limits<double>::quiet_NaN();
+    check_error([&] { L4::magnify(m, lens); }, L4::Error_code::NON_FINITE_INPUT);
+  }
+  {
+    L4::Tetrahedral_mesh_3 m = good;
+    m.is_boundary.assign(m.points.size(), 0);
+    check_error([&] { L4::magnify(m, lens); }, L4::Error_code::NO_FIXED_VERTEX);
+  }
+  check_error([&] { L4::magnify(good, lens, P::lens_height(-0.5)); }, L4::Error_code::INVALID_PARAMETER);
+  check_error([&] { L4::magnify(good, lens, P::lens_height(std::nan(""))); }, L4::Error_code::NON_FINITE_INPUT);
+  check_error([&] { L4::magnify(good, L4::Lens_set_3()); }, L4::Error_code::INVALID_LENS);
+  check_error([&] { L4::magnify(good, lens, P::convergence_threshold(0.0)); }, L4::Error_code::INVALID_PARAMETER);
+  check_error([&] { L4::magnify(good, lens, P::number_of_iterations(0)); }, L4::Error_code::INVALID_PARAMETER);
+  check_error([&] { L4::magnify(good, lens, P::solver_tolerance(2.0)); }, L4::Error_code::INVALID_PARAMETER);
+  // a solver that fails: CG forced on a tiny iteration budget is not possible through the API,
+  // but CG on the paper's (indefinite) flattening system with a strong lens must either succeed
+  // or say SOLVER_FAILED, never return NaN.
+  try {
+    L4::Magnification_result r = L4::magnify(good, lens, P::lens_height(3.0)
+                                                             .flattening_weights(L4::Flattening_weights::PAPER)
+                                                             .laplacian_weights(L4::Laplacian_weights::PAPER_STRING)
+                                                             .linear_solver(L4::Linear_solver::CONJUGATE_GRADIENT));
+    BOOST_TEST(all_finite(r.points));
+  } catch (const L4::Error& e) {
+    BOOST_TEST((e.code() == L4::Error_code::SOLVER_FAILED || e.code() == L4::Error_code::DEGENERATE_CELL), e.what());
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -15,6 +15,7 @@
 
 #include <CGAL_Lens4D/Tetrahedral_mesh_3.h>
 
+#include <iosfwd>
 #include <memory>
 #include <string>
 #include <vector>
@@ -35,6 +36,8 @@ enum class Lens_profile {
 const char* profile_name(Lens_profile p);
 /// Inverse of `profile_name()`; throws `Error` (INVALID_PARAMETER) for an unknown name.
 Lens_profile profile_from_name(const std::string& name);
+
+std::ostream& operator<<(std::ostream& s, Lens_profile p);
 
 /// Shape parameters of the profiles that have one.
 struct Profile_shape {

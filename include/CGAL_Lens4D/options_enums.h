@@ -6,6 +6,7 @@
 #ifndef CGAL_LENS4D_OPTIONS_ENUMS_H
 #define CGAL_LENS4D_OPTIONS_ENUMS_H
 
+#include <iosfwd>
 #include <string>
 
 namespace CGAL {
@@ -40,6 +41,11 @@ const char* linear_solver_name(Linear_solver s);
 Laplacian_weights laplacian_weights_from_name(const std::string& s);
 Flattening_weights flattening_weights_from_name(const std::string& s);
 Linear_solver linear_solver_from_name(const std::string& s);
+
+/// Print the names above (for logs and test messages).
+std::ostream& operator<<(std::ostream& s, Laplacian_weights w);
+std::ostream& operator<<(std::ostream& s, Flattening_weights w);
+std::ostream& operator<<(std::ostream& s, Linear_solver v);
 
 } // namespace Lens4D
 } // namespace CGAL
