@@ -28,6 +28,7 @@ add_library(CGAL_Lens4D STATIC
   src/options.cpp
   src/weights.cpp
   src/sparse_solver.cpp
+  src/dirichlet.cpp
   src/transfer.cpp
   src/flatten.cpp
   src/distortion.cpp
@@ -43,8 +44,8 @@ target_compile_options(CGAL_Lens4D PRIVATE -Wall -Wextra)
 set_target_properties(CGAL_Lens4D PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME CGAL_Lens4D)
 
 # Further areas add their sources, dependencies and link libraries to CGAL_Lens4D themselves.
-foreach(area io)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${area}/CMakeLists.txt)
+foreach(area io ${CGAL_LENS4D_EXTRA_AREAS})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${area}/CMakeLists.txt AND NOT area IN_LIST CGAL_LENS4D_SKIP_AREAS)
     add_subdirectory(src/${area})
   endif()
 endforeach()
@@ -73,6 +74,9 @@ function(lens4d_program name)
   target_compile_options(${name} PRIVATE -Wall -Wextra)
 endfunction()
 
+if(CGAL_LENS4D_BUILD_TESTS)
+  enable_testing()
+endif()
 if(CGAL_LENS4D_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
@@ -80,6 +84,5 @@ if(CGAL_LENS4D_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 if(CGAL_LENS4D_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(test)
 endif()

@@ -4,7 +4,7 @@
 #include <CGAL_Lens4D/distortion.h>
 
 #include <Eigen/Dense>
-#include <Eigen/SVD>
+#include <Eigen/Eigenvalues>
 
 #include <cmath>
 #include <iomanip>
@@ -67,6 +67,7 @@ Distortion_report measure_distortion(const std::vector<Cell>& cells, const std::
   r.region.assign(nc, 2);
   std::vector<Accumulator> focus(nl), trans(nl), focus_t(nl), trans_t(nl), centre(nl);
   Accumulator ctx, ctx_t, all;
+  std::vector<std::size_t> centre_folded(nl, 0);
   std::vector<double> nearest_d(nl, std::numeric_limits<double>::infinity()), nearest_m(nl, 0.0);
 
   for (std::size_t ci = 0; ci < nc; ++ci) {
@@ -81,10 +82,13 @@ Distortion_report measure_distortion(const std::vector<Cell>& cells, const std::
     if (det_o <= 0) ++r.inverted_in_output;
     if (!(std::abs(det_p) > 1e-14 * scale)) { ++r.degenerate_in_texture; ++r.inverted_in_texture; continue; }
     if (det_p <= 0) ++r.inverted_in_texture;
+    const bool folded = det_p <= 0 || det_o <= 0; // counted above, kept out of the means
     const Eigen::Matrix3d A = Do * Dp.inverse();
-    Eigen::JacobiSVD<Eigen::Matrix3d> svd(A);
-    const Eigen::Vector3d s = svd.singularValues();
-    const double dist = s[2] > 0 ? s[0] / s[2] : std::numeric_limits<double>::max();
+    // singular values from the eigenvalues of A^T A (closed form; ascending order)
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+    eig.computeDirect(A.transpose() * A, Eigen::EigenvaluesOnly);
+    const Eigen::Vector3d ev = eig.eigenvalues();
+    const double dist = ev[0] > 0 ? std::sqrt(ev[2] / ev[0]) : std::numeric_limits<double>::max();
     const double mag = std::cbrt(A.determinant());
     r.distortion[ci] = dist;
     r.magnification[ci] = mag;
@@ -97,6 +101,15 @@ Distortion_report measure_distortion(const std::vector<Cell>& cells, const std::
     const double d_phi = lenses.normalized_distance(cp, &lp);
     const int ro = region_of(d_out), rp = region_of(d_phi);
     r.region[ci] = static_cast<signed char>(ro);
+    for (std::size_t l = 0; l < nl; ++l) {
+      const double dl = nl == 1 ? d_phi : lenses[l].lens->normalized_distance(cp);
+      if (dl < centre_fraction) {
+        if (folded) ++centre_folded[l];
+        else centre[l].add(dist, mag, 1.0);
+      }
+      if (!folded && dl < nearest_d[l]) { nearest_d[l] = dl; nearest_m[l] = mag; }
+    }
+    if (folded) continue;
     all.add(dist, mag, weight);
     if (ro == 0) focus[lo].add(dist, mag, weight);
     else if (ro == 1) trans[lo].add(dist, mag, weight);
@@ -104,11 +117,6 @@ Distortion_report measure_distortion(const std::vector<Cell>& cells, const std::
     if (rp == 0) focus_t[lp].add(dist, mag, weight);
     else if (rp == 1) trans_t[lp].add(dist, mag, weight);
     else ctx_t.add(dist, mag, weight);
-    for (std::size_t l = 0; l < nl; ++l) {
-      const double dl = nl == 1 ? d_phi : lenses[l].lens->normalized_distance(cp);
-      if (dl < centre_fraction) centre[l].add(dist, mag, 1.0);
-      if (dl < nearest_d[l]) { nearest_d[l] = dl; nearest_m[l] = mag; }
-    }
   }
   r.lenses.resize(nl);
   for (std::size_t l = 0; l < nl; ++l) {
@@ -118,6 +126,7 @@ Distortion_report measure_distortion(const std::vector<Cell>& cells, const std::
     s.focus_by_texture = focus_t[l].get();
     s.transition_by_texture = trans_t[l].get();
     s.centre_cells = centre[l].n;
+    s.centre_inverted_cells = centre_folded[l];
     s.centre_magnification = centre[l].n ? centre[l].sum_m_w / centre[l].sum_w : nearest_m[l];
   }
   r.context = ctx.get();

@@ -3,12 +3,14 @@
 
 #include <CGAL_Lens4D/flatten_4d_mesh.h>
 #include <CGAL_Lens4D/internal/dirichlet.h>
+#include <CGAL_Lens4D/internal/polar_3.h>
 #include <CGAL_Lens4D/internal/sparse_solver.h>
 
 #include <Eigen/Dense>
 #include <Eigen/SVD>
 
 #include <cmath>
+#include <memory>
 
 namespace CGAL {
 namespace Lens4D {
@@ -59,55 +61,57 @@ std::vector<Weights6> paper_edge_weights(const Tetrahedral_mesh_3& mesh, const s
 
 } // namespace
 
-Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vector<Point_4>& p4, const Options& o) {
+Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vector<Point_4>& p4, const Options& o,
+                                  const Lifted_geometry* geometry, Dirichlet_laplacian* laplacian) {
   const std::size_t n = mesh.points.size(), nc = mesh.cells.size();
   if (p4.size() != n) throw Error(Error_code::INVALID_MESH, "flattening: one 4D point per vertex needed");
   for (const Point_4& p : p4)
     if (!p.allFinite()) throw Error(Error_code::NON_FINITE_INPUT, "flattening: a 4D point is not finite");
-  const std::vector<char> fixed = boundary_flags_or_compute(mesh);
+  std::unique_ptr<Dirichlet_laplacian> own_lap;
+  if (!laplacian) {
+    own_lap.reset(new Dirichlet_laplacian(n, mesh.cells, boundary_flags_or_compute(mesh)));
+    laplacian = own_lap.get();
+  }
+  const std::vector<char>& fixed = laplacian->fixed();
+  Lifted_geometry own_geo;
+  if (!geometry) {
+    own_geo = compute_lifted_geometry(mesh.cells, p4);
+    geometry = &own_geo;
+  }
+  const std::vector<Copy>& copies = geometry->copies;
 
-  // Isometric 3D copies t^F and the weights of every (cell, edge).
-  std::vector<Copy> copies(nc);
-  std::vector<Weights6> w(nc);
+  // The weights of every (cell, edge).
   const bool weighted_local =
       o.flattening_weights == Flattening_weights::COTANGENT || o.flattening_weights == Flattening_weights::SCALED_COTANGENT;
-  for (std::size_t ci = 0; ci < nc; ++ci) {
-    const Cell& c = mesh.cells[ci];
-    copies[ci] = isometric_copy_3({p4[c[0]], p4[c[1]], p4[c[2]], p4[c[3]]});
-    switch (o.flattening_weights) {
-    case Flattening_weights::COTANGENT: w[ci] = fem_weights_from_copy(copies[ci]); break;
-    case Flattening_weights::SCALED_COTANGENT: {
-      w[ci] = fem_weights_from_copy(copies[ci]);
+  std::vector<Weights6> own_w;
+  const std::vector<Weights6>* wp = &geometry->fem_weights;
+  switch (o.flattening_weights) {
+  case Flattening_weights::COTANGENT: break;
+  case Flattening_weights::SCALED_COTANGENT:
+    own_w = geometry->fem_weights;
+    for (std::size_t ci = 0; ci < nc; ++ci) {
+      const Cell& c = mesh.cells[ci];
       const double s = 1.0 + 0.25 * (p4[c[0]][3] + p4[c[1]][3] + p4[c[2]][3] + p4[c[3]][3]);
       if (!(s > 0))
         throw Error(Error_code::INVALID_PARAMETER, "scaled cotangent flattening weights need heights > -1");
-      for (double& x : w[ci]) x *= s;
-      break;
+      for (double& x : own_w[ci]) x *= s;
     }
-    case Flattening_weights::UNIFORM: w[ci].fill(1.0); break;
-    case Flattening_weights::PAPER: break;
-    }
+    wp = &own_w;
+    break;
+  case Flattening_weights::UNIFORM:
+    own_w.assign(nc, Weights6{1, 1, 1, 1, 1, 1});
+    wp = &own_w;
+    break;
+  case Flattening_weights::PAPER:
+    own_w = paper_edge_weights(mesh, p4);
+    wp = &own_w;
+    break;
   }
-  if (o.flattening_weights == Flattening_weights::PAPER) w = paper_edge_weights(mesh, p4);
-
-  std::vector<Point_3> fixed_pos = mesh.points;
-  std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(nc * 24);
-  for (std::size_t ci = 0; ci < nc; ++ci) {
-    const Cell& c = mesh.cells[ci];
-    for (int e = 0; e < 6; ++e) {
-      const Index i = c[cell_edge_vertices[e][0]], j = c[cell_edge_vertices[e][1]];
-      entries.emplace_back(i, i, w[ci][e]);
-      entries.emplace_back(j, j, w[ci][e]);
-      entries.emplace_back(i, j, -w[ci][e]);
-      entries.emplace_back(j, i, -w[ci][e]);
-    }
-  }
-  Dirichlet_system sys = make_dirichlet_system(n, entries, fixed, fixed_pos);
-  entries.clear();
-  entries.shrink_to_fit();
+  const std::vector<Weights6>& w = *wp;
+  laplacian->set_weights(w);
+  const Eigen::MatrixX3d fixed_rhs = laplacian->fixed_rhs(mesh.points);
   const bool spd = o.flattening_weights != Flattening_weights::PAPER;
-  Sparse_system_solver solver(sys.A, o.linear_solver, spd, o.solver_tolerance, "flattening");
+  Sparse_system_solver solver(laplacian->matrix(), o.linear_solver, spd, o.solver_tolerance, "flattening");
 
   // Initial guess: drop the fourth coordinate (paper Sec. 5); fixed vertices at the input.
   Eigen::MatrixX3d X(Eigen::Index(n), 3);
@@ -118,6 +122,9 @@ Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vec
   if (!(diag > 0)) throw Error(Error_code::DEGENERATE_CELL, "flattening: the mesh has a zero bounding box");
 
   std::vector<Eigen::Matrix3d> R(nc);
+  // Row-major copies for the per-cell loops (cache friendly); X, B stay column-major for the solver.
+  typedef Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> Rows;
+  Rows Xr = X, Br(Eigen::Index(n), 3);
   auto local_step = [&]() { // rotations and the energy E(X, R(X))
     double energy = 0;
     for (std::size_t ci = 0; ci < nc; ++ci) {
@@ -126,15 +133,11 @@ Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vec
       Eigen::Vector3d d[6], f[6];
       for (int e = 0; e < 6; ++e) {
         const int a = cell_edge_vertices[e][0], b = cell_edge_vertices[e][1];
-        d[e] = (X.row(Eigen::Index(c[a])) - X.row(Eigen::Index(c[b]))).transpose();
+        d[e] = (Xr.row(Eigen::Index(c[a])) - Xr.row(Eigen::Index(c[b]))).transpose();
         f[e] = copies[ci][a] - copies[ci][b];
         S += (weighted_local ? w[ci][e] : 1.0) * d[e] * f[e].transpose();
       }
-      Eigen::JacobiSVD<Eigen::Matrix3d> svd(S, Eigen::ComputeFullU | Eigen::ComputeFullV);
-      Eigen::Matrix3d U = svd.matrixU();
-      const Eigen::Matrix3d Vt = svd.matrixV().transpose();
-      if ((U * Vt).determinant() < 0) U.col(2) = -U.col(2);
-      R[ci] = U * Vt;
+      R[ci] = closest_rotation(S);
       for (int e = 0; e < 6; ++e) energy += w[ci][e] * (d[e] - R[ci] * f[e]).squaredNorm();
     }
     return energy;
@@ -144,20 +147,22 @@ Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vec
   Eigen::MatrixX3d B(Eigen::Index(n), 3);
   res.energies.push_back(local_step());
   for (int it = 0; it < o.number_of_iterations; ++it) {
-    B = sys.fixed_rhs;
+    Br = fixed_rhs;
     for (std::size_t ci = 0; ci < nc; ++ci) {
       const Cell& c = mesh.cells[ci];
       for (int e = 0; e < 6; ++e) {
         const int a = cell_edge_vertices[e][0], b = cell_edge_vertices[e][1];
         const Eigen::Vector3d t = w[ci][e] * (R[ci] * (copies[ci][a] - copies[ci][b]));
-        if (!fixed[c[a]]) B.row(Eigen::Index(c[a])) += t.transpose();
-        if (!fixed[c[b]]) B.row(Eigen::Index(c[b])) -= t.transpose();
+        if (!fixed[c[a]]) Br.row(Eigen::Index(c[a])) += t.transpose();
+        if (!fixed[c[b]]) Br.row(Eigen::Index(c[b])) -= t.transpose();
       }
     }
+    B = Br;
     Eigen::MatrixX3d Xn = X;
     solver.solve(B, Xn, &res.solve);
     const double move = (Xn - X).rowwise().norm().maxCoeff() / diag;
     X.swap(Xn);
+    Xr = X;
     ++res.iterations;
     res.moves.push_back(move);
     res.energies.push_back(local_step());

@@ -1,6 +1,7 @@
 // Copyright (c) 2026 CGAL_Lens4D developers.
 // SPDX-License-Identifier: LGPL-3.0-or-later
 
+#include <CGAL_Lens4D/internal/dirichlet.h>
 #include <CGAL_Lens4D/magnify.h>
 
 #include <chrono>
@@ -38,13 +39,8 @@ Magnification_result magnify(const Tetrahedral_mesh_3& mesh, const Lens_set_3& l
   Magnification_result res;
   if (lenses.empty()) throw Error(Error_code::INVALID_LENS, "magnify: no lens given");
   require_valid_tetrahedral_mesh(mesh, /*check_conformity=*/false);
-  Tetrahedral_mesh_3 work; // only when boundary flags must be computed
   const Tetrahedral_mesh_3* m = &mesh;
-  if (!mesh.has_boundary_flags()) {
-    work = mesh;
-    work.is_boundary = compute_boundary_vertices(mesh);
-    m = &work;
-  }
+  std::vector<char> fixed = boundary_flags_or_compute(mesh); // NO_FIXED_VERTEX when none
   res.times.check = clock.lap("check");
 
   res.heights = compute_lens_heights(m->points, lenses, o.profile, o.lens_height, o.shape);
@@ -52,18 +48,18 @@ Magnification_result magnify(const Tetrahedral_mesh_3& mesh, const Lens_set_3& l
   const std::vector<Point_4> p4 = lift_to_4d(m->points, res.heights);
   res.times.lift = clock.lap("lift");
 
-  // The 4D weights are computed inside the transfer and flattening set-ups; this stage
-  // validates the lifted cells (degenerate 4D cells are reported before any solve).
-  for (const Cell& c : m->cells)
-    if (!(cell_volume_4({p4[c[0]], p4[c[1]], p4[c[2]], p4[c[3]]}) > 0))
-      throw Error(Error_code::DEGENERATE_CELL, "a lifted 4D cell has zero volume");
+  // Isometric copies and FEM weights of the 4D cells, and the sparsity pattern of the
+  // systems: computed once, shared by the transfer and the flattening.
+  const Lifted_geometry geometry = compute_lifted_geometry(m->cells, p4);
+  Dirichlet_laplacian laplacian(m->points.size(), m->cells, std::move(fixed));
   res.times.weights = clock.lap("weights");
 
-  if (o.texture_transfer) res.texture = harmonic_texture_transfer(*m, p4, o, &res.transfer_solve);
+  if (o.texture_transfer)
+    res.texture = harmonic_texture_transfer(*m, p4, o, &res.transfer_solve, &geometry, &laplacian);
   else res.texture = m->texture;
   res.times.transfer = clock.lap("transfer");
 
-  res.flattening = flatten_4d_mesh(*m, p4, o);
+  res.flattening = flatten_4d_mesh(*m, p4, o, &geometry, &laplacian);
   res.points = std::move(res.flattening.points);
   res.flattening.points.clear();
   res.times.flatten = clock.lap("flatten");

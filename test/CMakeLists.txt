@@ -6,8 +6,13 @@ target_compile_definitions(test_core PRIVATE BOOST_TEST_DYN_LINK)
 target_compile_options(test_core PRIVATE -Wall -Wextra)
 add_test(NAME core COMMAND test_core --log_level=test_suite --report_level=short)
 
-foreach(area io)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+foreach(area io ${CGAL_LENS4D_EXTRA_AREAS})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt AND NOT area IN_LIST CGAL_LENS4D_SKIP_AREAS)
     add_subdirectory(${area})
   endif()
 endforeach()
+
+# The benchmark programs run in a reduced mode so that they cannot rot.
+if(TARGET bench_core)
+  add_test(NAME bench_core_quick COMMAND bench_core --quick)
+endif()

@@ -36,7 +36,7 @@ BOOST_AUTO_TEST_CASE(defaults_equal_every_default_spelled_out) {
           .laplacian_weights(L4::Laplacian_weights::FEM)
           .flattening_weights(L4::Flattening_weights::COTANGENT)
           .linear_solver(L4::Linear_solver::AUTOMATIC)
-          .solver_tolerance(1e-10)
+          .solver_tolerance(1e-8)
           .convergence_threshold(1e-4)
           .number_of_iterations(100)
           .centre_radius_fraction(0.1));

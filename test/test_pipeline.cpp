@@ -49,7 +49,7 @@ BOOST_AUTO_TEST_CASE(rigid_motion_of_a_flat_mesh_flattens_back) {
   Rot2(1, 1) = std::cos(b); Rot2(1, 2) = -std::sin(b); Rot2(2, 1) = std::sin(b); Rot2(2, 2) = std::cos(b);
   const Eigen::Matrix<double, 4, 3> Q = (Rot * Rot2).leftCols<3>();
   const std::vector<L4::Point_4> p4 = embed(m.points, Q, L4::Point_4(0.1, -0.2, 0.05, 0.3));
-  L4::Flattening_result f = L4::flatten_4d_mesh(m, p4, P::convergence_threshold(1e-10).number_of_iterations(300));
+  L4::Flattening_result f = L4::flatten_4d_mesh(m, p4, P::convergence_threshold(1e-10).number_of_iterations(300).solver_tolerance(1e-12));
   double err = 0;
   for (std::size_t i = 0; i < m.points.size(); ++i) err = std::max(err, (f.points[i] - m.points[i]).norm());
   BOOST_TEST_MESSAGE("rigid motion: " << f.iterations << " iterations, max error " << err);

@@ -11,6 +11,10 @@
 // transition 0.5 <= d < 1, context d >= 1 for every lens. They are computed twice: by where the
 // cell ends up in the output (what a viewer sees, the primary figures) and by its texture
 // position phi (which part of the data it shows).
+//
+// Cells inverted in the texture (folds of the harmonic map) or in the output are counted and
+// kept out of the region statistics, whose means would otherwise be meaningless; their
+// per-cell values are still reported.
 
 #ifndef CGAL_LENS4D_DISTORTION_H
 #define CGAL_LENS4D_DISTORTION_H
@@ -37,6 +41,7 @@ struct Lens_statistics {
   /// over the cell whose phi-centroid is closest.
   double centre_magnification = 0;
   std::size_t centre_cells = 0;
+  std::size_t centre_inverted_cells = 0; ///< folded cells near the core, left out of the mean
 };
 
 struct Distortion_report {

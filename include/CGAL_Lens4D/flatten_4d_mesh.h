@@ -33,7 +33,8 @@ struct Flattening_result {
 
 namespace internal {
 Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vector<Point_4>& points4,
-                                  const Options& o);
+                                  const Options& o, const Lifted_geometry* geometry = nullptr,
+                                  Dirichlet_laplacian* laplacian = nullptr);
 }
 
 /// Flattens `points4` (with the cells of `mesh`) to R^3; boundary vertices stay at `mesh.points`.

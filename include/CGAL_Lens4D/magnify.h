@@ -50,7 +50,7 @@ Magnification_result magnify(const Tetrahedral_mesh_3& mesh, const Lens_set_3& l
 /// - `texture_transfer(bool)`: true; false skips the harmonic transfer (paper Fig. 4 ablation).
 /// - `laplacian_weights(Laplacian_weights)`: `FEM`.
 /// - `flattening_weights(Flattening_weights)`: `COTANGENT`.
-/// - `linear_solver(Linear_solver)`: `AUTOMATIC`; `solver_tolerance(double)`: 1e-10.
+/// - `linear_solver(Linear_solver)`: `AUTOMATIC`; `solver_tolerance(double)`: 1e-8.
 /// - `convergence_threshold(double)`: 1e-4; `number_of_iterations(int)` (CGAL's): 100.
 /// - `centre_radius_fraction(double)`: 0.1 (ball of the centre magnification, in radii).
 /// - `progress_stream(std::ostream*)`: nullptr; when set, one line per stage with its time.

@@ -20,9 +20,15 @@ struct Solve_statistics {
 };
 
 namespace internal {
+struct Lifted_geometry;
+class Dirichlet_laplacian;
+/// `geometry` and `laplacian`, when given, are the ones of this mesh and lift (shared with the
+/// flattening by `magnify()`); otherwise they are computed here.
 std::vector<Point_3> harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh,
                                                const std::vector<Point_4>& points4,
-                                               const Options& o, Solve_statistics* stats);
+                                               const Options& o, Solve_statistics* stats,
+                                               const Lifted_geometry* geometry = nullptr,
+                                               Dirichlet_laplacian* laplacian = nullptr);
 }
 
 /// Solves Delta phi = 0 on the 4D mesh (`points4`, the cells of `mesh`) with phi fixed to
@@ -33,7 +39,7 @@ std::vector<Point_3> harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh,
 /// - `laplacian_weights(Laplacian_weights)`: default `FEM`.
 /// - `linear_solver(Linear_solver)`: default `AUTOMATIC` (warm-started CG for FEM weights,
 ///   SimplicialLDLT for the paper's weights, whose system may be indefinite).
-/// - `solver_tolerance(double)`: relative residual of CG, default 1e-10.
+/// - `solver_tolerance(double)`: relative residual of CG, default 1e-8.
 ///
 /// Throws `Error`: NO_FIXED_VERTEX when no vertex is on the boundary, SOLVER_FAILED when the
 /// solver does not converge, DEGENERATE_CELL for a flat 4D cell.

@@ -1,8 +1,10 @@
 // Copyright (c) 2026 CGAL_Lens4D developers.
 // SPDX-License-Identifier: LGPL-3.0-or-later
 //
-// Internal: a symmetric system with Dirichlet (fixed) vertices. Fixed rows become identity
-// rows and fixed columns move to the right-hand side, so the matrix stays symmetric.
+// Internal: the symmetric edge-weighted system sum_cells sum_edges w_ce (x_i - x_j)^2 with
+// Dirichlet (fixed) vertices, on a sparsity pattern built once per mesh and refilled for any
+// weights. Fixed rows become identity rows and fixed columns move to the right-hand side,
+// so the matrix stays symmetric (and positive definite when the cell energies are).
 
 #ifndef CGAL_LENS4D_INTERNAL_DIRICHLET_H
 #define CGAL_LENS4D_INTERNAL_DIRICHLET_H
@@ -11,21 +13,45 @@
 
 #include <Eigen/Sparse>
 
+#include <array>
+
 namespace CGAL {
 namespace Lens4D {
 namespace internal {
 
-struct Dirichlet_system {
-  Eigen::SparseMatrix<double> A;
-  Eigen::MatrixX3d fixed_rhs; ///< -A_free,fixed x_fixed on free rows, x_fixed on fixed rows
-};
+typedef std::array<double, 6> Cell_weights; ///< one weight per local edge (cotangent_weights_4.h order)
 
-/// `entries`: triplets of the full n x n matrix (duplicates summed).
-Dirichlet_system make_dirichlet_system(std::size_t n, const std::vector<Eigen::Triplet<double>>& entries,
-                                       const std::vector<char>& fixed, const std::vector<Point_3>& fixed_values);
+class Dirichlet_laplacian {
+public:
+  /// Builds the pattern of the vertex graph of `cells` (O(cells)).
+  Dirichlet_laplacian(std::size_t n, const std::vector<Cell>& cells, std::vector<char> fixed);
+  /// Fills the matrix: A_ij = -sum w (i != j, both free), A_ii = sum w (free), A_ii = 1 (fixed).
+  void set_weights(const std::vector<Cell_weights>& w);
+  const Eigen::SparseMatrix<double>& matrix() const { return A_; }
+  const std::vector<char>& fixed() const { return fixed_; }
+  /// Right-hand side of the fixed part for the last weights: values on fixed rows,
+  /// sum w x_fixed on free rows next to fixed vertices, 0 elsewhere.
+  Eigen::MatrixX3d fixed_rhs(const std::vector<Point_3>& values) const;
+
+private:
+  const std::vector<Cell>& cells_;
+  std::vector<char> fixed_;
+  Eigen::SparseMatrix<double> A_;
+  std::vector<std::array<int, 16>> slot_; // per cell: value index of (i,j),(j,i) per edge, then 4 diagonals
+  const std::vector<Cell_weights>* w_ = nullptr;
+};
 
 /// The mesh's boundary flags (computed when absent); throws NO_FIXED_VERTEX when none is set.
 std::vector<char> boundary_flags_or_compute(const Tetrahedral_mesh_3& mesh);
+
+/// Per-cell geometry of the lifted mesh that the transfer and the flattening share.
+struct Lifted_geometry {
+  std::vector<std::array<Point_3, 4>> copies; ///< isometric 3D copies t^F of the 4D cells
+  std::vector<Cell_weights> fem_weights;      ///< FEM cotangent weights (from the copies)
+};
+
+/// Throws DEGENERATE_CELL for a flat 4D cell.
+Lifted_geometry compute_lifted_geometry(const std::vector<Cell>& cells, const std::vector<Point_4>& p4);
 
 } // namespace internal
 } // namespace Lens4D

@@ -24,7 +24,7 @@ struct Options {
   Laplacian_weights laplacian_weights = Laplacian_weights::FEM;
   Flattening_weights flattening_weights = Flattening_weights::COTANGENT;
   Linear_solver linear_solver = Linear_solver::AUTOMATIC;
-  double solver_tolerance = 1e-10;
+  double solver_tolerance = 1e-8;
   double convergence_threshold = 1e-4;
   int number_of_iterations = 100;
   bool texture_transfer = true;

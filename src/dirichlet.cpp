@@ -1,0 +1,122 @@
+// Copyright (c) 2026 CGAL_Lens4D developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#include <CGAL_Lens4D/cotangent_weights_4.h>
+#include <CGAL_Lens4D/internal/dirichlet.h>
+
+#include <algorithm>
+
+namespace CGAL {
+namespace Lens4D {
+namespace internal {
+
+std::vector<char> boundary_flags_or_compute(const Tetrahedral_mesh_3& mesh) {
+  std::vector<char> b = mesh.has_boundary_flags() ? mesh.is_boundary : compute_boundary_vertices(mesh);
+  for (char f : b)
+    if (f) return b;
+  throw Error(Error_code::NO_FIXED_VERTEX,
+              "the mesh has no outer-boundary vertex to fix: the harmonic and flattening systems would be singular");
+}
+
+Dirichlet_laplacian::Dirichlet_laplacian(std::size_t n, const std::vector<Cell>& cells, std::vector<char> fixed)
+    : cells_(cells), fixed_(std::move(fixed)) {
+  // Column segments of the symmetric pattern: the vertex itself and its edge neighbours.
+  std::vector<Eigen::Index> start(n + 1, 0);
+  for (const Cell& c : cells)
+    for (Index v : c) start[v + 1] += 3;
+  for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i] + 1; // +1: the diagonal
+  std::vector<Index> nb(std::size_t(start[n]));
+  std::vector<Eigen::Index> fill(start.begin(), start.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) nb[std::size_t(fill[i]++)] = Index(i);
+  for (const Cell& c : cells)
+    for (int a = 0; a < 4; ++a)
+      for (int b = 0; b < 4; ++b)
+        if (a != b) nb[std::size_t(fill[c[a]]++)] = c[b];
+  std::vector<int> outer(n + 1, 0);
+  std::vector<int> inner;
+  inner.reserve(nb.size() / 3);
+  for (std::size_t i = 0; i < n; ++i) {
+    auto first = nb.begin() + start[i], last = nb.begin() + start[i + 1];
+    std::sort(first, last);
+    last = std::unique(first, last);
+    for (auto it = first; it != last; ++it) inner.push_back(int(*it));
+    outer[i + 1] = int(inner.size());
+  }
+  A_.resize(Eigen::Index(n), Eigen::Index(n));
+  A_.resizeNonZeros(Eigen::Index(inner.size()));
+  std::copy(inner.begin(), inner.end(), A_.innerIndexPtr());
+  std::copy(outer.begin(), outer.end(), A_.outerIndexPtr());
+  std::fill(A_.valuePtr(), A_.valuePtr() + inner.size(), 0.0);
+  auto slot = [&](Index col, Index row) {
+    const int* b = A_.innerIndexPtr() + A_.outerIndexPtr()[col];
+    const int* e = A_.innerIndexPtr() + A_.outerIndexPtr()[col + 1];
+    return int(std::lower_bound(b, e, int(row)) - A_.innerIndexPtr());
+  };
+  slot_.resize(cells.size());
+  for (std::size_t ci = 0; ci < cells.size(); ++ci) {
+    const Cell& c = cells[ci];
+    for (int e = 0; e < 6; ++e) {
+      const Index i = c[cell_edge_vertices[e][0]], j = c[cell_edge_vertices[e][1]];
+      slot_[ci][2 * e] = slot(j, i);
+      slot_[ci][2 * e + 1] = slot(i, j);
+    }
+    for (int a = 0; a < 4; ++a) slot_[ci][12 + a] = slot(c[a], c[a]);
+  }
+}
+
+void Dirichlet_laplacian::set_weights(const std::vector<Cell_weights>& w) {
+  w_ = &w;
+  double* v = A_.valuePtr();
+  std::fill(v, v + A_.nonZeros(), 0.0);
+  for (std::size_t ci = 0; ci < cells_.size(); ++ci) {
+    const Cell& c = cells_[ci];
+    const auto& s = slot_[ci];
+    for (int e = 0; e < 6; ++e) {
+      const int a = cell_edge_vertices[e][0], b = cell_edge_vertices[e][1];
+      const Index i = c[a], j = c[b];
+      const double x = w[ci][e];
+      if (!fixed_[i]) {
+        v[s[12 + a]] += x;
+        if (!fixed_[j]) v[s[2 * e]] -= x; // row i, column j
+      }
+      if (!fixed_[j]) {
+        v[s[12 + b]] += x;
+        if (!fixed_[i]) v[s[2 * e + 1]] -= x;
+      }
+    }
+  }
+  for (Eigen::Index i = 0; i < A_.rows(); ++i)
+    if (fixed_[std::size_t(i)]) A_.coeffRef(i, i) = 1.0;
+}
+
+Eigen::MatrixX3d Dirichlet_laplacian::fixed_rhs(const std::vector<Point_3>& values) const {
+  Eigen::MatrixX3d r = Eigen::MatrixX3d::Zero(A_.rows(), 3);
+  for (std::size_t ci = 0; ci < cells_.size(); ++ci) {
+    const Cell& c = cells_[ci];
+    for (int e = 0; e < 6; ++e) {
+      const Index i = c[cell_edge_vertices[e][0]], j = c[cell_edge_vertices[e][1]];
+      const double x = (*w_)[ci][e];
+      if (!fixed_[i] && fixed_[j]) r.row(Eigen::Index(i)) += x * values[j].transpose();
+      if (!fixed_[j] && fixed_[i]) r.row(Eigen::Index(j)) += x * values[i].transpose();
+    }
+  }
+  for (std::size_t i = 0; i < fixed_.size(); ++i)
+    if (fixed_[i]) r.row(Eigen::Index(i)) = values[i].transpose();
+  return r;
+}
+
+Lifted_geometry compute_lifted_geometry(const std::vector<Cell>& cells, const std::vector<Point_4>& p4) {
+  Lifted_geometry g;
+  g.copies.resize(cells.size());
+  g.fem_weights.resize(cells.size());
+  for (std::size_t ci = 0; ci < cells.size(); ++ci) {
+    const Cell& c = cells[ci];
+    g.copies[ci] = isometric_copy_3({p4[c[0]], p4[c[1]], p4[c[2]], p4[c[3]]});
+    g.fem_weights[ci] = fem_weights_from_copy(g.copies[ci]);
+  }
+  return g;
+}
+
+} // namespace internal
+} // namespace Lens4D
+} // namespace CGAL
