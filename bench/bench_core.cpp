@@ -40,83 +40,105 @@ const Paper_row kPaper[] = {{"Melon", "600", 1.5, 0.05},     {"Kiwi", "880", 2.1
                             {"Smoke", "30^3", 340, 0.04}};
 
 void stage_table(const std::vector<int>& sizes) {
-  std::printf("\n== Stage times (s), single thread, unit box, sphere r = 0.3, smooth bump, H = r ==\n");
-  std::printf("%-6s %9s %9s %7s %7s %8s %8s %8s %10s %7s %5s %8s %9s\n", "grid", "vertices", "cells", "check",
-              "lift", "weights", "transfer", "flatten", "distortion", "total", "iter", "zoom", "peakRSS");
+  std::printf(
+      "\n== Stage times (s), single thread, unit box, sphere r = 0.3, smooth bump, H = r ==\n");
+  std::printf("%-6s %9s %9s %7s %7s %8s %8s %8s %10s %7s %5s %8s %9s\n", "grid", "vertices",
+              "cells", "check", "lift", "weights", "transfer", "flatten", "distortion", "total",
+              "iter", "zoom", "peakRSS");
   for (int n : sizes) {
     const L4::Tetrahedral_mesh_3 m = L4::make_grid_tetrahedral_mesh({0, 0, 0}, {1, 1, 1}, n, n, n);
     const L4::Magnification_result r = L4::magnify(m, kLens);
     const L4::Stage_times& t = r.times;
     std::printf("%-6s %9zu %9zu %7.3f %7.3f %8.3f %8.3f %8.3f %10.3f %7.3f %5d %8.3f %7.0fMB\n",
-                (std::to_string(n) + "^3").c_str(), m.number_of_vertices(), m.number_of_cells(), t.check, t.lift,
-                t.weights, t.transfer, t.flatten, t.distortion, t.total, r.flattening.iterations,
-                r.centre_magnification(), peak_rss_mb());
+                (std::to_string(n) + "^3").c_str(), m.number_of_vertices(), m.number_of_cells(),
+                t.check, t.lift, t.weights, t.transfer, t.flatten, t.distortion, t.total,
+                r.flattening.iterations, r.centre_magnification(), peak_rss_mb());
   }
   std::printf("(peak RSS is the process maximum so far: sizes run in increasing order)\n");
 }
 
 void solver_table(const std::vector<int>& sizes) {
-  std::printf("\n== Solver choice: block Jacobi-PCG (default) vs Eigen SimplicialLDLT, same run ==\n");
-  std::printf("%-6s %12s %12s %8s %14s\n", "grid", "CG total s", "LDLT total s", "ratio", "max |dx| / diag");
+  std::printf(
+      "\n== Solver choice: block Jacobi-PCG (default) vs Eigen SimplicialLDLT, same run ==\n");
+  std::printf("%-6s %12s %12s %8s %14s\n", "grid", "CG total s", "LDLT total s", "ratio",
+              "max |dx| / diag");
   for (int n : sizes) {
     const L4::Tetrahedral_mesh_3 m = L4::make_grid_tetrahedral_mesh({0, 0, 0}, {1, 1, 1}, n, n, n);
     const L4::Magnification_result a = L4::magnify(m, kLens);
-    const L4::Magnification_result b = L4::magnify(m, kLens, P::linear_solver(L4::Linear_solver::SIMPLICIAL_LDLT));
+    const L4::Magnification_result b =
+        L4::magnify(m, kLens, P::linear_solver(L4::Linear_solver::SIMPLICIAL_LDLT));
     double d = 0;
-    for (std::size_t i = 0; i < a.points.size(); ++i) d = std::max(d, (a.points[i] - b.points[i]).norm());
-    std::printf("%-6s %12.3f %12.3f %7.1fx %14.2e\n", (std::to_string(n) + "^3").c_str(), a.times.total,
-                b.times.total, b.times.total / a.times.total, d / std::sqrt(3.0));
+    for (std::size_t i = 0; i < a.points.size(); ++i)
+      d = std::max(d, (a.points[i] - b.points[i]).norm());
+    std::printf("%-6s %12.3f %12.3f %7.1fx %14.2e\n", (std::to_string(n) + "^3").c_str(),
+                a.times.total, b.times.total, b.times.total / a.times.total, d / std::sqrt(3.0));
   }
 }
 
 void paper_table(int n) {
-  std::printf("\n== Next to the paper's Table 1 (paper: 3 GHz Pentium IV, 4 GB; here: this machine, 1 thread) ==\n");
+  std::printf("\n== Next to the paper's Table 1 (paper: 3 GHz Pentium IV, 4 GB; here: this "
+              "machine, 1 thread) ==\n");
   const L4::Tetrahedral_mesh_3 m30 = L4::make_grid_tetrahedral_mesh({0, 0, 0}, {1, 1, 1}, n, n, n);
   const L4::Magnification_result r = L4::magnify(m30, kLens);
-  std::printf("%-9s %-8s %10s %10s | ours at %d^3: %.3f s, mean s1/s3 - 1 over all cells %.3f\n", "model",
-              "#V", "paper s", "paper dist", n, r.times.total, r.distortion.all.distortion_mean - 1.0);
+  std::printf("%-9s %-8s %10s %10s | ours at %d^3: %.3f s, mean s1/s3 - 1 over all cells %.3f\n",
+              "model", "#V", "paper s", "paper dist", n, r.times.total,
+              r.distortion.all.distortion_mean - 1.0);
   for (const Paper_row& p : kPaper)
     std::printf("%-9s %-8s %10.1f %10.2f\n", p.model, p.vertices, p.seconds, p.distortion);
 }
 
 void profile_table(int n, const std::vector<double>& heights) {
-  std::printf("\n== Profiles on a %d^3 grid, sphere r = 0.3 at the centre; regions by output position ==\n", n);
-  std::printf("%-14s %5s %7s %7s %7s %7s %7s %7s %7s %6s %6s %5s %6s\n", "profile", "H", "zoom", "foc.mn",
-              "foc.mx", "tr.mn", "tr.mx", "ctx.mn", "ctx.mx", "inv.t", "inv.o", "iter", "time");
+  std::printf(
+      "\n== Profiles on a %d^3 grid, sphere r = 0.3 at the centre; regions by output position ==\n",
+      n);
+  std::printf("%-14s %5s %7s %7s %7s %7s %7s %7s %7s %6s %6s %5s %6s\n", "profile", "H", "zoom",
+              "foc.mn", "foc.mx", "tr.mn", "tr.mx", "ctx.mn", "ctx.mx", "inv.t", "inv.o", "iter",
+              "time");
   const L4::Tetrahedral_mesh_3 m = L4::make_grid_tetrahedral_mesh({0, 0, 0}, {1, 1, 1}, n, n, n);
-  for (L4::Lens_profile prof : {L4::Lens_profile::SMOOTH_BUMP, L4::Lens_profile::CUT_GAUSSIAN,
-                                L4::Lens_profile::SPHERICAL_CAP, L4::Lens_profile::PLATEAU, L4::Lens_profile::PAPER}) {
+  for (L4::Lens_profile prof :
+       {L4::Lens_profile::SMOOTH_BUMP, L4::Lens_profile::CUT_GAUSSIAN,
+        L4::Lens_profile::SPHERICAL_CAP, L4::Lens_profile::PLATEAU, L4::Lens_profile::PAPER}) {
     for (double h : heights) {
-      const L4::Magnification_result r = L4::magnify(m, kLens, P::lens_profile(prof).lens_height(h));
+      const L4::Magnification_result r =
+          L4::magnify(m, kLens, P::lens_profile(prof).lens_height(h));
       const L4::Distortion_report& d = r.distortion;
       const L4::Lens_statistics& l = d.lenses[0];
-      std::printf("%-14s %5.2f %7.3f %7.3f %7.3f %7.3f %7.3f %7.3f %7.3f %6zu %6zu %5d %6.2f\n", L4::profile_name(prof),
-                  h, l.centre_magnification, l.focus.distortion_mean, l.focus.distortion_max, l.transition.distortion_mean,
-                  l.transition.distortion_max, d.context.distortion_mean, d.context.distortion_max,
-                  d.inverted_in_texture, d.inverted_in_output, r.flattening.iterations, r.times.total);
+      std::printf("%-14s %5.2f %7.3f %7.3f %7.3f %7.3f %7.3f %7.3f %7.3f %6zu %6zu %5d %6.2f\n",
+                  L4::profile_name(prof), h, l.centre_magnification, l.focus.distortion_mean,
+                  l.focus.distortion_max, l.transition.distortion_mean, l.transition.distortion_max,
+                  d.context.distortion_mean, d.context.distortion_max, d.inverted_in_texture,
+                  d.inverted_in_output, r.flattening.iterations, r.times.total);
     }
   }
-  std::printf("(zoom: mean det(A)^(1/3) of the cells whose texture centroid lies within 0.1 r of the centre;\n"
-              " foc/tr/ctx: s1/s3 mean and max; inv.t / inv.o: inverted cells in texture / output)\n");
+  std::printf(
+      "(zoom: mean det(A)^(1/3) of the cells whose texture centroid lies within 0.1 r of the "
+      "centre;\n"
+      " foc/tr/ctx: s1/s3 mean and max; inv.t / inv.o: inverted cells in texture / output)\n");
 }
 
 void weights_table(int n) {
-  std::printf("\n== Flattening weights, %d^3 grid, cut Gaussian r = 0.3, H = 0.3 (DESIGN reference set-up) ==\n", n);
-  std::printf("%-17s %5s %9s %7s %7s %7s %7s %6s %7s\n", "weights", "iter", "converged", "zoom", "foc.mn", "tr.mx",
-              "ctx.mn", "inv.o", "time");
+  std::printf("\n== Flattening weights, %d^3 grid, cut Gaussian r = 0.3, H = 0.3 (DESIGN reference "
+              "set-up) ==\n",
+              n);
+  std::printf("%-17s %5s %9s %7s %7s %7s %7s %6s %7s\n", "weights", "iter", "converged", "zoom",
+              "foc.mn", "tr.mx", "ctx.mn", "inv.o", "time");
   const L4::Tetrahedral_mesh_3 m = L4::make_grid_tetrahedral_mesh({0, 0, 0}, {1, 1, 1}, n, n, n);
-  for (L4::Flattening_weights w : {L4::Flattening_weights::COTANGENT, L4::Flattening_weights::SCALED_COTANGENT,
-                                   L4::Flattening_weights::PAPER, L4::Flattening_weights::UNIFORM}) {
+  for (L4::Flattening_weights w :
+       {L4::Flattening_weights::COTANGENT, L4::Flattening_weights::SCALED_COTANGENT,
+        L4::Flattening_weights::PAPER, L4::Flattening_weights::UNIFORM}) {
     try {
       const L4::Magnification_result r = L4::magnify(
-          m, kLens, P::lens_profile(L4::Lens_profile::CUT_GAUSSIAN).lens_height(0.3).flattening_weights(w));
+          m, kLens,
+          P::lens_profile(L4::Lens_profile::CUT_GAUSSIAN).lens_height(0.3).flattening_weights(w));
       const L4::Distortion_report& d = r.distortion;
-      std::printf("%-17s %5d %9s %7.3f %7.3f %7.3f %7.3f %6zu %7.2f\n", L4::flattening_weights_name(w),
-                  r.flattening.iterations, r.flattening.converged ? "yes" : "no", d.lenses[0].centre_magnification,
-                  d.lenses[0].focus.distortion_mean, d.lenses[0].transition.distortion_max, d.context.distortion_mean,
-                  d.inverted_in_output, r.times.total);
+      std::printf("%-17s %5d %9s %7.3f %7.3f %7.3f %7.3f %6zu %7.2f\n",
+                  L4::flattening_weights_name(w), r.flattening.iterations,
+                  r.flattening.converged ? "yes" : "no", d.lenses[0].centre_magnification,
+                  d.lenses[0].focus.distortion_mean, d.lenses[0].transition.distortion_max,
+                  d.context.distortion_mean, d.inverted_in_output, r.times.total);
       std::printf("%-17s energy per iteration:", "");
-      for (double e : r.flattening.energies) std::printf(" %.3e", e);
+      for (double e : r.flattening.energies)
+        std::printf(" %.3e", e);
       std::printf("\n");
     } catch (const L4::Error& e) {
       std::printf("%-17s failed: %s\n", L4::flattening_weights_name(w), e.what());

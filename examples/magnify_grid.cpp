@@ -20,13 +20,15 @@ int main(int argc, char** argv) {
     L4::Tetrahedral_mesh_3 mesh = L4::make_grid_tetrahedral_mesh({0, 0, 0}, {1, 1, 1}, n, n, n);
     L4::Sphere_lens_3 lens({0.5, 0.5, 0.5}, 0.3);
 
-    L4::Magnification_result r =
-        L4::magnify(mesh, lens, L4::parameters::lens_height(h0).lens_profile(profile).progress_stream(&std::cerr));
+    L4::Magnification_result r = L4::magnify(
+        mesh, lens,
+        L4::parameters::lens_height(h0).lens_profile(profile).progress_stream(&std::cerr));
 
     std::cout << n << "^3 grid, " << mesh.number_of_cells() << " cells, lens " << lens.description()
               << ", profile " << L4::profile_name(profile) << ", h0 = " << h0 << "\n"
               << "flattening: " << r.flattening.iterations << " iterations"
-              << (r.flattening.converged ? "" : " (not converged)") << ", total " << r.times.total << " s\n"
+              << (r.flattening.converged ? "" : " (not converged)") << ", total " << r.times.total
+              << " s\n"
               << r.distortion.to_string();
     return EXIT_SUCCESS;
   } catch (const std::exception& e) {

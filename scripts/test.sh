@@ -5,7 +5,7 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${BUILD_DIR:-$here/build}"
 "$here/scripts/install-deps.sh"
-BUILD_DIR="$build" "$here/scripts/build.sh"
+BUILD_DIR="$build" "$here/scripts/build.sh" -DCGAL_LENS4D_BUILD_TESTS=ON -DCGAL_LENS4D_BUILD_BENCHMARKS=ON
 (cd "$build" && ctest --output-on-failure --timeout 1500)
 # Install into a scratch prefix and build a tiny consumer project against it.
 prefix="$build/install-test/prefix"

@@ -11,23 +11,28 @@ namespace Lens4D {
 namespace internal {
 
 std::vector<char> boundary_flags_or_compute(const Tetrahedral_mesh_3& mesh) {
-  std::vector<char> b = mesh.has_boundary_flags() ? mesh.is_boundary : compute_boundary_vertices(mesh);
+  std::vector<char> b =
+      mesh.has_boundary_flags() ? mesh.is_boundary : compute_boundary_vertices(mesh);
   for (char f : b)
     if (f) return b;
-  throw Error(Error_code::NO_FIXED_VERTEX,
-              "the mesh has no outer-boundary vertex to fix: the harmonic and flattening systems would be singular");
+  throw Error(Error_code::NO_FIXED_VERTEX, "the mesh has no outer-boundary vertex to fix: the "
+                                           "harmonic and flattening systems would be singular");
 }
 
-Dirichlet_laplacian::Dirichlet_laplacian(std::size_t n, const std::vector<Cell>& cells, std::vector<char> fixed)
+Dirichlet_laplacian::Dirichlet_laplacian(std::size_t n, const std::vector<Cell>& cells,
+                                         std::vector<char> fixed)
     : cells_(cells), fixed_(std::move(fixed)) {
   // Column segments of the symmetric pattern: the vertex itself and its edge neighbours.
   std::vector<Eigen::Index> start(n + 1, 0);
   for (const Cell& c : cells)
-    for (Index v : c) start[v + 1] += 3;
-  for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i] + 1; // +1: the diagonal
+    for (Index v : c)
+      start[v + 1] += 3;
+  for (std::size_t i = 0; i < n; ++i)
+    start[i + 1] += start[i] + 1; // +1: the diagonal
   std::vector<Index> nb(std::size_t(start[n]));
   std::vector<Eigen::Index> fill(start.begin(), start.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) nb[std::size_t(fill[i]++)] = Index(i);
+  for (std::size_t i = 0; i < n; ++i)
+    nb[std::size_t(fill[i]++)] = Index(i);
   for (const Cell& c : cells)
     for (int a = 0; a < 4; ++a)
       for (int b = 0; b < 4; ++b)
@@ -39,7 +44,8 @@ Dirichlet_laplacian::Dirichlet_laplacian(std::size_t n, const std::vector<Cell>&
     auto first = nb.begin() + start[i], last = nb.begin() + start[i + 1];
     std::sort(first, last);
     last = std::unique(first, last);
-    for (auto it = first; it != last; ++it) inner.push_back(int(*it));
+    for (auto it = first; it != last; ++it)
+      inner.push_back(int(*it));
     outer[i + 1] = int(inner.size());
   }
   A_.resize(Eigen::Index(n), Eigen::Index(n));
@@ -60,7 +66,8 @@ Dirichlet_laplacian::Dirichlet_laplacian(std::size_t n, const std::vector<Cell>&
       slot_[ci][2 * e] = slot(j, i);
       slot_[ci][2 * e + 1] = slot(i, j);
     }
-    for (int a = 0; a < 4; ++a) slot_[ci][12 + a] = slot(c[a], c[a]);
+    for (int a = 0; a < 4; ++a)
+      slot_[ci][12 + a] = slot(c[a], c[a]);
   }
 }
 
@@ -105,7 +112,8 @@ Eigen::MatrixX3d Dirichlet_laplacian::fixed_rhs(const std::vector<Point_3>& valu
   return r;
 }
 
-Lifted_geometry compute_lifted_geometry(const std::vector<Cell>& cells, const std::vector<Point_4>& p4) {
+Lifted_geometry compute_lifted_geometry(const std::vector<Cell>& cells,
+                                        const std::vector<Point_4>& p4) {
   Lifted_geometry g;
   g.copies.resize(cells.size());
   g.fem_weights.resize(cells.size());

@@ -9,6 +9,8 @@
 #include <cmath>
 #include <iomanip>
 #include <limits>
+#include <random>
+#include <algorithm>
 #include <sstream>
 
 namespace CGAL {
@@ -19,7 +21,8 @@ namespace {
 struct Accumulator {
   std::size_t n = 0;
   double sum_d = 0, max_d = 0, sum_m_w = 0, sum_w = 0;
-  double min_m = std::numeric_limits<double>::infinity(), max_m = -std::numeric_limits<double>::infinity();
+  double min_m = std::numeric_limits<double>::infinity(),
+         max_m = -std::numeric_limits<double>::infinity();
   void add(double d, double m, double weight) {
     ++n;
     sum_d += d;
@@ -43,22 +46,26 @@ struct Accumulator {
   }
 };
 
-int region_of(double d) { return d < 0.5 ? 0 : (d < 1.0 ? 1 : 2); }
+int region_of(double d) {
+  return d < 0.5 ? 0 : (d < 1.0 ? 1 : 2);
+}
 
 void print_region(std::ostream& s, const char* name, const Region_statistics& r) {
-  s << "  " << std::left << std::setw(22) << name << std::right << " cells " << std::setw(8) << r.cells
-    << "  s1/s3 mean " << std::setw(6) << r.distortion_mean << " max " << std::setw(6) << r.distortion_max
-    << "  zoom mean " << std::setw(6) << r.magnification_mean << " [" << r.magnification_min << ", "
-    << r.magnification_max << "]\n";
+  s << "  " << std::left << std::setw(22) << name << std::right << " cells " << std::setw(8)
+    << r.cells << "  s1/s3 mean " << std::setw(6) << r.distortion_mean << " max " << std::setw(6)
+    << r.distortion_max << "  zoom mean " << std::setw(6) << r.magnification_mean << " ["
+    << r.magnification_min << ", " << r.magnification_max << "]\n";
 }
 
 } // namespace
 
-Distortion_report measure_distortion(const std::vector<Cell>& cells, const std::vector<Point_3>& phi,
+Distortion_report measure_distortion(const std::vector<Cell>& cells,
+                                     const std::vector<Point_3>& phi,
                                      const std::vector<Point_3>& out, const Lens_set_3& lenses,
                                      double centre_fraction) {
   if (phi.size() != out.size())
-    throw Error(Error_code::INVALID_MESH, "distortion: texture and output have different vertex counts");
+    throw Error(Error_code::INVALID_MESH,
+                "distortion: texture and output have different vertex counts");
   if (lenses.empty()) throw Error(Error_code::INVALID_LENS, "distortion: no lens given");
   const std::size_t nc = cells.size(), nl = lenses.size();
   Distortion_report r;
@@ -68,19 +75,36 @@ Distortion_report measure_distortion(const std::vector<Cell>& cells, const std::
   std::vector<Accumulator> focus(nl), trans(nl), focus_t(nl), trans_t(nl), centre(nl);
   Accumulator ctx, ctx_t, all;
   std::vector<std::size_t> centre_folded(nl, 0);
+  std::vector<double> ball_tex(nl, 0.0), ball_out(nl, 0.0);
+  // fixed barycentric sample points, uniform in the simplex
+  std::vector<Eigen::Vector4d> samples(125);
+  {
+    std::mt19937 rng(12345);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (Eigen::Vector4d& b : samples) {
+      double x[3] = {u(rng), u(rng), u(rng)};
+      std::sort(x, x + 3);
+      b << x[0], x[1] - x[0], x[2] - x[1], 1.0 - x[2];
+    }
+  }
   std::vector<double> nearest_d(nl, std::numeric_limits<double>::infinity()), nearest_m(nl, 0.0);
 
   for (std::size_t ci = 0; ci < nc; ++ci) {
     const Cell& c = cells[ci];
     for (Index v : c)
-      if (v >= phi.size()) throw Error(Error_code::INVALID_MESH, "distortion: vertex index out of range");
+      if (v >= phi.size())
+        throw Error(Error_code::INVALID_MESH, "distortion: vertex index out of range");
     Eigen::Matrix3d Dp, Do;
     Dp << phi[c[1]] - phi[c[0]], phi[c[2]] - phi[c[0]], phi[c[3]] - phi[c[0]];
     Do << out[c[1]] - out[c[0]], out[c[2]] - out[c[0]], out[c[3]] - out[c[0]];
     const double det_p = Dp.determinant(), det_o = Do.determinant();
     const double scale = Dp.colwise().norm().prod();
     if (det_o <= 0) ++r.inverted_in_output;
-    if (!(std::abs(det_p) > 1e-14 * scale)) { ++r.degenerate_in_texture; ++r.inverted_in_texture; continue; }
+    if (!(std::abs(det_p) > 1e-14 * scale)) {
+      ++r.degenerate_in_texture;
+      ++r.inverted_in_texture;
+      continue;
+    }
     if (det_p <= 0) ++r.inverted_in_texture;
     const bool folded = det_p <= 0 || det_o <= 0; // counted above, kept out of the means
     const Eigen::Matrix3d A = Do * Dp.inverse();
@@ -102,21 +126,51 @@ Distortion_report measure_distortion(const std::vector<Cell>& cells, const std::
     const int ro = region_of(d_out), rp = region_of(d_phi);
     r.region[ci] = static_cast<signed char>(ro);
     for (std::size_t l = 0; l < nl; ++l) {
-      const double dl = nl == 1 ? d_phi : lenses[l].lens->normalized_distance(cp);
+      const Lens_3& lens = *lenses[l].lens;
+      const double dl = nl == 1 ? d_phi : lens.normalized_distance(cp);
       if (dl < centre_fraction) {
-        if (folded) ++centre_folded[l];
-        else centre[l].add(dist, mag, 1.0);
+        if (folded)
+          ++centre_folded[l];
+        else
+          centre[l].add(dist, mag, 1.0);
       }
-      if (!folded && dl < nearest_d[l]) { nearest_d[l] = dl; nearest_m[l] = mag; }
+      if (!folded && dl < nearest_d[l]) {
+        nearest_d[l] = dl;
+        nearest_m[l] = mag;
+      }
+      // the region d < f of texture space, sampled inside the cells that can reach it
+      // (d is 1/radius-Lipschitz): its output volume over its texture volume
+      if (!folded) {
+        double diam = 0;
+        for (int a = 1; a < 4; ++a)
+          diam = std::max(diam, (phi[c[a]] - phi[c[0]]).norm());
+        if (dl - 2.0 * diam / lens.radius() < centre_fraction) {
+          const double w = std::abs(det_p) / 6.0 / double(samples.size());
+          for (const Eigen::Vector4d& b : samples) {
+            const Point_3 y =
+                b[0] * phi[c[0]] + b[1] * phi[c[1]] + b[2] * phi[c[2]] + b[3] * phi[c[3]];
+            if (lens.normalized_distance(y) < centre_fraction) {
+              ball_tex[l] += w;
+              ball_out[l] += w * mag * mag * mag;
+            }
+          }
+        }
+      }
     }
     if (folded) continue;
     all.add(dist, mag, weight);
-    if (ro == 0) focus[lo].add(dist, mag, weight);
-    else if (ro == 1) trans[lo].add(dist, mag, weight);
-    else ctx.add(dist, mag, weight);
-    if (rp == 0) focus_t[lp].add(dist, mag, weight);
-    else if (rp == 1) trans_t[lp].add(dist, mag, weight);
-    else ctx_t.add(dist, mag, weight);
+    if (ro == 0)
+      focus[lo].add(dist, mag, weight);
+    else if (ro == 1)
+      trans[lo].add(dist, mag, weight);
+    else
+      ctx.add(dist, mag, weight);
+    if (rp == 0)
+      focus_t[lp].add(dist, mag, weight);
+    else if (rp == 1)
+      trans_t[lp].add(dist, mag, weight);
+    else
+      ctx_t.add(dist, mag, weight);
   }
   r.lenses.resize(nl);
   for (std::size_t l = 0; l < nl; ++l) {
@@ -127,7 +181,9 @@ Distortion_report measure_distortion(const std::vector<Cell>& cells, const std::
     s.transition_by_texture = trans_t[l].get();
     s.centre_cells = centre[l].n;
     s.centre_inverted_cells = centre_folded[l];
-    s.centre_magnification = centre[l].n ? centre[l].sum_m_w / centre[l].sum_w : nearest_m[l];
+    s.centre_cell_average = centre[l].n ? centre[l].sum_m_w / centre[l].sum_w : nearest_m[l];
+    s.centre_magnification =
+        ball_tex[l] > 0 ? std::cbrt(ball_out[l] / ball_tex[l]) : s.centre_cell_average;
   }
   r.context = ctx.get();
   r.context_by_texture = ctx_t.get();
@@ -145,8 +201,10 @@ std::string Distortion_report::to_string() const {
   s << std::fixed << std::setprecision(3);
   for (std::size_t l = 0; l < lenses.size(); ++l) {
     const Lens_statistics& L = lenses[l];
-    s << "lens " << l << ": centre magnification " << L.centre_magnification << " (" << L.centre_cells
-      << " cells)\n";
+    s << "lens " << l << ": centre magnification " << L.centre_magnification
+      << " (volume ratio of the ball d < "
+      << "0.1; mean over the " << L.centre_cells
+      << " cells with centroid inside: " << L.centre_cell_average << ")\n";
     print_region(s, "focus (output)", L.focus);
     print_region(s, "transition (output)", L.transition);
     print_region(s, "focus (texture)", L.focus_by_texture);
@@ -155,9 +213,11 @@ std::string Distortion_report::to_string() const {
   print_region(s, "context (output)", context);
   print_region(s, "context (texture)", context_by_texture);
   print_region(s, "all cells", all);
-  s << "inverted cells: " << inverted_in_texture << " in texture, " << inverted_in_output << " in output\n";
+  s << "inverted cells: " << inverted_in_texture << " in texture, " << inverted_in_output
+    << " in output\n";
   s << "max context displacement: " << max_context_displacement << " ("
-    << (bbox_diagonal > 0 ? 100.0 * max_context_displacement / bbox_diagonal : 0.0) << "% of the diagonal)\n";
+    << (bbox_diagonal > 0 ? 100.0 * max_context_displacement / bbox_diagonal : 0.0)
+    << "% of the diagonal)\n";
   return s.str();
 }
 

@@ -22,7 +22,8 @@ typedef std::array<Point_3, 4> Copy;
 typedef std::array<double, 6> Weights6;
 
 // Paper's per-edge weight (1 + h_bar) * V_bar * k_uv, k_uv the string energy summed over cells.
-std::vector<Weights6> paper_edge_weights(const Tetrahedral_mesh_3& mesh, const std::vector<Point_4>& p4) {
+std::vector<Weights6> paper_edge_weights(const Tetrahedral_mesh_3& mesh,
+                                         const std::vector<Point_4>& p4) {
   const Eigen::Index n = Eigen::Index(p4.size());
   std::vector<Eigen::Triplet<double>> tk, tv, tc;
   tk.reserve(mesh.cells.size() * 6);
@@ -61,12 +62,15 @@ std::vector<Weights6> paper_edge_weights(const Tetrahedral_mesh_3& mesh, const s
 
 } // namespace
 
-Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vector<Point_4>& p4, const Options& o,
-                                  const Lifted_geometry* geometry, Dirichlet_laplacian* laplacian) {
+Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vector<Point_4>& p4,
+                                  const Options& o, const Lifted_geometry* geometry,
+                                  Dirichlet_laplacian* laplacian) {
   const std::size_t n = mesh.points.size(), nc = mesh.cells.size();
-  if (p4.size() != n) throw Error(Error_code::INVALID_MESH, "flattening: one 4D point per vertex needed");
+  if (p4.size() != n)
+    throw Error(Error_code::INVALID_MESH, "flattening: one 4D point per vertex needed");
   for (const Point_4& p : p4)
-    if (!p.allFinite()) throw Error(Error_code::NON_FINITE_INPUT, "flattening: a 4D point is not finite");
+    if (!p.allFinite())
+      throw Error(Error_code::NON_FINITE_INPUT, "flattening: a 4D point is not finite");
   std::unique_ptr<Dirichlet_laplacian> own_lap;
   if (!laplacian) {
     own_lap.reset(new Dirichlet_laplacian(n, mesh.cells, boundary_flags_or_compute(mesh)));
@@ -81,20 +85,23 @@ Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vec
   const std::vector<Copy>& copies = geometry->copies;
 
   // The weights of every (cell, edge).
-  const bool weighted_local =
-      o.flattening_weights == Flattening_weights::COTANGENT || o.flattening_weights == Flattening_weights::SCALED_COTANGENT;
+  const bool weighted_local = o.flattening_weights == Flattening_weights::COTANGENT ||
+                              o.flattening_weights == Flattening_weights::SCALED_COTANGENT;
   std::vector<Weights6> own_w;
   const std::vector<Weights6>* wp = &geometry->fem_weights;
   switch (o.flattening_weights) {
-  case Flattening_weights::COTANGENT: break;
+  case Flattening_weights::COTANGENT:
+    break;
   case Flattening_weights::SCALED_COTANGENT:
     own_w = geometry->fem_weights;
     for (std::size_t ci = 0; ci < nc; ++ci) {
       const Cell& c = mesh.cells[ci];
       const double s = 1.0 + 0.25 * (p4[c[0]][3] + p4[c[1]][3] + p4[c[2]][3] + p4[c[3]][3]);
       if (!(s > 0))
-        throw Error(Error_code::INVALID_PARAMETER, "scaled cotangent flattening weights need heights > -1");
-      for (double& x : own_w[ci]) x *= s;
+        throw Error(Error_code::INVALID_PARAMETER,
+                    "scaled cotangent flattening weights need heights > -1");
+      for (double& x : own_w[ci])
+        x *= s;
     }
     wp = &own_w;
     break;
@@ -111,7 +118,8 @@ Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vec
   laplacian->set_weights(w);
   const Eigen::MatrixX3d fixed_rhs = laplacian->fixed_rhs(mesh.points);
   const bool spd = o.flattening_weights != Flattening_weights::PAPER;
-  Sparse_system_solver solver(laplacian->matrix(), o.linear_solver, spd, o.solver_tolerance, "flattening");
+  Sparse_system_solver solver(laplacian->matrix(), o.linear_solver, spd, o.solver_tolerance,
+                              "flattening");
 
   // Initial guess: drop the fourth coordinate (paper Sec. 5); fixed vertices at the input.
   Eigen::MatrixX3d X(Eigen::Index(n), 3);
@@ -119,10 +127,12 @@ Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vec
     X.row(Eigen::Index(i)) = (fixed[i] ? mesh.points[i] : Point_3(p4[i].head<3>())).transpose();
   const auto bb = bounding_box(mesh.points);
   const double diag = (bb.second - bb.first).norm();
-  if (!(diag > 0)) throw Error(Error_code::DEGENERATE_CELL, "flattening: the mesh has a zero bounding box");
+  if (!(diag > 0))
+    throw Error(Error_code::DEGENERATE_CELL, "flattening: the mesh has a zero bounding box");
 
   std::vector<Eigen::Matrix3d> R(nc);
-  // Row-major copies for the per-cell loops (cache friendly); X, B stay column-major for the solver.
+  // Row-major copies for the per-cell loops (cache friendly); X, B stay column-major for the
+  // solver.
   typedef Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> Rows;
   Rows Xr = X, Br(Eigen::Index(n), 3);
   auto local_step = [&]() { // rotations and the energy E(X, R(X))
@@ -138,7 +148,8 @@ Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vec
         S += (weighted_local ? w[ci][e] : 1.0) * d[e] * f[e].transpose();
       }
       R[ci] = closest_rotation(S);
-      for (int e = 0; e < 6; ++e) energy += w[ci][e] * (d[e] - R[ci] * f[e]).squaredNorm();
+      for (int e = 0; e < 6; ++e)
+        energy += w[ci][e] * (d[e] - R[ci] * f[e]).squaredNorm();
     }
     return energy;
   };
@@ -166,11 +177,16 @@ Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vec
     ++res.iterations;
     res.moves.push_back(move);
     res.energies.push_back(local_step());
-    if (move < o.convergence_threshold) { res.converged = true; break; }
+    if (move < o.convergence_threshold) {
+      res.converged = true;
+      break;
+    }
   }
-  if (!X.allFinite()) throw Error(Error_code::SOLVER_FAILED, "flattening produced non-finite positions");
+  if (!X.allFinite())
+    throw Error(Error_code::SOLVER_FAILED, "flattening produced non-finite positions");
   res.points.resize(n);
-  for (std::size_t i = 0; i < n; ++i) res.points[i] = X.row(Eigen::Index(i)).transpose();
+  for (std::size_t i = 0; i < n; ++i)
+    res.points[i] = X.row(Eigen::Index(i)).transpose();
   return res;
 }
 

@@ -14,20 +14,28 @@ namespace Lens4D {
 
 const char* profile_name(Lens_profile p) {
   switch (p) {
-  case Lens_profile::PAPER: return "paper";
-  case Lens_profile::CUT_GAUSSIAN: return "cut_gaussian";
-  case Lens_profile::SPHERICAL_CAP: return "spherical_cap";
-  case Lens_profile::SMOOTH_BUMP: return "smooth_bump";
-  case Lens_profile::PLATEAU: return "plateau";
+  case Lens_profile::PAPER:
+    return "paper";
+  case Lens_profile::CUT_GAUSSIAN:
+    return "cut_gaussian";
+  case Lens_profile::SPHERICAL_CAP:
+    return "spherical_cap";
+  case Lens_profile::SMOOTH_BUMP:
+    return "smooth_bump";
+  case Lens_profile::PLATEAU:
+    return "plateau";
   }
   return "unknown";
 }
 
-std::ostream& operator<<(std::ostream& s, Lens_profile p) { return s << profile_name(p); }
+std::ostream& operator<<(std::ostream& s, Lens_profile p) {
+  return s << profile_name(p);
+}
 
 Lens_profile profile_from_name(const std::string& s) {
-  for (Lens_profile p : {Lens_profile::PAPER, Lens_profile::CUT_GAUSSIAN, Lens_profile::SPHERICAL_CAP,
-                         Lens_profile::SMOOTH_BUMP, Lens_profile::PLATEAU})
+  for (Lens_profile p :
+       {Lens_profile::PAPER, Lens_profile::CUT_GAUSSIAN, Lens_profile::SPHERICAL_CAP,
+        Lens_profile::SMOOTH_BUMP, Lens_profile::PLATEAU})
     if (s == profile_name(p)) return p;
   throw Error(Error_code::INVALID_PARAMETER, "unknown lens profile '" + s +
                                                  "' (expected paper, cut_gaussian, spherical_cap, "
@@ -37,14 +45,16 @@ Lens_profile profile_from_name(const std::string& s) {
 double profile_value(Lens_profile p, double d, const Profile_shape& shape) {
   d = std::max(d, 0.0);
   switch (p) {
-  case Lens_profile::PAPER: return std::exp(-(1.0 - d) * (1.0 - d));
+  case Lens_profile::PAPER:
+    return std::exp(-(1.0 - d) * (1.0 - d));
   case Lens_profile::CUT_GAUSSIAN: {
     if (d >= 1) return 0.0;
     const double w2 = shape.gaussian_width * shape.gaussian_width;
     const double tail = std::exp(-1.0 / w2);
     return (std::exp(-d * d / w2) - tail) / (1.0 - tail);
   }
-  case Lens_profile::SPHERICAL_CAP: return d >= 1 ? 0.0 : std::sqrt(1.0 - d * d);
+  case Lens_profile::SPHERICAL_CAP:
+    return d >= 1 ? 0.0 : std::sqrt(1.0 - d * d);
   case Lens_profile::SMOOTH_BUMP: {
     if (d >= 1) return 0.0;
     const double t = 1.0 - d * d;
@@ -96,17 +106,20 @@ double Lens_set_3::normalized_distance(const Point_3& p, std::size_t* which) con
   std::size_t w = 0;
   for (std::size_t i = 0; i < entries_.size(); ++i) {
     double d = entries_[i].lens->normalized_distance(p);
-    if (d < best) { best = d; w = i; }
+    if (d < best) {
+      best = d;
+      w = i;
+    }
   }
   if (which) *which = w;
   return best;
 }
 
-std::vector<double> compute_lens_heights(const std::vector<Point_3>& points, const Lens_set_3& lenses,
-                                         Lens_profile profile, double lens_height, const Profile_shape& shape) {
+std::vector<double> compute_lens_heights(const std::vector<Point_3>& points,
+                                         const Lens_set_3& lenses, Lens_profile profile,
+                                         double lens_height, const Profile_shape& shape) {
   if (lenses.empty()) throw Error(Error_code::INVALID_LENS, "no lens given");
-  if (std::isnan(lens_height))
-    throw Error(Error_code::NON_FINITE_INPUT, "lens height is NaN");
+  if (std::isnan(lens_height)) throw Error(Error_code::NON_FINITE_INPUT, "lens height is NaN");
   std::vector<double> h(points.size(), 0.0);
   for (const auto& e : lenses.entries()) {
     const double H = (lens_height < 0 ? e.lens->radius() : lens_height) * e.strength;
@@ -115,18 +128,21 @@ std::vector<double> compute_lens_heights(const std::vector<Point_3>& points, con
     for (std::size_t i = 0; i < points.size(); ++i) {
       const double d = e.lens->normalized_distance(points[i]);
       if (!std::isfinite(d))
-        throw Error(Error_code::INVALID_LENS, "lens distance is not finite at vertex " + std::to_string(i));
+        throw Error(Error_code::INVALID_LENS,
+                    "lens distance is not finite at vertex " + std::to_string(i));
       h[i] = std::max(h[i], H * profile_value(profile, d, shape));
     }
   }
   return h;
 }
 
-std::vector<Point_4> lift_to_4d(const std::vector<Point_3>& points, const std::vector<double>& heights) {
+std::vector<Point_4> lift_to_4d(const std::vector<Point_3>& points,
+                                const std::vector<double>& heights) {
   if (points.size() != heights.size())
     throw Error(Error_code::INVALID_MESH, "one height per vertex is needed");
   std::vector<Point_4> p4(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) p4[i] << points[i], heights[i];
+  for (std::size_t i = 0; i < points.size(); ++i)
+    p4[i] << points[i], heights[i];
   return p4;
 }
 

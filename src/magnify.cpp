@@ -21,8 +21,9 @@ public:
     const auto t = now();
     const double s = std::chrono::duration<double>(t - last_).count();
     last_ = t;
-    if (out_) *out_ << "[lens4d] " << std::left << std::setw(12) << stage << std::right << std::fixed
-                    << std::setprecision(3) << s << " s" << std::endl;
+    if (out_)
+      *out_ << "[lens4d] " << std::left << std::setw(12) << stage << std::right << std::fixed
+            << std::setprecision(3) << s << " s" << std::endl;
     return s;
   }
   double total() const { return std::chrono::duration<double>(now() - t0_).count(); }
@@ -34,7 +35,8 @@ private:
 };
 } // namespace
 
-Magnification_result magnify(const Tetrahedral_mesh_3& mesh, const Lens_set_3& lenses, const Options& o) {
+Magnification_result magnify(const Tetrahedral_mesh_3& mesh, const Lens_set_3& lenses,
+                             const Options& o) {
   Stage_clock clock(o.progress);
   Magnification_result res;
   if (lenses.empty()) throw Error(Error_code::INVALID_LENS, "magnify: no lens given");
@@ -56,7 +58,8 @@ Magnification_result magnify(const Tetrahedral_mesh_3& mesh, const Lens_set_3& l
 
   if (o.texture_transfer)
     res.texture = harmonic_texture_transfer(*m, p4, o, &res.transfer_solve, &geometry, &laplacian);
-  else res.texture = m->texture;
+  else
+    res.texture = m->texture;
   res.times.transfer = clock.lap("transfer");
 
   res.flattening = flatten_4d_mesh(*m, p4, o, &geometry, &laplacian);
@@ -64,13 +67,16 @@ Magnification_result magnify(const Tetrahedral_mesh_3& mesh, const Lens_set_3& l
   res.flattening.points.clear();
   res.times.flatten = clock.lap("flatten");
 
-  res.distortion = measure_distortion(m->cells, res.texture, res.points, lenses, o.centre_radius_fraction);
+  res.distortion =
+      measure_distortion(m->cells, res.texture, res.points, lenses, o.centre_radius_fraction);
   res.times.distortion = clock.lap("distortion");
   res.times.total = clock.total();
   for (const Point_3& p : res.points)
-    if (!p.allFinite()) throw Error(Error_code::SOLVER_FAILED, "magnify produced non-finite positions");
+    if (!p.allFinite())
+      throw Error(Error_code::SOLVER_FAILED, "magnify produced non-finite positions");
   for (const Point_3& p : res.texture)
-    if (!p.allFinite()) throw Error(Error_code::SOLVER_FAILED, "magnify produced non-finite texture");
+    if (!p.allFinite())
+      throw Error(Error_code::SOLVER_FAILED, "magnify produced non-finite texture");
   return res;
 }
 

@@ -12,26 +12,48 @@ namespace Lens4D {
 
 const char* laplacian_weights_name(Laplacian_weights w) {
   switch (w) {
-  case Laplacian_weights::FEM: return "fem";
-  case Laplacian_weights::PAPER_STRING: return "paper";
+  case Laplacian_weights::FEM:
+    return "fem";
+  case Laplacian_weights::PAPER_STRING:
+    return "paper";
   }
   return "unknown";
 }
 const char* flattening_weights_name(Flattening_weights w) {
   switch (w) {
-  case Flattening_weights::COTANGENT: return "cotangent";
-  case Flattening_weights::SCALED_COTANGENT: return "scaled_cotangent";
-  case Flattening_weights::PAPER: return "paper";
-  case Flattening_weights::UNIFORM: return "uniform";
+  case Flattening_weights::COTANGENT:
+    return "cotangent";
+  case Flattening_weights::SCALED_COTANGENT:
+    return "scaled_cotangent";
+  case Flattening_weights::PAPER:
+    return "paper";
+  case Flattening_weights::UNIFORM:
+    return "uniform";
   }
   return "unknown";
 }
 const char* linear_solver_name(Linear_solver s) {
   switch (s) {
-  case Linear_solver::AUTOMATIC: return "auto";
-  case Linear_solver::CONJUGATE_GRADIENT: return "cg";
-  case Linear_solver::SIMPLICIAL_LDLT: return "ldlt";
-  case Linear_solver::SPARSE_LU: return "lu";
+  case Linear_solver::AUTOMATIC:
+    return "auto";
+  case Linear_solver::CONJUGATE_GRADIENT:
+    return "cg";
+  case Linear_solver::SIMPLICIAL_LDLT:
+    return "ldlt";
+  case Linear_solver::SPARSE_LU:
+    return "lu";
+  }
+  return "unknown";
+}
+
+const char* interpolation_name(Interpolation i) {
+  switch (i) {
+  case Interpolation::AUTOMATIC:
+    return "auto";
+  case Interpolation::TRILINEAR:
+    return "trilinear";
+  case Interpolation::NEAREST:
+    return "nearest";
   }
   return "unknown";
 }
@@ -44,13 +66,14 @@ E from_name(const std::string& s, F name, std::initializer_list<E> all, const ch
     if (s == name(e)) return e;
     list += (list.empty() ? "" : ", ") + std::string(name(e));
   }
-  throw Error(Error_code::INVALID_PARAMETER, std::string("unknown ") + what + " '" + s + "' (expected " + list + ")");
+  throw Error(Error_code::INVALID_PARAMETER,
+              std::string("unknown ") + what + " '" + s + "' (expected " + list + ")");
 }
 } // namespace
 
 Laplacian_weights laplacian_weights_from_name(const std::string& s) {
-  return from_name(s, laplacian_weights_name, {Laplacian_weights::FEM, Laplacian_weights::PAPER_STRING},
-                   "Laplacian weights");
+  return from_name(s, laplacian_weights_name,
+                   {Laplacian_weights::FEM, Laplacian_weights::PAPER_STRING}, "Laplacian weights");
 }
 Flattening_weights flattening_weights_from_name(const std::string& s) {
   return from_name(s, flattening_weights_name,
@@ -60,14 +83,26 @@ Flattening_weights flattening_weights_from_name(const std::string& s) {
 }
 Linear_solver linear_solver_from_name(const std::string& s) {
   return from_name(s, linear_solver_name,
-                   {Linear_solver::AUTOMATIC, Linear_solver::CONJUGATE_GRADIENT, Linear_solver::SIMPLICIAL_LDLT,
-                    Linear_solver::SPARSE_LU},
+                   {Linear_solver::AUTOMATIC, Linear_solver::CONJUGATE_GRADIENT,
+                    Linear_solver::SIMPLICIAL_LDLT, Linear_solver::SPARSE_LU},
                    "linear solver");
 }
 
-std::ostream& operator<<(std::ostream& s, Laplacian_weights w) { return s << laplacian_weights_name(w); }
-std::ostream& operator<<(std::ostream& s, Flattening_weights w) { return s << flattening_weights_name(w); }
-std::ostream& operator<<(std::ostream& s, Linear_solver v) { return s << linear_solver_name(v); }
+std::ostream& operator<<(std::ostream& s, Laplacian_weights w) {
+  return s << laplacian_weights_name(w);
+}
+std::ostream& operator<<(std::ostream& s, Flattening_weights w) {
+  return s << flattening_weights_name(w);
+}
+std::ostream& operator<<(std::ostream& s, Linear_solver v) {
+  return s << linear_solver_name(v);
+}
+
+Interpolation interpolation_from_name(const std::string& s) {
+  return from_name(s, interpolation_name,
+                   {Interpolation::AUTOMATIC, Interpolation::TRILINEAR, Interpolation::NEAREST},
+                   "interpolation");
+}
 
 namespace internal {
 
@@ -75,24 +110,29 @@ void Options::validate() const {
   auto fail = [](const std::string& name, double v, const char* need) {
     std::ostringstream s;
     s << "parameter " << name << " = " << v << " is invalid: it must be " << need;
-    throw Error(std::isnan(v) ? Error_code::NON_FINITE_INPUT : Error_code::INVALID_PARAMETER, s.str());
+    throw Error(std::isnan(v) ? Error_code::NON_FINITE_INPUT : Error_code::INVALID_PARAMETER,
+                s.str());
   };
   // lens_height < 0 means "default"; only -1 (the documented sentinel) is accepted as negative
-  if (std::isnan(lens_height) || std::isinf(lens_height) || (lens_height < 0 && lens_height != -1.0))
+  if (std::isnan(lens_height) || std::isinf(lens_height) ||
+      (lens_height < 0 && lens_height != -1.0))
     fail("lens_height", lens_height, "finite and >= 0 (or omitted)");
   if (!(shape.gaussian_width > 0) || !std::isfinite(shape.gaussian_width))
     fail("gaussian_width", shape.gaussian_width, "finite and > 0");
   if (!(shape.plateau_fraction >= 0 && shape.plateau_fraction < 1))
     fail("plateau_fraction", shape.plateau_fraction, "in [0, 1)");
-  if (!(solver_tolerance > 0 && solver_tolerance < 1)) fail("solver_tolerance", solver_tolerance, "in (0, 1)");
+  if (!(solver_tolerance > 0 && solver_tolerance < 1))
+    fail("solver_tolerance", solver_tolerance, "in (0, 1)");
   if (!(convergence_threshold > 0) || !std::isfinite(convergence_threshold))
     fail("convergence_threshold", convergence_threshold, "finite and > 0");
   if (number_of_iterations < 1) fail("number_of_iterations", number_of_iterations, ">= 1");
   if (!(centre_radius_fraction > 0 && centre_radius_fraction <= 1))
     fail("centre_radius_fraction", centre_radius_fraction, "in (0, 1]");
-  if (std::isnan(magnification) || std::isinf(magnification) || (magnification > 0 && magnification < 1) ||
-      (magnification <= 0 && magnification != -1.0))
+  if (std::isnan(magnification) || std::isinf(magnification) ||
+      (magnification > 0 && magnification < 1) || (magnification <= 0 && magnification != -1.0))
     fail("magnification", magnification, ">= 1 (or omitted)");
+  if (mesh_resolution < 2) fail("mesh_resolution", mesh_resolution, ">= 2");
+  if (!std::isfinite(background_value)) fail("background_value", background_value, "finite");
   if (!(magnification_tolerance > 0 && magnification_tolerance < 0.5))
     fail("magnification_tolerance", magnification_tolerance, "in (0, 0.5)");
 }

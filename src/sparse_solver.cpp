@@ -28,14 +28,15 @@ Sparse_system_solver::Sparse_system_solver(const SpMat& A, Linear_solver kind, b
   if (kind_ == Linear_solver::AUTOMATIC)
     kind_ = spd ? Linear_solver::CONJUGATE_GRADIENT : Linear_solver::SIMPLICIAL_LDLT;
   auto fail = [&](const char* how) {
-    throw Error(Error_code::SOLVER_FAILED, std::string("the ") + what + " system: " + linear_solver_name(kind_) +
-                                               " " + how);
+    throw Error(Error_code::SOLVER_FAILED,
+                std::string("the ") + what + " system: " + linear_solver_name(kind_) + " " + how);
   };
   switch (kind_) {
   case Linear_solver::CONJUGATE_GRADIENT:
     impl_->inv_diag = A.diagonal();
     for (Eigen::Index i = 0; i < A.rows(); ++i) {
-      if (!(impl_->inv_diag[i] > 0)) fail("needs a positive diagonal (the matrix is not positive definite)");
+      if (!(impl_->inv_diag[i] > 0))
+        fail("needs a positive diagonal (the matrix is not positive definite)");
       impl_->inv_diag[i] = 1.0 / impl_->inv_diag[i];
     }
     break;
@@ -48,7 +49,8 @@ Sparse_system_solver::Sparse_system_solver(const SpMat& A, Linear_solver kind, b
     impl_->lu.factorize(A);
     if (impl_->lu.info() != Eigen::Success) fail("factorization failed (matrix singular?)");
     break;
-  case Linear_solver::AUTOMATIC: break;
+  case Linear_solver::AUTOMATIC:
+    break;
   }
 }
 
@@ -58,8 +60,8 @@ namespace {
 // Jacobi-preconditioned conjugate gradient on the three right-hand sides at once: each column
 // runs its own recurrence, but the sparse matrix is read once per iteration for all three.
 // A column is frozen once |b - Ax| <= tol |b| (from the start when the guess already is).
-int block_pcg(const SpMat& A, const Eigen::VectorXd& inv_diag, const Eigen::MatrixX3d& B, Eigen::MatrixX3d& X,
-              double tol, int max_iterations, double* max_residual) {
+int block_pcg(const SpMat& A, const Eigen::VectorXd& inv_diag, const Eigen::MatrixX3d& B,
+              Eigen::MatrixX3d& X, double tol, int max_iterations, double* max_residual) {
   Eigen::MatrixX3d R = B - A * X;
   Eigen::Array3d bn, rz, limit;
   Eigen::Array<bool, 3, 1> active;
@@ -69,14 +71,18 @@ int block_pcg(const SpMat& A, const Eigen::VectorXd& inv_diag, const Eigen::Matr
     active[c] = R.col(c).norm() > limit[c];
   }
   Eigen::MatrixX3d Z = inv_diag.asDiagonal() * R, P = Z, Q(A.rows(), 3);
-  for (int c = 0; c < 3; ++c) rz[c] = R.col(c).dot(Z.col(c));
+  for (int c = 0; c < 3; ++c)
+    rz[c] = R.col(c).dot(Z.col(c));
   int it = 0;
   for (; it < max_iterations && active.any(); ++it) {
     Q.noalias() = A * P;
     for (int c = 0; c < 3; ++c) {
       if (!active[c]) continue;
       const double pq = P.col(c).dot(Q.col(c));
-      if (!(pq > 0)) { it = max_iterations; break; } // not positive definite
+      if (!(pq > 0)) {
+        it = max_iterations;
+        break;
+      } // not positive definite
       const double alpha = rz[c] / pq;
       X.col(c) += alpha * P.col(c);
       R.col(c) -= alpha * Q.col(c);
@@ -85,20 +91,25 @@ int block_pcg(const SpMat& A, const Eigen::VectorXd& inv_diag, const Eigen::Matr
     Z = inv_diag.asDiagonal() * R;
     for (int c = 0; c < 3; ++c) {
       if (!active[c]) continue;
-      if (R.col(c).norm() <= limit[c]) { active[c] = false; continue; }
+      if (R.col(c).norm() <= limit[c]) {
+        active[c] = false;
+        continue;
+      }
       const double rz_new = R.col(c).dot(Z.col(c));
       P.col(c) = Z.col(c) + (rz_new / rz[c]) * P.col(c);
       rz[c] = rz_new;
     }
   }
   double worst = 0;
-  for (int c = 0; c < 3; ++c) worst = std::max(worst, bn[c] > 0 ? R.col(c).norm() / bn[c] : 0.0);
+  for (int c = 0; c < 3; ++c)
+    worst = std::max(worst, bn[c] > 0 ? R.col(c).norm() / bn[c] : 0.0);
   *max_residual = worst;
   return active.any() ? -it : it;
 }
 } // namespace
 
-void Sparse_system_solver::solve(const Eigen::MatrixX3d& B, Eigen::MatrixX3d& X, Solve_statistics* stats) {
+void Sparse_system_solver::solve(const Eigen::MatrixX3d& B, Eigen::MatrixX3d& X,
+                                 Solve_statistics* stats) {
   Solve_statistics s;
   s.solver = kind_;
   if (kind_ == Linear_solver::CONJUGATE_GRADIENT) {
@@ -109,7 +120,8 @@ void Sparse_system_solver::solve(const Eigen::MatrixX3d& B, Eigen::MatrixX3d& X,
     if (it < 0 || !Xn.allFinite())
       throw Error(Error_code::SOLVER_FAILED,
                   std::string("the ") + what_ + " system: conjugate gradient did not converge in " +
-                      std::to_string(-it) + " iterations (relative residual " + std::to_string(residual) +
+                      std::to_string(-it) + " iterations (relative residual " +
+                      std::to_string(residual) +
                       "); is the matrix positive definite? Try linear_solver(SIMPLICIAL_LDLT)");
     X = Xn;
     s.iterations = it;
@@ -126,18 +138,26 @@ void Sparse_system_solver::solve(const Eigen::MatrixX3d& B, Eigen::MatrixX3d& X,
     }
     Eigen::VectorXd x;
     switch (kind_) {
-    case Linear_solver::CONJUGATE_GRADIENT: break; // handled above
-    case Linear_solver::SIMPLICIAL_LDLT: x = impl_->ldlt.solve(B.col(c)); break;
-    case Linear_solver::SPARSE_LU: x = impl_->lu.solve(B.col(c)); break;
-    case Linear_solver::AUTOMATIC: break;
+    case Linear_solver::CONJUGATE_GRADIENT:
+      break; // handled above
+    case Linear_solver::SIMPLICIAL_LDLT:
+      x = impl_->ldlt.solve(B.col(c));
+      break;
+    case Linear_solver::SPARSE_LU:
+      x = impl_->lu.solve(B.col(c));
+      break;
+    case Linear_solver::AUTOMATIC:
+      break;
     }
     if (!x.allFinite())
-      throw Error(Error_code::SOLVER_FAILED, std::string("the ") + what_ + " system: " + linear_solver_name(kind_) +
+      throw Error(Error_code::SOLVER_FAILED, std::string("the ") + what_ +
+                                                 " system: " + linear_solver_name(kind_) +
                                                  " returned non-finite values");
     const double r = (B.col(c) - impl_->A * x).norm() / (bn > 0 ? bn : 1.0);
     if (kind_ != Linear_solver::CONJUGATE_GRADIENT && !(r < 1e-6))
-      throw Error(Error_code::SOLVER_FAILED, std::string("the ") + what_ + " system: " + linear_solver_name(kind_) +
-                                                 " left a relative residual of " + std::to_string(r));
+      throw Error(Error_code::SOLVER_FAILED,
+                  std::string("the ") + what_ + " system: " + linear_solver_name(kind_) +
+                      " left a relative residual of " + std::to_string(r));
     s.residual = std::max(s.residual, r);
     X.col(c) = x;
   }

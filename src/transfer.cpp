@@ -11,12 +11,15 @@ namespace CGAL {
 namespace Lens4D {
 namespace internal {
 
-std::vector<Point_3> harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh, const std::vector<Point_4>& p4,
-                                               const Options& o, Solve_statistics* stats,
-                                               const Lifted_geometry* geometry, Dirichlet_laplacian* laplacian) {
+std::vector<Point_3> harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh,
+                                               const std::vector<Point_4>& p4, const Options& o,
+                                               Solve_statistics* stats,
+                                               const Lifted_geometry* geometry,
+                                               Dirichlet_laplacian* laplacian) {
   const std::size_t n = mesh.points.size();
   if (p4.size() != n || mesh.texture.size() != n)
-    throw Error(Error_code::INVALID_MESH, "texture transfer: one 4D point and one texture value per vertex needed");
+    throw Error(Error_code::INVALID_MESH,
+                "texture transfer: one 4D point and one texture value per vertex needed");
   std::unique_ptr<Dirichlet_laplacian> own_lap;
   if (!laplacian) {
     own_lap.reset(new Dirichlet_laplacian(n, mesh.cells, boundary_flags_or_compute(mesh)));
@@ -29,18 +32,22 @@ std::vector<Point_3> harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh, c
     weights.resize(mesh.cells.size());
     for (std::size_t ci = 0; ci < mesh.cells.size(); ++ci) {
       const Cell& c = mesh.cells[ci];
-      weights[ci] = cell_cotangent_weights_4({p4[c[0]], p4[c[1]], p4[c[2]], p4[c[3]]}, o.laplacian_weights);
+      weights[ci] =
+          cell_cotangent_weights_4({p4[c[0]], p4[c[1]], p4[c[2]], p4[c[3]]}, o.laplacian_weights);
     }
     laplacian->set_weights(weights);
   }
   const Eigen::MatrixX3d B = laplacian->fixed_rhs(mesh.texture);
-  Sparse_system_solver solver(laplacian->matrix(), o.linear_solver, o.laplacian_weights == Laplacian_weights::FEM,
-                              o.solver_tolerance, "harmonic texture transfer");
+  Sparse_system_solver solver(laplacian->matrix(), o.linear_solver,
+                              o.laplacian_weights == Laplacian_weights::FEM, o.solver_tolerance,
+                              "harmonic texture transfer");
   Eigen::MatrixX3d X(Eigen::Index(n), 3);
-  for (std::size_t i = 0; i < n; ++i) X.row(Eigen::Index(i)) = mesh.texture[i].transpose();
+  for (std::size_t i = 0; i < n; ++i)
+    X.row(Eigen::Index(i)) = mesh.texture[i].transpose();
   solver.solve(B, X, stats);
   std::vector<Point_3> phi(n);
-  for (std::size_t i = 0; i < n; ++i) phi[i] = X.row(Eigen::Index(i)).transpose();
+  for (std::size_t i = 0; i < n; ++i)
+    phi[i] = X.row(Eigen::Index(i)).transpose();
   return phi;
 }
 

@@ -21,7 +21,8 @@ double gram_det3(const Point_4& a, const Point_4& b, const Point_4& c) {
 }
 
 [[noreturn]] void degenerate(const char* where) {
-  throw Error(Error_code::DEGENERATE_CELL, std::string("a cell of the 4D mesh is degenerate (zero volume) in ") + where);
+  throw Error(Error_code::DEGENERATE_CELL,
+              std::string("a cell of the 4D mesh is degenerate (zero volume) in ") + where);
 }
 } // namespace
 
@@ -30,17 +31,20 @@ double cell_volume_4(const std::array<Point_4, 4>& p) {
   return g > 0 ? std::sqrt(g) / 6.0 : 0.0;
 }
 
-std::array<double, 6> cell_cotangent_weights_4(const std::array<Point_4, 4>& p, Laplacian_weights kind) {
+std::array<double, 6> cell_cotangent_weights_4(const std::array<Point_4, 4>& p,
+                                               Laplacian_weights kind) {
   const double six_v = 6.0 * cell_volume_4(p); // |e^a^b|, the same for every edge triple
   const double len_scale = (p[1] - p[0]).squaredNorm() + (p[2] - p[3]).squaredNorm();
-  if (!(six_v > 1e-14 * std::pow(len_scale, 1.5)) || !std::isfinite(six_v)) degenerate("the cotangent weights");
+  if (!(six_v > 1e-14 * std::pow(len_scale, 1.5)) || !std::isfinite(six_v))
+    degenerate("the cotangent weights");
   std::array<double, 6> w;
   for (int e = 0; e < 6; ++e) {
     const int i = cell_edge_vertices[e][0], j = cell_edge_vertices[e][1];
     const int k = kOpposite[e][0], l = kOpposite[e][1];
     const Point_4 E = p[l] - p[k], a = p[i] - p[k], b = p[j] - p[k];
     const double wedge_dot = E.dot(E) * a.dot(b) - E.dot(a) * E.dot(b); // (E^a).(E^b)
-    w[e] = kind == Laplacian_weights::FEM ? wedge_dot / (6.0 * six_v) : wedge_dot / (E.norm() * six_v);
+    w[e] =
+        kind == Laplacian_weights::FEM ? wedge_dot / (6.0 * six_v) : wedge_dot / (E.norm() * six_v);
   }
   return w;
 }
@@ -78,7 +82,8 @@ std::array<double, 6> fem_weights_from_copy(const std::array<Point_3, 4>& q) {
   return w;
 }
 
-Eigen::SparseMatrix<double> cotangent_laplacian_4(const std::vector<Point_4>& points, const std::vector<Cell>& cells,
+Eigen::SparseMatrix<double> cotangent_laplacian_4(const std::vector<Point_4>& points,
+                                                  const std::vector<Cell>& cells,
                                                   Laplacian_weights kind) {
   std::vector<Eigen::Triplet<double>> t;
   t.reserve(cells.size() * 16);
@@ -100,7 +105,8 @@ Eigen::SparseMatrix<double> cotangent_laplacian_4(const std::vector<Point_4>& po
 
 std::vector<Point_4> embed_flat_4d(const std::vector<Point_3>& points) {
   std::vector<Point_4> p4(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) p4[i] << points[i], 0.0;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    p4[i] << points[i], 0.0;
   return p4;
 }
 

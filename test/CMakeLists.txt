@@ -1,4 +1,5 @@
 find_package(Boost REQUIRED COMPONENTS unit_test_framework)
+include_directories(${CMAKE_CURRENT_SOURCE_DIR}) # test/common/
 # One executable per area (never one per test case): compile time is the scarce resource.
 add_executable(test_core test_main.cpp test_mesh.cpp test_weights.cpp test_pipeline.cpp test_parameters.cpp)
 target_link_libraries(test_core PRIVATE CGAL_Lens4D::CGAL_Lens4D Boost::unit_test_framework)
@@ -6,8 +7,8 @@ target_compile_definitions(test_core PRIVATE BOOST_TEST_DYN_LINK)
 target_compile_options(test_core PRIVATE -Wall -Wextra)
 add_test(NAME core COMMAND test_core --log_level=test_suite --report_level=short)
 
-foreach(area io ${CGAL_LENS4D_EXTRA_AREAS})
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt AND NOT area IN_LIST CGAL_LENS4D_SKIP_AREAS)
+foreach(area io mesh_io pictures volume ${CGAL_LENS4D_EXTRA_AREAS})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt AND NOT area IN_LIST CGAL_LENS4D_SKIP_AREAS AND NOT area IN_LIST CGAL_LENS4D_SKIP_TEST_AREAS)
     add_subdirectory(${area})
   endif()
 endforeach()

@@ -16,7 +16,8 @@ void check_same(const L4::Magnification_result& a, const L4::Magnification_resul
   BOOST_TEST(a.flattening.iterations == b.flattening.iterations);
 }
 const L4::Tetrahedral_mesh_3& grid() {
-  static const L4::Tetrahedral_mesh_3 m = L4::make_grid_tetrahedral_mesh({0, 0, 0}, {1, 1, 1}, 12, 12, 12);
+  static const L4::Tetrahedral_mesh_3 m =
+      L4::make_grid_tetrahedral_mesh({0, 0, 0}, {1, 1, 1}, 12, 12, 12);
   return m;
 }
 const L4::Sphere_lens_3 lens({0.5, 0.5, 0.5}, 0.3);
@@ -26,29 +27,32 @@ BOOST_AUTO_TEST_SUITE(named_parameters)
 
 BOOST_AUTO_TEST_CASE(defaults_equal_every_default_spelled_out) {
   const L4::Magnification_result d = L4::magnify(grid(), lens);
-  const L4::Magnification_result e = L4::magnify(
-      grid(), lens,
-      P::lens_profile(L4::Lens_profile::SMOOTH_BUMP)
-          .lens_height(0.3) // the default is the lens radius
-          .gaussian_width(0.5)
-          .plateau_fraction(0.5)
-          .texture_transfer(true)
-          .laplacian_weights(L4::Laplacian_weights::FEM)
-          .flattening_weights(L4::Flattening_weights::COTANGENT)
-          .linear_solver(L4::Linear_solver::AUTOMATIC)
-          .solver_tolerance(1e-8)
-          .convergence_threshold(1e-4)
-          .number_of_iterations(100)
-          .centre_radius_fraction(0.1));
+  const L4::Magnification_result e =
+      L4::magnify(grid(), lens,
+                  P::lens_profile(L4::Lens_profile::SMOOTH_BUMP)
+                      .lens_height(0.3) // the default is the lens radius
+                      .gaussian_width(0.5)
+                      .plateau_fraction(0.5)
+                      .texture_transfer(true)
+                      .laplacian_weights(L4::Laplacian_weights::FEM)
+                      .flattening_weights(L4::Flattening_weights::COTANGENT)
+                      .linear_solver(L4::Linear_solver::AUTOMATIC)
+                      .solver_tolerance(1e-8)
+                      .convergence_threshold(1e-4)
+                      .number_of_iterations(100)
+                      .centre_radius_fraction(0.1));
   check_same(d, e);
   BOOST_TEST(d.lens_height_used == 0.3);
   BOOST_TEST(d.centre_magnification() == e.centre_magnification());
 }
 
 BOOST_AUTO_TEST_CASE(chaining_order_does_not_matter) {
-  const auto a = L4::magnify(grid(), lens, P::lens_height(0.25).number_of_iterations(20).convergence_threshold(1e-5));
-  const auto b = L4::magnify(grid(), lens, P::number_of_iterations(20).convergence_threshold(1e-5).lens_height(0.25));
-  const auto c = L4::magnify(grid(), lens, P::convergence_threshold(1e-5).lens_height(0.25).number_of_iterations(20));
+  const auto a = L4::magnify(
+      grid(), lens, P::lens_height(0.25).number_of_iterations(20).convergence_threshold(1e-5));
+  const auto b = L4::magnify(
+      grid(), lens, P::number_of_iterations(20).convergence_threshold(1e-5).lens_height(0.25));
+  const auto c = L4::magnify(
+      grid(), lens, P::convergence_threshold(1e-5).lens_height(0.25).number_of_iterations(20));
   check_same(a, b);
   check_same(a, c);
   // the parameters really arrive: a one-iteration limit is honoured
@@ -65,7 +69,8 @@ BOOST_AUTO_TEST_CASE(cgal_parameters_mix_in_and_unknown_ones_are_ignored) {
   check_same(cgal_pack, ours);
   // ... and CGAL parameters that we do not use are ignored, wherever they stand in the chain
   const auto base = L4::magnify(grid(), lens, P::lens_height(0.2));
-  const auto mixed = L4::magnify(grid(), lens, P::verbose(true).lens_height(0.2).random_seed(42u).do_project(false));
+  const auto mixed = L4::magnify(
+      grid(), lens, P::verbose(true).lens_height(0.2).random_seed(42u).do_project(false));
   check_same(base, mixed);
 }
 
@@ -75,25 +80,32 @@ BOOST_AUTO_TEST_CASE(each_parameter_changes_the_result) {
   auto differs = [&](const L4::Magnification_result& r) {
     double d = 0;
     for (std::size_t i = 0; i < r.points.size(); ++i)
-      d = std::max({d, (r.points[i] - base.points[i]).norm(), (r.texture[i] - base.texture[i]).norm()});
+      d = std::max(
+          {d, (r.points[i] - base.points[i]).norm(), (r.texture[i] - base.texture[i]).norm()});
     return d > 1e-6;
   };
   BOOST_TEST(differs(L4::magnify(grid(), lens, P::lens_profile(L4::Lens_profile::SPHERICAL_CAP))));
   BOOST_TEST(differs(L4::magnify(grid(), lens, P::lens_height(0.2))));
-  BOOST_TEST(differs(L4::magnify(grid(), lens, P::lens_profile(L4::Lens_profile::PLATEAU).plateau_fraction(0.3))));
+  BOOST_TEST(differs(
+      L4::magnify(grid(), lens, P::lens_profile(L4::Lens_profile::PLATEAU).plateau_fraction(0.3))));
   BOOST_TEST(differs(L4::magnify(grid(), lens, P::texture_transfer(false))));
-  BOOST_TEST(differs(L4::magnify(grid(), lens, P::laplacian_weights(L4::Laplacian_weights::PAPER_STRING))));
-  BOOST_TEST(differs(L4::magnify(grid(), lens, P::flattening_weights(L4::Flattening_weights::SCALED_COTANGENT))));
+  BOOST_TEST(differs(
+      L4::magnify(grid(), lens, P::laplacian_weights(L4::Laplacian_weights::PAPER_STRING))));
+  BOOST_TEST(differs(
+      L4::magnify(grid(), lens, P::flattening_weights(L4::Flattening_weights::SCALED_COTANGENT))));
   BOOST_TEST(differs(L4::magnify(grid(), lens, P::convergence_threshold(0.05))));
   const auto ldlt = L4::magnify(grid(), lens, P::linear_solver(L4::Linear_solver::SIMPLICIAL_LDLT));
   BOOST_TEST(ldlt.transfer_solve.solver == L4::Linear_solver::SIMPLICIAL_LDLT);
   BOOST_TEST(base.transfer_solve.solver == L4::Linear_solver::CONJUGATE_GRADIENT);
   // two solvers agree
   double d = 0;
-  for (std::size_t i = 0; i < base.points.size(); ++i) d = std::max(d, (ldlt.points[i] - base.points[i]).norm());
+  for (std::size_t i = 0; i < base.points.size(); ++i)
+    d = std::max(d, (ldlt.points[i] - base.points[i]).norm());
   BOOST_TEST(d < 1e-6);
-  const auto c1 = L4::magnify(grid(), lens, P::lens_profile(L4::Lens_profile::CUT_GAUSSIAN).gaussian_width(0.3));
-  const auto c2 = L4::magnify(grid(), lens, P::lens_profile(L4::Lens_profile::CUT_GAUSSIAN).gaussian_width(0.6));
+  const auto c1 = L4::magnify(grid(), lens,
+                              P::lens_profile(L4::Lens_profile::CUT_GAUSSIAN).gaussian_width(0.3));
+  const auto c2 = L4::magnify(grid(), lens,
+                              P::lens_profile(L4::Lens_profile::CUT_GAUSSIAN).gaussian_width(0.6));
   BOOST_TEST(c1.centre_magnification() != c2.centre_magnification());
   const auto f1 = L4::magnify(grid(), lens, P::centre_radius_fraction(0.3));
   BOOST_TEST(f1.distortion.lenses[0].centre_cells > base.distortion.lenses[0].centre_cells);

@@ -13,7 +13,8 @@ bool all_finite(const std::vector<L4::Point_3>& v) {
   return true;
 }
 const L4::Tetrahedral_mesh_3& grid30() {
-  static const L4::Tetrahedral_mesh_3 m = L4::make_grid_tetrahedral_mesh({0, 0, 0}, {1, 1, 1}, 30, 30, 30);
+  static const L4::Tetrahedral_mesh_3 m =
+      L4::make_grid_tetrahedral_mesh({0, 0, 0}, {1, 1, 1}, 30, 30, 30);
   return m;
 }
 } // namespace
@@ -23,10 +24,11 @@ BOOST_AUTO_TEST_SUITE(pipeline)
 BOOST_AUTO_TEST_CASE(zero_height_returns_the_input_exactly) {
   const L4::Tetrahedral_mesh_3 m = jittered_grid(10, 0.2);
   BOOST_TEST_REQUIRE(L4::check_tetrahedral_mesh(m).is_valid());
-  for (L4::Flattening_weights w : {L4::Flattening_weights::COTANGENT, L4::Flattening_weights::SCALED_COTANGENT,
-                                   L4::Flattening_weights::UNIFORM}) {
-    L4::Magnification_result r =
-        L4::magnify(m, L4::Sphere_lens_3({0.5, 0.5, 0.5}, 0.3), P::lens_height(0.0).flattening_weights(w));
+  for (L4::Flattening_weights w :
+       {L4::Flattening_weights::COTANGENT, L4::Flattening_weights::SCALED_COTANGENT,
+        L4::Flattening_weights::UNIFORM}) {
+    L4::Magnification_result r = L4::magnify(m, L4::Sphere_lens_3({0.5, 0.5, 0.5}, 0.3),
+                                             P::lens_height(0.0).flattening_weights(w));
     BOOST_TEST(r.flattening.iterations == 1);
     for (std::size_t i = 0; i < m.points.size(); ++i) {
       BOOST_TEST((r.points[i] - m.points[i]).norm() == 0.0);
@@ -44,14 +46,22 @@ BOOST_AUTO_TEST_CASE(rigid_motion_of_a_flat_mesh_flattens_back) {
   // a rotation mixing x and h by 25 degrees, and y and z by 10 degrees, plus a translation
   Eigen::Matrix4d Rot = Eigen::Matrix4d::Identity();
   const double a = 25 * M_PI / 180, b = 10 * M_PI / 180;
-  Rot(0, 0) = std::cos(a); Rot(0, 3) = -std::sin(a); Rot(3, 0) = std::sin(a); Rot(3, 3) = std::cos(a);
+  Rot(0, 0) = std::cos(a);
+  Rot(0, 3) = -std::sin(a);
+  Rot(3, 0) = std::sin(a);
+  Rot(3, 3) = std::cos(a);
   Eigen::Matrix4d Rot2 = Eigen::Matrix4d::Identity();
-  Rot2(1, 1) = std::cos(b); Rot2(1, 2) = -std::sin(b); Rot2(2, 1) = std::sin(b); Rot2(2, 2) = std::cos(b);
+  Rot2(1, 1) = std::cos(b);
+  Rot2(1, 2) = -std::sin(b);
+  Rot2(2, 1) = std::sin(b);
+  Rot2(2, 2) = std::cos(b);
   const Eigen::Matrix<double, 4, 3> Q = (Rot * Rot2).leftCols<3>();
   const std::vector<L4::Point_4> p4 = embed(m.points, Q, L4::Point_4(0.1, -0.2, 0.05, 0.3));
-  L4::Flattening_result f = L4::flatten_4d_mesh(m, p4, P::convergence_threshold(1e-10).number_of_iterations(300).solver_tolerance(1e-12));
+  L4::Flattening_result f = L4::flatten_4d_mesh(
+      m, p4, P::convergence_threshold(1e-10).number_of_iterations(300).solver_tolerance(1e-12));
   double err = 0;
-  for (std::size_t i = 0; i < m.points.size(); ++i) err = std::max(err, (f.points[i] - m.points[i]).norm());
+  for (std::size_t i = 0; i < m.points.size(); ++i)
+    err = std::max(err, (f.points[i] - m.points[i]).norm());
   BOOST_TEST_MESSAGE("rigid motion: " << f.iterations << " iterations, max error " << err);
   BOOST_TEST(f.converged);
   BOOST_TEST(err < 1e-7);
@@ -60,11 +70,12 @@ BOOST_AUTO_TEST_CASE(rigid_motion_of_a_flat_mesh_flattens_back) {
 
 BOOST_AUTO_TEST_CASE(boundary_fixed_and_energy_never_increases) {
   const L4::Tetrahedral_mesh_3 m = L4::make_grid_tetrahedral_mesh({0, 0, 0}, {1, 1, 1}, 16, 16, 16);
-  for (L4::Flattening_weights w : {L4::Flattening_weights::COTANGENT, L4::Flattening_weights::SCALED_COTANGENT}) {
+  for (L4::Flattening_weights w :
+       {L4::Flattening_weights::COTANGENT, L4::Flattening_weights::SCALED_COTANGENT}) {
     for (L4::Lens_profile prof : {L4::Lens_profile::SMOOTH_BUMP, L4::Lens_profile::SPHERICAL_CAP}) {
-      L4::Magnification_result r = L4::magnify(m, L4::Sphere_lens_3({0.5, 0.45, 0.55}, 0.3),
-                                               P::lens_height(0.3).lens_profile(prof).flattening_weights(w)
-                                                   .convergence_threshold(1e-6));
+      L4::Magnification_result r = L4::magnify(
+          m, L4::Sphere_lens_3({0.5, 0.45, 0.55}, 0.3),
+          P::lens_height(0.3).lens_profile(prof).flattening_weights(w).convergence_threshold(1e-6));
       BOOST_TEST(r.flattening.energies.size() == std::size_t(r.flattening.iterations) + 1);
       for (std::size_t k = 1; k < r.flattening.energies.size(); ++k)
         BOOST_TEST(r.flattening.energies[k] <= r.flattening.energies[k - 1] * (1 + 1e-12) + 1e-15);
@@ -76,7 +87,8 @@ BOOST_AUTO_TEST_CASE(boundary_fixed_and_energy_never_increases) {
     }
   }
   // the paper's and uniform weights keep the boundary too
-  for (L4::Flattening_weights w : {L4::Flattening_weights::PAPER, L4::Flattening_weights::UNIFORM}) {
+  for (L4::Flattening_weights w :
+       {L4::Flattening_weights::PAPER, L4::Flattening_weights::UNIFORM}) {
     L4::Magnification_result r = L4::magnify(m, L4::Sphere_lens_3({0.5, 0.5, 0.5}, 0.3),
                                              P::lens_height(0.2).flattening_weights(w));
     for (std::size_t i = 0; i < m.points.size(); ++i)
@@ -88,10 +100,12 @@ BOOST_AUTO_TEST_CASE(boundary_fixed_and_energy_never_increases) {
 BOOST_AUTO_TEST_CASE(texture_transfer_makes_the_magnification) {
   // 30^3 grid, r = 0.3, smooth bump: the transfer magnifies the centre, without it it shrinks.
   const L4::Sphere_lens_3 lens({0.5, 0.5, 0.5}, 0.3);
-  L4::Magnification_result with = L4::magnify(grid30(), lens, P::lens_profile(L4::Lens_profile::SMOOTH_BUMP));
-  L4::Magnification_result without =
-      L4::magnify(grid30(), lens, P::lens_profile(L4::Lens_profile::SMOOTH_BUMP).texture_transfer(false));
-  BOOST_TEST_MESSAGE("centre magnification with transfer " << with.centre_magnification() << ", without "
+  L4::Magnification_result with =
+      L4::magnify(grid30(), lens, P::lens_profile(L4::Lens_profile::SMOOTH_BUMP));
+  L4::Magnification_result without = L4::magnify(
+      grid30(), lens, P::lens_profile(L4::Lens_profile::SMOOTH_BUMP).texture_transfer(false));
+  BOOST_TEST_MESSAGE("centre magnification with transfer " << with.centre_magnification()
+                                                           << ", without "
                                                            << without.centre_magnification());
   BOOST_TEST(with.centre_magnification() > 1.5);
   BOOST_TEST(without.centre_magnification() < 1.0);
@@ -100,10 +114,14 @@ BOOST_AUTO_TEST_CASE(texture_transfer_makes_the_magnification) {
     BOOST_TEST(r->distortion.inverted_in_texture == 0u);
     BOOST_TEST(all_finite(r->points));
     BOOST_TEST(all_finite(r->texture));
-    for (double d : r->distortion.distortion) BOOST_TEST_REQUIRE(std::isfinite(d));
-    for (double x : r->distortion.magnification) BOOST_TEST_REQUIRE(std::isfinite(x));
-    for (double h : r->heights) BOOST_TEST_REQUIRE(std::isfinite(h));
-    for (double e : r->flattening.energies) BOOST_TEST_REQUIRE(std::isfinite(e));
+    for (double d : r->distortion.distortion)
+      BOOST_TEST_REQUIRE(std::isfinite(d));
+    for (double x : r->distortion.magnification)
+      BOOST_TEST_REQUIRE(std::isfinite(x));
+    for (double h : r->heights)
+      BOOST_TEST_REQUIRE(std::isfinite(h));
+    for (double e : r->flattening.energies)
+      BOOST_TEST_REQUIRE(std::isfinite(e));
     BOOST_TEST(std::isfinite(r->distortion.max_context_displacement));
   }
   // the focus is magnified, the context is not (much)
@@ -124,7 +142,8 @@ BOOST_AUTO_TEST_CASE(bad_inputs_raise_their_error) {
   {
     L4::Tetrahedral_mesh_3 m = good;
     const L4::Cell c = m.cells[40];
-    m.points[c[3]] = m.points[c[0]] + 0.5 * (m.points[c[1]] - m.points[c[0]]); // degenerate (and more)
+    m.points[c[3]] =
+        m.points[c[0]] + 0.5 * (m.points[c[1]] - m.points[c[0]]); // degenerate (and more)
     check_error([&] { L4::magnify(m, lens); }, L4::Error_code::DEGENERATE_CELL);
   }
   {
@@ -137,23 +156,32 @@ BOOST_AUTO_TEST_CASE(bad_inputs_raise_their_error) {
     m.is_boundary.assign(m.points.size(), 0);
     check_error([&] { L4::magnify(m, lens); }, L4::Error_code::NO_FIXED_VERTEX);
   }
-  check_error([&] { L4::magnify(good, lens, P::lens_height(-0.5)); }, L4::Error_code::INVALID_PARAMETER);
-  check_error([&] { L4::magnify(good, lens, P::lens_height(std::nan(""))); }, L4::Error_code::NON_FINITE_INPUT);
+  check_error([&] { L4::magnify(good, lens, P::lens_height(-0.5)); },
+              L4::Error_code::INVALID_PARAMETER);
+  check_error([&] { L4::magnify(good, lens, P::lens_height(std::nan(""))); },
+              L4::Error_code::NON_FINITE_INPUT);
   check_error([&] { L4::magnify(good, L4::Lens_set_3()); }, L4::Error_code::INVALID_LENS);
-  check_error([&] { L4::magnify(good, lens, P::convergence_threshold(0.0)); }, L4::Error_code::INVALID_PARAMETER);
-  check_error([&] { L4::magnify(good, lens, P::number_of_iterations(0)); }, L4::Error_code::INVALID_PARAMETER);
-  check_error([&] { L4::magnify(good, lens, P::solver_tolerance(2.0)); }, L4::Error_code::INVALID_PARAMETER);
+  check_error([&] { L4::magnify(good, lens, P::convergence_threshold(0.0)); },
+              L4::Error_code::INVALID_PARAMETER);
+  check_error([&] { L4::magnify(good, lens, P::number_of_iterations(0)); },
+              L4::Error_code::INVALID_PARAMETER);
+  check_error([&] { L4::magnify(good, lens, P::solver_tolerance(2.0)); },
+              L4::Error_code::INVALID_PARAMETER);
   // a solver that fails: CG forced on a tiny iteration budget is not possible through the API,
   // but CG on the paper's (indefinite) flattening system with a strong lens must either succeed
   // or say SOLVER_FAILED, never return NaN.
   try {
-    L4::Magnification_result r = L4::magnify(good, lens, P::lens_height(3.0)
-                                                             .flattening_weights(L4::Flattening_weights::PAPER)
-                                                             .laplacian_weights(L4::Laplacian_weights::PAPER_STRING)
-                                                             .linear_solver(L4::Linear_solver::CONJUGATE_GRADIENT));
+    L4::Magnification_result r =
+        L4::magnify(good, lens,
+                    P::lens_height(3.0)
+                        .flattening_weights(L4::Flattening_weights::PAPER)
+                        .laplacian_weights(L4::Laplacian_weights::PAPER_STRING)
+                        .linear_solver(L4::Linear_solver::CONJUGATE_GRADIENT));
     BOOST_TEST(all_finite(r.points));
   } catch (const L4::Error& e) {
-    BOOST_TEST((e.code() == L4::Error_code::SOLVER_FAILED || e.code() == L4::Error_code::DEGENERATE_CELL), e.what());
+    BOOST_TEST(
+        (e.code() == L4::Error_code::SOLVER_FAILED || e.code() == L4::Error_code::DEGENERATE_CELL),
+        e.what());
   }
 }
 

@@ -2,6 +2,8 @@
 #ifndef CGAL_LENS4D_TEST_SUPPORT_H
 #define CGAL_LENS4D_TEST_SUPPORT_H
 
+#include "common/check_error.h"
+
 #include <CGAL_Lens4D/grid_tetrahedralization.h>
 
 #include <Eigen/Dense>
@@ -16,7 +18,8 @@ namespace lens4d_test {
 namespace L4 = CGAL::Lens4D;
 
 /// A grid whose interior vertices are moved by `f` (boundary vertices stay on the box).
-inline L4::Tetrahedral_mesh_3 deformed_grid(int n, const std::function<L4::Point_3(const L4::Point_3&)>& f) {
+inline L4::Tetrahedral_mesh_3
+deformed_grid(int n, const std::function<L4::Point_3(const L4::Point_3&)>& f) {
   L4::Tetrahedral_mesh_3 m = L4::make_grid_tetrahedral_mesh({0, 0, 0}, {1, 1, 1}, n, n, n);
   for (std::size_t i = 0; i < m.points.size(); ++i)
     if (!m.is_boundary[i]) m.points[i] = f(m.points[i]);
@@ -37,7 +40,8 @@ inline L4::Tetrahedral_mesh_3 jittered_grid(int n, double amount, unsigned seed 
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const double h = 1.0 / (n - 1);
   return deformed_grid(n, [&](const L4::Point_3& p) {
-    return L4::Point_3(p[0] + amount * h * u(rng), p[1] + amount * h * u(rng), p[2] + amount * h * u(rng));
+    return L4::Point_3(p[0] + amount * h * u(rng), p[1] + amount * h * u(rng),
+                       p[2] + amount * h * u(rng));
   });
 }
 
@@ -46,30 +50,20 @@ inline Eigen::Matrix<double, 4, 3> tilted_frame(unsigned seed = 3) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> g;
   Eigen::Matrix4d M;
-  for (int i = 0; i < 16; ++i) M(i / 4, i % 4) = g(rng);
+  for (int i = 0; i < 16; ++i)
+    M(i / 4, i % 4) = g(rng);
   Eigen::HouseholderQR<Eigen::Matrix4d> qr(M);
   Eigen::Matrix4d Q = qr.householderQ();
   return Q.leftCols<3>();
 }
 
-inline std::vector<L4::Point_4> embed(const std::vector<L4::Point_3>& pts, const Eigen::Matrix<double, 4, 3>& Q,
+inline std::vector<L4::Point_4> embed(const std::vector<L4::Point_3>& pts,
+                                      const Eigen::Matrix<double, 4, 3>& Q,
                                       const L4::Point_4& offset) {
   std::vector<L4::Point_4> out(pts.size());
-  for (std::size_t i = 0; i < pts.size(); ++i) out[i] = Q * pts[i] + offset;
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    out[i] = Q * pts[i] + offset;
   return out;
-}
-
-/// Checks that calling `f` throws CGAL::Lens4D::Error with code `code`.
-template <typename F>
-void check_error(F&& f, L4::Error_code code) {
-  try {
-    f();
-    BOOST_ERROR("expected an Error " << L4::error_code_name(code) << ", nothing was thrown");
-  } catch (const L4::Error& e) {
-    BOOST_CHECK_MESSAGE(e.code() == code, "expected " << L4::error_code_name(code) << ", got "
-                                                      << L4::error_code_name(e.code()) << ": " << e.what());
-    BOOST_CHECK(std::string(e.what()).size() > 10);
-  }
 }
 
 } // namespace lens4d_test

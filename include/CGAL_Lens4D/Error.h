@@ -34,19 +34,32 @@ enum class Error_code {
 /// The name of a code, as printed in messages ("INVALID_LENS").
 inline const char* error_code_name(Error_code c) {
   switch (c) {
-  case Error_code::EMPTY_MESH: return "EMPTY_MESH";
-  case Error_code::INVALID_MESH: return "INVALID_MESH";
-  case Error_code::NON_FINITE_INPUT: return "NON_FINITE_INPUT";
-  case Error_code::DEGENERATE_CELL: return "DEGENERATE_CELL";
-  case Error_code::INVERTED_CELL: return "INVERTED_CELL";
-  case Error_code::NON_CONFORMING_MESH: return "NON_CONFORMING_MESH";
-  case Error_code::INVALID_LENS: return "INVALID_LENS";
-  case Error_code::INVALID_PARAMETER: return "INVALID_PARAMETER";
-  case Error_code::NO_FIXED_VERTEX: return "NO_FIXED_VERTEX";
-  case Error_code::SOLVER_FAILED: return "SOLVER_FAILED";
-  case Error_code::IO_ERROR: return "IO_ERROR";
-  case Error_code::MALFORMED_FILE: return "MALFORMED_FILE";
-  case Error_code::UNSUPPORTED_FORMAT: return "UNSUPPORTED_FORMAT";
+  case Error_code::EMPTY_MESH:
+    return "EMPTY_MESH";
+  case Error_code::INVALID_MESH:
+    return "INVALID_MESH";
+  case Error_code::NON_FINITE_INPUT:
+    return "NON_FINITE_INPUT";
+  case Error_code::DEGENERATE_CELL:
+    return "DEGENERATE_CELL";
+  case Error_code::INVERTED_CELL:
+    return "INVERTED_CELL";
+  case Error_code::NON_CONFORMING_MESH:
+    return "NON_CONFORMING_MESH";
+  case Error_code::INVALID_LENS:
+    return "INVALID_LENS";
+  case Error_code::INVALID_PARAMETER:
+    return "INVALID_PARAMETER";
+  case Error_code::NO_FIXED_VERTEX:
+    return "NO_FIXED_VERTEX";
+  case Error_code::SOLVER_FAILED:
+    return "SOLVER_FAILED";
+  case Error_code::IO_ERROR:
+    return "IO_ERROR";
+  case Error_code::MALFORMED_FILE:
+    return "MALFORMED_FILE";
+  case Error_code::UNSUPPORTED_FORMAT:
+    return "UNSUPPORTED_FORMAT";
   }
   return "UNKNOWN";
 }

@@ -112,12 +112,14 @@ private:
 /// Per-vertex heights h_i = max over lenses of s * H * profile(d(p_i)).
 /// `lens_height`: H; when < 0 (the default), each lens uses its own radius as H.
 /// Throws `Error` (INVALID_LENS, INVALID_PARAMETER) for an empty set or bad values.
-std::vector<double> compute_lens_heights(const std::vector<Point_3>& points, const Lens_set_3& lenses,
-                                         Lens_profile profile, double lens_height = -1.0,
+std::vector<double> compute_lens_heights(const std::vector<Point_3>& points,
+                                         const Lens_set_3& lenses, Lens_profile profile,
+                                         double lens_height = -1.0,
                                          const Profile_shape& shape = Profile_shape());
 
 /// The 4D embedding p4 = (x, y, z, h).
-std::vector<Point_4> lift_to_4d(const std::vector<Point_3>& points, const std::vector<double>& heights);
+std::vector<Point_4> lift_to_4d(const std::vector<Point_3>& points,
+                                const std::vector<double>& heights);
 
 } // namespace Lens4D
 } // namespace CGAL

@@ -40,8 +40,8 @@ struct Tetrahedral_mesh_3 {
   std::vector<Point_3> points;
   std::vector<Cell> cells;
   std::vector<Point_3> texture;
-  std::vector<int> labels;        ///< optional subdomain label per cell
-  std::vector<char> is_boundary;  ///< optional: 1 for outer-boundary vertices
+  std::vector<int> labels;       ///< optional subdomain label per cell
+  std::vector<char> is_boundary; ///< optional: 1 for outer-boundary vertices
 
   std::size_t number_of_vertices() const { return points.size(); }
   std::size_t number_of_cells() const { return cells.size(); }
@@ -51,14 +51,14 @@ struct Tetrahedral_mesh_3 {
 
 /// What `check_tetrahedral_mesh()` found. `is_valid()` is true when every count is zero.
 struct Mesh_validity_report {
-  std::size_t bad_indices = 0;         ///< cells with an index out of range or repeated
-  std::size_t non_finite_points = 0;   ///< vertices with NaN/inf position or texture
-  std::size_t inverted_cells = 0;      ///< negative signed volume
-  std::size_t degenerate_cells = 0;    ///< |volume| below 1e-12 of the mean edge length cubed
-  std::size_t non_manifold_faces = 0;  ///< faces shared by three or more cells
-  std::size_t inconsistent_faces = 0;  ///< faces shared by two cells with the same orientation
-  std::size_t boundary_faces = 0;      ///< faces of one cell only (information, not an error)
-  bool sizes_consistent = true;        ///< texture/labels/is_boundary sizes match
+  std::size_t bad_indices = 0;        ///< cells with an index out of range or repeated
+  std::size_t non_finite_points = 0;  ///< vertices with NaN/inf position or texture
+  std::size_t inverted_cells = 0;     ///< negative signed volume
+  std::size_t degenerate_cells = 0;   ///< |volume| below 1e-12 of the mean edge length cubed
+  std::size_t non_manifold_faces = 0; ///< faces shared by three or more cells
+  std::size_t inconsistent_faces = 0; ///< faces shared by two cells with the same orientation
+  std::size_t boundary_faces = 0;     ///< faces of one cell only (information, not an error)
+  bool sizes_consistent = true;       ///< texture/labels/is_boundary sizes match
   bool is_valid() const {
     return bad_indices == 0 && non_finite_points == 0 && inverted_cells == 0 &&
            degenerate_cells == 0 && non_manifold_faces == 0 && inconsistent_faces == 0 &&

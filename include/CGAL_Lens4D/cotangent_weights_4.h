@@ -30,7 +30,8 @@ constexpr int cell_edge_vertices[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}
 
 /// The six weights of one cell in R^4 (FEM or the paper's), by Lagrange's identity.
 /// Throws `Error` (DEGENERATE_CELL) when the cell has zero 3-volume.
-std::array<double, 6> cell_cotangent_weights_4(const std::array<Point_4, 4>& p, Laplacian_weights kind);
+std::array<double, 6> cell_cotangent_weights_4(const std::array<Point_4, 4>& p,
+                                               Laplacian_weights kind);
 
 /// 3-volume of a tetrahedron in R^4: sqrt(Gram det of its edges) / 6.
 double cell_volume_4(const std::array<Point_4, 4>& p);
@@ -44,8 +45,8 @@ std::array<Point_3, 4> isometric_copy_3(const std::array<Point_4, 4>& p);
 /// barycentric coordinates (K = V G G^T): a second computation, used to cross-check.
 std::array<double, 6> fem_weights_from_copy(const std::array<Point_3, 4>& q);
 
-/// The global stiffness (Laplacian) matrix n x n: K_ij = -sum of the cells' w_ij, K_ii = -sum_j K_ij.
-/// Positive semi-definite for FEM weights. Symmetric in every case.
+/// The global stiffness (Laplacian) matrix n x n: K_ij = -sum of the cells' w_ij, K_ii = -sum_j
+/// K_ij. Positive semi-definite for FEM weights. Symmetric in every case.
 Eigen::SparseMatrix<double> cotangent_laplacian_4(const std::vector<Point_4>& points,
                                                   const std::vector<Cell>& cells,
                                                   Laplacian_weights kind);

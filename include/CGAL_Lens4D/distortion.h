@@ -28,44 +28,52 @@ namespace Lens4D {
 
 struct Region_statistics {
   std::size_t cells = 0;
-  double distortion_mean = 0, distortion_max = 0;        ///< of s1/s3
-  double magnification_mean = 0;                          ///< of det(A)^(1/3), volume-weighted in phi
+  double distortion_mean = 0, distortion_max = 0; ///< of s1/s3
+  double magnification_mean = 0;                  ///< of det(A)^(1/3), volume-weighted in phi
   double magnification_min = 0, magnification_max = 0;
 };
 
 struct Lens_statistics {
-  Region_statistics focus, transition;                    ///< by output position
+  Region_statistics focus, transition; ///< by output position
   Region_statistics focus_by_texture, transition_by_texture;
-  /// Mean det(A)^(1/3) over the cells whose phi-centroid lies within
-  /// centre_radius_fraction (default 0.1) of the lens core; when no centroid is that close,
-  /// over the cell whose phi-centroid is closest.
+  /// The zoom of the lens centre: for the texture region B = {d < f} (f = centre_radius_fraction,
+  /// default 0.1: the ball of radius 0.1 r around a sphere lens's centre), (volume of B in the
+  /// output / volume of B)^(1/3), integrated exactly cell by cell (125 fixed sample points per
+  /// cell that can reach B). It is what a viewer measures by comparing the size of a small
+  /// structure at the centre before and after, and it does not depend on the mesh resolution.
   double centre_magnification = 0;
+  /// The literal definition: mean det(A)^(1/3) over the cells whose phi-centroid has d < f
+  /// (or the closest cell when none does). On coarse meshes (cells larger than the ball) it
+  /// reflects the few cells at the peak of a fisheye-like profile.
+  double centre_cell_average = 0;
   std::size_t centre_cells = 0;
   std::size_t centre_inverted_cells = 0; ///< folded cells near the core, left out of the mean
 };
 
 struct Distortion_report {
   // per cell
-  std::vector<double> distortion;     ///< s1/s3 (0 for a cell degenerate in phi)
-  std::vector<double> magnification;  ///< det(A)^(1/3), signed
-  std::vector<signed char> region;    ///< 0 focus, 1 transition, 2 context (output position)
+  std::vector<double> distortion;    ///< s1/s3 (0 for a cell degenerate in phi)
+  std::vector<double> magnification; ///< det(A)^(1/3), signed
+  std::vector<signed char> region;   ///< 0 focus, 1 transition, 2 context (output position)
   // summaries
   std::vector<Lens_statistics> lenses;
   Region_statistics context, context_by_texture, all;
-  std::size_t inverted_in_texture = 0; ///< cells with det(phi edges) <= 0: folds of the harmonic map
-  std::size_t inverted_in_output = 0;  ///< cells with det(output edges) <= 0
+  std::size_t inverted_in_texture =
+      0;                              ///< cells with det(phi edges) <= 0: folds of the harmonic map
+  std::size_t inverted_in_output = 0; ///< cells with det(output edges) <= 0
   std::size_t degenerate_in_texture = 0; ///< |det(phi edges)| ~ 0: excluded from the statistics
   /// max |p_out(v) - phi(v)| over vertices whose phi lies in the context: how far context
   /// content moved on screen (0 for a lens that is the identity outside its border).
   double max_context_displacement = 0;
-  double bbox_diagonal = 0;            ///< of the output points, for relative figures
+  double bbox_diagonal = 0; ///< of the output points, for relative figures
 
-  std::string to_string() const;       ///< a readable multi-line summary
+  std::string to_string() const; ///< a readable multi-line summary
 };
 
 /// Measures the distortion of the map phi -> out over `cells`.
 /// Throws `Error` (INVALID_MESH) when sizes disagree and (INVALID_LENS) for an empty lens set.
-Distortion_report measure_distortion(const std::vector<Cell>& cells, const std::vector<Point_3>& phi,
+Distortion_report measure_distortion(const std::vector<Cell>& cells,
+                                     const std::vector<Point_3>& phi,
                                      const std::vector<Point_3>& out, const Lens_set_3& lenses,
                                      double centre_radius_fraction = 0.1);
 

@@ -21,19 +21,20 @@ namespace CGAL {
 namespace Lens4D {
 
 struct Flattening_result {
-  std::vector<Point_3> points;  ///< flattened positions, one per vertex
-  int iterations = 0;           ///< global solves done
-  bool converged = false;       ///< the move criterion was met before the iteration limit
+  std::vector<Point_3> points; ///< flattened positions, one per vertex
+  int iterations = 0;          ///< global solves done
+  bool converged = false;      ///< the move criterion was met before the iteration limit
   /// energies[k] = E(X_k, R(X_k)) for k = 0 .. iterations (X_0: the projection). For the
   /// COTANGENT and SCALED_COTANGENT weights this sequence never increases.
   std::vector<double> energies;
-  std::vector<double> moves;    ///< largest move / bbox diagonal, per iteration
-  Solve_statistics solve;       ///< statistics of the last solve
+  std::vector<double> moves; ///< largest move / bbox diagonal, per iteration
+  Solve_statistics solve;    ///< statistics of the last solve
 };
 
 namespace internal {
-Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vector<Point_4>& points4,
-                                  const Options& o, const Lifted_geometry* geometry = nullptr,
+Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh,
+                                  const std::vector<Point_4>& points4, const Options& o,
+                                  const Lifted_geometry* geometry = nullptr,
                                   Dirichlet_laplacian* laplacian = nullptr);
 }
 
@@ -47,7 +48,8 @@ Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vec
 ///
 /// Throws `Error`: NO_FIXED_VERTEX, SOLVER_FAILED, DEGENERATE_CELL, INVALID_PARAMETER.
 template <typename NP = parameters::Default_named_parameters>
-Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vector<Point_4>& points4,
+Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh,
+                                  const std::vector<Point_4>& points4,
                                   const NP& np = parameters::default_values()) {
   return internal::flatten_4d_mesh(mesh, points4, internal::read_options(np));
 }

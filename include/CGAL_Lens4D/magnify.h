@@ -19,14 +19,14 @@ struct Stage_times {
 };
 
 struct Magnification_result {
-  std::vector<Point_3> points;   ///< output positions (the magnified mesh), one per vertex
-  std::vector<Point_3> texture;  ///< texture parameters phi shown at each output vertex
-  std::vector<double> heights;   ///< lens heights h of the 4D lift
+  std::vector<Point_3> points;  ///< output positions (the magnified mesh), one per vertex
+  std::vector<Point_3> texture; ///< texture parameters phi shown at each output vertex
+  std::vector<double> heights;  ///< lens heights h of the 4D lift
   Distortion_report distortion;
-  Flattening_result flattening;  ///< iterations, energy per iteration (its `points` is moved out)
+  Flattening_result flattening; ///< iterations, energy per iteration (its `points` is moved out)
   Solve_statistics transfer_solve;
   Stage_times times;
-  double lens_height_used = 0;   ///< H actually used (of the first lens when H defaults)
+  double lens_height_used = 0; ///< H actually used (of the first lens when H defaults)
 
   /// Centre magnification of lens i (see `Lens_statistics::centre_magnification`).
   double centre_magnification(std::size_t i = 0) const {
@@ -35,7 +35,8 @@ struct Magnification_result {
 };
 
 namespace internal {
-Magnification_result magnify(const Tetrahedral_mesh_3& mesh, const Lens_set_3& lenses, const Options& o);
+Magnification_result magnify(const Tetrahedral_mesh_3& mesh, const Lens_set_3& lenses,
+                             const Options& o);
 }
 
 /// Magnifies the lens region(s) of `mesh`.

@@ -32,8 +32,11 @@
   X(texture_transfer_t, texture_transfer, texture_transfer)                                        \
   X(centre_radius_fraction_t, centre_radius_fraction, centre_radius_fraction)                      \
   X(magnification_t, magnification, magnification)                                                 \
-  X(magnification_tolerance_t, magnification_tolerance, magnification_tolerance)                  \
-  X(progress_stream_t, progress_stream, progress_stream)
+  X(magnification_tolerance_t, magnification_tolerance, magnification_tolerance)                   \
+  X(progress_stream_t, progress_stream, progress_stream)                                           \
+  X(mesh_resolution_t, mesh_resolution, mesh_resolution)                                           \
+  X(interpolation_t, interpolation, interpolation)                                                 \
+  X(background_value_t, background_value, background_value)
 
 namespace CGAL {
 namespace Lens4D {
@@ -57,8 +60,8 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   // CGAL's own parameters, chaining into our pack type.
 #define CGAL_add_named_parameter(X, Y, Z)                                                          \
   template <typename K>                                                                            \
-  Named_function_parameters<K, CGAL::internal_np::X, self> Z(const K& k) const {                  \
-    return Named_function_parameters<K, CGAL::internal_np::X, self>(k, *this);                    \
+  Named_function_parameters<K, CGAL::internal_np::X, self> Z(const K& k) const {                   \
+    return Named_function_parameters<K, CGAL::internal_np::X, self>(k, *this);                     \
   }
 #include <CGAL/STL_Extension/internal/parameters_interface.h>
 #undef CGAL_add_named_parameter
@@ -66,8 +69,8 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   // Ours.
 #define CGAL_LENS4D_MEMBER(X, Y, Z)                                                                \
   template <typename K>                                                                            \
-  Named_function_parameters<K, internal_np::X, self> Z(const K& k) const {                        \
-    return Named_function_parameters<K, internal_np::X, self>(k, *this);                          \
+  Named_function_parameters<K, internal_np::X, self> Z(const K& k) const {                         \
+    return Named_function_parameters<K, internal_np::X, self>(k, *this);                           \
   }
   CGAL_LENS4D_NAMED_PARAMETER_LIST(CGAL_LENS4D_MEMBER)
 #undef CGAL_LENS4D_MEMBER
@@ -78,20 +81,22 @@ namespace parameters {
 typedef Named_function_parameters<bool, CGAL::internal_np::all_default_t> Default_named_parameters;
 
 /// The empty pack: every parameter takes its documented default.
-inline Default_named_parameters default_values() { return Default_named_parameters(); }
+inline Default_named_parameters default_values() {
+  return Default_named_parameters();
+}
 
 #define CGAL_add_named_parameter(X, Y, Z)                                                          \
   template <typename K>                                                                            \
-  Named_function_parameters<K, CGAL::internal_np::X> Z(const K& p) {                              \
-    return Named_function_parameters<K, CGAL::internal_np::X>(p);                                 \
+  Named_function_parameters<K, CGAL::internal_np::X> Z(const K& p) {                               \
+    return Named_function_parameters<K, CGAL::internal_np::X>(p);                                  \
   }
 #include <CGAL/STL_Extension/internal/parameters_interface.h>
 #undef CGAL_add_named_parameter
 
 #define CGAL_LENS4D_FREE_FUNCTION(X, Y, Z)                                                         \
   template <typename K>                                                                            \
-  Named_function_parameters<K, internal_np::X> Z(const K& p) {                                    \
-    return Named_function_parameters<K, internal_np::X>(p);                                       \
+  Named_function_parameters<K, internal_np::X> Z(const K& p) {                                     \
+    return Named_function_parameters<K, internal_np::X>(p);                                        \
   }
 CGAL_LENS4D_NAMED_PARAMETER_LIST(CGAL_LENS4D_FREE_FUNCTION)
 #undef CGAL_LENS4D_FREE_FUNCTION

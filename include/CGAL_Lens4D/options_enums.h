@@ -14,8 +14,8 @@ namespace Lens4D {
 
 /// Edge weights of the Laplacian of the texture transfer (named parameter `laplacian_weights`).
 enum class Laplacian_weights {
-  FEM,          ///< (1/6) sum l_opp cot(theta_opp): the P1 finite-element Laplacian (default)
-  PAPER_STRING  ///< the paper's string energy sum cot(theta_opp): not linearly precise
+  FEM,         ///< (1/6) sum l_opp cot(theta_opp): the P1 finite-element Laplacian (default)
+  PAPER_STRING ///< the paper's string energy sum cot(theta_opp): not linearly precise
 };
 
 /// Weights of the flattening energy (named parameter `flattening_weights`).
@@ -34,13 +34,22 @@ enum class Linear_solver {
   SPARSE_LU           ///< Eigen SparseLU: for systems that are not positive definite
 };
 
+/// Sampling of the input volume at the texture positions (named parameter `interpolation`).
+enum class Interpolation {
+  AUTOMATIC, ///< NEAREST for label images (`Volume_3::is_label_image`), TRILINEAR otherwise
+  TRILINEAR, ///< for intensities
+  NEAREST    ///< for labels: the output holds only input values
+};
+
 const char* laplacian_weights_name(Laplacian_weights w);
 const char* flattening_weights_name(Flattening_weights w);
 const char* linear_solver_name(Linear_solver s);
+const char* interpolation_name(Interpolation i); ///< "auto", "trilinear", "nearest"
 /// Inverses of the names above; throw `Error` (INVALID_PARAMETER) for an unknown name.
 Laplacian_weights laplacian_weights_from_name(const std::string& s);
 Flattening_weights flattening_weights_from_name(const std::string& s);
 Linear_solver linear_solver_from_name(const std::string& s);
+Interpolation interpolation_from_name(const std::string& s);
 
 /// Print the names above (for logs and test messages).
 std::ostream& operator<<(std::ostream& s, Laplacian_weights w);

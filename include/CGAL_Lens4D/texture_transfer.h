@@ -15,8 +15,8 @@ namespace Lens4D {
 /// What a sparse solve did.
 struct Solve_statistics {
   Linear_solver solver = Linear_solver::AUTOMATIC; ///< the solver that ran
-  int iterations = 0;      ///< CG iterations, summed over the 3 right-hand sides (0 for direct)
-  double residual = 0.0;   ///< largest relative residual |b - Ax| / |b| over the right-hand sides
+  int iterations = 0;    ///< CG iterations, summed over the 3 right-hand sides (0 for direct)
+  double residual = 0.0; ///< largest relative residual |b - Ax| / |b| over the right-hand sides
 };
 
 namespace internal {
@@ -29,7 +29,7 @@ std::vector<Point_3> harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh,
                                                const Options& o, Solve_statistics* stats,
                                                const Lifted_geometry* geometry = nullptr,
                                                Dirichlet_laplacian* laplacian = nullptr);
-}
+} // namespace internal
 
 /// Solves Delta phi = 0 on the 4D mesh (`points4`, the cells of `mesh`) with phi fixed to
 /// `mesh.texture` on the outer-boundary vertices (`mesh.is_boundary`, computed when absent),

@@ -32,7 +32,9 @@ target_sources(CGAL_Lens4D PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/volume_io_nrrd.cpp
 )
 # The public header IO/volume_io.h includes none of these libraries: their headers stay private.
-target_include_directories(CGAL_Lens4D SYSTEM PRIVATE ${NIFTI2_INCLUDE_DIR} ${TEEM_INCLUDE_DIR})
+# nifti2_io.h includes "znzlib.h" and "nifti2.h" without the nifti/ prefix.
+target_include_directories(CGAL_Lens4D SYSTEM PRIVATE ${NIFTI2_INCLUDE_DIR}
+  ${NIFTI2_INCLUDE_DIR}/nifti ${TEEM_INCLUDE_DIR})
 # libnifti2 is built with zlib (HAVE_ZLIB changes znzFile); match it.
 set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/volume_io_nifti.cpp
   APPEND PROPERTY COMPILE_DEFINITIONS HAVE_ZLIB)

@@ -19,7 +19,8 @@ namespace CGAL {
 namespace Lens4D {
 namespace internal {
 
-typedef std::array<double, 6> Cell_weights; ///< one weight per local edge (cotangent_weights_4.h order)
+typedef std::array<double, 6>
+    Cell_weights; ///< one weight per local edge (cotangent_weights_4.h order)
 
 class Dirichlet_laplacian {
 public:
@@ -37,7 +38,8 @@ private:
   const std::vector<Cell>& cells_;
   std::vector<char> fixed_;
   Eigen::SparseMatrix<double> A_;
-  std::vector<std::array<int, 16>> slot_; // per cell: value index of (i,j),(j,i) per edge, then 4 diagonals
+  std::vector<std::array<int, 16>>
+      slot_; // per cell: value index of (i,j),(j,i) per edge, then 4 diagonals
   const std::vector<Cell_weights>* w_ = nullptr;
 };
 
@@ -51,7 +53,8 @@ struct Lifted_geometry {
 };
 
 /// Throws DEGENERATE_CELL for a flat 4D cell.
-Lifted_geometry compute_lifted_geometry(const std::vector<Cell>& cells, const std::vector<Point_4>& p4);
+Lifted_geometry compute_lifted_geometry(const std::vector<Cell>& cells,
+                                        const std::vector<Point_4>& p4);
 
 } // namespace internal
 } // namespace Lens4D

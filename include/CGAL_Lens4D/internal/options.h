@@ -32,6 +32,9 @@ struct Options {
   double magnification = -1.0; // <= 0: not asked, use lens_height
   double magnification_tolerance = 0.02;
   std::ostream* progress = nullptr;
+  int mesh_resolution = 40;
+  Interpolation interpolation = Interpolation::AUTOMATIC;
+  double background_value = 0.0;
 
   /// Throws `Error` (INVALID_PARAMETER or NON_FINITE_INPUT) naming the bad parameter.
   void validate() const;
@@ -53,21 +56,29 @@ Options read_options(const NP& np) {
       choose_parameter(get_parameter(np, internal_np::laplacian_weights), d.laplacian_weights);
   o.flattening_weights =
       choose_parameter(get_parameter(np, internal_np::flattening_weights), d.flattening_weights);
-  o.linear_solver = choose_parameter(get_parameter(np, internal_np::linear_solver), d.linear_solver);
+  o.linear_solver =
+      choose_parameter(get_parameter(np, internal_np::linear_solver), d.linear_solver);
   o.solver_tolerance =
       choose_parameter(get_parameter(np, internal_np::solver_tolerance), d.solver_tolerance);
-  o.convergence_threshold =
-      choose_parameter(get_parameter(np, internal_np::convergence_threshold), d.convergence_threshold);
-  o.number_of_iterations =
-      choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), d.number_of_iterations);
+  o.convergence_threshold = choose_parameter(get_parameter(np, internal_np::convergence_threshold),
+                                             d.convergence_threshold);
+  o.number_of_iterations = choose_parameter(
+      get_parameter(np, CGAL::internal_np::number_of_iterations), d.number_of_iterations);
   o.texture_transfer =
       choose_parameter(get_parameter(np, internal_np::texture_transfer), d.texture_transfer);
-  o.centre_radius_fraction = choose_parameter(get_parameter(np, internal_np::centre_radius_fraction),
-                                              d.centre_radius_fraction);
-  o.magnification = choose_parameter(get_parameter(np, internal_np::magnification), d.magnification);
+  o.centre_radius_fraction = choose_parameter(
+      get_parameter(np, internal_np::centre_radius_fraction), d.centre_radius_fraction);
+  o.magnification =
+      choose_parameter(get_parameter(np, internal_np::magnification), d.magnification);
   o.magnification_tolerance = choose_parameter(
       get_parameter(np, internal_np::magnification_tolerance), d.magnification_tolerance);
   o.progress = choose_parameter(get_parameter(np, internal_np::progress_stream), d.progress);
+  o.mesh_resolution =
+      choose_parameter(get_parameter(np, internal_np::mesh_resolution), d.mesh_resolution);
+  o.interpolation =
+      choose_parameter(get_parameter(np, internal_np::interpolation), d.interpolation);
+  o.background_value =
+      choose_parameter(get_parameter(np, internal_np::background_value), d.background_value);
   o.validate();
   return o;
 }

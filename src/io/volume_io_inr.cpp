@@ -1,0 +1,155 @@
+// Copyright (c) 2026 CGAL_Lens4D developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// INR (.inr, .inr.gz) through CGAL ImageIO and CGAL::Image_3.
+//
+// Writing: with zlib, CGAL's `_writeImage()` / `writeInrimage()` open every file with gzopen(),
+// so even a file named .inr comes out gzip-compressed (CGAL 5.5, DESIGN.md 4). We therefore open
+// the file ourselves with gzopen(path, "wbT") -- zlib's transparent (uncompressed) mode -- or
+// "wb" for .inr.gz, and then let CGAL write the header and the data with its own
+// `_writeInrimageHeader()` / `_writeInrimageData()`; gzclose()'s status is checked.
+
+#include "volume_io_internal.h"
+
+#include <CGAL/Image_3.h>
+#include <CGAL/ImageIO/inr.h>
+
+#include <zlib.h>
+
+#include <cmath>
+#include <cstring>
+#include <sstream>
+
+#ifndef CGAL_USE_ZLIB
+#error "CGAL_Lens4D volume I/O needs CGAL ImageIO with zlib (link CGAL::CGAL_ImageIO)"
+#endif
+
+namespace CGAL {
+namespace Lens4D {
+namespace internal {
+
+namespace {
+
+bool voxel_type_of_image(const _image& im, Voxel_type& type) {
+  if (im.wordKind == WK_FLOAT) {
+    if (im.wdim == 4)
+      type = Voxel_type::FLOAT32;
+    else if (im.wdim == 8)
+      type = Voxel_type::FLOAT64;
+    else
+      return false;
+    return true;
+  }
+  if (im.wordKind != WK_FIXED) return false;
+  if (im.sign == SGN_UNSIGNED && im.wdim == 1)
+    type = Voxel_type::UINT8;
+  else if (im.sign == SGN_UNSIGNED && im.wdim == 2)
+    type = Voxel_type::UINT16;
+  else if (im.sign == SGN_SIGNED && im.wdim == 2)
+    type = Voxel_type::INT16;
+  else if (im.sign == SGN_SIGNED && im.wdim == 4)
+    type = Voxel_type::INT32;
+  else
+    return false;
+  return true;
+}
+
+} // namespace
+
+Volume_3 read_inr(const std::string& path) {
+  require_readable_file(path);
+  int error = 0;
+  _image* header = ::_readImageHeaderAndGetError(path.c_str(), &error);
+  if (header == nullptr)
+    fail(Error_code::MALFORMED_FILE,
+         "'" + path +
+             "': not a readable INR image (bad header, zero or negative voxel size, "
+             "or a format CGAL ImageIO does not know)");
+  CGAL::Image_3 image(header); // owns the descriptor, its data and its open file from here on
+  _image* im = image.image();
+  if (im->vdim != 1)
+    fail(Error_code::UNSUPPORTED_FORMAT, "'" + path + "': " + std::to_string(im->vdim) +
+                                             " components per voxel (vector image); only "
+                                             "scalar volumes are supported");
+  Volume_3 v;
+  if (!voxel_type_of_image(*im, v.type))
+    fail(Error_code::UNSUPPORTED_FORMAT,
+         "'" + path + "': voxel type of " + std::to_string(im->wdim) +
+             " bytes is not supported (supported: uint8, int16, uint16, int32, float32, "
+             "float64)");
+  if (im->xdim < 1 || im->ydim < 1 || im->zdim < 1 || im->xdim > (1u << 30) ||
+      im->ydim > (1u << 30) || im->zdim > (1u << 30))
+    fail(Error_code::MALFORMED_FILE, "'" + path + "': invalid dimensions");
+  v.dims = {{int(im->xdim), int(im->ydim), int(im->zdim)}};
+  if (!(im->vx > 0.0 && im->vy > 0.0 && im->vz > 0.0))
+    fail(Error_code::MALFORMED_FILE, "'" + path + "': voxel size is not positive");
+  set_geometry_read(v,
+                    axis_aligned_voxel_to_world({{im->vx, im->vy, im->vz}},
+                                                Eigen::Vector3d(im->tx, im->ty, im->tz)),
+                    path);
+  if (im->data == nullptr && ::_readImageData(im) < 0)
+    fail(Error_code::MALFORMED_FILE, "'" + path + "': truncated or corrupt INR data (expected " +
+                                         std::to_string(v.number_of_voxels() * im->wdim) +
+                                         " bytes after the header)");
+  if (im->data == nullptr) fail(Error_code::MALFORMED_FILE, "'" + path + "': no image data");
+  ::ImageIO_close(im);
+  v.data = decode_values(im->data, v.type, v.number_of_voxels());
+  return v;
+}
+
+void write_inr(const Volume_3& v, const std::string& path, bool compressed,
+               Out_of_range_policy policy) {
+  const Eigen::Matrix4d& m = v.voxel_to_world;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) {
+      const bool off = r != c && std::abs(m(r, c)) > 1e-9 * v.spacing[c];
+      const bool flip = r == c && !(m(r, c) > 0.0);
+      if (off || flip)
+        fail(Error_code::UNSUPPORTED_FORMAT,
+             "cannot write '" + path +
+                 "' as INR: the volume is rotated or flipped "
+                 "(voxel_to_world is not diagonal with positive spacing) "
+                 "and INR stores no orientation; write .nii or .nrrd");
+    }
+  WORD_KIND kind = WK_FIXED;
+  SIGN sign = SGN_UNSIGNED;
+  switch (v.type) {
+  case Voxel_type::UINT8:
+  case Voxel_type::UINT16:
+    break;
+  case Voxel_type::INT16:
+  case Voxel_type::INT32:
+    sign = SGN_SIGNED;
+    break;
+  case Voxel_type::FLOAT32:
+  case Voxel_type::FLOAT64:
+    kind = WK_FLOAT;
+    sign = SGN_UNKNOWN;
+    break;
+  }
+  const std::vector<unsigned char> bytes = encode_values(v, policy);
+  const std::size_t w = voxel_type_size(v.type);
+  _image* created = ::_createImage(v.dims[0], v.dims[1], v.dims[2], 1, v.spacing[0], v.spacing[1],
+                                   v.spacing[2], w, kind, sign);
+  if (created == nullptr) fail(Error_code::IO_ERROR, "cannot allocate the INR image");
+  CGAL::Image_3 image(created);
+  _image* im = image.image();
+  if (im->data == nullptr) fail(Error_code::IO_ERROR, "cannot allocate the INR image data");
+  std::memcpy(im->data, bytes.data(), bytes.size());
+  im->tx = float(m(0, 3));
+  im->ty = float(m(1, 3));
+  im->tz = float(m(2, 3));
+
+  im->fd = ::gzopen(path.c_str(), compressed ? "wb" : "wbT");
+  if (im->fd == nullptr)
+    fail(Error_code::IO_ERROR, "cannot create '" + path + "': " + std::strerror(errno));
+  im->openMode = compressed ? OM_GZ : OM_FILE;
+  const bool written = ::_writeInrimageHeader(im, END_UNKNOWN) >= 0 && ::_writeInrimageData(im);
+  const int closed = ::ImageIO_close(im); // gzclose(): flushes and reports write errors
+  if (!written || closed != Z_OK)
+    fail(Error_code::IO_ERROR, "cannot write the INR file '" + path + "'");
+}
+
+} // namespace internal
+} // namespace Lens4D
+} // namespace CGAL

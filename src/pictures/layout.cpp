@@ -1,0 +1,291 @@
+// Copyright (c) 2026 CGAL_Lens4D developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Putting pictures together: concatenation, the colour bar, the before / after figures.
+
+#include "pictures_internal.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace CGAL {
+namespace Lens4D {
+
+using namespace pictures_internal;
+
+namespace {
+
+void check_images(const std::vector<Rgb_image>& images, int gap, const char* who) {
+  if (images.empty())
+    fail(Error_code::INVALID_PARAMETER, std::string(who) + ": no picture to put together");
+  if (gap < 0) fail(Error_code::INVALID_PARAMETER, std::string(who) + ": negative gap");
+  for (const Rgb_image& im : images)
+    if (im.width < 1 || im.height < 1 ||
+        im.rgb.size() != 3 * std::size_t(im.width) * std::size_t(im.height))
+      fail(Error_code::INVALID_PARAMETER, std::string(who) + ": an empty or inconsistent picture");
+}
+
+// Copies `src` into `dst` with its top-left corner at (x0, y0) (clipped).
+void blit(Rgb_image& dst, const Rgb_image& src, int x0, int y0) {
+  for (int y = 0; y < src.height; ++y)
+    for (int x = 0; x < src.width; ++x)
+      if (dst.contains(x0 + x, y0 + y)) dst.set_pixel(x0 + x, y0 + y, src.pixel(x, y));
+}
+
+void fill_rectangle(Rgb_image& image, int x0, int y0, int w, int h, Rgb_colour c) {
+  for (int y = y0; y < y0 + h; ++y)
+    for (int x = x0; x < x0 + w; ++x)
+      if (image.contains(x, y)) image.set_pixel(x, y, c);
+}
+
+// ---- colour bar layout ----------------------------------------------------------------------
+constexpr int bar_margin = 10, bar_thickness = 16, tick_length = 4, label_offset = 12,
+              bar_text_scale = 2, bar_ticks = 5;
+
+std::vector<std::string> tick_labels(double vmin, double vmax) {
+  const double step = (vmax - vmin) / (bar_ticks - 1);
+  const auto value = [&](int i) { return i + 1 == bar_ticks ? vmax : vmin + i * step; };
+  // Enough decimals to tell the ticks apart, more (up to 3) if the ticks are then exact.
+  const int first = std::clamp(int(std::floor(-std::log10(step))) + 1, 0, 6);
+  int decimals = first;
+  const auto exact = [&](int d) {
+    const double scale = std::pow(10.0, d);
+    for (int i = 0; i < bar_ticks; ++i)
+      if (std::abs(value(i) * scale - std::round(value(i) * scale)) > 1e-6 * step * scale)
+        return false;
+    return true;
+  };
+  while (decimals < first + 3 && decimals < 8 && !exact(decimals))
+    ++decimals;
+  if (!exact(decimals)) decimals = first;
+  std::vector<std::string> labels;
+  for (int i = 0; i < bar_ticks; ++i) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value(i));
+    std::string s = buffer;
+    // No "-0.00".
+    if (s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
+    labels.push_back(s);
+  }
+  return labels;
+}
+
+int title_block_height(const std::string& title) {
+  return title.empty() ? 0 : text_height(title, bar_text_scale) + 8;
+}
+
+// ---- figures --------------------------------------------------------------------------------
+const Rgb_colour white{255, 255, 255}, letter_colour{255, 120, 120}, gap_colour{60, 60, 60};
+constexpr int figure_gap = 4, title_strip_height = 24;
+
+// The world direction letters on the four edges of a picture of mapping `m`.
+void draw_direction_letters(Rgb_image& image, const Plane_mapping& m) {
+  const int s = 2, w = text_width("A", s), h = 7 * s;
+  draw_label(image, 3, (image.height - h) / 2, std::string(1, m.left), letter_colour, s);
+  draw_label(image, image.width - w - 3, (image.height - h) / 2, std::string(1, m.right),
+             letter_colour, s);
+  draw_label(image, (image.width - w) / 2, 3, std::string(1, m.up), letter_colour, s);
+  draw_label(image, (image.width - w) / 2, image.height - h - 3, std::string(1, m.down),
+             letter_colour, s);
+}
+
+// `image` centred vertically in a black box `height` pixels tall, under a title strip.
+Rgb_image with_title(const Rgb_image& image, const std::string& title, int height) {
+  Rgb_image strip(image.width, title_strip_height);
+  draw_label(strip, 4, (title_strip_height - 14) / 2, title, white, 2);
+  Rgb_image box(image.width, std::max(height, image.height));
+  blit(box, image, 0, (box.height - image.height) / 2);
+  return vconcat({strip, box});
+}
+
+// The three views of a row under their titles, all as tall as the tallest.
+std::vector<Rgb_image> titled_views(const std::vector<Rgb_image>& views,
+                                    const std::vector<std::string>& titles) {
+  int height = 0;
+  for (const Rgb_image& v : views)
+    height = std::max(height, v.height);
+  std::vector<Rgb_image> out;
+  for (std::size_t i = 0; i < views.size(); ++i)
+    out.push_back(with_title(views[i], titles[i], height));
+  return out;
+}
+
+const char* const view_names[3] = {"sagittal", "coronal", "axial"};
+const char* const index_names[3] = {"i", "j", "k"};
+
+// `panels` preceded by a black strip, as tall as the panels, with `label` in its middle.
+Rgb_image labelled_row(const std::vector<Rgb_image>& panels, const std::string& label) {
+  int height = 0;
+  for (const Rgb_image& p : panels)
+    height = std::max(height, p.height);
+  const int w = std::max(text_width("before", 2), text_width("after", 2)) + 12;
+  Rgb_image strip(w, height);
+  draw_label(strip, 6, (height - text_height(label, 2)) / 2, label, white, 2);
+  std::vector<Rgb_image> row{strip};
+  row.insert(row.end(), panels.begin(), panels.end());
+  return hconcat(row, figure_gap, gap_colour);
+}
+
+Rgb_image legend(int width) {
+  const std::string border = "lens border: d = r", half = "d = r/2";
+  Rgb_image strip(std::max(width, 1), 28);
+  draw_label(strip, 8, 6, border, lens_border_colour, 2);
+  draw_label(strip, 8 + text_width(border, 2) + 24, 6, half, lens_half_colour, 2);
+  return strip;
+}
+
+void check_field_grid(const Volume_3& volume, const Volume_3* field, const char* who) {
+  if (field != nullptr && field->dims != volume.dims)
+    fail(Error_code::INVALID_PARAMETER,
+         std::string(who) + ": a lens field does not have the dims of its volume");
+}
+
+Rgb_image slice_row(const Volume_3& v, const Volume_3* field, const std::array<int, 3>& voxel,
+                    const std::pair<double, double>& window, const std::string& label) {
+  std::vector<Rgb_image> panels;
+  std::vector<std::string> titles;
+  for (int axis = 0; axis < 3; ++axis) {
+    Rgb_image image = render_slice(v, axis, voxel[axis], window.first, window.second);
+    if (field != nullptr) {
+      draw_contour(image, *field, axis, voxel[axis], 0.5, lens_half_colour);
+      draw_contour(image, *field, axis, voxel[axis], 1.0, lens_border_colour);
+    }
+    draw_direction_letters(image, plane_mapping(v, axis));
+    panels.push_back(image);
+    titles.push_back(std::string(view_names[axis]) + " " + index_names[axis] + "=" +
+                     std::to_string(voxel[axis]));
+  }
+  return labelled_row(titled_views(panels, titles), label);
+}
+
+Rgb_image mip_row(const Volume_3& v, const Volume_3* field, const std::pair<double, double>& window,
+                  const std::string& label) {
+  std::vector<Rgb_image> panels;
+  std::vector<std::string> titles;
+  for (int axis = 0; axis < 3; ++axis) {
+    Rgb_image image = render_mip(v, axis, window.first, window.second);
+    if (field != nullptr) {
+      draw_projected_contour(image, *field, axis, 0.5, lens_half_colour);
+      draw_projected_contour(image, *field, axis, 1.0, lens_border_colour);
+    }
+    draw_direction_letters(image, plane_mapping(v, axis));
+    panels.push_back(image);
+    titles.push_back(std::string("MIP ") + view_names[axis]);
+  }
+  return labelled_row(titled_views(panels, titles), label);
+}
+
+Rgb_image two_rows(const Rgb_image& top, const Rgb_image& bottom, bool with_legend) {
+  std::vector<Rgb_image> rows{top, bottom};
+  if (with_legend) rows.push_back(legend(std::max(top.width, bottom.width)));
+  Rgb_image body = vconcat(rows, figure_gap, gap_colour);
+  // A frame of the gap colour around the figure.
+  Rgb_image framed(body.width + 2 * figure_gap, body.height + 2 * figure_gap, gap_colour);
+  blit(framed, body, figure_gap, figure_gap);
+  return framed;
+}
+
+} // namespace
+
+Rgb_image hconcat(const std::vector<Rgb_image>& images, int gap, Rgb_colour background) {
+  check_images(images, gap, "hconcat");
+  int width = gap * int(images.size() - 1), height = 0;
+  for (const Rgb_image& im : images) {
+    width += im.width;
+    height = std::max(height, im.height);
+  }
+  Rgb_image out(width, height, background);
+  int x = 0;
+  for (const Rgb_image& im : images) {
+    blit(out, im, x, (height - im.height) / 2);
+    x += im.width + gap;
+  }
+  return out;
+}
+
+Rgb_image vconcat(const std::vector<Rgb_image>& images, int gap, Rgb_colour background) {
+  check_images(images, gap, "vconcat");
+  int width = 0, height = gap * int(images.size() - 1);
+  for (const Rgb_image& im : images) {
+    height += im.height;
+    width = std::max(width, im.width);
+  }
+  Rgb_image out(width, height, background);
+  int y = 0;
+  for (const Rgb_image& im : images) {
+    blit(out, im, (width - im.width) / 2, y);
+    y += im.height + gap;
+  }
+  return out;
+}
+
+int colour_bar_width(double vmin, double vmax, const std::string& title) {
+  check_range(vmin, vmax, "colour bar: the range");
+  int label_width = 0;
+  for (const std::string& s : tick_labels(vmin, vmax))
+    label_width = std::max(label_width, text_width(s, bar_text_scale));
+  return std::max(bar_margin + bar_thickness + label_offset + label_width + bar_margin,
+                  text_width(title, bar_text_scale) + 2 * bar_margin);
+}
+
+Rgb_image add_colour_bar(const Rgb_image& image, double vmin, double vmax,
+                         const std::string& title) {
+  check_images({image}, 0, "add_colour_bar");
+  const int panel_width = colour_bar_width(vmin, vmax, title);
+  const int height = std::max(image.height, colour_bar_minimum_height);
+  Rgb_image out(image.width + panel_width, height);
+  blit(out, image, 0, 0);
+  const int x0 = image.width;
+  if (!title.empty()) draw_label(out, x0 + bar_margin, bar_margin, title, white, bar_text_scale);
+  const int half_text = 7 * bar_text_scale / 2; // half the height of a digit
+  const int top = bar_margin + title_block_height(title) + half_text;
+  const int bottom = height - 1 - bar_margin - half_text; // last row of the bar
+  const int bar_x = x0 + bar_margin;
+  for (int y = top; y <= bottom; ++y) {
+    const Rgb_colour c = heat_colour(double(bottom - y) / double(std::max(1, bottom - top)));
+    fill_rectangle(out, bar_x, y, bar_thickness, 1, c);
+  }
+  const std::vector<std::string> labels = tick_labels(vmin, vmax);
+  for (int i = 0; i < bar_ticks; ++i) {
+    const int y = bottom - int(std::lround(double(i) * (bottom - top) / (bar_ticks - 1)));
+    fill_rectangle(out, bar_x + bar_thickness, y, tick_length, 1, white);
+    draw_label(out, bar_x + bar_thickness + label_offset, y - half_text, labels[i], white,
+               bar_text_scale);
+  }
+  return out;
+}
+
+Rgb_image orthogonal_slices_before_after(const Volume_3& before, const Volume_3& after,
+                                         const std::array<int, 3>& voxel,
+                                         const Volume_3* lens_field_before,
+                                         const Volume_3* lens_field_after,
+                                         const std::pair<double, double>& window) {
+  check_range(window.first, window.second, "orthogonal_slices_before_after: the window");
+  for (const Volume_3* v : {&before, &after})
+    for (int a = 0; a < 3; ++a)
+      if (voxel[a] < 0 || voxel[a] >= v->dims[a])
+        fail(Error_code::INVALID_PARAMETER, "orthogonal_slices_before_after: voxel (" +
+                                                std::to_string(voxel[0]) + ", " +
+                                                std::to_string(voxel[1]) + ", " +
+                                                std::to_string(voxel[2]) + ") is outside a volume");
+  check_field_grid(before, lens_field_before, "orthogonal_slices_before_after");
+  check_field_grid(after, lens_field_after, "orthogonal_slices_before_after");
+  return two_rows(slice_row(before, lens_field_before, voxel, window, "before"),
+                  slice_row(after, lens_field_after, voxel, window, "after"),
+                  lens_field_before != nullptr || lens_field_after != nullptr);
+}
+
+Rgb_image mip_before_after(const Volume_3& before, const Volume_3& after,
+                           const Volume_3* lens_field_before, const Volume_3* lens_field_after,
+                           const std::pair<double, double>& window) {
+  check_range(window.first, window.second, "mip_before_after: the window");
+  check_field_grid(before, lens_field_before, "mip_before_after");
+  check_field_grid(after, lens_field_after, "mip_before_after");
+  return two_rows(mip_row(before, lens_field_before, window, "before"),
+                  mip_row(after, lens_field_after, window, "after"),
+                  lens_field_before != nullptr || lens_field_after != nullptr);
+}
+
+} // namespace Lens4D
+} // namespace CGAL

@@ -1,0 +1,333 @@
+// Copyright (c) 2026 CGAL_Lens4D developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Slices, projections, heat maps, contours and the voxel-to-pixel mapping they share.
+
+#include "pictures_internal.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <limits>
+#include <sstream>
+
+namespace CGAL {
+namespace Lens4D {
+
+namespace pictures_internal {
+
+void fail(Error_code code, const std::string& message) {
+  throw Error(code, message);
+}
+
+void check_range(double lo, double hi, const char* what) {
+  if (!(std::isfinite(lo) && std::isfinite(hi) && lo < hi)) {
+    std::ostringstream os;
+    os << "pictures: " << what << " (" << lo << ", " << hi << ") must be finite with low < high";
+    fail(Error_code::INVALID_PARAMETER, os.str());
+  }
+}
+
+namespace {
+
+void check_volume_data(const Volume_3& v) {
+  if (v.dims[0] < 1 || v.dims[1] < 1 || v.dims[2] < 1)
+    fail(Error_code::INVALID_PARAMETER, "pictures: the volume has a dimension < 1");
+  if (v.data.size() != v.number_of_voxels())
+    fail(Error_code::INVALID_PARAMETER, "pictures: the volume has " +
+                                            std::to_string(v.data.size()) + " values for " +
+                                            std::to_string(v.number_of_voxels()) + " voxels");
+  for (int a = 0; a < 3; ++a)
+    if (!(std::isfinite(v.spacing[a]) && v.spacing[a] > 0))
+      fail(Error_code::INVALID_PARAMETER, "pictures: the volume has a spacing that is not > 0");
+}
+
+// The world axis (0, 1, 2) a voxel axis mainly points to, and whether it points to its negative
+// side.
+void dominant_direction(const Volume_3& v, int voxel_axis, int& world_axis, bool& negative) {
+  const Eigen::Vector3d d = v.voxel_to_world.block<3, 1>(0, voxel_axis);
+  world_axis = 0;
+  for (int a = 1; a < 3; ++a)
+    if (std::abs(d[a]) > std::abs(d[world_axis])) world_axis = a;
+  negative = d[world_axis] < 0;
+}
+
+} // namespace
+
+void Plane_mapping::plane_of_pixel(int x, int y, double& u, double& v) const {
+  const double ud = (x + 0.5) * nu / width - 0.5;
+  const double vd = (height - 1 - y + 0.5) * nv / height - 0.5;
+  u = flip_u ? (nu - 1) - ud : ud;
+  v = flip_v ? (nv - 1) - vd : vd;
+}
+
+void Plane_mapping::pixel_of_plane(double u, double v, double& x, double& y) const {
+  const double ud = flip_u ? (nu - 1) - u : u;
+  const double vd = flip_v ? (nv - 1) - v : v;
+  x = (ud + 0.5) * width / nu - 0.5;
+  y = (height - 1) - ((vd + 0.5) * height / nv - 0.5);
+}
+
+Plane_mapping plane_mapping(const Volume_3& v, int axis) {
+  if (axis < 0 || axis > 2)
+    fail(Error_code::INVALID_PARAMETER,
+         "pictures: axis " + std::to_string(axis) + " is not 0, 1 or 2");
+  check_volume_data(v);
+  Plane_mapping m;
+  m.axis = axis;
+  m.u_axis = axis == 0 ? 1 : 0;
+  m.v_axis = axis == 2 ? 1 : 2;
+  m.nu = v.dims[m.u_axis];
+  m.nv = v.dims[m.v_axis];
+  const double su = v.spacing[m.u_axis], sv = v.spacing[m.v_axis];
+  const double pixel = std::min(su, sv);
+  m.width = std::max(1, int(std::lround(m.nu * su / pixel)));
+  m.height = std::max(1, int(std::lround(m.nv * sv / pixel)));
+  static const char positive[] = "RAS", negative_letter[] = "LPI";
+  int wu, wv;
+  dominant_direction(v, m.u_axis, wu, m.flip_u);
+  dominant_direction(v, m.v_axis, wv, m.flip_v);
+  m.right = positive[wu];
+  m.left = negative_letter[wu];
+  m.up = positive[wv];
+  m.down = negative_letter[wv];
+  return m;
+}
+
+double Plane::sample(double u, double v) const {
+  u = std::clamp(u, 0.0, double(nu - 1));
+  v = std::clamp(v, 0.0, double(nv - 1));
+  const int u0 = std::min(int(std::floor(u)), nu - 1), v0 = std::min(int(std::floor(v)), nv - 1);
+  const int u1 = std::min(u0 + 1, nu - 1), v1 = std::min(v0 + 1, nv - 1);
+  const double fu = u - u0, fv = v - v0;
+  const double a = at(u0, v0), b = at(u1, v0), c = at(u0, v1), d = at(u1, v1);
+  if (std::isfinite(a) && std::isfinite(b) && std::isfinite(c) && std::isfinite(d))
+    return (1 - fv) * ((1 - fu) * a + fu * b) + fv * ((1 - fu) * c + fu * d);
+  return at(fu < 0.5 ? u0 : u1, fv < 0.5 ? v0 : v1);
+}
+
+namespace {
+int voxel_of(int axis, int a, int u_axis, int u, int v_axis, int v, int w) {
+  // The coordinate along `axis` of the voxel at plane position (u, v) and depth w.
+  return axis == a ? w : (u_axis == a ? u : (v_axis == a ? v : 0));
+}
+} // namespace
+
+Plane extract_slice(const Volume_3& vol, const Plane_mapping& m, int index) {
+  if (index < 0 || index >= vol.dims[m.axis])
+    fail(Error_code::INVALID_PARAMETER, "pictures: slice index " + std::to_string(index) +
+                                            " is outside [0, " + std::to_string(vol.dims[m.axis]) +
+                                            ")");
+  Plane p;
+  p.nu = m.nu;
+  p.nv = m.nv;
+  p.values.resize(std::size_t(p.nu) * p.nv);
+  for (int v = 0; v < p.nv; ++v)
+    for (int u = 0; u < p.nu; ++u) {
+      const int i = voxel_of(m.axis, 0, m.u_axis, u, m.v_axis, v, index);
+      const int j = voxel_of(m.axis, 1, m.u_axis, u, m.v_axis, v, index);
+      const int k = voxel_of(m.axis, 2, m.u_axis, u, m.v_axis, v, index);
+      p.values[std::size_t(u) + std::size_t(p.nu) * v] = vol(i, j, k);
+    }
+  return p;
+}
+
+Plane project(const Volume_3& vol, const Plane_mapping& m, bool maximum) {
+  Plane p;
+  p.nu = m.nu;
+  p.nv = m.nv;
+  p.values.assign(std::size_t(p.nu) * p.nv, std::numeric_limits<double>::quiet_NaN());
+  // Walk the volume in memory order and fold every voxel into its ray.
+  for (int k = 0; k < vol.dims[2]; ++k)
+    for (int j = 0; j < vol.dims[1]; ++j)
+      for (int i = 0; i < vol.dims[0]; ++i) {
+        const double value = vol(i, j, k);
+        if (!std::isfinite(value)) continue;
+        const int ijk[3] = {i, j, k};
+        double& out = p.values[std::size_t(ijk[m.u_axis]) + std::size_t(p.nu) * ijk[m.v_axis]];
+        if (std::isnan(out) || (maximum ? value > out : value < out)) out = value;
+      }
+  return p;
+}
+
+std::vector<double> sample_pixels(const Plane& p, const Plane_mapping& m) {
+  std::vector<double> out(std::size_t(m.width) * m.height);
+  for (int y = 0; y < m.height; ++y)
+    for (int x = 0; x < m.width; ++x) {
+      double u, v;
+      m.plane_of_pixel(x, y, u, v);
+      out[std::size_t(x) + std::size_t(m.width) * y] = p.sample(u, v);
+    }
+  return out;
+}
+
+} // namespace pictures_internal
+
+using namespace pictures_internal;
+
+namespace {
+
+Rgb_image gray_picture(const Plane& p, const Plane_mapping& m, double lo, double hi) {
+  const std::vector<double> values = sample_pixels(p, m);
+  Rgb_image image(m.width, m.height);
+  for (int y = 0; y < m.height; ++y)
+    for (int x = 0; x < m.width; ++x) {
+      const double value = values[std::size_t(x) + std::size_t(m.width) * y];
+      if (!std::isfinite(value)) {
+        image.set_pixel(x, y, invalid_value_colour);
+        continue;
+      }
+      const double t = std::clamp((value - lo) / (hi - lo), 0.0, 1.0);
+      const auto g = std::uint8_t(std::lround(255.0 * t));
+      image.set_pixel(x, y, Rgb_colour{g, g, g});
+    }
+  return image;
+}
+
+void contour_on_picture(Rgb_image& image, const Plane& p, const Plane_mapping& m, double level,
+                        Rgb_colour colour) {
+  if (!std::isfinite(level))
+    fail(Error_code::INVALID_PARAMETER, "pictures: the contour level is not finite");
+  if (image.width != m.width || image.height != m.height)
+    fail(Error_code::INVALID_PARAMETER,
+         "pictures: the picture is " + std::to_string(image.width) + " x " +
+             std::to_string(image.height) + " pixels but the field's pictures along axis " +
+             std::to_string(m.axis) + " are " + std::to_string(m.width) + " x " +
+             std::to_string(m.height) + ": the field is not on the picture's grid");
+  const std::vector<double> f = sample_pixels(p, m);
+  std::vector<char> on(f.size(), 0);
+  const auto mark = [&](std::size_t a, std::size_t b) {
+    const double fa = f[a], fb = f[b];
+    if (!std::isfinite(fa) || !std::isfinite(fb)) return;
+    if ((fa < level) == (fb < level)) return;
+    on[std::abs(fa - level) <= std::abs(fb - level) ? a : b] = 1;
+  };
+  const std::size_t w = std::size_t(m.width);
+  for (int y = 0; y < m.height; ++y)
+    for (int x = 0; x < m.width; ++x) {
+      const std::size_t a = std::size_t(x) + w * y;
+      if (x + 1 < m.width) mark(a, a + 1);
+      if (y + 1 < m.height) mark(a, a + w);
+    }
+  for (int y = 0; y < m.height; ++y)
+    for (int x = 0; x < m.width; ++x)
+      if (on[std::size_t(x) + w * y]) image.set_pixel(x, y, colour);
+}
+
+struct Ramp_point {
+  double t;
+  double r, g, b;
+};
+// A perceptually ordered ramp close to matplotlib's viridis, from nine control points
+// (monotone lightness, dark violet -> blue -> teal -> green -> yellow).
+const Ramp_point ramp[] = {{0.000, 68, 1, 84},    {0.125, 71, 44, 123},  {0.250, 59, 82, 139},
+                           {0.375, 44, 114, 142}, {0.500, 33, 145, 140}, {0.625, 39, 173, 129},
+                           {0.750, 92, 200, 99},  {0.875, 170, 220, 50}, {1.000, 253, 231, 37}};
+
+} // namespace
+
+Rgb_image::Rgb_image(int w, int h, Rgb_colour fill) : width(w), height(h) {
+  if (w < 0 || h < 0)
+    fail(Error_code::INVALID_PARAMETER,
+         "Rgb_image: negative size " + std::to_string(w) + " x " + std::to_string(h));
+  rgb.resize(3 * std::size_t(w) * std::size_t(h));
+  for (std::size_t i = 0; i < rgb.size(); i += 3) {
+    rgb[i] = fill.r;
+    rgb[i + 1] = fill.g;
+    rgb[i + 2] = fill.b;
+  }
+}
+
+std::pair<double, double> percentile_window(const Volume_3& v, double lo, double hi) {
+  if (!(lo >= 0 && lo < hi && hi <= 1))
+    fail(Error_code::INVALID_PARAMETER, "percentile_window: the quantiles must satisfy 0 <= lo "
+                                        "< hi <= 1");
+  std::vector<double> values;
+  values.reserve(v.data.size());
+  for (double x : v.data)
+    if (std::isfinite(x)) values.push_back(x);
+  if (values.empty())
+    fail(Error_code::INVALID_PARAMETER, "percentile_window: the volume has no finite value");
+  const auto quantile = [&](double q) {
+    const double pos = q * double(values.size() - 1);
+    const std::size_t i = std::size_t(std::floor(pos));
+    std::nth_element(values.begin(), values.begin() + std::ptrdiff_t(i), values.end());
+    const double a = values[i];
+    if (i + 1 >= values.size()) return a;
+    const double b = *std::min_element(values.begin() + std::ptrdiff_t(i) + 1, values.end());
+    return a + (pos - double(i)) * (b - a);
+  };
+  const double a = quantile(lo), b = quantile(hi);
+  if (!(a < b)) return {a - 0.5, a + 0.5};
+  return {a, b};
+}
+
+std::array<int, 2> picture_size(const Volume_3& v, int axis) {
+  const Plane_mapping m = plane_mapping(v, axis);
+  return {{m.width, m.height}};
+}
+
+std::array<double, 2> pixel_of_voxel(const Volume_3& v, int axis,
+                                     const std::array<double, 3>& voxel) {
+  const Plane_mapping m = plane_mapping(v, axis);
+  std::array<double, 2> xy;
+  m.pixel_of_plane(voxel[m.u_axis], voxel[m.v_axis], xy[0], xy[1]);
+  return xy;
+}
+
+Rgb_image render_slice(const Volume_3& v, int axis, int index, double window_min,
+                       double window_max) {
+  const Plane_mapping m = plane_mapping(v, axis);
+  check_range(window_min, window_max, "render_slice: the window");
+  return gray_picture(extract_slice(v, m, index), m, window_min, window_max);
+}
+
+Rgb_image render_mip(const Volume_3& v, int axis, double window_min, double window_max) {
+  const Plane_mapping m = plane_mapping(v, axis);
+  check_range(window_min, window_max, "render_mip: the window");
+  return gray_picture(project(v, m, true), m, window_min, window_max);
+}
+
+Rgb_colour heat_colour(double t) {
+  if (std::isnan(t)) return invalid_value_colour;
+  t = std::clamp(t, 0.0, 1.0);
+  std::size_t i = 0;
+  while (i + 2 < std::size(ramp) && t > ramp[i + 1].t)
+    ++i;
+  const Ramp_point &a = ramp[i], &b = ramp[i + 1];
+  const double s = (t - a.t) / (b.t - a.t);
+  const auto channel = [s](double x, double y) {
+    return std::uint8_t(std::lround(std::clamp(x + s * (y - x), 0.0, 255.0)));
+  };
+  return Rgb_colour{channel(a.r, b.r), channel(a.g, b.g), channel(a.b, b.b)};
+}
+
+Rgb_image render_heat_slice(const Volume_3& field, int axis, int index, double vmin, double vmax) {
+  const Plane_mapping m = plane_mapping(field, axis);
+  check_range(vmin, vmax, "render_heat_slice: the range");
+  const std::vector<double> values = sample_pixels(extract_slice(field, m, index), m);
+  Rgb_image image(m.width, m.height);
+  for (int y = 0; y < m.height; ++y)
+    for (int x = 0; x < m.width; ++x) {
+      const double value = values[std::size_t(x) + std::size_t(m.width) * y];
+      image.set_pixel(x, y,
+                      std::isfinite(value) ? heat_colour((value - vmin) / (vmax - vmin))
+                                           : invalid_value_colour);
+    }
+  return image;
+}
+
+void draw_contour(Rgb_image& image, const Volume_3& field, int axis, int index, double level,
+                  Rgb_colour colour) {
+  const Plane_mapping m = plane_mapping(field, axis);
+  contour_on_picture(image, extract_slice(field, m, index), m, level, colour);
+}
+
+void draw_projected_contour(Rgb_image& image, const Volume_3& field, int axis, double level,
+                            Rgb_colour colour) {
+  const Plane_mapping m = plane_mapping(field, axis);
+  contour_on_picture(image, project(field, m, false), m, level, colour);
+}
+
+} // namespace Lens4D
+} // namespace CGAL

@@ -1,0 +1,70 @@
+// Copyright (c) 2026 CGAL_Lens4D developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Private helpers of the pictures area: the one mapping from voxels to pixels shared by every
+// rendering and contour function, 2D planes of values (slices, projections) and their sampling.
+
+#ifndef CGAL_LENS4D_SRC_PICTURES_PICTURES_INTERNAL_H
+#define CGAL_LENS4D_SRC_PICTURES_PICTURES_INTERNAL_H
+
+#include <CGAL_Lens4D/IO/pictures.h>
+
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Lens4D {
+namespace pictures_internal {
+
+/// Throws `Error(code, message)`.
+[[noreturn]] void fail(Error_code code, const std::string& message);
+
+/// How the (u, v) plane perpendicular to a voxel axis is displayed.
+struct Plane_mapping {
+  int axis = 2;              ///< the voxel axis perpendicular to the picture
+  int u_axis = 0;            ///< the voxel axis displayed horizontally
+  int v_axis = 1;            ///< the voxel axis displayed vertically
+  int nu = 1, nv = 1;        ///< number of voxels along u_axis and v_axis
+  bool flip_u = false;       ///< u decreases to the right (its direction points to a negative world
+                             ///< direction)
+  bool flip_v = false;       ///< v decreases upwards
+  int width = 1, height = 1; ///< picture size in pixels
+  char right = 'R', left = 'L', up = 'S', down = 'I'; ///< world direction letters of the edges
+
+  /// The continuous plane coordinates (u, v) of the centre of pixel (x, y).
+  void plane_of_pixel(int x, int y, double& u, double& v) const;
+  /// The continuous pixel coordinates of the plane coordinates (u, v).
+  void pixel_of_plane(double u, double v, double& x, double& y) const;
+};
+
+/// The mapping of the pictures of `v` perpendicular to `axis`; throws INVALID_PARAMETER for a
+/// bad axis or an empty or inconsistent volume.
+Plane_mapping plane_mapping(const Volume_3& v, int axis);
+
+/// A 2D array of values on the (u, v) plane of a mapping, u fastest.
+struct Plane {
+  int nu = 0, nv = 0;
+  std::vector<double> values;
+  double at(int u, int v) const { return values[std::size_t(u) + std::size_t(nu) * v]; }
+  /// Bilinear at (u, v) (clamped to the plane) when the four voxels used are finite, else the
+  /// nearest voxel (which may be NaN).
+  double sample(double u, double v) const;
+};
+
+/// Slice `index` of `v` perpendicular to `m.axis`; throws INVALID_PARAMETER for a bad index.
+Plane extract_slice(const Volume_3& v, const Plane_mapping& m, int index);
+
+/// The maximum (or minimum) of the finite values of `v` along `m.axis`, NaN where there is none.
+Plane project(const Volume_3& v, const Plane_mapping& m, bool maximum);
+
+/// The plane sampled at the centre of every pixel of the mapping (width * height, row 0 top).
+std::vector<double> sample_pixels(const Plane& p, const Plane_mapping& m);
+
+/// Throws INVALID_PARAMETER unless lo and hi are finite with lo < hi; `what` names them.
+void check_range(double lo, double hi, const char* what);
+
+} // namespace pictures_internal
+} // namespace Lens4D
+} // namespace CGAL
+
+#endif // CGAL_LENS4D_SRC_PICTURES_PICTURES_INTERNAL_H

@@ -1,0 +1,2 @@
+# The lens on volumes: volume meshes, deformations, resampling (needs the io area).
+target_sources(CGAL_Lens4D PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/volume_lens.cpp)

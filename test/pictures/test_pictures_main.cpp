@@ -1,0 +1,4 @@
+// Copyright (c) 2026 CGAL_Lens4D developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#define BOOST_TEST_MODULE CGAL_Lens4D_pictures
+#include <boost/test/unit_test.hpp>

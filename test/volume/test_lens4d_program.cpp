@@ -1,0 +1,153 @@
+// The lens4d program: a real run, --help, and bad inputs that must fail cleanly, writing nothing.
+#include "volume_test_support.h"
+
+#include <sys/stat.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+using namespace volume_test;
+
+namespace {
+
+struct Run {
+  int status;
+  std::string err, out;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+Run run(const std::string& args) {
+  const std::string cmd =
+      std::string(LENS4D_PROGRAM) + " " + args + " > prog_out.txt 2> prog_err.txt";
+  const int rc = std::system(cmd.c_str());
+  Run r{WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp("prog_err.txt"), slurp("prog_out.txt")};
+  return r;
+}
+
+bool exists(const std::string& p) {
+  struct stat st;
+  return stat(p.c_str(), &st) == 0;
+}
+
+// A 4x4x4 float NRRD written by hand (a test fixture), with one value and given spacings.
+void write_nrrd(const std::string& path, float value, const std::string& spacings) {
+  std::ofstream f(path, std::ios::binary);
+  f << "NRRD0004\ntype: float\ndimension: 3\nsizes: 4 4 4\nspacings: " << spacings
+    << "\nencoding: raw\nendian: little\n\n";
+  for (int i = 0; i < 64; ++i) {
+    const float x = i == 21 ? value : float(i);
+    f.write(reinterpret_cast<const char*>(&x), sizeof x);
+  }
+}
+
+void expect_failure(const std::string& args, const std::string& outdir, const std::string& words,
+                    int status = 1) {
+  BOOST_TEST_CONTEXT("lens4d " << args) {
+    const Run r = run(args + " -o " + outdir);
+    BOOST_TEST(r.status == status);
+    BOOST_TEST(r.err.find(words) != std::string::npos, "stderr was: " << r.err);
+    // one line gives the reason, and it is the last one (progress lines may come before it)
+    const std::size_t last = r.err.rfind("lens4d:");
+    BOOST_TEST((last != std::string::npos && r.err.find('\n', last) == r.err.size() - 1),
+               "stderr was: " << r.err);
+    BOOST_TEST(r.err.find("lens4d:") == last, "more than one reason line: " << r.err);
+    BOOST_TEST(!exists(outdir), "lens4d wrote " << outdir << " although it failed");
+  }
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_SUITE(lens4d_program)
+
+BOOST_AUTO_TEST_CASE(help_documents_every_option) {
+  const Run r = run("--help");
+  BOOST_TEST(r.status == 0);
+  for (const char* opt : {"--centre-voxel",
+                          "--centre-mm",
+                          "--radius-mm",
+                          "--radius-voxels",
+                          "--height",
+                          "--height-mm",
+                          "--profile",
+                          "--mesh-resolution",
+                          "--laplacian",
+                          "--flattening",
+                          "--solver",
+                          "--tolerance",
+                          "--iterations",
+                          "--no-transfer",
+                          "--interpolation",
+                          "--background",
+                          "--labels",
+                          "--format",
+                          "--no-pictures",
+                          "--no-mesh",
+                          "--output",
+                          "apply",
+                          "info"})
+    BOOST_TEST(r.out.find(opt) != std::string::npos, "--help does not mention " << opt);
+  BOOST_TEST(run("magnify --frobnicate").status == 2);
+  BOOST_TEST(run("transmogrify").status == 2);
+}
+
+BOOST_AUTO_TEST_CASE(a_real_run_writes_every_output) {
+  const std::string dir = "run_ch2";
+  const Run r =
+      run("magnify " + mricron("ch2.nii.gz") + " --mesh-resolution 16 --radius-mm 25 -o " + dir);
+  BOOST_TEST_REQUIRE(r.status == 0, r.err);
+  for (const char* f : {"magnified.nii.gz", "deformation.l4d", "deformed.mesh", "deformed.vtu",
+                        "report.json", "slices.png", "distortion.png", "mip.png"})
+    BOOST_TEST(exists(dir + "/" + f), "missing output " << f);
+  // one progress line per stage, with its time
+  for (const char* stage : {"read", "transfer", "flatten", "resample", "pictures", "write"})
+    BOOST_TEST(r.err.find(std::string("[lens4d] ") + stage) != std::string::npos,
+               "no progress line for " << stage);
+  const L4::Volume_3 out = L4::read_volume(dir + "/magnified.nii.gz");
+  BOOST_TEST((out.dims == ch2().dims));
+  BOOST_TEST((out.voxel_to_world - ch2().voxel_to_world).norm() < 1e-6);
+  const std::string report = slurp(dir + "/report.json");
+  for (const char* key : {"\"centre_magnification\"", "\"focus\"", "\"transition\"", "\"context\"",
+                          "\"inverted_cells_output\"", "\"outside_voxels\": 0",
+                          "\"flattening_iterations\"", "\"times_s\"", "\"radius_mm\": 25"})
+    BOOST_TEST(report.find(key) != std::string::npos, "report.json lacks " << key);
+  // the saved deformation applies to the label map on the same grid
+  const Run a = run("apply " + dir + "/deformation.l4d " + mricron("aal.nii.gz") + " -o " + dir +
+                    "/aal_magnified.nii");
+  BOOST_TEST(a.status == 0, a.err);
+  BOOST_TEST(exists(dir + "/aal_magnified.nii"));
+}
+
+BOOST_AUTO_TEST_CASE(bad_inputs_fail_cleanly_and_write_nothing) {
+  expect_failure("magnify /nonexistent/brain.nii.gz", "out_missing", "/nonexistent/brain.nii.gz");
+  { // a truncated NIfTI
+    const std::string whole = slurp(mricron("ch2.nii.gz"));
+    std::ofstream("truncated.nii.gz", std::ios::binary)
+        .write(whole.data(), std::streamsize(whole.size() / 2));
+    expect_failure("magnify truncated.nii.gz", "out_truncated", "error");
+  }
+  write_nrrd("nan.nrrd", std::nanf(""), "1 1 1");
+  expect_failure("magnify nan.nrrd", "out_nan", "NaN");
+  write_nrrd("zero_spacing.nrrd", 1.0f, "0 1 1");
+  expect_failure("magnify zero_spacing.nrrd", "out_zero_spacing", "spacing");
+  expect_failure("magnify " + mricron("ch2.nii.gz") + " --centre-voxel 500,10,10", "out_outside",
+                 "outside the volume");
+  expect_failure("magnify " + mricron("ch2.nii.gz") + " --radius-mm 0", "out_radius0", "radius");
+  expect_failure("magnify " + mricron("ch2.nii.gz") + " --radius-mm -3", "out_radius_neg",
+                 "radius");
+  expect_failure("magnify " + mricron("ch2.nii.gz") + " --height -1", "out_height", "height", 2);
+  expect_failure("magnify " + mricron("ch2.nii.gz") + " --profile gauss", "out_profile", "profile",
+                 2);
+  write_nrrd("small.nrrd", 1.0f, "1 1 1");
+  expect_failure("magnify " + mricron("ch2.nii.gz") + " --labels small.nrrd", "out_labels", "grid");
+}
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,0 +1,587 @@
+// lens4d: the 4D geometry lens on volumes, from the command line.
+//
+//   lens4d magnify [INPUT] [options] -o OUTDIR   magnify a region of a volume (default: ch2.nii.gz)
+//   lens4d apply DEFORMATION INPUT -o OUTPUT     resample another volume on the same grid
+//   lens4d info INPUT                            print a volume's grid and value range
+//
+// Run `lens4d --help` for every option with its default and unit.
+#include <CGAL_Lens4D/IO/json_writer.h>
+#include <CGAL_Lens4D/IO/mesh_io.h>
+#include <CGAL_Lens4D/IO/pictures.h>
+#include <CGAL_Lens4D/volume_lens.h>
+
+#include <sys/stat.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace L4 = CGAL::Lens4D;
+namespace P = CGAL::Lens4D::parameters;
+
+namespace {
+
+const char* kDefaultInput = "/usr/share/mricron/templates/ch2.nii.gz";
+// Default region of ch2 (MNI space, 1 mm): the thalami and lateral ventricles around
+// MNI (0, -10, 10), a structure everyone recognizes, with a 30 mm lens.
+const double kDefaultCentreVoxel[3] = {91, 116, 82};
+
+struct Usage_error : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+const char* kHelp = R"(lens4d - the 4D geometry lens (Li, Zhao & Qin) on volumes
+
+usage:
+  lens4d magnify [INPUT] [options] [-o OUTDIR]
+  lens4d apply DEFORMATION INPUT -o OUTPUT [--interpolation auto|trilinear|nearest]
+  lens4d info INPUT
+  lens4d --help
+
+INPUT: a volume (.nii, .nii.gz, .inr, .inr.gz, .nrrd, .nhdr). Default for `magnify`:
+  /usr/share/mricron/templates/ch2.nii.gz (Debian package mricron-data), with the lens on
+  the thalami and lateral ventricles (voxel 91,116,82, radius 30 mm).
+
+magnify options (unit; default):
+  --centre-voxel I,J,K     lens centre in voxel indices (voxels; volume centre, or the ch2 ROI)
+  --centre-mm X,Y,Z        lens centre in world coordinates (mm; -)
+  --radius-mm R            lens radius (mm; 30)
+  --radius-voxels R        lens radius in voxels, times the mean spacing (voxels; -)
+  --height H               lens height H relative to the radius (1; 1.0, i.e. H = r)
+  --height-mm H            lens height in mm (mm; -)
+  --profile NAME           smooth_bump | cut_gaussian | spherical_cap | plateau | paper
+                           (-; smooth_bump)
+  --plateau-fraction T     flat top of the plateau profile, d < T (1; 0.5)
+  --gaussian-width W       width of cut_gaussian, in radii (1; 0.5)
+  --mesh-resolution N      tetrahedral grid vertices along the longest axis (-; 40)
+  --laplacian NAME         fem | paper: weights of the texture transfer (-; fem)
+  --flattening NAME        cotangent | scaled_cotangent | paper | uniform (-; cotangent)
+  --solver NAME            auto | cg | ldlt | lu (-; auto)
+  --tolerance EPS          flattening stop: largest move / bbox diagonal (1; 1e-4)
+  --iterations N           flattening iteration limit (-; 100)
+  --no-transfer            skip the harmonic texture transfer (the paper's Fig. 4 ablation)
+  --interpolation NAME     auto | trilinear | nearest (-; auto: nearest for label images)
+  --background V           value of output voxels outside every cell (input units; 0)
+  --labels FILE            also resample this label volume (same grid) with the same
+                           deformation (nearest); written as labels_magnified.EXT
+  --format EXT             nii.gz | nii | inr | inr.gz | nrrd (-; the input's format)
+  --no-pictures            do not write the PNG figures
+  --no-mesh                do not write deformed.mesh / deformed.vtu
+  -o, --output OUTDIR      output folder, created if needed (-; lens4d_output)
+  -q, --quiet              no progress lines on stderr
+
+outputs in OUTDIR: magnified.EXT, deformation.l4d (reuse with `lens4d apply`), deformed.mesh
+  (Medit), deformed.vtu (ParaView: per-cell distortion s1/s3 and magnification, per-vertex
+  height h and texture phi), report.json (every parameter and measured figure),
+  slices.png (orthogonal slices through the lens centre, before | after, lens outline),
+  distortion.png (s1/s3 heat map with colour bar), mip.png (maximum intensity projection).
+
+exit status: 0 on success; 1 with a one-line reason on an error; 2 on a usage error.
+)";
+
+std::vector<double> parse_list(const std::string& opt, const std::string& s, std::size_t n) {
+  std::vector<double> v;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    char* end = nullptr;
+    const double x = std::strtod(item.c_str(), &end);
+    if (item.empty() || *end != '\0')
+      throw Usage_error(opt + ": '" + s + "' is not a list of numbers");
+    v.push_back(x);
+  }
+  if (v.size() != n)
+    throw Usage_error(opt + " needs " + std::to_string(n) + " comma-separated numbers");
+  return v;
+}
+
+double parse_number(const std::string& opt, const std::string& s) {
+  char* end = nullptr;
+  const double x = std::strtod(s.c_str(), &end);
+  if (s.empty() || *end != '\0') throw Usage_error(opt + ": '" + s + "' is not a number");
+  return x;
+}
+
+int parse_int(const std::string& opt, const std::string& s) {
+  const double x = parse_number(opt, s);
+  if (x != std::floor(x) || std::abs(x) > 1e9)
+    throw Usage_error(opt + ": '" + s + "' is not an integer");
+  return int(x);
+}
+
+std::string extension_of(const std::string& path) {
+  const std::string name =
+      path.substr(path.find_last_of('/') == std::string::npos ? 0 : path.find_last_of('/') + 1);
+  for (const char* e : {".nii.gz", ".inr.gz", ".nii", ".inr", ".nrrd", ".nhdr"}) {
+    const std::size_t n = std::strlen(e);
+    if (name.size() > n && name.compare(name.size() - n, n, e) == 0) return e + 1;
+  }
+  return "";
+}
+
+void make_directory(const std::string& dir) {
+  std::string partial;
+  std::stringstream ss(dir);
+  std::string part;
+  if (!dir.empty() && dir[0] == '/') partial = "/";
+  while (std::getline(ss, part, '/')) {
+    if (part.empty()) continue;
+    partial += part + "/";
+    if (mkdir(partial.c_str(), 0755) != 0 && errno != EEXIST)
+      throw L4::Error(L4::Error_code::IO_ERROR,
+                      "cannot create the output folder '" + dir + "': " + std::strerror(errno));
+  }
+}
+
+class Progress {
+public:
+  explicit Progress(bool on) : on_(on), t_(std::chrono::steady_clock::now()) {}
+  void stage(const std::string& name, const std::string& detail = "") {
+    const auto now = std::chrono::steady_clock::now();
+    if (on_)
+      std::cerr << "[lens4d] " << std::left << std::setw(12) << name << std::right << std::fixed
+                << std::setprecision(3) << std::chrono::duration<double>(now - t_).count() << " s"
+                << (detail.empty() ? "" : "  " + detail) << std::endl;
+    t_ = now;
+  }
+  void reset() { t_ = std::chrono::steady_clock::now(); }
+  std::ostream* stream() { return on_ ? &std::cerr : nullptr; }
+
+private:
+  bool on_;
+  std::chrono::steady_clock::time_point t_;
+};
+
+void json_region(L4::Json_writer& j, const char* name, const L4::Region_statistics& r) {
+  j.key(name).begin_object();
+  j.key("cells").value(r.cells);
+  j.key("distortion_mean").value(r.distortion_mean);
+  j.key("distortion_max").value(r.distortion_max);
+  j.key("magnification_mean").value(r.magnification_mean);
+  j.key("magnification_min").value(r.magnification_min);
+  j.key("magnification_max").value(r.magnification_max);
+  j.end_object();
+}
+
+std::string vec3(const Eigen::Vector3d& v) {
+  std::ostringstream s;
+  s << std::setprecision(6) << v[0] << "," << v[1] << "," << v[2];
+  return s.str();
+}
+
+int run_info(const std::vector<std::string>& args) {
+  if (args.size() != 1) throw Usage_error("info needs exactly one INPUT");
+  const L4::Volume_3 v = L4::read_volume(args[0]);
+  const auto range = v.value_range();
+  std::cout << args[0] << "\n  dims " << v.dims[0] << " x " << v.dims[1] << " x " << v.dims[2]
+            << "\n  spacing " << v.spacing[0] << " x " << v.spacing[1] << " x " << v.spacing[2]
+            << " mm\n  type " << L4::voxel_type_name(v.type)
+            << (v.is_label_image ? " (labels)" : "") << "\n  values [" << range.first << ", "
+            << range.second << "]\n  voxel_to_world\n"
+            << v.voxel_to_world << "\n";
+  return 0;
+}
+
+int run_apply(const std::vector<std::string>& args) {
+  std::vector<std::string> pos;
+  std::string out;
+  L4::Interpolation interp = L4::Interpolation::AUTOMATIC;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "-o" || args[i] == "--output") {
+      if (i + 1 >= args.size()) throw Usage_error(args[i] + " needs a value");
+      out = args[++i];
+    } else if (args[i] == "--interpolation") {
+      if (i + 1 >= args.size()) throw Usage_error("--interpolation needs a value");
+      const std::string s = args[++i];
+      if (s == "auto")
+        interp = L4::Interpolation::AUTOMATIC;
+      else if (s == "trilinear")
+        interp = L4::Interpolation::TRILINEAR;
+      else if (s == "nearest")
+        interp = L4::Interpolation::NEAREST;
+      else
+        throw Usage_error("--interpolation: unknown '" + s + "'");
+    } else if (!args[i].empty() && args[i][0] == '-') {
+      throw Usage_error("unknown option " + args[i]);
+    } else {
+      pos.push_back(args[i]);
+    }
+  }
+  if (pos.size() != 2 || out.empty()) throw Usage_error("apply needs DEFORMATION INPUT -o OUTPUT");
+  Progress progress(true);
+  const L4::Deformation_3 d = L4::read_deformation(pos[0]);
+  const L4::Volume_3 v = L4::read_volume(pos[1]);
+  progress.stage("read");
+  L4::Resampling_statistics st;
+  const L4::Volume_3 r = L4::resample_volume(v, d, interp, 0.0, &st);
+  progress.stage("resample", std::to_string(st.outside_voxels) + " voxels outside every cell");
+  L4::write_volume(r, out, L4::Out_of_range_policy::CLAMP);
+  progress.stage("write", out);
+  return 0;
+}
+
+int run_magnify(const std::vector<std::string>& args) {
+  std::string input, outdir = "lens4d_output", labels_path, format;
+  std::vector<double> centre_voxel, centre_mm;
+  double radius_mm = -1, radius_voxels = -1, height_rel = 1.0, height_mm = -1;
+  bool no_pictures = false, no_mesh = false, quiet = false;
+  std::map<std::string, std::string> named; // for the report
+  L4::Lens_profile profile = L4::Lens_profile::SMOOTH_BUMP;
+  double plateau = 0.5, gwidth = 0.5, tolerance = 1e-4, background = 0;
+  int resolution = 40, iterations = 100;
+  L4::Laplacian_weights lap = L4::Laplacian_weights::FEM;
+  L4::Flattening_weights flat = L4::Flattening_weights::COTANGENT;
+  L4::Linear_solver solver = L4::Linear_solver::AUTOMATIC;
+  L4::Interpolation interp = L4::Interpolation::AUTOMATIC;
+  bool transfer = true;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= args.size()) throw Usage_error(a + " needs a value");
+      return args[++i];
+    };
+    try {
+      if (a == "-o" || a == "--output")
+        outdir = value();
+      else if (a == "--centre-voxel" || a == "--center-voxel")
+        centre_voxel = parse_list(a, value(), 3);
+      else if (a == "--centre-mm" || a == "--center-mm")
+        centre_mm = parse_list(a, value(), 3);
+      else if (a == "--radius-mm")
+        radius_mm = parse_number(a, value());
+      else if (a == "--radius-voxels")
+        radius_voxels = parse_number(a, value());
+      else if (a == "--height")
+        height_rel = parse_number(a, value());
+      else if (a == "--height-mm")
+        height_mm = parse_number(a, value());
+      else if (a == "--profile")
+        profile = L4::profile_from_name(value());
+      else if (a == "--plateau-fraction")
+        plateau = parse_number(a, value());
+      else if (a == "--gaussian-width")
+        gwidth = parse_number(a, value());
+      else if (a == "--mesh-resolution")
+        resolution = parse_int(a, value());
+      else if (a == "--laplacian")
+        lap = L4::laplacian_weights_from_name(value());
+      else if (a == "--flattening")
+        flat = L4::flattening_weights_from_name(value());
+      else if (a == "--solver")
+        solver = L4::linear_solver_from_name(value());
+      else if (a == "--tolerance")
+        tolerance = parse_number(a, value());
+      else if (a == "--iterations")
+        iterations = parse_int(a, value());
+      else if (a == "--no-transfer")
+        transfer = false;
+      else if (a == "--background")
+        background = parse_number(a, value());
+      else if (a == "--interpolation") {
+        const std::string s = value();
+        if (s == "auto")
+          interp = L4::Interpolation::AUTOMATIC;
+        else if (s == "trilinear")
+          interp = L4::Interpolation::TRILINEAR;
+        else if (s == "nearest")
+          interp = L4::Interpolation::NEAREST;
+        else
+          throw Usage_error("--interpolation: unknown '" + s + "' (auto, trilinear, nearest)");
+      } else if (a == "--labels")
+        labels_path = value();
+      else if (a == "--format")
+        format = value();
+      else if (a == "--no-pictures")
+        no_pictures = true;
+      else if (a == "--no-mesh")
+        no_mesh = true;
+      else if (a == "-q" || a == "--quiet")
+        quiet = true;
+      else if (!a.empty() && a[0] == '-')
+        throw Usage_error("unknown option " + a + " (see lens4d --help)");
+      else if (input.empty())
+        input = a;
+      else
+        throw Usage_error("more than one INPUT given: '" + input + "' and '" + a + "'");
+    } catch (const L4::Error& e) {
+      if (e.code() == L4::Error_code::INVALID_PARAMETER) throw Usage_error(a + ": " + e.what());
+      throw;
+    }
+  }
+  const bool default_input = input.empty();
+  if (default_input) input = kDefaultInput;
+  if (!centre_voxel.empty() && !centre_mm.empty())
+    throw Usage_error("give --centre-voxel or --centre-mm, not both");
+  if (radius_mm > -1 && radius_voxels > -1)
+    throw Usage_error("give --radius-mm or --radius-voxels, not both");
+  if (height_mm != -1 && height_rel != 1.0)
+    throw Usage_error("give --height or --height-mm, not both");
+  if (!(height_rel >= 0) || !std::isfinite(height_rel))
+    throw Usage_error("--height must be finite and >= 0");
+  if (!format.empty() && format != "nii.gz" && format != "nii" && format != "inr" &&
+      format != "inr.gz" && format != "nrrd")
+    throw Usage_error("--format: unknown '" + format + "' (nii.gz, nii, inr, inr.gz, nrrd)");
+
+  Progress progress(!quiet);
+  // ---- read and check everything before anything is written --------------------------------
+  const L4::Volume_3 volume = L4::read_volume(input);
+  L4::Volume_3 labels;
+  if (!labels_path.empty()) {
+    labels = L4::read_volume(labels_path);
+    if (labels.dims != volume.dims || (labels.voxel_to_world - volume.voxel_to_world).norm() > 1e-4)
+      throw L4::Error(L4::Error_code::INVALID_PARAMETER, "the label volume '" + labels_path +
+                                                             "' is not on the grid of '" + input +
+                                                             "'");
+    labels.is_label_image = true;
+  }
+  progress.stage("read", input + " " + std::to_string(volume.dims[0]) + "x" +
+                             std::to_string(volume.dims[1]) + "x" + std::to_string(volume.dims[2]));
+  const double mean_spacing = std::cbrt(volume.spacing[0] * volume.spacing[1] * volume.spacing[2]);
+  if (radius_voxels > -1) radius_mm = radius_voxels * mean_spacing;
+  if (radius_mm == -1) radius_mm = 30.0;
+  Eigen::Vector3d c_vox;
+  if (!centre_mm.empty())
+    c_vox = volume.voxel_of_world(Eigen::Vector3d(centre_mm[0], centre_mm[1], centre_mm[2]));
+  else if (!centre_voxel.empty())
+    c_vox = Eigen::Vector3d(centre_voxel[0], centre_voxel[1], centre_voxel[2]);
+  else if (default_input)
+    c_vox = Eigen::Vector3d(kDefaultCentreVoxel[0], kDefaultCentreVoxel[1], kDefaultCentreVoxel[2]);
+  else
+    c_vox = Eigen::Vector3d((volume.dims[0] - 1) / 2.0, (volume.dims[1] - 1) / 2.0,
+                            (volume.dims[2] - 1) / 2.0);
+  const L4::Sphere_lens_3 lens = L4::sphere_lens_in_voxels(volume, c_vox, radius_mm / mean_spacing);
+  const double H = height_mm != -1 ? height_mm : height_rel * radius_mm;
+  if (!(H >= 0) || !std::isfinite(H)) throw Usage_error("the lens height must be finite and >= 0");
+
+  const L4::Volume_magnification m = L4::magnify_volume(volume, lens,
+                                                        P::lens_profile(profile)
+                                                            .lens_height(H)
+                                                            .plateau_fraction(plateau)
+                                                            .gaussian_width(gwidth)
+                                                            .mesh_resolution(resolution)
+                                                            .laplacian_weights(lap)
+                                                            .flattening_weights(flat)
+                                                            .linear_solver(solver)
+                                                            .convergence_threshold(tolerance)
+                                                            .number_of_iterations(iterations)
+                                                            .texture_transfer(transfer)
+                                                            .interpolation(interp)
+                                                            .background_value(background)
+                                                            .progress_stream(progress.stream()));
+  progress.reset();
+  L4::Volume_3 labels_out;
+  L4::Resampling_statistics label_stats;
+  if (!labels_path.empty()) {
+    labels_out =
+        L4::resample_volume(labels, m.deformation, L4::Interpolation::NEAREST, 0.0, &label_stats);
+    progress.stage("labels", labels_path);
+  }
+
+  // ---- pictures (computed before writing, so that a failure writes nothing) -----------------
+  std::vector<std::pair<std::string, L4::Rgb_image>> pictures;
+  if (!no_pictures) {
+    const L4::Lens_set_3 set(lens);
+    const L4::Volume_3 before_d = L4::make_field_volume(
+        volume, [&](const L4::Point_3& p) { return set.normalized_distance(p); });
+    const L4::Volume_3 after_d = L4::deformed_lens_distance(volume, m.deformation, set);
+    const auto window = L4::percentile_window(volume);
+    const std::array<int, 3> voxel = {int(std::lround(c_vox[0])), int(std::lround(c_vox[1])),
+                                      int(std::lround(c_vox[2]))};
+    pictures.emplace_back("slices.png", L4::orthogonal_slices_before_after(
+                                            volume, m.output, voxel, &before_d, &after_d, window));
+    pictures.emplace_back("mip.png",
+                          L4::mip_before_after(volume, m.output, &before_d, &after_d, window));
+    const L4::Volume_3 dist =
+        L4::cell_values_volume(volume, m.deformation, m.deformation.cell_distortion);
+    std::vector<L4::Rgb_image> row;
+    for (int axis : {0, 1, 2}) {
+      L4::Rgb_image img = L4::render_heat_slice(dist, axis, voxel[axis], 1.0, 2.0);
+      L4::draw_contour(img, after_d, axis, voxel[axis], 1.0, L4::Rgb_colour{255, 255, 255});
+      row.push_back(img);
+    }
+    pictures.emplace_back(
+        "distortion.png",
+        L4::add_colour_bar(L4::hconcat(row, 4, L4::Rgb_colour{0, 0, 0}), 1.0, 2.0, "s1/s3"));
+    progress.stage("pictures");
+  }
+
+  // ---- write --------------------------------------------------------------------------------
+  make_directory(outdir);
+  std::string ext = format.empty() ? extension_of(input) : format;
+  if (ext == "nhdr") ext = "nrrd";
+  if (ext.empty()) ext = "nii.gz";
+  std::vector<std::string> written;
+  auto out = [&](const std::string& name) {
+    written.push_back(name);
+    return outdir + "/" + name;
+  };
+  L4::write_volume(m.output, out("magnified." + ext), L4::Out_of_range_policy::CLAMP);
+  if (!labels_path.empty())
+    L4::write_volume(labels_out, out("labels_magnified." + ext), L4::Out_of_range_policy::CLAMP);
+  L4::write_deformation(m.deformation, out("deformation.l4d"));
+  if (!no_mesh) {
+    L4::Tetrahedral_mesh_3 deformed = m.mesh;
+    deformed.points = m.result.points;
+    deformed.texture = m.result.texture;
+    L4::write_medit_mesh(deformed, out("deformed.mesh"));
+    std::vector<double> phi(3 * deformed.texture.size());
+    for (std::size_t i = 0; i < deformed.texture.size(); ++i)
+      for (int k = 0; k < 3; ++k)
+        phi[3 * i + k] = deformed.texture[i][k];
+    L4::write_vtu(deformed, out("deformed.vtu"), {{"height", 1, m.result.heights}, {"phi", 3, phi}},
+                  {{"distortion", 1, m.result.distortion.distortion},
+                   {"magnification", 1, m.result.distortion.magnification}});
+  }
+  for (const auto& p : pictures)
+    L4::write_png(p.second, out(p.first));
+
+  // ---- report -------------------------------------------------------------------------------
+  const L4::Magnification_result& r = m.result;
+  const L4::Distortion_report& d = r.distortion;
+  L4::Json_writer j;
+  j.begin_object();
+  j.key("program").value("lens4d magnify");
+  j.key("input").begin_object();
+  j.key("path").value(input);
+  j.key("dims")
+      .begin_array()
+      .value(volume.dims[0])
+      .value(volume.dims[1])
+      .value(volume.dims[2])
+      .end_array();
+  j.key("spacing_mm")
+      .begin_array()
+      .value(volume.spacing[0])
+      .value(volume.spacing[1])
+      .value(volume.spacing[2])
+      .end_array();
+  j.key("type").value(L4::voxel_type_name(volume.type));
+  if (!labels_path.empty()) j.key("labels").value(labels_path);
+  j.end_object();
+  j.key("lens").begin_object();
+  j.key("kind").value("sphere");
+  j.key("centre_voxel").begin_array().value(c_vox[0]).value(c_vox[1]).value(c_vox[2]).end_array();
+  const Eigen::Vector3d cmm = lens.centre();
+  j.key("centre_mm").begin_array().value(cmm[0]).value(cmm[1]).value(cmm[2]).end_array();
+  j.key("radius_mm").value(radius_mm);
+  j.key("height_mm").value(H);
+  j.key("profile").value(L4::profile_name(profile));
+  j.end_object();
+  j.key("parameters").begin_object();
+  j.key("mesh_resolution").value(resolution);
+  j.key("plateau_fraction").value(plateau);
+  j.key("gaussian_width").value(gwidth);
+  j.key("texture_transfer").value(transfer);
+  j.key("laplacian_weights").value(L4::laplacian_weights_name(lap));
+  j.key("flattening_weights").value(L4::flattening_weights_name(flat));
+  j.key("linear_solver").value(L4::linear_solver_name(solver));
+  j.key("convergence_threshold").value(tolerance);
+  j.key("number_of_iterations").value(iterations);
+  j.key("interpolation")
+      .value(interp == L4::Interpolation::AUTOMATIC ? "auto"
+             : interp == L4::Interpolation::NEAREST ? "nearest"
+                                                    : "trilinear");
+  j.key("background_value").value(background);
+  j.end_object();
+  j.key("mesh").begin_object();
+  j.key("vertices").value(m.mesh.number_of_vertices());
+  j.key("cells").value(m.mesh.number_of_cells());
+  j.end_object();
+  j.key("results").begin_object();
+  j.key("centre_magnification").value(d.lenses[0].centre_magnification);
+  j.key("centre_magnification_note")
+      .value("(output volume / input volume)^(1/3) of the ball of radius 0.1 r around the lens "
+             "centre");
+  j.key("centre_cell_average").value(d.lenses[0].centre_cell_average);
+  j.key("centre_cells").value(d.lenses[0].centre_cells);
+  json_region(j, "focus", d.lenses[0].focus);
+  json_region(j, "transition", d.lenses[0].transition);
+  json_region(j, "context", d.context);
+  json_region(j, "focus_by_texture", d.lenses[0].focus_by_texture);
+  json_region(j, "transition_by_texture", d.lenses[0].transition_by_texture);
+  json_region(j, "context_by_texture", d.context_by_texture);
+  j.key("regions_note")
+      .value("focus: normalized lens distance < 0.5, transition: < 1, context: >= 1; by output "
+             "position of the cell, or by its texture position (*_by_texture)");
+  j.key("inverted_cells_texture").value(d.inverted_in_texture);
+  j.key("inverted_cells_output").value(d.inverted_in_output);
+  j.key("max_context_displacement_mm").value(d.max_context_displacement);
+  j.key("outside_voxels").value(m.resampling.outside_voxels);
+  j.key("flattening_iterations").value(r.flattening.iterations);
+  j.key("flattening_converged").value(r.flattening.converged);
+  j.key("flattening_energies").begin_array();
+  for (double e : r.flattening.energies)
+    j.value(e);
+  j.end_array();
+  j.key("transfer_solver").value(L4::linear_solver_name(r.transfer_solve.solver));
+  j.end_object();
+  j.key("times_s").begin_object();
+  j.key("check").value(r.times.check);
+  j.key("lift").value(r.times.lift);
+  j.key("weights").value(r.times.weights);
+  j.key("transfer").value(r.times.transfer);
+  j.key("flatten").value(r.times.flatten);
+  j.key("distortion").value(r.times.distortion);
+  j.key("resample").value(m.resampling.seconds);
+  j.end_object();
+  j.key("outputs").begin_array();
+  for (const std::string& w : written)
+    j.value(w);
+  j.value("report.json");
+  j.end_array();
+  j.end_object();
+  L4::write_text_file_atomically(out("report.json"), j.str() + "\n");
+  progress.stage("write", outdir + "/ (" + std::to_string(written.size()) + " files)");
+
+  std::cout << std::fixed << std::setprecision(3) << "lens4d: " << input << " -> " << outdir
+            << "/magnified." << ext << "\n  lens: centre voxel (" << vec3(c_vox) << "), radius "
+            << radius_mm << " mm, height " << H << " mm, profile " << L4::profile_name(profile)
+            << "\n  centre magnification " << d.lenses[0].centre_magnification
+            << ", focus s1/s3 mean " << d.lenses[0].focus.distortion_mean << ", context s1/s3 mean "
+            << d.context.distortion_mean << ", inverted cells " << d.inverted_in_texture
+            << " (texture) / " << d.inverted_in_output << " (output), "
+            << m.resampling.outside_voxels << " voxels outside\n";
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  try {
+    if (args.empty()) return run_magnify({});
+    const std::string cmd = args[0];
+    const std::vector<std::string> rest(args.begin() + 1, args.end());
+    if (cmd == "--help" || cmd == "-h" || cmd == "help") {
+      std::cout << kHelp;
+      return 0;
+    }
+    for (const std::string& a : rest)
+      if (a == "--help" || a == "-h") {
+        std::cout << kHelp;
+        return 0;
+      }
+    if (cmd == "magnify") return run_magnify(rest);
+    if (!cmd.empty() && cmd[0] == '-')
+      return run_magnify(args); // `lens4d -o DIR`: magnify the default
+    if (cmd == "apply") return run_apply(rest);
+    if (cmd == "info") return run_info(rest);
+    throw Usage_error("unknown command '" + cmd + "' (magnify, apply, info; see lens4d --help)");
+  } catch (const Usage_error& e) {
+    std::cerr << "lens4d: usage error: " << e.what() << "\n";
+    return 2;
+  } catch (const L4::Error& e) {
+    std::cerr << "lens4d: error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "lens4d: error: " << e.what() << "\n";
+    return 1;
+  }
+}
