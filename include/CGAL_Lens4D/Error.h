@@ -28,7 +28,8 @@ enum class Error_code {
   SOLVER_FAILED,       ///< a sparse solver did not converge or the factorization failed
   IO_ERROR,            ///< a file cannot be opened, read or written
   MALFORMED_FILE,      ///< a file is read but its content is wrong or truncated
-  UNSUPPORTED_FORMAT   ///< a format, data type or layout that the package does not handle
+  UNSUPPORTED_FORMAT,  ///< a format, data type or layout that the package does not handle
+  MAGNIFICATION_OUT_OF_REACH ///< a requested zoom needs inverted cells (or absurd heights)
 };
 
 /// The name of a code, as printed in messages ("INVALID_LENS").
@@ -60,6 +61,8 @@ inline const char* error_code_name(Error_code c) {
     return "MALFORMED_FILE";
   case Error_code::UNSUPPORTED_FORMAT:
     return "UNSUPPORTED_FORMAT";
+  case Error_code::MAGNIFICATION_OUT_OF_REACH:
+    return "MAGNIFICATION_OUT_OF_REACH";
   }
   return "UNKNOWN";
 }

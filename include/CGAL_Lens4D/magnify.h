@@ -26,7 +26,9 @@ struct Magnification_result {
   Flattening_result flattening; ///< iterations, energy per iteration (its `points` is moved out)
   Solve_statistics transfer_solve;
   Stage_times times;
-  double lens_height_used = 0; ///< H actually used (of the first lens when H defaults)
+  double lens_height_used = 0;       ///< H actually used (of the first lens when H defaults)
+  std::vector<double> lens_heights;  ///< per lens: its H times its strength (what reached the zoom)
+  int magnification_evaluations = 1; ///< pipeline runs (more than 1 with `magnification(m)`)
 
   /// Centre magnification of lens i (see `Lens_statistics::centre_magnification`).
   double centre_magnification(std::size_t i = 0) const {
@@ -55,6 +57,11 @@ Magnification_result magnify(const Tetrahedral_mesh_3& mesh, const Lens_set_3& l
 /// - `convergence_threshold(double)`: 1e-4; `number_of_iterations(int)` (CGAL's): 100.
 /// - `centre_radius_fraction(double)`: 0.1 (ball of the centre magnification, in radii).
 /// - `progress_stream(std::ostream*)`: nullptr; when set, one line per stage with its time.
+/// - `magnification(double m)`: off; when given (m >= 1), each lens's strength is searched so
+///   that its measured centre magnification is within `magnification_tolerance(double)`
+///   (default 0.02, relative) of m, with no inverted cell; several lenses end up equal. The
+///   heights found are in `lens_heights`. Throws MAGNIFICATION_OUT_OF_REACH when m cannot be
+///   reached without inverted cells (the harmonic map folds first, at the centre).
 ///
 /// Throws `Error` for an empty or invalid mesh, inverted or degenerate cells, NaN, a bad lens,
 /// a bad parameter, no boundary vertex or a failing solver. Never returns NaN.
