@@ -56,6 +56,9 @@ magnify options (unit; default):
   --radius-voxels R        lens radius in voxels, times the mean spacing (voxels; -)
   --height H               lens height H relative to the radius (1; 1.0, i.e. H = r)
   --height-mm H            lens height in mm (mm; -)
+  --magnification M        target centre zoom instead of a height: the height is searched until
+                           the measured zoom is within 2% of M (1; -), or the run fails with
+                           "out of reach" when M needs inverted cells
   --profile NAME           smooth_bump | cut_gaussian | spherical_cap | plateau | paper
                            (-; smooth_bump)
   --plateau-fraction T     flat top of the plateau profile, d < T (1; 0.5)
@@ -230,7 +233,7 @@ int run_apply(const std::vector<std::string>& args) {
 int run_magnify(const std::vector<std::string>& args) {
   std::string input, outdir = "lens4d_output", labels_path, format;
   std::vector<double> centre_voxel, centre_mm;
-  double radius_mm = -1, radius_voxels = -1, height_rel = 1.0, height_mm = -1;
+  double radius_mm = -1, radius_voxels = -1, height_rel = 1.0, height_mm = -1, magnification = -1;
   bool no_pictures = false, no_mesh = false, quiet = false;
   std::map<std::string, std::string> named; // for the report
   L4::Lens_profile profile = L4::Lens_profile::SMOOTH_BUMP;
@@ -262,6 +265,8 @@ int run_magnify(const std::vector<std::string>& args) {
         height_rel = parse_number(a, value());
       else if (a == "--height-mm")
         height_mm = parse_number(a, value());
+      else if (a == "--magnification")
+        magnification = parse_number(a, value());
       else if (a == "--profile")
         profile = L4::profile_from_name(value());
       else if (a == "--plateau-fraction")
@@ -372,6 +377,7 @@ int run_magnify(const std::vector<std::string>& args) {
                                                             .convergence_threshold(tolerance)
                                                             .number_of_iterations(iterations)
                                                             .texture_transfer(transfer)
+                                                            .magnification(magnification)
                                                             .interpolation(interp)
                                                             .background_value(background)
                                                             .progress_stream(progress.stream()));
@@ -471,7 +477,8 @@ int run_magnify(const std::vector<std::string>& args) {
   const Eigen::Vector3d cmm = lens.centre();
   j.key("centre_mm").begin_array().value(cmm[0]).value(cmm[1]).value(cmm[2]).end_array();
   j.key("radius_mm").value(radius_mm);
-  j.key("height_mm").value(H);
+  j.key("height_mm").value(m.result.lens_heights.at(0));
+  if (magnification > 0) j.key("requested_magnification").value(magnification);
   j.key("profile").value(L4::profile_name(profile));
   j.end_object();
   j.key("parameters").begin_object();
@@ -542,9 +549,10 @@ int run_magnify(const std::vector<std::string>& args) {
 
   std::cout << std::fixed << std::setprecision(3) << "lens4d: " << input << " -> " << outdir
             << "/magnified." << ext << "\n  lens: centre voxel (" << vec3(c_vox) << "), radius "
-            << radius_mm << " mm, height " << H << " mm, profile " << L4::profile_name(profile)
-            << "\n  centre magnification " << d.lenses[0].centre_magnification
-            << ", focus s1/s3 mean " << d.lenses[0].focus.distortion_mean << ", context s1/s3 mean "
+            << radius_mm << " mm, height " << m.result.lens_heights.at(0) << " mm, profile "
+            << L4::profile_name(profile) << "\n  centre magnification "
+            << d.lenses[0].centre_magnification << ", focus s1/s3 mean "
+            << d.lenses[0].focus.distortion_mean << ", context s1/s3 mean "
             << d.context.distortion_mean << ", inverted cells " << d.inverted_in_texture
             << " (texture) / " << d.inverted_in_output << " (output), "
             << m.resampling.outside_voxels << " voxels outside\n";

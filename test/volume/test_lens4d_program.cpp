@@ -71,29 +71,12 @@ BOOST_AUTO_TEST_SUITE(lens4d_program)
 BOOST_AUTO_TEST_CASE(help_documents_every_option) {
   const Run r = run("--help");
   BOOST_TEST(r.status == 0);
-  for (const char* opt : {"--centre-voxel",
-                          "--centre-mm",
-                          "--radius-mm",
-                          "--radius-voxels",
-                          "--height",
-                          "--height-mm",
-                          "--profile",
-                          "--mesh-resolution",
-                          "--laplacian",
-                          "--flattening",
-                          "--solver",
-                          "--tolerance",
-                          "--iterations",
-                          "--no-transfer",
-                          "--interpolation",
-                          "--background",
-                          "--labels",
-                          "--format",
-                          "--no-pictures",
-                          "--no-mesh",
-                          "--output",
-                          "apply",
-                          "info"})
+  for (const char* opt : {"--centre-voxel",    "--centre-mm",  "--radius-mm",     "--radius-voxels",
+                          "--height",          "--height-mm",  "--magnification", "--profile",
+                          "--mesh-resolution", "--laplacian",  "--flattening",    "--solver",
+                          "--tolerance",       "--iterations", "--no-transfer",   "--interpolation",
+                          "--background",      "--labels",     "--format",        "--no-pictures",
+                          "--no-mesh",         "--output",     "apply",           "info"})
     BOOST_TEST(r.out.find(opt) != std::string::npos, "--help does not mention " << opt);
   BOOST_TEST(run("magnify --frobnicate").status == 2);
   BOOST_TEST(run("transmogrify").status == 2);
@@ -119,6 +102,17 @@ BOOST_AUTO_TEST_CASE(a_real_run_writes_every_output) {
                           "\"inverted_cells_output\"", "\"outside_voxels\": 0",
                           "\"flattening_iterations\"", "\"times_s\"", "\"radius_mm\": 25"})
     BOOST_TEST(report.find(key) != std::string::npos, "report.json lacks " << key);
+  // a target zoom instead of a height
+  const Run z = run("magnify " + mricron("ch2.nii.gz") +
+                    " --mesh-resolution 16 --magnification 1.8 --no-pictures --no-mesh -q -o " +
+                    dir + "_zoom");
+  BOOST_TEST(z.status == 0, z.err);
+  const std::string zr = slurp(dir + "_zoom/report.json");
+  const std::size_t at = zr.find("\"centre_magnification\": ");
+  BOOST_TEST_REQUIRE(at != std::string::npos);
+  const double zoom = std::stod(zr.substr(at + 24));
+  BOOST_TEST(std::abs(zoom / 1.8 - 1.0) <= 0.02, "reached " << zoom);
+  BOOST_TEST(zr.find("\"requested_magnification\": 1.8") != std::string::npos);
   // the saved deformation applies to the label map on the same grid
   const Run a = run("apply " + dir + "/deformation.l4d " + mricron("aal.nii.gz") + " -o " + dir +
                     "/aal_magnified.nii");
