@@ -195,31 +195,56 @@ std::size_t rasterize(const Deformation_3& d, const std::vector<Point_3>& attr, 
     const int i0 = std::max(0, int(std::ceil(lo[0] - eps))),
               i1 = std::min(nx - 1, int(std::floor(hi[0] + eps)));
     if (i0 > i1) continue;
-    // lambda_m(i) = a_m + b_m * i for m = 1..3, lambda_0 = 1 - sum
-    const Eigen::Vector3d b = T.col(0);
+    // lambda_m(i, j, k) = a_m + b_m i + c_m j + e_m k for m = 1..3, lambda_0 = 1 - sum
+    const Eigen::Vector3d b = T.col(0), cj = T.col(1), ck = T.col(2);
+    const Eigen::Vector3d base = -(T * q[c[0]]);
     const double b0 = -b.sum();
+    double inv_b[4];
+    for (int m = 0; m < 4; ++m) {
+      const double bm = m < 3 ? b[m] : b0;
+      inv_b[m] = bm != 0 ? 1.0 / bm : 0.0;
+    }
     const Point_3 A0 = attr[c[0]], A1 = attr[c[1]], A2 = attr[c[2]], A3 = attr[c[3]];
-    for (int k = k0; k <= k1; ++k)
-      for (int j = j0; j <= j1; ++j) {
-        const Eigen::Vector3d a = T * (Point_3(0, j, k) - q[c[0]]);
+    static const int edge[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+    for (int k = k0; k <= k1; ++k) {
+      // rows of this slice: the y-range of the cross-section (its vertices lie on the edges)
+      double ylo = std::numeric_limits<double>::infinity(), yhi = -ylo;
+      for (const auto& e : edge) {
+        const Point_3 &p = q[c[e[0]]], &r = q[c[e[1]]];
+        const double dz = r[2] - p[2];
+        if (std::abs(dz) < 1e-300) {
+          if (std::abs(p[2] - k) <= eps) {
+            ylo = std::min({ylo, p[1], r[1]});
+            yhi = std::max({yhi, p[1], r[1]});
+          }
+          continue;
+        }
+        const double t = (k - p[2]) / dz;
+        if (t < -eps || t > 1 + eps) continue;
+        const double y = p[1] + std::min(1.0, std::max(0.0, t)) * (r[1] - p[1]);
+        ylo = std::min(ylo, y);
+        yhi = std::max(yhi, y);
+      }
+      const int jb = std::max(j0, int(std::ceil(ylo - eps))),
+                je = std::min(j1, int(std::floor(yhi + eps)));
+      const Eigen::Vector3d ak = base + double(k) * ck;
+      for (int j = jb; j <= je; ++j) {
+        const Eigen::Vector3d a = ak + double(j) * cj;
         const double a0 = 1.0 - a.sum();
         double from = i0, to = i1;
-        auto clip = [&](double am, double bm) {
-          if (bm > 0)
-            from = std::max(from, (-eps - am) / bm);
-          else if (bm < 0)
-            to = std::min(to, (-eps - am) / bm);
-          else if (am < -eps)
+        const double am[4] = {a[0], a[1], a[2], a0}, bm[4] = {b[0], b[1], b[2], b0};
+        for (int m = 0; m < 4; ++m) {
+          if (bm[m] > 0)
+            from = std::max(from, (-eps - am[m]) * inv_b[m]);
+          else if (bm[m] < 0)
+            to = std::min(to, (-eps - am[m]) * inv_b[m]);
+          else if (am[m] < -eps)
             to = -1;
-        };
-        clip(a[0], b[0]);
-        clip(a[1], b[1]);
-        clip(a[2], b[2]);
-        clip(a0, b0);
+        }
         const int ib = std::max(i0, int(std::ceil(from))), ie = std::min(i1, int(std::floor(to)));
-        for (int i = ib; i <= ie; ++i) {
-          const std::size_t idx =
-              std::size_t(i) + std::size_t(nx) * (std::size_t(j) + std::size_t(ny) * k);
+        std::size_t idx =
+            std::size_t(ib) + std::size_t(nx) * (std::size_t(j) + std::size_t(ny) * k);
+        for (int i = ib; i <= ie; ++i, ++idx) {
           if (done[idx]) continue;
           done[idx] = 1;
           ++visited;
@@ -228,6 +253,7 @@ std::size_t rasterize(const Deformation_3& d, const std::vector<Point_3>& attr, 
           f(idx, int(ci), Point_3(l0 * A0 + l1 * A1 + l2 * A2 + l3 * A3));
         }
       }
+    }
   }
   return visited;
 }

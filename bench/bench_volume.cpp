@@ -1,0 +1,133 @@
+// Benchmark of the volume path (single thread): resampling through the deformed mesh next to a
+// plain trilinear copy of the same volume in the same run (the sampling work without the point
+// location), for ch2 (7.1 M voxels) and a 256^3 synthetic volume; and the stages of a
+// magnify_volume run on ch2 with its peak memory.
+//
+// usage: bench_volume [--quick]     (--quick: a 64^3 synthetic volume only)
+#include <CGAL_Lens4D/volume_lens.h>
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+
+namespace L4 = CGAL::Lens4D;
+namespace P = CGAL::Lens4D::parameters;
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double peak_rss_mb() {
+  rusage u;
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_maxrss) / 1024.0;
+}
+
+// The baseline: every voxel sampled trilinearly at its own centre shifted by a fixed sub-voxel
+// offset, with the same clamping as the resampler.
+double plain_trilinear_copy(const L4::Volume_3& v, L4::Volume_3& out) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const int nx = v.dims[0], ny = v.dims[1], nz = v.dims[2];
+  const std::size_t sy = std::size_t(nx), sz = std::size_t(nx) * ny;
+  const double* src = v.data.data();
+  out.data.resize(v.data.size());
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const double x = std::min(nx - 1.0, i + 0.3), y = std::min(ny - 1.0, j + 0.2),
+                     z = std::min(nz - 1.0, k + 0.1);
+        const int a = std::min(nx - 2, int(x)), b = std::min(ny - 2, int(y)),
+                  c = std::min(nz - 2, int(z));
+        const double fx = x - a, fy = y - b, fz = z - c;
+        const std::size_t o = std::size_t(a) + sy * b + sz * c;
+        auto lerp = [](double p, double q, double f) { return (1 - f) * p + f * q; };
+        const double c0 =
+            lerp(lerp(src[o], src[o + 1], fx), lerp(src[o + sy], src[o + sy + 1], fx), fy);
+        const double c1 = lerp(lerp(src[o + sz], src[o + sz + 1], fx),
+                               lerp(src[o + sz + sy], src[o + sz + sy + 1], fx), fy);
+        out.data[std::size_t(i) + sy * j + sz * k] = lerp(c0, c1, fz);
+      }
+  return seconds_since(t0);
+}
+
+void resampling_row(const char* name, const L4::Volume_3& v, const L4::Lens_set_3& lens) {
+  const L4::Volume_magnification m = L4::magnify_volume(v, lens);
+  // best of 3, for both
+  double t_resample = 1e9, t_copy = 1e9;
+  L4::Volume_3 copy = v;
+  for (int rep = 0; rep < 3; ++rep) {
+    L4::Resampling_statistics st;
+    L4::resample_volume(v, m.deformation, L4::Interpolation::TRILINEAR, 0.0, &st);
+    t_resample = std::min(t_resample, st.seconds);
+    t_copy = std::min(t_copy, plain_trilinear_copy(v, copy));
+  }
+  std::printf("%-22s %10zu %9zu %9.3f %9.3f %7.2fx %9zu %8.0fMB\n", name, v.number_of_voxels(),
+              m.deformation.cells.size(), t_resample, t_copy, t_resample / t_copy,
+              m.resampling.outside_voxels, peak_rss_mb());
+}
+
+L4::Volume_3 synthetic(int n) {
+  L4::Volume_3 v = L4::make_volume({{n, n, n}}, {{1.0, 1.0, 1.0}}, Eigen::Vector3d::Zero(),
+                                   L4::Voxel_type::FLOAT32);
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        v(i, j, k) = std::sin(0.3 * i) * std::cos(0.2 * j) + 0.01 * k;
+  return v;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  try {
+    std::printf("== Resampling through the deformed mesh vs a plain trilinear copy (best of 3, 1 "
+                "thread) ==\n");
+    std::printf("%-22s %10s %9s %9s %9s %8s %9s %10s\n", "volume", "voxels", "cells", "resample",
+                "copy", "ratio", "outside", "peakRSS");
+    if (quick) {
+      const L4::Volume_3 s = synthetic(64);
+      resampling_row("synthetic 64^3", s, L4::Sphere_lens_3({32, 32, 32}, 15));
+      return 0;
+    }
+    const char* ch2_path = "/usr/share/mricron/templates/ch2.nii.gz";
+    if (!std::ifstream(ch2_path)) {
+      std::fprintf(stderr, "bench_volume: %s is missing (Debian package mricron-data)\n", ch2_path);
+      return 1;
+    }
+    const L4::Volume_3 ch2 = L4::read_volume(ch2_path);
+    const L4::Sphere_lens_3 ch2_lens = L4::sphere_lens_in_voxels(ch2, {91, 116, 82}, 30);
+    resampling_row("ch2 181x217x181", ch2, ch2_lens);
+    {
+      const L4::Volume_3 s = synthetic(256);
+      resampling_row("synthetic 256^3", s, L4::Sphere_lens_3({128, 128, 128}, 50));
+    }
+
+    std::printf("\n== magnify_volume on ch2, default settings (mesh resolution 40, smooth bump, H "
+                "= r = 30 mm) ==\n");
+    const auto t0 = std::chrono::steady_clock::now();
+    const L4::Volume_3 v = L4::read_volume(ch2_path);
+    const double t_read = seconds_since(t0);
+    const L4::Volume_magnification m = L4::magnify_volume(v, ch2_lens);
+    const L4::Stage_times& t = m.result.times;
+    std::printf("read %.3f  mesh+check %.3f  lift %.3f  weights %.3f  transfer %.3f  flatten %.3f  "
+                "distortion %.3f  "
+                "resample %.3f  (s)\n",
+                t_read, t.check, t.lift, t.weights, t.transfer, t.flatten, t.distortion,
+                m.resampling.seconds);
+    std::printf("mesh %zu vertices, %zu cells; %d flattening iterations; centre zoom %.3f; peak "
+                "RSS %.0f MB\n",
+                m.mesh.number_of_vertices(), m.mesh.number_of_cells(),
+                m.result.flattening.iterations, m.result.centre_magnification(), peak_rss_mb());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_volume: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
