@@ -106,7 +106,7 @@ Distortion_report measure_distortion(const std::vector<Cell>& cells,
       continue;
     }
     if (det_p <= 0) ++r.inverted_in_texture;
-    const bool folded = det_p <= 0 || det_o <= 0; // counted above, kept out of the means
+    bool folded = det_p <= 0 || det_o <= 0; // counted above, kept out of the means
     const Eigen::Matrix3d A = Do * Dp.inverse();
     // singular values from the eigenvalues of A^T A (closed form; ascending order)
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
@@ -114,6 +114,10 @@ Distortion_report measure_distortion(const std::vector<Cell>& cells,
     const Eigen::Vector3d ev = eig.eigenvalues();
     const double dist = ev[0] > 0 ? std::sqrt(ev[2] / ev[0]) : std::numeric_limits<double>::max();
     const double mag = std::cbrt(A.determinant());
+    if (!folded && !(dist < 1e6)) { // crushed to (almost) nothing in the texture: a fold in the making
+      ++r.degenerate_in_texture;
+      folded = true;
+    }
     r.distortion[ci] = dist;
     r.magnification[ci] = mag;
     const double weight = std::abs(det_p);

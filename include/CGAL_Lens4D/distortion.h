@@ -61,7 +61,7 @@ struct Distortion_report {
   std::size_t inverted_in_texture =
       0;                              ///< cells with det(phi edges) <= 0: folds of the harmonic map
   std::size_t inverted_in_output = 0; ///< cells with det(output edges) <= 0
-  std::size_t degenerate_in_texture = 0; ///< |det(phi edges)| ~ 0: excluded from the statistics
+  std::size_t degenerate_in_texture = 0; ///< |det(phi edges)| ~ 0 or s1/s3 > 1e6: excluded from the statistics
   /// max |p_out(v) - phi(v)| over vertices whose phi lies in the context: how far context
   /// content moved on screen (0 for a lens that is the identity outside its border).
   double max_context_displacement = 0;
