@@ -111,8 +111,7 @@ void profile_table(int n, const std::vector<double>& heights) {
     }
   }
   std::printf(
-      "(zoom: mean det(A)^(1/3) of the cells whose texture centroid lies within 0.1 r of the "
-      "centre;\n"
+      "(zoom: (output volume / input volume)^(1/3) of the ball of radius 0.1 r at the centre;\n"
       " foc/tr/ctx: s1/s3 mean and max; inv.t / inv.o: inverted cells in texture / output)\n");
 }
 
