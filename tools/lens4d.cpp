@@ -74,6 +74,9 @@ magnify options (unit; default):
   --background V           value of output voxels outside every cell (input units; 0)
   --labels FILE            also resample this label volume (same grid) with the same
                            deformation (nearest); written as labels_magnified.EXT
+  --raw-dims NX,NY,NZ      read INPUT as raw voxels (x fastest, little endian) of these dims (-; -)
+  --raw-type T             uint8 | int16 | uint16 | int32 | float32 | float64 (-; required with raw)
+  --raw-spacing SX,SY,SZ   voxel size of a raw input (mm; 1,1,1)
   --format EXT             nii.gz | nii | inr | inr.gz | nrrd (-; the input's format)
   --no-pictures            do not write the PNG figures
   --no-mesh                do not write deformed.mesh / deformed.vtu
@@ -179,6 +182,29 @@ std::string vec3(const Eigen::Vector3d& v) {
   return s.str();
 }
 
+// A raw input: x fastest, little endian, dims/type/spacing from the command line.
+L4::Volume_3 read_raw_input(const std::string& path, const std::vector<double>& dims,
+                            const std::string& type, const std::vector<double>& spacing) {
+  L4::Voxel_type t = L4::Voxel_type::UINT8;
+  bool found = false;
+  for (L4::Voxel_type v : {L4::Voxel_type::UINT8, L4::Voxel_type::INT16, L4::Voxel_type::UINT16,
+                           L4::Voxel_type::INT32, L4::Voxel_type::FLOAT32, L4::Voxel_type::FLOAT64})
+    if (type == L4::voxel_type_name(v)) {
+      t = v;
+      found = true;
+    }
+  if (!found)
+    throw Usage_error("--raw-type: unknown '" + type +
+                      "' (uint8, int16, uint16, int32, float32, float64)");
+  std::array<int, 3> d;
+  for (int a = 0; a < 3; ++a) {
+    if (!(dims[std::size_t(a)] >= 1) || dims[std::size_t(a)] != std::floor(dims[std::size_t(a)]))
+      throw Usage_error("--raw-dims must be three integers >= 1");
+    d[std::size_t(a)] = int(dims[std::size_t(a)]);
+  }
+  return L4::read_raw_volume(path, d, t, {{spacing[0], spacing[1], spacing[2]}});
+}
+
 int run_info(const std::vector<std::string>& args) {
   if (args.size() != 1) throw Usage_error("info needs exactly one INPUT");
   const L4::Volume_3 v = L4::read_volume(args[0]);
@@ -231,7 +257,8 @@ int run_apply(const std::vector<std::string>& args) {
 }
 
 int run_magnify(const std::vector<std::string>& args) {
-  std::string input, outdir = "lens4d_output", labels_path, format;
+  std::string input, outdir = "lens4d_output", labels_path, format, raw_type;
+  std::vector<double> raw_dims, raw_spacing = {1, 1, 1};
   std::vector<double> centre_voxel, centre_mm;
   double radius_mm = -1, radius_voxels = -1, height_rel = 1.0, height_mm = -1, magnification = -1;
   bool no_pictures = false, no_mesh = false, quiet = false;
@@ -301,6 +328,12 @@ int run_magnify(const std::vector<std::string>& args) {
           throw Usage_error("--interpolation: unknown '" + s + "' (auto, trilinear, nearest)");
       } else if (a == "--labels")
         labels_path = value();
+      else if (a == "--raw-dims")
+        raw_dims = parse_list(a, value(), 3);
+      else if (a == "--raw-type")
+        raw_type = value();
+      else if (a == "--raw-spacing")
+        raw_spacing = parse_list(a, value(), 3);
       else if (a == "--format")
         format = value();
       else if (a == "--no-pictures")
@@ -336,7 +369,9 @@ int run_magnify(const std::vector<std::string>& args) {
 
   Progress progress(!quiet);
   // ---- read and check everything before anything is written --------------------------------
-  const L4::Volume_3 volume = L4::read_volume(input);
+  const L4::Volume_3 volume = raw_dims.empty()
+                                  ? L4::read_volume(input)
+                                  : read_raw_input(input, raw_dims, raw_type, raw_spacing);
   L4::Volume_3 labels;
   if (!labels_path.empty()) {
     labels = L4::read_volume(labels_path);

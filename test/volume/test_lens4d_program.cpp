@@ -132,6 +132,17 @@ BOOST_AUTO_TEST_CASE(bad_inputs_fail_cleanly_and_write_nothing) {
   expect_failure("magnify nan.nrrd", "out_nan", "NaN");
   write_nrrd("zero_spacing.nrrd", 1.0f, "0 1 1");
   expect_failure("magnify zero_spacing.nrrd", "out_zero_spacing", "spacing");
+  write_nrrd("negative_spacing.nrrd", 1.0f, "1 -2 1");
+  expect_failure("magnify negative_spacing.nrrd", "out_negative_spacing", "spacing");
+  { // a raw file one byte short of 10 x 10 x 10 uint8
+    std::ofstream("short.raw", std::ios::binary) << std::string(999, '\x10');
+    expect_failure("magnify short.raw --raw-dims 10,10,10 --raw-type uint8", "out_raw", "999");
+    std::ofstream("good.raw", std::ios::binary) << std::string(1000, '\x10');
+    const Run ok = run("magnify good.raw --raw-dims 10,10,10 --raw-type uint8 --radius-mm 3 "
+                       "--mesh-resolution 6 -q "
+                       "--no-pictures -o out_raw_ok");
+    BOOST_TEST(ok.status == 0, ok.err);
+  }
   expect_failure("magnify " + mricron("ch2.nii.gz") + " --centre-voxel 500,10,10", "out_outside",
                  "outside the volume");
   expect_failure("magnify " + mricron("ch2.nii.gz") + " --radius-mm 0", "out_radius0", "radius");
