@@ -1,6 +1,7 @@
 // Texture transfer, flattening and the one-call pipeline: invariants and analytic cases.
 #include "test_support.h"
 
+#include <CGAL_Lens4D/internal/sparse_solver.h>
 #include <CGAL_Lens4D/magnify.h>
 
 using namespace lens4d_test;
@@ -183,6 +184,45 @@ BOOST_AUTO_TEST_CASE(bad_inputs_raise_their_error) {
         (e.code() == L4::Error_code::SOLVER_FAILED || e.code() == L4::Error_code::DEGENERATE_CELL),
         e.what());
   }
+}
+
+BOOST_AUTO_TEST_CASE(failing_solvers_say_so) {
+  // CG refuses a non-positive diagonal, and detects an indefinite matrix with a positive one
+  Eigen::SparseMatrix<double> A(3, 3);
+  A.insert(0, 0) = 1.0;
+  A.insert(1, 1) = -2.0;
+  A.insert(2, 2) = 1.0;
+  check_error(
+      [&] {
+        L4::internal::Sparse_system_solver(A, L4::Linear_solver::CONJUGATE_GRADIENT, true, 1e-8,
+                                           "test");
+      },
+      L4::Error_code::SOLVER_FAILED);
+  Eigen::SparseMatrix<double> K(2, 2); // [[1, 2], [2, 1]]: positive diagonal, indefinite
+  K.insert(0, 0) = 1.0;
+  K.insert(0, 1) = 2.0;
+  K.insert(1, 0) = 2.0;
+  K.insert(1, 1) = 1.0;
+  Eigen::MatrixX3d B2(2, 3), X2 = Eigen::MatrixX3d::Zero(2, 3);
+  B2 << 1, 0, 1, -1, 1, 2;
+  L4::internal::Sparse_system_solver cg(K, L4::Linear_solver::CONJUGATE_GRADIENT, true, 1e-8,
+                                        "test");
+  check_error([&] { cg.solve(B2, X2, nullptr); }, L4::Error_code::SOLVER_FAILED);
+  // singular: the direct factorizations fail
+  Eigen::SparseMatrix<double> Z(2, 2);
+  Z.insert(0, 0) = 1.0;
+  Z.insert(1, 1) = 0.0;
+  check_error(
+      [&] {
+        L4::internal::Sparse_system_solver(Z, L4::Linear_solver::SIMPLICIAL_LDLT, false, 1e-8,
+                                           "test");
+      },
+      L4::Error_code::SOLVER_FAILED);
+  check_error(
+      [&] {
+        L4::internal::Sparse_system_solver(Z, L4::Linear_solver::SPARSE_LU, false, 1e-8, "test");
+      },
+      L4::Error_code::SOLVER_FAILED);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
