@@ -1,0 +1,396 @@
+// The 4D lens against the lenses users would pick instead, at the same *measured* zoom.
+//
+// Unit box, a grid of n^3 vertices (30^3; 12^3 with --quick), a sphere ROI of r = 0.3 at the
+// centre. For each target zoom (1.5, 2, 3) one table: the 4D lens in its default set-up
+// (smooth bump, texture transfer, FEM Laplacian, cotangent flattening) and with one factor
+// changed at a time (profile, no transfer, the paper's Laplacian, each flattening weight), its
+// height found by `magnification(m)`; then LaMar et al.'s lens (linear and cubic border,
+// r_f = r/2) and the Sarkar-Brown fisheye, their parameter found by
+// `match_centre_magnification()`. All are measured by the same `measure_distortion` with the
+// regions of the sphere (r, centre), by output position, and the same centre zoom (volume ratio
+// of the texture ball d < 0.1).
+//
+// usage: bench_compare [--quick] [--csv DIR]
+//   --quick:   12^3 grid, zoom 2 only (for the test suite)
+//   --csv DIR: also write every table as CSV into DIR (created if needed), and slices z = 0.5 of
+//              the distortion field at zoom 2 for doc/results.md (bench/make_results).
+#include <CGAL_Lens4D/comparison_lenses.h>
+#include <CGAL_Lens4D/grid_tetrahedralization.h>
+#include <CGAL_Lens4D/magnify.h>
+#include <CGAL_Lens4D/volume_lens.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace L4 = CGAL::Lens4D;
+namespace P = CGAL::Lens4D::parameters;
+
+namespace {
+
+const L4::Point_3 kCentre(0.5, 0.5, 0.5);
+constexpr double kRadius = 0.3;
+const L4::Sphere_lens_3 kLens(kCentre, kRadius);
+constexpr double k4dTolerance = 0.01; // relative, of the measured centre zoom
+
+/// One row of a comparison table.
+struct Row {
+  std::string method, label, family; // family: "4d" or "classical"
+  std::string status = "ok";         // "ok", "out of reach", "failed"
+  std::string note;
+  std::string param_name;
+  double param = 0, zoom = 0;
+  double focus_mean = 0, focus_max = 0, tr_mean = 0, tr_max = 0, ctx_mean = 0, ctx_max = 0;
+  double focus_tex_mean = 0, focus_tex_max = 0, all_mean = 0, ctx_disp = 0;
+  std::size_t inv_t = 0, inv_o = 0;
+  int iterations = -1; // -1: no flattening
+  double time = 0, search = 0;
+  int evaluations = 0;
+};
+
+void fill(Row& row, const L4::Distortion_report& d) {
+  const L4::Lens_statistics& l = d.lenses.at(0);
+  row.zoom = l.centre_magnification;
+  row.focus_mean = l.focus.distortion_mean;
+  row.focus_max = l.focus.distortion_max;
+  row.tr_mean = l.transition.distortion_mean;
+  row.tr_max = l.transition.distortion_max;
+  row.ctx_mean = d.context.distortion_mean;
+  row.ctx_max = d.context.distortion_max;
+  row.focus_tex_mean = l.focus_by_texture.distortion_mean;
+  row.focus_tex_max = l.focus_by_texture.distortion_max;
+  row.all_mean = d.all.distortion_mean;
+  row.ctx_disp = d.max_context_displacement;
+  row.inv_t = d.inverted_in_texture;
+  row.inv_o = d.inverted_in_output;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::string one_line(std::string s) { // for a table note
+  for (char& c : s)
+    if (c == '\n') c = ' ';
+  return s;
+}
+
+std::string quoted(const std::string& s) { // a CSV field (RFC 4180)
+  std::string q = "\"";
+  for (char c : s)
+    q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+/// A configuration of the 4D lens: the default with one factor changed.
+struct Config {
+  std::string method, label;
+  L4::Lens_profile profile = L4::Lens_profile::SMOOTH_BUMP;
+  bool transfer = true;
+  L4::Laplacian_weights laplacian = L4::Laplacian_weights::FEM;
+  L4::Flattening_weights flattening = L4::Flattening_weights::COTANGENT;
+};
+
+std::vector<Config> configs() {
+  std::vector<Config> v;
+  v.push_back({"4d_smooth_bump", "4D smooth_bump (default)"});
+  for (L4::Lens_profile p : {L4::Lens_profile::CUT_GAUSSIAN, L4::Lens_profile::SPHERICAL_CAP,
+                             L4::Lens_profile::PLATEAU, L4::Lens_profile::PAPER}) {
+    Config c;
+    c.method =
+        std::string("4d_") + L4::profile_name(p) + (p == L4::Lens_profile::PAPER ? "_profile" : "");
+    c.label =
+        std::string("4D ") + L4::profile_name(p) + (p == L4::Lens_profile::PAPER ? " profile" : "");
+    c.profile = p;
+    v.push_back(c);
+  }
+  {
+    Config c;
+    c.method = "4d_no_transfer";
+    c.label = "4D default, no texture transfer";
+    c.transfer = false;
+    v.push_back(c);
+  }
+  {
+    Config c;
+    c.method = "4d_paper_laplacian";
+    c.label = "4D default, paper Laplacian";
+    c.laplacian = L4::Laplacian_weights::PAPER_STRING;
+    v.push_back(c);
+  }
+  for (L4::Flattening_weights w :
+       {L4::Flattening_weights::SCALED_COTANGENT, L4::Flattening_weights::PAPER,
+        L4::Flattening_weights::UNIFORM}) {
+    Config c;
+    c.method = std::string("4d_flatten_") + L4::flattening_weights_name(w);
+    c.label = std::string("4D default, ") + L4::flattening_weights_name(w) + " flattening";
+    c.flattening = w;
+    v.push_back(c);
+  }
+  return v;
+}
+
+Row run_4d(const L4::Tetrahedral_mesh_3& mesh, const Config& c, double target,
+           L4::Magnification_result* keep) {
+  Row row;
+  row.method = c.method;
+  row.label = c.label;
+  row.family = "4d";
+  row.param_name = "H";
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    L4::Magnification_result r = L4::magnify(mesh, kLens,
+                                             P::magnification(target)
+                                                 .magnification_tolerance(k4dTolerance)
+                                                 .lens_profile(c.profile)
+                                                 .texture_transfer(c.transfer)
+                                                 .laplacian_weights(c.laplacian)
+                                                 .flattening_weights(c.flattening));
+    row.search = seconds_since(t0);
+    fill(row, r.distortion);
+    row.param = r.lens_heights.at(0);
+    row.iterations = r.flattening.iterations;
+    row.time = r.times.total;
+    row.evaluations = r.magnification_evaluations;
+    if (keep) *keep = std::move(r);
+  } catch (const L4::Error& e) {
+    row.search = seconds_since(t0);
+    row.status = e.code() == L4::Error_code::MAGNIFICATION_OUT_OF_REACH ? "out of reach" : "failed";
+    row.note = one_line(e.what());
+  }
+  return row;
+}
+
+Row run_classical(const L4::Tetrahedral_mesh_3& mesh, const L4::Comparison_lens& lens,
+                  const std::string& label, double target, L4::Comparison_result* keep) {
+  Row row;
+  row.method = lens.name();
+  row.label = label;
+  row.family = "classical";
+  row.param_name = lens.parameter_name();
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    L4::Comparison_match m = L4::match_centre_magnification(mesh, lens, target, 0.1, 0.02);
+    row.search = seconds_since(t0);
+    fill(row, m.result.distortion);
+    row.param = m.lens.parameter();
+    row.time = m.result.seconds;
+    row.evaluations = m.evaluations;
+    if (row.inv_t > 0 || row.inv_o > 0) row.status = "out of reach";
+    if (keep) *keep = std::move(m.result);
+  } catch (const L4::Error& e) {
+    row.search = seconds_since(t0);
+    row.status = "out of reach";
+    row.note = one_line(e.what());
+  }
+  return row;
+}
+
+const char* kCsvHeader =
+    "target_zoom,method,label,family,status,param_name,param,zoom,focus_mean,focus_max,"
+    "transition_mean,transition_max,context_mean,context_max,context_displacement,"
+    "focus_tex_mean,focus_tex_max,all_mean,inverted_texture,inverted_output,iterations,time_s,"
+    "search_s,evaluations,note";
+
+void csv_row(std::ostream& s, double target, const Row& r) {
+  char buf[1024];
+  std::snprintf(buf, sizeof buf,
+                "%.3g,%s,%s,%s,%s,%s,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,"
+                "%zu,%zu,%d,%.4g,%.4g,%d,",
+                target, r.method.c_str(), quoted(r.label).c_str(), r.family.c_str(),
+                quoted(r.status).c_str(), r.param_name.c_str(), r.param, r.zoom, r.focus_mean,
+                r.focus_max, r.tr_mean, r.tr_max, r.ctx_mean, r.ctx_max, r.ctx_disp,
+                r.focus_tex_mean, r.focus_tex_max, r.all_mean, r.inv_t, r.inv_o, r.iterations,
+                r.time, r.search, r.evaluations);
+  s << buf << quoted(r.note) << "\n";
+}
+
+void print_table(double target, int n, const std::vector<Row>& rows) {
+  std::printf("\n== Target centre zoom %.3g: %d^3 grid, unit box, sphere r = 0.3 at the centre; "
+              "s1/s3 by output region ==\n",
+              target, n);
+  std::printf("%-38s %5s %6s %6s %6s %6s %6s %6s %6s %6s %8s %5s %5s %4s %6s %6s\n", "method",
+              "par", "value", "zoom", "foc.mn", "foc.mx", "tr.mn", "tr.mx", "ctx.mn", "ctx.mx",
+              "ctx.disp", "inv.t", "inv.o", "iter", "time", "search");
+  for (const Row& r : rows) {
+    if (r.status != "ok" && r.zoom == 0) {
+      std::printf("%-38s %s (%.1f s): %.150s\n", r.label.c_str(), r.status.c_str(), r.search,
+                  r.note.c_str());
+      continue;
+    }
+    char iter[16] = "-";
+    if (r.iterations >= 0) std::snprintf(iter, sizeof iter, "%d", r.iterations);
+    std::printf("%-38s %5s %6.3f %6.3f %6.3f %6.3f %6.3f %6.3f %6.3f %6.3f %8.4f %5zu %5zu %4s "
+                "%6.2f %6.2f%s\n",
+                r.label.c_str(), r.param_name.c_str(), r.param, r.zoom, r.focus_mean, r.focus_max,
+                r.tr_mean, r.tr_max, r.ctx_mean, r.ctx_max, r.ctx_disp, r.inv_t, r.inv_o, iter,
+                r.time, r.search, r.status == "ok" ? "" : ("  " + r.status).c_str());
+  }
+}
+
+/// Slice z = 0.5 of the output: per pixel the s1/s3 of the deformed cell containing it and
+/// the lens distance |phi - c| / r of what it shows (NaN outside every cell).
+void write_slice(const std::string& path, const L4::Tetrahedral_mesh_3& mesh,
+                 const std::vector<L4::Point_3>& points, const std::vector<L4::Point_3>& texture,
+                 const std::vector<double>& distortion, int pixels) {
+  const double h = 1.0 / (pixels - 1);
+  const L4::Volume_3 grid = L4::make_volume({{pixels, pixels, 1}}, {{h, h, h}},
+                                            Eigen::Vector3d(0, 0, 0.5), L4::Voxel_type::FLOAT32);
+  L4::Deformation_3 d;
+  d.dims = grid.dims;
+  d.voxel_to_world = grid.voxel_to_world;
+  d.cells = mesh.cells;
+  d.points = points;
+  d.texture = texture;
+  const L4::Volume_3 dist = L4::cell_values_volume(grid, d, distortion);
+  const L4::Volume_3 lens = L4::deformed_lens_distance(grid, d, kLens);
+  std::ofstream s(path);
+  if (!s) throw L4::Error(L4::Error_code::IO_ERROR, "cannot write " + path);
+  s << "# slice z = 0.5 of the output over [0, 1]^2: " << pixels << " x " << pixels
+    << " pixels (pixel i, j at x = i / " << pixels - 1 << ", y = j / " << pixels - 1
+    << "); one line per field and row j: field, j, values for i = 0 .. " << pixels - 1 << "\n";
+  char buf[32];
+  for (const auto& field :
+       {std::make_pair("distortion", &dist), std::make_pair("lens_distance", &lens)})
+    for (int j = 0; j < pixels; ++j) {
+      s << field.first << "," << j;
+      for (int i = 0; i < pixels; ++i) {
+        std::snprintf(buf, sizeof buf, ",%.4g", (*field.second)(i, j, 0));
+        s << buf;
+      }
+      s << "\n";
+    }
+}
+
+struct Paper_row {
+  const char* model;
+  const char* vertices;
+  double seconds;
+  double distortion;
+};
+// Table 1 of Li, Zhao & Qin, on a 3 GHz Pentium IV with 4 GB (as in bench_core).
+const Paper_row kPaper[] = {{"Melon", "600", 1.5, 0.05},     {"Kiwi", "880", 2.1, 0.08},
+                            {"Aneurism", "30^3", 315, 0.07}, {"Bonsai", "40x20^2", 127, 0.03},
+                            {"Fuel", "25^3", 110, 0.08},     {"Body", "30^3", 275, 0.03},
+                            {"Smoke", "30^3", 340, 0.04}};
+
+void paper_table(int n, const std::vector<Row>& zoom2, const std::string& csv_dir) {
+  std::printf("\n== Next to the paper's Table 1 (paper: 3 GHz Pentium IV, 4 GB; here: this "
+              "machine, 1 thread; the paper does not define its distortion figure, ours is "
+              "mean s1/s3 - 1 over all cells) ==\n");
+  std::printf("%-9s %-8s %10s %10s\n", "model", "#V", "paper s", "paper dist");
+  for (const Paper_row& p : kPaper)
+    std::printf("%-9s %-8s %10.1f %10.2f\n", p.model, p.vertices, p.seconds, p.distortion);
+  std::printf("ours, %d^3 grid, zoom 2:\n", n);
+  for (const Row& r : zoom2)
+    if (r.status == "ok")
+      std::printf("%-38s %10.3f %10.3f\n", r.label.c_str(), r.time, r.all_mean - 1.0);
+  if (csv_dir.empty()) return;
+  std::ofstream s(csv_dir + "/paper_table1.csv");
+  s << "source,model,vertices,seconds,distortion\n";
+  for (const Paper_row& p : kPaper)
+    s << "paper," << p.model << "," << p.vertices << "," << p.seconds << "," << p.distortion
+      << "\n";
+  for (const Row& r : zoom2)
+    if (r.status == "ok")
+      s << "ours," << quoted(r.label) << "," << n << "^3," << r.time << "," << r.all_mean - 1.0
+        << "\n";
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  bool quick = false;
+  std::string csv_dir;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--quick") == 0)
+      quick = true;
+    else if (std::strcmp(argv[i], "--csv") == 0 && i + 1 < argc)
+      csv_dir = argv[++i];
+    else {
+      std::fprintf(stderr, "usage: bench_compare [--quick] [--csv DIR]\n");
+      return 2;
+    }
+  }
+  try {
+    const int n = quick ? 12 : 30;
+    const int pixels = quick ? 41 : 121;
+    const std::vector<double> zooms =
+        quick ? std::vector<double>{2.0} : std::vector<double>{1.5, 2.0, 3.0};
+    const L4::Tetrahedral_mesh_3 mesh =
+        L4::make_grid_tetrahedral_mesh({0, 0, 0}, {1, 1, 1}, n, n, n);
+    const std::vector<Config> cfg = configs();
+    std::unique_ptr<std::ofstream> all_csv;
+    if (!csv_dir.empty()) {
+      std::error_code ec;
+      std::filesystem::create_directories(csv_dir, ec);
+      all_csv = std::make_unique<std::ofstream>(csv_dir + "/comparison.csv");
+      if (!*all_csv) throw L4::Error(L4::Error_code::IO_ERROR, "cannot write into " + csv_dir);
+      *all_csv << "# bench_compare: " << n << "^3 grid, unit box, sphere r = 0.3 at the centre\n"
+               << kCsvHeader << "\n";
+    }
+    std::vector<Row> zoom2;
+    for (double z : zooms) {
+      std::vector<Row> rows;
+      const bool slices = !csv_dir.empty() && z == 2.0;
+      for (const Config& c : cfg) {
+        L4::Magnification_result r;
+        rows.push_back(run_4d(mesh, c, z, slices && c.method == "4d_smooth_bump" ? &r : nullptr));
+        if (slices && c.method == "4d_smooth_bump" && rows.back().status == "ok")
+          write_slice(csv_dir + "/slice_zoom2_4d_smooth_bump.csv", mesh, r.points, r.texture,
+                      r.distortion.distortion, pixels);
+      }
+      const struct {
+        L4::Comparison_lens lens;
+        const char* label;
+      } classical[] = {
+          {L4::Comparison_lens::lamar(kCentre, 0.5 * kRadius, kRadius, 1.0),
+           "LaMar 2001, linear border, r_f = r/2"},
+          {L4::Comparison_lens::lamar(kCentre, 0.5 * kRadius, kRadius, 1.0,
+                                      L4::Comparison_lens_kind::LAMAR_CUBIC),
+           "LaMar, cubic C1 border, r_f = r/2"},
+          {L4::Comparison_lens::fisheye(kCentre, kRadius, 0.0), "Sarkar-Brown fisheye"}};
+      for (const auto& c : classical) {
+        L4::Comparison_result r;
+        rows.push_back(run_classical(mesh, c.lens, c.label, z, slices ? &r : nullptr));
+        if (slices && rows.back().status == "ok")
+          write_slice(csv_dir + "/slice_zoom2_" + c.lens.name() + ".csv", mesh, r.points, r.texture,
+                      r.distortion.distortion, pixels);
+      }
+      print_table(z, n, rows);
+      if (!csv_dir.empty()) {
+        char name[64];
+        std::snprintf(name, sizeof name, "/zoom_%.3g.csv", z);
+        std::ofstream s(csv_dir + name);
+        s << kCsvHeader << "\n";
+        for (const Row& r : rows) {
+          csv_row(s, z, r);
+          csv_row(*all_csv, z, r);
+        }
+      }
+      if (z == 2.0) zoom2 = rows;
+    }
+    std::printf("(zoom: centre magnification, volume ratio of the texture ball d < 0.1 r, "
+                "reached within %.0f%% (4D) / 0.1%% (classical);\n"
+                " par/value: H of the 4D lens, m (LaMar) or d (fisheye); foc/tr/ctx: s1/s3 "
+                "mean and max by output position, folded cells excluded;\n"
+                " ctx.disp: largest |p_out - phi| of a vertex whose phi is in the context; "
+                "inv.t / inv.o: inverted cells in texture / output;\n"
+                " iter: flattening iterations; time: the final run (s); search: the whole "
+                "zoom search (s))\n",
+                100 * k4dTolerance);
+    paper_table(n, zoom2, csv_dir);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_compare: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,628 @@
+// Generates doc/results.md and its pictures from the CSV files written by bench_compare:
+//
+//   build/bench/bench_compare --csv doc/results_data && build/bench/make_results doc/results_data
+//   doc
+//
+// usage: make_results DATA_DIR DOC_DIR
+//   reads  DATA_DIR/comparison.csv, DATA_DIR/paper_table1.csv, DATA_DIR/slice_zoom2_*.csv
+//   writes DOC_DIR/results.md, DOC_DIR/images/results_distortion_vs_zoom.png,
+//          DOC_DIR/images/results_slice_zoom2.png
+// Every number and every verdict on the page comes from the CSV files: nothing is typed by hand.
+#include <CGAL_Lens4D/IO/pictures.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace L4 = CGAL::Lens4D;
+
+namespace {
+
+const double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// ---- CSV ------------------------------------------------------------------------------------
+struct Record {
+  std::map<std::string, std::string> f;
+  std::string str(const std::string& k) const {
+    auto it = f.find(k);
+    return it == f.end() ? std::string() : it->second;
+  }
+  double num(const std::string& k) const {
+    const std::string s = str(k);
+    if (s.empty()) return kNaN;
+    char* end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    return end == s.c_str() ? kNaN : v;
+  }
+  bool ok() const { return str("status") == "ok"; }
+};
+
+// One CSV line (RFC 4180 quoting, no line breaks inside fields).
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  bool in_quotes = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (in_quotes) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        cur += '"';
+        ++i;
+      } else if (c == '"') {
+        in_quotes = false;
+      } else {
+        cur += c;
+      }
+    } else if (c == '"') {
+      in_quotes = true;
+    } else if (c == ',') {
+      out.push_back(cur);
+      cur.clear();
+    } else if (c != '\r') {
+      cur += c;
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+
+std::vector<Record> read_csv(const std::string& path) {
+  std::ifstream s(path);
+  if (!s) throw L4::Error(L4::Error_code::IO_ERROR, "make_results: cannot read " + path);
+  std::vector<Record> out;
+  std::vector<std::string> header;
+  std::string line;
+  while (std::getline(s, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> v = split(line);
+    if (header.empty()) {
+      header = v;
+      continue;
+    }
+    Record r;
+    for (std::size_t i = 0; i < header.size() && i < v.size(); ++i)
+      r.f[header[i]] = v[i];
+    out.push_back(r);
+  }
+  return out;
+}
+
+std::string fmt(double v, int decimals = 3) {
+  if (!std::isfinite(v)) return "-";
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", decimals, v);
+  return b;
+}
+
+// ---- drawing --------------------------------------------------------------------------------
+const L4::Rgb_colour kWhite{255, 255, 255}, kBlack{0, 0, 0}, kGrid{225, 225, 225},
+    kAxis{60, 60, 60};
+
+void fill_rect(L4::Rgb_image& im, int x0, int y0, int w, int h, L4::Rgb_colour c) {
+  for (int y = y0; y < y0 + h; ++y)
+    for (int x = x0; x < x0 + w; ++x)
+      if (im.contains(x, y)) im.set_pixel(x, y, c);
+}
+
+void line(L4::Rgb_image& im, int x0, int y0, int x1, int y1, L4::Rgb_colour c, int thick = 1) {
+  const int dx = std::abs(x1 - x0), sx = x0 < x1 ? 1 : -1;
+  const int dy = -std::abs(y1 - y0), sy = y0 < y1 ? 1 : -1;
+  int err = dx + dy;
+  for (;;) {
+    fill_rect(im, x0 - (thick - 1) / 2, y0 - (thick - 1) / 2, thick, thick, c);
+    if (x0 == x1 && y0 == y1) break;
+    const int e2 = 2 * err;
+    if (e2 >= dy) {
+      err += dy;
+      x0 += sx;
+    }
+    if (e2 <= dx) {
+      err += dx;
+      y0 += sy;
+    }
+  }
+}
+
+void marker(L4::Rgb_image& im, int x, int y, int kind, L4::Rgb_colour c) {
+  if (kind == 0) { // filled square
+    fill_rect(im, x - 3, y - 3, 7, 7, c);
+  } else { // filled diamond
+    for (int k = -4; k <= 4; ++k)
+      fill_rect(im, x - (4 - std::abs(k)), y + k, 2 * (4 - std::abs(k)) + 1, 1, c);
+  }
+}
+
+struct Series {
+  std::string label;
+  L4::Rgb_colour colour;
+  int marker = 0;
+  std::vector<std::pair<double, double>> points; // (x, y); y NaN: no value (out of reach)
+};
+
+double nice_step(double range) {
+  const double raw = range / 4, p = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0})
+    if (m * p >= raw) return m * p;
+  return 10 * p;
+}
+
+L4::Rgb_image plot(const std::string& title, const std::string& ylabel,
+                   const std::vector<Series>& series, const std::vector<double>& xticks) {
+  const int W = 460, H = 320, left = 62, right = 14, top = 34, bottom = 44;
+  L4::Rgb_image im(W, H, kWhite);
+  double ymin = std::numeric_limits<double>::infinity(), ymax = -ymin;
+  for (const Series& s : series)
+    for (const auto& p : s.points)
+      if (std::isfinite(p.second)) {
+        ymin = std::min(ymin, p.second);
+        ymax = std::max(ymax, p.second);
+      }
+  if (!std::isfinite(ymin)) ymin = 0, ymax = 1;
+  if (ymax - ymin < 1e-9) ymax = ymin + 1e-3;
+  const double step = nice_step(ymax - ymin);
+  ymin = std::floor(ymin / step - 1e-9) * step;
+  ymax = std::ceil(ymax / step + 1e-9) * step;
+  const double xmin = xticks.front() - 0.25, xmax = xticks.back() + 0.25;
+  const auto X = [&](double x) {
+    return int(std::lround(left + (x - xmin) / (xmax - xmin) * (W - left - right)));
+  };
+  const auto Y = [&](double y) {
+    return int(std::lround(H - bottom - (y - ymin) / (ymax - ymin) * (H - top - bottom)));
+  };
+  const int decimals =
+      std::max(0, int(std::ceil(-std::log10(step) - 1e-9)) +
+                      (step / std::pow(10.0, std::floor(std::log10(step))) == 2.5 ? 1 : 0));
+  for (double y = ymin; y <= ymax + 1e-9 * step; y += step) {
+    line(im, left, Y(y), W - right, Y(y), kGrid);
+    const std::string t = fmt(y, decimals);
+    L4::draw_label(im, left - 6 - L4::text_width(t, 1), Y(y) - 3, t, kBlack, 1);
+  }
+  for (double x : xticks) {
+    line(im, X(x), top, X(x), H - bottom, kGrid);
+    const std::string t = fmt(x, x == std::floor(x) ? 0 : 1);
+    L4::draw_label(im, X(x) - L4::text_width(t, 1) / 2, H - bottom + 6, t, kBlack, 1);
+  }
+  line(im, left, top, left, H - bottom, kAxis);
+  line(im, left, H - bottom, W - right, H - bottom, kAxis);
+  L4::draw_label(im, (W - L4::text_width(title, 2)) / 2, 8, title, kBlack, 2);
+  const std::string xl = "measured centre zoom";
+  L4::draw_label(im, left + (W - left - right - L4::text_width(xl, 1)) / 2, H - 16, xl, kBlack, 1);
+  L4::draw_label(im, 4, top - 14, ylabel, kBlack, 1);
+  for (const Series& s : series) {
+    for (std::size_t i = 0; i + 1 < s.points.size(); ++i)
+      if (std::isfinite(s.points[i].second) && std::isfinite(s.points[i + 1].second))
+        line(im, X(s.points[i].first), Y(s.points[i].second), X(s.points[i + 1].first),
+             Y(s.points[i + 1].second), s.colour, 2);
+    for (const auto& p : s.points)
+      if (std::isfinite(p.second)) marker(im, X(p.first), Y(p.second), s.marker, s.colour);
+  }
+  return im;
+}
+
+L4::Rgb_image legend(const std::vector<Series>& series, int width) {
+  const int columns = 3, row_h = 22;
+  const int rows = int(series.size() + columns - 1) / columns;
+  L4::Rgb_image im(width, rows * row_h + 12, kWhite);
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    const int cx = 20 + int(i % columns) * (width / columns), cy = 10 + int(i / columns) * row_h;
+    line(im, cx, cy + 7, cx + 30, cy + 7, series[i].colour, 2);
+    marker(im, cx + 15, cy + 7, series[i].marker, series[i].colour);
+    L4::draw_label(im, cx + 40, cy, series[i].label, kBlack, 2);
+  }
+  return im;
+}
+
+L4::Rgb_image upscale(const L4::Rgb_image& im, int k) {
+  L4::Rgb_image out(im.width * k, im.height * k);
+  for (int y = 0; y < out.height; ++y)
+    for (int x = 0; x < out.width; ++x)
+      out.set_pixel(x, y, im.pixel(x / k, y / k));
+  return out;
+}
+
+L4::Rgb_image titled(const L4::Rgb_image& im, const std::string& title) {
+  const int strip = L4::text_height(title, 2) + 12;
+  L4::Rgb_image out(im.width, im.height + strip, kBlack);
+  L4::draw_label(out, std::max(2, (im.width - L4::text_width(title, 2)) / 2), 6, title, kWhite, 2);
+  for (int y = 0; y < im.height; ++y)
+    for (int x = 0; x < im.width; ++x)
+      out.set_pixel(x, y + strip, im.pixel(x, y));
+  return out;
+}
+
+// ---- slices ---------------------------------------------------------------------------------
+bool read_slice(const std::string& path, L4::Volume_3& dist, L4::Volume_3& lens) {
+  std::ifstream s(path);
+  if (!s) return false;
+  std::map<std::string, std::vector<std::vector<double>>> rows; // field -> rows j
+  std::string line;
+  while (std::getline(s, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    const std::vector<std::string> v = split(line);
+    if (v.size() < 3) return false;
+    std::vector<double> values;
+    for (std::size_t k = 2; k < v.size(); ++k)
+      values.push_back(std::strtod(v[k].c_str(), nullptr)); // "nan" -> NaN
+    rows[v[0]].push_back(values);
+  }
+  const auto& d = rows["distortion"];
+  const auto& l = rows["lens_distance"];
+  const int n = int(d.size());
+  if (n < 2 || l.size() != d.size()) return false;
+  const double h = 1.0 / (n - 1);
+  dist = L4::make_volume({{n, n, 1}}, {{h, h, h}}, Eigen::Vector3d(0, 0, 0.5),
+                         L4::Voxel_type::FLOAT32);
+  lens = dist;
+  for (int j = 0; j < n; ++j) {
+    if (int(d[j].size()) != n || int(l[j].size()) != n) return false;
+    for (int i = 0; i < n; ++i) {
+      dist(i, j, 0) = d[j][i];
+      lens(i, j, 0) = l[j][i];
+    }
+  }
+  return true;
+}
+
+/// Short names for legends and picture titles.
+std::string short_label(const std::string& method, const std::string& label) {
+  static const std::map<std::string, std::string> names = {
+      {"4d_smooth_bump", "4D bump (default)"},  {"4d_cut_gaussian", "4D cut Gaussian"},
+      {"4d_spherical_cap", "4D spherical cap"}, {"4d_plateau", "4D plateau"},
+      {"4d_paper_profile", "4D paper profile"}, {"lamar_linear", "LaMar linear"},
+      {"lamar_cubic", "LaMar cubic"},           {"fisheye", "fisheye"}};
+  auto it = names.find(method);
+  return it == names.end() ? label : it->second;
+}
+
+// ---- the page -------------------------------------------------------------------------------
+struct Metric {
+  const char* key;
+  const char* name;
+};
+const Metric kMetrics[] = {{"focus_mean", "focus s1/s3 mean"},
+                           {"focus_max", "focus s1/s3 max"},
+                           {"transition_mean", "transition s1/s3 mean"},
+                           {"transition_max", "transition s1/s3 max"},
+                           {"context_mean", "context s1/s3 mean"},
+                           {"context_max", "context s1/s3 max"},
+                           {"context_displacement", "largest context displacement"},
+                           {"worst", "worst cell s1/s3 (any region)"},
+                           {"time_s", "time of one run (s)"}};
+
+double metric(const Record& r, const std::string& key) {
+  if (key == "worst")
+    return std::max({r.num("focus_max"), r.num("transition_max"), r.num("context_max")});
+  return r.num(key);
+}
+
+const Record* best(const std::vector<const Record*>& rows, const std::string& key) {
+  const Record* b = nullptr;
+  for (const Record* r : rows)
+    if (r->ok() && (!b || metric(*r, key) < metric(*b, key))) b = r;
+  return b;
+}
+
+std::string reach_note(const Record& r) {
+  const std::string note = r.str("note");
+  const std::string key = "largest zoom reached without folds is ";
+  const std::size_t p = note.find(key);
+  if (p != std::string::npos) {
+    const double z = std::strtod(note.c_str() + p + key.size(), nullptr);
+    return "out of reach: folds; largest zoom without folds " + fmt(z, 2);
+  }
+  if (note.find("height of 1000") != std::string::npos) {
+    const std::size_t q = note.find("(zoom ");
+    const double z = q == std::string::npos ? kNaN : std::strtod(note.c_str() + q + 6, nullptr);
+    return "out of reach: zoom stays at " + fmt(z, 3) + " whatever the height";
+  }
+  return r.str("status") + (note.empty() ? "" : ": " + note);
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 3) {
+    std::fprintf(stderr, "usage: make_results DATA_DIR DOC_DIR\n");
+    return 2;
+  }
+  const std::string data = argv[1], doc = argv[2];
+  try {
+    const std::vector<Record> all = read_csv(data + "/comparison.csv");
+    std::string setup;
+    {
+      std::ifstream s(data + "/comparison.csv");
+      std::getline(s, setup);
+      if (!setup.empty() && setup[0] == '#')
+        setup = setup.substr(std::min<std::size_t>(2, setup.size()));
+    }
+    std::vector<double> zooms;
+    std::vector<std::string> methods; // in first-seen order
+    std::map<std::string, std::string> label_of, family_of;
+    for (const Record& r : all) {
+      const double z = r.num("target_zoom");
+      if (std::find(zooms.begin(), zooms.end(), z) == zooms.end()) zooms.push_back(z);
+      const std::string m = r.str("method");
+      if (!label_of.count(m)) {
+        methods.push_back(m);
+        label_of[m] = r.str("label");
+        family_of[m] = r.str("family");
+      }
+    }
+    std::sort(zooms.begin(), zooms.end());
+    const auto find = [&](double z, const std::string& m) -> const Record* {
+      for (const Record& r : all)
+        if (r.num("target_zoom") == z && r.str("method") == m) return &r;
+      return nullptr;
+    };
+
+    // ---- plot: distortion against zoom ----
+    const std::vector<std::pair<std::string, L4::Rgb_colour>> plotted = {
+        {"4d_smooth_bump", {200, 30, 30}},    {"4d_cut_gaussian", {240, 130, 20}},
+        {"4d_spherical_cap", {150, 60, 170}}, {"4d_plateau", {200, 90, 150}},
+        {"4d_paper_profile", {140, 110, 60}}, {"lamar_linear", {20, 90, 200}},
+        {"lamar_cubic", {0, 160, 180}},       {"fisheye", {40, 150, 40}}};
+    const auto series_of = [&](const std::string& key) {
+      std::vector<Series> out;
+      for (const auto& pc : plotted) {
+        if (!label_of.count(pc.first)) continue;
+        Series s;
+        s.label = short_label(pc.first, label_of[pc.first]);
+        s.colour = pc.second;
+        s.marker = family_of[pc.first] == "4d" ? 0 : 1;
+        for (double z : zooms) {
+          const Record* r = find(z, pc.first);
+          s.points.push_back({z, r && r->ok() ? metric(*r, key) : kNaN});
+        }
+        out.push_back(s);
+      }
+      return out;
+    };
+    const L4::Rgb_image p1 =
+        plot("Focus (r < 0.5 R)", "mean s1/s3", series_of("focus_mean"), zooms);
+    const L4::Rgb_image p2 =
+        plot("Transition (0.5 R - R)", "mean s1/s3", series_of("transition_mean"), zooms);
+    const L4::Rgb_image p3 =
+        plot("Context (beyond R)", "mean s1/s3", series_of("context_mean"), zooms);
+    const L4::Rgb_image p4 = plot("Worst cell, any region", "max s1/s3", series_of("worst"), zooms);
+    const L4::Rgb_image grid = L4::vconcat(
+        {L4::hconcat({p1, p2}, 6, kWhite), L4::hconcat({p3, p4}, 6, kWhite)}, 6, kWhite);
+    const L4::Rgb_image fig1 =
+        L4::vconcat({grid, legend(series_of("focus_mean"), grid.width)}, 0, kWhite);
+    L4::write_png(fig1, doc + "/images/results_distortion_vs_zoom.png");
+
+    // ---- slices at zoom 2 ----
+    const double vmin = 1.0, vmax = 2.5;
+    std::vector<L4::Rgb_image> panels;
+    std::vector<std::string> slice_methods;
+    for (const char* m : {"4d_smooth_bump", "lamar_linear", "lamar_cubic", "fisheye"}) {
+      L4::Volume_3 dist, lens;
+      if (!read_slice(data + "/slice_zoom2_" + m + ".csv", dist, lens)) continue;
+      L4::Rgb_image im = L4::render_heat_slice(dist, 2, 0, vmin, vmax);
+      // white and red: the heat map's own top colour is yellow
+      L4::draw_contour(im, lens, 2, 0, 1.0, kWhite);
+      L4::draw_contour(im, lens, 2, 0, 0.5, L4::Rgb_colour{255, 60, 60});
+      const int k = std::max(1, (360 + im.width - 1) / im.width);
+      const std::string title = short_label(m, m);
+      panels.push_back(titled(upscale(im, k), title));
+      slice_methods.push_back(m);
+    }
+    const bool have_slices = !panels.empty();
+    if (have_slices)
+      L4::write_png(L4::add_colour_bar(L4::hconcat(panels, 6), vmin, vmax, "s1/s3"),
+                    doc + "/images/results_slice_zoom2.png");
+
+    // ---- the Markdown page ----
+    std::ostringstream md;
+    md << "# The 4D lens against the lenses users would pick instead\n\n"
+       << "*Generated by `bench/make_results` from the CSV output of `bench/bench_compare`; do not "
+          "edit by hand. Regenerate with*\n\n"
+       << "```sh\nbuild/bench/bench_compare --csv doc/results_data && build/bench/make_results "
+          "doc/results_data doc\n```\n\n"
+       << "Set-up: " << setup
+       << " (R = 0.3). Every method is measured by the same `measure_distortion` on the same mesh, "
+          "at the same *measured* centre zoom (the volume ratio, cube-rooted, of the texture ball "
+          "of radius 0.1 R around the centre): the 4D lens by `magnify(..., "
+          "parameters::magnification(z))` (its height H searched, within 1%), the classical lenses "
+          "by `match_centre_magnification()` (their parameter m or d searched, within 0.1%). "
+          "Regions are by output position: focus = within 0.5 R of the centre, transition = 0.5 R "
+          "to R, context = beyond R; s1/s3 is the conformal distortion of a cell (1 = shape kept), "
+          "folded cells are counted and left out of the means. The classical lenses keep the mesh "
+          "and displace the texture (phi = F^-1(p)): LaMar et al. 2001 (constant zoom m inside "
+          "r_f = R/2 in the output, a linear or a C1 cubic border ring, identity beyond R) and the "
+          "Sarkar-Brown fisheye (radial, identity beyond R). \"4D default\" is the smooth bump "
+          "profile with texture transfer, the FEM Laplacian and cotangent flattening; the other 4D "
+          "rows change one factor at a time.\n\n";
+
+    // verdicts
+    md << "## Where the 4D lens wins and where it loses\n\n"
+       << "The context maximum of a classical lens comes from the few cells that straddle R (one "
+          "vertex inside, whose texture moved): every cell entirely beyond R is exactly the "
+          "identity (test_comparison).\n\n";
+    for (double z : zooms) {
+      std::vector<const Record*> d4, cl;
+      for (const Record& r : all)
+        if (r.num("target_zoom") == z) (r.str("family") == "4d" ? d4 : cl).push_back(&r);
+      const Record* def = find(z, "4d_smooth_bump");
+      md << "### Zoom " << fmt(z, 1) << "\n\n"
+         << "| measure (lower is better) | 4D default | best 4D | best classical | 4D (best) vs "
+            "classical (best) |\n|---|---|---|---|---|\n";
+      for (const Metric& m : kMetrics) {
+        const Record* b4 = best(d4, m.key);
+        const Record* bc = best(cl, m.key);
+        md << "| " << m.name << " | "
+           << (def && def->ok() ? fmt(metric(*def, m.key), 3) : "out of reach") << " | "
+           << (b4 ? fmt(metric(*b4, m.key), 3) + " (" + b4->str("label") + ")" : "none") << " | "
+           << (bc ? fmt(metric(*bc, m.key), 3) + " (" + bc->str("label") + ")" : "none") << " | ";
+        if (b4 && bc) {
+          const double a = metric(*b4, m.key), b = metric(*bc, m.key);
+          const double scale = std::max(std::abs(b), 1e-3);
+          md << (a < b - 0.01 * scale   ? "**4D wins**"
+                 : a > b + 0.01 * scale ? "**4D loses**"
+                                        : "tie (within 1%)");
+        } else {
+          md << "-";
+        }
+        md << " |\n";
+      }
+      std::vector<std::string> unreached;
+      for (const Record* r : d4)
+        if (!r->ok()) unreached.push_back(r->str("label"));
+      std::size_t cl_ok = 0;
+      for (const Record* r : cl)
+        cl_ok += r->ok();
+      md << "\nReached without folds: " << (d4.size() - unreached.size()) << " of " << d4.size()
+         << " 4D configurations, " << cl_ok << " of " << cl.size() << " classical lenses.";
+      if (!unreached.empty()) {
+        md << " Out of reach:";
+        for (std::size_t i = 0; i < unreached.size(); ++i)
+          md << (i ? "; " : " ") << unreached[i];
+        md << ".";
+      }
+      md << " \"Best 4D\" picks, measure by measure, the best of the 4D configurations: no single "
+            "one is best everywhere (the profile trades the focus against the context).\n\n";
+    }
+
+    // plain statements at zoom 2 (or the middle zoom)
+    {
+      const double z = zooms[zooms.size() / 2];
+      std::vector<const Record*> d4, cl;
+      for (const Record& r : all)
+        if (r.num("target_zoom") == z && r.ok()) (r.str("family") == "4d" ? d4 : cl).push_back(&r);
+      if (!d4.empty() && !cl.empty()) {
+        const auto range = [&](const std::vector<const Record*>& v, const std::string& k) {
+          double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+          for (const Record* r : v) {
+            lo = std::min(lo, metric(*r, k));
+            hi = std::max(hi, metric(*r, k));
+          }
+          return std::make_pair(lo, hi);
+        };
+        const auto c4 = range(d4, "context_mean"), cc = range(cl, "context_mean");
+        const auto x4 = range(d4, "context_displacement"), xc = range(cl, "context_displacement");
+        const auto t4 = range(d4, "transition_max"), tc = range(cl, "transition_max");
+        const auto f4 = range(d4, "focus_mean"), fc = range(cl, "focus_mean");
+        const auto s4 = range(d4, "time_s"), sc = range(cl, "time_s");
+        md << "### In plain words (zoom " << fmt(z, 1) << ")\n\n";
+        const auto verdict = [](double a4, double ac) {
+          const double tol = 0.01 * std::max(std::abs(ac), 1e-3);
+          return a4 < ac - tol ? "wins" : a4 > ac + tol ? "loses" : "ties (within 1%)";
+        };
+        const Record* bf4 = best(d4, "focus_mean");
+        const Record* bfc = best(cl, "focus_mean");
+        const Record* bc4 = best(d4, "context_mean");
+        const Record* dflt = find(z, "4d_smooth_bump");
+        md << "- **Context: the 4D lens " << verdict(c4.first, cc.first)
+           << ".** The classical lenses are the identity beyond R: no context vertex moves "
+              "(largest displacement "
+           << fmt(xc.second, 4) << ") and their context mean s1/s3 is " << fmt(cc.first) << "-"
+           << fmt(cc.second)
+           << ", from the cells that straddle R only. With its outer boundary fixed the 4D lens "
+              "takes the extra volume from the context: mean s1/s3 "
+           << fmt(c4.first) << " (" << bc4->str("label") << ") to " << fmt(c4.second)
+           << ", context points moved by " << fmt(x4.first, 4) << " to " << fmt(x4.second, 4)
+           << ".\n";
+        md << "- **Transition: the 4D lens " << verdict(t4.first, tc.first)
+           << ".** A classical lens fits the whole change of zoom into its border ring; the 4D "
+              "lens spreads it over the lens and beyond: worst transition cell s1/s3 "
+           << fmt(t4.first) << "-" << fmt(t4.second) << " (4D) against " << fmt(tc.first) << "-"
+           << fmt(tc.second) << " (classical).\n";
+        md << "- **Focus: the 4D lens " << verdict(f4.first, fc.first) << ".** Best mean focus "
+           << "s1/s3 " << fmt(f4.first) << " (" << bf4->str("label") << ", whose context mean is "
+           << fmt(bf4->num("context_mean")) << ") against " << fmt(fc.first) << " ("
+           << bfc->str("label") << "); the 4D default has "
+           << fmt(dflt && dflt->ok() ? dflt->num("focus_mean") : kNaN)
+           << ". LaMar's focus is not exactly uniform here only because of the cells "
+              "that straddle its focus radius r_f = R/2, which is also the focus boundary; with "
+              "r_f one cell larger than R/2 every focus cell has s1/s3 = 1 (test_comparison).\n";
+        md << "- **Cost: the 4D lens " << (s4.first > sc.second ? "loses" : "does not lose")
+           << ".** One 4D run takes " << fmt(s4.first, 2) << "-" << fmt(s4.second, 2)
+           << " s (sparse solves); a classical lens is a closed-form map, "
+           << fmt(sc.second * 1000, 0)
+           << " ms including the measurement. Both resample a volume the same way "
+              "(`Deformation_3`, `resample_volume`).\n";
+        md << "\n";
+      }
+    }
+
+    // the tables
+    md << "## Tables\n\nColumns: the parameter found (H of the 4D lens, m of LaMar's lens, d of "
+          "the fisheye), the centre zoom reached, s1/s3 mean / max per region (by output "
+          "position), the largest displacement of a context point |p_out - phi|, inverted cells "
+          "(texture / output), flattening iterations, the time of the final run.\n\n";
+    for (double z : zooms) {
+      md << "### Target zoom " << fmt(z, 1) << "\n\n"
+         << "| method | parameter | zoom | focus mean / max | transition mean / max | context "
+            "mean / max | context displ. | inverted t / o | iter | time s |\n"
+         << "|---|---|---|---|---|---|---|---|---|---|\n";
+      for (const std::string& m : methods) {
+        const Record* r = find(z, m);
+        if (!r) continue;
+        md << "| " << r->str("label") << " | ";
+        if (!r->ok() && !(r->num("zoom") > 0)) {
+          md << reach_note(*r) << " | | | | | | | | |\n";
+          continue;
+        }
+        const int it = int(r->num("iterations"));
+        md << r->str("param_name") << " = " << fmt(r->num("param")) << " | " << fmt(r->num("zoom"))
+           << " | " << fmt(r->num("focus_mean")) << " / " << fmt(r->num("focus_max")) << " | "
+           << fmt(r->num("transition_mean")) << " / " << fmt(r->num("transition_max")) << " | "
+           << fmt(r->num("context_mean")) << " / " << fmt(r->num("context_max")) << " | "
+           << fmt(r->num("context_displacement"), 4) << " | " << r->str("inverted_texture") << " / "
+           << r->str("inverted_output") << " | " << (it >= 0 ? std::to_string(it) : "-") << " | "
+           << fmt(r->num("time_s"), 3) << (r->ok() ? "" : " (" + r->str("status") + ")") << " |\n";
+      }
+      md << "\n";
+    }
+
+    md << "## Pictures\n\n![distortion against zoom](images/results_distortion_vs_zoom.png)\n\n"
+       << "*Mean s1/s3 per region and the worst cell against the measured centre zoom, for the "
+          "4D lens with each profile (squares) and the classical lenses (diamonds); a missing "
+          "point is a zoom out of reach without folds.*\n\n";
+    if (have_slices) {
+      md << "![slice at zoom 2](images/results_slice_zoom2.png)\n\n*The slice z = 0.5 of the "
+            "output at zoom 2, coloured by the s1/s3 of the cell seen at each pixel (1 to 2.5), "
+            "left to right:";
+      for (std::size_t i = 0; i < slice_methods.size(); ++i)
+        md << (i ? ", " : " ")
+           << (label_of.count(slice_methods[i]) ? label_of[slice_methods[i]] : slice_methods[i]);
+      md << ". White: where the lens border (texture distance R from the centre) is shown; red: "
+            "texture distance R/2. Gray: no cell (outside the box).*\n\n";
+    }
+
+    // paper's Table 1
+    {
+      std::ifstream test(data + "/paper_table1.csv");
+      if (test) {
+        const std::vector<Record> p = read_csv(data + "/paper_table1.csv");
+        md << "## Next to the paper's Table 1\n\nThe paper's times are on a 3 GHz Pentium IV "
+              "with 4 GB; ours are one run on this machine, one thread, at zoom 2. The paper does "
+              "not define its distortion figure; ours is the mean s1/s3 - 1 over all cells.\n\n"
+           << "| source | model / method | vertices | time s | distortion "
+              "|\n|---|---|---|---|---|\n";
+        for (const Record& r : p)
+          md << "| " << r.str("source") << " | " << r.str("model") << " | " << r.str("vertices")
+             << " | " << fmt(r.num("seconds"), r.str("source") == "paper" ? 1 : 3) << " | "
+             << fmt(r.num("distortion"), 3) << " |\n";
+        md << "\n";
+      }
+    }
+    std::ofstream out(doc + "/results.md");
+    if (!out)
+      throw L4::Error(L4::Error_code::IO_ERROR,
+                      "make_results: cannot write " + doc + "/results.md");
+    out << md.str();
+    std::printf("wrote %s/results.md and its pictures\n", doc.c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "make_results: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
