@@ -45,7 +45,7 @@ target_compile_options(CGAL_Lens4D PRIVATE -Wall -Wextra)
 set_target_properties(CGAL_Lens4D PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME CGAL_Lens4D)
 
 # Further areas add their sources, dependencies and link libraries to CGAL_Lens4D themselves.
-foreach(area io mesh_io pictures volume ${CGAL_LENS4D_EXTRA_AREAS})
+foreach(area io mesh_io pictures volume segmentation ${CGAL_LENS4D_EXTRA_AREAS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${area}/CMakeLists.txt AND NOT area IN_LIST CGAL_LENS4D_SKIP_AREAS)
     add_subdirectory(src/${area})
   endif()

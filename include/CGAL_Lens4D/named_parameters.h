@@ -36,7 +36,16 @@
   X(progress_stream_t, progress_stream, progress_stream)                                           \
   X(mesh_resolution_t, mesh_resolution, mesh_resolution)                                           \
   X(interpolation_t, interpolation, interpolation)                                                 \
-  X(background_value_t, background_value, background_value)
+  X(background_value_t, background_value, background_value)                                       \
+  X(lens_margin_t, lens_margin, lens_margin)                                                       \
+  X(extend_skeleton_t, extend_skeleton, extend_skeleton)                                           \
+  X(mesh_facet_angle_t, mesh_facet_angle, mesh_facet_angle)                                        \
+  X(mesh_facet_size_t, mesh_facet_size, mesh_facet_size)                                           \
+  X(mesh_facet_distance_t, mesh_facet_distance, mesh_facet_distance)                               \
+  X(mesh_cell_size_t, mesh_cell_size, mesh_cell_size)                                              \
+  X(mesh_cell_radius_edge_ratio_t, mesh_cell_radius_edge_ratio, mesh_cell_radius_edge_ratio)       \
+  X(mesh_background_t, mesh_background, mesh_background)                                           \
+  X(mesh_label_ids_t, mesh_label_ids, mesh_label_ids)
 
 namespace CGAL {
 namespace Lens4D {

@@ -1,0 +1,69 @@
+// Copyright (c) 2026 CGAL_Lens4D developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Internal: the defaults of the named parameters of the segmentation area (object boundaries,
+// skeletons, skeleton lenses, Mesh_3 meshes of labelled volumes) and the function that reads
+// them from a pack. Lengths are in millimetres; a value <= 0 means "relative to the mean voxel
+// spacing s of the volume" with the factor given below.
+
+#ifndef CGAL_LENS4D_INTERNAL_SEGMENTATION_OPTIONS_H
+#define CGAL_LENS4D_INTERNAL_SEGMENTATION_OPTIONS_H
+
+#include <CGAL_Lens4D/named_parameters.h>
+
+#include <iosfwd>
+#include <vector>
+
+namespace CGAL {
+namespace Lens4D {
+namespace internal {
+
+struct Segmentation_options {
+  double lens_margin = 0.0;           ///< mm added to d_m (>= 0)
+  bool extend_skeleton = true;        ///< extend skeleton ends along their tangent to the boundary
+  double facet_angle = -1;            ///< degrees; default 25 (boundary) / 30 (tet mesh)
+  double facet_size = -1;             ///< mm; default 2 s (boundary) / 6 s (tet mesh)
+  double facet_distance = -1;         ///< mm; default 0.5 s (boundary) / 1.5 s (tet mesh)
+  double cell_size = -1;              ///< mm; default 12 s (tet mesh only)
+  double cell_radius_edge_ratio = -1; ///< default 3 (tet mesh only)
+  bool mesh_background = true;        ///< tet mesh: label 0 is a subdomain (the whole box)
+  std::vector<int> mesh_label_ids;    ///< tet mesh: labels kept (empty: all); others -> 0
+  unsigned random_seed = 0;           ///< Mesh_3's random generator
+  std::ostream* progress = nullptr;
+
+  /// Throws `Error` (INVALID_PARAMETER) naming a bad value.
+  void validate() const;
+};
+
+template <typename NP>
+Segmentation_options read_segmentation_options(const NP& np) {
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  const Segmentation_options d;
+  Segmentation_options o;
+  o.lens_margin = choose_parameter(get_parameter(np, internal_np::lens_margin), d.lens_margin);
+  o.extend_skeleton =
+      choose_parameter(get_parameter(np, internal_np::extend_skeleton), d.extend_skeleton);
+  o.facet_angle = choose_parameter(get_parameter(np, internal_np::mesh_facet_angle), d.facet_angle);
+  o.facet_size = choose_parameter(get_parameter(np, internal_np::mesh_facet_size), d.facet_size);
+  o.facet_distance =
+      choose_parameter(get_parameter(np, internal_np::mesh_facet_distance), d.facet_distance);
+  o.cell_size = choose_parameter(get_parameter(np, internal_np::mesh_cell_size), d.cell_size);
+  o.cell_radius_edge_ratio = choose_parameter(
+      get_parameter(np, internal_np::mesh_cell_radius_edge_ratio), d.cell_radius_edge_ratio);
+  o.mesh_background =
+      choose_parameter(get_parameter(np, internal_np::mesh_background), d.mesh_background);
+  o.mesh_label_ids =
+      choose_parameter(get_parameter(np, internal_np::mesh_label_ids), d.mesh_label_ids);
+  o.random_seed = unsigned(
+      choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), int(d.random_seed)));
+  o.progress = choose_parameter(get_parameter(np, internal_np::progress_stream), d.progress);
+  o.validate();
+  return o;
+}
+
+} // namespace internal
+} // namespace Lens4D
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,214 @@
+// Copyright (c) 2026 CGAL_Lens4D developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Segmented objects (DESIGN.md 2): the closed boundary surface of an object of a labelled
+// volume, its curve skeleton (medial axis), conforming tetrahedral meshes of labelled volumes
+// whose cells carry their label, the lens pipeline on such meshes, and the measured zoom of a
+// region. The meshing is done by CGAL Mesh_3 and the skeleton by CGAL's mean curvature flow;
+// those headers stay inside the library (src/segmentation/): this header includes neither.
+//
+// Coordinates are world millimetres (`Volume_3::voxel_to_world`, oblique grids included).
+// Mesh_3 works on an image whose axes are the voxel axes scaled by the spacing, and every point
+// it makes is mapped through the volume's direction and origin, so meshing criteria are in mm.
+
+#ifndef CGAL_LENS4D_SEGMENTATION_H
+#define CGAL_LENS4D_SEGMENTATION_H
+
+#include <CGAL_Lens4D/internal/segmentation_options.h>
+#include <CGAL_Lens4D/volume_lens.h>
+
+#include <array>
+#include <functional>
+#include <vector>
+
+namespace CGAL {
+namespace Lens4D {
+
+/// A triangle surface: points (world mm) and triangles (indices into `points`). The boundary of
+/// an object is closed, manifold and oriented with outward normals.
+struct Triangle_surface_3 {
+  std::vector<Point_3> points;
+  std::vector<std::array<Index, 3>> triangles;
+};
+
+/// What `extract_object_boundary()` did.
+struct Boundary_statistics {
+  std::size_t object_voxels = 0;       ///< voxels carrying one of the label ids
+  std::size_t vertices = 0, faces = 0; ///< of the surface returned (largest component)
+  std::size_t components = 0;          ///< connected components Mesh_3 produced
+  std::size_t dropped_vertices = 0, dropped_faces = 0; ///< of the other, dropped components
+  double seconds = 0;                                  ///< Mesh_3 and the conversion
+};
+
+/// A curve skeleton: polylines of world points (mm). Two polylines share a point where they
+/// meet at a junction; a polyline has at least 2 points.
+struct Skeleton_3 {
+  std::vector<std::vector<Point_3>> polylines;
+  /// The number of distinct points.
+  std::size_t number_of_vertices() const;
+  /// The number of segments.
+  std::size_t number_of_segments() const;
+};
+
+/// What `compute_skeleton()` did.
+struct Skeleton_statistics {
+  std::size_t vertices = 0;      ///< skeleton vertices (of the mean curvature flow skeleton)
+  std::size_t edges = 0;         ///< skeleton edges
+  std::size_t polylines = 0;     ///< after `split_graph_into_polylines`
+  std::size_t extended_ends = 0; ///< leaf ends extended to the boundary (`extend_skeleton`)
+  double seconds = 0;
+};
+
+/// Throws `Error` (INVALID_PARAMETER) unless `labels` and `other` have the same dims and the
+/// same voxel_to_world (relative tolerance 1e-6); `what` names the volumes in the message.
+void require_same_grid(const Volume_3& labels, const Volume_3& other, const std::string& what);
+
+/// Throws `Error` (INVALID_PARAMETER) naming the first problem unless `s` is a closed,
+/// manifold, consistently oriented triangle surface: indices in range, no repeated index in a
+/// triangle, finite points, every edge in exactly two triangles with opposite directions,
+/// the triangles around every vertex forming one fan (no pinched vertex).
+void check_closed_manifold_surface(const Triangle_surface_3& s);
+
+namespace internal {
+Triangle_surface_3 extract_object_boundary(const Volume_3& labels, const std::vector<int>& ids,
+                                           const Segmentation_options& o,
+                                           Boundary_statistics* stats);
+}
+
+/// The closed boundary surface (world mm) of the object made of the voxels of `labels` whose
+/// value is one of `label_ids`: CGAL Mesh_3 on the binary image of the object (trilinear
+/// indicator, iso-value 1/2, manifold criteria), then `facets_in_complex_3_to_triangle_mesh`;
+/// only the largest connected component is kept (`stats` says what was dropped).
+///
+/// Named parameters: `mesh_facet_angle` (degrees; 25), `mesh_facet_size` (mm; 2 s),
+/// `mesh_facet_distance` (mm; 0.5 s), s being the geometric mean of the spacing;
+/// `random_seed` (CGAL's; 0).
+///
+/// Throws `Error`: INVALID_PARAMETER for an empty id list or an id absent from `labels`,
+/// INVALID_LENS for an object too thin to mesh (no voxel whose 6 neighbours are in the object,
+/// or no surface found), and the errors of `check_volume()`.
+template <typename NP = parameters::Default_named_parameters>
+Triangle_surface_3 extract_object_boundary(const Volume_3& labels,
+                                           const std::vector<int>& label_ids,
+                                           const NP& np = parameters::default_values(),
+                                           Boundary_statistics* stats = nullptr) {
+  return internal::extract_object_boundary(labels, label_ids,
+                                           internal::read_segmentation_options(np), stats);
+}
+
+/// The mean curvature flow skeleton (CGAL::Mean_curvature_flow_skeletonization, default
+/// parameters) of a closed manifold surface, split into polylines
+/// (CGAL::split_graph_into_polylines). With `extend_ends` (the default of the skeleton lens),
+/// each leaf end is extended along its end tangent up to the surface, so that the skeleton
+/// reaches the object's tips (the flow leaves them about one local radius short).
+/// Throws `Error`: INVALID_PARAMETER when `check_closed_manifold_surface()` fails, INVALID_LENS
+/// when the flow yields no skeleton edge (object too thin or too small).
+Skeleton_3 compute_skeleton(const Triangle_surface_3& surface, bool extend_ends = true,
+                            Skeleton_statistics* stats = nullptr);
+
+/// Mesh_3's own figures of a labelled mesh.
+struct Labeled_mesh_statistics {
+  std::size_t vertices = 0;       ///< vertices used by cells of the complex
+  std::size_t cells = 0;          ///< cells of the complex
+  std::size_t facets = 0;         ///< surface facets of the complex (boundaries between labels)
+  std::vector<int> labels;        ///< the labels of the subdomains, ascending
+  std::size_t flipped_cells = 0;  ///< cells re-oriented (a left-handed voxel_to_world)
+  std::size_t outside_voxels = 0; ///< voxel centres of the grid in no cell (see below)
+  double seconds = 0;             ///< make_mesh_3
+  double conversion_seconds = 0;  ///< to `Tetrahedral_mesh_3`
+};
+
+/// A Mesh_3 mesh of a labelled volume and its statistics.
+struct Labeled_tetrahedral_mesh {
+  Tetrahedral_mesh_3 mesh;
+  Labeled_mesh_statistics statistics;
+};
+
+namespace internal {
+Labeled_tetrahedral_mesh make_labeled_tetrahedral_mesh(const Volume_3& labels,
+                                                       const Segmentation_options& o);
+}
+
+/// A conforming tetrahedral mesh of a labelled volume by CGAL Mesh_3 (labelled image domain,
+/// labellized trilinear interpolation as in `create_labeled_image_mesh_domain`), cells
+/// positively oriented, `mesh.labels[c]` the label of cell c (its subdomain), so that the
+/// boundaries between labels are mesh faces; texture = points (world mm), outer-boundary flags
+/// computed. The result can be given to `magnify()` and `magnify_volume_on_mesh()`.
+///
+/// With `mesh_background(true)` (the default) label 0 is a subdomain too: the mesh covers the
+/// box of the voxel centres, whose outer boundary is then fixed by the lens, as with the grid
+/// mesh. Mesh_3 does not protect the box's edges, so a thin layer of voxel centres along the
+/// box edges and corners lies in no cell (`statistics.outside_voxels`; the volume pipeline keeps
+/// their input values). With `mesh_background(false)` only the labelled objects are meshed and
+/// their outer surface is fixed.
+///
+/// Named parameters: `mesh_facet_angle` (degrees; 30), `mesh_facet_size` (mm; 6 s),
+/// `mesh_facet_distance` (mm; 1.5 s), `mesh_cell_size` (mm; 12 s), `mesh_cell_radius_edge_ratio`
+/// (3), `mesh_background` (true), `mesh_label_ids` (std::vector<int>; empty = every label; the
+/// labels not listed are merged into label 0), `random_seed` (0).
+///
+/// Throws `Error`: INVALID_PARAMETER for bad criteria, a non-integer label, no label to mesh
+/// (with `mesh_background(false)`) or a listed label absent from the volume; INVALID_MESH when
+/// Mesh_3 makes no cell; the errors of `check_volume()`.
+template <typename NP = parameters::Default_named_parameters>
+Labeled_tetrahedral_mesh
+make_labeled_tetrahedral_mesh(const Volume_3& labels, const NP& np = parameters::default_values()) {
+  return internal::make_labeled_tetrahedral_mesh(labels, internal::read_segmentation_options(np));
+}
+
+namespace internal {
+Volume_magnification magnify_volume_on_mesh(const Volume_3& volume, const Tetrahedral_mesh_3& mesh,
+                                            const Lens_set_3& lenses, const Options& o);
+}
+
+/// `magnify_volume()` on a given mesh of the volume (e.g. `make_labeled_tetrahedral_mesh()`)
+/// instead of the grid mesh: `magnify(mesh, lenses, np)`, then resampling of `volume` through
+/// the deformation. Output voxels that lie in no deformed cell keep their input value (with a
+/// background-including Mesh_3 mesh: the thin layer along the box edges, which the lens does
+/// not move since the outer boundary is fixed); `resampling.outside_voxels` counts them.
+///
+/// Named parameters: those of `magnify()` and `interpolation` (AUTOMATIC).
+/// Throws `Error` as `magnify()`, INVALID_LENS when a lens core lies outside the volume.
+template <typename NP = parameters::Default_named_parameters>
+Volume_magnification magnify_volume_on_mesh(const Volume_3& volume, const Tetrahedral_mesh_3& mesh,
+                                            const Lens_set_3& lenses,
+                                            const NP& np = parameters::default_values()) {
+  return internal::magnify_volume_on_mesh(volume, mesh, lenses, internal::read_options(np));
+}
+
+/// Resamples `input` through `d` (as `resample_volume()`) but voxels in no deformed cell keep
+/// their input value. Throws as `resample_volume()`.
+Volume_3 resample_volume_keep_outside(const Volume_3& input, const Deformation_3& d,
+                                      Interpolation interpolation = Interpolation::AUTOMATIC,
+                                      Resampling_statistics* stats = nullptr);
+
+/// The zoom of a region of the texture (the input volume): the region R is given by a predicate
+/// on world positions; `input_volume` = |R| and `output_volume` = |image of R in the output|,
+/// both in mm^3, integrated cell by cell over the deformation with n^3 sample points per cell
+/// (barycentric grid, n = `samples_per_axis`). `linear()` = (output / input)^(1/3): the mean
+/// linear magnification of the region.
+struct Region_magnification {
+  double input_volume = 0, output_volume = 0;
+  std::size_t cells = 0; ///< cells with at least one sample in R
+  double volume_ratio() const { return input_volume > 0 ? output_volume / input_volume : 0.0; }
+  double linear() const;
+};
+
+/// See `Region_magnification`. Throws `Error` (INVALID_PARAMETER) for samples_per_axis < 1,
+/// (INVALID_MESH) for an empty deformation.
+Region_magnification measure_region_magnification(const Deformation_3& d,
+                                                  const std::function<bool(const Point_3&)>& inside,
+                                                  int samples_per_axis = 4);
+
+/// The region of the voxels of `labels` (nearest voxel) whose value is one of `label_ids`.
+Region_magnification measure_object_magnification(const Deformation_3& d, const Volume_3& labels,
+                                                  const std::vector<int>& label_ids,
+                                                  int samples_per_axis = 4);
+
+/// The number of voxels of `labels` whose value is one of `label_ids`.
+std::size_t count_label_voxels(const Volume_3& labels, const std::vector<int>& label_ids);
+
+} // namespace Lens4D
+} // namespace CGAL
+
+#endif

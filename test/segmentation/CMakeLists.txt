@@ -1,0 +1,20 @@
+# Tests of the segmentation area (object boundaries, skeletons, skeleton lenses, Mesh_3 meshes of
+# labelled volumes): one executable, test_segmentation.
+find_package(Boost REQUIRED COMPONENTS unit_test_framework)
+set(LENS4D_MRICRON_DIR "/usr/share/mricron/templates" CACHE PATH
+  "Directory of ch2.nii.gz and aal.nii.gz (Debian package mricron-data)")
+set(LENS4D_CGAL_DATA_ARCHIVE "/usr/share/doc/libcgal-dev/data.tar.gz" CACHE FILEPATH
+  "CGAL's data archive (Debian package libcgal-demo)")
+# liver.inr.gz (also extracted by test/io; done here too so that this area stands alone)
+if(NOT EXISTS ${CMAKE_BINARY_DIR}/data/images/liver.inr.gz AND EXISTS ${LENS4D_CGAL_DATA_ARCHIVE})
+  execute_process(COMMAND ${CMAKE_COMMAND} -E tar xzf ${LENS4D_CGAL_DATA_ARCHIVE}
+    data/images/liver.inr.gz WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+endif()
+add_executable(test_segmentation test_segmentation_main.cpp test_skeleton_lens.cpp
+  test_labeled_mesh.cpp)
+target_link_libraries(test_segmentation PRIVATE CGAL_Lens4D::CGAL_Lens4D Boost::unit_test_framework)
+target_compile_definitions(test_segmentation PRIVATE BOOST_TEST_DYN_LINK
+  LENS4D_MRICRON_DIR="${LENS4D_MRICRON_DIR}"
+  LENS4D_LIVER_PATH="${CMAKE_BINARY_DIR}/data/images/liver.inr.gz")
+target_compile_options(test_segmentation PRIVATE -Wall -Wextra)
+add_test(NAME segmentation COMMAND test_segmentation --report_level=short)
