@@ -8,6 +8,8 @@
 #include <CGAL_Lens4D/IO/json_writer.h>
 #include <CGAL_Lens4D/IO/mesh_io.h>
 #include <CGAL_Lens4D/IO/pictures.h>
+#include <CGAL_Lens4D/Skeleton_lens_3.h>
+#include <CGAL_Lens4D/segmentation.h>
 #include <CGAL_Lens4D/volume_lens.h>
 
 #include <sys/stat.h>
@@ -77,6 +79,11 @@ magnify options (unit; default):
   --raw-dims NX,NY,NZ      read INPUT as raw voxels (x fastest, little endian) of these dims (-; -)
   --raw-type T             uint8 | int16 | uint16 | int32 | float32 | float64 (-; required with raw)
   --raw-spacing SX,SY,SZ   voxel size of a raw input (mm; 1,1,1)
+  --lens-labels FILE:ID[,ID...]
+                           magnify segmented objects instead of a sphere: one skeleton
+                           (medial-axis) lens per label ID of FILE (same grid as INPUT); the
+                           height is relative to each object's d_m (largest distance of the
+                           object to its skeleton) (-; -)
   --format EXT             nii.gz | nii | inr | inr.gz | nrrd (-; the input's format)
   --no-pictures            do not write the PNG figures
   --no-mesh                do not write deformed.mesh / deformed.vtu
@@ -257,7 +264,7 @@ int run_apply(const std::vector<std::string>& args) {
 }
 
 int run_magnify(const std::vector<std::string>& args) {
-  std::string input, outdir = "lens4d_output", labels_path, format, raw_type;
+  std::string input, outdir = "lens4d_output", labels_path, format, raw_type, lens_labels;
   std::vector<double> raw_dims, raw_spacing = {1, 1, 1};
   std::vector<double> centre_voxel, centre_mm;
   double radius_mm = -1, radius_voxels = -1, height_rel = 1.0, height_mm = -1, magnification = -1;
@@ -334,6 +341,8 @@ int run_magnify(const std::vector<std::string>& args) {
         raw_type = value();
       else if (a == "--raw-spacing")
         raw_spacing = parse_list(a, value(), 3);
+      else if (a == "--lens-labels")
+        lens_labels = value();
       else if (a == "--format")
         format = value();
       else if (a == "--no-pictures")
@@ -396,11 +405,45 @@ int run_magnify(const std::vector<std::string>& args) {
   else
     c_vox = Eigen::Vector3d((volume.dims[0] - 1) / 2.0, (volume.dims[1] - 1) / 2.0,
                             (volume.dims[2] - 1) / 2.0);
-  const L4::Sphere_lens_3 lens = L4::sphere_lens_in_voxels(volume, c_vox, radius_mm / mean_spacing);
-  const double H = height_mm != -1 ? height_mm : height_rel * radius_mm;
-  if (!(H >= 0) || !std::isfinite(H)) throw Usage_error("the lens height must be finite and >= 0");
+  L4::Lens_set_3 lens_set;
+  std::vector<std::pair<int, L4::Skeleton_lens_statistics>> objects;
+  double H = -1; // lens_height: -1 = each lens's own radius
+  if (lens_labels.empty()) {
+    lens_set.add(L4::sphere_lens_in_voxels(volume, c_vox, radius_mm / mean_spacing));
+    H = height_mm != -1 ? height_mm : height_rel * radius_mm;
+  } else {
+    const std::size_t colon = lens_labels.rfind(':');
+    if (colon == std::string::npos || colon + 1 >= lens_labels.size())
+      throw Usage_error("--lens-labels needs FILE:ID[,ID...]");
+    const std::string file = lens_labels.substr(0, colon);
+    std::vector<int> ids;
+    for (double x :
+         parse_list("--lens-labels", lens_labels.substr(colon + 1),
+                    std::size_t(
+                        std::count(lens_labels.begin() + long(colon), lens_labels.end(), ',') + 1)))
+      ids.push_back(int(x));
+    L4::Volume_3 objects_volume = L4::read_volume(file);
+    L4::require_same_grid(objects_volume, volume, "the --lens-labels volume");
+    for (int id : ids) {
+      L4::Skeleton_lens_result sk = L4::make_skeleton_lens(objects_volume, {id});
+      if (height_mm != -1)
+        lens_set.add(sk.lens);
+      else
+        lens_set.add(sk.lens, height_rel > 0 ? height_rel : 1.0);
+      objects.emplace_back(id, sk.statistics);
+    }
+    if (height_mm != -1)
+      H = height_mm;
+    else if (height_rel == 0)
+      H = 0;
+    c_vox = volume.voxel_of_world(lens_set[0].lens->centre());
+    progress.stage("objects", std::to_string(ids.size()) + " skeleton lens(es) from " + file);
+  }
+  if (H != -1 && (!(H >= 0) || !std::isfinite(H)))
+    throw Usage_error("the lens height must be finite and >= 0");
+  const L4::Lens_3& lens = *lens_set[0].lens;
 
-  const L4::Volume_magnification m = L4::magnify_volume(volume, lens,
+  const L4::Volume_magnification m = L4::magnify_volume(volume, lens_set,
                                                         P::lens_profile(profile)
                                                             .lens_height(H)
                                                             .plateau_fraction(plateau)
@@ -428,7 +471,7 @@ int run_magnify(const std::vector<std::string>& args) {
   // ---- pictures (computed before writing, so that a failure writes nothing) -----------------
   std::vector<std::pair<std::string, L4::Rgb_image>> pictures;
   if (!no_pictures) {
-    const L4::Lens_set_3 set(lens);
+    const L4::Lens_set_3& set = lens_set;
     const L4::Volume_3 before_d = L4::make_field_volume(
         volume, [&](const L4::Point_3& p) { return set.normalized_distance(p); });
     const L4::Volume_3 after_d = L4::deformed_lens_distance(volume, m.deformation, set);
@@ -507,11 +550,28 @@ int run_magnify(const std::vector<std::string>& args) {
   if (!labels_path.empty()) j.key("labels").value(labels_path);
   j.end_object();
   j.key("lens").begin_object();
-  j.key("kind").value("sphere");
+  j.key("kind").value(objects.empty() ? "sphere" : "skeleton");
+  if (!objects.empty()) {
+    j.key("objects").begin_array();
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+      const L4::Skeleton_lens_statistics& st = objects[i].second;
+      j.begin_object();
+      j.key("label").value(objects[i].first);
+      j.key("d_m_mm").value(lens_set[i].lens->radius());
+      j.key("centre_magnification").value(m.result.distortion.lenses[i].centre_magnification);
+      j.key("surface_faces").value(st.boundary.faces);
+      j.key("skeleton_vertices").value(st.skeleton.vertices);
+      j.key("skeleton_polylines").value(st.skeleton.polylines);
+      j.key("boundary_seconds").value(st.boundary.seconds);
+      j.key("skeleton_seconds").value(st.skeleton.seconds);
+      j.end_object();
+    }
+    j.end_array();
+  }
   j.key("centre_voxel").begin_array().value(c_vox[0]).value(c_vox[1]).value(c_vox[2]).end_array();
   const Eigen::Vector3d cmm = lens.centre();
   j.key("centre_mm").begin_array().value(cmm[0]).value(cmm[1]).value(cmm[2]).end_array();
-  j.key("radius_mm").value(radius_mm);
+  j.key("radius_mm").value(lens.radius());
   j.key("height_mm").value(m.result.lens_heights.at(0));
   if (magnification > 0) j.key("requested_magnification").value(magnification);
   j.key("profile").value(L4::profile_name(profile));
@@ -584,7 +644,7 @@ int run_magnify(const std::vector<std::string>& args) {
 
   std::cout << std::fixed << std::setprecision(3) << "lens4d: " << input << " -> " << outdir
             << "/magnified." << ext << "\n  lens: centre voxel (" << vec3(c_vox) << "), radius "
-            << radius_mm << " mm, height " << m.result.lens_heights.at(0) << " mm, profile "
+            << lens.radius() << " mm, height " << m.result.lens_heights.at(0) << " mm, profile "
             << L4::profile_name(profile) << "\n  centre magnification "
             << d.lenses[0].centre_magnification << ", focus s1/s3 mean "
             << d.lenses[0].focus.distortion_mean << ", context s1/s3 mean "

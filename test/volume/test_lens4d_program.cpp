@@ -113,6 +113,15 @@ BOOST_AUTO_TEST_CASE(a_real_run_writes_every_output) {
   const double zoom = std::stod(zr.substr(at + 24));
   BOOST_TEST(std::abs(zoom / 1.8 - 1.0) <= 0.02, "reached " << zoom);
   BOOST_TEST(zr.find("\"requested_magnification\": 1.8") != std::string::npos);
+  // segmented objects: one skeleton lens per label of aal (left hippocampus)
+  const Run o =
+      run("magnify " + mricron("ch2.nii.gz") + " --lens-labels " + mricron("aal.nii.gz") +
+          ":37 --mesh-resolution 20 --no-pictures --no-mesh -q -o " + dir + "_hippocampus");
+  BOOST_TEST(o.status == 0, o.err);
+  const std::string hr = slurp(dir + "_hippocampus/report.json");
+  BOOST_TEST(hr.find("\"kind\": \"skeleton\"") != std::string::npos);
+  BOOST_TEST(hr.find("\"d_m_mm\"") != std::string::npos);
+  BOOST_TEST(hr.find("\"label\": 37") != std::string::npos);
   // the saved deformation applies to the label map on the same grid
   const Run a = run("apply " + dir + "/deformation.l4d " + mricron("aal.nii.gz") + " -o " + dir +
                     "/aal_magnified.nii");
@@ -151,6 +160,9 @@ BOOST_AUTO_TEST_CASE(bad_inputs_fail_cleanly_and_write_nothing) {
   expect_failure("magnify " + mricron("ch2.nii.gz") + " --height -1", "out_height", "height", 2);
   expect_failure("magnify " + mricron("ch2.nii.gz") + " --profile gauss", "out_profile", "profile",
                  2);
+  expect_failure("magnify " + mricron("ch2.nii.gz") + " --lens-labels " + mricron("aal.nii.gz") +
+                     ":9999",
+                 "out_absent_label", "9999");
   write_nrrd("small.nrrd", 1.0f, "1 1 1");
   expect_failure("magnify " + mricron("ch2.nii.gz") + " --labels small.nrrd", "out_labels", "grid");
 }
