@@ -114,7 +114,8 @@ Distortion_report measure_distortion(const std::vector<Cell>& cells,
     const Eigen::Vector3d ev = eig.eigenvalues();
     const double dist = ev[0] > 0 ? std::sqrt(ev[2] / ev[0]) : std::numeric_limits<double>::max();
     const double mag = std::cbrt(A.determinant());
-    if (!folded && !(dist < 1e6)) { // crushed to (almost) nothing in the texture: a fold in the making
+    if (!folded &&
+        !(dist < 1e6)) { // crushed to (almost) nothing in the texture: a fold in the making
       ++r.degenerate_in_texture;
       folded = true;
     }
@@ -131,7 +132,8 @@ Distortion_report measure_distortion(const std::vector<Cell>& cells,
     r.region[ci] = static_cast<signed char>(ro);
     for (std::size_t l = 0; l < nl; ++l) {
       const Lens_3& lens = *lenses[l].lens;
-      const double dl = nl == 1 ? d_phi : lens.normalized_distance(cp);
+      const double dl =
+          nl == 1 ? d_phi : (lenses[l].may_contain(cp) ? lens.normalized_distance(cp) : 2.0);
       if (dl < centre_fraction) {
         if (folded)
           ++centre_folded[l];

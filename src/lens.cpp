@@ -91,7 +91,11 @@ Lens_set_3& Lens_set_3::add_shared(std::shared_ptr<const Lens_3> lens, double st
   if (!lens) throw Error(Error_code::INVALID_LENS, "null lens");
   if (!(strength > 0) || !std::isfinite(strength))
     throw Error(Error_code::INVALID_PARAMETER, "lens strength must be finite and > 0");
-  entries_.push_back({std::move(lens), strength});
+  Entry e;
+  e.lens = std::move(lens);
+  e.strength = strength;
+  e.has_box = e.lens->support_box(e.lo, e.hi);
+  entries_.push_back(e);
   return *this;
 }
 
@@ -105,6 +109,7 @@ double Lens_set_3::normalized_distance(const Point_3& p, std::size_t* which) con
   double best = std::numeric_limits<double>::infinity();
   std::size_t w = 0;
   for (std::size_t i = 0; i < entries_.size(); ++i) {
+    if (!entries_[i].may_contain(p)) continue;
     double d = entries_[i].lens->normalized_distance(p);
     if (d < best) {
       best = d;
@@ -112,7 +117,7 @@ double Lens_set_3::normalized_distance(const Point_3& p, std::size_t* which) con
     }
   }
   if (which) *which = w;
-  return best;
+  return std::isfinite(best) ? best : 2.0;
 }
 
 std::vector<double> compute_lens_heights(const std::vector<Point_3>& points,
@@ -125,7 +130,9 @@ std::vector<double> compute_lens_heights(const std::vector<Point_3>& points,
     const double H = (lens_height < 0 ? e.lens->radius() : lens_height) * e.strength;
     if (!std::isfinite(H)) throw Error(Error_code::NON_FINITE_INPUT, "lens height is not finite");
     if (H == 0) continue;
+    const bool compact = profile != Lens_profile::PAPER; // the paper's profile is not 0 outside
     for (std::size_t i = 0; i < points.size(); ++i) {
+      if (compact && !e.may_contain(points[i])) continue;
       const double d = e.lens->normalized_distance(points[i]);
       if (!std::isfinite(d))
         throw Error(Error_code::INVALID_LENS,

@@ -60,6 +60,14 @@ public:
   virtual Point_3 centre() const = 0;
   /// A short description for reports ("sphere c=(..) r=..").
   virtual std::string description() const = 0;
+  /// An axis-aligned box containing every point with normalized distance < 1, or false when
+  /// the lens cannot tell. Used to skip the lens far from it, so that the cost of heights and
+  /// regions does not grow with the number of lenses.
+  virtual bool support_box(Point_3& lo, Point_3& hi) const {
+    (void)lo;
+    (void)hi;
+    return false;
+  }
 };
 
 /// A ball lens with centre c and radius r > 0: d(p) = |p - c| / r.
@@ -71,6 +79,11 @@ public:
   double radius() const override { return r_; }
   Point_3 centre() const override { return c_; }
   std::string description() const override;
+  bool support_box(Point_3& lo, Point_3& hi) const override {
+    lo = c_ - Point_3::Constant(r_);
+    hi = c_ + Point_3::Constant(r_);
+    return true;
+  }
 
 private:
   Point_3 c_;
@@ -83,7 +96,13 @@ class Lens_set_3 {
 public:
   struct Entry {
     std::shared_ptr<const Lens_3> lens;
-    double strength;
+    double strength = 1.0;
+    bool has_box = false; ///< `lo`, `hi` bound the points with normalized distance < 1
+    Point_3 lo, hi;
+    bool may_contain(const Point_3& p) const {
+      return !has_box || (p[0] >= lo[0] && p[1] >= lo[1] && p[2] >= lo[2] && p[0] <= hi[0] &&
+                          p[1] <= hi[1] && p[2] <= hi[2]);
+    }
   };
   Lens_set_3() = default;
   template <typename Lens, typename = std::enable_if_t<std::is_base_of<Lens_3, Lens>::value>>
@@ -102,7 +121,9 @@ public:
   const Entry& operator[](std::size_t i) const { return entries_[i]; }
   const std::vector<Entry>& entries() const { return entries_; }
   void set_strength(std::size_t i, double s);
-  /// min over lenses of the normalized distance, and which lens attains it.
+  /// min over lenses of the normalized distance, and which lens attains it. Lenses whose
+  /// support box excludes p are skipped (their distance is >= 1); when every lens is skipped the
+  /// value returned is 2 (outside every lens) and `which` the first lens.
   double normalized_distance(const Point_3& p, std::size_t* which = nullptr) const;
 
 private:

@@ -49,6 +49,7 @@ public:
   Point_3 centre() const override { return centre_; }
   /// "skeleton NAME: P polylines, V points, d_m=... mm, centre=(...)".
   std::string description() const override;
+  bool support_box(Point_3& lo, Point_3& hi) const override;
 
   /// The distance (mm) from p to the skeleton.
   double distance(const Point_3& p) const;

@@ -837,5 +837,19 @@ Region_magnification measure_object_magnification(const Deformation_3& d, const 
       n);
 }
 
+bool Skeleton_lens_3::support_box(Point_3& lo, Point_3& hi) const {
+  lo = Point_3::Constant(std::numeric_limits<double>::infinity());
+  hi = -lo;
+  for (const auto& line : polylines())
+    for (const Point_3& p : line) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+  if (!(lo[0] <= hi[0])) return false;
+  lo -= Point_3::Constant(dm_);
+  hi += Point_3::Constant(dm_);
+  return true;
+}
+
 } // namespace Lens4D
 } // namespace CGAL
