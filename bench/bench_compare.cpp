@@ -14,6 +14,8 @@
 //   --quick:   12^3 grid, zoom 2 only (for the test suite)
 //   --csv DIR: also write every table as CSV into DIR (created if needed), and slices z = 0.5 of
 //              the distortion field at zoom 2 for doc/results.md (bench/make_results).
+#include "paper_table1.h"
+
 #include <CGAL_Lens4D/comparison_lenses.h>
 #include <CGAL_Lens4D/grid_tetrahedralization.h>
 #include <CGAL_Lens4D/magnify.h>
@@ -270,17 +272,7 @@ void write_slice(const std::string& path, const L4::Tetrahedral_mesh_3& mesh,
     }
 }
 
-struct Paper_row {
-  const char* model;
-  const char* vertices;
-  double seconds;
-  double distortion;
-};
-// Table 1 of Li, Zhao & Qin, on a 3 GHz Pentium IV with 4 GB (as in bench_core).
-const Paper_row kPaper[] = {{"Melon", "600", 1.5, 0.05},     {"Kiwi", "880", 2.1, 0.08},
-                            {"Aneurism", "30^3", 315, 0.07}, {"Bonsai", "40x20^2", 127, 0.03},
-                            {"Fuel", "25^3", 110, 0.08},     {"Body", "30^3", 275, 0.03},
-                            {"Smoke", "30^3", 340, 0.04}};
+
 
 void paper_table(int n, const std::vector<Row>& zoom2, const std::string& csv_dir) {
   std::printf("\n== Next to the paper's Table 1 (paper: 3 GHz Pentium IV, 4 GB; here: this "

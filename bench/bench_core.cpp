@@ -3,6 +3,8 @@
 // profile x height -> zoom, distortion, inverted cells, iterations.
 //
 // usage: bench_core [--quick]      (--quick: small grids only, for the test suite)
+#include "paper_table1.h"
+
 #include <CGAL_Lens4D/grid_tetrahedralization.h>
 #include <CGAL_Lens4D/magnify.h>
 
@@ -27,17 +29,7 @@ double peak_rss_mb() {
 
 const L4::Sphere_lens_3 kLens({0.5, 0.5, 0.5}, 0.3);
 
-struct Paper_row {
-  const char* model;
-  const char* vertices;
-  double seconds;
-  double distortion;
-};
-// Table 1 of Li, Zhao & Qin, on a 3 GHz Pentium IV with 4 GB.
-const Paper_row kPaper[] = {{"Melon", "600", 1.5, 0.05},     {"Kiwi", "880", 2.1, 0.08},
-                            {"Aneurism", "30^3", 315, 0.07}, {"Bonsai", "40x20^2", 127, 0.03},
-                            {"Fuel", "25^3", 110, 0.08},     {"Body", "30^3", 275, 0.03},
-                            {"Smoke", "30^3", 340, 0.04}};
+
 
 void stage_table(const std::vector<int>& sizes) {
   std::printf(
