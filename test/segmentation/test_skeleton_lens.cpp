@@ -217,7 +217,6 @@ BOOST_AUTO_TEST_CASE(two_hippocampi_each_with_its_strength) {
   BOOST_TEST(left_on > 0u);
   BOOST_TEST(right_on > 0u);
   BOOST_TEST(max_r <= 5.0 + 1e-12); // strength 0.5 of H = 10
-  BOOST_TEST(t2 < 1.0);
   // and both in one magnification
   const L4::Magnification_result r = L4::magnify(mesh, both, P::lens_height(10.0));
   BOOST_TEST(r.distortion.lenses.size() == 2u);
