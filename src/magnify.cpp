@@ -35,15 +35,23 @@ private:
   std::ostream* out_;
   std::chrono::steady_clock::time_point t0_, last_;
 };
-Magnification_result magnify_once(const Tetrahedral_mesh_3& mesh, const Lens_set_3& lenses,
-                                  const Options& o) {
-  Stage_clock clock(o.progress);
-  Magnification_result res;
+// The checks of the input and the sparsity pattern of the systems: they depend on the mesh
+// only, so a target-zoom search that runs the lens many times builds them once.
+Dirichlet_laplacian prepare(const Tetrahedral_mesh_3& mesh, const Lens_set_3& lenses) {
   if (lenses.empty()) throw Error(Error_code::INVALID_LENS, "magnify: no lens given");
   require_valid_tetrahedral_mesh(mesh, /*check_conformity=*/false);
+  // NO_FIXED_VERTEX when there is none
+  return Dirichlet_laplacian(mesh.points.size(), mesh.cells, boundary_flags_or_compute(mesh));
+}
+
+// One run of the lens; `laplacian` is `prepare(mesh, ...)` (refilled with this run's weights).
+Magnification_result magnify_once(const Tetrahedral_mesh_3& mesh, const Lens_set_3& lenses,
+                                  const Options& o, Dirichlet_laplacian& laplacian,
+                                  double check_seconds) {
+  Stage_clock clock(o.progress);
+  Magnification_result res;
   const Tetrahedral_mesh_3* m = &mesh;
-  std::vector<char> fixed = boundary_flags_or_compute(mesh); // NO_FIXED_VERTEX when none
-  res.times.check = clock.lap("check");
+  res.times.check = check_seconds;
 
   res.heights = compute_lens_heights(m->points, lenses, o.profile, o.lens_height, o.shape);
   res.lens_height_used = o.lens_height < 0 ? lenses[0].lens->radius() : o.lens_height;
@@ -52,10 +60,9 @@ Magnification_result magnify_once(const Tetrahedral_mesh_3& mesh, const Lens_set
   const std::vector<Point_4> p4 = lift_to_4d(m->points, res.heights);
   res.times.lift = clock.lap("lift");
 
-  // Isometric copies and FEM weights of the 4D cells, and the sparsity pattern of the
-  // systems: computed once, shared by the transfer and the flattening.
+  // Isometric copies and FEM weights of the 4D cells: computed once, shared by the transfer
+  // and the flattening (as is the sparsity pattern).
   const Lifted_geometry geometry = compute_lifted_geometry(m->cells, p4);
-  Dirichlet_laplacian laplacian(m->points.size(), m->cells, std::move(fixed));
   res.times.weights = clock.lap("weights");
 
   if (o.texture_transfer)
@@ -72,7 +79,7 @@ Magnification_result magnify_once(const Tetrahedral_mesh_3& mesh, const Lens_set
   res.distortion =
       measure_distortion(m->cells, res.texture, res.points, lenses, o.centre_radius_fraction);
   res.times.distortion = clock.lap("distortion");
-  res.times.total = clock.total();
+  res.times.total = check_seconds + clock.total();
   for (const Point_3& p : res.points)
     if (!p.allFinite())
       throw Error(Error_code::SOLVER_FAILED, "magnify produced non-finite positions");
@@ -89,8 +96,14 @@ Magnification_result magnify_once(const Tetrahedral_mesh_3& mesh, const Lens_set
 // every lens runs its own bracketed secant search, all updated together from one pipeline run.
 Magnification_result magnify(const Tetrahedral_mesh_3& mesh, const Lens_set_3& lenses,
                              const Options& o) {
-  if (!(o.magnification > 0)) return magnify_once(mesh, lenses, o);
-  if (lenses.empty()) throw Error(Error_code::INVALID_LENS, "magnify: no lens given");
+  const auto t0 = std::chrono::steady_clock::now();
+  Dirichlet_laplacian laplacian = prepare(mesh, lenses);
+  const double check_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (o.progress)
+    *o.progress << "[lens4d] check       " << std::fixed << std::setprecision(3) << check_seconds
+                << " s" << std::endl;
+  if (!(o.magnification > 0)) return magnify_once(mesh, lenses, o, laplacian, check_seconds);
   const double target = o.magnification, tol = o.magnification_tolerance;
   const std::size_t nl = lenses.size();
   Options run = o;
@@ -110,7 +123,7 @@ Magnification_result magnify(const Tetrahedral_mesh_3& mesh, const Lens_set_3& l
   for (int ev = 1; ev <= max_evaluations; ++ev) {
     for (std::size_t l = 0; l < nl; ++l)
       trial.set_strength(l, lenses[l].strength * s[l].t);
-    Magnification_result r = magnify_once(mesh, trial, run);
+    Magnification_result r = magnify_once(mesh, trial, run, laplacian, check_seconds);
     const bool folds = r.distortion.inverted_in_texture > 0 || r.distortion.inverted_in_output > 0;
     bool done = !folds;
     std::ostringstream state;

@@ -168,22 +168,7 @@ BOOST_AUTO_TEST_CASE(bad_inputs_raise_their_error) {
               L4::Error_code::INVALID_PARAMETER);
   check_error([&] { L4::magnify(good, lens, P::solver_tolerance(2.0)); },
               L4::Error_code::INVALID_PARAMETER);
-  // a solver that fails: CG forced on a tiny iteration budget is not possible through the API,
-  // but CG on the paper's (indefinite) flattening system with a strong lens must either succeed
-  // or say SOLVER_FAILED, never return NaN.
-  try {
-    L4::Magnification_result r =
-        L4::magnify(good, lens,
-                    P::lens_height(3.0)
-                        .flattening_weights(L4::Flattening_weights::PAPER)
-                        .laplacian_weights(L4::Laplacian_weights::PAPER_STRING)
-                        .linear_solver(L4::Linear_solver::CONJUGATE_GRADIENT));
-    BOOST_TEST(all_finite(r.points));
-  } catch (const L4::Error& e) {
-    BOOST_TEST(
-        (e.code() == L4::Error_code::SOLVER_FAILED || e.code() == L4::Error_code::DEGENERATE_CELL),
-        e.what());
-  }
+  // a solver that fails: see failing_solvers_say_so
 }
 
 BOOST_AUTO_TEST_CASE(failing_solvers_say_so) {

@@ -8,6 +8,8 @@
 
 #include <CGAL_Lens4D/IO/volume_io.h>
 
+#include "common/scratch_dir.h"
+
 #include <boost/test/unit_test.hpp>
 
 #include <Eigen/Geometry>
@@ -30,20 +32,9 @@ const Voxel_type all_voxel_types[] = {Voxel_type::UINT8, Voxel_type::INT16,   Vo
 
 /// A fresh, empty directory for one test case: <build>/test/io/output/<name>.
 inline std::string scratch_dir(const std::string& name) {
-  const fs::path dir = fs::path(LENS4D_TEST_OUTPUT_DIR) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir.string();
+  return lens4d_test::make_scratch_dir(LENS4D_TEST_OUTPUT_DIR, name);
 }
-
-/// The names of the entries of `dir`, sorted.
-inline std::vector<std::string> entries(const std::string& dir) {
-  std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(dir))
-    names.push_back(e.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
+using lens4d_test::entries;
 
 /// Fails the test unless the real-data file `path` exists; names its Debian package.
 inline bool require_data(const std::string& path, const std::string& package) {

@@ -9,6 +9,8 @@
 #include <CGAL_Lens4D/Error.h>
 #include <CGAL_Lens4D/grid_tetrahedralization.h>
 
+#include "common/scratch_dir.h"
+
 #include <boost/test/unit_test.hpp>
 
 #include <algorithm>
@@ -27,20 +29,9 @@ namespace fs = std::filesystem;
 
 /// A fresh, empty directory for one test case: <build>/test/mesh_io/output/<name>.
 inline std::string scratch_dir(const std::string& name) {
-  const fs::path dir = fs::path(LENS4D_MESH_IO_OUTPUT_DIR) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir.string();
+  return lens4d_test::make_scratch_dir(LENS4D_MESH_IO_OUTPUT_DIR, name);
 }
-
-/// The names of the entries of `dir`, sorted.
-inline std::vector<std::string> entries(const std::string& dir) {
-  std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(dir))
-    names.push_back(e.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
+using lens4d_test::entries;
 
 inline std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
