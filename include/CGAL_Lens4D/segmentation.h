@@ -106,16 +106,24 @@ Triangle_surface_3 extract_object_boundary(const Volume_3& labels,
 Skeleton_3 compute_skeleton(const Triangle_surface_3& surface, bool extend_ends = true,
                             Skeleton_statistics* stats = nullptr);
 
+/// The Mesh_3 criteria a labelled mesh was made with (defaults resolved), mm and degrees.
+struct Labeled_mesh_criteria {
+  double facet_angle = 0, facet_size = 0, facet_distance = 0;
+  double cell_size = 0, cell_radius_edge_ratio = 0;
+};
+
 /// Mesh_3's own figures of a labelled mesh.
 struct Labeled_mesh_statistics {
-  std::size_t vertices = 0;       ///< vertices used by cells of the complex
-  std::size_t cells = 0;          ///< cells of the complex
-  std::size_t facets = 0;         ///< surface facets of the complex (boundaries between labels)
-  std::vector<int> labels;        ///< the labels of the subdomains, ascending
-  std::size_t flipped_cells = 0;  ///< cells re-oriented (a left-handed voxel_to_world)
-  std::size_t outside_voxels = 0; ///< voxel centres of the grid in no cell (see below)
-  double seconds = 0;             ///< make_mesh_3
-  double conversion_seconds = 0;  ///< to `Tetrahedral_mesh_3`
+  std::size_t vertices = 0;                 ///< vertices used by cells of the complex
+  std::size_t cells = 0;                    ///< cells of the complex
+  std::size_t facets = 0;                   ///< surface facets of the complex (label boundaries)
+  std::vector<int> labels;                  ///< the labels of the subdomains, ascending
+  std::vector<std::size_t> cells_per_label; ///< cells of each of `labels` (same order)
+  Labeled_mesh_criteria criteria;           ///< the criteria used
+  std::size_t flipped_cells = 0;            ///< cells re-oriented (a left-handed voxel_to_world)
+  std::size_t outside_voxels = 0;           ///< voxel centres of the grid in no cell (see below)
+  double seconds = 0;                       ///< make_mesh_3
+  double conversion_seconds = 0;            ///< to `Tetrahedral_mesh_3`
 };
 
 /// A Mesh_3 mesh of a labelled volume and its statistics.

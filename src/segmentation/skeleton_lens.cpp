@@ -730,8 +730,15 @@ Labeled_tetrahedral_mesh make_labeled_tetrahedral_mesh(const Volume_3& labels,
   c.seed = o.random_seed;
   Labeled_tetrahedral_mesh r;
   r.mesh = mesh_labeled_image(labels, index, index_label, c, &r.statistics);
-  std::set<int> used(r.mesh.labels.begin(), r.mesh.labels.end());
-  r.statistics.labels.assign(used.begin(), used.end());
+  std::map<int, std::size_t> used;
+  for (int l : r.mesh.labels)
+    ++used[l];
+  for (const auto& lc : used) {
+    r.statistics.labels.push_back(lc.first);
+    r.statistics.cells_per_label.push_back(lc.second);
+  }
+  r.statistics.criteria = Labeled_mesh_criteria{c.facet_angle, c.facet_size, c.facet_distance,
+                                                c.cell_size, c.cell_radius_edge_ratio};
   // voxel centres covered by no cell
   const Deformation_3 id = make_deformation(labels, r.mesh, nullptr);
   const std::size_t covered = for_each_deformed_voxel(id, [](std::size_t, int, const Point_3&) {});

@@ -1,6 +1,7 @@
 // Mesh_3 meshes of labelled volumes: liver.inr.gz (CGAL's data, Debian package libcgal-demo).
 #include "segmentation_test_support.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -24,6 +25,24 @@ BOOST_AUTO_TEST_CASE(liver_mesh_is_valid_and_cells_carry_their_label) {
   BOOST_TEST(m.labels.size() == m.cells.size());
   BOOST_TEST(m.has_boundary_flags());
   BOOST_TEST(lm.statistics.labels.size() >= 2u); // background 0 and the liver
+  // per-label cell counts: one per label, each the number of cells carrying it
+  BOOST_TEST_REQUIRE(lm.statistics.cells_per_label.size() == lm.statistics.labels.size());
+  std::size_t total = 0;
+  for (std::size_t i = 0; i < lm.statistics.labels.size(); ++i) {
+    const std::size_t n =
+        std::size_t(std::count(m.labels.begin(), m.labels.end(), lm.statistics.labels[i]));
+    BOOST_TEST(lm.statistics.cells_per_label[i] == n, "label " << lm.statistics.labels[i]);
+    BOOST_TEST(n > 0u);
+    total += n;
+  }
+  BOOST_TEST(total == m.number_of_cells());
+  // the criteria used: the documented defaults in mm, s the geometric mean spacing
+  const double s = std::cbrt(v.spacing[0] * v.spacing[1] * v.spacing[2]);
+  BOOST_TEST(lm.statistics.criteria.facet_angle == 30.0);
+  BOOST_TEST(std::abs(lm.statistics.criteria.facet_size - 6 * s) < 1e-9);
+  BOOST_TEST(std::abs(lm.statistics.criteria.facet_distance - 1.5 * s) < 1e-9);
+  BOOST_TEST(std::abs(lm.statistics.criteria.cell_size - 12 * s) < 1e-9);
+  BOOST_TEST(lm.statistics.criteria.cell_radius_edge_ratio == 3.0);
   // every cell's label is the image label at its centroid (nearest voxel), for >= 95% of cells
   std::size_t agree = 0;
   for (std::size_t c = 0; c < m.cells.size(); ++c) {
