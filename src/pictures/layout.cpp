@@ -127,11 +127,26 @@ Rgb_image labelled_row(const std::vector<Rgb_image>& panels, const std::string& 
   return hconcat(row, figure_gap, gap_colour);
 }
 
-Rgb_image legend(int width) {
-  const std::string border = "lens border: d = r", half = "d = r/2";
-  Rgb_image strip(std::max(width, 1), 28);
-  draw_label(strip, 8, 6, border, lens_border_colour, 2);
-  draw_label(strip, 8 + text_width(border, 2) + 24, 6, half, lens_half_colour, 2);
+// The legend lines: the lens curves (if `lens`), the objects (if any), each 28 pixels tall.
+Rgb_image legend(int width, bool lens, const std::vector<Object_outline>& objects) {
+  const int line = 28;
+  Rgb_image strip(std::max(width, 1), line * (int(lens) + int(!objects.empty())));
+  int y = 6;
+  if (lens) {
+    const std::string border = "lens border: d = r", half = "d = r/2";
+    draw_label(strip, 8, y, border, lens_border_colour, 2);
+    draw_label(strip, 8 + text_width(border, 2) + 24, y, half, lens_half_colour, 2);
+    y += line;
+  }
+  if (!objects.empty()) {
+    const std::string title = "object outline:";
+    draw_label(strip, 8, y, title, white, 2);
+    int x = 8 + text_width(title, 2) + 12;
+    for (const Object_outline& o : objects) {
+      draw_label(strip, x, y, o.name, o.colour, 2);
+      x += text_width(o.name, 2) + 24;
+    }
+  }
   return strip;
 }
 
@@ -142,7 +157,8 @@ void check_field_grid(const Volume_3& volume, const Volume_3* field, const char*
 }
 
 Rgb_image slice_row(const Volume_3& v, const Volume_3* field, const std::array<int, 3>& voxel,
-                    const std::pair<double, double>& window, const std::string& label) {
+                    const std::pair<double, double>& window, const std::string& label,
+                    const Volume_3* labels, const std::vector<Object_outline>& objects) {
   std::vector<Rgb_image> panels;
   std::vector<std::string> titles;
   for (int axis = 0; axis < 3; ++axis) {
@@ -151,6 +167,9 @@ Rgb_image slice_row(const Volume_3& v, const Volume_3* field, const std::array<i
       draw_contour(image, *field, axis, voxel[axis], 0.5, lens_half_colour);
       draw_contour(image, *field, axis, voxel[axis], 1.0, lens_border_colour);
     }
+    if (labels != nullptr)
+      for (const Object_outline& o : objects)
+        draw_label_outline(image, *labels, axis, voxel[axis], o.label_ids, o.colour);
     draw_direction_letters(image, plane_mapping(v, axis));
     panels.push_back(image);
     titles.push_back(std::string(view_names[axis]) + " " + index_names[axis] + "=" +
@@ -176,9 +195,11 @@ Rgb_image mip_row(const Volume_3& v, const Volume_3* field, const std::pair<doub
   return labelled_row(titled_views(panels, titles), label);
 }
 
-Rgb_image two_rows(const Rgb_image& top, const Rgb_image& bottom, bool with_legend) {
+Rgb_image two_rows(const Rgb_image& top, const Rgb_image& bottom, bool lens_legend,
+                   const std::vector<Object_outline>& objects = {}) {
   std::vector<Rgb_image> rows{top, bottom};
-  if (with_legend) rows.push_back(legend(std::max(top.width, bottom.width)));
+  if (lens_legend || !objects.empty())
+    rows.push_back(legend(std::max(top.width, bottom.width), lens_legend, objects));
   Rgb_image body = vconcat(rows, figure_gap, gap_colour);
   // A frame of the gap colour around the figure.
   Rgb_image framed(body.width + 2 * figure_gap, body.height + 2 * figure_gap, gap_colour);
@@ -261,6 +282,15 @@ Rgb_image orthogonal_slices_before_after(const Volume_3& before, const Volume_3&
                                          const Volume_3* lens_field_before,
                                          const Volume_3* lens_field_after,
                                          const std::pair<double, double>& window) {
+  return orthogonal_slices_before_after(before, after, voxel, lens_field_before, lens_field_after,
+                                        window, nullptr, nullptr, {});
+}
+
+Rgb_image orthogonal_slices_before_after(
+    const Volume_3& before, const Volume_3& after, const std::array<int, 3>& voxel,
+    const Volume_3* lens_field_before, const Volume_3* lens_field_after,
+    const std::pair<double, double>& window, const Volume_3* labels_before,
+    const Volume_3* labels_after, const std::vector<Object_outline>& objects) {
   check_range(window.first, window.second, "orthogonal_slices_before_after: the window");
   for (const Volume_3* v : {&before, &after})
     for (int a = 0; a < 3; ++a)
@@ -271,9 +301,22 @@ Rgb_image orthogonal_slices_before_after(const Volume_3& before, const Volume_3&
                                                 std::to_string(voxel[2]) + ") is outside a volume");
   check_field_grid(before, lens_field_before, "orthogonal_slices_before_after");
   check_field_grid(after, lens_field_after, "orthogonal_slices_before_after");
-  return two_rows(slice_row(before, lens_field_before, voxel, window, "before"),
-                  slice_row(after, lens_field_after, voxel, window, "after"),
-                  lens_field_before != nullptr || lens_field_after != nullptr);
+  if ((labels_before != nullptr && labels_before->dims != before.dims) ||
+      (labels_after != nullptr && labels_after->dims != after.dims))
+    fail(Error_code::INVALID_PARAMETER,
+         "orthogonal_slices_before_after: a label volume does not have the dims of its volume");
+  const bool outlines = !objects.empty() && (labels_before != nullptr || labels_after != nullptr);
+  return two_rows(
+      slice_row(before, lens_field_before, voxel, window, "before", labels_before, objects),
+      slice_row(after, lens_field_after, voxel, window, "after", labels_after, objects),
+      lens_field_before != nullptr || lens_field_after != nullptr,
+      outlines ? objects : std::vector<Object_outline>{});
+}
+
+Rgb_colour object_outline_colour(std::size_t i) {
+  static const Rgb_colour palette[] = {{255, 0, 255},   {0, 230, 0},   {255, 140, 0},
+                                       {170, 110, 255}, {255, 40, 40}, {40, 110, 255}};
+  return palette[i % (sizeof palette / sizeof palette[0])];
 }
 
 Rgb_image mip_before_after(const Volume_3& before, const Volume_3& after,

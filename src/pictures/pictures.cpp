@@ -323,6 +323,57 @@ void draw_contour(Rgb_image& image, const Volume_3& field, int axis, int index, 
   contour_on_picture(image, extract_slice(field, m, index), m, level, colour);
 }
 
+std::size_t draw_label_outline(Rgb_image& image, const Volume_3& labels, int axis, int index,
+                               const std::vector<int>& label_ids, Rgb_colour colour) {
+  const Plane_mapping m = plane_mapping(labels, axis);
+  const Plane p = extract_slice(labels, m, index);
+  if (image.width != m.width || image.height != m.height)
+    fail(Error_code::INVALID_PARAMETER,
+         "pictures: the picture is " + std::to_string(image.width) + " x " +
+             std::to_string(image.height) + " pixels but the label volume's pictures along axis " +
+             std::to_string(m.axis) + " are " + std::to_string(m.width) + " x " +
+             std::to_string(m.height) + ": the labels are not on the picture's grid");
+  // which voxels of the slice belong to the object
+  std::vector<char> voxel_in(p.values.size(), 0);
+  bool any = false;
+  for (std::size_t i = 0; i < p.values.size(); ++i) {
+    const double x = p.values[i];
+    if (!std::isfinite(x)) continue;
+    const double r = std::round(x);
+    for (int id : label_ids)
+      if (r == double(id)) {
+        voxel_in[i] = 1;
+        any = true;
+        break;
+      }
+  }
+  if (!any) return 0;
+  // every pixel shows its nearest voxel
+  const std::size_t w = std::size_t(m.width);
+  std::vector<char> in(w * std::size_t(m.height), 0);
+  for (int y = 0; y < m.height; ++y)
+    for (int x = 0; x < m.width; ++x) {
+      double u, v;
+      m.plane_of_pixel(x, y, u, v);
+      const int iu = std::clamp(int(std::lround(u)), 0, p.nu - 1);
+      const int iv = std::clamp(int(std::lround(v)), 0, p.nv - 1);
+      in[std::size_t(x) + w * y] = voxel_in[std::size_t(iu) + std::size_t(p.nu) * iv];
+    }
+  std::size_t drawn = 0;
+  for (int y = 0; y < m.height; ++y)
+    for (int x = 0; x < m.width; ++x) {
+      const std::size_t a = std::size_t(x) + w * y;
+      if (!in[a]) continue;
+      const bool edge = (x > 0 && !in[a - 1]) || (x + 1 < m.width && !in[a + 1]) ||
+                        (y > 0 && !in[a - w]) || (y + 1 < m.height && !in[a + w]);
+      if (edge) {
+        image.set_pixel(x, y, colour);
+        ++drawn;
+      }
+    }
+  return drawn;
+}
+
 void draw_projected_contour(Rgb_image& image, const Volume_3& field, int axis, double level,
                             Rgb_colour colour) {
   const Plane_mapping m = plane_mapping(field, axis);

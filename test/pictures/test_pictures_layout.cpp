@@ -200,4 +200,61 @@ BOOST_AUTO_TEST_CASE(png_write_failures_leave_no_file) {
   BOOST_CHECK_EQUAL(directory_entries(dir).size(), 1u);
 }
 
+// Object outlines in the before / after figure: drawn in the object's colour in the rows whose
+// label volume is given, the after outline from the after labels, and a legend line added.
+BOOST_AUTO_TEST_CASE(figure_outlines_objects_before_and_after) {
+  const int n = 80;
+  const Volume_3 gray = synthetic_volume({{n, n, n}}, {{1, 1, 1}}, 50.0);
+  Volume_3 before = synthetic_volume({{n, n, n}}, {{1, 1, 1}}, 0.0), after = before;
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const double r =
+            std::sqrt((i - 40.0) * (i - 40.0) + (j - 40.0) * (j - 40.0) + (k - 40.0) * (k - 40.0));
+        if (r <= 10) before(i, j, k) = 7;
+        if (r <= 20) after(i, j, k) = 7; // the object grown twice
+      }
+  const std::vector<Object_outline> objects{{{7}, object_outline_colour(0), "label 7"}};
+  const std::array<int, 3> centre{{40, 40, 40}};
+  const Rgb_image plain =
+      orthogonal_slices_before_after(gray, gray, centre, nullptr, nullptr, {0.0, 100.0});
+  const Rgb_image both = orthogonal_slices_before_after(gray, gray, centre, nullptr, nullptr,
+                                                        {0.0, 100.0}, &before, &after, objects);
+  const Rgb_image top_only = orthogonal_slices_before_after(
+      gray, gray, centre, nullptr, nullptr, {0.0, 100.0}, &before, nullptr, objects);
+  BOOST_TEST(both.width == plain.width);
+  BOOST_TEST(both.height > plain.height); // the legend line
+  BOOST_TEST(pixels_of_colour(plain, object_outline_colour(0)).empty());
+  // the outline pixels of each row, without the legend's text (below both rows)
+  const auto count_rows = [](const Rgb_image& im, Rgb_colour c, int y0, int y1) {
+    std::size_t n = 0;
+    for (int y = y0; y < y1; ++y)
+      for (int x = 0; x < im.width; ++x)
+        n += im.pixel(x, y) == c;
+    return n;
+  };
+  const int row = (plain.height - 4) / 2;
+  const Rgb_colour c = object_outline_colour(0);
+  const std::size_t top = count_rows(both, c, 0, row), bottom = count_rows(both, c, row, 2 * row);
+  BOOST_TEST_MESSAGE("outline pixels: before " << top << ", after " << bottom);
+  write_png(both, scratch_dir("outlines") + "/outlines_before_after.png");
+  BOOST_TEST(top > 3 * 50u);              // three circles of radius 10 (about 56 pixels each)
+  BOOST_TEST(bottom > 1.7 * double(top)); // radius 20: about twice as many
+  BOOST_TEST(bottom < 2.3 * double(top));
+  BOOST_TEST(count_rows(top_only, c, 0, row) == top);
+  BOOST_TEST(count_rows(top_only, c, row, 2 * row) == 0u);
+  BOOST_TEST(pixels_of_colour(top_only, c).size() > top); // the legend names the object
+  // the colours differ from each other and from the lens curves
+  for (std::size_t i = 0; i < 6; ++i) {
+    BOOST_TEST((object_outline_colour(i) != lens_border_colour));
+    BOOST_TEST((object_outline_colour(i) != lens_half_colour));
+    for (std::size_t j = 0; j < i; ++j)
+      BOOST_TEST((object_outline_colour(i) != object_outline_colour(j)));
+  }
+  const Volume_3 wrong = synthetic_volume({{n, n, n - 1}}, {{1, 1, 1}}, 0.0);
+  BOOST_CHECK_EXCEPTION(orthogonal_slices_before_after(gray, gray, centre, nullptr, nullptr,
+                                                       {0.0, 100.0}, &wrong, nullptr, objects),
+                        Error, has_code(Error_code::INVALID_PARAMETER));
+}
+
 BOOST_AUTO_TEST_SUITE_END()

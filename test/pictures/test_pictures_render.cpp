@@ -168,6 +168,91 @@ BOOST_AUTO_TEST_CASE(contour_of_a_sphere_is_a_circle_of_the_right_radius) {
   }
 }
 
+// A synthetic label slice: an L-shaped object of label 3 and a square of label 5 on label 1.
+// The outline is drawn exactly on the object voxels with a non-object 4-neighbour in the slice.
+BOOST_AUTO_TEST_CASE(label_outline_is_drawn_exactly_on_the_object_border) {
+  Volume_3 labels = synthetic_volume({{12, 10, 3}}, {{1, 1, 1}}, 1.0);
+  for (int j = 2; j <= 7; ++j)
+    for (int i = 2; i <= 5; ++i)
+      labels(i, j, 1) = (i >= 4 && j >= 5) ? 1.0 : 3.0; // an L: a 4 x 6 block minus a corner
+  for (int j = 0; j <= 3; ++j)
+    for (int i = 8; i <= 11; ++i)
+      labels(i, j, 1) = 5.0; // touches the slice edge (i = 11, j = 0)
+  const auto in = [&](int i, int j, int id) {
+    return i >= 0 && j >= 0 && i < 12 && j < 10 && std::lround(labels(i, j, 1)) == id;
+  };
+  const Rgb_colour magenta{255, 0, 255};
+  for (const std::vector<int>& ids : {std::vector<int>{3}, std::vector<int>{3, 5}}) {
+    BOOST_TEST_CONTEXT("ids " << ids.size()) {
+      Rgb_image im = render_slice(labels, 2, 1, 0, 10);
+      const std::size_t drawn = draw_label_outline(im, labels, 2, 1, ids, magenta);
+      std::size_t expected = 0;
+      for (int j = 0; j < 10; ++j)
+        for (int i = 0; i < 12; ++i) {
+          const auto member = [&](int a, int b) {
+            for (int id : ids)
+              if (in(a, b, id)) return true;
+            return false;
+          };
+          bool border = false;
+          if (member(i, j)) {
+            const int nb[4][2] = {{i - 1, j}, {i + 1, j}, {i, j - 1}, {i, j + 1}};
+            for (const auto& n : nb)
+              if (n[0] >= 0 && n[1] >= 0 && n[0] < 12 && n[1] < 10 && !member(n[0], n[1]))
+                border = true;
+          }
+          expected += border;
+          // axial: x = i, y = ny - 1 - j
+          BOOST_TEST((im.pixel(i, 9 - j) == magenta) == border, "voxel " << i << "," << j);
+        }
+      BOOST_TEST(drawn == expected);
+    }
+  }
+  // the L's inner voxels (3, 3)..(3, 6) and the notch corner: (3, 4) is inside, (4, 4) border
+  {
+    Rgb_image im = render_slice(labels, 2, 1, 0, 10);
+    draw_label_outline(im, labels, 2, 1, {3}, magenta);
+    BOOST_TEST((im.pixel(3, 9 - 4) != magenta));
+    BOOST_TEST((im.pixel(4, 9 - 4) == magenta));
+  }
+  // nothing where there is no object: another slice, an absent id, an empty id list
+  for (int k : {0, 2}) {
+    Rgb_image im = render_slice(labels, 2, k, 0, 10);
+    const Rgb_image before = im;
+    BOOST_TEST(draw_label_outline(im, labels, 2, k, {3, 5}, magenta) == 0u);
+    BOOST_TEST((im.rgb == before.rgb));
+  }
+  Rgb_image im = render_slice(labels, 2, 1, 0, 10);
+  BOOST_TEST(draw_label_outline(im, labels, 2, 1, {7}, magenta) == 0u);
+  BOOST_TEST(draw_label_outline(im, labels, 2, 1, {}, magenta) == 0u);
+  BOOST_TEST(pixels_of_colour(im, magenta).empty());
+  // the other views cut the object along a line: sagittal i = 3 shows j = 2..7 at k = 1 only,
+  // a one-voxel-thick strip, all of it outline
+  Rgb_image sag = render_slice(labels, 0, 3, 0, 10);
+  BOOST_TEST(draw_label_outline(sag, labels, 0, 3, {3}, magenta) == 6u);
+  // wrong picture size
+  Rgb_image small(3, 3);
+  BOOST_CHECK_EXCEPTION(draw_label_outline(small, labels, 2, 1, {3}, magenta), Error,
+                        has_code(Error_code::INVALID_PARAMETER));
+  BOOST_CHECK_EXCEPTION(draw_label_outline(im, labels, 2, 3, {3}, magenta), Error,
+                        has_code(Error_code::INVALID_PARAMETER));
+}
+
+// Anisotropic voxels (2 mm along j): each voxel covers 2 pixel rows; the outline is drawn on the
+// object pixels next to a non-object pixel, i.e. the outermost pixel rows of the object.
+BOOST_AUTO_TEST_CASE(label_outline_on_anisotropic_voxels) {
+  Volume_3 labels = synthetic_volume({{8, 6, 1}}, {{1, 2, 1}}, 0.0);
+  for (int j = 1; j <= 4; ++j)
+    for (int i = 2; i <= 5; ++i)
+      labels(i, j, 0) = 9.0;
+  Rgb_image im = render_slice(labels, 2, 0, 0, 10);
+  BOOST_REQUIRE_EQUAL(im.height, 12);
+  const std::size_t drawn = draw_label_outline(im, labels, 2, 0, {9}, Rgb_colour{0, 230, 0});
+  // the object is 4 x 8 pixels: its border ring has 2 * 4 + 2 * 8 - 4 = 20 pixels
+  BOOST_TEST(drawn == 20u);
+  BOOST_TEST(pixels_of_colour(im, Rgb_colour{0, 230, 0}).size() == 20u);
+}
+
 BOOST_AUTO_TEST_CASE(contour_checks_the_grid_and_level) {
   const Volume_3 v = synthetic_volume({{8, 9, 10}}, {{1, 1, 1}});
   const Volume_3 other = synthetic_volume({{8, 12, 10}}, {{1, 1, 1}});

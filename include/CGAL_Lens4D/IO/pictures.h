@@ -140,6 +140,19 @@ Rgb_image render_heat_slice(const Volume_3& field, int axis, int index, double v
 void draw_contour(Rgb_image& image, const Volume_3& field, int axis, int index, double level,
                   Rgb_colour colour);
 
+/// Draws in `colour`, on `image` made by `render_slice()` (or `render_heat_slice()`) of slice
+/// `index` perpendicular to `axis` of a volume on the grid of `labels`, the outline of the
+/// object made of the voxels of `labels` whose value (rounded to the nearest integer) is one of
+/// `label_ids`. Every pixel shows its nearest voxel of the slice; a pixel of the object is set
+/// when one of its 4 neighbouring pixels in the picture is not of the object (the picture edge
+/// is not a neighbour). So for square voxels in the slice (one pixel per voxel) exactly the
+/// object voxels of the slice that have a non-object 4-neighbour in the slice are drawn, and
+/// nothing is drawn on a slice without object voxels. Returns the number of pixels set.
+/// Throws `Error` (INVALID_PARAMETER) as `render_slice()`, or if `image` does not have
+/// `picture_size(labels, axis)`.
+std::size_t draw_label_outline(Rgb_image& image, const Volume_3& labels, int axis, int index,
+                               const std::vector<int>& label_ids, Rgb_colour colour);
+
 /// As `draw_contour()` for a picture made by `render_mip()` of a volume on the grid of
 /// `field`: draws the outline of the projection along `axis` of the region where `field` <
 /// `level` (the contour of the minimum of `field` along each ray), e.g. the silhouette of the
@@ -207,6 +220,30 @@ Rgb_image orthogonal_slices_before_after(const Volume_3& before, const Volume_3&
                                          const Volume_3* lens_field_before,
                                          const Volume_3* lens_field_after,
                                          const std::pair<double, double>& window);
+
+/// An object of a label volume outlined in the figures (`draw_label_outline()`).
+struct Object_outline {
+  std::vector<int> label_ids; ///< the object's voxels: those with one of these values
+  Rgb_colour colour;          ///< e.g. `object_outline_colour(i)`
+  std::string name;           ///< the legend text, e.g. "label 37"
+};
+
+/// The colour of the i-th object outline of the figures, distinct from the lens colours and
+/// from each other: magenta, green, orange, violet, red, blue, then again from magenta.
+Rgb_colour object_outline_colour(std::size_t i);
+
+/// `orthogonal_slices_before_after()` with, in addition, the outline of each of `objects`
+/// (drawn over the lens curves): in the "before" row from `labels_before`, in the "after" row
+/// from `labels_after` (e.g. the label volume resampled by nearest neighbour through the same
+/// deformation as `after`), each on the grid of its row's volume; a null label volume draws no
+/// outline in its row. The legend gets a line naming each object in its colour.
+/// Throws `Error` (INVALID_PARAMETER) as `orthogonal_slices_before_after()`, or if a label
+/// volume does not have the dims of its row's volume.
+Rgb_image orthogonal_slices_before_after(
+    const Volume_3& before, const Volume_3& after, const std::array<int, 3>& voxel,
+    const Volume_3* lens_field_before, const Volume_3* lens_field_after,
+    const std::pair<double, double>& window, const Volume_3* labels_before,
+    const Volume_3* labels_after, const std::vector<Object_outline>& objects);
 
 /// As `orthogonal_slices_before_after()` with maximum intensity projections along the three
 /// axes, and the silhouettes of the lens (`draw_projected_contour()`, levels 1 and 0.5).
