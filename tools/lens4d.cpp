@@ -14,6 +14,8 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -65,7 +67,15 @@ magnify options (unit; default):
                            (-; smooth_bump)
   --plateau-fraction T     flat top of the plateau profile, d < T (1; 0.5)
   --gaussian-width W       width of cut_gaussian, in radii (1; 0.5)
-  --mesh-resolution N      tetrahedral grid vertices along the longest axis (-; 40)
+  --mesh NAME              grid | mesh3: the tetrahedral mesh of the volume's box (-; grid)
+                           grid: a uniform grid of --mesh-resolution vertices per longest axis;
+                           mesh3: CGAL Mesh_3 on the --labels volume (required), every cell
+                           carrying its label (subdomain), so label boundaries are mesh faces;
+                           its statistics go to the progress lines and report.json
+  --mesh-resolution N      grid: vertices along the longest axis (-; 40)
+  --mesh-size MM           mesh3: Mesh_3 cell size MM, facet size MM/2, facet distance MM/8,
+                           facet angle 30, radius-edge ratio 3; at least 4 voxel spacings
+                           (mm; 12 voxel spacings, the geometric mean of the spacing)
   --laplacian NAME         fem | paper: weights of the texture transfer (-; fem)
   --flattening NAME        cotangent | scaled_cotangent | paper | uniform (-; cotangent)
   --solver NAME            auto | cg | ldlt | lu (-; auto)
@@ -73,9 +83,12 @@ magnify options (unit; default):
   --iterations N           flattening iteration limit (-; 100)
   --no-transfer            skip the harmonic texture transfer (the paper's Fig. 4 ablation)
   --interpolation NAME     auto | trilinear | nearest (-; auto: nearest for label images)
-  --background V           value of output voxels outside every cell (input units; 0)
-  --labels FILE            also resample this label volume (same grid) with the same
-                           deformation (nearest); written as labels_magnified.EXT
+  --background V           grid: value of output voxels outside every cell (input units; 0);
+                           with mesh3 such voxels (a thin layer along the box edges) keep
+                           their input value
+  --labels FILE            a label volume on the grid of INPUT: resampled with the same
+                           deformation (nearest), written as labels_magnified.EXT, and the
+                           volume that --mesh mesh3 meshes
   --raw-dims NX,NY,NZ      read INPUT as raw voxels (x fastest, little endian) of these dims (-; -)
   --raw-type T             uint8 | int16 | uint16 | int32 | float32 | float64 (-; required with raw)
   --raw-spacing SX,SY,SZ   voxel size of a raw input (mm; 1,1,1)
@@ -83,7 +96,8 @@ magnify options (unit; default):
                            magnify segmented objects instead of a sphere: one skeleton
                            (medial-axis) lens per label ID of FILE (same grid as INPUT); the
                            height is relative to each object's d_m (largest distance of the
-                           object to its skeleton) (-; -)
+                           object to its skeleton) (-; -); slices.png outlines each object
+                           before (FILE) and after (FILE resampled, nearest), one colour each
   --format EXT             nii.gz | nii | inr | inr.gz | nrrd (-; the input's format)
   --no-pictures            do not write the PNG figures
   --no-mesh                do not write deformed.mesh / deformed.vtu
@@ -93,7 +107,8 @@ magnify options (unit; default):
 outputs in OUTDIR: magnified.EXT, deformation.l4d (reuse with `lens4d apply`), deformed.mesh
   (Medit), deformed.vtu (ParaView: per-cell distortion s1/s3 and magnification, per-vertex
   height h and texture phi), report.json (every parameter and measured figure),
-  slices.png (orthogonal slices through the lens centre, before | after, lens outline),
+  slices.png (orthogonal slices through the lens centre, before | after, lens outline, object
+  outlines with --lens-labels),
   distortion.png (s1/s3 heat map with colour bar), mip.png (maximum intensity projection).
 
 exit status: 0 on success; 1 with a one-line reason on an error; 2 on a usage error.
@@ -273,6 +288,9 @@ int run_magnify(const std::vector<std::string>& args) {
   L4::Lens_profile profile = L4::Lens_profile::SMOOTH_BUMP;
   double plateau = 0.5, gwidth = 0.5, tolerance = 1e-4, background = 0;
   int resolution = 40, iterations = 100;
+  std::string mesh_kind = "grid";
+  double mesh_size = -1; // mm; -1: 12 voxel spacings
+  bool resolution_given = false;
   L4::Laplacian_weights lap = L4::Laplacian_weights::FEM;
   L4::Flattening_weights flat = L4::Flattening_weights::COTANGENT;
   L4::Linear_solver solver = L4::Linear_solver::AUTOMATIC;
@@ -307,9 +325,18 @@ int run_magnify(const std::vector<std::string>& args) {
         plateau = parse_number(a, value());
       else if (a == "--gaussian-width")
         gwidth = parse_number(a, value());
-      else if (a == "--mesh-resolution")
+      else if (a == "--mesh-resolution") {
         resolution = parse_int(a, value());
-      else if (a == "--laplacian")
+        resolution_given = true;
+      } else if (a == "--mesh") {
+        mesh_kind = value();
+        if (mesh_kind != "grid" && mesh_kind != "mesh3")
+          throw Usage_error("--mesh: unknown '" + mesh_kind + "' (grid, mesh3)");
+      } else if (a == "--mesh-size") {
+        mesh_size = parse_number(a, value());
+        if (!(mesh_size > 0) || !std::isfinite(mesh_size))
+          throw Usage_error("--mesh-size must be a finite length > 0 (mm)");
+      } else if (a == "--laplacian")
         lap = L4::laplacian_weights_from_name(value());
       else if (a == "--flattening")
         flat = L4::flattening_weights_from_name(value());
@@ -372,6 +399,13 @@ int run_magnify(const std::vector<std::string>& args) {
     throw Usage_error("give --height or --height-mm, not both");
   if (!(height_rel >= 0) || !std::isfinite(height_rel))
     throw Usage_error("--height must be finite and >= 0");
+  const bool mesh3 = mesh_kind == "mesh3";
+  if (mesh3 && labels_path.empty())
+    throw Usage_error("--mesh mesh3 needs --labels FILE (the label volume Mesh_3 meshes)");
+  if (mesh3 && resolution_given)
+    throw Usage_error("--mesh-resolution is for --mesh grid; give --mesh-size with mesh3");
+  if (!mesh3 && mesh_size != -1)
+    throw Usage_error("--mesh-size is for --mesh mesh3 (the grid takes --mesh-resolution)");
   if (!format.empty() && format != "nii.gz" && format != "nii" && format != "inr" &&
       format != "inr.gz" && format != "nrrd")
     throw Usage_error("--format: unknown '" + format + "' (nii.gz, nii, inr, inr.gz, nrrd)");
@@ -384,15 +418,19 @@ int run_magnify(const std::vector<std::string>& args) {
   L4::Volume_3 labels;
   if (!labels_path.empty()) {
     labels = L4::read_volume(labels_path);
-    if (labels.dims != volume.dims || (labels.voxel_to_world - volume.voxel_to_world).norm() > 1e-4)
-      throw L4::Error(L4::Error_code::INVALID_PARAMETER, "the label volume '" + labels_path +
-                                                             "' is not on the grid of '" + input +
-                                                             "'");
+    L4::require_same_grid(labels, volume, "--labels '" + labels_path + "' and '" + input + "'");
     labels.is_label_image = true;
   }
   progress.stage("read", input + " " + std::to_string(volume.dims[0]) + "x" +
                              std::to_string(volume.dims[1]) + "x" + std::to_string(volume.dims[2]));
   const double mean_spacing = std::cbrt(volume.spacing[0] * volume.spacing[1] * volume.spacing[2]);
+  if (mesh3 && mesh_size == -1) mesh_size = 12 * mean_spacing;
+  if (mesh3 && mesh_size < 4 * mean_spacing) {
+    std::ostringstream s;
+    s << "--mesh-size " << mesh_size << " mm is below 4 voxel spacings (" << 4 * mean_spacing
+      << " mm) of '" << input << "': too fine for Mesh_3 on this grid";
+    throw Usage_error(s.str());
+  }
   if (radius_voxels > -1) radius_mm = radius_voxels * mean_spacing;
   if (radius_mm == -1) radius_mm = 30.0;
   Eigen::Vector3d c_vox;
@@ -407,6 +445,8 @@ int run_magnify(const std::vector<std::string>& args) {
                             (volume.dims[2] - 1) / 2.0);
   L4::Lens_set_3 lens_set;
   std::vector<std::pair<int, L4::Skeleton_lens_statistics>> objects;
+  L4::Volume_3 objects_volume; // the --lens-labels volume
+  std::vector<int> ids;
   double H = -1; // lens_height: -1 = each lens's own radius
   if (lens_labels.empty()) {
     lens_set.add(L4::sphere_lens_in_voxels(volume, c_vox, radius_mm / mean_spacing));
@@ -416,14 +456,14 @@ int run_magnify(const std::vector<std::string>& args) {
     if (colon == std::string::npos || colon + 1 >= lens_labels.size())
       throw Usage_error("--lens-labels needs FILE:ID[,ID...]");
     const std::string file = lens_labels.substr(0, colon);
-    std::vector<int> ids;
     for (double x :
          parse_list("--lens-labels", lens_labels.substr(colon + 1),
                     std::size_t(
                         std::count(lens_labels.begin() + long(colon), lens_labels.end(), ',') + 1)))
       ids.push_back(int(x));
-    L4::Volume_3 objects_volume = L4::read_volume(file);
+    objects_volume = L4::read_volume(file);
     L4::require_same_grid(objects_volume, volume, "the --lens-labels volume");
+    objects_volume.is_label_image = true;
     for (int id : ids) {
       L4::Skeleton_lens_result sk = L4::make_skeleton_lens(objects_volume, {id});
       if (height_mm != -1)
@@ -443,29 +483,75 @@ int run_magnify(const std::vector<std::string>& args) {
     throw Usage_error("the lens height must be finite and >= 0");
   const L4::Lens_3& lens = *lens_set[0].lens;
 
-  const L4::Volume_magnification m = L4::magnify_volume(volume, lens_set,
-                                                        P::lens_profile(profile)
-                                                            .lens_height(H)
-                                                            .plateau_fraction(plateau)
-                                                            .gaussian_width(gwidth)
-                                                            .mesh_resolution(resolution)
-                                                            .laplacian_weights(lap)
-                                                            .flattening_weights(flat)
-                                                            .linear_solver(solver)
-                                                            .convergence_threshold(tolerance)
-                                                            .number_of_iterations(iterations)
-                                                            .texture_transfer(transfer)
-                                                            .magnification(magnification)
-                                                            .interpolation(interp)
-                                                            .background_value(background)
-                                                            .progress_stream(progress.stream()));
+  // ---- the mesh: the grid (inside magnify_volume) or Mesh_3 on the label volume -----------
+  L4::Labeled_tetrahedral_mesh lm;
+  if (mesh3) {
+    lm = L4::make_labeled_tetrahedral_mesh(labels, P::mesh_cell_size(mesh_size)
+                                                       .mesh_facet_size(mesh_size / 2)
+                                                       .mesh_facet_distance(mesh_size / 8));
+    const L4::Labeled_mesh_statistics& st = lm.statistics;
+    std::ostringstream detail;
+    detail << std::setprecision(4) << st.vertices << " vertices, " << st.cells << " cells (";
+    for (std::size_t i = 0; i < st.labels.size(); ++i)
+      detail << (i ? ", " : "") << "label " << st.labels[i] << ": " << st.cells_per_label[i];
+    detail << "), " << st.facets << " boundary facets, make_mesh_3 " << st.seconds
+           << " s, cell size " << st.criteria.cell_size << " mm, facet size "
+           << st.criteria.facet_size << " mm, distance " << st.criteria.facet_distance
+           << " mm, angle " << st.criteria.facet_angle << ", " << st.outside_voxels
+           << " voxels in no cell";
+    progress.stage("mesh_3", detail.str());
+  }
+  const auto np = P::lens_profile(profile)
+                      .lens_height(H)
+                      .plateau_fraction(plateau)
+                      .gaussian_width(gwidth)
+                      .laplacian_weights(lap)
+                      .flattening_weights(flat)
+                      .linear_solver(solver)
+                      .convergence_threshold(tolerance)
+                      .number_of_iterations(iterations)
+                      .texture_transfer(transfer)
+                      .magnification(magnification)
+                      .interpolation(interp)
+                      .background_value(background)
+                      .progress_stream(progress.stream());
+  const L4::Volume_magnification m =
+      mesh3 ? L4::magnify_volume_on_mesh(volume, lm.mesh, lens_set, np)
+            : L4::magnify_volume(volume, lens_set, np.mesh_resolution(resolution));
   progress.reset();
   L4::Volume_3 labels_out;
   L4::Resampling_statistics label_stats;
   if (!labels_path.empty()) {
-    labels_out =
-        L4::resample_volume(labels, m.deformation, L4::Interpolation::NEAREST, 0.0, &label_stats);
+    labels_out = mesh3 ? L4::resample_volume_keep_outside(labels, m.deformation,
+                                                          L4::Interpolation::NEAREST, &label_stats)
+                       : L4::resample_volume(labels, m.deformation, L4::Interpolation::NEAREST, 0.0,
+                                             &label_stats);
     progress.stage("labels", labels_path);
+  }
+  // the --lens-labels objects after the lens (nearest), for their outlines and their zoom
+  L4::Volume_3 objects_out;
+  const L4::Volume_3* objects_after = &objects_out; // labels_out when it is the same file
+  std::vector<std::array<double, 4>> object_zoom;   // voxels before, after, voxel zoom, pipeline
+  if (!objects.empty()) {
+    if (!labels_path.empty() && labels_path == lens_labels.substr(0, lens_labels.rfind(':')))
+      objects_after = &labels_out;
+    else
+      objects_out = mesh3 ? L4::resample_volume_keep_outside(objects_volume, m.deformation,
+                                                             L4::Interpolation::NEAREST)
+                          : L4::resample_volume(objects_volume, m.deformation,
+                                                L4::Interpolation::NEAREST, 0.0);
+    std::ostringstream detail;
+    detail << std::setprecision(4);
+    for (int id : ids) {
+      const double before = double(L4::count_label_voxels(objects_volume, {id}));
+      const double after = double(L4::count_label_voxels(*objects_after, {id}));
+      const double zoom =
+          L4::measure_object_magnification(m.deformation, objects_volume, {id}, 2).linear();
+      object_zoom.push_back({before, after, std::cbrt(after / before), zoom});
+      detail << (detail.tellp() > 0 ? ", " : "") << "label " << id << " zoom " << zoom
+             << " (voxels x" << after / before << ")";
+    }
+    progress.stage("zoom", detail.str());
   }
 
   // ---- pictures (computed before writing, so that a failure writes nothing) -----------------
@@ -478,8 +564,17 @@ int run_magnify(const std::vector<std::string>& args) {
     const auto window = L4::percentile_window(volume);
     const std::array<int, 3> voxel = {int(std::lround(c_vox[0])), int(std::lround(c_vox[1])),
                                       int(std::lround(c_vox[2]))};
-    pictures.emplace_back("slices.png", L4::orthogonal_slices_before_after(
-                                            volume, m.output, voxel, &before_d, &after_d, window));
+    std::vector<L4::Object_outline> outlines;
+    for (std::size_t i = 0; i < ids.size(); ++i)
+      outlines.push_back(
+          {{ids[i]}, L4::object_outline_colour(i), "label " + std::to_string(ids[i])});
+    pictures.emplace_back(
+        "slices.png",
+        outlines.empty()
+            ? L4::orthogonal_slices_before_after(volume, m.output, voxel, &before_d, &after_d,
+                                                 window)
+            : L4::orthogonal_slices_before_after(volume, m.output, voxel, &before_d, &after_d,
+                                                 window, &objects_volume, objects_after, outlines));
     pictures.emplace_back("mip.png",
                           L4::mip_before_after(volume, m.output, &before_d, &after_d, window));
     const L4::Volume_3 dist =
@@ -559,6 +654,10 @@ int run_magnify(const std::vector<std::string>& args) {
       j.key("label").value(objects[i].first);
       j.key("d_m_mm").value(lens_set[i].lens->radius());
       j.key("centre_magnification").value(m.result.distortion.lenses[i].centre_magnification);
+      j.key("object_zoom").value(object_zoom[i][3]);
+      j.key("voxels_before").value(object_zoom[i][0]);
+      j.key("voxels_after").value(object_zoom[i][1]);
+      j.key("voxel_count_zoom").value(object_zoom[i][2]);
       j.key("surface_faces").value(st.boundary.faces);
       j.key("skeleton_vertices").value(st.skeleton.vertices);
       j.key("skeleton_polylines").value(st.skeleton.polylines);
@@ -567,6 +666,10 @@ int run_magnify(const std::vector<std::string>& args) {
       j.end_object();
     }
     j.end_array();
+    j.key("object_zoom_note")
+        .value("object_zoom: (volume of the object's image / its volume)^(1/3) integrated over "
+               "the deformation; voxel_count_zoom: the same from the voxel counts of the label "
+               "map resampled (nearest)");
   }
   j.key("centre_voxel").begin_array().value(c_vox[0]).value(c_vox[1]).value(c_vox[2]).end_array();
   const Eigen::Vector3d cmm = lens.centre();
@@ -577,7 +680,11 @@ int run_magnify(const std::vector<std::string>& args) {
   j.key("profile").value(L4::profile_name(profile));
   j.end_object();
   j.key("parameters").begin_object();
-  j.key("mesh_resolution").value(resolution);
+  j.key("mesh").value(mesh_kind);
+  if (mesh3)
+    j.key("mesh_size_mm").value(mesh_size);
+  else
+    j.key("mesh_resolution").value(resolution);
   j.key("plateau_fraction").value(plateau);
   j.key("gaussian_width").value(gwidth);
   j.key("texture_transfer").value(transfer);
@@ -593,8 +700,40 @@ int run_magnify(const std::vector<std::string>& args) {
   j.key("background_value").value(background);
   j.end_object();
   j.key("mesh").begin_object();
+  j.key("kind").value(mesh_kind);
   j.key("vertices").value(m.mesh.number_of_vertices());
   j.key("cells").value(m.mesh.number_of_cells());
+  if (mesh3) {
+    const L4::Labeled_mesh_statistics& st = lm.statistics;
+    j.key("mesh_3").begin_object();
+    j.key("labels").value(labels_path);
+    j.key("vertices").value(st.vertices);
+    j.key("cells").value(st.cells);
+    j.key("boundary_facets").value(st.facets);
+    j.key("cells_per_label").begin_array();
+    for (std::size_t i = 0; i < st.labels.size(); ++i) {
+      j.begin_object();
+      j.key("label").value(st.labels[i]);
+      j.key("cells").value(st.cells_per_label[i]);
+      j.end_object();
+    }
+    j.end_array();
+    j.key("criteria").begin_object();
+    j.key("facet_angle_deg").value(st.criteria.facet_angle);
+    j.key("facet_size_mm").value(st.criteria.facet_size);
+    j.key("facet_distance_mm").value(st.criteria.facet_distance);
+    j.key("cell_size_mm").value(st.criteria.cell_size);
+    j.key("cell_radius_edge_ratio").value(st.criteria.cell_radius_edge_ratio);
+    j.end_object();
+    j.key("flipped_cells").value(st.flipped_cells);
+    j.key("outside_voxels").value(st.outside_voxels);
+    j.key("outside_voxels_note")
+        .value("voxel centres in no cell (Mesh_3 does not protect the box edges); they keep "
+               "their input value");
+    j.key("make_mesh_3_seconds").value(st.seconds);
+    j.key("conversion_seconds").value(st.conversion_seconds);
+    j.end_object();
+  }
   j.end_object();
   j.key("results").begin_object();
   j.key("centre_magnification").value(d.lenses[0].centre_magnification);
@@ -625,6 +764,7 @@ int run_magnify(const std::vector<std::string>& args) {
   j.key("transfer_solver").value(L4::linear_solver_name(r.transfer_solve.solver));
   j.end_object();
   j.key("times_s").begin_object();
+  if (mesh3) j.key("mesh_3").value(lm.statistics.seconds + lm.statistics.conversion_seconds);
   j.key("check").value(r.times.check);
   j.key("lift").value(r.times.lift);
   j.key("weights").value(r.times.weights);
@@ -651,6 +791,13 @@ int run_magnify(const std::vector<std::string>& args) {
             << d.context.distortion_mean << ", inverted cells " << d.inverted_in_texture
             << " (texture) / " << d.inverted_in_output << " (output), "
             << m.resampling.outside_voxels << " voxels outside\n";
+  if (mesh3)
+    std::cout << "  mesh: Mesh_3 of " << labels_path << ", " << lm.statistics.vertices
+              << " vertices, " << lm.statistics.cells << " cells, " << lm.statistics.seconds
+              << " s\n";
+  for (std::size_t i = 0; i < ids.size(); ++i)
+    std::cout << "  object label " << ids[i] << ": zoom " << object_zoom[i][3] << " (voxels x"
+              << object_zoom[i][1] / object_zoom[i][0] << ")\n";
   return 0;
 }
 

@@ -1,9 +1,12 @@
 // The lens4d program: a real run, --help, and bad inputs that must fail cleanly, writing nothing.
 #include "volume_test_support.h"
 
+#include <CGAL_Lens4D/segmentation.h>
+
 #include <sys/stat.h>
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -64,6 +67,34 @@ void expect_failure(const std::string& args, const std::string& outdir, const st
   }
 }
 
+// A number following `key` in a report (the first occurrence after `from`); NaN if absent.
+double number_after(const std::string& report, const std::string& key, std::size_t from = 0) {
+  const std::size_t at = report.find("\"" + key + "\": ", from);
+  if (at == std::string::npos) return std::nan("");
+  return std::stod(report.substr(at + key.size() + 4));
+}
+
+// A tube of label 5 (radius 6 mm, along z) and a slab of label 2 on a 1 mm grid of 32 x 32 x 48
+// voxels, and an intensity volume on the same grid: 100 in the tube, 60 in the slab, 20 + i/4
+// elsewhere. Written as tube_labels.nii and tube.nii.
+void write_tube_volumes() {
+  L4::Volume_3 labels = L4::make_volume({{32, 32, 48}}, {{1.0, 1.0, 1.0}}, Eigen::Vector3d(0, 0, 0),
+                                        L4::Voxel_type::UINT8, 0.0);
+  labels.is_label_image = true;
+  L4::Volume_3 gray = L4::make_volume({{32, 32, 48}}, {{1.0, 1.0, 1.0}}, Eigen::Vector3d(0, 0, 0),
+                                      L4::Voxel_type::FLOAT32, 0.0);
+  for (int k = 0; k < 48; ++k)
+    for (int j = 0; j < 32; ++j)
+      for (int i = 0; i < 32; ++i) {
+        const bool tube = std::hypot(i - 15.5, j - 15.5) <= 6 && k >= 8 && k <= 39;
+        const bool slab = !tube && i >= 24 && i <= 28;
+        labels(i, j, k) = tube ? 5 : slab ? 2 : 0;
+        gray(i, j, k) = tube ? 100 : slab ? 60 : 20 + i / 4.0;
+      }
+  L4::write_volume(labels, "tube_labels.nii");
+  L4::write_volume(gray, "tube.nii");
+}
+
 } // namespace
 
 BOOST_AUTO_TEST_SUITE(lens4d_program)
@@ -71,12 +102,13 @@ BOOST_AUTO_TEST_SUITE(lens4d_program)
 BOOST_AUTO_TEST_CASE(help_documents_every_option) {
   const Run r = run("--help");
   BOOST_TEST(r.status == 0);
-  for (const char* opt : {"--centre-voxel",    "--centre-mm",  "--radius-mm",     "--radius-voxels",
-                          "--height",          "--height-mm",  "--magnification", "--profile",
-                          "--mesh-resolution", "--laplacian",  "--flattening",    "--solver",
-                          "--tolerance",       "--iterations", "--no-transfer",   "--interpolation",
-                          "--background",      "--labels",     "--format",        "--no-pictures",
-                          "--no-mesh",         "--output",     "apply",           "info"})
+  for (const char* opt :
+       {"--centre-voxel",  "--centre-mm",     "--radius-mm", "--radius-voxels",   "--height",
+        "--height-mm",     "--magnification", "--profile",   "--mesh-resolution", "--laplacian",
+        "--flattening",    "--solver",        "--tolerance", "--iterations",      "--no-transfer",
+        "--interpolation", "--background",    "--labels",    "--format",          "--no-pictures",
+        "--mesh ",         "mesh3",           "--mesh-size", "--lens-labels",     "--no-mesh",
+        "--output",        "apply",           "info"})
     BOOST_TEST(r.out.find(opt) != std::string::npos, "--help does not mention " << opt);
   BOOST_TEST(run("magnify --frobnicate").status == 2);
   BOOST_TEST(run("transmogrify").status == 2);
@@ -129,6 +161,71 @@ BOOST_AUTO_TEST_CASE(a_real_run_writes_every_output) {
   BOOST_TEST(exists(dir + "/aal_magnified.nii"));
 }
 
+// --mesh mesh3: Mesh_3 on the --labels volume, with a skeleton lens, a sphere lens and a target
+// zoom; the statistics in report.json; the object grows and is outlined.
+BOOST_AUTO_TEST_CASE(mesh3_runs_with_skeleton_and_sphere_lenses) {
+  write_tube_volumes();
+  const L4::Volume_3 labels = L4::read_volume("tube_labels.nii");
+  const Run r = run("magnify tube.nii --mesh mesh3 --mesh-size 4 --labels tube_labels.nii "
+                    "--lens-labels tube_labels.nii:5 --profile plateau --height 1.5 -o m3_tube");
+  BOOST_TEST_REQUIRE(r.status == 0, r.err);
+  BOOST_TEST(r.err.find("[lens4d] mesh_3") != std::string::npos, r.err);
+  BOOST_TEST(r.err.find("label 5: ") != std::string::npos, r.err); // cells per label
+  for (const char* f : {"magnified.nii", "labels_magnified.nii", "slices.png", "deformed.vtu"})
+    BOOST_TEST(exists(std::string("m3_tube/") + f), "missing output " << f);
+  const std::string rep = slurp("m3_tube/report.json");
+  BOOST_TEST(rep.find("\"kind\": \"mesh3\"") != std::string::npos);
+  BOOST_TEST(rep.find("\"mesh\": \"mesh3\"") != std::string::npos);
+  BOOST_TEST(rep.find("\"mesh_resolution\"") == std::string::npos);
+  BOOST_TEST(number_after(rep, "mesh_size_mm") == 4.0);
+  BOOST_TEST(number_after(rep, "cell_size_mm") == 4.0);
+  BOOST_TEST(number_after(rep, "facet_size_mm") == 2.0);
+  BOOST_TEST(number_after(rep, "facet_distance_mm") == 0.5);
+  // the cells of the three labels add up to the mesh's cells
+  const std::size_t m3 = rep.find("\"mesh_3\": {");
+  BOOST_TEST_REQUIRE(m3 != std::string::npos);
+  const double cells = number_after(rep, "cells", m3);
+  const std::size_t per = rep.find("\"cells_per_label\"", m3);
+  BOOST_TEST_REQUIRE(per != std::string::npos);
+  double sum = 0;
+  for (int label : {0, 2, 5}) {
+    const std::size_t at = rep.find("\"label\": " + std::to_string(label) + ",", per);
+    BOOST_TEST_REQUIRE(at != std::string::npos, "no cell count of label " << label);
+    const double n = number_after(rep, "cells", at);
+    BOOST_TEST(n > 0);
+    sum += n;
+  }
+  BOOST_TEST(sum == cells);
+  BOOST_TEST(number_after(rep, "cells") == cells); // the mesh the lens ran on
+  // voxels in no cell are counted, and the same in the pipeline's resampling
+  BOOST_TEST(number_after(rep, "outside_voxels", m3) ==
+             number_after(rep, "outside_voxels", rep.find("\"results\"")));
+  // the tube grows, and its voxels agree with the pipeline's measured zoom
+  const double zoom = number_after(rep, "object_zoom");
+  const double voxel_zoom = number_after(rep, "voxel_count_zoom");
+  BOOST_TEST_MESSAGE("tube on Mesh_3: zoom " << zoom << ", from voxel counts " << voxel_zoom);
+  BOOST_TEST(zoom > 1.08); // 1.13 seen (a tube fills its lens: the walls move little)
+  BOOST_TEST(std::abs(voxel_zoom / zoom - 1) < 0.05);
+  const L4::Volume_3 lab_out = L4::read_volume("m3_tube/labels_magnified.nii");
+  BOOST_TEST(double(L4::count_label_voxels(lab_out, {5})) ==
+             number_after(rep, "voxels_after")); // the outline's label map is the written one
+  BOOST_TEST(number_after(rep, "inverted_cells_output") == 0);
+
+  // a sphere lens on the same Mesh_3 mesh, with a target zoom
+  const Run z = run("magnify tube.nii --mesh mesh3 --mesh-size 6 --labels tube_labels.nii "
+                    "--centre-voxel 15.5,15.5,24 --radius-mm 10 --magnification 1.5 "
+                    "--no-pictures --no-mesh -q -o m3_sphere");
+  BOOST_TEST_REQUIRE(z.status == 0, z.err);
+  const std::string zr = slurp("m3_sphere/report.json");
+  BOOST_TEST(zr.find("\"kind\": \"mesh3\"") != std::string::npos);
+  BOOST_TEST(zr.find("\"kind\": \"sphere\"") != std::string::npos);
+  BOOST_TEST(std::abs(number_after(zr, "centre_magnification") / 1.5 - 1) <= 0.02);
+  // and the grid stays the default
+  const Run g = run("magnify tube.nii --mesh-resolution 10 --no-pictures --no-mesh -q -o m3_grid");
+  BOOST_TEST_REQUIRE(g.status == 0, g.err);
+  BOOST_TEST(slurp("m3_grid/report.json").find("\"kind\": \"grid\"") != std::string::npos);
+}
+
 BOOST_AUTO_TEST_CASE(bad_inputs_fail_cleanly_and_write_nothing) {
   expect_failure("magnify /nonexistent/brain.nii.gz", "out_missing", "/nonexistent/brain.nii.gz");
   { // a truncated NIfTI
@@ -165,6 +262,26 @@ BOOST_AUTO_TEST_CASE(bad_inputs_fail_cleanly_and_write_nothing) {
                  "out_absent_label", "9999");
   write_nrrd("small.nrrd", 1.0f, "1 1 1");
   expect_failure("magnify " + mricron("ch2.nii.gz") + " --labels small.nrrd", "out_labels", "grid");
+  // --mesh and its options
+  const std::string ch2 = "magnify " + mricron("ch2.nii.gz");
+  const std::string aal = " --labels " + mricron("aal.nii.gz");
+  expect_failure(ch2 + " --mesh tetgen", "out_mesh_name", "--mesh: unknown 'tetgen'", 2);
+  expect_failure(ch2 + " --mesh mesh3", "out_mesh3_nolabels", "--mesh mesh3 needs --labels", 2);
+  expect_failure(ch2 + " --mesh mesh3 --labels small.nrrd", "out_mesh3_grid", "same grid");
+  expect_failure(ch2 + " --mesh mesh3 --labels /nonexistent/labels.nii.gz", "out_mesh3_missing",
+                 "/nonexistent/labels.nii.gz");
+  expect_failure(ch2 + " --mesh mesh3" + aal + " --mesh-size -3", "out_mesh_size_neg",
+                 "--mesh-size", 2);
+  expect_failure(ch2 + " --mesh mesh3" + aal + " --mesh-size abc", "out_mesh_size_nan",
+                 "--mesh-size", 2);
+  expect_failure(ch2 + " --mesh mesh3" + aal + " --mesh-size inf", "out_mesh_size_inf",
+                 "--mesh-size", 2);
+  expect_failure(ch2 + " --mesh mesh3" + aal + " --mesh-size 1", "out_mesh_size_small",
+                 "below 4 voxel spacings", 2);
+  expect_failure(ch2 + " --mesh-size 10", "out_mesh_size_grid", "--mesh-size is for --mesh mesh3",
+                 2);
+  expect_failure(ch2 + " --mesh mesh3" + aal + " --mesh-resolution 20", "out_mesh3_resolution",
+                 "--mesh-resolution is for --mesh grid", 2);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
