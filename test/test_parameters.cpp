@@ -29,9 +29,9 @@ BOOST_AUTO_TEST_CASE(defaults_equal_every_default_spelled_out) {
   const L4::Magnification_result d = L4::magnify(grid(), lens);
   const L4::Magnification_result e =
       L4::magnify(grid(), lens,
-                  P::lens_profile(L4::Lens_profile::SMOOTH_BUMP)
+                  P::lens_profile(L4::Lens_profile::CUT_GAUSSIAN)
                       .lens_height(0.3) // the default is the lens radius
-                      .gaussian_width(0.5)
+                      .gaussian_width(1.0)
                       .plateau_fraction(0.5)
                       .texture_transfer(true)
                       .laplacian_weights(L4::Laplacian_weights::FEM)

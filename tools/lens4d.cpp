@@ -64,9 +64,9 @@ magnify options (unit; default):
                            the measured zoom is within 2% of M (1; -), or the run fails with
                            "out of reach" when M needs inverted cells
   --profile NAME           smooth_bump | cut_gaussian | spherical_cap | plateau | paper
-                           (-; smooth_bump)
+                           (-; cut_gaussian)
   --plateau-fraction T     flat top of the plateau profile, d < T (1; 0.5)
-  --gaussian-width W       width of cut_gaussian, in radii (1; 0.5)
+  --gaussian-width W       width of cut_gaussian, in radii (1; 1)
   --mesh NAME              grid | mesh3: the tetrahedral mesh of the volume's box (-; grid)
                            grid: a uniform grid of --mesh-resolution vertices per longest axis;
                            mesh3: CGAL Mesh_3 on the --labels volume (required), every cell
@@ -285,8 +285,8 @@ int run_magnify(const std::vector<std::string>& args) {
   double radius_mm = -1, radius_voxels = -1, height_rel = 1.0, height_mm = -1, magnification = -1;
   bool no_pictures = false, no_mesh = false, quiet = false;
   std::map<std::string, std::string> named; // for the report
-  L4::Lens_profile profile = L4::Lens_profile::SMOOTH_BUMP;
-  double plateau = 0.5, gwidth = 0.5, tolerance = 1e-4, background = 0;
+  L4::Lens_profile profile = L4::Lens_profile::CUT_GAUSSIAN;
+  double plateau = 0.5, gwidth = 1.0, tolerance = 1e-4, background = 0;
   int resolution = 40, iterations = 100;
   std::string mesh_kind = "grid";
   double mesh_size = -1; // mm; -1: 12 voxel spacings

@@ -41,7 +41,7 @@ std::ostream& operator<<(std::ostream& s, Lens_profile p);
 
 /// Shape parameters of the profiles that have one.
 struct Profile_shape {
-  double gaussian_width = 0.5;   ///< w of CUT_GAUSSIAN, in units of the lens radius
+  double gaussian_width = 1.0;   ///< w of CUT_GAUSSIAN, in units of the lens radius
   double plateau_fraction = 0.5; ///< t of PLATEAU: the flat top covers d < t
 };
 

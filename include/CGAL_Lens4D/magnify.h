@@ -47,9 +47,10 @@ Magnification_result magnify(const Tetrahedral_mesh_3& mesh, const Lens_set_3& l
 /// re-checked here); its outer boundary (`mesh.is_boundary`, computed when absent) is fixed.
 ///
 /// Named parameters (all optional; each default is shown):
-/// - `lens_profile(Lens_profile)`: `SMOOTH_BUMP`.
+/// - `lens_profile(Lens_profile)`: `CUT_GAUSSIAN` (width 1: the paper's Gaussian exp(-(d/r)^2),
+///   shifted to vanish at d = 1; chosen from bench_distortion_bar, see doc/results.md).
 /// - `lens_height(double)`: H, in mesh length units; default (or < 0): each lens's radius.
-/// - `gaussian_width(double)`: 0.5 (CUT_GAUSSIAN); `plateau_fraction(double)`: 0.5 (PLATEAU).
+/// - `gaussian_width(double)`: 1 (CUT_GAUSSIAN); `plateau_fraction(double)`: 0.5 (PLATEAU).
 /// - `texture_transfer(bool)`: true; false skips the harmonic transfer (paper Fig. 4 ablation).
 /// - `laplacian_weights(Laplacian_weights)`: `FEM`.
 /// - `flattening_weights(Flattening_weights)`: `COTANGENT`.
