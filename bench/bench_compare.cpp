@@ -2,13 +2,12 @@
 //
 // Unit box, a grid of n^3 vertices (30^3; 12^3 with --quick), a sphere ROI of r = 0.3 at the
 // centre. For each target zoom (1.5, 2, 3) one table: the 4D lens in its default set-up
-// (smooth bump, texture transfer, FEM Laplacian, cotangent flattening) and with one factor
-// changed at a time (profile, no transfer, the paper's Laplacian, each flattening weight), its
-// height found by `magnification(m)`; then LaMar et al.'s lens (linear and cubic border,
-// r_f = r/2) and the Sarkar-Brown fisheye, their parameter found by
-// `match_centre_magnification()`. All are measured by the same `measure_distortion` with the
-// regions of the sphere (r, centre), by output position, and the same centre zoom (volume ratio
-// of the texture ball d < 0.1).
+// (cut Gaussian of width 1, texture transfer, FEM Laplacian, cotangent flattening) and with one
+// factor changed at a time (profile, no transfer, the paper's Laplacian, each flattening weight),
+// its height found by `magnification(m)`; then LaMar et al.'s lens (linear and cubic border, r_f =
+// r/2) and the Sarkar-Brown fisheye, their parameter found by `match_centre_magnification()`. All
+// are measured by the same `measure_distortion` with the regions of the sphere (r, centre), by
+// output position, and the same centre zoom (volume ratio of the texture ball d < 0.1).
 //
 // usage: bench_compare [--quick] [--csv DIR]
 //   --quick:   12^3 grid, zoom 2 only (for the test suite)
@@ -95,7 +94,7 @@ std::string quoted(const std::string& s) { // a CSV field (RFC 4180)
 /// A configuration of the 4D lens: the default with one factor changed.
 struct Config {
   std::string method, label;
-  L4::Lens_profile profile = L4::Lens_profile::SMOOTH_BUMP;
+  L4::Lens_profile profile = L4::Lens_profile::CUT_GAUSSIAN; // the default, width 1
   bool transfer = true;
   L4::Laplacian_weights laplacian = L4::Laplacian_weights::FEM;
   L4::Flattening_weights flattening = L4::Flattening_weights::COTANGENT;
@@ -103,8 +102,8 @@ struct Config {
 
 std::vector<Config> configs() {
   std::vector<Config> v;
-  v.push_back({"4d_smooth_bump", "4D smooth_bump (default)"});
-  for (L4::Lens_profile p : {L4::Lens_profile::CUT_GAUSSIAN, L4::Lens_profile::SPHERICAL_CAP,
+  v.push_back({"4d_default", "4D cut_gaussian w=1 (default)"});
+  for (L4::Lens_profile p : {L4::Lens_profile::SMOOTH_BUMP, L4::Lens_profile::SPHERICAL_CAP,
                              L4::Lens_profile::PLATEAU, L4::Lens_profile::PAPER}) {
     Config c;
     c.method =
@@ -272,29 +271,71 @@ void write_slice(const std::string& path, const L4::Tetrahedral_mesh_3& mesh,
     }
 }
 
+/// The default 4D lens on grids of the paper's sizes (unit box, sphere r = 0.3 at the centre):
+/// the solid models (about 600 and 880 vertices) as grids of that many vertices, the volumes as
+/// grids of their sizes. Zoom 2 when it is reachable without folds, else H = r.
+struct Paper_size {
+  const char* model;
+  const char* vertices;
+  int nx, ny, nz;
+};
+const Paper_size kPaperSizes[] = {{"Melon (solid model)", "600", 6, 10, 10},
+                                  {"Kiwi (solid model)", "880", 8, 10, 11},
+                                  {"Fuel", "25^3", 25, 25, 25},
+                                  {"Bonsai", "40x20^2", 40, 20, 20},
+                                  {"Aneurism, Body, Smoke", "30^3", 30, 30, 30}};
 
-
-void paper_table(int n, const std::vector<Row>& zoom2, const std::string& csv_dir) {
+void paper_table(bool quick, const std::vector<Row>& zoom2, const std::string& csv_dir) {
   std::printf("\n== Next to the paper's Table 1 (paper: 3 GHz Pentium IV, 4 GB; here: this "
               "machine, 1 thread; the paper does not define its distortion figure, ours is "
               "mean s1/s3 - 1 over all cells) ==\n");
-  std::printf("%-9s %-8s %10s %10s\n", "model", "#V", "paper s", "paper dist");
+  std::printf("%-28s %-8s %10s %10s\n", "model", "#V", "paper s", "paper dist");
   for (const Paper_row& p : kPaper)
-    std::printf("%-9s %-8s %10.1f %10.2f\n", p.model, p.vertices, p.seconds, p.distortion);
-  std::printf("ours, %d^3 grid, zoom 2:\n", n);
+    std::printf("%-28s %-8s %10.1f %10.2f\n", p.model, p.vertices, p.seconds, p.distortion);
+  std::printf("ours, the default 4D lens on grids of the paper's sizes (unit box, r = 0.3):\n");
+  std::printf("%-28s %-8s %10s %10s %6s %s\n", "grid", "#V", "time s", "dist", "zoom", "strength");
+  std::vector<std::string> lines;
+  for (const Paper_size& z : kPaperSizes) {
+    if (quick && z.nx * z.ny * z.nz > 1000) continue;
+    const L4::Tetrahedral_mesh_3 mesh =
+        L4::make_grid_tetrahedral_mesh({0, 0, 0}, {1, 1, 1}, z.nx, z.ny, z.nz);
+    L4::Magnification_result r;
+    std::string how = "zoom 2";
+    try {
+      r = L4::magnify(mesh, kLens, P::magnification(2.0).magnification_tolerance(k4dTolerance));
+    } catch (const L4::Error& e) {
+      if (e.code() != L4::Error_code::MAGNIFICATION_OUT_OF_REACH) throw;
+      r = L4::magnify(mesh, kLens);
+      how = "H = r (zoom 2 out of reach)";
+    }
+    const std::string grid = std::to_string(z.nx) + "x" + std::to_string(z.ny) + "x" +
+                             std::to_string(z.nz) + " for " + z.model;
+    std::printf("%-28s %-8zu %10.3f %10.3f %6.3f %s\n", grid.c_str(), mesh.number_of_vertices(),
+                r.times.total, r.distortion.all.distortion_mean - 1.0, r.centre_magnification(),
+                how.c_str());
+    std::ostringstream line;
+    line << "ours," << quoted("default 4D lens, grid " + grid + ", " + how) << ","
+         << mesh.number_of_vertices() << "," << r.times.total << ","
+         << r.distortion.all.distortion_mean - 1.0 << "," << r.centre_magnification();
+    lines.push_back(line.str());
+  }
+  std::printf("ours, every method at zoom 2 on the %s grid (the comparison above):\n",
+              quick ? "12^3" : "30^3");
   for (const Row& r : zoom2)
     if (r.status == "ok")
       std::printf("%-38s %10.3f %10.3f\n", r.label.c_str(), r.time, r.all_mean - 1.0);
   if (csv_dir.empty()) return;
   std::ofstream s(csv_dir + "/paper_table1.csv");
-  s << "source,model,vertices,seconds,distortion\n";
+  s << "source,model,vertices,seconds,distortion,zoom\n";
   for (const Paper_row& p : kPaper)
     s << "paper," << p.model << "," << p.vertices << "," << p.seconds << "," << p.distortion
-      << "\n";
+      << ",\n";
+  for (const std::string& l : lines)
+    s << l << "\n";
   for (const Row& r : zoom2)
     if (r.status == "ok")
-      s << "ours," << quoted(r.label) << "," << n << "^3," << r.time << "," << r.all_mean - 1.0
-        << "\n";
+      s << "ours," << quoted(r.label) << "," << (quick ? "12^3" : "30^3") << "," << r.time << ","
+        << r.all_mean - 1.0 << "," << r.zoom << "\n";
 }
 
 } // namespace
@@ -335,9 +376,9 @@ int main(int argc, char** argv) {
       const bool slices = !csv_dir.empty() && z == 2.0;
       for (const Config& c : cfg) {
         L4::Magnification_result r;
-        rows.push_back(run_4d(mesh, c, z, slices && c.method == "4d_smooth_bump" ? &r : nullptr));
-        if (slices && c.method == "4d_smooth_bump" && rows.back().status == "ok")
-          write_slice(csv_dir + "/slice_zoom2_4d_smooth_bump.csv", mesh, r.points, r.texture,
+        rows.push_back(run_4d(mesh, c, z, slices && c.method == "4d_default" ? &r : nullptr));
+        if (slices && c.method == "4d_default" && rows.back().status == "ok")
+          write_slice(csv_dir + "/slice_zoom2_4d_default.csv", mesh, r.points, r.texture,
                       r.distortion.distortion, pixels);
       }
       const struct {
@@ -379,7 +420,7 @@ int main(int argc, char** argv) {
                 " iter: flattening iterations; time: the final run (s); search: the whole "
                 "zoom search (s))\n",
                 100 * k4dTolerance);
-    paper_table(n, zoom2, csv_dir);
+    paper_table(quick, zoom2, csv_dir);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_compare: %s\n", e.what());
     return 1;

@@ -33,7 +33,7 @@ const L4::Sphere_lens_3 kLens({0.5, 0.5, 0.5}, 0.3);
 
 void stage_table(const std::vector<int>& sizes) {
   std::printf(
-      "\n== Stage times (s), single thread, unit box, sphere r = 0.3, smooth bump, H = r ==\n");
+      "\n== Stage times (s), single thread, unit box, sphere r = 0.3, default profile (cut Gaussian w = 1), H = r ==\n");
   std::printf("%-6s %9s %9s %7s %7s %8s %8s %8s %10s %7s %5s %8s %9s\n", "grid", "vertices",
               "cells", "check", "lift", "weights", "transfer", "flatten", "distortion", "total",
               "iter", "zoom", "peakRSS");

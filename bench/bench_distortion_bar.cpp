@@ -283,6 +283,22 @@ Continuum_bound continuum_bound() {
   return b;
 }
 
+/// The ideal schedule of the bound as bands, and a cross-check of the two computations: its
+/// log zoom at the centre (Radial_schedule::log_zoom) must be log 2 and its focus and context
+/// means (closed-form shell volumes) those the knapsack allowed. Returns the largest error.
+double check_bound(const Continuum_bound& b) {
+  const double pi = 3.14159265358979323846, L = b.load, cap = (kWorst - 1) * L;
+  Radial_schedule s;
+  s.t = {2 * 0.1 * kRadius, b.focus_band_end, 0.5 * kRadius, kRadius, b.context_band_end};
+  s.K = {1 + cap, 1.0, 1 + std::min(cap, (kTransitionMax - 1) * L), 1 + cap};
+  auto shell = [&](double a, double c) { return 4.0 / 3 * pi * (c * c * c - a * a * a); };
+  const double focus_mean = 1 + cap * shell(s.t[0], s.t[1]) / shell(0, 0.5 * kRadius);
+  const double context_mean = 1 + cap * shell(kRadius, s.t[4]) / (1.0 - shell(0, kRadius));
+  return std::max({std::abs(s.log_zoom(0) - std::log(kTarget)),
+                   std::abs(focus_mean - (1 + (kFocusMean - 1) * L)),
+                   std::abs(context_mean - (1 + (kContextMean - 1) * L))});
+}
+
 struct Radial_best {
   std::vector<double> x;
   Radial_schedule schedule;
@@ -512,6 +528,12 @@ int main(int argc, char** argv) {
                 bound.load, bound.load <= 1 ? "reachable" : "out of reach", bound.focus_band_end,
                 bound.zoom_after_focus_band,
                 1 + std::min(kWorst - 1, kTransitionMax - 1) * bound.load, bound.context_band_end);
+    const double bound_error = check_bound(bound);
+    std::printf("(the bound's bands re-checked by the radial-map code: largest error %.2e)\n",
+                bound_error);
+    if (!(bound_error < 2e-3))
+      throw L4::Error(L4::Error_code::INVALID_PARAMETER,
+                      "the continuum bound and the radial-map code disagree");
     print_header();
     const int budget = quick ? 60 : 600;
     const Radial_best coarse = best_radial(mesh, budget, {0, 0, 0, 0, 0.5, 1.0});

@@ -1,10 +1,13 @@
-// Generates doc/results.md and its pictures from the CSV files written by bench_compare:
+// Generates doc/results.md and its pictures from the CSV files written by bench_compare and
+// bench_distortion_bar:
 //
-//   build/bench/bench_compare --csv doc/results_data && build/bench/make_results doc/results_data
-//   doc
+//   build/bench/bench_compare --csv doc/results_data &&
+//   build/bench/bench_distortion_bar --csv doc/results_data &&
+//   build/bench/make_results doc/results_data doc
 //
 // usage: make_results DATA_DIR DOC_DIR
-//   reads  DATA_DIR/comparison.csv, DATA_DIR/paper_table1.csv, DATA_DIR/slice_zoom2_*.csv
+//   reads  DATA_DIR/comparison.csv, DATA_DIR/paper_table1.csv, DATA_DIR/slice_zoom2_*.csv,
+//          DATA_DIR/bar_radial.csv and DATA_DIR/bar_4d.csv (bench_distortion_bar; optional)
 //   writes DOC_DIR/results.md, DOC_DIR/images/results_distortion_vs_zoom.png,
 //          DOC_DIR/images/results_slice_zoom2.png
 // Every number and every verdict on the page comes from the CSV files: nothing is typed by hand.
@@ -274,7 +277,7 @@ bool read_slice(const std::string& path, L4::Volume_3& dist, L4::Volume_3& lens)
 /// Short names for legends and picture titles.
 std::string short_label(const std::string& method, const std::string& label) {
   static const std::map<std::string, std::string> names = {
-      {"4d_smooth_bump", "4D bump (default)"},  {"4d_cut_gaussian", "4D cut Gaussian"},
+      {"4d_default", "4D default (Gaussian)"},  {"4d_smooth_bump", "4D bump"},
       {"4d_spherical_cap", "4D spherical cap"}, {"4d_plateau", "4D plateau"},
       {"4d_paper_profile", "4D paper profile"}, {"lamar_linear", "LaMar linear"},
       {"lamar_cubic", "LaMar cubic"},           {"fisheye", "fisheye"}};
@@ -328,6 +331,156 @@ std::string reach_note(const Record& r) {
 
 } // namespace
 
+// ---- the bar of issue 5 (bench_distortion_bar) ------------------------------------------------
+// The limits, as in bench_distortion_bar.cpp.
+const double kBarFocusMean = 1.10, kBarTransitionMax = 1.6, kBarContextMean = 1.03;
+
+std::string mark(double v, double limit) {
+  return fmt(v) + (v <= limit ? " ✓" : " ✗");
+}
+
+void bar_section(const std::string& data, std::ostringstream& md) {
+  std::ifstream t1(data + "/bar_radial.csv"), t2(data + "/bar_4d.csv");
+  if (!t1 || !t2) return;
+  const std::vector<Record> radial = read_csv(data + "/bar_radial.csv");
+  const std::vector<Record> four = read_csv(data + "/bar_4d.csv");
+  const Record* fisheye = nullptr; // the best classical worst cell, for the fourth limit
+  double worst_limit = kNaN;
+  std::vector<Record> zoom2;
+  {
+    std::ifstream z(data + "/zoom_2.csv");
+    if (z) zoom2 = read_csv(data + "/zoom_2.csv");
+    for (const Record& r : zoom2)
+      if (r.str("family") == "classical" && r.ok()) {
+        const double w =
+            std::max({r.num("focus_max"), r.num("transition_max"), r.num("context_max")});
+        if (!fisheye || 0.7 * w < worst_limit) {
+          fisheye = &r;
+          worst_limit = 0.7 * w;
+        }
+      }
+  }
+  md << "## The bar at zoom 2: can any lens reach it?\n\n"
+     << "*From `bench/bench_distortion_bar` (regenerate: `build/bench/bench_distortion_bar --csv "
+        "doc/results_data`, then `make_results`).* The target set for the default: at a "
+        "measured centre zoom of 2, focus s1/s3 mean <= "
+     << fmt(kBarFocusMean, 2) << ", transition max <= " << fmt(kBarTransitionMax, 2)
+     << ", context mean <= " << fmt(kBarContextMean, 2)
+     << ", no inverted cell, <= 5 flattening iterations, and a worst cell at least 30% below "
+        "the best comparison lens ("
+     << (fisheye ? fisheye->str("label") : std::string("-")) << ": so <= " << fmt(worst_limit)
+     << "). Each figure becomes a *load* (figure - 1) / (limit - 1); the bar is met when the "
+        "largest load is <= 1.\n\n"
+     << "**Why it is hard: a budget.** For a radially symmetric map with output radius t and "
+        "texture radius s, the zoom is z = t/s and, where the map compresses radially, the "
+        "conformal distortion is K = (t/s) / (dt/ds) = d(log s)/d(log t), so d(log z)/d(log t) = "
+        "1 - K. Going from z = 2 at the centre to z = 1 at the box costs exactly log 2 = 0.693 of "
+        "the integral of (K - 1) d(log t). The transition (t from R/2 to R, a log-length of log "
+        "2) at K <= 1.6 pays at most 0.6 x 0.693 = 0.42; a context mean <= 1.03 pays a few "
+        "hundredths; the rest must be paid inside the focus, whose mean <= 1.10 allows it only "
+        "where the volume is small: right next to the measuring ball (a fisheye core). A smooth "
+        "zoom fall-off over the whole focus, which is what every height profile of the 4D lens "
+        "produces, spends the focus budget on volume and cannot pay.\n\n"
+     << "| lens | grid | focus mean | transition max | context mean | worst cell | largest "
+        "load | how |\n|---|---|---|---|---|---|---|---|\n";
+  for (const Record& r : radial)
+    md << "| " << r.str("label") << " | "
+       << (r.num("grid") > 0 ? r.str("grid") + "^3" : std::string("continuum")) << " | "
+       << mark(r.num("focus_mean"), kBarFocusMean) << " | "
+       << mark(r.num("transition_max"), kBarTransitionMax) << " | "
+       << mark(r.num("context_mean"), kBarContextMean) << " | " << mark(r.num("worst"), worst_limit)
+       << " | **" << fmt(r.num("load")) << "** | " << r.str("parameter") << " |\n";
+  md << "\n*Radial maps* are the family of every classical lens (a texture displacement phi = "
+        "F^-1(p), measured like the others): the output radius is cut into bands of constant K. "
+        "The continuum row is exact (a fractional knapsack on the log-zoom budget, bisection on "
+        "the load): an ideal radial map *can* meet the bar, barely, with the compression packed "
+        "into a thin band just outside the measuring ball. On the meshes the best map found "
+        "(Nelder-Mead over the bands) misses it: that band is one cell wide on a 30^3 grid, and "
+        "the worst cell grows when a finer grid resolves it. What could reach the bar is such a "
+        "map on a mesh refined around the core; it is a fisheye at the scale of the measuring "
+        "ball, zoom 2 only there and about 1.6 over most of the focus.\n\n";
+  // the 4D lens
+  md << "**The 4D lens** (texture transfer, FEM Laplacian, cotangent flattening; H searched for "
+        "a measured zoom of 2 within 1%; support rho R with the regions and the centre ball of "
+        "the ROI R):\n\n"
+     << "| profile | support | grid | H | focus mean | transition max | context mean | worst "
+        "cell | largest load | iterations |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  const Record* chosen = nullptr;
+  for (const Record& r : four) {
+    if (r.str("parameter").empty()) {
+      md << "| " << r.str("label") << " | " << r.str("support") << " R | " << r.str("grid")
+         << "^3 | " << r.str("note") << " | | | | | | |\n";
+      continue;
+    }
+    const bool eligible = r.str("family") == "4d" && r.num("support") == 1 &&
+                          r.num("inverted") == 0 && r.num("iterations") <= 5;
+    if (eligible && (!chosen || r.num("worst") < chosen->num("worst"))) chosen = &r;
+    md << "| " << r.str("label") << (r.str("family") == "4d_fine" ? " (finer grid)" : "") << " | "
+       << r.str("support") << " R | " << r.str("grid") << "^3 | " << r.str("parameter") << " | "
+       << mark(r.num("focus_mean"), kBarFocusMean) << " | "
+       << mark(r.num("transition_max"), kBarTransitionMax) << " | "
+       << mark(r.num("context_mean"), kBarContextMean) << " | " << mark(r.num("worst"), worst_limit)
+       << " | " << fmt(r.num("load")) << " | " << r.str("iterations") << " |\n";
+  }
+  const Record* best_radial_mesh = nullptr;
+  for (const Record& r : radial)
+    if (r.num("grid") > 0 && (!best_radial_mesh || r.num("load") < best_radial_mesh->num("load")))
+      best_radial_mesh = &r;
+  const Record* best4 = nullptr;
+  for (const Record& r : four)
+    if (!r.str("parameter").empty() && r.str("family") == "4d" &&
+        (!best4 || r.num("load") < best4->num("load")))
+      best4 = &r;
+  md << "\n**What this says.** No 4D configuration reaches the bar: the lowest largest load is "
+     << (best4 ? fmt(best4->num("load")) + " (" + best4->str("label") + ", support " +
+                     best4->str("support") + " R)"
+               : std::string("-"))
+     << ", against " << (best_radial_mesh ? fmt(best_radial_mesh->num("load")) : std::string("-"))
+     << " for the best radial map on a mesh. The profile moves the 4D lens along a trade-off, "
+        "never past it: peaked profiles (bump, narrow Gaussian) keep the context quiet and "
+        "distort the focus like a fisheye; flat-topped ones (plateau, spherical cap) make the "
+        "focus even and compress the transition and the context; a support wider than the ROI "
+        "lowers the worst cell and spreads distortion into the context. ";
+  const Record* fine = nullptr;
+  for (const Record& r : four)
+    if (r.str("family") == "4d_fine") fine = &r;
+  const Record* coarse = nullptr;
+  if (fine)
+    for (const Record& r : four)
+      if (r.str("family") == "4d" && r.str("label") == fine->str("label") &&
+          r.num("support") == fine->num("support"))
+        coarse = &r;
+  if (fine && coarse)
+    md << "The same configuration on a " << fine->str("grid") << "^3 grid shows how much is a "
+       << "resolution effect (what refinement of stretched cells could buy): focus mean "
+       << fmt(coarse->num("focus_mean")) << " -> " << fmt(fine->num("focus_mean"))
+       << ", transition max " << fmt(coarse->num("transition_max")) << " -> "
+       << fmt(fine->num("transition_max")) << ", context mean " << fmt(coarse->num("context_mean"))
+       << " -> " << fmt(fine->num("context_mean")) << ", largest load " << fmt(coarse->num("load"))
+       << " -> " << fmt(fine->num("load")) << ": far from closing the gap.";
+  md << " The flattening weights do not either (the zoom tables above: scaled cotangent "
+        "within 1% of cotangent, the paper's weights worse).\n\n";
+  if (chosen)
+    md << "**The default, and why.** Among the configurations whose lens vanishes at R "
+          "(support 1 R: nothing beyond the ROI moves in 4D) with no inverted cell and at most 5 "
+          "iterations, the lowest worst cell is "
+       << chosen->str("label") << " (" << fmt(chosen->num("worst")) << ", with focus mean "
+       << fmt(chosen->num("focus_mean")) << ", transition max "
+       << fmt(chosen->num("transition_max")) << ", context mean "
+       << fmt(chosen->num("context_mean")) << ", " << chosen->str("iterations") << " iterations). "
+       << (chosen->str("label") == "cut_gaussian w=1.00"
+               ? "It is the default (`Lens_profile::CUT_GAUSSIAN`, `gaussian_width` 1: the "
+                 "paper's Gaussian exp(-(d/r)^2), shifted to vanish at d = 1)."
+               : "**The library's default (cut Gaussian, width 1) is no longer that "
+                 "configuration: revisit the default.**")
+       << " Against the former default (the smooth bump) it has a more uniform focus and a "
+          "lower worst cell, and it meets the transition, worst-cell, inverted-cell and "
+          "iteration parts of the bar; it misses the focus mean and the context mean, where it "
+          "loses to the bump (its context is more compressed). A user who needs the context "
+          "untouched should pick `smooth_bump`; one who wants the most even focus, "
+          "`plateau` or `spherical_cap`.\n\n";
+}
+
 int main(int argc, char** argv) {
   if (argc != 3) {
     std::fprintf(stderr, "usage: make_results DATA_DIR DOC_DIR\n");
@@ -365,7 +518,7 @@ int main(int argc, char** argv) {
 
     // ---- plot: distortion against zoom ----
     const std::vector<std::pair<std::string, L4::Rgb_colour>> plotted = {
-        {"4d_smooth_bump", {200, 30, 30}},    {"4d_cut_gaussian", {240, 130, 20}},
+        {"4d_default", {200, 30, 30}},        {"4d_smooth_bump", {240, 130, 20}},
         {"4d_spherical_cap", {150, 60, 170}}, {"4d_plateau", {200, 90, 150}},
         {"4d_paper_profile", {140, 110, 60}}, {"lamar_linear", {20, 90, 200}},
         {"lamar_cubic", {0, 160, 180}},       {"fisheye", {40, 150, 40}}};
@@ -402,7 +555,7 @@ int main(int argc, char** argv) {
     const double vmin = 1.0, vmax = 2.5;
     std::vector<L4::Rgb_image> panels;
     std::vector<std::string> slice_methods;
-    for (const char* m : {"4d_smooth_bump", "lamar_linear", "lamar_cubic", "fisheye"}) {
+    for (const char* m : {"4d_default", "lamar_linear", "lamar_cubic", "fisheye"}) {
       L4::Volume_3 dist, lens;
       if (!read_slice(data + "/slice_zoom2_" + m + ".csv", dist, lens)) continue;
       L4::Rgb_image im = L4::render_heat_slice(dist, 2, 0, vmin, vmax);
@@ -422,9 +575,11 @@ int main(int argc, char** argv) {
     // ---- the Markdown page ----
     std::ostringstream md;
     md << "# The 4D lens against the lenses users would pick instead\n\n"
-       << "*Generated by `bench/make_results` from the CSV output of `bench/bench_compare`; do not "
+       << "*Generated by `bench/make_results` from the CSV output of `bench/bench_compare` and "
+          "`bench/bench_distortion_bar`; do not "
           "edit by hand. Regenerate with*\n\n"
-       << "```sh\nbuild/bench/bench_compare --csv doc/results_data && build/bench/make_results "
+       << "```sh\nbuild/bench/bench_compare --csv doc/results_data && "
+          "build/bench/bench_distortion_bar --csv doc/results_data && build/bench/make_results "
           "doc/results_data doc\n```\n\n"
        << "Set-up: " << setup
        << " (R = 0.3). Every method is measured by the same `measure_distortion` on the same mesh, "
@@ -437,8 +592,9 @@ int main(int argc, char** argv) {
           "folded cells are counted and left out of the means. The classical lenses keep the mesh "
           "and displace the texture (phi = F^-1(p)): LaMar et al. 2001 (constant zoom m inside "
           "r_f = R/2 in the output, a linear or a C1 cubic border ring, identity beyond R) and the "
-          "Sarkar-Brown fisheye (radial, identity beyond R). \"4D default\" is the smooth bump "
-          "profile with texture transfer, the FEM Laplacian and cotangent flattening; the other 4D "
+          "Sarkar-Brown fisheye (radial, identity beyond R). \"4D default\" is the cut Gaussian "
+          "profile of width 1 with texture transfer, the FEM Laplacian and cotangent flattening; "
+          "the other 4D "
           "rows change one factor at a time.\n\n";
 
     // verdicts
@@ -450,7 +606,7 @@ int main(int argc, char** argv) {
       std::vector<const Record*> d4, cl;
       for (const Record& r : all)
         if (r.num("target_zoom") == z) (r.str("family") == "4d" ? d4 : cl).push_back(&r);
-      const Record* def = find(z, "4d_smooth_bump");
+      const Record* def = find(z, "4d_default");
       md << "### Zoom " << fmt(z, 1) << "\n\n"
          << "| measure (lower is better) | 4D default | best 4D | best classical | 4D (best) vs "
             "classical (best) |\n|---|---|---|---|---|\n";
@@ -518,7 +674,7 @@ int main(int argc, char** argv) {
         const Record* bf4 = best(d4, "focus_mean");
         const Record* bfc = best(cl, "focus_mean");
         const Record* bc4 = best(d4, "context_mean");
-        const Record* dflt = find(z, "4d_smooth_bump");
+        const Record* dflt = find(z, "4d_default");
         md << "- **Context: the 4D lens " << verdict(c4.first, cc.first)
            << ".** The classical lenses are the identity beyond R: no context vertex moves "
               "(largest displacement "
@@ -553,6 +709,8 @@ int main(int argc, char** argv) {
     }
 
     // the tables
+    bar_section(data, md);
+
     md << "## Tables\n\nColumns: the parameter found (H of the 4D lens, m of LaMar's lens, d of "
           "the fisheye), the centre zoom reached, s1/s3 mean / max per region (by output "
           "position), the largest displacement of a context point |p_out - phi|, inverted cells "
@@ -604,13 +762,16 @@ int main(int argc, char** argv) {
         const std::vector<Record> p = read_csv(data + "/paper_table1.csv");
         md << "## Next to the paper's Table 1\n\nThe paper's times are on a 3 GHz Pentium IV "
               "with 4 GB; ours are one run on this machine, one thread, at zoom 2. The paper does "
-              "not define its distortion figure; ours is the mean s1/s3 - 1 over all cells.\n\n"
-           << "| source | model / method | vertices | time s | distortion "
-              "|\n|---|---|---|---|---|\n";
+              "not define its distortion figure; ours is the mean s1/s3 - 1 over all cells. The "
+              "paper's models are not available here: its solid models (about 600 and 880 "
+              "vertices) and volumes are stood in for by grids of the same vertex counts and "
+              "sizes (unit box, sphere r = 0.3 at the centre, the default 4D lens at zoom 2).\n\n"
+           << "| source | model / method | vertices | time s | distortion | zoom "
+              "|\n|---|---|---|---|---|---|\n";
         for (const Record& r : p)
           md << "| " << r.str("source") << " | " << r.str("model") << " | " << r.str("vertices")
              << " | " << fmt(r.num("seconds"), r.str("source") == "paper" ? 1 : 3) << " | "
-             << fmt(r.num("distortion"), 3) << " |\n";
+             << fmt(r.num("distortion"), 3) << " | " << fmt(r.num("zoom"), 3) << " |\n";
         md << "\n";
       }
     }

@@ -1,7 +1,7 @@
 // Magnifies the centre of a unit box meshed as a 30^3 grid with a sphere lens of radius 0.3
 // and prints what the lens did: centre magnification, distortion per region, inverted cells.
 //
-// usage: magnify_grid [resolution=30] [lens_height=0.3] [profile=smooth_bump]
+// usage: magnify_grid [resolution=30] [lens_height=0.3] [profile=cut_gaussian]
 #include <CGAL_Lens4D/grid_tetrahedralization.h>
 #include <CGAL_Lens4D/magnify.h>
 
@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
   try {
     const int n = argc > 1 ? std::stoi(argv[1]) : 30;
     const double h0 = argc > 2 ? std::stod(argv[2]) : 0.3;
-    const L4::Lens_profile profile = L4::profile_from_name(argc > 3 ? argv[3] : "smooth_bump");
+    const L4::Lens_profile profile = L4::profile_from_name(argc > 3 ? argv[3] : "cut_gaussian");
 
     L4::Tetrahedral_mesh_3 mesh = L4::make_grid_tetrahedral_mesh({0, 0, 0}, {1, 1, 1}, n, n, n);
     L4::Sphere_lens_3 lens({0.5, 0.5, 0.5}, 0.3);
