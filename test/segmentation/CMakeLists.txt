@@ -18,3 +18,11 @@ target_compile_definitions(test_segmentation PRIVATE BOOST_TEST_DYN_LINK
   LENS4D_LIVER_PATH="${CMAKE_BINARY_DIR}/data/images/liver.inr.gz")
 target_compile_options(test_segmentation PRIVATE -Wall -Wextra)
 add_test(NAME segmentation COMMAND test_segmentation --report_level=short)
+# Determinism across processes (issue 4): the skeleton lens of the left hippocampus computed by
+# two processes whose heaps are laid out differently must be bit-identical.
+add_executable(skeleton_digest skeleton_digest.cpp)
+target_link_libraries(skeleton_digest PRIVATE CGAL_Lens4D::CGAL_Lens4D)
+target_compile_options(skeleton_digest PRIVATE -Wall -Wextra)
+add_test(NAME segmentation_determinism COMMAND ${CMAKE_COMMAND}
+  -DPROGRAM=$<TARGET_FILE:skeleton_digest> -DVOLUME=${LENS4D_MRICRON_DIR}/aal.nii.gz -DLABEL=37
+  -DNOISE_A=0 -DNOISE_B=5 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_twice.cmake)

@@ -1,6 +1,7 @@
 // Skeleton lenses: synthetic tubes (straight and bent), the hippocampus of ch2 (AAL label 37),
 // several objects at once, and bad inputs.
 #include "segmentation_test_support.h"
+#include "skeleton_digest.h"
 
 #include <chrono>
 #include <cmath>
@@ -183,6 +184,22 @@ BOOST_AUTO_TEST_CASE(hippocampus_grows_and_the_rest_keeps_its_size) {
         if (i == 0 || j == 0 || k == 0 || i == d[0] - 1 || j == d[1] - 1 || k == d[2] - 1)
           face_diff += std::abs(m.output(i, j, k) - volume(i, j, k)) > 1e-6;
   BOOST_TEST(face_diff == 0u);
+}
+
+// Issue 4: the skeleton used to depend on the heap's layout (CGAL's skeletonization orders its
+// work by handle address): d_m 14-16 mm and 1 or 3 polylines for the same hippocampus. Three
+// runs on differently laid out heaps must agree to the bit (the ctest segmentation_determinism
+// does the same across two processes).
+BOOST_AUTO_TEST_CASE(skeleton_lens_does_not_depend_on_the_heap_layout) {
+  const L4::Volume_3& labels = aal();
+  std::vector<std::string> digests;
+  for (int noise : {0, 3, 7}) {
+    const auto keep = heap_noise(noise);
+    digests.push_back(skeleton_digest(L4::make_skeleton_lens(labels, {37})));
+    BOOST_TEST_MESSAGE("heap noise " << noise << ": " << digests.back());
+  }
+  BOOST_TEST(digests[1] == digests[0]);
+  BOOST_TEST(digests[2] == digests[0]);
 }
 
 BOOST_AUTO_TEST_CASE(two_hippocampi_each_with_its_strength) {
