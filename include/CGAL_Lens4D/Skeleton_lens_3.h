@@ -100,7 +100,9 @@ Skeleton_lens_result make_skeleton_lens(const Triangle_surface_3& surface,
 /// centres, plus `lens_margin`; the centre is the skeleton point nearest the voxels' centroid.
 ///
 /// Named parameters: those of `extract_object_boundary()`, `lens_margin` (mm, >= 0; 0),
-/// `extend_skeleton` (bool; true: see `compute_skeleton()`), `progress_stream` (nullptr).
+/// `extend_skeleton` (bool; true: see `compute_skeleton()`), `centre_skeleton` (bool; true:
+/// move the flow's skeleton onto the medial ridge, see `compute_skeleton()`), `progress_stream`
+/// (nullptr).
 /// Throws `Error` as `extract_object_boundary()` and `compute_skeleton()`.
 template <typename NP = parameters::Default_named_parameters>
 Skeleton_lens_result make_skeleton_lens(const Volume_3& labels, const std::vector<int>& label_ids,

@@ -36,9 +36,10 @@
   X(progress_stream_t, progress_stream, progress_stream)                                           \
   X(mesh_resolution_t, mesh_resolution, mesh_resolution)                                           \
   X(interpolation_t, interpolation, interpolation)                                                 \
-  X(background_value_t, background_value, background_value)                                       \
+  X(background_value_t, background_value, background_value)                                        \
   X(lens_margin_t, lens_margin, lens_margin)                                                       \
   X(extend_skeleton_t, extend_skeleton, extend_skeleton)                                           \
+  X(centre_skeleton_t, centre_skeleton, centre_skeleton)                                           \
   X(mesh_facet_angle_t, mesh_facet_angle, mesh_facet_angle)                                        \
   X(mesh_facet_size_t, mesh_facet_size, mesh_facet_size)                                           \
   X(mesh_facet_distance_t, mesh_facet_distance, mesh_facet_distance)                               \

@@ -56,6 +56,8 @@ struct Skeleton_statistics {
   std::size_t edges = 0;         ///< skeleton edges
   std::size_t polylines = 0;     ///< after `split_graph_into_polylines`
   std::size_t extended_ends = 0; ///< leaf ends extended to the boundary (`extend_skeleton`)
+  std::size_t pruned_spurs = 0;  ///< spurs removed before the centring (`centre`)
+  double centring_shift = 0;     ///< mm, largest move of a point by the centring (`centre`)
   double seconds = 0;
 };
 
@@ -98,13 +100,29 @@ Triangle_surface_3 extract_object_boundary(const Volume_3& labels,
 
 /// The mean curvature flow skeleton (CGAL::Mean_curvature_flow_skeletonization, default
 /// parameters) of a closed manifold surface, split into polylines
-/// (CGAL::split_graph_into_polylines). With `extend_ends` (the default of the skeleton lens),
-/// each leaf end is extended along its end tangent up to the surface, so that the skeleton
-/// reaches the object's tips (the flow leaves them about one local radius short).
+/// (CGAL::split_graph_into_polylines). The result is a function of the surface only (the same
+/// polylines, to the bit, from one call or process to the next).
+///
+/// With `centre` (the default; named parameter `centre_skeleton` of the skeleton lens), the
+/// flow's polylines are then moved onto the medial ridge, since the flow cuts the corner of
+/// bends (quarter torus, R = 4 r: by 0.46 r): spurs (leaf branches shorter than the local
+/// radius at their junction) are removed and the polylines that then meet two by two joined;
+/// each point that is not a junction moves, in the plane normal to the local tangent, towards
+/// the area centroid of the object's cross-section there, by at most its distance to the
+/// surface per round and in all the radius of the flow's point, and only if that does not bring
+/// it nearer the surface; three rounds, each with one light smoothing (1/4, 1/2, 1/4) of the
+/// interior points. Junctions stay, so the polylines stay connected.
+///
+/// With `extend_ends` (the default of the skeleton lens), each leaf end is then extended up to
+/// the surface, so that the skeleton reaches the object's tips (the flow leaves them about one
+/// local radius short): with `centre`, in steps of a quarter of the local radius, each step
+/// re-centred in its cross-section (the extension follows a bend to the cap); without, along
+/// the end tangent in a straight line.
+///
 /// Throws `Error`: INVALID_PARAMETER when `check_closed_manifold_surface()` fails, INVALID_LENS
 /// when the flow yields no skeleton edge (object too thin or too small).
 Skeleton_3 compute_skeleton(const Triangle_surface_3& surface, bool extend_ends = true,
-                            Skeleton_statistics* stats = nullptr);
+                            Skeleton_statistics* stats = nullptr, bool centre = true);
 
 /// Mesh_3's own figures of a labelled mesh.
 struct Labeled_mesh_statistics {

@@ -231,8 +231,9 @@ mcf_skeleton_polylines(const Triangle_surface_3& s, std::size_t* vertices, std::
       Skeleton skeleton;
       {
         Skeletonization mcs(mesh);
-        // CGAL's defaults. Known limitation: the flow shortcuts bends (quarter torus, R/r = 4:
-        // 2.3 mm = 0.46 r towards the bend's centre); w_M = 1.0 did not fix it (tried).
+        // CGAL's defaults. The flow shortcuts bends (quarter torus, R/r = 4: 2.3 mm = 0.46 r
+        // towards the bend's centre; w_M = 1.0 did not fix it): compute_skeleton() centres
+        // the polylines afterwards (skeleton_lens.cpp, centre_polylines).
         mcs.contract_until_convergence();
         mcs.convert_to_skeleton(skeleton);
       }

@@ -62,9 +62,10 @@ BOOST_AUTO_TEST_CASE(liver_magnified_by_its_skeleton_lens_on_the_mesh_3_mesh) {
                       double(L4::count_label_voxels(v, {organ}));
   const L4::Region_magnification z = L4::measure_object_magnification(m.deformation, v, {organ});
   BOOST_TEST_MESSAGE("liver voxels x" << grow << ", pipeline volume ratio " << z.volume_ratio());
-  // the skeleton varies from run to run (issue 4, open): growth seen 1.08-1.11 at H = 0.5 d_m
-  BOOST_TEST(grow > 1.03);
-  BOOST_TEST(std::abs(z.volume_ratio() / grow - 1.0) < 0.15);
+  // the skeleton is deterministic (issue 4); only the Mesh_3 tet mesh still varies slightly from
+  // run to run (cell count +-0.05%): growth 1.1158 +- 0.0001, volume ratio / growth 1.033
+  BOOST_TEST(grow > 1.08);
+  BOOST_TEST(std::abs(z.volume_ratio() / grow - 1.0) < 0.07);
   // voxels in no cell keep their input value
   BOOST_TEST(m.resampling.outside_voxels == lm.statistics.outside_voxels);
 }

@@ -72,12 +72,10 @@ BOOST_AUTO_TEST_CASE(straight_tube_skeleton_is_its_axis_and_d_m_its_radius) {
   BOOST_TEST(std::abs(s.lens.centre()[2] - 31.5) < 2.0);
 }
 
-// KNOWN GAP (issue 4, open): on a bent tube CGAL's mean curvature flow cuts the corner of the
-// bend (by about 0.46 r) and the end extension lands on the wall, so the two checks "skeleton
-// within one voxel of the axis" and "d_m equals the radius within a voxel" fail. They are kept,
-// declared as expected failures, so that the gap stays visible in every test run.
-BOOST_AUTO_TEST_CASE(bent_tube_skeleton_follows_the_arc_and_heights_vanish_outside,
-                     *boost::unit_test::expected_failures(2)) {
+// CGAL's mean curvature flow alone cuts the corner of this bend by 2.3 mm = 0.46 r and the end
+// extension then lands on the wall (arc error 4.7 mm, d_m 7.6 mm); the centring
+// (centre_skeleton, on by default) puts it back on the arc.
+BOOST_AUTO_TEST_CASE(bent_tube_skeleton_follows_the_arc_and_heights_vanish_outside) {
   const double R = 20, r = 5;
   // a quarter torus with flat caps (the planes y = 6 and x = 6)
   const L4::Volume_3 v = make_label_volume({{40, 40, 20}}, [&](const Eigen::Vector3d& p) {
@@ -98,6 +96,18 @@ BOOST_AUTO_TEST_CASE(bent_tube_skeleton_follows_the_arc_and_heights_vanish_outsi
                                       << " off by " << arc_distance(pl[q], 6, 6, 10, R));
   BOOST_TEST(worst < 1.0);
   BOOST_TEST(std::abs(s.lens.radius() - r) < 1.0);
+  // the centring did it (it moved points by more than a voxel); without it, the flow's skeleton
+  const L4::Skeleton_lens_result raw = L4::make_skeleton_lens(v, {1}, P::centre_skeleton(false));
+  double raw_worst = 0;
+  for (const auto& pl : raw.lens.polylines())
+    for (const auto& q : pl)
+      raw_worst = std::max(raw_worst, arc_distance(q, 6, 6, 10, R));
+  BOOST_TEST_MESSAGE("  centring moved points by up to "
+                     << s.statistics.skeleton.centring_shift << " mm; without it: arc error "
+                     << raw_worst << " mm, d_m " << raw.lens.radius());
+  BOOST_TEST(s.statistics.skeleton.centring_shift > 1.0);
+  BOOST_TEST(raw.statistics.skeleton.centring_shift == 0.0);
+  BOOST_TEST(raw_worst > worst);
   // heights: zero wherever the distance to the skeleton is >= d_m, positive on the skeleton
   std::vector<L4::Point_3> pts;
   for (int k = 0; k < v.dims[2]; ++k)
