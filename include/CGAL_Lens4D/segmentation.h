@@ -160,6 +160,10 @@ Labeled_tetrahedral_mesh make_labeled_tetrahedral_mesh(const Volume_3& labels,
 /// their input values). With `mesh_background(false)` only the labelled objects are meshed and
 /// their outer surface is fixed.
 ///
+/// After the refinement, sliver perturbation and exudation run without time limit (Mesh_3's
+/// default limit is wall-clock time, which made the mesh vary from run to run), the exudation
+/// to a minimal dihedral angle of 25 degrees: the same volume and parameters give the same mesh.
+///
 /// Named parameters: `mesh_facet_angle` (degrees; 30), `mesh_facet_size` (mm; 6 s),
 /// `mesh_facet_distance` (mm; 1.5 s), `mesh_cell_size` (mm; 12 s), `mesh_cell_radius_edge_ratio`
 /// (3), `mesh_background` (true), `mesh_label_ids` (std::vector<int>; empty = every label; the

@@ -225,7 +225,14 @@ Tetrahedral_mesh_3 mesh_labeled_image(const Volume_3& grid, const std::vector<st
   CGAL::get_default_random() = CGAL::Random(c.seed); // parts of Mesh_3 draw from it: reproducible
   Mesh_domain domain(Mesh_domain::Fct(f), bbox, 1e-4, CGAL::Null_subdomain_index(), &rng);
   const Mesh_criteria criteria = make_criteria(c);
-  const C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria);
+  namespace p = CGAL::parameters;
+  // Mesh_3's default perturbation and exudation stop after as long as the refinement took: a
+  // wall-clock limit, so the mesh depended on the machine's load (liver: 100177-100329 cells
+  // from one run to the next). Without time limit both are deterministic; the exudation then
+  // runs to a sliver bound of 25 degrees (liver: 1.4 s, as the time-limited one; bound 0 takes
+  // 8 s).
+  const C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, p::perturb(p::time_limit = 0),
+                                            p::exude(p::time_limit = 0, p::sliver_bound = 25));
   const double mesh_seconds = seconds_since(t0);
   const auto t1 = std::chrono::steady_clock::now();
   if (c3t3.number_of_cells_in_complex() == 0)

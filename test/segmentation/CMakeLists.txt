@@ -26,3 +26,8 @@ target_compile_options(skeleton_digest PRIVATE -Wall -Wextra)
 add_test(NAME segmentation_determinism COMMAND ${CMAKE_COMMAND}
   -DPROGRAM=$<TARGET_FILE:skeleton_digest> -DVOLUME=${LENS4D_MRICRON_DIR}/aal.nii.gz -DLABEL=37
   -DNOISE_A=0 -DNOISE_B=5 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_twice.cmake)
+# ... and the Mesh_3 mesh of liver.inr.gz (Mesh_3's default sliver perturbation and exudation
+# stopped on a wall-clock limit)
+add_test(NAME segmentation_mesh_determinism COMMAND ${CMAKE_COMMAND}
+  -DPROGRAM=$<TARGET_FILE:skeleton_digest> -DVOLUME=${CMAKE_BINARY_DIR}/data/images/liver.inr.gz
+  -DLABEL=mesh -DNOISE_A=0 -DNOISE_B=5 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_twice.cmake)

@@ -1,5 +1,5 @@
-// A bit-exact digest of a skeleton lens, and heap "noise", shared by the determinism checks
-// (test_skeleton_lens.cpp in process, skeleton_digest.cpp across processes).
+// Bit-exact digests of a skeleton lens and of a tet mesh, and heap "noise", shared by the
+// determinism checks (test_skeleton_lens.cpp in process, skeleton_digest.cpp across processes).
 #ifndef CGAL_LENS4D_TEST_SKELETON_DIGEST_H
 #define CGAL_LENS4D_TEST_SKELETON_DIGEST_H
 
@@ -38,6 +38,33 @@ inline std::string skeleton_digest(const CGAL::Lens4D::Skeleton_lens_result& s) 
   char buf[160];
   std::snprintf(buf, sizeof buf, "%zu polylines, %zu points, d_m %a mm, digest %016llx",
                 s.lens.polylines().size(), points, s.lens.radius(), (unsigned long long)h);
+  return buf;
+}
+
+/// Points, cells and labels of a tet mesh (FNV-1a of the bits).
+inline std::string mesh_digest(const CGAL::Lens4D::Tetrahedral_mesh_3& m) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto add = [&](const void* p, std::size_t n) {
+    const unsigned char* c = static_cast<const unsigned char*>(p);
+    for (std::size_t i = 0; i < n; ++i) {
+      h ^= c[i];
+      h *= 1099511628211ull;
+    }
+  };
+  for (const auto& p : m.points) {
+    const double x[3] = {p[0], p[1], p[2]};
+    add(x, sizeof x);
+  }
+  for (const auto& c : m.cells)
+    for (const auto i : c) {
+      const std::uint64_t j = i;
+      add(&j, sizeof j);
+    }
+  for (const int l : m.labels)
+    add(&l, sizeof l);
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%zu points, %zu cells, digest %016llx", m.points.size(),
+                m.cells.size(), (unsigned long long)h);
   return buf;
 }
 

@@ -62,8 +62,9 @@ BOOST_AUTO_TEST_CASE(liver_magnified_by_its_skeleton_lens_on_the_mesh_3_mesh) {
                       double(L4::count_label_voxels(v, {organ}));
   const L4::Region_magnification z = L4::measure_object_magnification(m.deformation, v, {organ});
   BOOST_TEST_MESSAGE("liver voxels x" << grow << ", pipeline volume ratio " << z.volume_ratio());
-  // the skeleton is deterministic (issue 4); only the Mesh_3 tet mesh still varies slightly from
-  // run to run (cell count +-0.05%): growth 1.1158 +- 0.0001, volume ratio / growth 1.033
+  // skeleton and Mesh_3 mesh are deterministic (issue 4): growth 1.1158, volume ratio / growth
+  // 1.033 on every run (before: 1.08-1.16 from run to run); the margins leave room for another
+  // compiler or CGAL version
   BOOST_TEST(grow > 1.08);
   BOOST_TEST(std::abs(z.volume_ratio() / grow - 1.0) < 0.07);
   // voxels in no cell keep their input value
