@@ -48,7 +48,10 @@ BOOST_AUTO_TEST_CASE(straight_tube_skeleton_is_its_axis_and_d_m_its_radius) {
   });
   const L4::Skeleton_lens_result s = L4::make_skeleton_lens(v, {1});
   BOOST_TEST(s.statistics.boundary.components == 1u);
-  BOOST_TEST(s.statistics.skeleton.polylines >= 1u);
+  // one polyline: the flow's twigs near its junctions are pruned (centre_skeleton)
+  BOOST_TEST_MESSAGE("straight tube: " << s.statistics.skeleton.pruned_spurs << " spurs pruned");
+  BOOST_TEST(s.statistics.skeleton.polylines == 1u);
+  BOOST_TEST(s.lens.polylines().size() == 1u);
   double worst = 0, zmin = 1e9, zmax = -1e9;
   for (const auto& pl : s.lens.polylines())
     for (const auto& q : pl) {
