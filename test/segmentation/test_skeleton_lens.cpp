@@ -1,6 +1,7 @@
 // Skeleton lenses: synthetic tubes (straight and bent), the hippocampus of ch2 (AAL label 37),
 // several objects at once, and bad inputs.
 #include "segmentation_test_support.h"
+#include "skeleton_digest.h"
 
 #include <chrono>
 #include <cmath>
@@ -47,7 +48,10 @@ BOOST_AUTO_TEST_CASE(straight_tube_skeleton_is_its_axis_and_d_m_its_radius) {
   });
   const L4::Skeleton_lens_result s = L4::make_skeleton_lens(v, {1});
   BOOST_TEST(s.statistics.boundary.components == 1u);
-  BOOST_TEST(s.statistics.skeleton.polylines >= 1u);
+  // one polyline: the flow's twigs near its junctions are pruned (centre_skeleton)
+  BOOST_TEST_MESSAGE("straight tube: " << s.statistics.skeleton.pruned_spurs << " spurs pruned");
+  BOOST_TEST(s.statistics.skeleton.polylines == 1u);
+  BOOST_TEST(s.lens.polylines().size() == 1u);
   double worst = 0, zmin = 1e9, zmax = -1e9;
   for (const auto& pl : s.lens.polylines())
     for (const auto& q : pl) {
@@ -71,12 +75,10 @@ BOOST_AUTO_TEST_CASE(straight_tube_skeleton_is_its_axis_and_d_m_its_radius) {
   BOOST_TEST(std::abs(s.lens.centre()[2] - 31.5) < 2.0);
 }
 
-// KNOWN GAP (issue 4, open): on a bent tube CGAL's mean curvature flow cuts the corner of the
-// bend (by about 0.46 r) and the end extension lands on the wall, so the two checks "skeleton
-// within one voxel of the axis" and "d_m equals the radius within a voxel" fail. They are kept,
-// declared as expected failures, so that the gap stays visible in every test run.
-BOOST_AUTO_TEST_CASE(bent_tube_skeleton_follows_the_arc_and_heights_vanish_outside,
-                     *boost::unit_test::expected_failures(2)) {
+// CGAL's mean curvature flow alone cuts the corner of this bend by 2.3 mm = 0.46 r and the end
+// extension then lands on the wall (arc error 4.7 mm, d_m 7.6 mm); the centring
+// (centre_skeleton, on by default) puts it back on the arc.
+BOOST_AUTO_TEST_CASE(bent_tube_skeleton_follows_the_arc_and_heights_vanish_outside) {
   const double R = 20, r = 5;
   // a quarter torus with flat caps (the planes y = 6 and x = 6)
   const L4::Volume_3 v = make_label_volume({{40, 40, 20}}, [&](const Eigen::Vector3d& p) {
@@ -97,6 +99,18 @@ BOOST_AUTO_TEST_CASE(bent_tube_skeleton_follows_the_arc_and_heights_vanish_outsi
                                       << " off by " << arc_distance(pl[q], 6, 6, 10, R));
   BOOST_TEST(worst < 1.0);
   BOOST_TEST(std::abs(s.lens.radius() - r) < 1.0);
+  // the centring did it (it moved points by more than a voxel); without it, the flow's skeleton
+  const L4::Skeleton_lens_result raw = L4::make_skeleton_lens(v, {1}, P::centre_skeleton(false));
+  double raw_worst = 0;
+  for (const auto& pl : raw.lens.polylines())
+    for (const auto& q : pl)
+      raw_worst = std::max(raw_worst, arc_distance(q, 6, 6, 10, R));
+  BOOST_TEST_MESSAGE("  centring moved points by up to "
+                     << s.statistics.skeleton.centring_shift << " mm; without it: arc error "
+                     << raw_worst << " mm, d_m " << raw.lens.radius());
+  BOOST_TEST(s.statistics.skeleton.centring_shift > 1.0);
+  BOOST_TEST(raw.statistics.skeleton.centring_shift == 0.0);
+  BOOST_TEST(raw_worst > worst);
   // heights: zero wherever the distance to the skeleton is >= d_m, positive on the skeleton
   std::vector<L4::Point_3> pts;
   for (int k = 0; k < v.dims[2]; ++k)
@@ -183,6 +197,22 @@ BOOST_AUTO_TEST_CASE(hippocampus_grows_and_the_rest_keeps_its_size) {
         if (i == 0 || j == 0 || k == 0 || i == d[0] - 1 || j == d[1] - 1 || k == d[2] - 1)
           face_diff += std::abs(m.output(i, j, k) - volume(i, j, k)) > 1e-6;
   BOOST_TEST(face_diff == 0u);
+}
+
+// Issue 4: the skeleton used to depend on the heap's layout (CGAL's skeletonization orders its
+// work by handle address): d_m 14-16 mm and 1 or 3 polylines for the same hippocampus. Three
+// runs on differently laid out heaps must agree to the bit (the ctest segmentation_determinism
+// does the same across two processes).
+BOOST_AUTO_TEST_CASE(skeleton_lens_does_not_depend_on_the_heap_layout) {
+  const L4::Volume_3& labels = aal();
+  std::vector<std::string> digests;
+  for (int noise : {0, 3, 7}) {
+    const auto keep = heap_noise(noise);
+    digests.push_back(skeleton_digest(L4::make_skeleton_lens(labels, {37})));
+    BOOST_TEST_MESSAGE("heap noise " << noise << ": " << digests.back());
+  }
+  BOOST_TEST(digests[1] == digests[0]);
+  BOOST_TEST(digests[2] == digests[0]);
 }
 
 BOOST_AUTO_TEST_CASE(two_hippocampi_each_with_its_strength) {
