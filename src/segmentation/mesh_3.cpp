@@ -151,7 +151,7 @@ Triangle_surface_3 mesh_binary_boundary(const Volume_3& grid, const Binary_box& 
                           (box.lo[0] + box.n[0] - 1) * sx, (box.lo[1] + box.n[1] - 1) * sy,
                           (box.lo[2] + box.n[2] - 1) * sz);
   CGAL::Random rng(c.seed);
-  CGAL::get_default_random() = CGAL::Random(c.seed); // parts of Mesh_3 draw from it: reproducible
+  const Seeded_default_random seeded(c.seed); // parts of Mesh_3 draw from it: reproducible
   Mesh_domain domain(Mesh_domain::Fct(f), bbox, 1e-4, CGAL::Null_subdomain_index(), &rng);
   const Mesh_criteria criteria = make_criteria(c);
   namespace p = CGAL::parameters;
@@ -222,7 +222,7 @@ Tetrahedral_mesh_3 mesh_labeled_image(const Volume_3& grid, const std::vector<st
   const Label_function f{index.data(), nx, ny, nz, sx, sy, sz};
   const CGAL::Bbox_3 bbox(-sx, -sy, -sz, nx * sx, ny * sy, nz * sz);
   CGAL::Random rng(c.seed);
-  CGAL::get_default_random() = CGAL::Random(c.seed); // parts of Mesh_3 draw from it: reproducible
+  const Seeded_default_random seeded(c.seed); // parts of Mesh_3 draw from it: reproducible
   Mesh_domain domain(Mesh_domain::Fct(f), bbox, 1e-4, CGAL::Null_subdomain_index(), &rng);
   const Mesh_criteria criteria = make_criteria(c);
   namespace p = CGAL::parameters;

@@ -227,7 +227,7 @@ mcf_skeleton_polylines(const Triangle_surface_3& s, std::size_t* vertices, std::
     polylines.clear();
     try {
       const Arena_scope scope(&arena);
-      CGAL::get_default_random() = CGAL::Random(0);
+      const Seeded_default_random seeded(0);
       Skeleton skeleton;
       {
         Skeletonization mcs(mesh);

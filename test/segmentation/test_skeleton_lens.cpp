@@ -3,6 +3,8 @@
 #include "segmentation_test_support.h"
 #include "skeleton_digest.h"
 
+#include <CGAL/Random.h>
+
 #include <chrono>
 #include <cmath>
 
@@ -213,6 +215,20 @@ BOOST_AUTO_TEST_CASE(skeleton_lens_does_not_depend_on_the_heap_layout) {
   }
   BOOST_TEST(digests[1] == digests[0]);
   BOOST_TEST(digests[2] == digests[0]);
+}
+
+BOOST_AUTO_TEST_CASE(the_callers_default_random_generator_is_left_alone) {
+  // Mesh_3 and the skeletonization are seeded for reproducibility; the caller's CGAL default
+  // generator must come back as it was
+  const L4::Volume_3 v = make_label_volume({{24, 24, 32}}, [&](const Eigen::Vector3d& p) {
+    return std::hypot(p[0] - 12, p[1] - 12) <= 5 && p[2] >= 6 && p[2] <= 25;
+  });
+  CGAL::get_default_random() = CGAL::Random(12345);
+  (void)CGAL::get_default_random().get_int(0, 1000); // not at its start
+  CGAL::Random expected = CGAL::get_default_random();
+  (void)L4::make_skeleton_lens(v, {1});
+  for (int i = 0; i < 5; ++i)
+    BOOST_TEST(CGAL::get_default_random().get_int(0, 1 << 30) == expected.get_int(0, 1 << 30));
 }
 
 BOOST_AUTO_TEST_CASE(two_hippocampi_each_with_its_strength) {
