@@ -13,6 +13,7 @@
 //   --quick:   12^3 grid, zoom 2 only (for the test suite)
 //   --csv DIR: also write every table as CSV into DIR (created if needed), and slices z = 0.5 of
 //              the distortion field at zoom 2 for doc/results.md (bench/make_results).
+#include "bench_options.h"
 #include "paper_table1.h"
 
 #include <CGAL_Lens4D/comparison_lenses.h>
@@ -341,18 +342,10 @@ void paper_table(bool quick, const std::vector<Row>& zoom2, const std::string& c
 } // namespace
 
 int main(int argc, char** argv) {
-  bool quick = false;
-  std::string csv_dir;
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--quick") == 0)
-      quick = true;
-    else if (std::strcmp(argv[i], "--csv") == 0 && i + 1 < argc)
-      csv_dir = argv[++i];
-    else {
-      std::fprintf(stderr, "usage: bench_compare [--quick] [--csv DIR]\n");
-      return 2;
-    }
-  }
+  Bench_options options;
+  if (!parse_bench_options(argc, argv, "bench_compare", options)) return 2;
+  const bool quick = options.quick;
+  const std::string& csv_dir = options.csv_dir;
   try {
     const int n = quick ? 12 : 30;
     const int pixels = quick ? 41 : 121;

@@ -29,6 +29,8 @@
 // usage: bench_distortion_bar [--quick] [--csv DIR]
 //   --quick: 12^3 grid, few evaluations (for the test suite)
 //   --csv DIR: bar_radial.csv and bar_4d.csv into DIR (for bench/make_results)
+#include "bench_options.h"
+
 #include <CGAL_Lens4D/grid_tetrahedralization.h>
 #include <CGAL_Lens4D/magnify.h>
 
@@ -490,18 +492,10 @@ std::string schedule_text(const Radial_schedule& s) {
 
 int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
-  bool quick = false;
-  std::string csv_dir;
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--quick") == 0)
-      quick = true;
-    else if (std::strcmp(argv[i], "--csv") == 0 && i + 1 < argc)
-      csv_dir = argv[++i];
-    else {
-      std::fprintf(stderr, "usage: bench_distortion_bar [--quick] [--csv DIR]\n");
-      return 2;
-    }
-  }
+  Bench_options options;
+  if (!parse_bench_options(argc, argv, "bench_distortion_bar", options)) return 2;
+  const bool quick = options.quick;
+  const std::string& csv_dir = options.csv_dir;
   try {
     const int n = quick ? 12 : 30, fine = quick ? 16 : 45;
     const L4::Tetrahedral_mesh_3 mesh =

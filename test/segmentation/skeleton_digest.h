@@ -15,16 +15,19 @@
 
 namespace segmentation_test {
 
+/// FNV-1a: folds n bytes at p into the hash h.
+inline void fnv1a(std::uint64_t& h, const void* p, std::size_t n) {
+  const unsigned char* c = static_cast<const unsigned char*>(p);
+  for (std::size_t i = 0; i < n; ++i) {
+    h ^= c[i];
+    h *= 1099511628211ull;
+  }
+}
+
 /// Polylines, their point counts, every coordinate (FNV-1a of the bits) and d_m (hexfloat).
 inline std::string skeleton_digest(const CGAL::Lens4D::Skeleton_lens_result& s) {
   std::uint64_t h = 1469598103934665603ull;
-  auto add = [&](const void* p, std::size_t n) {
-    const unsigned char* c = static_cast<const unsigned char*>(p);
-    for (std::size_t i = 0; i < n; ++i) {
-      h ^= c[i];
-      h *= 1099511628211ull;
-    }
-  };
+  auto add = [&](const void* p, std::size_t n) { fnv1a(h, p, n); };
   std::size_t points = 0;
   for (const auto& pl : s.lens.polylines()) {
     const std::uint64_t n = pl.size();
@@ -44,13 +47,7 @@ inline std::string skeleton_digest(const CGAL::Lens4D::Skeleton_lens_result& s) 
 /// Points, cells and labels of a tet mesh (FNV-1a of the bits).
 inline std::string mesh_digest(const CGAL::Lens4D::Tetrahedral_mesh_3& m) {
   std::uint64_t h = 1469598103934665603ull;
-  auto add = [&](const void* p, std::size_t n) {
-    const unsigned char* c = static_cast<const unsigned char*>(p);
-    for (std::size_t i = 0; i < n; ++i) {
-      h ^= c[i];
-      h *= 1099511628211ull;
-    }
-  };
+  auto add = [&](const void* p, std::size_t n) { fnv1a(h, p, n); };
   for (const auto& p : m.points) {
     const double x[3] = {p[0], p[1], p[2]};
     add(x, sizeof x);
