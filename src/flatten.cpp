@@ -131,25 +131,64 @@ Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vec
     throw Error(Error_code::DEGENERATE_CELL, "flattening: the mesh has a zero bounding box");
 
   std::vector<Eigen::Matrix3d> R(nc);
+  // Per cell and vertex a, G_a = sum over the cell's edges (a, b) of w_e f_e minus the same over
+  // its edges (b, a), f_e the edge of the isometric copy: with d_e = x_a - x_b,
+  // sum_e w_e d_e f_e^T = sum_a x_a G_a^T and the cell's part of the right-hand side at a is
+  // R G_a. They do not change between iterations (nor does sum_e w_e |f_e|^2), so the local
+  // step and the right-hand side read 4 vectors per cell instead of 6 edges.
+  typedef std::array<Eigen::Vector3d, 4> Cell_vectors;
+  std::vector<Cell_vectors> G(nc), Gu(weighted_local ? 0 : nc); // Gu: unit weights
+  std::vector<double> f_energy(nc);
+  for (std::size_t ci = 0; ci < nc; ++ci) {
+    Cell_vectors& g = G[ci];
+    for (Eigen::Vector3d& v : g)
+      v.setZero();
+    double fe = 0;
+    for (int e = 0; e < 6; ++e) {
+      const int a = cell_edge_vertices[e][0], b = cell_edge_vertices[e][1];
+      const Eigen::Vector3d f = copies[ci][a] - copies[ci][b];
+      g[a] += w[ci][e] * f;
+      g[b] -= w[ci][e] * f;
+      fe += w[ci][e] * f.squaredNorm();
+      if (!weighted_local) {
+        if (e == 0)
+          for (Eigen::Vector3d& v : Gu[ci])
+            v.setZero();
+        Gu[ci][a] += f;
+        Gu[ci][b] -= f;
+      }
+    }
+    f_energy[ci] = fe;
+  }
   // Row-major copies for the per-cell loops (cache friendly); X, B stay column-major for the
   // solver.
   typedef Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> Rows;
   Rows Xr = X, Br(Eigen::Index(n), 3);
-  auto local_step = [&]() { // rotations and the energy E(X, R(X))
+  // Rotations and the energy E(X, R(X)) = sum_cells sum_e w_e |d_e - R f_e|^2, evaluated as
+  // sum_e w_e |d_e|^2 - 2 tr(R^T sum_e w_e d_e f_e^T) + sum_e w_e |f_e|^2.
+  auto local_step = [&]() {
     double energy = 0;
     for (std::size_t ci = 0; ci < nc; ++ci) {
       const Cell& c = mesh.cells[ci];
-      Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
-      Eigen::Vector3d d[6], f[6];
-      for (int e = 0; e < 6; ++e) {
-        const int a = cell_edge_vertices[e][0], b = cell_edge_vertices[e][1];
-        d[e] = (Xr.row(Eigen::Index(c[a])) - Xr.row(Eigen::Index(c[b]))).transpose();
-        f[e] = copies[ci][a] - copies[ci][b];
-        S += (weighted_local ? w[ci][e] : 1.0) * d[e] * f[e].transpose();
-      }
-      R[ci] = closest_rotation(S);
+      const Eigen::Vector3d x[4] = {
+          Xr.row(Eigen::Index(c[0])).transpose(), Xr.row(Eigen::Index(c[1])).transpose(),
+          Xr.row(Eigen::Index(c[2])).transpose(), Xr.row(Eigen::Index(c[3])).transpose()};
+      const Cell_vectors& g = G[ci];
+      Eigen::Matrix3d Sw = x[0] * g[0].transpose();
+      for (int a = 1; a < 4; ++a)
+        Sw.noalias() += x[a] * g[a].transpose();
+      double dd = 0;
       for (int e = 0; e < 6; ++e)
-        energy += w[ci][e] * (d[e] - R[ci] * f[e]).squaredNorm();
+        dd += w[ci][e] * (x[cell_edge_vertices[e][0]] - x[cell_edge_vertices[e][1]]).squaredNorm();
+      if (weighted_local) {
+        R[ci] = closest_rotation(Sw);
+      } else {
+        Eigen::Matrix3d S = x[0] * Gu[ci][0].transpose();
+        for (int a = 1; a < 4; ++a)
+          S.noalias() += x[a] * Gu[ci][a].transpose();
+        R[ci] = closest_rotation(S);
+      }
+      energy += dd - 2.0 * R[ci].cwiseProduct(Sw).sum() + f_energy[ci];
     }
     return energy;
   };
@@ -161,12 +200,8 @@ Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vec
     Br = fixed_rhs;
     for (std::size_t ci = 0; ci < nc; ++ci) {
       const Cell& c = mesh.cells[ci];
-      for (int e = 0; e < 6; ++e) {
-        const int a = cell_edge_vertices[e][0], b = cell_edge_vertices[e][1];
-        const Eigen::Vector3d t = w[ci][e] * (R[ci] * (copies[ci][a] - copies[ci][b]));
-        if (!fixed[c[a]]) Br.row(Eigen::Index(c[a])) += t.transpose();
-        if (!fixed[c[b]]) Br.row(Eigen::Index(c[b])) -= t.transpose();
-      }
+      for (int a = 0; a < 4; ++a)
+        if (!fixed[c[a]]) Br.row(Eigen::Index(c[a])) += (R[ci] * G[ci][a]).transpose();
     }
     B = Br;
     Eigen::MatrixX3d Xn = X;
