@@ -9,6 +9,7 @@
 #include <Eigen/Dense>
 #include <Eigen/SVD>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -168,27 +169,35 @@ Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vec
   // sum_e w_e |d_e|^2 - 2 tr(R^T sum_e w_e d_e f_e^T) + sum_e w_e |f_e|^2.
   auto local_step = [&]() {
     double energy = 0;
-    for (std::size_t ci = 0; ci < nc; ++ci) {
-      const Cell& c = mesh.cells[ci];
-      const Eigen::Vector3d x[4] = {
-          Xr.row(Eigen::Index(c[0])).transpose(), Xr.row(Eigen::Index(c[1])).transpose(),
-          Xr.row(Eigen::Index(c[2])).transpose(), Xr.row(Eigen::Index(c[3])).transpose()};
-      const Cell_vectors& g = G[ci];
-      Eigen::Matrix3d Sw = x[0] * g[0].transpose();
-      for (int a = 1; a < 4; ++a)
-        Sw.noalias() += x[a] * g[a].transpose();
-      double dd = 0;
-      for (int e = 0; e < 6; ++e)
-        dd += w[ci][e] * (x[cell_edge_vertices[e][0]] - x[cell_edge_vertices[e][1]]).squaredNorm();
-      if (weighted_local) {
-        R[ci] = closest_rotation(Sw);
-      } else {
-        Eigen::Matrix3d S = x[0] * Gu[ci][0].transpose();
+    constexpr std::size_t block = 64; // cells whose rotations are found together
+    Eigen::Matrix3d Sw[block], Su[block];
+    double dd[block];
+    for (std::size_t c0 = 0; c0 < nc; c0 += block) {
+      const std::size_t m = std::min(block, nc - c0);
+      for (std::size_t k = 0; k < m; ++k) {
+        const std::size_t ci = c0 + k;
+        const Cell& c = mesh.cells[ci];
+        const Eigen::Vector3d x[4] = {
+            Xr.row(Eigen::Index(c[0])).transpose(), Xr.row(Eigen::Index(c[1])).transpose(),
+            Xr.row(Eigen::Index(c[2])).transpose(), Xr.row(Eigen::Index(c[3])).transpose()};
+        const Cell_vectors& g = G[ci];
+        Sw[k].noalias() = x[0] * g[0].transpose();
         for (int a = 1; a < 4; ++a)
-          S.noalias() += x[a] * Gu[ci][a].transpose();
-        R[ci] = closest_rotation(S);
+          Sw[k].noalias() += x[a] * g[a].transpose();
+        double e2 = 0;
+        for (int e = 0; e < 6; ++e)
+          e2 +=
+              w[ci][e] * (x[cell_edge_vertices[e][0]] - x[cell_edge_vertices[e][1]]).squaredNorm();
+        dd[k] = e2;
+        if (!weighted_local) {
+          Su[k].noalias() = x[0] * Gu[ci][0].transpose();
+          for (int a = 1; a < 4; ++a)
+            Su[k].noalias() += x[a] * Gu[ci][a].transpose();
+        }
       }
-      energy += dd - 2.0 * R[ci].cwiseProduct(Sw).sum() + f_energy[ci];
+      closest_rotations(weighted_local ? Sw : Su, &R[c0], m);
+      for (std::size_t k = 0; k < m; ++k)
+        energy += dd[k] - 2.0 * R[c0 + k].cwiseProduct(Sw[k]).sum() + f_energy[c0 + k];
     }
     return energy;
   };

@@ -1,8 +1,11 @@
 // Texture transfer, flattening and the one-call pipeline: invariants and analytic cases.
 #include "test_support.h"
 
+#include <CGAL_Lens4D/internal/polar_3.h>
 #include <CGAL_Lens4D/internal/sparse_solver.h>
 #include <CGAL_Lens4D/magnify.h>
+
+#include <random>
 
 using namespace lens4d_test;
 namespace P = CGAL::Lens4D::parameters;
@@ -169,6 +172,44 @@ BOOST_AUTO_TEST_CASE(bad_inputs_raise_their_error) {
   check_error([&] { L4::magnify(good, lens, P::solver_tolerance(2.0)); },
               L4::Error_code::INVALID_PARAMETER);
   // a solver that fails: see failing_solvers_say_so
+}
+
+BOOST_AUTO_TEST_CASE(closest_rotations_match_the_svd) {
+  // Newton (single and 8 lanes at a time) against the SVD: stretched rotations at cell scale,
+  // exact rotations, negative determinants and rank-deficient matrices (SVD fallback).
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> u(-1, 1), s(0.3, 3.0);
+  std::vector<Eigen::Matrix3d> S(203);
+  for (std::size_t i = 0; i < S.size(); ++i) {
+    Eigen::Matrix3d A;
+    for (int k = 0; k < 9; ++k)
+      A.data()[k] = u(gen);
+    Eigen::Matrix3d Q = Eigen::HouseholderQR<Eigen::Matrix3d>(A).householderQ();
+    if (Q.determinant() < 0) Q.col(0) = -Q.col(0);
+    for (int k = 0; k < 9; ++k)
+      A.data()[k] = u(gen);
+    const Eigen::Matrix3d Q2 = Eigen::HouseholderQR<Eigen::Matrix3d>(A).householderQ();
+    const Eigen::Vector3d d(s(gen), s(gen), s(gen));
+    S[i] = 1e-6 * Q * d.asDiagonal() * Q2;
+    if (i % 5 == 1) S[i] = 1e-6 * Q;        // exact rotation
+    if (i % 7 == 2) S[i] = -S[i];           // det < 0
+    if (i % 11 == 3) S[i].col(2).setZero(); // rank 2
+  }
+  S[0].setZero();
+  std::vector<Eigen::Matrix3d> R(S.size());
+  L4::internal::closest_rotations(S.data(), R.data(), S.size());
+  double worst = 0, orth = 0;
+  for (std::size_t i = 0; i < S.size(); ++i) {
+    BOOST_TEST((R[i] - L4::internal::closest_rotation(S[i])).norm() == 0.0);
+    orth = std::max(orth, (R[i].transpose() * R[i] - Eigen::Matrix3d::Identity()).norm());
+    BOOST_TEST(R[i].determinant() == 1.0, boost::test_tools::tolerance(1e-12));
+    if (i == 0 || i % 11 == 3) continue; // not unique
+    worst = std::max(worst, (R[i] - L4::internal::closest_rotation_svd(S[i])).norm());
+  }
+  BOOST_TEST_MESSAGE("closest rotations: max |R - R_svd| " << worst << ", max |R^T R - I| "
+                                                           << orth);
+  BOOST_TEST(worst < 1e-12);
+  BOOST_TEST(orth < 1e-13);
 }
 
 BOOST_AUTO_TEST_CASE(failing_solvers_say_so) {

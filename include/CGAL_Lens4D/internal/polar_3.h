@@ -10,34 +10,131 @@
 #include <Eigen/SVD>
 
 #include <cmath>
+#include <cstddef>
 
 namespace CGAL {
 namespace Lens4D {
 namespace internal {
 
-/// argmax over R in SO(3) of trace(R^T S): the rotation factor U V^T of S = U Sigma V^T with
-/// the sign fixed so that det R = +1 (paper Eq. 6). For det S > 0 this is the orthogonal polar
-/// factor, found by Higham's scaled Newton iteration (about 6 iterations, 5x faster than a
-/// Jacobi SVD); otherwise, or when Newton stalls, by the SVD.
-inline Eigen::Matrix3d closest_rotation(const Eigen::Matrix3d& S) {
-  const double det = S.determinant();
-  const double scale = S.squaredNorm();
-  if (det > 1e-9 * scale * std::sqrt(scale)) {
-    Eigen::Matrix3d X = S;
-    for (int it = 0; it < 30; ++it) {
-      const Eigen::Matrix3d Xi = X.inverse();
-      const double g = std::sqrt(std::sqrt(Xi.squaredNorm() / X.squaredNorm()));
-      const Eigen::Matrix3d Xn = 0.5 * (g * X + (1.0 / g) * Xi.transpose());
-      const double change = (Xn - X).squaredNorm();
-      X = Xn;
-      if (change < 1e-26) return X;
-    }
-  }
+/// The rotation factor U V^T of S = U Sigma V^T, with the sign fixed so that det R = +1, by
+/// the SVD (any S).
+inline Eigen::Matrix3d closest_rotation_svd(const Eigen::Matrix3d& S) {
   Eigen::JacobiSVD<Eigen::Matrix3d> svd(S, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Eigen::Matrix3d U = svd.matrixU();
   const Eigen::Matrix3d Vt = svd.matrixV().transpose();
   if ((U * Vt).determinant() < 0) U.col(2) = -U.col(2);
   return U * Vt;
+}
+
+/// Higham's scaled Newton iteration X <- (g X + X^-T / g) / 2, g = (|X^-1| / |X|)^(1/2), on
+/// L matrices in lock-step (structure of arrays: the lanes' divisions and square roots
+/// overlap, where one matrix alone waits on their latency; each lane computes exactly what it
+/// would alone). X starts at S / |S| (the polar factor does not depend on the scale, and the
+/// products below then stay far from underflow). X^-T is the cofactor matrix C (cross
+/// products of the columns) over d = det X; with D = 1 / (|C|^2 |X|^2 d^2), g^4 = |C|^4 D and
+/// 1 / (g d) = g^3 |X|^4 d^3 D: one division per iteration. Newton converges quadratically
+/// (singular values s -> (s + 1/s) / 2, error e -> e^2 / 2), so once a step moves X by less
+/// than 1e-8 the new iterate is orthogonal to machine precision. R[l] is written for every
+/// lane; ok[l] is false where det S is not clearly positive or Newton did not settle (the
+/// caller then uses the SVD).
+template <int L>
+void newton_polar_lanes(const Eigen::Matrix3d* S, Eigen::Matrix3d* R, bool* ok) {
+  double x[9][L], c[9][L];
+  bool active[L];
+  for (int l = 0; l < L; ++l) {
+    const double scale = S[l].squaredNorm();
+    const double inv = scale > 0 ? 1.0 / std::sqrt(scale) : 0.0;
+    for (int k = 0; k < 9; ++k)
+      x[k][l] = S[l].data()[k] * inv;
+    active[l] = S[l].determinant() > 1e-9 * scale * std::sqrt(scale);
+    ok[l] = false;
+  }
+  for (int it = 0; it < 30; ++it) {
+    bool any = false;
+    for (int l = 0; l < L; ++l)
+      any = any || active[l];
+    if (!any) break;
+    // One statement per loop over the lanes, short dependency chains (sums as trees): the
+    // lanes' operations are independent and issue back to back (or as SIMD).
+    double d[L], xx[L], cc[L], q[L], g[L], a[L], b[L], change[L];
+    for (int l = 0; l < L; ++l) {
+      // column-major: x[0..2] column 0, x[3..5] column 1, x[6..8] column 2
+      c[0][l] = x[4][l] * x[8][l] - x[5][l] * x[7][l];
+      c[1][l] = x[5][l] * x[6][l] - x[3][l] * x[8][l];
+      c[2][l] = x[3][l] * x[7][l] - x[4][l] * x[6][l];
+      c[3][l] = x[7][l] * x[2][l] - x[8][l] * x[1][l];
+      c[4][l] = x[8][l] * x[0][l] - x[6][l] * x[2][l];
+      c[5][l] = x[6][l] * x[1][l] - x[7][l] * x[0][l];
+      c[6][l] = x[1][l] * x[5][l] - x[2][l] * x[4][l];
+      c[7][l] = x[2][l] * x[3][l] - x[0][l] * x[5][l];
+      c[8][l] = x[0][l] * x[4][l] - x[1][l] * x[3][l];
+    }
+    for (int l = 0; l < L; ++l)
+      d[l] = x[0][l] * c[0][l] + (x[1][l] * c[1][l] + x[2][l] * c[2][l]);
+    for (int l = 0; l < L; ++l)
+      xx[l] = ((x[0][l] * x[0][l] + x[1][l] * x[1][l]) + (x[2][l] * x[2][l] + x[3][l] * x[3][l])) +
+              ((x[4][l] * x[4][l] + x[5][l] * x[5][l]) +
+               (x[6][l] * x[6][l] + (x[7][l] * x[7][l] + x[8][l] * x[8][l])));
+    for (int l = 0; l < L; ++l)
+      cc[l] = ((c[0][l] * c[0][l] + c[1][l] * c[1][l]) + (c[2][l] * c[2][l] + c[3][l] * c[3][l])) +
+              ((c[4][l] * c[4][l] + c[5][l] * c[5][l]) +
+               (c[6][l] * c[6][l] + (c[7][l] * c[7][l] + c[8][l] * c[8][l])));
+    for (int l = 0; l < L; ++l)
+      q[l] = 1.0 / (cc[l] * xx[l] * (d[l] * d[l])); // D
+    for (int l = 0; l < L; ++l)
+      g[l] = std::sqrt(cc[l] * cc[l] * q[l]);
+    for (int l = 0; l < L; ++l)
+      g[l] = std::sqrt(g[l]);
+    for (int l = 0; l < L; ++l) {
+      a[l] = 0.5 * g[l];
+      b[l] = 0.5 * (g[l] * g[l]) * (g[l] * xx[l]) * (xx[l] * d[l]) * ((d[l] * d[l]) * q[l]);
+    }
+    for (int l = 0; l < L; ++l)
+      change[l] = 0;
+    for (int k = 0; k < 9; ++k)
+      for (int l = 0; l < L; ++l) {
+        const double xn = a[l] * x[k][l] + b[l] * c[k][l];
+        const double dx = xn - x[k][l];
+        change[l] += dx * dx;
+        x[k][l] = (active[l] && d[l] > 0) ? xn : x[k][l];
+      }
+    for (int l = 0; l < L; ++l) {
+      if (!active[l]) continue;
+      if (!(d[l] > 0)) {
+        active[l] = false; // lost the sign: the SVD decides
+      } else if (change[l] < 1e-16) {
+        active[l] = false;
+        ok[l] = true;
+      }
+    }
+  }
+  for (int l = 0; l < L; ++l)
+    for (int k = 0; k < 9; ++k)
+      R[l].data()[k] = x[k][l];
+}
+
+/// argmax over R in SO(3) of trace(R^T S) (paper Eq. 6). For det S > 0 this is the orthogonal
+/// polar factor, found by the scaled Newton iteration above (3 to 4 iterations, several times
+/// faster than a Jacobi SVD); otherwise, or when Newton stalls, by the SVD.
+inline Eigen::Matrix3d closest_rotation(const Eigen::Matrix3d& S) {
+  Eigen::Matrix3d R;
+  bool ok;
+  newton_polar_lanes<1>(&S, &R, &ok);
+  return ok ? R : closest_rotation_svd(S);
+}
+
+/// closest_rotation of S[0 .. count-1] into R (the same values), 8 matrices at a time.
+inline void closest_rotations(const Eigen::Matrix3d* S, Eigen::Matrix3d* R, std::size_t count) {
+  constexpr int L = 8;
+  std::size_t i = 0;
+  for (; i + L <= count; i += L) {
+    bool ok[L];
+    newton_polar_lanes<L>(S + i, R + i, ok);
+    for (int l = 0; l < L; ++l)
+      if (!ok[l]) R[i + std::size_t(l)] = closest_rotation_svd(S[i + std::size_t(l)]);
+  }
+  for (; i < count; ++i)
+    R[i] = closest_rotation(S[i]);
 }
 
 } // namespace internal
