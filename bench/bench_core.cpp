@@ -10,6 +10,9 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include <cstdio>
 #include <cstring>
 #include <iostream>
@@ -29,11 +32,9 @@ double peak_rss_mb() {
 
 const L4::Sphere_lens_3 kLens({0.5, 0.5, 0.5}, 0.3);
 
-
-
 void stage_table(const std::vector<int>& sizes) {
-  std::printf(
-      "\n== Stage times (s), single thread, unit box, sphere r = 0.3, default profile (cut Gaussian w = 1), H = r ==\n");
+  std::printf("\n== Stage times (s), single thread, unit box, sphere r = 0.3, default profile (cut "
+              "Gaussian w = 1), H = r ==\n");
   std::printf("%-6s %9s %9s %7s %7s %8s %8s %8s %10s %7s %5s %8s %9s\n", "grid", "vertices",
               "cells", "check", "lift", "weights", "transfer", "flatten", "distortion", "total",
               "iter", "zoom", "peakRSS");
@@ -51,7 +52,7 @@ void stage_table(const std::vector<int>& sizes) {
 
 void solver_table(const std::vector<int>& sizes) {
   std::printf(
-      "\n== Solver choice: block Jacobi-PCG (default) vs Eigen SimplicialLDLT, same run ==\n");
+      "\n== Solver choice: block SSOR-PCG (default) vs Eigen SimplicialLDLT, same run ==\n");
   std::printf("%-6s %12s %12s %8s %14s\n", "grid", "CG total s", "LDLT total s", "ratio",
               "max |dx| / diag");
   for (int n : sizes) {
@@ -65,6 +66,32 @@ void solver_table(const std::vector<int>& sizes) {
     std::printf("%-6s %12.3f %12.3f %7.1fx %14.2e\n", (std::to_string(n) + "^3").c_str(),
                 a.times.total, b.times.total, b.times.total / a.times.total, d / std::sqrt(3.0));
   }
+}
+
+void preconditioner_table(const std::vector<int>& sizes) {
+  std::printf("\n== Block CG preconditioner: Jacobi (linear_solver(CONJUGATE_GRADIENT)) vs SSOR "
+              "w = 1.5 (default), same run ==\n");
+  std::printf("%-6s %10s %10s %10s %10s %7s %7s %13s %13s %13s\n", "grid", "Jacobi s", "SSOR s",
+              "J.transfer", "S.transfer", "J.iter", "S.iter", "J.CG its", "S.CG its",
+              "max|dx|/diag");
+  for (int n : sizes) {
+    const L4::Tetrahedral_mesh_3 m = L4::make_grid_tetrahedral_mesh({0, 0, 0}, {1, 1, 1}, n, n, n);
+    const L4::Magnification_result j =
+        L4::magnify(m, kLens, P::linear_solver(L4::Linear_solver::CONJUGATE_GRADIENT));
+    const L4::Magnification_result s = L4::magnify(m, kLens);
+    double d = 0;
+    for (std::size_t i = 0; i < j.points.size(); ++i)
+      d = std::max(d, (j.points[i] - s.points[i]).norm());
+    auto its = [](const L4::Magnification_result& r) {
+      return std::to_string(r.transfer_solve.iterations) + "+" +
+             std::to_string(r.flattening.solve.iterations);
+    };
+    std::printf("%-6s %10.3f %10.3f %10.3f %10.3f %7d %7d %13s %13s %13.2e\n",
+                (std::to_string(n) + "^3").c_str(), j.times.total, s.times.total, j.times.transfer,
+                s.times.transfer, j.flattening.iterations, s.flattening.iterations, its(j).c_str(),
+                its(s).c_str(), d / std::sqrt(3.0));
+  }
+  std::printf("(CG its: transfer + last flattening solve; iter: flattening iterations)\n");
 }
 
 void paper_table(int n) {
@@ -145,12 +172,14 @@ int main(int argc, char** argv) {
     if (quick) {
       stage_table({8, 12});
       solver_table({8});
+      preconditioner_table({8, 12});
       paper_table(12);
       profile_table(12, {0.3});
       weights_table(12);
     } else {
       stage_table({20, 30, 40, 64});
       solver_table({16, 20, 25});
+      preconditioner_table({20, 30, 40, 64});
       paper_table(30);
       profile_table(30, {0.15, 0.3, 0.45, 0.6});
       weights_table(30);

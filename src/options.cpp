@@ -42,6 +42,8 @@ const char* linear_solver_name(Linear_solver s) {
     return "ldlt";
   case Linear_solver::SPARSE_LU:
     return "lu";
+  case Linear_solver::CONJUGATE_GRADIENT_SSOR:
+    return "cg_ssor";
   }
   return "unknown";
 }
@@ -84,7 +86,8 @@ Flattening_weights flattening_weights_from_name(const std::string& s) {
 Linear_solver linear_solver_from_name(const std::string& s) {
   return from_name(s, linear_solver_name,
                    {Linear_solver::AUTOMATIC, Linear_solver::CONJUGATE_GRADIENT,
-                    Linear_solver::SIMPLICIAL_LDLT, Linear_solver::SPARSE_LU},
+                    Linear_solver::CONJUGATE_GRADIENT_SSOR, Linear_solver::SIMPLICIAL_LDLT,
+                    Linear_solver::SPARSE_LU},
                    "linear solver");
 }
 

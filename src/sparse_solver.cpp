@@ -16,12 +16,18 @@ namespace internal {
 
 typedef Eigen::SparseMatrix<double> SpMat;
 
+// SSOR relaxation factor w of CONJUGATE_GRADIENT_SSOR (any 0 < w < 2 gives a positive definite
+// preconditioner; bench_core measures the choice).
+const double ssor_relaxation = 1.5;
+
 namespace {
-// Jacobi-preconditioned conjugate gradient on the three right-hand sides at once: each column
-// runs its own recurrence, but the matrix is read once per iteration for all three. The
-// vectors are stored interleaved (row i holds the three columns' entries of unknown i) and the
-// matrix row by row (CSR), so that one iteration is three fused passes: q = A p with the dots
-// p.q, then the x, r updates with |r|^2 and r.z, then p = z + beta p.
+// Preconditioned conjugate gradient on the three right-hand sides at once: each column runs its
+// own recurrence, but the matrix is read once per iteration for all three. The vectors are
+// stored interleaved (row i holds the three columns' entries of unknown i) and the matrix row
+// by row (CSR), so that one iteration is fused passes: q = A p with the dots p.q, then the x, r
+// updates with |r|^2 (and r.z for Jacobi), [the two SSOR sweeps with r.z], then p = z + beta p.
+// SSOR needs about 3.5 times fewer iterations than Jacobi on the lens systems (30^3: 18 vs 63
+// for the transfer) for about twice the work per iteration.
 // A column is frozen once |b - Ax| <= tol |b| (from the start when the guess already is).
 struct Csr {
   Eigen::Index n = 0;
@@ -33,8 +39,62 @@ struct Csr {
     outer.assign(R.outerIndexPtr(), R.outerIndexPtr() + n + 1);
     inner.assign(R.innerIndexPtr(), R.innerIndexPtr() + R.nonZeros());
     values.assign(R.valuePtr(), R.valuePtr() + R.nonZeros());
+    diagonal.resize(std::size_t(n));
+    for (Eigen::Index i = 0; i < n; ++i) { // rows are sorted; -1: no stored diagonal
+      const int* b = inner.data() + outer[std::size_t(i)];
+      const int* e = inner.data() + outer[std::size_t(i) + 1];
+      const int* d = std::lower_bound(b, e, int(i));
+      diagonal[std::size_t(i)] = (d != e && *d == int(i)) ? int(d - inner.data()) : -1;
+    }
   }
   Csr() = default;
+  std::vector<int> diagonal; // position of each row's diagonal entry in `inner`
+  // z = M^-1 r for the SSOR preconditioner M = (D/w + L) (D/w)^-1 (D/w + L^T) (up to a constant
+  // factor, which CG does not see), A = L + D + L^T: a forward sweep y = (D/w + L)^-1 r, then a
+  // backward one z = y - (w/D) L^T z. `wd` holds w / d_i. Returns the column dots r.z in rz.
+  void ssor(const double* wd, const double* r, double* z, double rz[3]) const {
+    const int* o = outer.data();
+    const int* dg = diagonal.data();
+    const int* idx = inner.data();
+    const double* v = values.data();
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double* ri = r + 3 * i;
+      double s0 = ri[0], s1 = ri[1], s2 = ri[2];
+      for (int k = o[i]; k < dg[i]; ++k) { // ascending: the latest row (i - 1) comes last
+        const double a = v[k];
+        const double* zj = z + 3 * std::size_t(idx[k]);
+        s0 -= a * zj[0];
+        s1 -= a * zj[1];
+        s2 -= a * zj[2];
+      }
+      double* zi = z + 3 * i;
+      zi[0] = s0 * wd[i];
+      zi[1] = s1 * wd[i];
+      zi[2] = s2 * wd[i];
+    }
+    double d0 = 0, d1 = 0, d2 = 0;
+    for (Eigen::Index i = n - 1; i >= 0; --i) {
+      double s0 = 0, s1 = 0, s2 = 0;
+      for (int k = o[i + 1] - 1; k > dg[i]; --k) { // descending: row i + 1 comes last
+        const double a = v[k];
+        const double* zj = z + 3 * std::size_t(idx[k]);
+        s0 += a * zj[0];
+        s1 += a * zj[1];
+        s2 += a * zj[2];
+      }
+      double* zi = z + 3 * i;
+      const double* ri = r + 3 * i;
+      zi[0] -= wd[i] * s0;
+      zi[1] -= wd[i] * s1;
+      zi[2] -= wd[i] * s2;
+      d0 += ri[0] * zi[0];
+      d1 += ri[1] * zi[1];
+      d2 += ri[2] * zi[2];
+    }
+    rz[0] = d0;
+    rz[1] = d1;
+    rz[2] = d2;
+  }
   // y = A x on interleaved 3-column vectors; returns the column dots of w and y in d
   void multiply(const double* x, double* y, const double* w, double d[3]) const {
     double d0 = 0, d1 = 0, d2 = 0;
@@ -67,16 +127,19 @@ struct Csr {
   }
 };
 
-int block_pcg(const Csr& A, const Eigen::VectorXd& inv_diag, const Eigen::MatrixX3d& B,
-              Eigen::MatrixX3d& Xc, double tol, int max_iterations, double* max_residual) {
+// `ssor_wd` null: Jacobi (z = r / d, fused into the update pass); else SSOR with w / d_i.
+int block_pcg(const Csr& A, const Eigen::VectorXd& inv_diag, const double* ssor_wd,
+              const Eigen::MatrixX3d& B, Eigen::MatrixX3d& Xc, double tol, int max_iterations,
+              double* max_residual) {
   const std::size_t n = std::size_t(A.n);
   typedef Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> Rows;
-  Rows X = Xc, R(A.n, 3), P(A.n, 3), Q(A.n, 3);
+  Rows X = Xc, R(A.n, 3), P(A.n, 3), Q(A.n, 3), Z(ssor_wd ? A.n : 0, 3);
   const Rows Bm = B;
   double* x = X.data();
   double* r = R.data();
   double* p = P.data();
   double* q = Q.data();
+  double* z = Z.data();
   const double* b = Bm.data();
   const double* id = inv_diag.data();
   double dummy[3];
@@ -92,6 +155,9 @@ int block_pcg(const Csr& A, const Eigen::VectorXd& inv_diag, const Eigen::Matrix
       rr[c] += r[k] * r[k];
       rz[c] += r[k] * p[k];
     }
+  if (ssor_wd) {
+    A.ssor(ssor_wd, r, p, rz);
+  }
   for (int c = 0; c < 3; ++c) {
     bn[c] = std::sqrt(bn[c]);
     limit[c] = tol * bn[c];
@@ -133,16 +199,25 @@ int block_pcg(const Csr& A, const Eigen::VectorXd& inv_diag, const Eigen::Matrix
         active[c] = false;
         continue;
       }
-      beta[c] = rz_new[c] / rz[c];
-      rz[c] = rz_new[c];
       update = true;
     }
     if (!update) continue;
+    if (ssor_wd) A.ssor(ssor_wd, r, z, rz_new);
+    for (int c = 0; c < 3; ++c) {
+      if (!active[c]) continue;
+      if (!(rz_new[c] > 0)) { // the preconditioner is not positive definite
+        it = max_iterations;
+        break;
+      }
+      beta[c] = rz_new[c] / rz[c];
+      rz[c] = rz_new[c];
+    }
+    if (it >= max_iterations) break;
     for (std::size_t i = 0; i < n; ++i) {
       const double d = id[i];
       for (int c = 0; c < 3; ++c) {
         const std::size_t k = 3 * i + std::size_t(c);
-        if (active[c]) p[k] = d * r[k] + beta[c] * p[k];
+        if (active[c]) p[k] = (ssor_wd ? z[k] : d * r[k]) + beta[c] * p[k];
       }
     }
   }
@@ -162,8 +237,9 @@ int block_pcg(const Csr& A, const Eigen::VectorXd& inv_diag, const Eigen::Matrix
 
 struct Sparse_system_solver::Impl {
   const SpMat& A;
-  Eigen::VectorXd inv_diag; // Jacobi preconditioner of the block CG
-  Csr csr;                  // A row by row, for the block CG
+  Eigen::VectorXd inv_diag;    // Jacobi preconditioner of the block CG
+  Csr csr;                     // A row by row, for the block CG
+  std::vector<double> ssor_wd; // w / d_i, for CONJUGATE_GRADIENT_SSOR
   Eigen::SimplicialLDLT<SpMat> ldlt;
   Eigen::SparseLU<SpMat> lu;
   explicit Impl(const SpMat& a) : A(a) {}
@@ -173,13 +249,14 @@ Sparse_system_solver::Sparse_system_solver(const SpMat& A, Linear_solver kind, b
                                            const char* what)
     : impl_(new Impl(A)), kind_(kind), tol_(tol), what_(what) {
   if (kind_ == Linear_solver::AUTOMATIC)
-    kind_ = spd ? Linear_solver::CONJUGATE_GRADIENT : Linear_solver::SIMPLICIAL_LDLT;
+    kind_ = spd ? Linear_solver::CONJUGATE_GRADIENT_SSOR : Linear_solver::SIMPLICIAL_LDLT;
   auto fail = [&](const char* how) {
     throw Error(Error_code::SOLVER_FAILED,
                 std::string("the ") + what + " system: " + linear_solver_name(kind_) + " " + how);
   };
   switch (kind_) {
   case Linear_solver::CONJUGATE_GRADIENT:
+  case Linear_solver::CONJUGATE_GRADIENT_SSOR:
     impl_->inv_diag = A.diagonal();
     for (Eigen::Index i = 0; i < A.rows(); ++i) {
       if (!(impl_->inv_diag[i] > 0))
@@ -187,6 +264,11 @@ Sparse_system_solver::Sparse_system_solver(const SpMat& A, Linear_solver kind, b
       impl_->inv_diag[i] = 1.0 / impl_->inv_diag[i];
     }
     impl_->csr = Csr(A);
+    if (kind_ == Linear_solver::CONJUGATE_GRADIENT_SSOR) {
+      impl_->ssor_wd.resize(std::size_t(A.rows()));
+      for (Eigen::Index i = 0; i < A.rows(); ++i)
+        impl_->ssor_wd[std::size_t(i)] = ssor_relaxation * impl_->inv_diag[i];
+    }
     break;
   case Linear_solver::SIMPLICIAL_LDLT:
     impl_->ldlt.compute(A);
@@ -208,11 +290,14 @@ void Sparse_system_solver::solve(const Eigen::MatrixX3d& B, Eigen::MatrixX3d& X,
                                  Solve_statistics* stats) {
   Solve_statistics s;
   s.solver = kind_;
-  if (kind_ == Linear_solver::CONJUGATE_GRADIENT) {
+  if (kind_ == Linear_solver::CONJUGATE_GRADIENT ||
+      kind_ == Linear_solver::CONJUGATE_GRADIENT_SSOR) {
     const int max_it = int(std::max<Eigen::Index>(1000, 4 * impl_->A.rows()));
     double residual = 0;
     Eigen::MatrixX3d Xn = X;
-    const int it = block_pcg(impl_->csr, impl_->inv_diag, B, Xn, tol_, max_it, &residual);
+    const int it = block_pcg(impl_->csr, impl_->inv_diag,
+                             impl_->ssor_wd.empty() ? nullptr : impl_->ssor_wd.data(), B, Xn, tol_,
+                             max_it, &residual);
     if (it < 0 || !Xn.allFinite())
       throw Error(Error_code::SOLVER_FAILED,
                   std::string("the ") + what_ + " system: conjugate gradient did not converge in " +
@@ -235,6 +320,7 @@ void Sparse_system_solver::solve(const Eigen::MatrixX3d& B, Eigen::MatrixX3d& X,
     Eigen::VectorXd x;
     switch (kind_) {
     case Linear_solver::CONJUGATE_GRADIENT:
+    case Linear_solver::CONJUGATE_GRADIENT_SSOR:
       break; // handled above
     case Linear_solver::SIMPLICIAL_LDLT:
       x = impl_->ldlt.solve(B.col(c));
@@ -250,7 +336,7 @@ void Sparse_system_solver::solve(const Eigen::MatrixX3d& B, Eigen::MatrixX3d& X,
                                                  " system: " + linear_solver_name(kind_) +
                                                  " returned non-finite values");
     const double r = (B.col(c) - impl_->A * x).norm() / (bn > 0 ? bn : 1.0);
-    if (kind_ != Linear_solver::CONJUGATE_GRADIENT && !(r < 1e-6))
+    if (!(r < 1e-6))
       throw Error(Error_code::SOLVER_FAILED,
                   std::string("the ") + what_ + " system: " + linear_solver_name(kind_) +
                       " left a relative residual of " + std::to_string(r));

@@ -96,7 +96,7 @@ BOOST_AUTO_TEST_CASE(each_parameter_changes_the_result) {
   BOOST_TEST(differs(L4::magnify(grid(), lens, P::convergence_threshold(0.05))));
   const auto ldlt = L4::magnify(grid(), lens, P::linear_solver(L4::Linear_solver::SIMPLICIAL_LDLT));
   BOOST_TEST(ldlt.transfer_solve.solver == L4::Linear_solver::SIMPLICIAL_LDLT);
-  BOOST_TEST(base.transfer_solve.solver == L4::Linear_solver::CONJUGATE_GRADIENT);
+  BOOST_TEST(base.transfer_solve.solver == L4::Linear_solver::CONJUGATE_GRADIENT_SSOR);
   // two solvers agree
   double d = 0;
   for (std::size_t i = 0; i < base.points.size(); ++i)
@@ -118,7 +118,8 @@ BOOST_AUTO_TEST_CASE(enum_names_round_trip) {
                  L4::Flattening_weights::PAPER, L4::Flattening_weights::UNIFORM})
     BOOST_TEST((L4::flattening_weights_from_name(L4::flattening_weights_name(w)) == w));
   for (auto s : {L4::Linear_solver::AUTOMATIC, L4::Linear_solver::CONJUGATE_GRADIENT,
-                 L4::Linear_solver::SIMPLICIAL_LDLT, L4::Linear_solver::SPARSE_LU})
+                 L4::Linear_solver::CONJUGATE_GRADIENT_SSOR, L4::Linear_solver::SIMPLICIAL_LDLT,
+                 L4::Linear_solver::SPARSE_LU})
     BOOST_TEST((L4::linear_solver_from_name(L4::linear_solver_name(s)) == s));
   check_error([] { L4::flattening_weights_from_name("arap"); }, L4::Error_code::INVALID_PARAMETER);
 }

@@ -1,6 +1,7 @@
 // Texture transfer, flattening and the one-call pipeline: invariants and analytic cases.
 #include "test_support.h"
 
+#include <CGAL_Lens4D/internal/dirichlet.h>
 #include <CGAL_Lens4D/internal/polar_3.h>
 #include <CGAL_Lens4D/internal/sparse_solver.h>
 #include <CGAL_Lens4D/magnify.h>
@@ -212,18 +213,58 @@ BOOST_AUTO_TEST_CASE(closest_rotations_match_the_svd) {
   BOOST_TEST(orth < 1e-13);
 }
 
+BOOST_AUTO_TEST_CASE(block_cg_solvers_match_ldlt) {
+  // The Jacobi and SSOR block CG against SimplicialLDLT on the lifted FEM system of an
+  // irregular mesh (jittered grid, not only grids), from a cold and a warm start.
+  const L4::Tetrahedral_mesh_3 m = jittered_grid(12, 0.25);
+  const std::vector<double> h = L4::compute_lens_heights(
+      m.points, L4::Sphere_lens_3({0.5, 0.5, 0.5}, 0.3), L4::Lens_profile::CUT_GAUSSIAN, 0.3);
+  const std::vector<L4::Point_4> p4 = L4::lift_to_4d(m.points, h);
+  const L4::internal::Lifted_geometry g = L4::internal::compute_lifted_geometry(m.cells, p4);
+  L4::internal::Dirichlet_laplacian lap(m.points.size(), m.cells,
+                                        L4::internal::boundary_flags_or_compute(m));
+  lap.set_weights(g.fem_weights);
+  const Eigen::MatrixX3d B = lap.fixed_rhs(m.texture);
+  Eigen::MatrixX3d ref = Eigen::MatrixX3d::Zero(B.rows(), 3);
+  L4::internal::Sparse_system_solver(lap.matrix(), L4::Linear_solver::SIMPLICIAL_LDLT, true, 1e-8,
+                                     "test")
+      .solve(B, ref, nullptr);
+  const double scale = ref.cwiseAbs().maxCoeff();
+  for (L4::Linear_solver kind :
+       {L4::Linear_solver::CONJUGATE_GRADIENT, L4::Linear_solver::CONJUGATE_GRADIENT_SSOR}) {
+    L4::internal::Sparse_system_solver cg(lap.matrix(), kind, true, 1e-8, "test");
+    Eigen::MatrixX3d cold = Eigen::MatrixX3d::Zero(B.rows(), 3), warm(B.rows(), 3);
+    for (std::size_t i = 0; i < m.points.size(); ++i)
+      warm.row(Eigen::Index(i)) = m.points[i].transpose();
+    L4::Solve_statistics sc, sw;
+    cg.solve(B, cold, &sc);
+    cg.solve(B, warm, &sw);
+    BOOST_TEST_MESSAGE(kind << ": " << sc.iterations << " iterations cold, " << sw.iterations
+                            << " warm; max |x - x_ldlt| / max |x_ldlt| "
+                            << (cold - ref).cwiseAbs().maxCoeff() / scale << ", "
+                            << (warm - ref).cwiseAbs().maxCoeff() / scale);
+    BOOST_TEST(sc.solver == kind);
+    BOOST_TEST(sc.residual <= 1e-8);
+    BOOST_TEST((cold - ref).cwiseAbs().maxCoeff() < 1e-6 * scale);
+    BOOST_TEST((warm - ref).cwiseAbs().maxCoeff() < 1e-6 * scale);
+    // the exact solution is returned unchanged
+    Eigen::MatrixX3d again = cold;
+    cg.solve(B, again, &sc);
+    BOOST_TEST(sc.iterations == 0);
+    BOOST_TEST((again - cold).norm() == 0.0);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(failing_solvers_say_so) {
   // CG refuses a non-positive diagonal, and detects an indefinite matrix with a positive one
   Eigen::SparseMatrix<double> A(3, 3);
   A.insert(0, 0) = 1.0;
   A.insert(1, 1) = -2.0;
   A.insert(2, 2) = 1.0;
-  check_error(
-      [&] {
-        L4::internal::Sparse_system_solver(A, L4::Linear_solver::CONJUGATE_GRADIENT, true, 1e-8,
-                                           "test");
-      },
-      L4::Error_code::SOLVER_FAILED);
+  for (L4::Linear_solver kind :
+       {L4::Linear_solver::CONJUGATE_GRADIENT, L4::Linear_solver::CONJUGATE_GRADIENT_SSOR})
+    check_error([&] { L4::internal::Sparse_system_solver(A, kind, true, 1e-8, "test"); },
+                L4::Error_code::SOLVER_FAILED);
   Eigen::SparseMatrix<double> K(2, 2); // [[1, 2], [2, 1]]: positive diagonal, indefinite
   K.insert(0, 0) = 1.0;
   K.insert(0, 1) = 2.0;
@@ -231,9 +272,11 @@ BOOST_AUTO_TEST_CASE(failing_solvers_say_so) {
   K.insert(1, 1) = 1.0;
   Eigen::MatrixX3d B2(2, 3), X2 = Eigen::MatrixX3d::Zero(2, 3);
   B2 << 1, 0, 1, -1, 1, 2;
-  L4::internal::Sparse_system_solver cg(K, L4::Linear_solver::CONJUGATE_GRADIENT, true, 1e-8,
-                                        "test");
-  check_error([&] { cg.solve(B2, X2, nullptr); }, L4::Error_code::SOLVER_FAILED);
+  for (L4::Linear_solver kind :
+       {L4::Linear_solver::CONJUGATE_GRADIENT, L4::Linear_solver::CONJUGATE_GRADIENT_SSOR}) {
+    L4::internal::Sparse_system_solver cg(K, kind, true, 1e-8, "test");
+    check_error([&] { cg.solve(B2, X2, nullptr); }, L4::Error_code::SOLVER_FAILED);
+  }
   // singular: the direct factorizations fail
   Eigen::SparseMatrix<double> Z(2, 2);
   Z.insert(0, 0) = 1.0;

@@ -78,7 +78,7 @@ magnify options (unit; default):
                            (mm; 12 voxel spacings, the geometric mean of the spacing)
   --laplacian NAME         fem | paper: weights of the texture transfer (-; fem)
   --flattening NAME        cotangent | scaled_cotangent | paper | uniform (-; cotangent)
-  --solver NAME            auto | cg | ldlt | lu (-; auto)
+  --solver NAME            auto | cg | cg_ssor | ldlt | lu (-; auto)
   --tolerance EPS          flattening stop: largest move / bbox diagonal (1; 1e-4)
   --iterations N           flattening iteration limit (-; 100)
   --no-transfer            skip the harmonic texture transfer (the paper's Fig. 4 ablation)

@@ -28,10 +28,11 @@ enum class Flattening_weights {
 
 /// Sparse solver of the harmonic and flattening systems (named parameter `linear_solver`).
 enum class Linear_solver {
-  AUTOMATIC,          ///< CONJUGATE_GRADIENT for the (positive definite) FEM systems, else LDLT
-  CONJUGATE_GRADIENT, ///< Eigen CG, diagonal preconditioner, warm-started
-  SIMPLICIAL_LDLT,    ///< Eigen SimplicialLDLT, factorized once per system
-  SPARSE_LU           ///< Eigen SparseLU: for systems that are not positive definite
+  AUTOMATIC, ///< CONJUGATE_GRADIENT_SSOR for the (positive definite) FEM systems, else LDLT
+  CONJUGATE_GRADIENT,     ///< block CG (3 right-hand sides), diagonal preconditioner, warm-started
+  SIMPLICIAL_LDLT,        ///< Eigen SimplicialLDLT, factorized once per system
+  SPARSE_LU,              ///< Eigen SparseLU: for systems that are not positive definite
+  CONJUGATE_GRADIENT_SSOR ///< the same block CG, symmetric SOR preconditioner (w = 1.5)
 };
 
 /// Sampling of the input volume at the texture positions (named parameter `interpolation`).

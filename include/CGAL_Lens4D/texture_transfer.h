@@ -37,8 +37,8 @@ std::vector<Point_3> harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh,
 ///
 /// Named parameters:
 /// - `laplacian_weights(Laplacian_weights)`: default `FEM`.
-/// - `linear_solver(Linear_solver)`: default `AUTOMATIC` (warm-started CG for FEM weights,
-///   SimplicialLDLT for the paper's weights, whose system may be indefinite).
+/// - `linear_solver(Linear_solver)`: default `AUTOMATIC` (warm-started SSOR-preconditioned CG
+///   for FEM weights, SimplicialLDLT for the paper's weights, whose system may be indefinite).
 /// - `solver_tolerance(double)`: relative residual of CG, default 1e-8.
 ///
 /// Throws `Error`: NO_FIXED_VERTEX when no vertex is on the boundary, SOLVER_FAILED when the
