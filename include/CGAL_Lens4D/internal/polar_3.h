@@ -11,6 +11,9 @@
 
 #include <cmath>
 #include <cstddef>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace CGAL {
 namespace Lens4D {
@@ -37,6 +40,18 @@ inline Eigen::Matrix3d closest_rotation_svd(const Eigen::Matrix3d& S) {
 /// than 1e-8 the new iterate is orthogonal to machine precision. R[l] is written for every
 /// lane; ok[l] is false where det S is not clearly positive or Newton did not settle (the
 /// caller then uses the SVD).
+/// v[l] = sqrt(v[l]) (as SIMD where the compiler would not: std::sqrt may set errno).
+template <int L>
+inline void lane_sqrt(double* v) {
+  int l = 0;
+#if defined(__SSE2__)
+  for (; l + 1 < L; l += 2)
+    _mm_storeu_pd(v + l, _mm_sqrt_pd(_mm_loadu_pd(v + l)));
+#endif
+  for (; l < L; ++l)
+    v[l] = std::sqrt(v[l]);
+}
+
 template <int L>
 void newton_polar_lanes(const Eigen::Matrix3d* S, Eigen::Matrix3d* R, bool* ok) {
   double x[9][L], c[9][L];
@@ -82,12 +97,14 @@ void newton_polar_lanes(const Eigen::Matrix3d* S, Eigen::Matrix3d* R, bool* ok) 
     for (int l = 0; l < L; ++l)
       q[l] = 1.0 / (cc[l] * xx[l] * (d[l] * d[l])); // D
     for (int l = 0; l < L; ++l)
-      g[l] = std::sqrt(cc[l] * cc[l] * q[l]);
-    for (int l = 0; l < L; ++l)
-      g[l] = std::sqrt(g[l]);
-    for (int l = 0; l < L; ++l) {
-      a[l] = 0.5 * g[l];
-      b[l] = 0.5 * (g[l] * g[l]) * (g[l] * xx[l]) * (xx[l] * d[l]) * ((d[l] * d[l]) * q[l]);
+      g[l] = cc[l] * cc[l] * q[l];
+    lane_sqrt<L>(g);
+    lane_sqrt<L>(g);
+    for (int l = 0; l < L; ++l) { // frozen lanes: a = 1, b = 0 leave X as it is
+      const bool live = active[l] && d[l] > 0;
+      a[l] = live ? 0.5 * g[l] : 1.0;
+      b[l] = live ? 0.5 * (g[l] * g[l]) * (g[l] * xx[l]) * (xx[l] * d[l]) * ((d[l] * d[l]) * q[l])
+                  : 0.0;
     }
     for (int l = 0; l < L; ++l)
       change[l] = 0;
@@ -96,7 +113,7 @@ void newton_polar_lanes(const Eigen::Matrix3d* S, Eigen::Matrix3d* R, bool* ok) 
         const double xn = a[l] * x[k][l] + b[l] * c[k][l];
         const double dx = xn - x[k][l];
         change[l] += dx * dx;
-        x[k][l] = (active[l] && d[l] > 0) ? xn : x[k][l];
+        x[k][l] = xn;
       }
     for (int l = 0; l < L; ++l) {
       if (!active[l]) continue;
