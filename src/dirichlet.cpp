@@ -22,30 +22,36 @@ std::vector<char> boundary_flags_or_compute(const Tetrahedral_mesh_3& mesh) {
 Dirichlet_laplacian::Dirichlet_laplacian(std::size_t n, const std::vector<Cell>& cells,
                                          std::vector<char> fixed)
     : cells_(cells), fixed_(std::move(fixed)) {
-  // Column segments of the symmetric pattern: the vertex itself and its edge neighbours.
-  std::vector<Eigen::Index> start(n + 1, 0);
+  // Column segments of the symmetric pattern: the vertex itself and its edge neighbours, from
+  // the vertex -> cell incidence, without duplicates (marker per vertex), sorted.
+  std::vector<int> first(n + 1, 0);
   for (const Cell& c : cells)
     for (Index v : c)
-      start[v + 1] += 3;
+      ++first[v + 1];
   for (std::size_t i = 0; i < n; ++i)
-    start[i + 1] += start[i] + 1; // +1: the diagonal
-  std::vector<Index> nb(std::size_t(start[n]));
-  std::vector<Eigen::Index> fill(start.begin(), start.end() - 1);
-  for (std::size_t i = 0; i < n; ++i)
-    nb[std::size_t(fill[i]++)] = Index(i);
-  for (const Cell& c : cells)
-    for (int a = 0; a < 4; ++a)
-      for (int b = 0; b < 4; ++b)
-        if (a != b) nb[std::size_t(fill[c[a]]++)] = c[b];
+    first[i + 1] += first[i];
+  std::vector<int> incident(std::size_t(first[n]));
+  {
+    std::vector<int> fill(first.begin(), first.end() - 1);
+    for (std::size_t ci = 0; ci < cells.size(); ++ci)
+      for (Index v : cells[ci])
+        incident[std::size_t(fill[v]++)] = int(ci);
+  }
   std::vector<int> outer(n + 1, 0);
   std::vector<int> inner;
-  inner.reserve(nb.size() / 3);
+  inner.reserve(cells.size() * 2 + n);
+  std::vector<Index> mark(n, Index(-1));
   for (std::size_t i = 0; i < n; ++i) {
-    auto first = nb.begin() + start[i], last = nb.begin() + start[i + 1];
-    std::sort(first, last);
-    last = std::unique(first, last);
-    for (auto it = first; it != last; ++it)
-      inner.push_back(int(*it));
+    const std::size_t begin = inner.size();
+    inner.push_back(int(i));
+    mark[i] = Index(i);
+    for (int k = first[i]; k < first[i + 1]; ++k)
+      for (Index v : cells[std::size_t(incident[std::size_t(k)])])
+        if (mark[v] != Index(i)) {
+          mark[v] = Index(i);
+          inner.push_back(int(v));
+        }
+    std::sort(inner.begin() + std::ptrdiff_t(begin), inner.end());
     outer[i + 1] = int(inner.size());
   }
   A_.resize(Eigen::Index(n), Eigen::Index(n));
@@ -53,21 +59,24 @@ Dirichlet_laplacian::Dirichlet_laplacian(std::size_t n, const std::vector<Cell>&
   std::copy(inner.begin(), inner.end(), A_.innerIndexPtr());
   std::copy(outer.begin(), outer.end(), A_.outerIndexPtr());
   std::fill(A_.valuePtr(), A_.valuePtr() + inner.size(), 0.0);
-  auto slot = [&](Index col, Index row) {
-    const int* b = A_.innerIndexPtr() + A_.outerIndexPtr()[col];
-    const int* e = A_.innerIndexPtr() + A_.outerIndexPtr()[col + 1];
-    return int(std::lower_bound(b, e, int(row)) - A_.innerIndexPtr());
-  };
+  // Value positions per cell: column by column, the positions of the column's rows scattered
+  // into `where`, then read for the cells around the column's vertex (no searches).
   slot_.resize(cells.size());
-  for (std::size_t ci = 0; ci < cells.size(); ++ci) {
-    const Cell& c = cells[ci];
-    for (int e = 0; e < 6; ++e) {
-      const Index i = c[cell_edge_vertices[e][0]], j = c[cell_edge_vertices[e][1]];
-      slot_[ci][2 * e] = slot(j, i);
-      slot_[ci][2 * e + 1] = slot(i, j);
+  std::vector<int> where(n, -1);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int k = outer[i]; k < outer[i + 1]; ++k)
+      where[std::size_t(inner[std::size_t(k)])] = k;
+    for (int k = first[i]; k < first[i + 1]; ++k) {
+      const std::size_t ci = std::size_t(incident[std::size_t(k)]);
+      const Cell& c = cells[ci];
+      for (int e = 0; e < 6; ++e) {
+        const int va = cell_edge_vertices[e][0], vb = cell_edge_vertices[e][1];
+        if (c[va] == Index(i)) slot_[ci][2 * e + 1] = where[c[vb]]; // column i, row j
+        if (c[vb] == Index(i)) slot_[ci][2 * e] = where[c[va]];     // column j, row i
+      }
+      for (int v = 0; v < 4; ++v)
+        if (c[v] == Index(i)) slot_[ci][12 + v] = where[i];
     }
-    for (int a = 0; a < 4; ++a)
-      slot_[ci][12 + a] = slot(c[a], c[a]);
   }
 }
 
