@@ -24,10 +24,11 @@ namespace {
 // Preconditioned conjugate gradient on the three right-hand sides at once: each column runs its
 // own recurrence, but the matrix is read once per iteration for all three. The vectors are
 // stored interleaved (row i holds the three columns' entries of unknown i) and the matrix row
-// by row (CSR), so that one iteration is fused passes: q = A p with the dots p.q, then the x, r
-// updates with |r|^2 (and r.z for Jacobi), [the two SSOR sweeps with r.z], then p = z + beta p.
-// SSOR needs about 3.5 times fewer iterations than Jacobi on the lens systems (30^3: 18 vs 63
-// for the transfer) for about twice the work per iteration.
+// by row (CSR). Jacobi (block_pcg): three fused passes per iteration, q = A p with the dots
+// p.q, then the x, r updates with |r|^2 and r.z, then p = z + beta p. SSOR
+// (block_pcg_eisenstat): a backward and a forward sweep over the two halves of the matrix, then
+// the updates; about 3.5 times fewer iterations than Jacobi on the lens systems (30^3: 18 vs
+// 63 for the transfer) for about twice the work per iteration.
 // A column is frozen once |b - Ax| <= tol |b| (from the start when the guess already is).
 struct Csr {
   Eigen::Index n = 0;
@@ -49,52 +50,6 @@ struct Csr {
   }
   Csr() = default;
   std::vector<int> diagonal; // position of each row's diagonal entry in `inner`
-  // z = M^-1 r for the SSOR preconditioner M = (D/w + L) (D/w)^-1 (D/w + L^T) (up to a constant
-  // factor, which CG does not see), A = L + D + L^T: a forward sweep y = (D/w + L)^-1 r, then a
-  // backward one z = y - (w/D) L^T z. `wd` holds w / d_i. Returns the column dots r.z in rz.
-  void ssor(const double* wd, const double* r, double* z, double rz[3]) const {
-    const int* o = outer.data();
-    const int* dg = diagonal.data();
-    const int* idx = inner.data();
-    const double* v = values.data();
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const double* ri = r + 3 * i;
-      double s0 = ri[0], s1 = ri[1], s2 = ri[2];
-      for (int k = o[i]; k < dg[i]; ++k) { // ascending: the latest row (i - 1) comes last
-        const double a = v[k];
-        const double* zj = z + 3 * std::size_t(idx[k]);
-        s0 -= a * zj[0];
-        s1 -= a * zj[1];
-        s2 -= a * zj[2];
-      }
-      double* zi = z + 3 * i;
-      zi[0] = s0 * wd[i];
-      zi[1] = s1 * wd[i];
-      zi[2] = s2 * wd[i];
-    }
-    double d0 = 0, d1 = 0, d2 = 0;
-    for (Eigen::Index i = n - 1; i >= 0; --i) {
-      double s0 = 0, s1 = 0, s2 = 0;
-      for (int k = o[i + 1] - 1; k > dg[i]; --k) { // descending: row i + 1 comes last
-        const double a = v[k];
-        const double* zj = z + 3 * std::size_t(idx[k]);
-        s0 += a * zj[0];
-        s1 += a * zj[1];
-        s2 += a * zj[2];
-      }
-      double* zi = z + 3 * i;
-      const double* ri = r + 3 * i;
-      zi[0] -= wd[i] * s0;
-      zi[1] -= wd[i] * s1;
-      zi[2] -= wd[i] * s2;
-      d0 += ri[0] * zi[0];
-      d1 += ri[1] * zi[1];
-      d2 += ri[2] * zi[2];
-    }
-    rz[0] = d0;
-    rz[1] = d1;
-    rz[2] = d2;
-  }
   // y = A x on interleaved 3-column vectors; returns the column dots of w and y in d
   void multiply(const double* x, double* y, const double* w, double d[3]) const {
     double d0 = 0, d1 = 0, d2 = 0;
@@ -127,19 +82,17 @@ struct Csr {
   }
 };
 
-// `ssor_wd` null: Jacobi (z = r / d, fused into the update pass); else SSOR with w / d_i.
-int block_pcg(const Csr& A, const Eigen::VectorXd& inv_diag, const double* ssor_wd,
-              const Eigen::MatrixX3d& B, Eigen::MatrixX3d& Xc, double tol, int max_iterations,
-              double* max_residual) {
+// Jacobi: z = r / d, fused into the update pass.
+int block_pcg(const Csr& A, const Eigen::VectorXd& inv_diag, const Eigen::MatrixX3d& B,
+              Eigen::MatrixX3d& Xc, double tol, int max_iterations, double* max_residual) {
   const std::size_t n = std::size_t(A.n);
   typedef Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> Rows;
-  Rows X = Xc, R(A.n, 3), P(A.n, 3), Q(A.n, 3), Z(ssor_wd ? A.n : 0, 3);
+  Rows X = Xc, R(A.n, 3), P(A.n, 3), Q(A.n, 3);
   const Rows Bm = B;
   double* x = X.data();
   double* r = R.data();
   double* p = P.data();
   double* q = Q.data();
-  double* z = Z.data();
   const double* b = Bm.data();
   const double* id = inv_diag.data();
   double dummy[3];
@@ -155,9 +108,6 @@ int block_pcg(const Csr& A, const Eigen::VectorXd& inv_diag, const double* ssor_
       rr[c] += r[k] * r[k];
       rz[c] += r[k] * p[k];
     }
-  if (ssor_wd) {
-    A.ssor(ssor_wd, r, p, rz);
-  }
   for (int c = 0; c < 3; ++c) {
     bn[c] = std::sqrt(bn[c]);
     limit[c] = tol * bn[c];
@@ -202,7 +152,6 @@ int block_pcg(const Csr& A, const Eigen::VectorXd& inv_diag, const double* ssor_
       update = true;
     }
     if (!update) continue;
-    if (ssor_wd) A.ssor(ssor_wd, r, z, rz_new);
     for (int c = 0; c < 3; ++c) {
       if (!active[c]) continue;
       if (!(rz_new[c] > 0)) { // the preconditioner is not positive definite
@@ -217,7 +166,7 @@ int block_pcg(const Csr& A, const Eigen::VectorXd& inv_diag, const double* ssor_
       const double d = id[i];
       for (int c = 0; c < 3; ++c) {
         const std::size_t k = 3 * i + std::size_t(c);
-        if (active[c]) p[k] = (ssor_wd ? z[k] : d * r[k]) + beta[c] * p[k];
+        if (active[c]) p[k] = d * r[k] + beta[c] * p[k];
       }
     }
   }
@@ -233,6 +182,178 @@ int block_pcg(const Csr& A, const Eigen::VectorXd& inv_diag, const double* ssor_
   Xc = X;
   return any() ? -it : it;
 }
+
+// SSOR-preconditioned CG with Eisenstat's trick: the same iterates as block_pcg with the SSOR
+// preconditioner (in exact arithmetic), for one pass over the matrix per iteration instead of
+// two. With E = D/w + L (A = L + D + L^T), CG runs on E^-1 A E^-T with the preconditioner D/w:
+// for a direction p, t = E^-T p (backward sweep) and u = E^-1 (p + (D - 2D/w) t) (forward
+// sweep) give E^-1 A E^-T p = t + u, and A t = L t + p + (D - D/w) t; the forward sweep also
+// sums L t. So x (x += alpha t) and the true residual r = b - A x (r -= alpha A t, the stopping
+// test) are updated along with the transformed residual.
+// `wd`: w / d_i, `dtl`: d_i / w.
+int block_pcg_eisenstat(const Csr& A, const Eigen::VectorXd& diag, const double* wd,
+                        const double* dtl, const Eigen::MatrixX3d& B, Eigen::MatrixX3d& Xc,
+                        double tol, int max_iterations, double* max_residual) {
+  const std::size_t n = std::size_t(A.n);
+  typedef Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> Rows;
+  Rows X = Xc, R(A.n, 3), Rh(A.n, 3), P(A.n, 3), T(A.n, 3), U(A.n, 3), W(A.n, 3);
+  const Rows Bm = B;
+  double* x = X.data();
+  double* r = R.data();
+  double* rh = Rh.data();
+  double* p = P.data();
+  double* t = T.data();
+  double* u = U.data();
+  double* w = W.data();
+  const double* b = Bm.data();
+  const double* dg = diag.data();
+  const int* o = A.outer.data();
+  const int* dp = A.diagonal.data();
+  const int* idx = A.inner.data();
+  const double* v = A.values.data();
+  double dummy[3];
+  A.multiply(x, w, nullptr, dummy);
+  double bn[3] = {0, 0, 0}, rr[3] = {0, 0, 0}, rz[3] = {0, 0, 0}, limit[3];
+  bool active[3];
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int c = 0; c < 3; ++c) {
+      const std::size_t k = 3 * i + std::size_t(c);
+      r[k] = b[k] - w[k];
+      bn[c] += b[k] * b[k];
+      rr[c] += r[k] * r[k];
+    }
+    // rh = E^-1 r, p = (D/w) rh
+    double s0 = r[3 * i], s1 = r[3 * i + 1], s2 = r[3 * i + 2];
+    for (int k = o[i]; k < dp[i]; ++k) {
+      const double a = v[k];
+      const double* hj = rh + 3 * std::size_t(idx[k]);
+      s0 -= a * hj[0];
+      s1 -= a * hj[1];
+      s2 -= a * hj[2];
+    }
+    const double dt = dtl[i]; // d / w
+    rh[3 * i] = s0 * wd[i];
+    rh[3 * i + 1] = s1 * wd[i];
+    rh[3 * i + 2] = s2 * wd[i];
+    for (int c = 0; c < 3; ++c) {
+      const std::size_t k = 3 * i + std::size_t(c);
+      p[k] = dt * rh[k];
+      rz[c] += rh[k] * p[k];
+    }
+  }
+  for (int c = 0; c < 3; ++c) {
+    bn[c] = std::sqrt(bn[c]);
+    limit[c] = tol * bn[c];
+    active[c] = std::sqrt(rr[c]) > limit[c];
+  }
+  auto any = [&] { return active[0] || active[1] || active[2]; };
+  int it = 0;
+  for (; it < max_iterations && any(); ++it) {
+    // t = E^-T p
+    for (std::size_t i = n; i-- > 0;) {
+      double s0 = 0, s1 = 0, s2 = 0;
+      for (int k = o[i + 1] - 1; k > dp[i]; --k) { // descending: row i + 1 comes last
+        const double a = v[k];
+        const double* tj = t + 3 * std::size_t(idx[k]);
+        s0 += a * tj[0];
+        s1 += a * tj[1];
+        s2 += a * tj[2];
+      }
+      const double* pi = p + 3 * i;
+      double* ti = t + 3 * i;
+      ti[0] = (pi[0] - s0) * wd[i];
+      ti[1] = (pi[1] - s1) * wd[i];
+      ti[2] = (pi[2] - s2) * wd[i];
+    }
+    // u = E^-1 (p + (D - 2D/w) t), w = A t = L t + p + (D - D/w) t, p.(t + u)
+    double pq[3] = {0, 0, 0};
+    for (std::size_t i = 0; i < n; ++i) {
+      double s0 = 0, s1 = 0, s2 = 0, l0 = 0, l1 = 0, l2 = 0;
+      for (int k = o[i]; k < dp[i]; ++k) {
+        const double a = v[k];
+        const double* uj = u + 3 * std::size_t(idx[k]);
+        const double* tj = t + 3 * std::size_t(idx[k]);
+        s0 += a * uj[0];
+        s1 += a * uj[1];
+        s2 += a * uj[2];
+        l0 += a * tj[0];
+        l1 += a * tj[1];
+        l2 += a * tj[2];
+      }
+      const double d = dg[i], dt = dtl[i];
+      const double k2 = d - 2.0 * dt, k1 = d - dt;
+      const double* pi = p + 3 * i;
+      const double* ti = t + 3 * i;
+      double* ui = u + 3 * i;
+      double* wi = w + 3 * i;
+      ui[0] = (pi[0] + k2 * ti[0] - s0) * wd[i];
+      ui[1] = (pi[1] + k2 * ti[1] - s1) * wd[i];
+      ui[2] = (pi[2] + k2 * ti[2] - s2) * wd[i];
+      wi[0] = l0 + pi[0] + k1 * ti[0];
+      wi[1] = l1 + pi[1] + k1 * ti[1];
+      wi[2] = l2 + pi[2] + k1 * ti[2];
+      pq[0] += pi[0] * (ti[0] + ui[0]);
+      pq[1] += pi[1] * (ti[1] + ui[1]);
+      pq[2] += pi[2] * (ti[2] + ui[2]);
+    }
+    double alpha[3] = {0, 0, 0};
+    bool failed = false;
+    for (int c = 0; c < 3; ++c) {
+      if (!active[c]) continue;
+      if (!(pq[c] > 0)) failed = true; // not positive definite
+      alpha[c] = rz[c] / pq[c];
+    }
+    if (failed) {
+      it = max_iterations;
+      break;
+    }
+    double rz_new[3] = {0, 0, 0};
+    for (int c = 0; c < 3; ++c)
+      rr[c] = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double dt = dtl[i];
+      for (int c = 0; c < 3; ++c) {
+        const std::size_t k = 3 * i + std::size_t(c);
+        x[k] += alpha[c] * t[k];
+        r[k] -= alpha[c] * w[k];
+        rh[k] -= alpha[c] * (t[k] + u[k]);
+        rr[c] += r[k] * r[k];
+        rz_new[c] += dt * rh[k] * rh[k];
+      }
+    }
+    double beta[3] = {0, 0, 0};
+    bool update = false;
+    for (int c = 0; c < 3; ++c) {
+      if (!active[c]) continue;
+      if (std::sqrt(rr[c]) <= limit[c]) {
+        active[c] = false;
+        continue;
+      }
+      if (!(rz_new[c] > 0)) failed = true;
+      beta[c] = rz_new[c] / rz[c];
+      rz[c] = rz_new[c];
+      update = true;
+    }
+    if (failed) {
+      it = max_iterations;
+      break;
+    }
+    if (!update) continue;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double dt = dtl[i];
+      for (int c = 0; c < 3; ++c) {
+        const std::size_t k = 3 * i + std::size_t(c);
+        if (active[c]) p[k] = dt * rh[k] + beta[c] * p[k];
+      }
+    }
+  }
+  double worst = 0;
+  for (int c = 0; c < 3; ++c)
+    worst = std::max(worst, bn[c] > 0 ? std::sqrt(rr[c]) / bn[c] : 0.0);
+  *max_residual = worst;
+  Xc = X;
+  return any() ? -it : it;
+}
 } // namespace
 
 struct Sparse_system_solver::Impl {
@@ -240,6 +361,8 @@ struct Sparse_system_solver::Impl {
   Eigen::VectorXd inv_diag;    // Jacobi preconditioner of the block CG
   Csr csr;                     // A row by row, for the block CG
   std::vector<double> ssor_wd; // w / d_i, for CONJUGATE_GRADIENT_SSOR
+  std::vector<double> ssor_dt; // d_i / w
+  Eigen::VectorXd diag;
   Eigen::SimplicialLDLT<SpMat> ldlt;
   Eigen::SparseLU<SpMat> lu;
   explicit Impl(const SpMat& a) : A(a) {}
@@ -265,9 +388,13 @@ Sparse_system_solver::Sparse_system_solver(const SpMat& A, Linear_solver kind, b
     }
     impl_->csr = Csr(A);
     if (kind_ == Linear_solver::CONJUGATE_GRADIENT_SSOR) {
+      impl_->diag = A.diagonal();
       impl_->ssor_wd.resize(std::size_t(A.rows()));
-      for (Eigen::Index i = 0; i < A.rows(); ++i)
-        impl_->ssor_wd[std::size_t(i)] = ssor_relaxation * impl_->inv_diag[i];
+      impl_->ssor_dt.resize(std::size_t(A.rows()));
+      for (Eigen::Index i = 0; i < A.rows(); ++i) {
+        impl_->ssor_wd[std::size_t(i)] = ssor_relaxation / impl_->diag[i];
+        impl_->ssor_dt[std::size_t(i)] = impl_->diag[i] / ssor_relaxation;
+      }
     }
     break;
   case Linear_solver::SIMPLICIAL_LDLT:
@@ -295,9 +422,10 @@ void Sparse_system_solver::solve(const Eigen::MatrixX3d& B, Eigen::MatrixX3d& X,
     const int max_it = int(std::max<Eigen::Index>(1000, 4 * impl_->A.rows()));
     double residual = 0;
     Eigen::MatrixX3d Xn = X;
-    const int it = block_pcg(impl_->csr, impl_->inv_diag,
-                             impl_->ssor_wd.empty() ? nullptr : impl_->ssor_wd.data(), B, Xn, tol_,
-                             max_it, &residual);
+    const int it = kind_ == Linear_solver::CONJUGATE_GRADIENT_SSOR
+                       ? block_pcg_eisenstat(impl_->csr, impl_->diag, impl_->ssor_wd.data(),
+                                             impl_->ssor_dt.data(), B, Xn, tol_, max_it, &residual)
+                       : block_pcg(impl_->csr, impl_->inv_diag, B, Xn, tol_, max_it, &residual);
     if (it < 0 || !Xn.allFinite())
       throw Error(Error_code::SOLVER_FAILED,
                   std::string("the ") + what_ + " system: conjugate gradient did not converge in " +
