@@ -19,6 +19,12 @@ typedef Eigen::SparseMatrix<double> SpMat;
 // SSOR relaxation factor w of CONJUGATE_GRADIENT_SSOR (any 0 < w < 2 gives a positive definite
 // preconditioner; bench_core measures the choice).
 const double ssor_relaxation = 1.5;
+// CONJUGATE_GRADIENT_SSOR stops at a relative residual of this factor times the tolerance: SSOR
+// leaves a smoother residual than Jacobi, so a larger error for the same residual (30^3
+// reference lens at 1e-8: max |x - x_LDLT| 2.4e-6 vs Jacobi's 0.9e-6). With the factor 0.1 its
+// error is below Jacobi's at the same tolerance (0.4e-6; 20^3 0.06e-6 vs 0.43e-6) for two
+// more iterations per solve (30^3: 20 + 9 instead of 18 + 7; Jacobi 63 + 27).
+const double ssor_residual_factor = 0.1;
 
 namespace {
 // Preconditioned conjugate gradient on the three right-hand sides at once: each column runs its
@@ -424,7 +430,8 @@ void Sparse_system_solver::solve(const Eigen::MatrixX3d& B, Eigen::MatrixX3d& X,
     Eigen::MatrixX3d Xn = X;
     const int it = kind_ == Linear_solver::CONJUGATE_GRADIENT_SSOR
                        ? block_pcg_eisenstat(impl_->csr, impl_->diag, impl_->ssor_wd.data(),
-                                             impl_->ssor_dt.data(), B, Xn, tol_, max_it, &residual)
+                                             impl_->ssor_dt.data(), B, Xn,
+                                             ssor_residual_factor * tol_, max_it, &residual)
                        : block_pcg(impl_->csr, impl_->inv_diag, B, Xn, tol_, max_it, &residual);
     if (it < 0 || !Xn.allFinite())
       throw Error(Error_code::SOLVER_FAILED,

@@ -29,10 +29,12 @@ enum class Flattening_weights {
 /// Sparse solver of the harmonic and flattening systems (named parameter `linear_solver`).
 enum class Linear_solver {
   AUTOMATIC, ///< CONJUGATE_GRADIENT_SSOR for the (positive definite) FEM systems, else LDLT
-  CONJUGATE_GRADIENT,     ///< block CG (3 right-hand sides), diagonal preconditioner, warm-started
-  SIMPLICIAL_LDLT,        ///< Eigen SimplicialLDLT, factorized once per system
-  SPARSE_LU,              ///< Eigen SparseLU: for systems that are not positive definite
-  CONJUGATE_GRADIENT_SSOR ///< the same block CG, symmetric SOR preconditioner (w = 1.5)
+  CONJUGATE_GRADIENT, ///< block CG (3 right-hand sides), diagonal preconditioner, warm-started
+  SIMPLICIAL_LDLT,    ///< Eigen SimplicialLDLT, factorized once per system
+  SPARSE_LU,          ///< Eigen SparseLU: for systems that are not positive definite
+  /// block CG, symmetric SOR preconditioner (w = 1.5), warm-started; it stops at a residual of
+  /// 0.1 `solver_tolerance` (its error is then below the diagonal preconditioner's)
+  CONJUGATE_GRADIENT_SSOR
 };
 
 /// Sampling of the input volume at the texture positions (named parameter `interpolation`).

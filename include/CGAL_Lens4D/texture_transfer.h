@@ -39,7 +39,7 @@ std::vector<Point_3> harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh,
 /// - `laplacian_weights(Laplacian_weights)`: default `FEM`.
 /// - `linear_solver(Linear_solver)`: default `AUTOMATIC` (warm-started SSOR-preconditioned CG
 ///   for FEM weights, SimplicialLDLT for the paper's weights, whose system may be indefinite).
-/// - `solver_tolerance(double)`: relative residual of CG, default 1e-8.
+/// - `solver_tolerance(double)`: relative residual of CG (0.1 of it for SSOR), default 1e-8.
 ///
 /// Throws `Error`: NO_FIXED_VERTEX when no vertex is on the boundary, SOLVER_FAILED when the
 /// solver does not converge, DEGENERATE_CELL for a flat 4D cell.
