@@ -6,7 +6,9 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace CGAL {
 namespace Lens4D {
@@ -14,9 +16,359 @@ namespace internal {
 
 typedef Eigen::SparseMatrix<double> SpMat;
 
+// SSOR relaxation factor w of CONJUGATE_GRADIENT_SSOR (any 0 < w < 2 gives a positive definite
+// preconditioner; bench_core measures the choice).
+const double ssor_relaxation = 1.5;
+// CONJUGATE_GRADIENT_SSOR stops at a relative residual of this factor times the tolerance: SSOR
+// leaves a smoother residual than Jacobi, so a larger error for the same residual (30^3
+// reference lens at 1e-8: max |x - x_LDLT| 2.4e-6 vs Jacobi's 0.9e-6). With the factor 0.1 its
+// error is below Jacobi's at the same tolerance (0.4e-6; 20^3 0.06e-6 vs 0.43e-6) for two
+// more iterations per solve (30^3: 20 + 9 instead of 18 + 7; Jacobi 63 + 27).
+const double ssor_residual_factor = 0.1;
+
+namespace {
+// Preconditioned conjugate gradient on the three right-hand sides at once: each column runs its
+// own recurrence, but the matrix is read once per iteration for all three. The vectors are
+// stored interleaved (row i holds the three columns' entries of unknown i) and the matrix row
+// by row (CSR). Jacobi (block_pcg): three fused passes per iteration, q = A p with the dots
+// p.q, then the x, r updates with |r|^2 and r.z, then p = z + beta p. SSOR
+// (block_pcg_eisenstat): a backward and a forward sweep over the two halves of the matrix, then
+// the updates; about 3.5 times fewer iterations than Jacobi on the lens systems (30^3: 18 vs
+// 63 for the transfer) for about twice the work per iteration.
+// A column is frozen once |b - Ax| <= tol |b| (from the start when the guess already is).
+struct Csr {
+  Eigen::Index n = 0;
+  std::vector<int> outer, inner;
+  std::vector<double> values;
+  explicit Csr(const SpMat& A) {
+    const Eigen::SparseMatrix<double, Eigen::RowMajor> R = A; // transposes the storage
+    n = R.rows();
+    outer.assign(R.outerIndexPtr(), R.outerIndexPtr() + n + 1);
+    inner.assign(R.innerIndexPtr(), R.innerIndexPtr() + R.nonZeros());
+    values.assign(R.valuePtr(), R.valuePtr() + R.nonZeros());
+    diagonal.resize(std::size_t(n));
+    for (Eigen::Index i = 0; i < n; ++i) { // rows are sorted; -1: no stored diagonal
+      const int* b = inner.data() + outer[std::size_t(i)];
+      const int* e = inner.data() + outer[std::size_t(i) + 1];
+      const int* d = std::lower_bound(b, e, int(i));
+      diagonal[std::size_t(i)] = (d != e && *d == int(i)) ? int(d - inner.data()) : -1;
+    }
+  }
+  Csr() = default;
+  std::vector<int> diagonal; // position of each row's diagonal entry in `inner`
+  // y = A x on interleaved 3-column vectors; returns the column dots of w and y in d
+  void multiply(const double* x, double* y, const double* w, double d[3]) const {
+    double d0 = 0, d1 = 0, d2 = 0;
+    const int* o = outer.data();
+    const int* idx = inner.data();
+    const double* v = values.data();
+    for (Eigen::Index i = 0; i < n; ++i) {
+      double y0 = 0, y1 = 0, y2 = 0;
+      for (int k = o[i]; k < o[i + 1]; ++k) {
+        const double a = v[k];
+        const double* xj = x + 3 * std::size_t(idx[k]);
+        y0 += a * xj[0];
+        y1 += a * xj[1];
+        y2 += a * xj[2];
+      }
+      double* yi = y + 3 * i;
+      yi[0] = y0;
+      yi[1] = y1;
+      yi[2] = y2;
+      if (w) {
+        const double* wi = w + 3 * i;
+        d0 += wi[0] * y0;
+        d1 += wi[1] * y1;
+        d2 += wi[2] * y2;
+      }
+    }
+    d[0] = d0;
+    d[1] = d1;
+    d[2] = d2;
+  }
+};
+
+// Jacobi: z = r / d, fused into the update pass.
+int block_pcg(const Csr& A, const Eigen::VectorXd& inv_diag, const Eigen::MatrixX3d& B,
+              Eigen::MatrixX3d& Xc, double tol, int max_iterations, double* max_residual) {
+  const std::size_t n = std::size_t(A.n);
+  typedef Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> Rows;
+  Rows X = Xc, R(A.n, 3), P(A.n, 3), Q(A.n, 3);
+  const Rows Bm = B;
+  double* x = X.data();
+  double* r = R.data();
+  double* p = P.data();
+  double* q = Q.data();
+  const double* b = Bm.data();
+  const double* id = inv_diag.data();
+  double dummy[3];
+  A.multiply(x, q, nullptr, dummy);
+  double bn[3] = {0, 0, 0}, rr[3] = {0, 0, 0}, rz[3] = {0, 0, 0}, limit[3];
+  bool active[3];
+  for (std::size_t i = 0; i < n; ++i)
+    for (int c = 0; c < 3; ++c) {
+      const std::size_t k = 3 * i + std::size_t(c);
+      r[k] = b[k] - q[k];
+      p[k] = id[i] * r[k];
+      bn[c] += b[k] * b[k];
+      rr[c] += r[k] * r[k];
+      rz[c] += r[k] * p[k];
+    }
+  for (int c = 0; c < 3; ++c) {
+    bn[c] = std::sqrt(bn[c]);
+    limit[c] = tol * bn[c];
+    active[c] = std::sqrt(rr[c]) > limit[c];
+  }
+  auto any = [&] { return active[0] || active[1] || active[2]; };
+  int it = 0;
+  for (; it < max_iterations && any(); ++it) {
+    double pq[3], alpha[3] = {0, 0, 0};
+    A.multiply(p, q, p, pq);
+    bool indefinite = false;
+    for (int c = 0; c < 3; ++c) {
+      if (!active[c]) continue;
+      if (!(pq[c] > 0)) indefinite = true; // not positive definite
+      alpha[c] = rz[c] / pq[c];
+    }
+    if (indefinite) {
+      it = max_iterations;
+      break;
+    }
+    double rz_new[3] = {0, 0, 0};
+    for (int c = 0; c < 3; ++c)
+      rr[c] = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double d = id[i];
+      for (int c = 0; c < 3; ++c) {
+        const std::size_t k = 3 * i + std::size_t(c);
+        x[k] += alpha[c] * p[k];
+        r[k] -= alpha[c] * q[k];
+        rr[c] += r[k] * r[k];
+        rz_new[c] += d * r[k] * r[k];
+      }
+    }
+    double beta[3] = {1, 1, 1};
+    bool update = false;
+    for (int c = 0; c < 3; ++c) {
+      if (!active[c]) continue;
+      if (std::sqrt(rr[c]) <= limit[c]) {
+        active[c] = false;
+        continue;
+      }
+      update = true;
+    }
+    if (!update) continue;
+    for (int c = 0; c < 3; ++c) {
+      if (!active[c]) continue;
+      if (!(rz_new[c] > 0)) { // the preconditioner is not positive definite
+        it = max_iterations;
+        break;
+      }
+      beta[c] = rz_new[c] / rz[c];
+      rz[c] = rz_new[c];
+    }
+    if (it >= max_iterations) break;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double d = id[i];
+      for (int c = 0; c < 3; ++c) {
+        const std::size_t k = 3 * i + std::size_t(c);
+        if (active[c]) p[k] = d * r[k] + beta[c] * p[k];
+      }
+    }
+  }
+  // the residuals of the frozen columns are the ones of their last update
+  double worst = 0;
+  for (int c = 0; c < 3; ++c) {
+    double s = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      s += r[3 * i + std::size_t(c)] * r[3 * i + std::size_t(c)];
+    worst = std::max(worst, bn[c] > 0 ? std::sqrt(s) / bn[c] : 0.0);
+  }
+  *max_residual = worst;
+  Xc = X;
+  return any() ? -it : it;
+}
+
+// SSOR-preconditioned CG with Eisenstat's trick: the same iterates as block_pcg with the SSOR
+// preconditioner (in exact arithmetic), for one pass over the matrix per iteration instead of
+// two. With E = D/w + L (A = L + D + L^T), CG runs on E^-1 A E^-T with the preconditioner D/w:
+// for a direction p, t = E^-T p (backward sweep) and u = E^-1 (p + (D - 2D/w) t) (forward
+// sweep) give E^-1 A E^-T p = t + u, and A t = L t + p + (D - D/w) t; the forward sweep also
+// sums L t. So x (x += alpha t) and the true residual r = b - A x (r -= alpha A t, the stopping
+// test) are updated along with the transformed residual.
+// `wd`: w / d_i, `dtl`: d_i / w.
+int block_pcg_eisenstat(const Csr& A, const Eigen::VectorXd& diag, const double* wd,
+                        const double* dtl, const Eigen::MatrixX3d& B, Eigen::MatrixX3d& Xc,
+                        double tol, int max_iterations, double* max_residual) {
+  const std::size_t n = std::size_t(A.n);
+  typedef Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> Rows;
+  Rows X = Xc, R(A.n, 3), Rh(A.n, 3), P(A.n, 3), T(A.n, 3), U(A.n, 3), W(A.n, 3);
+  const Rows Bm = B;
+  double* x = X.data();
+  double* r = R.data();
+  double* rh = Rh.data();
+  double* p = P.data();
+  double* t = T.data();
+  double* u = U.data();
+  double* w = W.data();
+  const double* b = Bm.data();
+  const double* dg = diag.data();
+  const int* o = A.outer.data();
+  const int* dp = A.diagonal.data();
+  const int* idx = A.inner.data();
+  const double* v = A.values.data();
+  double dummy[3];
+  A.multiply(x, w, nullptr, dummy);
+  double bn[3] = {0, 0, 0}, rr[3] = {0, 0, 0}, rz[3] = {0, 0, 0}, limit[3];
+  bool active[3];
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int c = 0; c < 3; ++c) {
+      const std::size_t k = 3 * i + std::size_t(c);
+      r[k] = b[k] - w[k];
+      bn[c] += b[k] * b[k];
+      rr[c] += r[k] * r[k];
+    }
+    // rh = E^-1 r, p = (D/w) rh
+    double s0 = r[3 * i], s1 = r[3 * i + 1], s2 = r[3 * i + 2];
+    for (int k = o[i]; k < dp[i]; ++k) {
+      const double a = v[k];
+      const double* hj = rh + 3 * std::size_t(idx[k]);
+      s0 -= a * hj[0];
+      s1 -= a * hj[1];
+      s2 -= a * hj[2];
+    }
+    const double dt = dtl[i]; // d / w
+    rh[3 * i] = s0 * wd[i];
+    rh[3 * i + 1] = s1 * wd[i];
+    rh[3 * i + 2] = s2 * wd[i];
+    for (int c = 0; c < 3; ++c) {
+      const std::size_t k = 3 * i + std::size_t(c);
+      p[k] = dt * rh[k];
+      rz[c] += rh[k] * p[k];
+    }
+  }
+  for (int c = 0; c < 3; ++c) {
+    bn[c] = std::sqrt(bn[c]);
+    limit[c] = tol * bn[c];
+    active[c] = std::sqrt(rr[c]) > limit[c];
+  }
+  auto any = [&] { return active[0] || active[1] || active[2]; };
+  int it = 0;
+  for (; it < max_iterations && any(); ++it) {
+    // t = E^-T p
+    for (std::size_t i = n; i-- > 0;) {
+      double s0 = 0, s1 = 0, s2 = 0;
+      for (int k = o[i + 1] - 1; k > dp[i]; --k) { // descending: row i + 1 comes last
+        const double a = v[k];
+        const double* tj = t + 3 * std::size_t(idx[k]);
+        s0 += a * tj[0];
+        s1 += a * tj[1];
+        s2 += a * tj[2];
+      }
+      const double* pi = p + 3 * i;
+      double* ti = t + 3 * i;
+      ti[0] = (pi[0] - s0) * wd[i];
+      ti[1] = (pi[1] - s1) * wd[i];
+      ti[2] = (pi[2] - s2) * wd[i];
+    }
+    // u = E^-1 (p + (D - 2D/w) t), w = A t = L t + p + (D - D/w) t, p.(t + u)
+    double pq[3] = {0, 0, 0};
+    for (std::size_t i = 0; i < n; ++i) {
+      double s0 = 0, s1 = 0, s2 = 0, l0 = 0, l1 = 0, l2 = 0;
+      for (int k = o[i]; k < dp[i]; ++k) {
+        const double a = v[k];
+        const double* uj = u + 3 * std::size_t(idx[k]);
+        const double* tj = t + 3 * std::size_t(idx[k]);
+        s0 += a * uj[0];
+        s1 += a * uj[1];
+        s2 += a * uj[2];
+        l0 += a * tj[0];
+        l1 += a * tj[1];
+        l2 += a * tj[2];
+      }
+      const double d = dg[i], dt = dtl[i];
+      const double k2 = d - 2.0 * dt, k1 = d - dt;
+      const double* pi = p + 3 * i;
+      const double* ti = t + 3 * i;
+      double* ui = u + 3 * i;
+      double* wi = w + 3 * i;
+      ui[0] = (pi[0] + k2 * ti[0] - s0) * wd[i];
+      ui[1] = (pi[1] + k2 * ti[1] - s1) * wd[i];
+      ui[2] = (pi[2] + k2 * ti[2] - s2) * wd[i];
+      wi[0] = l0 + pi[0] + k1 * ti[0];
+      wi[1] = l1 + pi[1] + k1 * ti[1];
+      wi[2] = l2 + pi[2] + k1 * ti[2];
+      pq[0] += pi[0] * (ti[0] + ui[0]);
+      pq[1] += pi[1] * (ti[1] + ui[1]);
+      pq[2] += pi[2] * (ti[2] + ui[2]);
+    }
+    double alpha[3] = {0, 0, 0};
+    bool failed = false;
+    for (int c = 0; c < 3; ++c) {
+      if (!active[c]) continue;
+      if (!(pq[c] > 0)) failed = true; // not positive definite
+      alpha[c] = rz[c] / pq[c];
+    }
+    if (failed) {
+      it = max_iterations;
+      break;
+    }
+    double rz_new[3] = {0, 0, 0};
+    for (int c = 0; c < 3; ++c)
+      rr[c] = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double dt = dtl[i];
+      for (int c = 0; c < 3; ++c) {
+        const std::size_t k = 3 * i + std::size_t(c);
+        x[k] += alpha[c] * t[k];
+        r[k] -= alpha[c] * w[k];
+        rh[k] -= alpha[c] * (t[k] + u[k]);
+        rr[c] += r[k] * r[k];
+        rz_new[c] += dt * rh[k] * rh[k];
+      }
+    }
+    double beta[3] = {0, 0, 0};
+    bool update = false;
+    for (int c = 0; c < 3; ++c) {
+      if (!active[c]) continue;
+      if (std::sqrt(rr[c]) <= limit[c]) {
+        active[c] = false;
+        continue;
+      }
+      if (!(rz_new[c] > 0)) failed = true;
+      beta[c] = rz_new[c] / rz[c];
+      rz[c] = rz_new[c];
+      update = true;
+    }
+    if (failed) {
+      it = max_iterations;
+      break;
+    }
+    if (!update) continue;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double dt = dtl[i];
+      for (int c = 0; c < 3; ++c) {
+        const std::size_t k = 3 * i + std::size_t(c);
+        if (active[c]) p[k] = dt * rh[k] + beta[c] * p[k];
+      }
+    }
+  }
+  double worst = 0;
+  for (int c = 0; c < 3; ++c)
+    worst = std::max(worst, bn[c] > 0 ? std::sqrt(rr[c]) / bn[c] : 0.0);
+  *max_residual = worst;
+  Xc = X;
+  return any() ? -it : it;
+}
+} // namespace
+
 struct Sparse_system_solver::Impl {
   const SpMat& A;
-  Eigen::VectorXd inv_diag; // Jacobi preconditioner of the block CG
+  Eigen::VectorXd inv_diag;    // Jacobi preconditioner of the block CG
+  Csr csr;                     // A row by row, for the block CG
+  std::vector<double> ssor_wd; // w / d_i, for CONJUGATE_GRADIENT_SSOR
+  std::vector<double> ssor_dt; // d_i / w
+  Eigen::VectorXd diag;
   Eigen::SimplicialLDLT<SpMat> ldlt;
   Eigen::SparseLU<SpMat> lu;
   explicit Impl(const SpMat& a) : A(a) {}
@@ -26,18 +378,29 @@ Sparse_system_solver::Sparse_system_solver(const SpMat& A, Linear_solver kind, b
                                            const char* what)
     : impl_(new Impl(A)), kind_(kind), tol_(tol), what_(what) {
   if (kind_ == Linear_solver::AUTOMATIC)
-    kind_ = spd ? Linear_solver::CONJUGATE_GRADIENT : Linear_solver::SIMPLICIAL_LDLT;
+    kind_ = spd ? Linear_solver::CONJUGATE_GRADIENT_SSOR : Linear_solver::SIMPLICIAL_LDLT;
   auto fail = [&](const char* how) {
     throw Error(Error_code::SOLVER_FAILED,
                 std::string("the ") + what + " system: " + linear_solver_name(kind_) + " " + how);
   };
   switch (kind_) {
   case Linear_solver::CONJUGATE_GRADIENT:
+  case Linear_solver::CONJUGATE_GRADIENT_SSOR:
     impl_->inv_diag = A.diagonal();
     for (Eigen::Index i = 0; i < A.rows(); ++i) {
       if (!(impl_->inv_diag[i] > 0))
         fail("needs a positive diagonal (the matrix is not positive definite)");
       impl_->inv_diag[i] = 1.0 / impl_->inv_diag[i];
+    }
+    impl_->csr = Csr(A);
+    if (kind_ == Linear_solver::CONJUGATE_GRADIENT_SSOR) {
+      impl_->diag = A.diagonal();
+      impl_->ssor_wd.resize(std::size_t(A.rows()));
+      impl_->ssor_dt.resize(std::size_t(A.rows()));
+      for (Eigen::Index i = 0; i < A.rows(); ++i) {
+        impl_->ssor_wd[std::size_t(i)] = ssor_relaxation / impl_->diag[i];
+        impl_->ssor_dt[std::size_t(i)] = impl_->diag[i] / ssor_relaxation;
+      }
     }
     break;
   case Linear_solver::SIMPLICIAL_LDLT:
@@ -56,67 +419,20 @@ Sparse_system_solver::Sparse_system_solver(const SpMat& A, Linear_solver kind, b
 
 Sparse_system_solver::~Sparse_system_solver() = default;
 
-namespace {
-// Jacobi-preconditioned conjugate gradient on the three right-hand sides at once: each column
-// runs its own recurrence, but the sparse matrix is read once per iteration for all three.
-// A column is frozen once |b - Ax| <= tol |b| (from the start when the guess already is).
-int block_pcg(const SpMat& A, const Eigen::VectorXd& inv_diag, const Eigen::MatrixX3d& B,
-              Eigen::MatrixX3d& X, double tol, int max_iterations, double* max_residual) {
-  Eigen::MatrixX3d R = B - A * X;
-  Eigen::Array3d bn, rz, limit;
-  Eigen::Array<bool, 3, 1> active;
-  for (int c = 0; c < 3; ++c) {
-    bn[c] = B.col(c).norm();
-    limit[c] = tol * bn[c];
-    active[c] = R.col(c).norm() > limit[c];
-  }
-  Eigen::MatrixX3d Z = inv_diag.asDiagonal() * R, P = Z, Q(A.rows(), 3);
-  for (int c = 0; c < 3; ++c)
-    rz[c] = R.col(c).dot(Z.col(c));
-  int it = 0;
-  for (; it < max_iterations && active.any(); ++it) {
-    Q.noalias() = A * P;
-    for (int c = 0; c < 3; ++c) {
-      if (!active[c]) continue;
-      const double pq = P.col(c).dot(Q.col(c));
-      if (!(pq > 0)) {
-        it = max_iterations;
-        break;
-      } // not positive definite
-      const double alpha = rz[c] / pq;
-      X.col(c) += alpha * P.col(c);
-      R.col(c) -= alpha * Q.col(c);
-    }
-    if (it >= max_iterations) break;
-    Z = inv_diag.asDiagonal() * R;
-    for (int c = 0; c < 3; ++c) {
-      if (!active[c]) continue;
-      if (R.col(c).norm() <= limit[c]) {
-        active[c] = false;
-        continue;
-      }
-      const double rz_new = R.col(c).dot(Z.col(c));
-      P.col(c) = Z.col(c) + (rz_new / rz[c]) * P.col(c);
-      rz[c] = rz_new;
-    }
-  }
-  double worst = 0;
-  for (int c = 0; c < 3; ++c)
-    worst = std::max(worst, bn[c] > 0 ? R.col(c).norm() / bn[c] : 0.0);
-  *max_residual = worst;
-  return active.any() ? -it : it;
-}
-} // namespace
-
 void Sparse_system_solver::solve(const Eigen::MatrixX3d& B, Eigen::MatrixX3d& X,
                                  Solve_statistics* stats) {
   Solve_statistics s;
   s.solver = kind_;
-  if (kind_ == Linear_solver::CONJUGATE_GRADIENT) {
+  if (kind_ == Linear_solver::CONJUGATE_GRADIENT ||
+      kind_ == Linear_solver::CONJUGATE_GRADIENT_SSOR) {
     const int max_it = int(std::max<Eigen::Index>(1000, 4 * impl_->A.rows()));
     double residual = 0;
     Eigen::MatrixX3d Xn = X;
-    const int it = block_pcg(impl_->A, impl_->inv_diag, B, Xn, tol_, max_it, &residual);
+    const int it = kind_ == Linear_solver::CONJUGATE_GRADIENT_SSOR
+                       ? block_pcg_eisenstat(impl_->csr, impl_->diag, impl_->ssor_wd.data(),
+                                             impl_->ssor_dt.data(), B, Xn,
+                                             ssor_residual_factor * tol_, max_it, &residual)
+                       : block_pcg(impl_->csr, impl_->inv_diag, B, Xn, tol_, max_it, &residual);
     if (it < 0 || !Xn.allFinite())
       throw Error(Error_code::SOLVER_FAILED,
                   std::string("the ") + what_ + " system: conjugate gradient did not converge in " +
@@ -139,6 +455,7 @@ void Sparse_system_solver::solve(const Eigen::MatrixX3d& B, Eigen::MatrixX3d& X,
     Eigen::VectorXd x;
     switch (kind_) {
     case Linear_solver::CONJUGATE_GRADIENT:
+    case Linear_solver::CONJUGATE_GRADIENT_SSOR:
       break; // handled above
     case Linear_solver::SIMPLICIAL_LDLT:
       x = impl_->ldlt.solve(B.col(c));
@@ -154,7 +471,7 @@ void Sparse_system_solver::solve(const Eigen::MatrixX3d& B, Eigen::MatrixX3d& X,
                                                  " system: " + linear_solver_name(kind_) +
                                                  " returned non-finite values");
     const double r = (B.col(c) - impl_->A * x).norm() / (bn > 0 ? bn : 1.0);
-    if (kind_ != Linear_solver::CONJUGATE_GRADIENT && !(r < 1e-6))
+    if (!(r < 1e-6))
       throw Error(Error_code::SOLVER_FAILED,
                   std::string("the ") + what_ + " system: " + linear_solver_name(kind_) +
                       " left a relative residual of " + std::to_string(r));

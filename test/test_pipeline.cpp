@@ -1,8 +1,12 @@
 // Texture transfer, flattening and the one-call pipeline: invariants and analytic cases.
 #include "test_support.h"
 
+#include <CGAL_Lens4D/internal/dirichlet.h>
+#include <CGAL_Lens4D/internal/polar_3.h>
 #include <CGAL_Lens4D/internal/sparse_solver.h>
 #include <CGAL_Lens4D/magnify.h>
+
+#include <random>
 
 using namespace lens4d_test;
 namespace P = CGAL::Lens4D::parameters;
@@ -171,18 +175,96 @@ BOOST_AUTO_TEST_CASE(bad_inputs_raise_their_error) {
   // a solver that fails: see failing_solvers_say_so
 }
 
+BOOST_AUTO_TEST_CASE(closest_rotations_match_the_svd) {
+  // Newton (single and 8 lanes at a time) against the SVD: stretched rotations at cell scale,
+  // exact rotations, negative determinants and rank-deficient matrices (SVD fallback).
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> u(-1, 1), s(0.3, 3.0);
+  std::vector<Eigen::Matrix3d> S(203);
+  for (std::size_t i = 0; i < S.size(); ++i) {
+    Eigen::Matrix3d A;
+    for (int k = 0; k < 9; ++k)
+      A.data()[k] = u(gen);
+    Eigen::Matrix3d Q = Eigen::HouseholderQR<Eigen::Matrix3d>(A).householderQ();
+    if (Q.determinant() < 0) Q.col(0) = -Q.col(0);
+    for (int k = 0; k < 9; ++k)
+      A.data()[k] = u(gen);
+    const Eigen::Matrix3d Q2 = Eigen::HouseholderQR<Eigen::Matrix3d>(A).householderQ();
+    const Eigen::Vector3d d(s(gen), s(gen), s(gen));
+    S[i] = 1e-6 * Q * d.asDiagonal() * Q2;
+    if (i % 5 == 1) S[i] = 1e-6 * Q;        // exact rotation
+    if (i % 7 == 2) S[i] = -S[i];           // det < 0
+    if (i % 11 == 3) S[i].col(2).setZero(); // rank 2
+  }
+  S[0].setZero();
+  std::vector<Eigen::Matrix3d> R(S.size());
+  L4::internal::closest_rotations(S.data(), R.data(), S.size());
+  double worst = 0, orth = 0;
+  for (std::size_t i = 0; i < S.size(); ++i) {
+    BOOST_TEST((R[i] - L4::internal::closest_rotation(S[i])).norm() == 0.0);
+    orth = std::max(orth, (R[i].transpose() * R[i] - Eigen::Matrix3d::Identity()).norm());
+    BOOST_TEST(R[i].determinant() == 1.0, boost::test_tools::tolerance(1e-12));
+    if (i == 0 || i % 11 == 3) continue; // not unique
+    worst = std::max(worst, (R[i] - L4::internal::closest_rotation_svd(S[i])).norm());
+  }
+  BOOST_TEST_MESSAGE("closest rotations: max |R - R_svd| " << worst << ", max |R^T R - I| "
+                                                           << orth);
+  BOOST_TEST(worst < 1e-12);
+  BOOST_TEST(orth < 1e-13);
+}
+
+BOOST_AUTO_TEST_CASE(block_cg_solvers_match_ldlt) {
+  // The Jacobi and SSOR block CG against SimplicialLDLT on the lifted FEM system of an
+  // irregular mesh (jittered grid, not only grids), from a cold and a warm start.
+  const L4::Tetrahedral_mesh_3 m = jittered_grid(12, 0.25);
+  const std::vector<double> h = L4::compute_lens_heights(
+      m.points, L4::Sphere_lens_3({0.5, 0.5, 0.5}, 0.3), L4::Lens_profile::CUT_GAUSSIAN, 0.3);
+  const std::vector<L4::Point_4> p4 = L4::lift_to_4d(m.points, h);
+  const L4::internal::Lifted_geometry g = L4::internal::compute_lifted_geometry(m.cells, p4);
+  L4::internal::Dirichlet_laplacian lap(m.points.size(), m.cells,
+                                        L4::internal::boundary_flags_or_compute(m));
+  lap.set_weights(g.fem_weights);
+  const Eigen::MatrixX3d B = lap.fixed_rhs(m.texture);
+  Eigen::MatrixX3d ref = Eigen::MatrixX3d::Zero(B.rows(), 3);
+  L4::internal::Sparse_system_solver(lap.matrix(), L4::Linear_solver::SIMPLICIAL_LDLT, true, 1e-8,
+                                     "test")
+      .solve(B, ref, nullptr);
+  const double scale = ref.cwiseAbs().maxCoeff();
+  for (L4::Linear_solver kind :
+       {L4::Linear_solver::CONJUGATE_GRADIENT, L4::Linear_solver::CONJUGATE_GRADIENT_SSOR}) {
+    L4::internal::Sparse_system_solver cg(lap.matrix(), kind, true, 1e-8, "test");
+    Eigen::MatrixX3d cold = Eigen::MatrixX3d::Zero(B.rows(), 3), warm(B.rows(), 3);
+    for (std::size_t i = 0; i < m.points.size(); ++i)
+      warm.row(Eigen::Index(i)) = m.points[i].transpose();
+    L4::Solve_statistics sc, sw;
+    cg.solve(B, cold, &sc);
+    cg.solve(B, warm, &sw);
+    BOOST_TEST_MESSAGE(kind << ": " << sc.iterations << " iterations cold, " << sw.iterations
+                            << " warm; max |x - x_ldlt| / max |x_ldlt| "
+                            << (cold - ref).cwiseAbs().maxCoeff() / scale << ", "
+                            << (warm - ref).cwiseAbs().maxCoeff() / scale);
+    BOOST_TEST(sc.solver == kind);
+    BOOST_TEST(sc.residual <= 1e-8);
+    BOOST_TEST((cold - ref).cwiseAbs().maxCoeff() < 1e-6 * scale);
+    BOOST_TEST((warm - ref).cwiseAbs().maxCoeff() < 1e-6 * scale);
+    // the exact solution is returned unchanged
+    Eigen::MatrixX3d again = cold;
+    cg.solve(B, again, &sc);
+    BOOST_TEST(sc.iterations == 0);
+    BOOST_TEST((again - cold).norm() == 0.0);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(failing_solvers_say_so) {
   // CG refuses a non-positive diagonal, and detects an indefinite matrix with a positive one
   Eigen::SparseMatrix<double> A(3, 3);
   A.insert(0, 0) = 1.0;
   A.insert(1, 1) = -2.0;
   A.insert(2, 2) = 1.0;
-  check_error(
-      [&] {
-        L4::internal::Sparse_system_solver(A, L4::Linear_solver::CONJUGATE_GRADIENT, true, 1e-8,
-                                           "test");
-      },
-      L4::Error_code::SOLVER_FAILED);
+  for (L4::Linear_solver kind :
+       {L4::Linear_solver::CONJUGATE_GRADIENT, L4::Linear_solver::CONJUGATE_GRADIENT_SSOR})
+    check_error([&] { L4::internal::Sparse_system_solver(A, kind, true, 1e-8, "test"); },
+                L4::Error_code::SOLVER_FAILED);
   Eigen::SparseMatrix<double> K(2, 2); // [[1, 2], [2, 1]]: positive diagonal, indefinite
   K.insert(0, 0) = 1.0;
   K.insert(0, 1) = 2.0;
@@ -190,9 +272,11 @@ BOOST_AUTO_TEST_CASE(failing_solvers_say_so) {
   K.insert(1, 1) = 1.0;
   Eigen::MatrixX3d B2(2, 3), X2 = Eigen::MatrixX3d::Zero(2, 3);
   B2 << 1, 0, 1, -1, 1, 2;
-  L4::internal::Sparse_system_solver cg(K, L4::Linear_solver::CONJUGATE_GRADIENT, true, 1e-8,
-                                        "test");
-  check_error([&] { cg.solve(B2, X2, nullptr); }, L4::Error_code::SOLVER_FAILED);
+  for (L4::Linear_solver kind :
+       {L4::Linear_solver::CONJUGATE_GRADIENT, L4::Linear_solver::CONJUGATE_GRADIENT_SSOR}) {
+    L4::internal::Sparse_system_solver cg(K, kind, true, 1e-8, "test");
+    check_error([&] { cg.solve(B2, X2, nullptr); }, L4::Error_code::SOLVER_FAILED);
+  }
   // singular: the direct factorizations fail
   Eigen::SparseMatrix<double> Z(2, 2);
   Z.insert(0, 0) = 1.0;
