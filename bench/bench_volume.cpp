@@ -109,8 +109,9 @@ int main(int argc, char** argv) {
       resampling_row("synthetic 256^3", s, L4::Sphere_lens_3({128, 128, 128}, 50));
     }
 
-    std::printf("\n== magnify_volume on ch2, default settings (mesh resolution 40, cut Gaussian w = 1, H "
-                "= r = 30 mm) ==\n");
+    std::printf(
+        "\n== magnify_volume on ch2, default settings (mesh resolution 40, cut Gaussian w = 1, H "
+        "= r = 30 mm) ==\n");
     const auto t0 = std::chrono::steady_clock::now();
     const L4::Volume_3 v = L4::read_volume(ch2_path);
     const double t_read = seconds_since(t0);

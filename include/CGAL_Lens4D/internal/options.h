@@ -19,7 +19,7 @@ namespace internal {
 
 struct Options {
   Lens_profile profile = Lens_profile::CUT_GAUSSIAN; // chosen by bench_distortion_bar
-  double lens_height = -1.0; // < 0: each lens's radius
+  double lens_height = -1.0;                         // < 0: each lens's radius
   Profile_shape shape;
   Laplacian_weights laplacian_weights = Laplacian_weights::FEM;
   Flattening_weights flattening_weights = Flattening_weights::COTANGENT;
