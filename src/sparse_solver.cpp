@@ -88,6 +88,55 @@ struct Csr {
   }
 };
 
+// The scalar side of three CG recurrences run together (one per column): the stopping
+// limits, step sizes, freezing of converged columns and the next direction coefficients.
+struct Column_recurrences {
+  double bn[3], limit[3], rz[3];
+  bool active[3];
+  /// From the sums of b^2, r^2 and r.z of the start.
+  Column_recurrences(const double bb[3], const double rr[3], const double rz0[3], double tol) {
+    for (int c = 0; c < 3; ++c) {
+      bn[c] = std::sqrt(bb[c]);
+      limit[c] = tol * bn[c];
+      rz[c] = rz0[c];
+      active[c] = std::sqrt(rr[c]) > limit[c];
+    }
+  }
+  bool any() const { return active[0] || active[1] || active[2]; }
+  /// alpha = r.z / p.Ap of the active columns; false when some p.Ap <= 0 (A is not positive
+  /// definite).
+  bool step_sizes(const double pq[3], double alpha[3]) const {
+    bool ok = true;
+    for (int c = 0; c < 3; ++c) {
+      alpha[c] = 0;
+      if (!active[c]) continue;
+      if (!(pq[c] > 0)) ok = false;
+      alpha[c] = rz[c] / pq[c];
+    }
+    return ok;
+  }
+  /// Freezes the columns with |r| <= tol |b| (rr: their r^2), beta = r.z new / old for the
+  /// others; false when some new r.z <= 0 (the preconditioner is not positive definite).
+  /// `*update`: some column is still active.
+  bool directions(const double rr[3], const double rz_new[3], double beta[3], bool* update) {
+    bool ok = true;
+    *update = false;
+    for (int c = 0; c < 3; ++c) {
+      beta[c] = 0;
+      if (!active[c]) continue;
+      if (std::sqrt(rr[c]) <= limit[c]) {
+        active[c] = false;
+        continue;
+      }
+      if (!(rz_new[c] > 0)) ok = false;
+      beta[c] = rz_new[c] / rz[c];
+      rz[c] = rz_new[c];
+      *update = true;
+    }
+    return ok;
+  }
+};
+
 // Jacobi: z = r / d, fused into the update pass.
 int block_pcg(const Csr& A, const Eigen::VectorXd& inv_diag, const Eigen::MatrixX3d& B,
               Eigen::MatrixX3d& Xc, double tol, int max_iterations, double* max_residual) {
@@ -103,34 +152,22 @@ int block_pcg(const Csr& A, const Eigen::VectorXd& inv_diag, const Eigen::Matrix
   const double* id = inv_diag.data();
   double dummy[3];
   A.multiply(x, q, nullptr, dummy);
-  double bn[3] = {0, 0, 0}, rr[3] = {0, 0, 0}, rz[3] = {0, 0, 0}, limit[3];
-  bool active[3];
+  double bb[3] = {0, 0, 0}, rr[3] = {0, 0, 0}, rz0[3] = {0, 0, 0};
   for (std::size_t i = 0; i < n; ++i)
     for (int c = 0; c < 3; ++c) {
       const std::size_t k = 3 * i + std::size_t(c);
       r[k] = b[k] - q[k];
       p[k] = id[i] * r[k];
-      bn[c] += b[k] * b[k];
+      bb[c] += b[k] * b[k];
       rr[c] += r[k] * r[k];
-      rz[c] += r[k] * p[k];
+      rz0[c] += r[k] * p[k];
     }
-  for (int c = 0; c < 3; ++c) {
-    bn[c] = std::sqrt(bn[c]);
-    limit[c] = tol * bn[c];
-    active[c] = std::sqrt(rr[c]) > limit[c];
-  }
-  auto any = [&] { return active[0] || active[1] || active[2]; };
+  Column_recurrences cg(bb, rr, rz0, tol);
   int it = 0;
-  for (; it < max_iterations && any(); ++it) {
-    double pq[3], alpha[3] = {0, 0, 0};
+  for (; it < max_iterations && cg.any(); ++it) {
+    double pq[3], alpha[3];
     A.multiply(p, q, p, pq);
-    bool indefinite = false;
-    for (int c = 0; c < 3; ++c) {
-      if (!active[c]) continue;
-      if (!(pq[c] > 0)) indefinite = true; // not positive definite
-      alpha[c] = rz[c] / pq[c];
-    }
-    if (indefinite) {
+    if (!cg.step_sizes(pq, alpha)) {
       it = max_iterations;
       break;
     }
@@ -147,32 +184,18 @@ int block_pcg(const Csr& A, const Eigen::VectorXd& inv_diag, const Eigen::Matrix
         rz_new[c] += d * r[k] * r[k];
       }
     }
-    double beta[3] = {1, 1, 1};
-    bool update = false;
-    for (int c = 0; c < 3; ++c) {
-      if (!active[c]) continue;
-      if (std::sqrt(rr[c]) <= limit[c]) {
-        active[c] = false;
-        continue;
-      }
-      update = true;
+    double beta[3];
+    bool update;
+    if (!cg.directions(rr, rz_new, beta, &update)) {
+      it = max_iterations;
+      break;
     }
     if (!update) continue;
-    for (int c = 0; c < 3; ++c) {
-      if (!active[c]) continue;
-      if (!(rz_new[c] > 0)) { // the preconditioner is not positive definite
-        it = max_iterations;
-        break;
-      }
-      beta[c] = rz_new[c] / rz[c];
-      rz[c] = rz_new[c];
-    }
-    if (it >= max_iterations) break;
     for (std::size_t i = 0; i < n; ++i) {
       const double d = id[i];
       for (int c = 0; c < 3; ++c) {
         const std::size_t k = 3 * i + std::size_t(c);
-        if (active[c]) p[k] = d * r[k] + beta[c] * p[k];
+        if (cg.active[c]) p[k] = d * r[k] + beta[c] * p[k];
       }
     }
   }
@@ -182,11 +205,11 @@ int block_pcg(const Csr& A, const Eigen::VectorXd& inv_diag, const Eigen::Matrix
     double s = 0;
     for (std::size_t i = 0; i < n; ++i)
       s += r[3 * i + std::size_t(c)] * r[3 * i + std::size_t(c)];
-    worst = std::max(worst, bn[c] > 0 ? std::sqrt(s) / bn[c] : 0.0);
+    worst = std::max(worst, cg.bn[c] > 0 ? std::sqrt(s) / cg.bn[c] : 0.0);
   }
   *max_residual = worst;
   Xc = X;
-  return any() ? -it : it;
+  return cg.any() ? -it : it;
 }
 
 // SSOR-preconditioned CG with Eisenstat's trick: the same iterates as block_pcg with the SSOR
@@ -219,13 +242,12 @@ int block_pcg_eisenstat(const Csr& A, const Eigen::VectorXd& diag, const double*
   const double* v = A.values.data();
   double dummy[3];
   A.multiply(x, w, nullptr, dummy);
-  double bn[3] = {0, 0, 0}, rr[3] = {0, 0, 0}, rz[3] = {0, 0, 0}, limit[3];
-  bool active[3];
+  double bb[3] = {0, 0, 0}, rr[3] = {0, 0, 0}, rz0[3] = {0, 0, 0};
   for (std::size_t i = 0; i < n; ++i) {
     for (int c = 0; c < 3; ++c) {
       const std::size_t k = 3 * i + std::size_t(c);
       r[k] = b[k] - w[k];
-      bn[c] += b[k] * b[k];
+      bb[c] += b[k] * b[k];
       rr[c] += r[k] * r[k];
     }
     // rh = E^-1 r, p = (D/w) rh
@@ -244,17 +266,12 @@ int block_pcg_eisenstat(const Csr& A, const Eigen::VectorXd& diag, const double*
     for (int c = 0; c < 3; ++c) {
       const std::size_t k = 3 * i + std::size_t(c);
       p[k] = dt * rh[k];
-      rz[c] += rh[k] * p[k];
+      rz0[c] += rh[k] * p[k];
     }
   }
-  for (int c = 0; c < 3; ++c) {
-    bn[c] = std::sqrt(bn[c]);
-    limit[c] = tol * bn[c];
-    active[c] = std::sqrt(rr[c]) > limit[c];
-  }
-  auto any = [&] { return active[0] || active[1] || active[2]; };
+  Column_recurrences cg(bb, rr, rz0, tol);
   int it = 0;
-  for (; it < max_iterations && any(); ++it) {
+  for (; it < max_iterations && cg.any(); ++it) {
     // t = E^-T p
     for (std::size_t i = n; i-- > 0;) {
       double s0 = 0, s1 = 0, s2 = 0;
@@ -302,14 +319,8 @@ int block_pcg_eisenstat(const Csr& A, const Eigen::VectorXd& diag, const double*
       pq[1] += pi[1] * (ti[1] + ui[1]);
       pq[2] += pi[2] * (ti[2] + ui[2]);
     }
-    double alpha[3] = {0, 0, 0};
-    bool failed = false;
-    for (int c = 0; c < 3; ++c) {
-      if (!active[c]) continue;
-      if (!(pq[c] > 0)) failed = true; // not positive definite
-      alpha[c] = rz[c] / pq[c];
-    }
-    if (failed) {
+    double alpha[3];
+    if (!cg.step_sizes(pq, alpha)) {
       it = max_iterations;
       break;
     }
@@ -327,20 +338,9 @@ int block_pcg_eisenstat(const Csr& A, const Eigen::VectorXd& diag, const double*
         rz_new[c] += dt * rh[k] * rh[k];
       }
     }
-    double beta[3] = {0, 0, 0};
-    bool update = false;
-    for (int c = 0; c < 3; ++c) {
-      if (!active[c]) continue;
-      if (std::sqrt(rr[c]) <= limit[c]) {
-        active[c] = false;
-        continue;
-      }
-      if (!(rz_new[c] > 0)) failed = true;
-      beta[c] = rz_new[c] / rz[c];
-      rz[c] = rz_new[c];
-      update = true;
-    }
-    if (failed) {
+    double beta[3];
+    bool update;
+    if (!cg.directions(rr, rz_new, beta, &update)) {
       it = max_iterations;
       break;
     }
@@ -349,16 +349,16 @@ int block_pcg_eisenstat(const Csr& A, const Eigen::VectorXd& diag, const double*
       const double dt = dtl[i];
       for (int c = 0; c < 3; ++c) {
         const std::size_t k = 3 * i + std::size_t(c);
-        if (active[c]) p[k] = dt * rh[k] + beta[c] * p[k];
+        if (cg.active[c]) p[k] = dt * rh[k] + beta[c] * p[k];
       }
     }
   }
   double worst = 0;
   for (int c = 0; c < 3; ++c)
-    worst = std::max(worst, bn[c] > 0 ? std::sqrt(rr[c]) / bn[c] : 0.0);
+    worst = std::max(worst, cg.bn[c] > 0 ? std::sqrt(rr[c]) / cg.bn[c] : 0.0);
   *max_residual = worst;
   Xc = X;
-  return any() ? -it : it;
+  return cg.any() ? -it : it;
 }
 } // namespace
 

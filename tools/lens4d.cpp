@@ -41,6 +41,15 @@ struct Usage_error : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The library's names (auto, trilinear, nearest); anything else is a usage error.
+L4::Interpolation parse_interpolation(const std::string& s) {
+  try {
+    return L4::interpolation_from_name(s);
+  } catch (const L4::Error& e) {
+    throw Usage_error(std::string("--interpolation: ") + e.what());
+  }
+}
+
 const char* kHelp = R"(lens4d - the 4D geometry lens (Li, Zhao & Qin) on volumes
 
 usage:
@@ -250,15 +259,7 @@ int run_apply(const std::vector<std::string>& args) {
       out = args[++i];
     } else if (args[i] == "--interpolation") {
       if (i + 1 >= args.size()) throw Usage_error("--interpolation needs a value");
-      const std::string s = args[++i];
-      if (s == "auto")
-        interp = L4::Interpolation::AUTOMATIC;
-      else if (s == "trilinear")
-        interp = L4::Interpolation::TRILINEAR;
-      else if (s == "nearest")
-        interp = L4::Interpolation::NEAREST;
-      else
-        throw Usage_error("--interpolation: unknown '" + s + "'");
+      interp = parse_interpolation(args[++i]);
     } else if (!args[i].empty() && args[i][0] == '-') {
       throw Usage_error("unknown option " + args[i]);
     } else {
@@ -350,17 +351,9 @@ int run_magnify(const std::vector<std::string>& args) {
         transfer = false;
       else if (a == "--background")
         background = parse_number(a, value());
-      else if (a == "--interpolation") {
-        const std::string s = value();
-        if (s == "auto")
-          interp = L4::Interpolation::AUTOMATIC;
-        else if (s == "trilinear")
-          interp = L4::Interpolation::TRILINEAR;
-        else if (s == "nearest")
-          interp = L4::Interpolation::NEAREST;
-        else
-          throw Usage_error("--interpolation: unknown '" + s + "' (auto, trilinear, nearest)");
-      } else if (a == "--labels")
+      else if (a == "--interpolation")
+        interp = parse_interpolation(value());
+      else if (a == "--labels")
         labels_path = value();
       else if (a == "--raw-dims")
         raw_dims = parse_list(a, value(), 3);
