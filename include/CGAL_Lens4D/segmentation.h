@@ -15,6 +15,7 @@
 #define CGAL_LENS4D_SEGMENTATION_H
 
 #include <CGAL_Lens4D/internal/segmentation_options.h>
+#include <CGAL_Lens4D/Triangle_surface_3.h>
 #include <CGAL_Lens4D/volume_lens.h>
 
 #include <array>
@@ -23,13 +24,6 @@
 
 namespace CGAL {
 namespace Lens4D {
-
-/// A triangle surface: points (world mm) and triangles (indices into `points`). The boundary of
-/// an object is closed, manifold and oriented with outward normals.
-struct Triangle_surface_3 {
-  std::vector<Point_3> points;
-  std::vector<std::array<Index, 3>> triangles;
-};
 
 /// What `extract_object_boundary()` did.
 struct Boundary_statistics {
@@ -64,12 +58,6 @@ struct Skeleton_statistics {
 /// Throws `Error` (INVALID_PARAMETER) unless `labels` and `other` have the same dims and the
 /// same voxel_to_world (relative tolerance 1e-6); `what` names the volumes in the message.
 void require_same_grid(const Volume_3& labels, const Volume_3& other, const std::string& what);
-
-/// Throws `Error` (INVALID_PARAMETER) naming the first problem unless `s` is a closed,
-/// manifold, consistently oriented triangle surface: indices in range, no repeated index in a
-/// triangle, finite points, every edge in exactly two triangles with opposite directions,
-/// the triangles around every vertex forming one fan (no pinched vertex).
-void check_closed_manifold_surface(const Triangle_surface_3& s);
 
 namespace internal {
 Triangle_surface_3 extract_object_boundary(const Volume_3& labels, const std::vector<int>& ids,
