@@ -33,6 +33,7 @@ add_library(CGAL_Lens4D STATIC
   src/flatten.cpp
   src/distortion.cpp
   src/magnify.cpp
+  src/cell_locator.cpp
   src/comparison_lenses.cpp
 )
 add_library(CGAL_Lens4D::CGAL_Lens4D ALIAS CGAL_Lens4D)

@@ -65,7 +65,8 @@ std::vector<Weights6> paper_edge_weights(const Tetrahedral_mesh_3& mesh,
 
 Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vector<Point_4>& p4,
                                   const Options& o, const Lifted_geometry* geometry,
-                                  Dirichlet_laplacian* laplacian) {
+                                  Dirichlet_laplacian* laplacian,
+                                  const std::vector<Point_3>* initial) {
   const std::size_t n = mesh.points.size(), nc = mesh.cells.size();
   if (p4.size() != n)
     throw Error(Error_code::INVALID_MESH, "flattening: one 4D point per vertex needed");
@@ -122,10 +123,15 @@ Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vec
   Sparse_system_solver solver(laplacian->matrix(), o.linear_solver, spd, o.solver_tolerance,
                               "flattening");
 
-  // Initial guess: drop the fourth coordinate (paper Sec. 5); fixed vertices at the input.
+  // Initial guess: drop the fourth coordinate (paper Sec. 5), or (warm start) a previous
+  // solution; fixed vertices at the input.
   Eigen::MatrixX3d X(Eigen::Index(n), 3);
+  const bool warm = initial && initial->size() == n;
   for (std::size_t i = 0; i < n; ++i)
-    X.row(Eigen::Index(i)) = (fixed[i] ? mesh.points[i] : Point_3(p4[i].head<3>())).transpose();
+    X.row(Eigen::Index(i)) = (fixed[i] ? mesh.points[i]
+                              : warm   ? (*initial)[i]
+                                       : Point_3(p4[i].head<3>()))
+                                 .transpose();
   const auto bb = bounding_box(mesh.points);
   const double diag = (bb.second - bb.first).norm();
   if (!(diag > 0))
@@ -215,6 +221,7 @@ Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vec
     B = Br;
     Eigen::MatrixX3d Xn = X;
     solver.solve(B, Xn, &res.solve);
+    res.solver_iterations += res.solve.iterations;
     const double move = (Xn - X).rowwise().norm().maxCoeff() / diag;
     X.swap(Xn);
     Xr = X;

@@ -1,12 +1,12 @@
 // Copyright (c) 2026 CGAL_Lens4D developers.
 // SPDX-License-Identifier: LGPL-3.0-or-later
 
-#include <CGAL_Lens4D/internal/dirichlet.h>
+#include "internal/precomputation_data.h"
+#include "internal/stage_clock.h"
+
 #include <CGAL_Lens4D/magnify.h>
 
-#include <chrono>
 #include <cmath>
-#include <iomanip>
 #include <ostream>
 #include <sstream>
 #include <string>
@@ -16,70 +16,107 @@ namespace Lens4D {
 namespace internal {
 
 namespace {
-class Stage_clock {
-public:
-  explicit Stage_clock(std::ostream* out) : out_(out), t0_(now()), last_(t0_) {}
-  double lap(const char* stage) {
-    const auto t = now();
-    const double s = std::chrono::duration<double>(t - last_).count();
-    last_ = t;
-    if (out_)
-      *out_ << "[lens4d] " << std::left << std::setw(12) << stage << std::right << std::fixed
-            << std::setprecision(3) << s << " s" << std::endl;
-    return s;
-  }
-  double total() const { return std::chrono::duration<double>(now() - t0_).count(); }
-
-private:
-  static std::chrono::steady_clock::time_point now() { return std::chrono::steady_clock::now(); }
-  std::ostream* out_;
-  std::chrono::steady_clock::time_point t0_, last_;
-};
-// The checks of the input and the sparsity pattern of the systems: they depend on the mesh
-// only, so a target-zoom search that runs the lens many times builds them once.
-Dirichlet_laplacian prepare(const Tetrahedral_mesh_3& mesh, const Lens_set_3& lenses) {
-  if (lenses.empty()) throw Error(Error_code::INVALID_LENS, "magnify: no lens given");
+const Tetrahedral_mesh_3& checked(const Tetrahedral_mesh_3& mesh) {
   require_valid_tetrahedral_mesh(mesh, /*check_conformity=*/false);
-  // NO_FIXED_VERTEX when there is none
-  return Dirichlet_laplacian(mesh.points.size(), mesh.cells, boundary_flags_or_compute(mesh));
+  return mesh;
+}
+} // namespace
+
+// The checks of the input and the sparsity pattern of the systems: they depend on the mesh
+// only. NO_FIXED_VERTEX when there is no boundary vertex.
+Precomputation_data::Precomputation_data(const Tetrahedral_mesh_3& m)
+    : mesh(checked(m)), laplacian(mesh.points.size(), mesh.cells, boundary_flags_or_compute(mesh)) {
+  mesh.is_boundary = laplacian.fixed();
 }
 
-// One run of the lens; `laplacian` is `prepare(mesh, ...)` (refilled with this run's weights).
-Magnification_result magnify_once(const Tetrahedral_mesh_3& mesh, const Lens_set_3& lenses,
-                                  const Options& o, Dirichlet_laplacian& laplacian,
-                                  double check_seconds) {
+std::size_t Precomputation_data::memory_bytes() const {
+  const std::size_t n = mesh.points.size(), nc = mesh.cells.size();
+  const Eigen::SparseMatrix<double>& A = laplacian.matrix();
+  std::size_t b = n * (2 * sizeof(Point_3) + 1) + nc * sizeof(Cell);             // mesh copy
+  b += std::size_t(A.nonZeros()) * (sizeof(double) + sizeof(int)) +              // pattern + values
+       std::size_t(A.outerSize() + 1) * sizeof(int) + nc * 16 * sizeof(int) + n; // slots, flags
+  b += (previous_points.size() + previous_texture.size()) * sizeof(Point_3);
+  return b;
+}
+
+namespace {
+
+// The initial guesses of a warm start: the previous solution, shifted by t when every lens
+// moved by the same translation t (the displacement fields are moved with the lens: the guess
+// at a vertex p is p + D(p - t), D the previous displacement, 0 where p - t leaves the mesh).
+int warm_guess(Precomputation_data& d, const Lens_set_3& lenses, std::vector<Point_3>& points,
+               std::vector<Point_3>& texture) {
+  if (!d.has_previous || d.previous_centres.size() != lenses.size()) return 0;
+  const Point_3 t = lenses[0].lens->centre() - d.previous_centres[0];
+  const auto bb = bounding_box(d.mesh.points);
+  const double eps = 1e-12 * (bb.second - bb.first).norm();
+  for (std::size_t l = 1; l < lenses.size(); ++l)
+    if ((lenses[l].lens->centre() - d.previous_centres[l] - t).norm() > eps) return 0;
+  if (t.norm() <= eps) {
+    points = d.previous_points;
+    texture = d.previous_texture;
+    return 1;
+  }
+  if (!d.locator) d.locator.reset(new Cell_locator(d.mesh.points, d.mesh.cells));
+  const std::size_t n = d.mesh.points.size();
+  points.resize(n);
+  texture.resize(n);
+  for (std::size_t v = 0; v < n; ++v) {
+    const Point_3 q = d.mesh.points[v] - t;
+    std::array<double, 4> b;
+    const long c = d.locator->locate(q, b);
+    Point_3 dp = Point_3::Zero(), dt = Point_3::Zero();
+    if (c >= 0)
+      for (int k = 0; k < 4; ++k) {
+        const Index w = d.mesh.cells[std::size_t(c)][k];
+        dp += b[k] * (d.previous_points[w] - d.mesh.points[w]);
+        dt += b[k] * (d.previous_texture[w] - d.mesh.texture[w]);
+      }
+    points[v] = d.mesh.points[v] + dp;
+    texture[v] = d.mesh.texture[v] + dt;
+  }
+  return 2;
+}
+
+// One run of the lens on the precomputation.
+Magnification_result magnify_once(Precomputation_data& d, const Lens_set_3& lenses,
+                                  const Options& o, bool warm) {
   Stage_clock clock(o.progress);
   Magnification_result res;
-  const Tetrahedral_mesh_3* m = &mesh;
-  res.times.check = check_seconds;
+  const Tetrahedral_mesh_3& m = d.mesh;
+  std::vector<Point_3> guess_points, guess_texture;
+  if (warm) res.warm_start = warm_guess(d, lenses, guess_points, guess_texture);
 
-  res.heights = compute_lens_heights(m->points, lenses, o.profile, o.lens_height, o.shape);
+  res.heights = compute_lens_heights(m.points, lenses, o.profile, o.lens_height, o.shape);
   res.lens_height_used = o.lens_height < 0 ? lenses[0].lens->radius() : o.lens_height;
   for (const auto& e : lenses.entries())
     res.lens_heights.push_back((o.lens_height < 0 ? e.lens->radius() : o.lens_height) * e.strength);
-  const std::vector<Point_4> p4 = lift_to_4d(m->points, res.heights);
+  const std::vector<Point_4> p4 = lift_to_4d(m.points, res.heights);
   res.times.lift = clock.lap("lift");
 
   // Isometric copies and FEM weights of the 4D cells: computed once, shared by the transfer
   // and the flattening (as is the sparsity pattern).
-  const Lifted_geometry geometry = compute_lifted_geometry(m->cells, p4);
+  const Lifted_geometry geometry = compute_lifted_geometry(m.cells, p4);
   res.times.weights = clock.lap("weights");
 
+  const bool has_guess = res.warm_start > 0;
   if (o.texture_transfer)
-    res.texture = harmonic_texture_transfer(*m, p4, o, &res.transfer_solve, &geometry, &laplacian);
+    res.texture = harmonic_texture_transfer(m, p4, o, &res.transfer_solve, &geometry, &d.laplacian,
+                                            has_guess ? &guess_texture : nullptr);
   else
-    res.texture = m->texture;
+    res.texture = m.texture;
   res.times.transfer = clock.lap("transfer");
 
-  res.flattening = flatten_4d_mesh(*m, p4, o, &geometry, &laplacian);
+  res.flattening =
+      flatten_4d_mesh(m, p4, o, &geometry, &d.laplacian, has_guess ? &guess_points : nullptr);
   res.points = std::move(res.flattening.points);
   res.flattening.points.clear();
   res.times.flatten = clock.lap("flatten");
 
   res.distortion =
-      measure_distortion(m->cells, res.texture, res.points, lenses, o.centre_radius_fraction);
+      measure_distortion(m.cells, res.texture, res.points, lenses, o.centre_radius_fraction);
   res.times.distortion = clock.lap("distortion");
-  res.times.total = check_seconds + clock.total();
+  res.times.total = clock.total();
   for (const Point_3& p : res.points)
     if (!p.allFinite())
       throw Error(Error_code::SOLVER_FAILED, "magnify produced non-finite positions");
@@ -89,33 +126,72 @@ Magnification_result magnify_once(const Tetrahedral_mesh_3& mesh, const Lens_set
   return res;
 }
 
-} // namespace
+void keep_solution(Precomputation_data& d, const Lens_set_3& lenses,
+                   const Magnification_result& r) {
+  d.previous_points = r.points;
+  d.previous_texture = r.texture;
+  d.previous_centres.clear();
+  for (const auto& e : lenses.entries())
+    d.previous_centres.push_back(e.lens->centre());
+  d.has_previous = true;
+}
+
+struct Search {
+  double t = 1.0;               // strength multiplier being tried
+  double lo = 0.0, m_lo = 1.0;  // largest t known to be below the target
+  double hi = -1.0, m_hi = 0.0; // smallest t known to be above it (or to fold)
+  bool hi_folds = false;
+};
+
+// The next strength multiplier of one lens after a run that gave zoom m (bracketed secant).
+void next_strength(Search& x, double m, bool folds, double target, std::size_t l) {
+  if (folds || !(m < target)) { // too strong (or folded): a new upper end of the bracket
+    if (x.hi < 0 || x.t <= x.hi) {
+      x.hi = x.t;
+      x.m_hi = m;
+      x.hi_folds = folds;
+    }
+  } else if (x.t > x.lo) { // too weak: a new lower end
+    x.lo = x.t;
+    x.m_lo = m;
+  }
+  // next guess: secant between the bracket ends when both are usable, else expand
+  double next;
+  if (x.hi < 0) {
+    const double gain = (m > 1.0 + 1e-9) ? (target - 1.0) / (m - 1.0) : 4.0;
+    next = x.t * std::min(4.0, std::max(1.1, gain));
+  } else if (!x.hi_folds && x.m_hi > x.m_lo) {
+    next = x.lo + (target - x.m_lo) * (x.hi - x.lo) / (x.m_hi - x.m_lo);
+    const double w = x.hi - x.lo; // stay inside the bracket, away from its ends
+    next = std::min(x.hi - 0.1 * w, std::max(x.lo + 0.1 * w, next));
+  } else {
+    next = 0.5 * (x.lo + x.hi);
+  }
+  if (x.hi > 0 && x.hi_folds && (x.hi - x.lo) < 1e-3 * x.hi)
+    throw Error(Error_code::MAGNIFICATION_OUT_OF_REACH,
+                "magnification " + std::to_string(target) +
+                    " is out of reach without inverted cells for lens " + std::to_string(l) +
+                    ": the largest zoom reached without folds is " + std::to_string(x.m_lo) +
+                    " (try a flatter profile, a larger radius or a finer mesh)");
+  if (x.t > 1e3) // absurd heights: say so rather than search forever
+    throw Error(Error_code::MAGNIFICATION_OUT_OF_REACH,
+                "magnification " + std::to_string(target) + " is out of reach for lens " +
+                    std::to_string(l) + " (zoom " + std::to_string(m) +
+                    " at a height of 1000 times the start)");
+  x.t = next;
+}
 
 // Target zoom: find each lens's strength so that its measured centre magnification is within
 // the tolerance of the requested one. Each lens's zoom depends mostly on its own strength, so
 // every lens runs its own bracketed secant search, all updated together from one pipeline run.
-Magnification_result magnify(const Tetrahedral_mesh_3& mesh, const Lens_set_3& lenses,
-                             const Options& o) {
-  const auto t0 = std::chrono::steady_clock::now();
-  Dirichlet_laplacian laplacian = prepare(mesh, lenses);
-  const double check_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (o.progress)
-    *o.progress << "[lens4d] check       " << std::fixed << std::setprecision(3) << check_seconds
-                << " s" << std::endl;
-  if (!(o.magnification > 0)) return magnify_once(mesh, lenses, o, laplacian, check_seconds);
+// The trials run cold, so that the heights found reproduce the zoom in a one-call run.
+Magnification_result search_magnification(Precomputation_data& d, const Lens_set_3& lenses,
+                                          const Options& o) {
   const double target = o.magnification, tol = o.magnification_tolerance;
   const std::size_t nl = lenses.size();
   Options run = o;
   run.magnification = -1.0;
-  std::ostream* progress = o.progress;
   run.progress = nullptr;
-  struct Search {
-    double t = 1.0;               // strength multiplier being tried
-    double lo = 0.0, m_lo = 1.0;  // largest t known to be below the target
-    double hi = -1.0, m_hi = 0.0; // smallest t known to be above it (or to fold)
-    bool hi_folds = false;
-  };
   std::vector<Search> s(nl);
   Lens_set_3 trial = lenses;
   const int max_evaluations = 30;
@@ -123,7 +199,7 @@ Magnification_result magnify(const Tetrahedral_mesh_3& mesh, const Lens_set_3& l
   for (int ev = 1; ev <= max_evaluations; ++ev) {
     for (std::size_t l = 0; l < nl; ++l)
       trial.set_strength(l, lenses[l].strength * s[l].t);
-    Magnification_result r = magnify_once(mesh, trial, run, laplacian, check_seconds);
+    Magnification_result r = magnify_once(d, trial, run, false);
     const bool folds = r.distortion.inverted_in_texture > 0 || r.distortion.inverted_in_output > 0;
     bool done = !folds;
     std::ostringstream state;
@@ -133,52 +209,17 @@ Magnification_result magnify(const Tetrahedral_mesh_3& mesh, const Lens_set_3& l
       if (std::abs(m / target - 1.0) > tol) done = false;
     }
     last_state = state.str();
-    if (progress)
-      *progress << "[lens4d] magnification search " << ev << ": " << last_state
-                << (folds ? " (folds)" : "") << std::endl;
+    if (o.progress)
+      *o.progress << "[lens4d] magnification search " << ev << ": " << last_state
+                  << (folds ? " (folds)" : "") << std::endl;
     if (done) {
       r.magnification_evaluations = ev;
       return r;
     }
     for (std::size_t l = 0; l < nl; ++l) {
-      Search& x = s[l];
       const double m = r.distortion.lenses[l].centre_magnification;
-      const bool ok = std::abs(m / target - 1.0) <= tol;
-      if (ok && !folds) continue;   // this lens is there: keep its strength
-      if (folds || !(m < target)) { // too strong (or folded): a new upper end of the bracket
-        if (x.hi < 0 || x.t <= x.hi) {
-          x.hi = x.t;
-          x.m_hi = m;
-          x.hi_folds = folds;
-        }
-      } else if (x.t > x.lo) { // too weak: a new lower end
-        x.lo = x.t;
-        x.m_lo = m;
-      }
-      // next guess: secant between the bracket ends when both are usable, else expand
-      double next;
-      if (x.hi < 0) {
-        const double gain = (m > 1.0 + 1e-9) ? (target - 1.0) / (m - 1.0) : 4.0;
-        next = x.t * std::min(4.0, std::max(1.1, gain));
-      } else if (!x.hi_folds && x.m_hi > x.m_lo) {
-        next = x.lo + (target - x.m_lo) * (x.hi - x.lo) / (x.m_hi - x.m_lo);
-        const double w = x.hi - x.lo; // stay inside the bracket, away from its ends
-        next = std::min(x.hi - 0.1 * w, std::max(x.lo + 0.1 * w, next));
-      } else {
-        next = 0.5 * (x.lo + x.hi);
-      }
-      if (x.hi > 0 && x.hi_folds && (x.hi - x.lo) < 1e-3 * x.hi)
-        throw Error(Error_code::MAGNIFICATION_OUT_OF_REACH,
-                    "magnification " + std::to_string(target) +
-                        " is out of reach without inverted cells for lens " + std::to_string(l) +
-                        ": the largest zoom reached without folds is " + std::to_string(x.m_lo) +
-                        " (try a flatter profile, a larger radius or a finer mesh)");
-      if (x.t > 1e3) // absurd heights: say so rather than search forever
-        throw Error(Error_code::MAGNIFICATION_OUT_OF_REACH,
-                    "magnification " + std::to_string(target) + " is out of reach for lens " +
-                        std::to_string(l) + " (zoom " + std::to_string(m) +
-                        " at a height of 1000 times the start)");
-      x.t = next;
+      if (std::abs(m / target - 1.0) <= tol && !folds) continue; // there: keep its strength
+      next_strength(s[l], m, folds, target, l);
     }
   }
   throw Error(Error_code::MAGNIFICATION_OUT_OF_REACH,
@@ -186,6 +227,66 @@ Magnification_result magnify(const Tetrahedral_mesh_3& mesh, const Lens_set_3& l
                   std::to_string(max_evaluations) + " runs of the lens (last: " + last_state + ")");
 }
 
+Magnification_result run(Precomputation_data& d, const Lens_set_3& lenses, const Options& o,
+                         bool warm) {
+  if (lenses.empty()) throw Error(Error_code::INVALID_LENS, "magnify: no lens given");
+  Magnification_result r =
+      o.magnification > 0 ? search_magnification(d, lenses, o) : magnify_once(d, lenses, o, warm);
+  keep_solution(d, lenses, r);
+  return r;
+}
+
+} // namespace
+
+Magnification_result magnify(Magnification_precomputation& pre, const Lens_set_3& lenses,
+                             const Options& o) {
+  return run(pre.data(), lenses, o, o.warm_start);
+}
+
+Magnification_result magnify(const Tetrahedral_mesh_3& mesh, const Lens_set_3& lenses,
+                             const Options& o) {
+  if (lenses.empty()) throw Error(Error_code::INVALID_LENS, "magnify: no lens given");
+  Magnification_precomputation pre(mesh);
+  if (o.progress)
+    *o.progress << "[lens4d] check       " << std::fixed << std::setprecision(3) << pre.seconds()
+                << " s" << std::endl;
+  Magnification_result r = run(pre.data(), lenses, o, false);
+  r.times.check = pre.seconds();
+  r.times.total += pre.seconds();
+  return r;
+}
+
 } // namespace internal
+
+Magnification_precomputation::Magnification_precomputation(const Tetrahedral_mesh_3& mesh) {
+  const internal::Time_point t0 = internal::now();
+  d_.reset(new internal::Precomputation_data(mesh));
+  d_->seconds = internal::seconds_since(t0);
+}
+Magnification_precomputation::~Magnification_precomputation() = default;
+Magnification_precomputation::Magnification_precomputation(
+    Magnification_precomputation&&) noexcept = default;
+Magnification_precomputation&
+Magnification_precomputation::operator=(Magnification_precomputation&&) noexcept = default;
+
+const Tetrahedral_mesh_3& Magnification_precomputation::mesh() const {
+  return d_->mesh;
+}
+double Magnification_precomputation::seconds() const {
+  return d_->seconds;
+}
+std::size_t Magnification_precomputation::memory_bytes() const {
+  return d_->memory_bytes();
+}
+bool Magnification_precomputation::has_previous_solution() const {
+  return d_->has_previous;
+}
+void Magnification_precomputation::clear_previous_solution() {
+  d_->has_previous = false;
+  d_->previous_points.clear();
+  d_->previous_texture.clear();
+  d_->previous_centres.clear();
+}
+
 } // namespace Lens4D
 } // namespace CGAL

@@ -15,7 +15,8 @@ std::vector<Point_3> harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh,
                                                const std::vector<Point_4>& p4, const Options& o,
                                                Solve_statistics* stats,
                                                const Lifted_geometry* geometry,
-                                               Dirichlet_laplacian* laplacian) {
+                                               Dirichlet_laplacian* laplacian,
+                                               const std::vector<Point_3>* initial) {
   const std::size_t n = mesh.points.size();
   if (p4.size() != n || mesh.texture.size() != n)
     throw Error(Error_code::INVALID_MESH,
@@ -42,8 +43,11 @@ std::vector<Point_3> harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh,
                               o.laplacian_weights == Laplacian_weights::FEM, o.solver_tolerance,
                               "harmonic texture transfer");
   Eigen::MatrixX3d X(Eigen::Index(n), 3);
+  // Initial guess: the rest texture, or (warm start) a previous solution on the free vertices.
+  const std::vector<char>& fixed = laplacian->fixed();
+  const bool warm = initial && initial->size() == n;
   for (std::size_t i = 0; i < n; ++i)
-    X.row(Eigen::Index(i)) = mesh.texture[i].transpose();
+    X.row(Eigen::Index(i)) = (warm && !fixed[i] ? (*initial)[i] : mesh.texture[i]).transpose();
   solver.solve(B, X, stats);
   std::vector<Point_3> phi(n);
   for (std::size_t i = 0; i < n; ++i)

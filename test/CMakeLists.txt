@@ -1,7 +1,7 @@
 find_package(Boost REQUIRED COMPONENTS unit_test_framework)
 include_directories(${CMAKE_CURRENT_SOURCE_DIR}) # test/common/
 # One executable per area (never one per test case): compile time is the scarce resource.
-add_executable(test_core test_main.cpp test_mesh.cpp test_weights.cpp test_pipeline.cpp test_parameters.cpp test_target_zoom.cpp test_comparison.cpp)
+add_executable(test_core test_main.cpp test_mesh.cpp test_weights.cpp test_pipeline.cpp test_parameters.cpp test_target_zoom.cpp test_comparison.cpp test_precomputation.cpp)
 target_link_libraries(test_core PRIVATE CGAL_Lens4D::CGAL_Lens4D Boost::unit_test_framework)
 target_compile_definitions(test_core PRIVATE BOOST_TEST_DYN_LINK)
 target_compile_options(test_core PRIVATE -Wall -Wextra)
@@ -22,6 +22,9 @@ if(TARGET bench_compare)
 endif()
 if(TARGET bench_distortion_bar)
   add_test(NAME bench_distortion_bar_quick COMMAND bench_distortion_bar --quick)
+endif()
+if(TARGET bench_interactive)
+  add_test(NAME bench_interactive_quick COMMAND bench_interactive --quick)
 endif()
 if(TARGET bench_volume)
   add_test(NAME bench_volume_quick COMMAND bench_volume --quick)

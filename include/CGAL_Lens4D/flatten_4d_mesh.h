@@ -29,13 +29,15 @@ struct Flattening_result {
   std::vector<double> energies;
   std::vector<double> moves; ///< largest move / bbox diagonal, per iteration
   Solve_statistics solve;    ///< statistics of the last solve
+  int solver_iterations = 0; ///< CG iterations summed over every global solve (0 for direct)
 };
 
 namespace internal {
 Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh,
                                   const std::vector<Point_4>& points4, const Options& o,
                                   const Lifted_geometry* geometry = nullptr,
-                                  Dirichlet_laplacian* laplacian = nullptr);
+                                  Dirichlet_laplacian* laplacian = nullptr,
+                                  const std::vector<Point_3>* initial = nullptr);
 }
 
 /// Flattens `points4` (with the cells of `mesh`) to R^3; boundary vertices stay at `mesh.points`.

@@ -34,6 +34,7 @@
   X(magnification_t, magnification, magnification)                                                 \
   X(magnification_tolerance_t, magnification_tolerance, magnification_tolerance)                   \
   X(progress_stream_t, progress_stream, progress_stream)                                           \
+  X(warm_start_t, warm_start, warm_start)                                                          \
   X(mesh_resolution_t, mesh_resolution, mesh_resolution)                                           \
   X(interpolation_t, interpolation, interpolation)                                                 \
   X(background_value_t, background_value, background_value)                                        \

@@ -28,7 +28,8 @@ std::vector<Point_3> harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh,
                                                const std::vector<Point_4>& points4,
                                                const Options& o, Solve_statistics* stats,
                                                const Lifted_geometry* geometry = nullptr,
-                                               Dirichlet_laplacian* laplacian = nullptr);
+                                               Dirichlet_laplacian* laplacian = nullptr,
+                                               const std::vector<Point_3>* initial = nullptr);
 } // namespace internal
 
 /// Solves Delta phi = 0 on the 4D mesh (`points4`, the cells of `mesh`) with phi fixed to

@@ -32,6 +32,7 @@ struct Options {
   double magnification = -1.0; // <= 0: not asked, use lens_height
   double magnification_tolerance = 0.02;
   std::ostream* progress = nullptr;
+  bool warm_start = true; // magnify(precomputation, ...) only
   int mesh_resolution = 40;
   Interpolation interpolation = Interpolation::AUTOMATIC;
   double background_value = 0.0;
@@ -73,6 +74,7 @@ Options read_options(const NP& np) {
   o.magnification_tolerance = choose_parameter(
       get_parameter(np, internal_np::magnification_tolerance), d.magnification_tolerance);
   o.progress = choose_parameter(get_parameter(np, internal_np::progress_stream), d.progress);
+  o.warm_start = choose_parameter(get_parameter(np, internal_np::warm_start), d.warm_start);
   o.mesh_resolution =
       choose_parameter(get_parameter(np, internal_np::mesh_resolution), d.mesh_resolution);
   o.interpolation =

@@ -1,0 +1,118 @@
+// Interactive re-solve (issue 9): a sphere lens moved across an N^3 grid of the unit box in
+// steps of one cell (its strength changing every third step), re-solved through one
+// Magnification_precomputation with warm starts, next to the cold one-call pipeline on the same
+// lenses in the same run. Single thread. One line per grid:
+//   30^3: 12.3 re-solves per second, cold 0.21 s
+// then where the warm re-solve spends its time, what the precomputation holds, and how far the
+// warm results are from the cold ones.
+//
+// usage: bench_interactive [--quick] [--moves K]   (--quick: 12^3 and 16^3, 4 moves)
+#include <CGAL_Lens4D/grid_tetrahedralization.h>
+#include <CGAL_Lens4D/magnify.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace L4 = CGAL::Lens4D;
+namespace P = CGAL::Lens4D::parameters;
+
+namespace {
+
+double seconds(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+L4::Lens_set_3 lens_at(int n, int k) {
+  L4::Lens_set_3 s;
+  const double cell = 1.0 / (n - 1);
+  s.add(L4::Sphere_lens_3({0.3 + k * cell, 0.5, 0.5}, 0.25), 1.0 + 0.1 * ((k / 3) % 2));
+  return s;
+}
+
+struct Totals {
+  double time = 0, lift = 0, weights = 0, transfer = 0, flatten = 0, distortion = 0;
+  int flatten_iterations = 0, cg = 0;
+  void add(const L4::Magnification_result& r) {
+    time += r.times.total;
+    lift += r.times.lift;
+    weights += r.times.weights;
+    transfer += r.times.transfer;
+    flatten += r.times.flatten;
+    distortion += r.times.distortion;
+    flatten_iterations += r.flattening.iterations;
+    cg += r.transfer_solve.iterations + r.flattening.solver_iterations;
+  }
+};
+
+void run(int n, int moves) {
+  const L4::Tetrahedral_mesh_3 mesh = L4::make_grid_tetrahedral_mesh({0, 0, 0}, {1, 1, 1}, n, n, n);
+  // cold: the one-call pipeline, every move from scratch (precomputation included)
+  Totals cold;
+  std::vector<L4::Magnification_result> cold_results;
+  for (int k = 0; k <= moves; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    cold_results.push_back(L4::magnify(mesh, lens_at(n, k)));
+    cold_results.back().times.total = seconds(t0);
+    if (k > 0) cold.add(cold_results.back());
+  }
+  // warm: one precomputation, then each move re-solved from the previous solution
+  const auto tp = std::chrono::steady_clock::now();
+  L4::Magnification_precomputation pre(mesh);
+  const double pre_seconds = seconds(tp);
+  L4::magnify(pre, lens_at(n, 0));
+  Totals warm;
+  double max_dx = 0, max_dzoom = 0;
+  for (int k = 1; k <= moves; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    L4::Magnification_result r = L4::magnify(pre, lens_at(n, k));
+    r.times.total = seconds(t0);
+    warm.add(r);
+    const L4::Magnification_result& c = cold_results[std::size_t(k)];
+    for (std::size_t i = 0; i < r.points.size(); ++i)
+      max_dx = std::max(max_dx, (r.points[i] - c.points[i]).norm());
+    max_dzoom =
+        std::max(max_dzoom, std::abs(r.centre_magnification() / c.centre_magnification() - 1));
+  }
+  const double per_warm = warm.time / moves, per_cold = cold.time / moves;
+  std::printf("%d^3: %.1f re-solves per second, cold %.2f s\n", n, 1.0 / per_warm, per_cold);
+  std::printf("    warm re-solve %.3f s (lift %.3f, weights %.3f, transfer %.3f, flatten %.3f, "
+              "distortion %.3f); %.1f flattening iterations, %.0f CG iterations per move\n",
+              per_warm, warm.lift / moves, warm.weights / moves, warm.transfer / moves,
+              warm.flatten / moves, warm.distortion / moves,
+              double(warm.flatten_iterations) / moves, double(warm.cg) / moves);
+  std::printf("    cold one-call %.3f s (transfer %.3f, flatten %.3f); %.1f flattening iterations, "
+              "%.0f CG iterations per move; warm/cold time ratio %.2f\n",
+              per_cold, cold.transfer / moves, cold.flatten / moves,
+              double(cold.flatten_iterations) / moves, double(cold.cg) / moves,
+              per_warm / per_cold);
+  std::printf("    precomputation %.3f s, %.1f MB (mesh copy, pattern + slots, last solution); "
+              "warm vs cold: max |dx| %.2e (box 1), centre zoom %.2e relative\n",
+              pre_seconds, pre.memory_bytes() / 1048576.0, max_dx, max_dzoom);
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  bool quick = false;
+  int moves = 10;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--quick"))
+      quick = true;
+    else if (!std::strcmp(argv[i], "--moves") && i + 1 < argc)
+      moves = std::max(1, std::atoi(argv[++i]));
+    else {
+      std::fprintf(stderr, "usage: bench_interactive [--quick] [--moves K]\n");
+      return 2;
+    }
+  }
+  if (quick) moves = 4;
+  std::printf("== Interactive re-solve: sphere r = 0.25 moved by one cell per step, %d moves, "
+              "single thread ==\n",
+              moves);
+  for (int n : quick ? std::vector<int>{12, 16} : std::vector<int>{20, 30, 40})
+    run(n, moves);
+  return 0;
+}
