@@ -32,7 +32,8 @@ double compare_row(const char* name, const L4::Volume_3& ch2, const L4::Volume_3
                          P::lens_profile(L4::Lens_profile::PLATEAU)
                              .lens_height(relative_height * lens[0].lens->radius()));
   const double t = seconds_since(t0);
-  const L4::Volume_3 lab = L4::resample_volume(aal, m.deformation, L4::Interpolation::NEAREST);
+  const L4::Volume_3 lab =
+      L4::resample_volume(aal, m.deformation, P::interpolation(L4::Interpolation::NEAREST));
   const std::size_t before = L4::count_label_voxels(aal, {37}),
                     after = L4::count_label_voxels(lab, {37});
   // the shell: voxels within 10 mm of the object, not in it (distance by a box search on the mask)
@@ -92,10 +93,10 @@ int main(int argc, char** argv) {
     const L4::Skeleton_lens_result sk = L4::make_skeleton_lens(aal, {37});
     const double t_lens = seconds_since(t0);
     const auto& st = sk.statistics;
-    const L4::Tetrahedral_mesh_3 mesh = L4::make_volume_mesh(ch2, 40);
+    const L4::Tetrahedral_mesh_3 mesh = L4::make_volume_mesh(ch2, P::mesh_resolution(40));
     const auto t1 = std::chrono::steady_clock::now();
     const std::vector<double> h =
-        L4::compute_lens_heights(mesh.points, sk.lens, L4::Lens_profile::PLATEAU);
+        L4::compute_lens_heights(mesh.points, sk.lens, P::lens_profile(L4::Lens_profile::PLATEAU));
     const double t_heights = seconds_since(t1);
     std::printf("boundary %.3f s (%zu vertices, %zu faces, %zu components), skeleton %.3f s (%zu "
                 "vertices, %zu "

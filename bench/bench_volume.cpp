@@ -63,7 +63,10 @@ void resampling_row(const char* name, const L4::Volume_3& v, const L4::Lens_set_
   L4::Volume_3 copy = v;
   for (int rep = 0; rep < 3; ++rep) {
     L4::Resampling_statistics st;
-    L4::resample_volume(v, m.deformation, L4::Interpolation::TRILINEAR, 0.0, &st);
+    L4::resample_volume(v, m.deformation,
+                        P::interpolation(L4::Interpolation::TRILINEAR)
+                            .background_value(0.0)
+                            .resampling_statistics(&st));
     t_resample = std::min(t_resample, st.seconds);
     t_copy = std::min(t_copy, plain_trilinear_copy(v, copy));
   }

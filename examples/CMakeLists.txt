@@ -4,3 +4,8 @@ if(CGAL_LENS4D_BUILD_TESTS)
 endif()
 lens4d_program(skeleton_lens_hippocampus skeleton_lens_hippocampus.cpp)
 lens4d_program(liver_mesh3_skeleton_lens liver_mesh3_skeleton_lens.cpp)
+lens4d_program(lens_flipbook lens_flipbook.cpp)
+if(CGAL_LENS4D_BUILD_TESTS)
+  add_test(NAME example_lens_flipbook COMMAND lens_flipbook ${CMAKE_CURRENT_BINARY_DIR}/flipbook 3
+           /usr/share/mricron/templates/ch2.nii.gz 20)
+endif()

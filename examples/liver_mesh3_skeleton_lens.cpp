@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
     const L4::Skeleton_lens_result s = L4::make_skeleton_lens(labels, {organ});
     std::cout << "skeleton lens of label " << organ << ": " << s.statistics.skeleton.polylines
               << " polylines, d_m " << s.lens.radius() << " mm\n";
-    const L4::Volume_magnification m = L4::magnify_volume_on_mesh(
+    const L4::Volume_magnification m = L4::magnify_volume(
         labels, lm.mesh, s.lens,
         P::lens_profile(L4::Lens_profile::PLATEAU).lens_height(0.5 * s.lens.radius()));
     const double grow = double(L4::count_label_voxels(m.output, {organ})) /

@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
         volume, s.lens,
         P::lens_height(H).lens_profile(L4::profile_from_name(profile)).mesh_resolution(resolution));
     const L4::Volume_3 labels_out =
-        L4::resample_volume(labels, m.deformation, L4::Interpolation::NEAREST);
+        L4::resample_volume(labels, m.deformation, P::interpolation(L4::Interpolation::NEAREST));
     const std::size_t before = L4::count_label_voxels(labels, {label});
     const std::size_t after = L4::count_label_voxels(labels_out, {label});
     const L4::Region_magnification z =

@@ -207,8 +207,8 @@ Comparison_result apply_comparison_lens(const Tetrahedral_mesh_3& mesh, const Co
   r.texture.resize(mesh.points.size());
   for (std::size_t i = 0; i < mesh.points.size(); ++i)
     r.texture[i] = lens.inverse(mesh.points[i]);
-  r.distortion = measure_distortion(mesh.cells, r.texture, r.points,
-                                    Sphere_lens_3(lens.centre(), lens.outer_radius()), f);
+  r.distortion = internal::measure_distortion(mesh.cells, r.texture, r.points,
+                                              Sphere_lens_3(lens.centre(), lens.outer_radius()), f);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

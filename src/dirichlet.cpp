@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 
 #include <CGAL_Lens4D/cotangent_weights_4.h>
-#include <CGAL_Lens4D/internal/dirichlet.h>
+#include "internal/dirichlet.h"
 
 #include <algorithm>
 

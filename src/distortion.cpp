@@ -59,6 +59,7 @@ void print_region(std::ostream& s, const char* name, const Region_statistics& r)
 
 } // namespace
 
+namespace internal {
 Distortion_report measure_distortion(const std::vector<Cell>& cells,
                                      const std::vector<Point_3>& phi,
                                      const std::vector<Point_3>& out, const Lens_set_3& lenses,
@@ -201,6 +202,7 @@ Distortion_report measure_distortion(const std::vector<Cell>& cells,
   r.bbox_diagonal = out.empty() ? 0.0 : (bb.second - bb.first).norm();
   return r;
 }
+} // namespace internal
 
 std::string Distortion_report::to_string() const {
   std::ostringstream s;

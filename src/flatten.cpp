@@ -2,9 +2,9 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 
 #include <CGAL_Lens4D/flatten_4d_mesh.h>
-#include <CGAL_Lens4D/internal/dirichlet.h>
-#include <CGAL_Lens4D/internal/polar_3.h>
-#include <CGAL_Lens4D/internal/sparse_solver.h>
+#include "internal/dirichlet.h"
+#include "internal/polar_3.h"
+#include "internal/sparse_solver.h"
 
 #include <Eigen/Dense>
 #include <Eigen/SVD>

@@ -120,6 +120,7 @@ double Lens_set_3::normalized_distance(const Point_3& p, std::size_t* which) con
   return std::isfinite(best) ? best : 2.0;
 }
 
+namespace internal {
 std::vector<double> compute_lens_heights(const std::vector<Point_3>& points,
                                          const Lens_set_3& lenses, Lens_profile profile,
                                          double lens_height, const Profile_shape& shape) {
@@ -142,6 +143,7 @@ std::vector<double> compute_lens_heights(const std::vector<Point_3>& points,
   }
   return h;
 }
+} // namespace internal
 
 std::vector<Point_4> lift_to_4d(const std::vector<Point_3>& points,
                                 const std::vector<double>& heights) {

@@ -87,7 +87,7 @@ Magnification_result magnify_once(Precomputation_data& d, const Lens_set_3& lens
   std::vector<Point_3> guess_points, guess_texture;
   if (warm) res.warm_start = warm_guess(d, lenses, guess_points, guess_texture);
 
-  res.heights = compute_lens_heights(m.points, lenses, o.profile, o.lens_height, o.shape);
+  res.heights = internal::compute_lens_heights(m.points, lenses, o.profile, o.lens_height, o.shape);
   res.lens_height_used = o.lens_height < 0 ? lenses[0].lens->radius() : o.lens_height;
   for (const auto& e : lenses.entries())
     res.lens_heights.push_back((o.lens_height < 0 ? e.lens->radius() : o.lens_height) * e.strength);
@@ -113,8 +113,8 @@ Magnification_result magnify_once(Precomputation_data& d, const Lens_set_3& lens
   res.flattening.points.clear();
   res.times.flatten = clock.lap("flatten");
 
-  res.distortion =
-      measure_distortion(m.cells, res.texture, res.points, lenses, o.centre_radius_fraction);
+  res.distortion = internal::measure_distortion(m.cells, res.texture, res.points, lenses,
+                                                o.centre_radius_fraction);
   res.times.distortion = clock.lap("distortion");
   res.times.total = clock.total();
   for (const Point_3& p : res.points)

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 CGAL_Lens4D developers.
 // SPDX-License-Identifier: LGPL-3.0-or-later
 
-#include <CGAL_Lens4D/internal/sparse_solver.h>
+#include "internal/sparse_solver.h"
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>

@@ -1,8 +1,8 @@
 // Copyright (c) 2026 CGAL_Lens4D developers.
 // SPDX-License-Identifier: LGPL-3.0-or-later
 
-#include <CGAL_Lens4D/internal/dirichlet.h>
-#include <CGAL_Lens4D/internal/sparse_solver.h>
+#include "internal/dirichlet.h"
+#include "internal/sparse_solver.h"
 #include <CGAL_Lens4D/texture_transfer.h>
 
 #include <memory>

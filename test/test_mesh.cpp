@@ -2,6 +2,7 @@
 #include "test_support.h"
 
 #include <CGAL_Lens4D/Lens_3.h>
+#include <CGAL_Lens4D/lens_heights.h>
 
 using namespace lens4d_test;
 
@@ -125,7 +126,8 @@ BOOST_AUTO_TEST_CASE(lens_profiles) {
   // sqrt(r^2 - d^2) of the paper = H * cap with H = r
   L4::Sphere_lens_3 lens({0, 0, 0}, 2.0);
   std::vector<L4::Point_3> pts = {{0, 0, 0}, {1, 0, 0}, {0, 1.5, 0}, {3, 0, 0}};
-  std::vector<double> h = L4::compute_lens_heights(pts, lens, P::SPHERICAL_CAP);
+  std::vector<double> h =
+      L4::compute_lens_heights(pts, lens, L4::parameters::lens_profile(P::SPHERICAL_CAP));
   for (std::size_t i = 0; i < pts.size(); ++i)
     BOOST_TEST(h[i] == std::sqrt(std::max(0.0, 4.0 - pts[i].squaredNorm())),
                boost::test_tools::tolerance(1e-12));
@@ -136,7 +138,8 @@ BOOST_AUTO_TEST_CASE(several_lenses_combine_by_max) {
   L4::Lens_set_3 set;
   set.add(L4::Sphere_lens_3({0, 0, 0}, 1.0)).add(L4::Sphere_lens_3({3, 0, 0}, 1.0), 2.0);
   std::vector<L4::Point_3> pts = {{0, 0, 0}, {3, 0, 0}, {1.5, 0, 0}, {0.5, 0, 0}};
-  std::vector<double> h = L4::compute_lens_heights(pts, set, L4::Lens_profile::SMOOTH_BUMP, 0.5);
+  std::vector<double> h = L4::compute_lens_heights(
+      pts, set, L4::parameters::lens_profile(L4::Lens_profile::SMOOTH_BUMP).lens_height(0.5));
   BOOST_TEST(h[0] == 0.5);
   BOOST_TEST(h[1] == 1.0);
   BOOST_TEST(h[2] == 0.0);
@@ -155,7 +158,10 @@ BOOST_AUTO_TEST_CASE(several_lenses_combine_by_max) {
       },
       L4::Error_code::INVALID_PARAMETER);
   check_error(
-      [&] { L4::compute_lens_heights(pts, L4::Lens_set_3(), L4::Lens_profile::SMOOTH_BUMP); },
+      [&] {
+        L4::compute_lens_heights(pts, L4::Lens_set_3(),
+                                 L4::parameters::lens_profile(L4::Lens_profile::SMOOTH_BUMP));
+      },
       L4::Error_code::INVALID_LENS);
 }
 

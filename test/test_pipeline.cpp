@@ -1,9 +1,9 @@
 // Texture transfer, flattening and the one-call pipeline: invariants and analytic cases.
 #include "test_support.h"
 
-#include <CGAL_Lens4D/internal/dirichlet.h>
-#include <CGAL_Lens4D/internal/polar_3.h>
-#include <CGAL_Lens4D/internal/sparse_solver.h>
+#include "internal/dirichlet.h"
+#include "internal/polar_3.h"
+#include "internal/sparse_solver.h"
 #include <CGAL_Lens4D/magnify.h>
 
 #include <random>
@@ -217,8 +217,9 @@ BOOST_AUTO_TEST_CASE(block_cg_solvers_match_ldlt) {
   // The Jacobi and SSOR block CG against SimplicialLDLT on the lifted FEM system of an
   // irregular mesh (jittered grid, not only grids), from a cold and a warm start.
   const L4::Tetrahedral_mesh_3 m = jittered_grid(12, 0.25);
-  const std::vector<double> h = L4::compute_lens_heights(
-      m.points, L4::Sphere_lens_3({0.5, 0.5, 0.5}, 0.3), L4::Lens_profile::CUT_GAUSSIAN, 0.3);
+  const std::vector<double> h =
+      L4::compute_lens_heights(m.points, L4::Sphere_lens_3({0.5, 0.5, 0.5}, 0.3),
+                               P::lens_profile(L4::Lens_profile::CUT_GAUSSIAN).lens_height(0.3));
   const std::vector<L4::Point_4> p4 = L4::lift_to_4d(m.points, h);
   const L4::internal::Lifted_geometry g = L4::internal::compute_lifted_geometry(m.cells, p4);
   L4::internal::Dirichlet_laplacian lap(m.points.size(), m.cells,

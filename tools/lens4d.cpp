@@ -272,7 +272,8 @@ int run_apply(const std::vector<std::string>& args) {
   const L4::Volume_3 v = L4::read_volume(pos[1]);
   progress.stage("read");
   L4::Resampling_statistics st;
-  const L4::Volume_3 r = L4::resample_volume(v, d, interp, 0.0, &st);
+  const L4::Volume_3 r = L4::resample_volume(
+      v, d, P::interpolation(interp).background_value(0.0).resampling_statistics(&st));
   progress.stage("resample", std::to_string(st.outside_voxels) + " voxels outside every cell");
   L4::write_volume(r, out, L4::Out_of_range_policy::CLAMP);
   progress.stage("write", out);
@@ -288,6 +289,7 @@ int run_magnify(const std::vector<std::string>& args) {
   std::map<std::string, std::string> named; // for the report
   L4::Lens_profile profile = L4::Lens_profile::CUT_GAUSSIAN;
   double plateau = 0.5, gwidth = 1.0, tolerance = 1e-4, background = 0;
+  bool background_given = false; // mesh3: voxels in no cell keep their value unless given
   int resolution = 40, iterations = 100;
   std::string mesh_kind = "grid";
   double mesh_size = -1; // mm; -1: 12 voxel spacings
@@ -349,9 +351,10 @@ int run_magnify(const std::vector<std::string>& args) {
         iterations = parse_int(a, value());
       else if (a == "--no-transfer")
         transfer = false;
-      else if (a == "--background")
+      else if (a == "--background") {
         background = parse_number(a, value());
-      else if (a == "--interpolation")
+        background_given = true;
+      } else if (a == "--interpolation")
         interp = parse_interpolation(value());
       else if (a == "--labels")
         labels_path = value();
@@ -506,19 +509,26 @@ int run_magnify(const std::vector<std::string>& args) {
                       .texture_transfer(transfer)
                       .magnification(magnification)
                       .interpolation(interp)
-                      .background_value(background)
                       .progress_stream(progress.stream());
+  // one volume pipeline: on the Mesh_3 mesh, or on the grid mesh source (whose voxels are all
+  // in a cell; the background value is given there, as it always was)
+  auto run = [&](const auto& pack) {
+    return mesh3 ? L4::magnify_volume(volume, lm.mesh, lens_set, pack)
+                 : L4::magnify_volume(volume, lens_set, pack.mesh_resolution(resolution));
+  };
   const L4::Volume_magnification m =
-      mesh3 ? L4::magnify_volume_on_mesh(volume, lm.mesh, lens_set, np)
-            : L4::magnify_volume(volume, lens_set, np.mesh_resolution(resolution));
+      mesh3 && !background_given ? run(np) : run(np.background_value(background));
+  // labels through the same deformation (nearest); with Mesh_3, voxels in no cell keep theirs
+  auto resample_labels = [&](const L4::Volume_3& v, L4::Resampling_statistics* st) {
+    const auto pack = P::interpolation(L4::Interpolation::NEAREST).resampling_statistics(st);
+    return mesh3 ? L4::resample_volume(v, m.deformation, pack)
+                 : L4::resample_volume(v, m.deformation, pack.background_value(0.0));
+  };
   progress.reset();
   L4::Volume_3 labels_out;
   L4::Resampling_statistics label_stats;
   if (!labels_path.empty()) {
-    labels_out = mesh3 ? L4::resample_volume_keep_outside(labels, m.deformation,
-                                                          L4::Interpolation::NEAREST, &label_stats)
-                       : L4::resample_volume(labels, m.deformation, L4::Interpolation::NEAREST, 0.0,
-                                             &label_stats);
+    labels_out = resample_labels(labels, &label_stats);
     progress.stage("labels", labels_path);
   }
   // the --lens-labels objects after the lens (nearest), for their outlines and their zoom
@@ -529,10 +539,7 @@ int run_magnify(const std::vector<std::string>& args) {
     if (!labels_path.empty() && labels_path == lens_labels.substr(0, lens_labels.rfind(':')))
       objects_after = &labels_out;
     else
-      objects_out = mesh3 ? L4::resample_volume_keep_outside(objects_volume, m.deformation,
-                                                             L4::Interpolation::NEAREST)
-                          : L4::resample_volume(objects_volume, m.deformation,
-                                                L4::Interpolation::NEAREST, 0.0);
+      objects_out = resample_labels(objects_volume, nullptr);
     std::ostringstream detail;
     detail << std::setprecision(4);
     for (int id : ids) {

@@ -130,13 +130,13 @@ private:
   std::vector<Entry> entries_;
 };
 
-/// Per-vertex heights h_i = max over lenses of s * H * profile(d(p_i)).
-/// `lens_height`: H; when < 0 (the default), each lens uses its own radius as H.
-/// Throws `Error` (INVALID_LENS, INVALID_PARAMETER) for an empty set or bad values.
+namespace internal {
+/// Per-vertex heights (see `compute_lens_heights()` in lens_heights.h); `lens_height` < 0:
+/// each lens's radius.
 std::vector<double> compute_lens_heights(const std::vector<Point_3>& points,
                                          const Lens_set_3& lenses, Lens_profile profile,
-                                         double lens_height = -1.0,
-                                         const Profile_shape& shape = Profile_shape());
+                                         double lens_height, const Profile_shape& shape);
+} // namespace internal
 
 /// The 4D embedding p4 = (x, y, z, h).
 std::vector<Point_4> lift_to_4d(const std::vector<Point_3>& points,

@@ -20,6 +20,7 @@
 #define CGAL_LENS4D_DISTORTION_H
 
 #include <CGAL_Lens4D/Lens_3.h>
+#include <CGAL_Lens4D/internal/options.h>
 
 #include <string>
 
@@ -61,7 +62,8 @@ struct Distortion_report {
   std::size_t inverted_in_texture =
       0;                              ///< cells with det(phi edges) <= 0: folds of the harmonic map
   std::size_t inverted_in_output = 0; ///< cells with det(output edges) <= 0
-  std::size_t degenerate_in_texture = 0; ///< |det(phi edges)| ~ 0 or s1/s3 > 1e6: excluded from the statistics
+  std::size_t degenerate_in_texture =
+      0; ///< |det(phi edges)| ~ 0 or s1/s3 > 1e6: excluded from the statistics
   /// max |p_out(v) - phi(v)| over vertices whose phi lies in the context: how far context
   /// content moved on screen (0 for a lens that is the identity outside its border).
   double max_context_displacement = 0;
@@ -70,12 +72,33 @@ struct Distortion_report {
   std::string to_string() const; ///< a readable multi-line summary
 };
 
-/// Measures the distortion of the map phi -> out over `cells`.
-/// Throws `Error` (INVALID_MESH) when sizes disagree and (INVALID_LENS) for an empty lens set.
+namespace internal {
 Distortion_report measure_distortion(const std::vector<Cell>& cells,
                                      const std::vector<Point_3>& phi,
                                      const std::vector<Point_3>& out, const Lens_set_3& lenses,
-                                     double centre_radius_fraction = 0.1);
+                                     double centre_radius_fraction);
+} // namespace internal
+
+/// Measures the distortion of the map phi -> out over `cells`.
+///
+/// Named parameters: `centre_radius_fraction(double)`: the ball d < f (in lens radii) over
+/// which the centre magnification is measured, default 0.1, in (0, 1].
+///
+/// Throws `Error` (INVALID_MESH) when sizes disagree, (INVALID_LENS) for an empty lens set and
+/// (INVALID_PARAMETER) for a fraction outside (0, 1].
+template <typename NP = parameters::Default_named_parameters>
+Distortion_report measure_distortion(const std::vector<Cell>& cells,
+                                     const std::vector<Point_3>& phi,
+                                     const std::vector<Point_3>& out, const Lens_set_3& lenses,
+                                     const NP& np = parameters::default_values()) {
+  const double f = parameters::choose_parameter(
+      parameters::get_parameter(np, internal_np::centre_radius_fraction),
+      internal::Options().centre_radius_fraction);
+  if (!(f > 0 && f <= 1))
+    throw Error(Error_code::INVALID_PARAMETER,
+                "parameter centre_radius_fraction = " + std::to_string(f) + " must be in (0, 1]");
+  return internal::measure_distortion(cells, phi, out, lenses, f);
+}
 
 } // namespace Lens4D
 } // namespace CGAL

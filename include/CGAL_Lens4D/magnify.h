@@ -9,6 +9,7 @@
 
 #include <CGAL_Lens4D/distortion.h>
 #include <CGAL_Lens4D/flatten_4d_mesh.h>
+#include <CGAL_Lens4D/lens_heights.h>
 
 #include <memory>
 

@@ -35,6 +35,10 @@
   X(magnification_tolerance_t, magnification_tolerance, magnification_tolerance)                   \
   X(progress_stream_t, progress_stream, progress_stream)                                           \
   X(warm_start_t, warm_start, warm_start)                                                          \
+  X(solve_statistics_t, solve_statistics, solve_statistics)                                        \
+  X(resampling_statistics_t, resampling_statistics, resampling_statistics)                         \
+  X(voxel_cells_t, voxel_cells, voxel_cells)                                                       \
+  X(skeleton_statistics_t, skeleton_statistics, skeleton_statistics)                               \
   X(mesh_resolution_t, mesh_resolution, mesh_resolution)                                           \
   X(interpolation_t, interpolation, interpolation)                                                 \
   X(background_value_t, background_value, background_value)                                        \

@@ -16,6 +16,7 @@
 
 #include <CGAL_Lens4D/internal/segmentation_options.h>
 #include <CGAL_Lens4D/Triangle_surface_3.h>
+#include <CGAL_Lens4D/region_magnification.h>
 #include <CGAL_Lens4D/volume_lens.h>
 
 #include <array>
@@ -43,6 +44,12 @@ struct Skeleton_3 {
   /// The number of segments.
   std::size_t number_of_segments() const;
 };
+
+struct Skeleton_statistics;
+namespace internal {
+Skeleton_3 compute_skeleton(const Triangle_surface_3& surface, bool extend_ends,
+                            Skeleton_statistics* stats, bool centre);
+}
 
 /// What `compute_skeleton()` did.
 struct Skeleton_statistics {
@@ -109,8 +116,20 @@ Triangle_surface_3 extract_object_boundary(const Volume_3& labels,
 ///
 /// Throws `Error`: INVALID_PARAMETER when `check_closed_manifold_surface()` fails, INVALID_LENS
 /// when the flow yields no skeleton edge (object too thin or too small).
-Skeleton_3 compute_skeleton(const Triangle_surface_3& surface, bool extend_ends = true,
-                            Skeleton_statistics* stats = nullptr, bool centre = true);
+///
+/// Named parameters: `extend_skeleton(bool)` (true), `centre_skeleton(bool)` (true),
+/// `skeleton_statistics(Skeleton_statistics*)` (receives what was done).
+template <typename NP = parameters::Default_named_parameters>
+Skeleton_3 compute_skeleton(const Triangle_surface_3& surface,
+                            const NP& np = parameters::default_values()) {
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  return internal::compute_skeleton(
+      surface, choose_parameter(get_parameter(np, internal_np::extend_skeleton), true),
+      choose_parameter(get_parameter(np, internal_np::skeleton_statistics),
+                       (Skeleton_statistics*)nullptr),
+      choose_parameter(get_parameter(np, internal_np::centre_skeleton), true));
+}
 
 /// The Mesh_3 criteria a labelled mesh was made with (defaults resolved), mm and degrees.
 struct Labeled_mesh_criteria {
@@ -147,7 +166,7 @@ Labeled_tetrahedral_mesh make_labeled_tetrahedral_mesh(const Volume_3& labels,
 /// labellized trilinear interpolation as in `create_labeled_image_mesh_domain`), cells
 /// positively oriented, `mesh.labels[c]` the label of cell c (its subdomain), so that the
 /// boundaries between labels are mesh faces; texture = points (world mm), outer-boundary flags
-/// computed. The result can be given to `magnify()` and `magnify_volume_on_mesh()`.
+/// computed. The result can be given to `magnify()` and `magnify_volume(volume, mesh, lenses)`.
 ///
 /// With `mesh_background(true)` (the default) label 0 is a subdomain too: the mesh covers the
 /// box of the voxel centres, whose outer boundary is then fixed by the lens, as with the grid
@@ -173,58 +192,6 @@ Labeled_tetrahedral_mesh
 make_labeled_tetrahedral_mesh(const Volume_3& labels, const NP& np = parameters::default_values()) {
   return internal::make_labeled_tetrahedral_mesh(labels, internal::read_segmentation_options(np));
 }
-
-namespace internal {
-Volume_magnification magnify_volume_on_mesh(const Volume_3& volume, const Tetrahedral_mesh_3& mesh,
-                                            const Lens_set_3& lenses, const Options& o);
-}
-
-/// `magnify_volume()` on a given mesh of the volume (e.g. `make_labeled_tetrahedral_mesh()`)
-/// instead of the grid mesh: `magnify(mesh, lenses, np)`, then resampling of `volume` through
-/// the deformation. Output voxels that lie in no deformed cell keep their input value (with a
-/// background-including Mesh_3 mesh: the thin layer along the box edges, which the lens does
-/// not move since the outer boundary is fixed); `resampling.outside_voxels` counts them.
-///
-/// Named parameters: those of `magnify()` and `interpolation` (AUTOMATIC).
-/// Throws `Error` as `magnify()`, INVALID_LENS when a lens core lies outside the volume.
-template <typename NP = parameters::Default_named_parameters>
-Volume_magnification magnify_volume_on_mesh(const Volume_3& volume, const Tetrahedral_mesh_3& mesh,
-                                            const Lens_set_3& lenses,
-                                            const NP& np = parameters::default_values()) {
-  return internal::magnify_volume_on_mesh(volume, mesh, lenses, internal::read_options(np));
-}
-
-/// Resamples `input` through `d` (as `resample_volume()`) but voxels in no deformed cell keep
-/// their input value. Throws as `resample_volume()`.
-Volume_3 resample_volume_keep_outside(const Volume_3& input, const Deformation_3& d,
-                                      Interpolation interpolation = Interpolation::AUTOMATIC,
-                                      Resampling_statistics* stats = nullptr);
-
-/// The zoom of a region of the texture (the input volume): the region R is given by a predicate
-/// on world positions; `input_volume` = |R| and `output_volume` = |image of R in the output|,
-/// both in mm^3, integrated cell by cell over the deformation with n^3 sample points per cell
-/// (barycentric grid, n = `samples_per_axis`). `linear()` = (output / input)^(1/3): the mean
-/// linear magnification of the region.
-struct Region_magnification {
-  double input_volume = 0, output_volume = 0;
-  std::size_t cells = 0; ///< cells with at least one sample in R
-  double volume_ratio() const { return input_volume > 0 ? output_volume / input_volume : 0.0; }
-  double linear() const;
-};
-
-/// See `Region_magnification`. Throws `Error` (INVALID_PARAMETER) for samples_per_axis < 1,
-/// (INVALID_MESH) for an empty deformation.
-Region_magnification measure_region_magnification(const Deformation_3& d,
-                                                  const std::function<bool(const Point_3&)>& inside,
-                                                  int samples_per_axis = 4);
-
-/// The region of the voxels of `labels` (nearest voxel) whose value is one of `label_ids`.
-Region_magnification measure_object_magnification(const Deformation_3& d, const Volume_3& labels,
-                                                  const std::vector<int>& label_ids,
-                                                  int samples_per_axis = 4);
-
-/// The number of voxels of `labels` whose value is one of `label_ids`.
-std::size_t count_label_voxels(const Volume_3& labels, const std::vector<int>& label_ids);
 
 } // namespace Lens4D
 } // namespace CGAL

@@ -41,14 +41,16 @@ std::vector<Point_3> harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh,
 /// - `linear_solver(Linear_solver)`: default `AUTOMATIC` (warm-started SSOR-preconditioned CG
 ///   for FEM weights, SimplicialLDLT for the paper's weights, whose system may be indefinite).
 /// - `solver_tolerance(double)`: relative residual of CG (0.1 of it for SSOR), default 1e-8.
+/// - `solve_statistics(Solve_statistics*)`: receives the solver's iterations and residual.
 ///
 /// Throws `Error`: NO_FIXED_VERTEX when no vertex is on the boundary, SOLVER_FAILED when the
 /// solver does not converge, DEGENERATE_CELL for a flat 4D cell.
 template <typename NP = parameters::Default_named_parameters>
 std::vector<Point_3> harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh,
                                                const std::vector<Point_4>& points4,
-                                               const NP& np = parameters::default_values(),
-                                               Solve_statistics* stats = nullptr) {
+                                               const NP& np = parameters::default_values()) {
+  Solve_statistics* stats = parameters::choose_parameter(
+      parameters::get_parameter(np, internal_np::solve_statistics), (Solve_statistics*)nullptr);
   return internal::harmonic_texture_transfer(mesh, points4, internal::read_options(np), stats);
 }
 

@@ -8,7 +8,7 @@
 
 #include "cell_locator.h"
 
-#include <CGAL_Lens4D/internal/dirichlet.h>
+#include "dirichlet.h"
 #include <CGAL_Lens4D/magnify.h>
 
 #include <memory>

@@ -7,7 +7,12 @@
 target_sources(CGAL_Lens4D PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/mesh_3.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/skeleton.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/segmentation_checks.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/skeleton_lens.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/skeleton_centring.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/object_boundary.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/labeled_mesh.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/region_magnification.cpp
 )
 # The mean curvature flow's default sparse solver is Eigen's (CGAL_EIGEN3_ENABLED), and Eigen3
 # is already a public dependency of CGAL_Lens4D.

@@ -1,2 +1,6 @@
 # The lens on volumes: volume meshes, deformations, resampling (needs the io area).
-target_sources(CGAL_Lens4D PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/volume_lens.cpp)
+target_sources(CGAL_Lens4D PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/volume_mesh.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/deformation.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/resampling.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/volume_lens.cpp)

@@ -73,7 +73,7 @@ BOOST_AUTO_TEST_CASE(liver_magnified_by_its_skeleton_lens_on_the_mesh_3_mesh) {
   const L4::Labeled_tetrahedral_mesh& lm = liver_mesh();
   const L4::Skeleton_lens_result s = L4::make_skeleton_lens(v, {organ});
   BOOST_TEST_MESSAGE("liver: " << s.lens.description());
-  const L4::Volume_magnification m = L4::magnify_volume_on_mesh(
+  const L4::Volume_magnification m = L4::magnify_volume(
       v, lm.mesh, s.lens,
       P::lens_profile(L4::Lens_profile::PLATEAU).lens_height(0.5 * s.lens.radius()));
   BOOST_TEST(m.result.distortion.inverted_in_output == 0u);

@@ -119,8 +119,8 @@ BOOST_AUTO_TEST_CASE(bent_tube_skeleton_follows_the_arc_and_heights_vanish_outsi
     for (int j = 0; j < v.dims[1]; ++j)
       for (int i = 0; i < v.dims[0]; ++i)
         pts.push_back(v.world_of_voxel(i, j, k));
-  const std::vector<double> h =
-      L4::compute_lens_heights(pts, L4::Lens_set_3(s.lens), L4::Lens_profile::SMOOTH_BUMP);
+  const std::vector<double> h = L4::compute_lens_heights(
+      pts, L4::Lens_set_3(s.lens), P::lens_profile(L4::Lens_profile::SMOOTH_BUMP));
   std::size_t outside_nonzero = 0, inside = 0;
   for (std::size_t i = 0; i < pts.size(); ++i) {
     const double d = s.lens.distance(pts[i]);
@@ -171,7 +171,8 @@ BOOST_AUTO_TEST_CASE(hippocampus_grows_and_the_rest_keeps_its_size) {
       P::lens_profile(L4::Lens_profile::PLATEAU).lens_height(1.5 * s.lens.radius()));
   BOOST_TEST(m.resampling.outside_voxels == 0u);
   BOOST_TEST(m.result.distortion.inverted_in_output == 0u);
-  const L4::Volume_3 out = L4::resample_volume(labels, m.deformation, L4::Interpolation::NEAREST);
+  const L4::Volume_3 out =
+      L4::resample_volume(labels, m.deformation, P::interpolation(L4::Interpolation::NEAREST));
   const double grow =
       double(L4::count_label_voxels(out, {37})) / double(L4::count_label_voxels(labels, {37}));
   // the figure the pipeline reports for the object: the volume ratio of its region, integrated
@@ -235,21 +236,22 @@ BOOST_AUTO_TEST_CASE(two_hippocampi_each_with_its_strength) {
   const L4::Volume_3& labels = aal();
   const L4::Skeleton_lens_result left = L4::make_skeleton_lens(labels, {37});
   const L4::Skeleton_lens_result right = L4::make_skeleton_lens(labels, {38});
-  const L4::Tetrahedral_mesh_3 mesh = L4::make_volume_mesh(ch2(), 40);
+  const L4::Tetrahedral_mesh_3 mesh = L4::make_volume_mesh(ch2(), P::mesh_resolution(40));
   L4::Lens_set_3 both;
   both.add(left.lens, 1.0).add(right.lens, 0.5);
   const auto t0 = std::chrono::steady_clock::now();
-  const std::vector<double> h2 =
-      L4::compute_lens_heights(mesh.points, both, L4::Lens_profile::SMOOTH_BUMP, 10.0);
+  const std::vector<double> h2 = L4::compute_lens_heights(
+      mesh.points, both, P::lens_profile(L4::Lens_profile::SMOOTH_BUMP).lens_height(10.0));
   const double t2 = seconds_since(t0);
   const auto t1 = std::chrono::steady_clock::now();
-  const std::vector<double> hl = L4::compute_lens_heights(mesh.points, L4::Lens_set_3(left.lens),
-                                                          L4::Lens_profile::SMOOTH_BUMP, 10.0);
+  const std::vector<double> hl =
+      L4::compute_lens_heights(mesh.points, L4::Lens_set_3(left.lens),
+                               P::lens_profile(L4::Lens_profile::SMOOTH_BUMP).lens_height(10.0));
   const double t_one = seconds_since(t1);
   L4::Lens_set_3 r_only;
   r_only.add(right.lens, 0.5);
-  const std::vector<double> hr =
-      L4::compute_lens_heights(mesh.points, r_only, L4::Lens_profile::SMOOTH_BUMP, 10.0);
+  const std::vector<double> hr = L4::compute_lens_heights(
+      mesh.points, r_only, P::lens_profile(L4::Lens_profile::SMOOTH_BUMP).lens_height(10.0));
   std::size_t left_on = 0, right_on = 0;
   double max_r = 0;
   for (std::size_t i = 0; i < h2.size(); ++i) {

@@ -43,7 +43,7 @@ BOOST_AUTO_TEST_SUITE(volume_lens)
 BOOST_AUTO_TEST_CASE(volume_mesh_is_valid_and_spans_the_extent) {
   const L4::Volume_3 v = oblique_random_volume();
   for (int res : {2, 7, 20}) {
-    const L4::Tetrahedral_mesh_3 m = L4::make_volume_mesh(v, res);
+    const L4::Tetrahedral_mesh_3 m = L4::make_volume_mesh(v, P::mesh_resolution(res));
     BOOST_TEST(L4::check_tetrahedral_mesh(m).is_valid(), L4::check_tetrahedral_mesh(m).to_string());
     // the 8 corner voxel centres are mesh vertices
     for (int c = 0; c < 8; ++c) {
@@ -56,9 +56,10 @@ BOOST_AUTO_TEST_CASE(volume_mesh_is_valid_and_spans_the_extent) {
     }
   }
   // longest axis in mm (the z axis here: 12 * 2 = 24 mm) gets the resolution
-  const L4::Tetrahedral_mesh_3 m = L4::make_volume_mesh(v, 13);
+  const L4::Tetrahedral_mesh_3 m = L4::make_volume_mesh(v, P::mesh_resolution(13));
   BOOST_TEST(m.number_of_vertices() == std::size_t(10 * 12 * 13)); // 18/24*12+1, 22.5/24*12+1, 13
-  check_error([&] { L4::make_volume_mesh(v, 1); }, L4::Error_code::INVALID_PARAMETER);
+  check_error([&] { L4::make_volume_mesh(v, P::mesh_resolution(1)); },
+              L4::Error_code::INVALID_PARAMETER);
 }
 
 BOOST_AUTO_TEST_CASE(zero_height_lens_resamples_the_input_to_itself) {
@@ -99,7 +100,10 @@ BOOST_AUTO_TEST_CASE(resampled_labels_are_input_labels_and_stay_aligned) {
   BOOST_TEST((again.data == m.output.data));
   // labels: nearest sampling keeps only input labels
   L4::Resampling_statistics st;
-  const L4::Volume_3 lab = L4::resample_volume(aal, d, L4::Interpolation::NEAREST, 0.0, &st);
+  const L4::Volume_3 lab = L4::resample_volume(aal, d,
+                                               P::interpolation(L4::Interpolation::NEAREST)
+                                                   .background_value(0.0)
+                                                   .resampling_statistics(&st));
   BOOST_TEST(st.outside_voxels == 0u);
   const std::set<double> in_labels(aal.data.begin(), aal.data.end()),
       out_labels(lab.data.begin(), lab.data.end());
@@ -152,7 +156,8 @@ BOOST_AUTO_TEST_CASE(reported_zoom_agrees_with_the_zoom_measured_in_the_output) 
     for (int a = 0; a < 3; ++a) {
       L4::Volume_3 f = L4::make_field_volume(v, [a](const L4::Point_3& p) { return p[a]; });
       f.type = L4::Voxel_type::FLOAT64;
-      ramp[a] = L4::resample_volume(f, m.deformation, L4::Interpolation::TRILINEAR);
+      ramp[a] =
+          L4::resample_volume(f, m.deformation, P::interpolation(L4::Interpolation::TRILINEAR));
     }
     std::size_t inside = 0;
     double far_max_shift = 0, far_max_value_change = 0;
@@ -231,3 +236,33 @@ BOOST_AUTO_TEST_CASE(bad_lenses_and_grids) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+namespace {
+std::uint64_t fnv1a(const void* p, std::size_t n, std::uint64_t h = 1469598103934665603ull) {
+  const unsigned char* c = static_cast<const unsigned char*>(p);
+  for (std::size_t i = 0; i < n; ++i) {
+    h ^= c[i];
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+} // namespace
+
+// The redesign (one volume pipeline over mesh sources, the precompute/solve split) must not
+// change a single bit of the grid-source volume path: the digests are those of the
+// magnify_volume of main before it (commit 5a94984), same lens, same parameters.
+BOOST_AUTO_TEST_CASE(grid_source_volume_path_is_bit_identical_to_the_reference) {
+  const L4::Sphere_lens_3 lens = L4::sphere_lens_in_mm(ch2(), {20.0, -20.0, 10.0}, 25.0);
+  const L4::Volume_magnification m = L4::magnify_volume(ch2(), lens, P::mesh_resolution(24));
+  const std::uint64_t hv = fnv1a(m.output.data.data(), m.output.data.size() * sizeof(double));
+  std::uint64_t hp = fnv1a(m.result.points.data(), m.result.points.size() * sizeof(L4::Point_3));
+  hp = fnv1a(m.result.texture.data(), m.result.texture.size() * sizeof(L4::Point_3), hp);
+  BOOST_TEST(hv == 0x8c0b3010716fabc1ull);
+  BOOST_TEST(hp == 0x9fd6d854ff6fe45aull);
+  // the same through a precomputation of the grid source, cold
+  L4::Magnification_precomputation pre(L4::make_volume_mesh(ch2(), P::mesh_resolution(24)));
+  const L4::Volume_magnification c = L4::magnify_volume(ch2(), pre, lens, P::warm_start(false));
+  BOOST_TEST(fnv1a(c.output.data.data(), c.output.data.size() * sizeof(double)) == hv);
+  // the mesh source's output is a valid mesh
+  BOOST_TEST(L4::check_tetrahedral_mesh(pre.mesh()).is_valid());
+}

@@ -36,10 +36,34 @@ struct Options {
   int mesh_resolution = 40;
   Interpolation interpolation = Interpolation::AUTOMATIC;
   double background_value = 0.0;
+  bool has_background_value = false; // not given: voxels in no cell keep their input value
 
   /// Throws `Error` (INVALID_PARAMETER or NON_FINITE_INPUT) naming the bad parameter.
   void validate() const;
 };
+
+/// The parameters of the lens heights alone (compute_lens_heights), defaults from `Options`.
+struct Lens_height_options {
+  Lens_profile profile;
+  double lens_height;
+  Profile_shape shape;
+};
+
+template <typename NP>
+Lens_height_options read_lens_height_options(const NP& np) {
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  const Options d;
+  Options o;
+  o.profile = choose_parameter(get_parameter(np, internal_np::lens_profile), d.profile);
+  o.lens_height = choose_parameter(get_parameter(np, internal_np::lens_height), d.lens_height);
+  o.shape.gaussian_width =
+      choose_parameter(get_parameter(np, internal_np::gaussian_width), d.shape.gaussian_width);
+  o.shape.plateau_fraction =
+      choose_parameter(get_parameter(np, internal_np::plateau_fraction), d.shape.plateau_fraction);
+  o.validate();
+  return {o.profile, o.lens_height, o.shape};
+}
 
 template <typename NP>
 Options read_options(const NP& np) {
@@ -81,6 +105,8 @@ Options read_options(const NP& np) {
       choose_parameter(get_parameter(np, internal_np::interpolation), d.interpolation);
   o.background_value =
       choose_parameter(get_parameter(np, internal_np::background_value), d.background_value);
+  o.has_background_value =
+      !parameters::is_default_parameter<NP, internal_np::background_value_t>::value;
   o.validate();
   return o;
 }

@@ -1,0 +1,82 @@
+// Copyright (c) 2026 CGAL_Lens4D developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Resampling volumes through a deformation: an output voxel centre x is located in a deformed
+// cell, phi(x) is interpolated barycentrically, and the input is sampled at phi(x).
+
+#ifndef CGAL_LENS4D_VOLUME_RESAMPLING_H
+#define CGAL_LENS4D_VOLUME_RESAMPLING_H
+
+#include <CGAL_Lens4D/Deformation_3.h>
+#include <CGAL_Lens4D/Volume_3.h>
+#include <CGAL_Lens4D/named_parameters.h>
+#include <CGAL_Lens4D/options_enums.h>
+
+#include <functional>
+#include <vector>
+
+namespace CGAL {
+namespace Lens4D {
+
+struct Resampling_statistics {
+  std::size_t voxels = 0;         ///< output voxels
+  std::size_t outside_voxels = 0; ///< voxels in no deformed cell (given the background value)
+  double seconds = 0;
+};
+
+namespace internal {
+Volume_3 resample_volume(const Volume_3& input, const Deformation_3& d, Interpolation interpolation,
+                         const double* background, Resampling_statistics* stats,
+                         std::vector<int>* cell_of_voxel);
+} // namespace internal
+
+/// Resamples `input` through `d` onto `input`'s own grid (which must be `d`'s grid: same dims
+/// and voxel_to_world, else INVALID_PARAMETER): the output voxel x shows the input at phi(x),
+/// phi interpolated in the deformed cell that contains x.
+///
+/// Named parameters:
+/// - `interpolation(Interpolation)`: AUTOMATIC (nearest for label images, else trilinear);
+/// - `background_value(double)`: the value of output voxels in no deformed cell; when not given
+///   they keep their input value (a mesh that does not cover the grid, e.g. Mesh_3's, leaves
+///   the rest of the volume as it was; a grid mesh with a fixed boundary covers every voxel);
+/// - `resampling_statistics(Resampling_statistics*)`: receives counts and time;
+/// - `voxel_cells(std::vector<int>*)`: receives the deformed cell of each voxel (-1: none).
+template <typename NP = parameters::Default_named_parameters>
+Volume_3 resample_volume(const Volume_3& input, const Deformation_3& d,
+                         const NP& np = parameters::default_values()) {
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  const Interpolation interp =
+      choose_parameter(get_parameter(np, internal_np::interpolation), Interpolation::AUTOMATIC);
+  const double bg = choose_parameter(get_parameter(np, internal_np::background_value), 0.0);
+  const bool has_bg = !parameters::is_default_parameter<NP, internal_np::background_value_t>::value;
+  Resampling_statistics* stats = choose_parameter(
+      get_parameter(np, internal_np::resampling_statistics), (Resampling_statistics*)nullptr);
+  std::vector<int>* cells =
+      choose_parameter(get_parameter(np, internal_np::voxel_cells), (std::vector<int>*)nullptr);
+  return internal::resample_volume(input, d, interp, has_bg ? &bg : nullptr, stats, cells);
+}
+
+/// Calls `f(voxel linear index, cell, phi)` for every voxel centre of `d`'s grid that lies in a
+/// deformed cell, phi being the interpolated texture position (world mm). The engine of
+/// `resample_volume()`: each deformed cell is rasterized by scanlines of its voxel box.
+/// Returns the number of voxels visited (each voxel once).
+std::size_t for_each_deformed_voxel(const Deformation_3& d,
+                                    const std::function<void(std::size_t, int, const Point_3&)>& f);
+
+/// A volume on `grid` whose voxel value is f(world position of the voxel centre).
+Volume_3 make_field_volume(const Volume_3& grid, const std::function<double(const Point_3&)>& f);
+
+/// The lens region seen in the output: voxel value = normalized lens distance of phi(x)
+/// (NaN outside every cell). Its level-1 contour is where the lens border ended up.
+Volume_3 deformed_lens_distance(const Volume_3& grid, const Deformation_3& d,
+                                const Lens_set_3& lenses);
+
+/// Per-voxel value of a per-cell quantity (e.g. `d.cell_distortion`), NaN outside every cell.
+Volume_3 cell_values_volume(const Volume_3& grid, const Deformation_3& d,
+                            const std::vector<double>& cell_values);
+
+} // namespace Lens4D
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,249 @@
+// Copyright (c) 2026 CGAL_Lens4D developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#include "../internal/stage_clock.h"
+
+#include <CGAL_Lens4D/volume_resampling.h>
+
+#include <Eigen/Dense>
+
+#include <cmath>
+#include <limits>
+
+namespace CGAL {
+namespace Lens4D {
+
+// ---- rasterization ---------------------------------------------------------------------------
+
+namespace {
+
+void check_grid(const Deformation_3& d) {
+  if (d.points.size() != d.texture.size() || d.points.empty() || d.cells.empty())
+    throw Error(Error_code::INVALID_MESH,
+                "the deformation is empty or its points and texture differ in size");
+  for (int a = 0; a < 3; ++a)
+    if (d.dims[a] < 1)
+      throw Error(Error_code::INVALID_PARAMETER, "the deformation's grid has no voxel");
+}
+
+// Visits every voxel centre in a deformed cell once; `attr` is a per-vertex 3-vector that is
+// interpolated barycentrically and handed to f together with the voxel index and the cell.
+template <typename F>
+std::size_t rasterize(const Deformation_3& d, const std::vector<Point_3>& attr, F&& f) {
+  check_grid(d);
+  const Eigen::Matrix4d W = d.voxel_to_world.inverse();
+  std::vector<Point_3> q(d.points.size());
+  for (std::size_t i = 0; i < q.size(); ++i)
+    q[i] = (W * d.points[i].homogeneous()).head<3>();
+  const int nx = d.dims[0], ny = d.dims[1], nz = d.dims[2];
+  std::vector<char> done(std::size_t(nx) * ny * nz, 0);
+  std::size_t visited = 0;
+  const double eps = 1e-9;
+  for (std::size_t ci = 0; ci < d.cells.size(); ++ci) {
+    const Cell& c = d.cells[ci];
+    Eigen::Matrix3d D;
+    D << q[c[1]] - q[c[0]], q[c[2]] - q[c[0]], q[c[3]] - q[c[0]];
+    const double det = D.determinant();
+    if (!(std::abs(det) > 1e-14 * D.colwise().norm().prod()))
+      continue; // flat cell: covers no volume
+    const Eigen::Matrix3d T = D.inverse();
+    Point_3 lo = q[c[0]], hi = q[c[0]];
+    for (int k = 1; k < 4; ++k) {
+      lo = lo.cwiseMin(q[c[k]]);
+      hi = hi.cwiseMax(q[c[k]]);
+    }
+    const int j0 = std::max(0, int(std::ceil(lo[1] - eps))),
+              j1 = std::min(ny - 1, int(std::floor(hi[1] + eps)));
+    const int k0 = std::max(0, int(std::ceil(lo[2] - eps))),
+              k1 = std::min(nz - 1, int(std::floor(hi[2] + eps)));
+    const int i0 = std::max(0, int(std::ceil(lo[0] - eps))),
+              i1 = std::min(nx - 1, int(std::floor(hi[0] + eps)));
+    if (i0 > i1) continue;
+    // lambda_m(i, j, k) = a_m + b_m i + c_m j + e_m k for m = 1..3, lambda_0 = 1 - sum
+    const Eigen::Vector3d b = T.col(0), cj = T.col(1), ck = T.col(2);
+    const Eigen::Vector3d base = -(T * q[c[0]]);
+    const double b0 = -b.sum();
+    double inv_b[4];
+    for (int m = 0; m < 4; ++m) {
+      const double bm = m < 3 ? b[m] : b0;
+      inv_b[m] = bm != 0 ? 1.0 / bm : 0.0;
+    }
+    const Point_3 A0 = attr[c[0]], A1 = attr[c[1]], A2 = attr[c[2]], A3 = attr[c[3]];
+    static const int edge[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+    for (int k = k0; k <= k1; ++k) {
+      // rows of this slice: the y-range of the cross-section (its vertices lie on the edges)
+      double ylo = std::numeric_limits<double>::infinity(), yhi = -ylo;
+      for (const auto& e : edge) {
+        const Point_3 &p = q[c[e[0]]], &r = q[c[e[1]]];
+        const double dz = r[2] - p[2];
+        if (std::abs(dz) < 1e-300) {
+          if (std::abs(p[2] - k) <= eps) {
+            ylo = std::min({ylo, p[1], r[1]});
+            yhi = std::max({yhi, p[1], r[1]});
+          }
+          continue;
+        }
+        const double t = (k - p[2]) / dz;
+        if (t < -eps || t > 1 + eps) continue;
+        const double y = p[1] + std::min(1.0, std::max(0.0, t)) * (r[1] - p[1]);
+        ylo = std::min(ylo, y);
+        yhi = std::max(yhi, y);
+      }
+      const int jb = std::max(j0, int(std::ceil(ylo - eps))),
+                je = std::min(j1, int(std::floor(yhi + eps)));
+      const Eigen::Vector3d ak = base + double(k) * ck;
+      for (int j = jb; j <= je; ++j) {
+        const Eigen::Vector3d a = ak + double(j) * cj;
+        const double a0 = 1.0 - a.sum();
+        double from = i0, to = i1;
+        const double am[4] = {a[0], a[1], a[2], a0}, bm[4] = {b[0], b[1], b[2], b0};
+        for (int m = 0; m < 4; ++m) {
+          if (bm[m] > 0)
+            from = std::max(from, (-eps - am[m]) * inv_b[m]);
+          else if (bm[m] < 0)
+            to = std::min(to, (-eps - am[m]) * inv_b[m]);
+          else if (am[m] < -eps)
+            to = -1;
+        }
+        const int ib = std::max(i0, int(std::ceil(from))), ie = std::min(i1, int(std::floor(to)));
+        std::size_t idx =
+            std::size_t(ib) + std::size_t(nx) * (std::size_t(j) + std::size_t(ny) * k);
+        for (int i = ib; i <= ie; ++i, ++idx) {
+          if (done[idx]) continue;
+          done[idx] = 1;
+          ++visited;
+          const double l1 = a[0] + b[0] * i, l2 = a[1] + b[1] * i, l3 = a[2] + b[2] * i;
+          const double l0 = 1.0 - l1 - l2 - l3;
+          f(idx, int(ci), Point_3(l0 * A0 + l1 * A1 + l2 * A2 + l3 * A3));
+        }
+      }
+    }
+  }
+  return visited;
+}
+
+bool same_grid(const Volume_3& v, const Deformation_3& d) {
+  if (v.dims != d.dims) return false;
+  const double scale =
+      v.voxel_to_world.topLeftCorner<3, 3>().norm() + v.voxel_to_world.col(3).head<3>().norm();
+  return (v.voxel_to_world - d.voxel_to_world).norm() <= 1e-6 * (1.0 + scale);
+}
+
+inline double snap(double u) {
+  const double r = std::round(u);
+  return std::abs(u - r) < 1e-9 ? r : u;
+}
+
+} // namespace
+
+std::size_t
+for_each_deformed_voxel(const Deformation_3& d,
+                        const std::function<void(std::size_t, int, const Point_3&)>& f) {
+  return rasterize(d, d.texture, f);
+}
+
+namespace internal {
+
+Volume_3 resample_volume(const Volume_3& in, const Deformation_3& d, Interpolation interp,
+                         const double* background, Resampling_statistics* stats,
+                         std::vector<int>* cell_of_voxel) {
+  const Time_point t0 = now();
+  if (!same_grid(in, d))
+    throw Error(Error_code::INVALID_PARAMETER, "the volume is not on the grid the deformation was "
+                                               "computed for (dims or voxel-to-world differ)");
+  if (background && !std::isfinite(*background))
+    throw Error(Error_code::NON_FINITE_INPUT, "background value is not finite");
+  if (in.data.size() != in.number_of_voxels())
+    throw Error(Error_code::INVALID_PARAMETER,
+                "the volume's data size does not match its dimensions");
+  if (interp == Interpolation::AUTOMATIC)
+    interp = in.is_label_image ? Interpolation::NEAREST : Interpolation::TRILINEAR;
+  Volume_3 out = in; // voxels in no deformed cell keep their value, unless a background is given
+  if (background) out.data.assign(in.number_of_voxels(), *background);
+  if (cell_of_voxel) cell_of_voxel->assign(in.number_of_voxels(), -1);
+  // phi in input voxel-index coordinates, interpolated directly
+  const Eigen::Matrix4d W = in.world_to_voxel();
+  std::vector<Point_3> phi_idx(d.texture.size());
+  for (std::size_t i = 0; i < phi_idx.size(); ++i)
+    phi_idx[i] = (W * d.texture[i].homogeneous()).head<3>();
+  const int nx = in.dims[0], ny = in.dims[1], nz = in.dims[2];
+  const double* src = in.data.data();
+  double* dst = out.data.data();
+  std::size_t visited;
+  if (interp == Interpolation::NEAREST) {
+    visited = rasterize(d, phi_idx, [&](std::size_t idx, int cell, const Point_3& u) {
+      const int i = std::min(nx - 1, std::max(0, int(std::lround(u[0]))));
+      const int j = std::min(ny - 1, std::max(0, int(std::lround(u[1]))));
+      const int k = std::min(nz - 1, std::max(0, int(std::lround(u[2]))));
+      dst[idx] = src[std::size_t(i) + std::size_t(nx) * (std::size_t(j) + std::size_t(ny) * k)];
+      if (cell_of_voxel) (*cell_of_voxel)[idx] = cell;
+    });
+  } else {
+    const std::size_t sx = 1, sy = std::size_t(nx), sz = std::size_t(nx) * ny;
+    visited = rasterize(d, phi_idx, [&](std::size_t idx, int cell, const Point_3& u) {
+      const double x = std::min(double(nx - 1), std::max(0.0, snap(u[0])));
+      const double y = std::min(double(ny - 1), std::max(0.0, snap(u[1])));
+      const double z = std::min(double(nz - 1), std::max(0.0, snap(u[2])));
+      const int i = std::min(nx - 2 < 0 ? 0 : nx - 2, int(x)),
+                j = std::min(ny - 2 < 0 ? 0 : ny - 2, int(y)),
+                k = std::min(nz - 2 < 0 ? 0 : nz - 2, int(z));
+      const double fx = nx > 1 ? x - i : 0, fy = ny > 1 ? y - j : 0, fz = nz > 1 ? z - k : 0;
+      const std::size_t o = std::size_t(i) + sy * j + sz * k;
+      const std::size_t ox = nx > 1 ? sx : 0, oy = ny > 1 ? sy : 0, oz = nz > 1 ? sz : 0;
+      // (1 - f) a + f b is exact at f = 0 and f = 1 (a + f (b - a) is not at f = 1)
+      auto lerp = [](double a, double b, double f) { return (1.0 - f) * a + f * b; };
+      const double c00 = lerp(src[o], src[o + ox], fx);
+      const double c10 = lerp(src[o + oy], src[o + oy + ox], fx);
+      const double c01 = lerp(src[o + oz], src[o + oz + ox], fx);
+      const double c11 = lerp(src[o + oz + oy], src[o + oz + oy + ox], fx);
+      dst[idx] = lerp(lerp(c00, c10, fy), lerp(c01, c11, fy), fz);
+      if (cell_of_voxel) (*cell_of_voxel)[idx] = cell;
+    });
+  }
+  if (stats) {
+    stats->voxels = in.number_of_voxels();
+    stats->outside_voxels = stats->voxels - visited;
+    stats->seconds = seconds_since(t0);
+  }
+  return out;
+}
+
+} // namespace internal
+
+Volume_3 make_field_volume(const Volume_3& grid, const std::function<double(const Point_3&)>& f) {
+  Volume_3 out = grid;
+  out.type = Voxel_type::FLOAT32;
+  out.is_label_image = false;
+  out.nifti.reset();
+  out.data.resize(grid.number_of_voxels());
+  for (int k = 0; k < grid.dims[2]; ++k)
+    for (int j = 0; j < grid.dims[1]; ++j)
+      for (int i = 0; i < grid.dims[0]; ++i)
+        out.data[grid.index(i, j, k)] = f(grid.world_of_voxel(i, j, k));
+  return out;
+}
+
+Volume_3 deformed_lens_distance(const Volume_3& grid, const Deformation_3& d,
+                                const Lens_set_3& lenses) {
+  Volume_3 out = make_field_volume(
+      grid, [](const Point_3&) { return std::numeric_limits<double>::quiet_NaN(); });
+  rasterize(d, d.texture, [&](std::size_t idx, int, const Point_3& phi) {
+    out.data[idx] = lenses.normalized_distance(phi);
+  });
+  return out;
+}
+
+Volume_3 cell_values_volume(const Volume_3& grid, const Deformation_3& d,
+                            const std::vector<double>& values) {
+  if (values.size() != d.cells.size())
+    throw Error(Error_code::INVALID_PARAMETER, "one value per deformed cell is needed");
+  Volume_3 out = make_field_volume(
+      grid, [](const Point_3&) { return std::numeric_limits<double>::quiet_NaN(); });
+  rasterize(d, d.texture, [&](std::size_t idx, int cell, const Point_3&) {
+    out.data[idx] = values[std::size_t(cell)];
+  });
+  return out;
+}
+
+} // namespace Lens4D
+} // namespace CGAL
