@@ -18,6 +18,7 @@ option(CGAL_LENS4D_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 
 # Order matters (DESIGN.md 4): Eigen and OpenMesh before CGAL, which prepends its Find modules.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMesh REQUIRED CONFIG) # surface area (OpenMesh::IO)
 find_package(CGAL REQUIRED)
 
 include(GNUInstallDirs)
@@ -45,7 +46,7 @@ target_compile_options(CGAL_Lens4D PRIVATE -Wall -Wextra)
 set_target_properties(CGAL_Lens4D PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME CGAL_Lens4D)
 
 # Further areas add their sources, dependencies and link libraries to CGAL_Lens4D themselves.
-foreach(area io mesh_io pictures volume segmentation ${CGAL_LENS4D_EXTRA_AREAS})
+foreach(area io mesh_io pictures volume segmentation surface ${CGAL_LENS4D_EXTRA_AREAS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${area}/CMakeLists.txt AND NOT area IN_LIST CGAL_LENS4D_SKIP_AREAS)
     add_subdirectory(src/${area})
   endif()

@@ -3,6 +3,7 @@
 
 #include <CGAL_Lens4D/Tetrahedral_mesh_3.h>
 #include <CGAL_Lens4D/grid_tetrahedralization.h>
+#include <CGAL_Lens4D/internal/kuhn_split.h>
 
 #include <Eigen/Dense>
 
@@ -232,27 +233,16 @@ Tetrahedral_mesh_3 make_grid_tetrahedral_mesh(const Point_3& lo, const Point_3& 
             (i == 0 || j == 0 || k == 0 || i == nx - 1 || j == ny - 1 || k == nz - 1);
       }
   m.texture = m.points;
-  // Kuhn subdivision: one tetrahedron per permutation of the axes, along the path
-  // (0,0,0) -> +e_a -> +e_b -> +e_c = (1,1,1).
-  static const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  // Kuhn subdivision of every cube (internal/kuhn_split.h)
   m.cells.reserve(std::size_t(nx - 1) * (ny - 1) * (nz - 1) * 6);
   for (int k = 0; k + 1 < nz; ++k)
     for (int j = 0; j + 1 < ny; ++j)
-      for (int i = 0; i + 1 < nx; ++i)
-        for (const auto& p : perms) {
-          int c[3] = {i, j, k};
-          Cell cell;
-          cell[0] = id(c[0], c[1], c[2]);
-          for (int s = 0; s < 3; ++s) {
-            ++c[p[s]];
-            cell[s + 1] = id(c[0], c[1], c[2]);
-          }
-          // orientation of the path simplex is the sign of the permutation
-          const bool odd =
-              (p[0] == 0 && p[1] == 2) || (p[0] == 1 && p[1] == 0) || (p[0] == 2 && p[1] == 1);
-          if (odd) std::swap(cell[2], cell[3]);
-          m.cells.push_back(cell);
-        }
+      for (int i = 0; i + 1 < nx; ++i) {
+        Index corner[8];
+        for (int b = 0; b < 8; ++b)
+          corner[b] = id(i + (b & 1), j + ((b >> 1) & 1), k + ((b >> 2) & 1));
+        internal::append_kuhn_cells(corner, m.cells);
+      }
   return m;
 }
 

@@ -46,7 +46,13 @@
   X(mesh_cell_size_t, mesh_cell_size, mesh_cell_size)                                              \
   X(mesh_cell_radius_edge_ratio_t, mesh_cell_radius_edge_ratio, mesh_cell_radius_edge_ratio)       \
   X(mesh_background_t, mesh_background, mesh_background)                                           \
-  X(mesh_label_ids_t, mesh_label_ids, mesh_label_ids)
+  X(mesh_label_ids_t, mesh_label_ids, mesh_label_ids)                                              \
+  /* surface area (polycube lens on surface meshes, issue 12) */                                   \
+  X(polycube_resolution_t, polycube_resolution, polycube_resolution)                               \
+  X(polycube_layers_t, polycube_layers, polycube_layers)                                           \
+  X(lens_support_t, lens_support, lens_support)                                                    \
+  X(focus_fraction_t, focus_fraction, focus_fraction)                                              \
+  X(focus_zoom_t, focus_zoom, focus_zoom)
 
 namespace CGAL {
 namespace Lens4D {

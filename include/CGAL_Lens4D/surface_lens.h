@@ -1,0 +1,131 @@
+// Copyright (c) 2026 CGAL_Lens4D developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// The 4D lens on a surface-only triangle mesh (paper Sec. 6, Fig. 12): the core's magnification
+// of the surface's polycube cover, restricted to the cells near the lenses, carries the surface
+// by the barycentric coordinates of its vertices; the result is measured on the surface.
+
+#ifndef CGAL_LENS4D_SURFACE_LENS_H
+#define CGAL_LENS4D_SURFACE_LENS_H
+
+#include <CGAL_Lens4D/magnify.h>
+#include <CGAL_Lens4D/polycube_cover.h>
+
+#include <functional>
+
+namespace CGAL {
+namespace Lens4D {
+
+/// A sphere lens centred on vertex `vertex` of `s`. Throws INVALID_PARAMETER for a vertex out
+/// of range and INVALID_LENS for a radius that is not finite and > 0.
+Sphere_lens_3 surface_vertex_lens(const Triangle_surface_3& s, std::size_t vertex, double radius);
+
+/// The landmark rule for global proportions. Axis a is the longest axis of the input surface's
+/// bounding box (the standing height of a human model), axis b the second longest (its width).
+/// Among the vertices outside every lens (normalized distance >= 1 in the input), `bottom` and
+/// `top` have the smallest and largest coordinate a, `left` and `right` the smallest and largest
+/// coordinate b. The proportion is |top - bottom| / |right - left| (height over width; for man.off
+/// standing height over the span at the shoulders/arms), measured with the same four vertices
+/// before and after.
+struct Surface_landmarks {
+  int height_axis = 2, width_axis = 0;
+  Index bottom = 0, top = 0, left = 0, right = 0;
+  double height_before = 0, width_before = 0, height_after = 0, width_after = 0;
+  double ratio_before = 0, ratio_after = 0;
+  double ratio_change() const { return ratio_after / ratio_before - 1.0; } ///< relative
+};
+
+/// What a deformation of a surface did, measured on the surface itself.
+struct Surface_measures {
+  std::vector<double> triangle_distortion; ///< sigma1/sigma2 of the affine map, per triangle
+  std::vector<char> triangle_region;       ///< 0 focus, 1 rest of the lens, 2 context (input)
+  std::size_t focus_triangles = 0;
+  /// sqrt(area after / area before) of the focus patch: the triangles whose input centroid has
+  /// normalized lens distance < focus_fraction (default 0.3).
+  double focus_area_zoom = 0;
+  double focus_distortion_mean = 0;
+  double context_distortion_mean = 0, context_distortion_max = 0; ///< triangles outside the lens
+  std::size_t flipped_triangles = 0;    ///< normal after . normal before < 0
+  std::size_t degenerate_triangles = 0; ///< zero area after (left out of the means)
+  /// pairs of intersecting triangles (PMP::self_intersections) before and after; -1 when the
+  /// surface is not a valid CGAL face graph (non-manifold) and was not tested.
+  long self_intersections_before = -1, self_intersections_after = -1;
+  double max_displacement_beyond_lens = 0; ///< of the vertices outside every lens (d >= 1)
+  double bbox_diagonal = 0;                ///< of the input surface
+  Surface_landmarks landmarks;
+};
+
+/// Measures the deformation `after` (one position per vertex) of `s`.
+Surface_measures measure_surface_deformation(const Triangle_surface_3& s,
+                                             const std::vector<Point_3>& after,
+                                             const Lens_set_3& lenses, double focus_fraction = 0.3);
+
+struct Surface_stage_times {
+  double restrict = 0, magnify = 0, carry = 0, measure = 0, total = 0;
+};
+
+struct Surface_magnification_result {
+  std::vector<Point_3> points;       ///< the magnified surface, one position per vertex
+  Tetrahedral_mesh_3 support_mesh;   ///< the cover cells near the lenses (input positions)
+  std::vector<Index> support_vertex; ///< cover vertex of each support-mesh vertex
+  Magnification_result cover;        ///< the core's result on `support_mesh`
+  std::vector<char> carried;         ///< per surface vertex: 1 if in the support (may move)
+  std::size_t outside_texture_cells =
+      0;                         ///< carried vertices found in no texture cell (nearest used)
+  double core_magnification = 0; ///< the core's `magnification` target used (0: none)
+  int zoom_evaluations = 0;      ///< core runs of the focus-zoom search
+  Surface_measures measures;
+  Surface_stage_times times;
+};
+
+namespace internal {
+struct Surface_lens_options {
+  double lens_support = 1.3;   ///< cover cells with a vertex at normalized distance < this move
+  double focus_fraction = 0.3; ///< focus patch: normalized distance < this
+  double focus_zoom = 0;       ///< target area zoom of the focus patch (0: off)
+  double zoom_tolerance = 0.01;
+};
+typedef std::function<Magnification_result(const Tetrahedral_mesh_3&, const Lens_set_3&, double)>
+    Core_magnifier;
+Surface_magnification_result magnify_surface(const Triangle_surface_3& s,
+                                             const Polycube_cover_3& cover,
+                                             const Lens_set_3& lenses,
+                                             const Surface_lens_options& o,
+                                             const Core_magnifier& core);
+} // namespace internal
+
+/// Magnifies `surface` through its `cover` (made by `make_polycube_cover()` or
+/// `make_bounding_box_cover()` of the same surface).
+///
+/// The cells of the cover with a vertex at normalized lens distance < `lens_support(double)`
+/// (default 1.3) form the support mesh, whose outer faces are fixed; `magnify()` deforms it with
+/// every named parameter of the core (profile, lens height, `magnification(m)`, ...). A surface
+/// vertex whose cover cell is in the support is located in the support's texture mesh (the cell
+/// whose phi contains it; barycentric coordinates) and moved to the same barycentric combination
+/// of the output points; the others are not touched (bit-exact).
+/// `focus_zoom(double z)` (z >= 1): the core's `magnification` target is searched so that the
+/// focus patch's area zoom (`Surface_measures::focus_area_zoom`, focus patch by
+/// `focus_fraction(double)`, default 0.3) is within 1% of z.
+/// Throws `Error`: INVALID_PARAMETER (cover not of this surface, bad parameters), the core's
+/// errors (MAGNIFICATION_OUT_OF_REACH when the zoom needs folds).
+template <typename NP = parameters::Default_named_parameters>
+Surface_magnification_result
+magnify_surface(const Triangle_surface_3& surface, const Polycube_cover_3& cover,
+                const Lens_set_3& lenses, const NP& np = parameters::default_values()) {
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  internal::Surface_lens_options o;
+  o.lens_support = choose_parameter(get_parameter(np, internal_np::lens_support), 1.3);
+  o.focus_fraction = choose_parameter(get_parameter(np, internal_np::focus_fraction), 0.3);
+  o.focus_zoom = choose_parameter(get_parameter(np, internal_np::focus_zoom), 0.0);
+  internal::Core_magnifier core = [&np](const Tetrahedral_mesh_3& m, const Lens_set_3& l,
+                                        double target) {
+    return target > 0 ? magnify(m, l, np.magnification(target)) : magnify(m, l, np);
+  };
+  return internal::magnify_surface(surface, cover, lenses, o, core);
+}
+
+} // namespace Lens4D
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,203 @@
+// Copyright (c) 2026 CGAL_Lens4D developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Tests of the surface area: OpenMesh IO, the polycube cover, the lens on surfaces (issue 12).
+
+#define BOOST_TEST_MODULE CGAL_Lens4D_surface
+#include <boost/test/unit_test.hpp>
+
+#include "check_error.h"
+#include "scratch_dir.h"
+
+#include <CGAL_Lens4D/IO/surface_io.h>
+#include <CGAL_Lens4D/surface_comparison.h>
+#include <CGAL_Lens4D/surface_lens.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+
+namespace L4 = CGAL::Lens4D;
+using lens4d_test::check_error;
+
+namespace {
+
+std::string mesh_path(const std::string& name) {
+  return std::string(LENS4D_MESH_DIR) + "/" + name;
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream(path) << text;
+}
+
+// The vertex with the largest coordinate along `axis`.
+std::size_t extreme_vertex(const L4::Triangle_surface_3& s, int axis) {
+  std::size_t best = 0;
+  for (std::size_t v = 1; v < s.points.size(); ++v)
+    if (s.points[v][axis] > s.points[best][axis]) best = v;
+  return best;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(surface_io_round_trip_keeps_connectivity) {
+  const std::string dir = lens4d_test::make_scratch_dir(".", "surface_io");
+  const L4::Surface_file_3 f = L4::Surface_file_3::read(mesh_path("sphere.off"));
+  const L4::Triangle_surface_3& s = f.surface();
+  BOOST_CHECK_EQUAL(s.points.size(), 162u);
+  BOOST_CHECK_EQUAL(s.triangles.size(), 320u);
+  std::vector<L4::Point_3> moved = s.points;
+  for (auto& p : moved)
+    p *= 1.25;
+  for (const char* ext : {"off", "obj", "ply", "stl"}) {
+    const std::string out = dir + "/moved." + ext;
+    f.write(moved, out);
+    const L4::Triangle_surface_3 back = L4::read_triangle_surface(out);
+    BOOST_REQUIRE_EQUAL(back.triangles.size(), s.triangles.size());
+    BOOST_REQUIRE_EQUAL(back.points.size(), s.points.size());
+    double err = 0;
+    for (std::size_t t = 0; t < s.triangles.size(); ++t)
+      for (int k = 0; k < 3; ++k)
+        err = std::max(err, (back.points[back.triangles[t][k]] - moved[s.triangles[t][k]]).norm());
+    BOOST_TEST_MESSAGE(ext << ": largest position error " << err);
+    // STL stores single-precision floats; the text formats are written with 17 digits
+    // OpenMesh's readers parse single-precision floats: 2^-24 of the coordinates' size
+    BOOST_CHECK_LE(err, 0.625 * std::pow(2.0, -23));
+    if (std::string(ext) != "stl") {
+      BOOST_CHECK(back.triangles == s.triangles);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(surface_io_bad_inputs) {
+  const std::string dir = lens4d_test::make_scratch_dir(".", "surface_bad");
+  write_text(dir + "/empty.off", "");
+  check_error([&] { L4::read_triangle_surface(dir + "/empty.off"); }, L4::Error_code::EMPTY_MESH);
+  write_text(dir + "/garbage.off", "this is not an OFF file\n@@@\n");
+  check_error([&] { L4::read_triangle_surface(dir + "/garbage.off"); },
+              L4::Error_code::MALFORMED_FILE);
+  write_text(dir + "/nan.off", "OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n");
+  check_error([&] { L4::read_triangle_surface(dir + "/nan.off"); },
+              L4::Error_code::NON_FINITE_INPUT);
+  write_text(dir + "/flat.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n");
+  check_error([&] { L4::read_triangle_surface(dir + "/flat.off"); },
+              L4::Error_code::DEGENERATE_CELL);
+  write_text(dir + "/novertex.off", "OFF\n0 0 0\n");
+  check_error([&] { L4::read_triangle_surface(dir + "/novertex.off"); },
+              L4::Error_code::EMPTY_MESH);
+  check_error([&] { L4::read_triangle_surface(dir + "/missing.off"); }, L4::Error_code::IO_ERROR);
+  check_error([&] { L4::read_triangle_surface(dir + "/x.xyz"); },
+              L4::Error_code::UNSUPPORTED_FORMAT);
+}
+
+BOOST_AUTO_TEST_CASE(polycube_cover_locates_every_vertex) {
+  for (const char* name : {"sphere.off", "man.off"}) {
+    const L4::Triangle_surface_3 s = L4::read_triangle_surface(mesh_path(name));
+    const L4::Polycube_cover_3 c =
+        L4::make_polycube_cover(s, L4::parameters::polycube_resolution(24).polycube_layers(1));
+    const L4::Mesh_validity_report r = L4::check_tetrahedral_mesh(c.mesh);
+    BOOST_CHECK_MESSAGE(r.is_valid(), r.to_string());
+    BOOST_TEST_MESSAGE(name << ": " << c.cubes.size() << " cubes (" << c.surface_cubes
+                            << " on the surface, " << c.inside_cubes << " inside), "
+                            << c.mesh.points.size() << " vertices, " << c.mesh.cells.size()
+                            << " cells, closed " << c.closed_surface);
+    BOOST_CHECK(c.closed_surface);
+    BOOST_CHECK_LE(c.max_vertex_cell_distance, 1e-12);
+    double worst = 0;
+    for (std::size_t v = 0; v < s.points.size(); ++v) {
+      double sum = 0;
+      for (double w : c.vertex_barycentric[v]) {
+        BOOST_CHECK(w >= -1e-12 && w <= 1 + 1e-12);
+        sum += w;
+      }
+      BOOST_CHECK_CLOSE_FRACTION(sum, 1.0, 1e-12);
+      worst = std::max(worst, (L4::carried_position(c, c.mesh.points, v) - s.points[v]).norm());
+    }
+    BOOST_CHECK_LE(worst, 1e-12);
+    const L4::Polycube_cover_3 box =
+        L4::make_bounding_box_cover(s, L4::parameters::polycube_resolution(24));
+    BOOST_CHECK_GE(box.cubes.size(), c.cubes.size());
+  }
+}
+
+// sphere.off (radius 0.5, 162 vertices) with a lens of radius 0.6 at its top vertex, focus area
+// zoom 2. The cover has 8 layers (0.4) around the ball: the fixed outer faces must be far enough
+// from the lens centre for the zoom to be reached without folds (4 layers reach 1.8).
+BOOST_AUTO_TEST_CASE(sphere_lens_at_a_vertex) {
+  const std::string dir = lens4d_test::make_scratch_dir(".", "surface_sphere");
+  const L4::Surface_file_3 file = L4::Surface_file_3::read(mesh_path("sphere.off"));
+  const L4::Triangle_surface_3& s = file.surface();
+  const L4::Polycube_cover_3 c =
+      L4::make_polycube_cover(s, L4::parameters::polycube_resolution(20).polycube_layers(8));
+  const std::size_t top = extreme_vertex(s, 1);
+  const L4::Sphere_lens_3 lens = L4::surface_vertex_lens(s, top, 0.6);
+  const double f = 0.3; // focus patch and the core's centre ball: normalized distance < 0.3
+  const L4::Surface_magnification_result r = L4::magnify_surface(
+      s, c, lens, L4::parameters::focus_zoom(2.0).focus_fraction(f).centre_radius_fraction(f));
+  const L4::Surface_measures& m = r.measures;
+  BOOST_TEST_MESSAGE("sphere: focus area zoom "
+                     << m.focus_area_zoom << " (" << m.focus_triangles
+                     << " triangles), core centre zoom " << r.cover.centre_magnification()
+                     << ", core target " << r.core_magnification << ", runs " << r.zoom_evaluations
+                     << ", flipped " << m.flipped_triangles << ", self-intersections "
+                     << m.self_intersections_after << ", focus sigma " << m.focus_distortion_mean
+                     << ", context max " << m.context_distortion_max << ", beyond lens "
+                     << m.max_displacement_beyond_lens);
+  BOOST_CHECK_CLOSE_FRACTION(m.focus_area_zoom, 2.0, 0.01);
+  BOOST_CHECK_GE(m.focus_triangles, 3u);
+  // the volume pipeline's zoom of the same ball on the same cover
+  BOOST_CHECK_CLOSE_FRACTION(m.focus_area_zoom, r.cover.centre_magnification(), 0.05);
+  BOOST_CHECK_EQUAL(m.flipped_triangles, 0u);
+  BOOST_CHECK_EQUAL(m.self_intersections_before, 0);
+  BOOST_CHECK_EQUAL(m.self_intersections_after, 0);
+  BOOST_CHECK_EQUAL(r.outside_texture_cells, 0u);
+  // vertices whose cover cell has every vertex beyond the lens support (1.3 radii) stay put
+  std::size_t still = 0, moved = 0;
+  for (std::size_t v = 0; v < s.points.size(); ++v) {
+    const L4::Cell& cell = c.mesh.cells[c.vertex_cell[v]];
+    bool beyond = true;
+    for (L4::Index k : cell)
+      beyond = beyond && lens.normalized_distance(c.mesh.points[k]) >= 1.3;
+    if (beyond) {
+      ++still;
+      BOOST_CHECK(r.points[v] == s.points[v]); // bit-exact
+    } else if (r.points[v] != s.points[v])
+      ++moved;
+  }
+  BOOST_TEST_MESSAGE("sphere: " << still << " vertices beyond the support, " << moved << " moved");
+  BOOST_CHECK_GE(still, 20u);
+  BOOST_CHECK_GE(moved, 20u);
+  // connectivity unchanged: written in the input's format and read back
+  file.write(r.points, dir + "/magnified.off");
+  const L4::Triangle_surface_3 back = L4::read_triangle_surface(dir + "/magnified.off");
+  BOOST_CHECK(back.triangles == s.triangles);
+  BOOST_REQUIRE_EQUAL(back.points.size(), s.points.size());
+  for (std::size_t v = 0; v < s.points.size(); ++v)
+    BOOST_CHECK_LE((back.points[v] - r.points[v]).norm(), 1e-7);
+}
+
+BOOST_AUTO_TEST_CASE(surface_lens_bad_inputs) {
+  const L4::Triangle_surface_3 s = L4::read_triangle_surface(mesh_path("sphere.off"));
+  check_error([&] { L4::surface_vertex_lens(s, s.points.size(), 0.3); },
+              L4::Error_code::INVALID_PARAMETER);
+  check_error([&] { L4::surface_vertex_lens(s, 0, 0.0); }, L4::Error_code::INVALID_LENS);
+  check_error([&] { L4::surface_vertex_lens(s, 0, -1.0); }, L4::Error_code::INVALID_LENS);
+  check_error([&] { L4::make_polycube_cover(s, L4::parameters::polycube_resolution(0)); },
+              L4::Error_code::INVALID_PARAMETER);
+  check_error([&] { L4::make_polycube_cover(s, L4::parameters::polycube_resolution(100000)); },
+              L4::Error_code::INVALID_PARAMETER);
+  check_error([&] { L4::make_polycube_cover(s, L4::parameters::polycube_layers(-1)); },
+              L4::Error_code::INVALID_PARAMETER);
+  L4::Triangle_surface_3 empty;
+  check_error([&] { L4::make_polycube_cover(empty); }, L4::Error_code::EMPTY_MESH);
+  L4::Triangle_surface_3 nan = s;
+  nan.points[3][1] = std::nan("");
+  check_error([&] { L4::make_polycube_cover(nan); }, L4::Error_code::NON_FINITE_INPUT);
+  const L4::Polycube_cover_3 c = L4::make_polycube_cover(s, L4::parameters::polycube_resolution(8));
+  const L4::Triangle_surface_3 other = L4::read_triangle_surface(mesh_path("man.off"));
+  check_error([&] { L4::magnify_surface(other, c, L4::Sphere_lens_3(other.points[0], 0.1)); },
+              L4::Error_code::INVALID_PARAMETER);
+  check_error([&] { L4::magnify_surface(s, c, L4::Sphere_lens_3(L4::Point_3(9, 9, 9), 0.1)); },
+              L4::Error_code::INVALID_LENS);
+}
