@@ -56,6 +56,7 @@ usage:
   lens4d magnify [INPUT] [options] [-o OUTDIR]
   lens4d apply DEFORMATION INPUT -o OUTPUT [--interpolation auto|trilinear|nearest]
   lens4d info INPUT
+  lens4d surface [INPUT] ... -o OUTDIR   the lens on a triangle surface (lens4d surface --help)
   lens4d --help
 
 INPUT: a volume (.nii, .nii.gz, .inr, .inr.gz, .nrrd, .nhdr). Default for `magnify`:
@@ -796,12 +797,15 @@ int run_magnify(const std::vector<std::string>& args) {
 
 } // namespace
 
+int lens4d_surface_main(const std::vector<std::string>& args); // lens4d_surface.cpp
+
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   try {
     if (args.empty()) return run_magnify({});
     const std::string cmd = args[0];
     const std::vector<std::string> rest(args.begin() + 1, args.end());
+    if (cmd == "surface") return lens4d_surface_main(rest);
     if (cmd == "--help" || cmd == "-h" || cmd == "help") {
       std::cout << kHelp;
       return 0;

@@ -20,13 +20,20 @@ namespace Lens4D {
 /// of range and INVALID_LENS for a radius that is not finite and > 0.
 Sphere_lens_3 surface_vertex_lens(const Triangle_surface_3& s, std::size_t vertex, double radius);
 
+/// A sphere lens on the top of a standing model (the head of man.off): the longest axis of the
+/// bounding box is the height; the centre is the mean of the vertices in its top `top_fraction`
+/// (default 0.07), the radius `radius_fraction` (default 0.12) of the height.
+Sphere_lens_3 top_of_surface_lens(const Triangle_surface_3& s, double top_fraction = 0.07,
+                                  double radius_fraction = 0.12);
+
 /// The landmark rule for global proportions. Axis a is the longest axis of the input surface's
 /// bounding box (the standing height of a human model), axis b the second longest (its width).
 /// Among the vertices outside every lens (normalized distance >= 1 in the input), `bottom` and
-/// `top` have the smallest and largest coordinate a, `left` and `right` the smallest and largest
-/// coordinate b. The proportion is |top - bottom| / |right - left| (height over width; for man.off
-/// standing height over the span at the shoulders/arms), measured with the same four vertices
-/// before and after.
+/// `top` have the smallest and largest coordinate a; among those whose coordinate a lies in the
+/// shoulder band, 75% to 85% of the bounding box's extent along a from its bottom, `left` and
+/// `right` have the smallest and largest coordinate b. The proportion is |top - bottom| /
+/// |right - left| (for man.off, whose head is at the top of z: standing height up to the neck
+/// over shoulder width), measured with the same four vertices before and after.
 struct Surface_landmarks {
   int height_axis = 2, width_axis = 0;
   Index bottom = 0, top = 0, left = 0, right = 0;
@@ -120,7 +127,9 @@ magnify_surface(const Triangle_surface_3& surface, const Polycube_cover_3& cover
   o.focus_zoom = choose_parameter(get_parameter(np, internal_np::focus_zoom), 0.0);
   internal::Core_magnifier core = [&np](const Tetrahedral_mesh_3& m, const Lens_set_3& l,
                                         double target) {
-    return target > 0 ? magnify(m, l, np.magnification(target)) : magnify(m, l, np);
+    // a tight core tolerance keeps the area zoom a smooth function of the target
+    return target > 0 ? magnify(m, l, np.magnification(target).magnification_tolerance(0.002))
+                      : magnify(m, l, np);
   };
   return internal::magnify_surface(surface, cover, lenses, o, core);
 }

@@ -7,3 +7,8 @@ target_sources(CGAL_Lens4D PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/polycube_cover.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/surface_lens.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/surface_measures.cpp)
+target_sources(CGAL_Lens4D PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/surface_pictures.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/surface_comparison.cpp)
+# Surface_mesh_deformation's default sparse solver is Eigen's (CGAL_EIGEN3_ENABLED)
+set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/surface_comparison.cpp
+  APPEND PROPERTY COMPILE_DEFINITIONS CGAL_EIGEN3_ENABLED)

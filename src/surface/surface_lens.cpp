@@ -132,6 +132,25 @@ Sphere_lens_3 surface_vertex_lens(const Triangle_surface_3& s, std::size_t verte
   return Sphere_lens_3(s.points[vertex], radius);
 }
 
+Sphere_lens_3 top_of_surface_lens(const Triangle_surface_3& s, double top_fraction,
+                                  double radius_fraction) {
+  check_triangle_surface(s);
+  if (!(top_fraction > 0 && top_fraction <= 1) || !(radius_fraction > 0))
+    throw Error(Error_code::INVALID_PARAMETER, "top_of_surface_lens: bad fractions");
+  const auto box = bounding_box(s.points);
+  int axis = 0;
+  (box.second - box.first).maxCoeff(&axis);
+  const double h = box.second[axis] - box.first[axis];
+  Point_3 sum = Point_3::Zero();
+  std::size_t n = 0;
+  for (const Point_3& p : s.points)
+    if (p[axis] >= box.second[axis] - top_fraction * h) {
+      sum += p;
+      ++n;
+    }
+  return Sphere_lens_3(sum / double(n), radius_fraction * h);
+}
+
 namespace internal {
 
 Surface_magnification_result magnify_surface(const Triangle_surface_3& s,
@@ -176,19 +195,22 @@ Surface_magnification_result magnify_surface(const Triangle_surface_3& s,
   if (o.focus_zoom == 0) {
     run(0);
   } else {
-    // secant on (core target - 1) -> (area zoom - 1), both 0 for the identity
-    double m = o.focus_zoom;
-    for (int it = 0; it < 8; ++it) {
+    // secant on the core's target -> the area zoom (first step through the identity, 1 -> 1)
+    double m_prev = 1.0, a_prev = 1.0, m = o.focus_zoom;
+    for (int it = 0;; ++it) {
       run(m);
       const double a = r.measures.focus_area_zoom;
+      if (std::getenv("LENS4D_DEBUG")) std::fprintf(stderr, "target %g -> area %g\n", m, a);
       if (std::abs(a / o.focus_zoom - 1) <= o.zoom_tolerance) break;
-      if (!(a > 1.0))
-        throw Error(Error_code::MAGNIFICATION_OUT_OF_REACH, "the focus patch does not grow");
-      m = 1.0 + (m - 1.0) * (o.focus_zoom - 1.0) / (a - 1.0);
-      if (it == 7)
+      if (it == 9 || !(a > a_prev))
         throw Error(Error_code::MAGNIFICATION_OUT_OF_REACH,
-                    "focus area zoom " + std::to_string(o.focus_zoom) +
-                        " not reached in 8 runs (last " + std::to_string(a) + ")");
+                    "focus area zoom " + std::to_string(o.focus_zoom) + " not reached (" +
+                        std::to_string(a) + " at the core's centre zoom " + std::to_string(m) +
+                        ", after " + std::to_string(it + 1) + " runs)");
+      const double next = m + (m - m_prev) * (o.focus_zoom - a) / (a - a_prev);
+      m_prev = m;
+      a_prev = a;
+      m = std::min(next, 1.0 + 3.0 * (m - 1.0)); // at most three times the step
     }
   }
   r.times.total = seconds_since(t0);

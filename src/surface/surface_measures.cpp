@@ -70,20 +70,27 @@ Surface_landmarks landmarks(const Triangle_surface_3& s, const std::vector<Point
   std::sort(order, order + 3, [&](int x, int y) { return e[x] > e[y]; });
   l.height_axis = order[0];
   l.width_axis = order[1];
-  bool any = false;
+  const double lo = box.first[l.height_axis], h = e[l.height_axis];
+  bool any = false, any_band = false;
   for (std::size_t v = 0; v < s.points.size(); ++v) {
     if (d[v] < 1.0) continue;
     const Point_3& p = s.points[v];
     if (!any) {
-      l.bottom = l.top = l.left = l.right = Index(v);
+      l.bottom = l.top = Index(v);
       any = true;
     }
     if (p[l.height_axis] < s.points[l.bottom][l.height_axis]) l.bottom = Index(v);
     if (p[l.height_axis] > s.points[l.top][l.height_axis]) l.top = Index(v);
+    const double t = (p[l.height_axis] - lo) / h;
+    if (t < 0.75 || t > 0.85) continue; // the shoulder band
+    if (!any_band) {
+      l.left = l.right = Index(v);
+      any_band = true;
+    }
     if (p[l.width_axis] < s.points[l.left][l.width_axis]) l.left = Index(v);
     if (p[l.width_axis] > s.points[l.right][l.width_axis]) l.right = Index(v);
   }
-  if (!any) return l;
+  if (!any || !any_band) return l;
   l.height_before = (s.points[l.top] - s.points[l.bottom]).norm();
   l.width_before = (s.points[l.right] - s.points[l.left]).norm();
   l.height_after = (after[l.top] - after[l.bottom]).norm();

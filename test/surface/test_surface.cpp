@@ -201,3 +201,64 @@ BOOST_AUTO_TEST_CASE(surface_lens_bad_inputs) {
   check_error([&] { L4::magnify_surface(s, c, L4::Sphere_lens_3(L4::Point_3(9, 9, 9), 0.1)); },
               L4::Error_code::INVALID_LENS);
 }
+
+// man.off (standing along z, head at the top): the head lens of `top_of_surface_lens()` with a
+// plateau profile, focus patch d < 0.5 (the head), magnified to area zoom 1.5. The landmark
+// proportion (standing height up to the neck over shoulder width, `Surface_landmarks`) is
+// kept within 2% by the polycube cover; the bounding-box cover and the fisheye are recorded.
+BOOST_AUTO_TEST_CASE(man_head_keeps_proportions) {
+  const L4::Triangle_surface_3 s = L4::read_triangle_surface(mesh_path("man.off"));
+  const L4::Sphere_lens_3 lens = L4::top_of_surface_lens(s);
+  const double zoom = 1.5, f = 0.5;
+  auto cover_np = L4::parameters::polycube_resolution(48).polycube_layers(4);
+  auto lens_np =
+      L4::parameters::focus_zoom(zoom).focus_fraction(f).lens_profile(L4::Lens_profile::PLATEAU);
+  const L4::Polycube_cover_3 poly = L4::make_polycube_cover(s, cover_np);
+  const L4::Surface_magnification_result r = L4::magnify_surface(s, poly, lens, lens_np);
+  const L4::Surface_landmarks& l = r.measures.landmarks;
+  BOOST_TEST_MESSAGE("man polycube: area zoom "
+                     << r.measures.focus_area_zoom << ", ratio " << l.ratio_before << " -> "
+                     << l.ratio_after << " (" << 100 * l.ratio_change() << "%), height "
+                     << l.height_before << " -> " << l.height_after << ", width " << l.width_before
+                     << " -> " << l.width_after << ", flipped " << r.measures.flipped_triangles
+                     << ", self-intersections " << r.measures.self_intersections_before << " -> "
+                     << r.measures.self_intersections_after);
+  BOOST_CHECK_CLOSE_FRACTION(r.measures.focus_area_zoom, zoom, 0.01);
+  BOOST_CHECK_GT(l.width_before, 0.1 * l.height_before); // the band found the shoulders
+  BOOST_CHECK_LE(std::abs(l.ratio_change()), 0.02);
+  // the landmarks are outside the lens but not all beyond its support: they can move
+  BOOST_CHECK_GT(l.height_before, 0.8);
+  const L4::Polycube_cover_3 box = L4::make_bounding_box_cover(s, cover_np);
+  const L4::Surface_magnification_result rb = L4::magnify_surface(s, box, lens, lens_np);
+  const L4::Surface_comparison_result fish = L4::fisheye_at_focus_zoom(s, lens, zoom, f);
+  BOOST_TEST_MESSAGE("man bounding-box cover: area zoom "
+                     << rb.measures.focus_area_zoom << ", ratio change "
+                     << 100 * rb.measures.landmarks.ratio_change() << "%; fisheye: k "
+                     << fish.parameter << ", area zoom " << fish.measures.focus_area_zoom
+                     << ", ratio change " << 100 * fish.measures.landmarks.ratio_change()
+                     << "%, context sigma max " << fish.measures.context_distortion_max);
+  BOOST_CHECK_CLOSE_FRACTION(rb.measures.focus_area_zoom, zoom, 0.01);
+  BOOST_CHECK_CLOSE_FRACTION(fish.measures.focus_area_zoom, zoom, 0.01);
+  // the fisheye is the identity beyond the lens: the landmarks (all outside it) do not move
+  BOOST_CHECK_EQUAL(fish.measures.landmarks.ratio_change(), 0.0);
+}
+
+// The comparisons on the sphere at the same focus zoom: the fisheye and ARAP editing reach it;
+// the fisheye leaves everything beyond the lens in place. (ARAP's focus sigma1/sigma2 is
+// recorded only: the patch's triangles straddle the handle's border on this coarse sphere.)
+BOOST_AUTO_TEST_CASE(sphere_comparisons_at_the_same_zoom) {
+  const L4::Triangle_surface_3 s = L4::read_triangle_surface(mesh_path("sphere.off"));
+  const L4::Sphere_lens_3 lens = L4::surface_vertex_lens(s, extreme_vertex(s, 1), 0.6);
+  const L4::Surface_comparison_result fish = L4::fisheye_at_focus_zoom(s, lens, 1.5, 0.5);
+  const L4::Surface_comparison_result arap = L4::arap_at_focus_zoom(s, lens, 1.5, 0.5);
+  BOOST_TEST_MESSAGE("sphere fisheye: k "
+                     << fish.parameter << ", focus sigma " << fish.measures.focus_distortion_mean
+                     << "; ARAP: scale " << arap.parameter << ", focus sigma "
+                     << arap.measures.focus_distortion_mean << ", context max "
+                     << arap.measures.context_distortion_max << ", self-intersections "
+                     << arap.measures.self_intersections_after);
+  BOOST_CHECK_CLOSE_FRACTION(fish.measures.focus_area_zoom, 1.5, 0.01);
+  BOOST_CHECK_CLOSE_FRACTION(arap.measures.focus_area_zoom, 1.5, 0.01);
+  BOOST_CHECK_EQUAL(arap.measures.flipped_triangles, 0u);
+  BOOST_CHECK_EQUAL(fish.measures.max_displacement_beyond_lens, 0.0);
+}
