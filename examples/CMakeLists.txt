@@ -4,3 +4,12 @@ if(CGAL_LENS4D_BUILD_TESTS)
 endif()
 lens4d_program(skeleton_lens_hippocampus skeleton_lens_hippocampus.cpp)
 lens4d_program(liver_mesh3_skeleton_lens liver_mesh3_skeleton_lens.cpp)
+# The polycube lens on surface-only meshes (issue 12); the meshes are extracted by test/surface
+lens4d_program(surface_man_head surface_man_head.cpp)
+lens4d_program(surface_armadillo_point surface_armadillo_point.cpp)
+if(CGAL_LENS4D_BUILD_TESTS)
+  add_test(NAME example_surface_man_head COMMAND surface_man_head
+    ${CMAKE_BINARY_DIR}/data/meshes/man.off ${CMAKE_CURRENT_BINARY_DIR}/man_head_magnified.off)
+  add_test(NAME example_surface_armadillo_point COMMAND surface_armadillo_point
+    ${CMAKE_BINARY_DIR}/data/meshes/armadillo.off ${CMAKE_CURRENT_BINARY_DIR}/armadillo_magnified.off)
+endif()
