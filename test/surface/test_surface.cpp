@@ -14,8 +14,10 @@
 #include <CGAL_Lens4D/surface_lens.h>
 
 #include <cmath>
+#include <filesystem>
 #include <cstdlib>
 #include <fstream>
+#include <sys/wait.h>
 #include <iostream>
 
 namespace L4 = CGAL::Lens4D;
@@ -261,4 +263,32 @@ BOOST_AUTO_TEST_CASE(sphere_comparisons_at_the_same_zoom) {
   BOOST_CHECK_CLOSE_FRACTION(arap.measures.focus_area_zoom, 1.5, 0.01);
   BOOST_CHECK_EQUAL(arap.measures.flipped_triangles, 0u);
   BOOST_CHECK_EQUAL(fish.measures.max_displacement_beyond_lens, 0.0);
+}
+
+// lens4d surface: bad inputs give their exit code and write nothing.
+BOOST_AUTO_TEST_CASE(lens4d_surface_bad_inputs_write_nothing) {
+  const std::string dir = lens4d_test::make_scratch_dir(".", "surface_program");
+  write_text(dir + "/nan.off", "OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n");
+  write_text(dir + "/garbage.off", "not a mesh\n");
+  const std::string sphere = mesh_path("sphere.off");
+  const struct {
+    std::string arguments;
+    int status;
+  } cases[] = {{dir + "/nan.off --centre-vertex 0 --radius-mm 0.3", 1},
+               {dir + "/garbage.off --centre-vertex 0 --radius-mm 0.3", 1},
+               {sphere + " --centre-vertex 162 --radius-mm 0.3", 1},
+               {sphere + " --centre-vertex 0 --radius-mm 0", 1},
+               {sphere + " --centre-vertex 0 --radius-mm -2", 1},
+               {sphere + " --centre-vertex 0 --radius-mm 0.3 --polycube-resolution 0", 2},
+               {sphere + " --centre-vertex 0 --radius-mm 0.3 --polycube-resolution 99999", 2},
+               {sphere + " --radius-mm 0.3", 2}};
+  for (const auto& c : cases) {
+    const std::string out = dir + "/out";
+    const std::string command =
+        std::string(LENS4D_PROGRAM) + " surface " + c.arguments + " -o " + out + " 2>/dev/null";
+    const int rc = std::system(command.c_str());
+    BOOST_CHECK_MESSAGE(WIFEXITED(rc) && WEXITSTATUS(rc) == c.status,
+                        c.arguments << ": exit " << WEXITSTATUS(rc) << ", expected " << c.status);
+    BOOST_CHECK_MESSAGE(!std::filesystem::exists(out), c.arguments << ": wrote " << out);
+  }
 }
