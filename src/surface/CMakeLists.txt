@@ -12,3 +12,6 @@ target_sources(CGAL_Lens4D PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/surface_pictures.
 # Surface_mesh_deformation's default sparse solver is Eigen's (CGAL_EIGEN3_ENABLED)
 set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/surface_comparison.cpp
   APPEND PROPERTY COMPILE_DEFINITIONS CGAL_EIGEN3_ENABLED)
+# GCC 12 false positive inside OpenMesh's Property.hh (vector resize with a default value)
+set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/surface_io.cpp
+  APPEND PROPERTY COMPILE_OPTIONS -Wno-maybe-uninitialized)

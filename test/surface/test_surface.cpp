@@ -292,3 +292,34 @@ BOOST_AUTO_TEST_CASE(lens4d_surface_bad_inputs_write_nothing) {
     BOOST_CHECK_MESSAGE(!std::filesystem::exists(out), c.arguments << ": wrote " << out);
   }
 }
+
+// Two lenses (top and bottom of the sphere) in one call: both patches grow alike, nothing flips.
+BOOST_AUTO_TEST_CASE(sphere_two_lenses) {
+  const L4::Triangle_surface_3 s = L4::read_triangle_surface(mesh_path("sphere.off"));
+  const L4::Polycube_cover_3 c =
+      L4::make_polycube_cover(s, L4::parameters::polycube_resolution(16).polycube_layers(6));
+  std::size_t bottom = 0;
+  for (std::size_t v = 1; v < s.points.size(); ++v)
+    if (s.points[v][1] < s.points[bottom][1]) bottom = v;
+  const L4::Sphere_lens_3 one[2] = {L4::surface_vertex_lens(s, extreme_vertex(s, 1), 0.5),
+                                    L4::surface_vertex_lens(s, bottom, 0.5)};
+  L4::Lens_set_3 lenses;
+  lenses.add(one[0]);
+  lenses.add(one[1]);
+  const L4::Surface_magnification_result r =
+      L4::magnify_surface(s, c, lenses, L4::parameters::magnification(1.5).focus_fraction(0.4));
+  const L4::Surface_measures& m = r.measures;
+  double zoom[2] = {0, 0};
+  for (int l = 0; l < 2; ++l) {
+    const L4::Surface_measures ml = L4::measure_surface_deformation(s, r.points, one[l], 0.4);
+    zoom[l] = ml.focus_area_zoom;
+  }
+  BOOST_TEST_MESSAGE("two lenses: area zoom " << m.focus_area_zoom << " (" << zoom[0] << ", "
+                                              << zoom[1] << "), centre zooms "
+                                              << r.cover.centre_magnification(0) << ", "
+                                              << r.cover.centre_magnification(1));
+  BOOST_CHECK_GT(zoom[0], 1.2);
+  BOOST_CHECK_CLOSE_FRACTION(zoom[0], zoom[1], 0.03);
+  BOOST_CHECK_EQUAL(m.flipped_triangles, 0u);
+  BOOST_CHECK_EQUAL(m.self_intersections_after, 0);
+}
