@@ -72,10 +72,16 @@ void carry(const Triangle_surface_3& s, const Polycube_cover_3& cover,
   const std::vector<Cell>& cells = r.support_mesh.cells;
   const std::vector<Point_3>& phi = r.cover.texture;
   const std::vector<Point_3>& out = r.cover.points;
-  const std::array<int, 3> n = cover.grid;
+  // the bins: the cubes of the cover's grid over the texture's bounding box only
+  const auto box = bounding_box(phi);
+  std::array<int, 3> n, first;
+  for (int d = 0; d < 3; ++d) {
+    first[d] = int(std::floor((box.first[d] - cover.origin[d]) / cover.cube_size));
+    n[d] = int(std::floor((box.second[d] - cover.origin[d]) / cover.cube_size)) - first[d] + 1;
+  }
   auto bin_of = [&](const Point_3& p, int d) {
-    return std::min(n[d] - 1,
-                    std::max(0, int(std::floor((p[d] - cover.origin[d]) / cover.cube_size))));
+    const int i = int(std::floor((p[d] - cover.origin[d]) / cover.cube_size)) - first[d];
+    return std::min(n[d] - 1, std::max(0, i));
   };
   std::vector<std::vector<Index>> bins(std::size_t(n[0]) * n[1] * n[2]);
   auto bin_id = [&](int i, int j, int k) {
