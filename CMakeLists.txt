@@ -18,6 +18,9 @@ option(CGAL_LENS4D_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 
 # Order matters (DESIGN.md 4): Eigen and OpenMesh before CGAL, which prepends its Find modules.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# OpenMesh: the interop adapters (include/CGAL_Lens4D/interop/face_graph.h) take OpenMesh meshes
+# through CGAL's graph traits; CONFIG mode (targets OpenMeshCore, OpenMeshTools, no namespace).
+find_package(OpenMesh REQUIRED CONFIG)
 find_package(CGAL REQUIRED)
 
 include(GNUInstallDirs)
@@ -39,7 +42,7 @@ add_library(CGAL_Lens4D::CGAL_Lens4D ALIAS CGAL_Lens4D)
 target_include_directories(CGAL_Lens4D PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(CGAL_Lens4D PUBLIC CGAL::CGAL Eigen3::Eigen)
+target_link_libraries(CGAL_Lens4D PUBLIC CGAL::CGAL Eigen3::Eigen OpenMeshCore)
 target_compile_features(CGAL_Lens4D PUBLIC cxx_std_17)
 target_compile_options(CGAL_Lens4D PRIVATE -Wall -Wextra)
 set_target_properties(CGAL_Lens4D PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME CGAL_Lens4D)

@@ -79,6 +79,15 @@ std::vector<Face_entry> sorted_faces(const std::vector<Cell>& cells) {
   return faces;
 }
 
+// 1 for the vertices of at least one cell (indices out of range ignored)
+std::vector<char> vertices_in_cells(const Tetrahedral_mesh_3& m) {
+  std::vector<char> in_cell(m.points.size(), 0);
+  for (const Cell& c : m.cells)
+    for (Index v : c)
+      if (v < in_cell.size()) in_cell[v] = 1;
+  return in_cell;
+}
+
 bool finite(const Point_3& p) {
   return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
 }
@@ -105,6 +114,8 @@ Mesh_validity_report check_tetrahedral_mesh(const Tetrahedral_mesh_3& m, bool ch
     if (!finite(m.points[i]) || (i < m.texture.size() && !finite(m.texture[i])))
       ++r.non_finite_points;
 
+  const std::vector<char> in_cell = vertices_in_cells(m);
+  r.isolated_vertices = std::size_t(std::count(in_cell.begin(), in_cell.end(), 0));
   // scale for the degeneracy test: mean edge length of the cells' first edges
   double mean_len = 0;
   std::size_t counted = 0;
@@ -185,6 +196,16 @@ void require_valid_tetrahedral_mesh(const Tetrahedral_mesh_3& m, bool check_conf
                                                " input cells are inverted (negative orientation)");
   if (r.non_manifold_faces || r.inconsistent_faces)
     throw Error(Error_code::NON_CONFORMING_MESH, "the mesh is not conforming: " + r.to_string());
+  if (r.isolated_vertices) {
+    const std::vector<char> in_cell = vertices_in_cells(m);
+    for (std::size_t i = 0; i < in_cell.size(); ++i)
+      if (!in_cell[i] && !(m.has_boundary_flags() && m.is_boundary[i]))
+        throw Error(Error_code::INVALID_MESH,
+                    std::to_string(r.isolated_vertices) + " vertices belong to no cell (vertex " +
+                        std::to_string(i) +
+                        " first): nothing holds them in the solves; remove them or flag them "
+                        "as fixed in is_boundary");
+  }
 }
 
 std::vector<char> compute_boundary_vertices(const Tetrahedral_mesh_3& m) {

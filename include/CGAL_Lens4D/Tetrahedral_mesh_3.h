@@ -58,7 +58,10 @@ struct Mesh_validity_report {
   std::size_t non_manifold_faces = 0; ///< faces shared by three or more cells
   std::size_t inconsistent_faces = 0; ///< faces shared by two cells with the same orientation
   std::size_t boundary_faces = 0;     ///< faces of one cell only (information, not an error)
-  bool sizes_consistent = true;       ///< texture/labels/is_boundary sizes match
+  /// vertices of no cell (information; `require_valid_tetrahedral_mesh()` refuses those not
+  /// flagged as fixed in `is_boundary`: nothing would hold them in the lens's solves)
+  std::size_t isolated_vertices = 0;
+  bool sizes_consistent = true; ///< texture/labels/is_boundary sizes match
   bool is_valid() const {
     return bad_indices == 0 && non_finite_points == 0 && inverted_cells == 0 &&
            degenerate_cells == 0 && non_manifold_faces == 0 && inconsistent_faces == 0 &&

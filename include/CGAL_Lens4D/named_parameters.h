@@ -18,6 +18,16 @@
 
 #include <CGAL/Named_function_parameters.h>
 
+// ---- interop (include/CGAL_Lens4D/interop/: C3T3, FaceGraph, Eigen V/T adapters) ----------
+#define CGAL_LENS4D_INTEROP_NAMED_PARAMETER_LIST(X)                                                \
+  X(point_transform_t, point_transform, point_transform)                                           \
+  X(subdomain_to_label_t, subdomain_to_label, subdomain_to_label)                                  \
+  X(label_to_subdomain_t, label_to_subdomain, label_to_subdomain)                                  \
+  X(flipped_cell_count_t, flipped_cell_count, flipped_cell_count)                                  \
+  X(cell_labels_t, cell_labels, cell_labels)                                                       \
+  X(vertex_texture_t, vertex_texture, vertex_texture)                                              \
+  X(kept_vertices_t, kept_vertices, kept_vertices)
+
 // X-macro list of the parameters that CGAL_Lens4D adds: (tag type, tag value, function name).
 #define CGAL_LENS4D_NAMED_PARAMETER_LIST(X)                                                        \
   X(lens_height_t, lens_height, lens_height)                                                       \
@@ -46,7 +56,8 @@
   X(mesh_cell_size_t, mesh_cell_size, mesh_cell_size)                                              \
   X(mesh_cell_radius_edge_ratio_t, mesh_cell_radius_edge_ratio, mesh_cell_radius_edge_ratio)       \
   X(mesh_background_t, mesh_background, mesh_background)                                           \
-  X(mesh_label_ids_t, mesh_label_ids, mesh_label_ids)
+  X(mesh_label_ids_t, mesh_label_ids, mesh_label_ids)                                              \
+  CGAL_LENS4D_INTEROP_NAMED_PARAMETER_LIST(X)
 
 namespace CGAL {
 namespace Lens4D {

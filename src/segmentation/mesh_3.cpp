@@ -12,6 +12,8 @@
 
 #include "segmentation_internal.h"
 
+#include <CGAL_Lens4D/interop/c3t3.h>
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Labeled_mesh_domain_3.h>
 #include <CGAL/Mesh_complex_3_in_triangulation_3.h>
@@ -27,7 +29,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <unordered_map>
 
 namespace CGAL {
 namespace Lens4D {
@@ -238,35 +239,14 @@ Tetrahedral_mesh_3 mesh_labeled_image(const Volume_3& grid, const std::vector<st
   if (c3t3.number_of_cells_in_complex() == 0)
     throw Error(Error_code::INVALID_MESH, "Mesh_3 made no cell of the labelled volume");
 
-  Tetrahedral_mesh_3 m;
-  const To_world to_world(grid);
-  const Tr& tr = c3t3.triangulation();
-  const auto cp = tr.geom_traits().construct_point_3_object();
-  std::unordered_map<Tr::Vertex_handle, Index> vindex;
   std::size_t flipped = 0;
-  for (auto it = c3t3.cells_in_complex_begin(); it != c3t3.cells_in_complex_end(); ++it) {
-    const Tr::Cell_handle ch = it;
-    Cell cell;
-    for (int k = 0; k < 4; ++k) {
-      const Tr::Vertex_handle v = ch->vertex(k);
-      auto vit = vindex.find(v);
-      if (vit == vindex.end()) {
-        vit = vindex.emplace(v, Index(m.points.size())).first;
-        m.points.push_back(to_world(cp(v->point())));
-      }
-      cell[k] = vit->second;
-    }
-    if (signed_volume(m.points[cell[0]], m.points[cell[1]], m.points[cell[2]], m.points[cell[3]]) <
-        0) {
-      std::swap(cell[2], cell[3]);
-      ++flipped;
-    }
-    m.cells.push_back(cell);
-    const int sd = int(c3t3.subdomain_index(ch));
-    m.labels.push_back(sd >= 0 && std::size_t(sd) < index_label.size() ? index_label[sd] : sd);
-  }
-  m.texture = m.points;
-  m.is_boundary = compute_boundary_vertices(m);
+  const auto label_of = [&index_label](int sd) {
+    return sd >= 0 && std::size_t(sd) < index_label.size() ? index_label[sd] : sd;
+  };
+  Tetrahedral_mesh_3 m =
+      make_tetrahedral_mesh_from_c3t3(c3t3, parameters::point_transform(To_world(grid))
+                                                .subdomain_to_label(label_of)
+                                                .flipped_cell_count(&flipped));
   if (stats) {
     stats->vertices = m.points.size();
     stats->cells = m.cells.size();
