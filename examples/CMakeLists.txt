@@ -4,3 +4,33 @@ if(CGAL_LENS4D_BUILD_TESTS)
 endif()
 lens4d_program(skeleton_lens_hippocampus skeleton_lens_hippocampus.cpp)
 lens4d_program(liver_mesh3_skeleton_lens liver_mesh3_skeleton_lens.cpp)
+
+# Interop examples (include/CGAL_Lens4D/interop/): C3T3, Surface_mesh, OpenMesh, Eigen V/T, on
+# CGAL's own data (Debian package libcgal-demo), extracted into the build tree.
+set(LENS4D_EXAMPLES_CGAL_DATA_ARCHIVE "/usr/share/doc/libcgal-dev/data.tar.gz" CACHE FILEPATH
+  "CGAL's data archive (Debian package libcgal-demo)")
+set(lens4d_example_data data/images/liver.inr.gz data/meshes/elephant.off data/meshes/cube_quad.off)
+set(lens4d_example_missing)
+foreach(f ${lens4d_example_data})
+  if(NOT EXISTS ${CMAKE_BINARY_DIR}/${f})
+    list(APPEND lens4d_example_missing ${f})
+  endif()
+endforeach()
+if(lens4d_example_missing AND EXISTS ${LENS4D_EXAMPLES_CGAL_DATA_ARCHIVE})
+  execute_process(COMMAND ${CMAKE_COMMAND} -E tar xzf ${LENS4D_EXAMPLES_CGAL_DATA_ARCHIVE}
+    ${lens4d_example_missing} WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+endif()
+lens4d_program(interop_c3t3 interop_c3t3.cpp)
+lens4d_program(interop_surface_mesh interop_surface_mesh.cpp)
+lens4d_program(interop_openmesh interop_openmesh.cpp)
+lens4d_program(interop_eigen interop_eigen.cpp)
+# OpenMesh's VectorT leaves its coordinates uninitialised by design (see test/interop)
+set_source_files_properties(interop_openmesh.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+if(CGAL_LENS4D_BUILD_TESTS)
+  foreach(ex interop_c3t3 interop_surface_mesh interop_openmesh)
+    add_test(NAME example_${ex} COMMAND ${ex} WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  endforeach()
+  add_test(NAME example_interop_openmesh_quads COMMAND interop_openmesh data/meshes/cube_quad.off
+    WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  add_test(NAME example_interop_eigen COMMAND interop_eigen 10)
+endif()

@@ -13,6 +13,8 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <map>
 #include <set>
@@ -242,6 +244,57 @@ BOOST_AUTO_TEST_CASE(magnified_mesh_from_a_c3t3_goes_back_to_a_valid_c3t3) {
     if (m.is_boundary[i]) BOOST_TEST((r.points[i] - m.points[i]).norm() < 1e-12);
   }
   BOOST_TEST(moved > 0.01);
+}
+
+BOOST_AUTO_TEST_CASE(points_back_into_the_c3t3_of_any_topology) {
+  // two balls of cells in the complex (the rest of the triangulation outside it): no single
+  // closed genus-0 boundary, so make_c3t3 cannot rebuild it; the original C3T3 takes the points
+  C3t3 c1 = make_box_c3t3(12, 5);
+  const auto cp = c1.triangulation().geom_traits().construct_point_3_object();
+  for (auto c = c1.triangulation().finite_cells_begin(); c != c1.triangulation().finite_cells_end();
+       ++c) {
+    L4::Point_3 g = L4::Point_3::Zero();
+    for (int v = 0; v < 4; ++v) {
+      const Bare_point p = cp(c->vertex(v)->point());
+      g += L4::Point_3(p.x(), p.y(), p.z()) / 4;
+    }
+    const bool in = (g - L4::Point_3(0.3, 0.5, 0.5)).norm() < 0.22 ||
+                    (g - L4::Point_3(0.72, 0.5, 0.5)).norm() < 0.18;
+    c1.remove_from_complex(c);
+    if (in) c1.add_to_complex(c, g[0] < 0.5 ? 1 : 2);
+  }
+  const L4::Tetrahedral_mesh_3 m = L4::make_tetrahedral_mesh_from_c3t3(c1);
+  check_error([&] { L4::make_c3t3<C3t3>(m); }, L4::Error_code::NON_CONFORMING_MESH);
+  const L4::Magnification_result r =
+      L4::magnify(m, L4::Sphere_lens_3({0.3, 0.5, 0.5}, 0.15), P::lens_height(0.15));
+  BOOST_TEST(r.distortion.inverted_in_output == 0u);
+  const C3t3 c2 = L4::make_deformed_c3t3(c1, m, r);
+  BOOST_TEST(c2.triangulation().tds().is_valid());
+  BOOST_TEST(c2.number_of_cells_in_complex() == m.number_of_cells());
+  BOOST_TEST(c2.triangulation().number_of_finite_cells() ==
+             c1.triangulation().number_of_finite_cells());
+  L4::Tetrahedral_mesh_3 out = m;
+  out.points = r.points;
+  BOOST_TEST((cells_of(c2) == cells_of(out))); // also: every complex cell positive
+  const auto cp2 = c2.triangulation().geom_traits().construct_point_3_object();
+  std::size_t positive = 0;
+  for (auto c = c2.triangulation().finite_cells_begin(); c != c2.triangulation().finite_cells_end();
+       ++c)
+    positive +=
+        CGAL::orientation(cp2(c->vertex(0)->point()), cp2(c->vertex(1)->point()),
+                          cp2(c->vertex(2)->point()), cp2(c->vertex(3)->point())) == CGAL::POSITIVE;
+  BOOST_TEST(positive == c2.triangulation().number_of_finite_cells());
+  // the mesh of another C3T3, and points that turn a cell over, are refused (nothing written)
+  C3t3 other = make_box_c3t3(4, 1);
+  check_error([&] { L4::copy_points_to_c3t3(m, r.points, other); }, L4::Error_code::INVALID_MESH);
+  std::vector<L4::Point_3> folded = r.points;
+  const L4::Cell& k = m.cells[0];
+  const L4::Point_3 nrm =
+      (folded[k[2]] - folded[k[1]]).cross(folded[k[3]] - folded[k[1]]).normalized();
+  folded[k[0]] -= 2 * (folded[k[0]] - folded[k[1]]).dot(nrm) * nrm; // mirrored: cell 0 inverted
+  C3t3 c3 = c1;
+  check_error([&] { L4::copy_points_to_c3t3(m, folded, c3); }, L4::Error_code::INVERTED_CELL);
+  BOOST_TEST((cells_of(c3) == cells_of(c1)));
 }
 
 BOOST_AUTO_TEST_SUITE_END()

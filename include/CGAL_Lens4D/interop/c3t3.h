@@ -60,6 +60,33 @@ Patch make_surface_patch_index(const S& a, const S& b) {
   }
 }
 
+/// The complex of a C3T3 numbered as `make_tetrahedral_mesh_from_c3t3()` numbers it: the cells
+/// in `cells_in_complex` order, their vertices in the order the cells first name them, and
+/// each cell's four indices (before any re-orientation).
+template <typename C3T3>
+struct C3t3_numbering {
+  std::vector<typename C3T3::Triangulation::Vertex_handle> vertices;
+  std::vector<typename C3T3::Triangulation::Cell_handle> cells;
+  std::vector<Cell> cell_vertices;
+  explicit C3t3_numbering(const C3T3& c3t3) {
+    std::unordered_map<typename C3T3::Triangulation::Vertex_handle, Index> index;
+    for (auto it = c3t3.cells_in_complex_begin(); it != c3t3.cells_in_complex_end(); ++it) {
+      const typename C3T3::Triangulation::Cell_handle ch = it;
+      Cell cell;
+      for (int k = 0; k < 4; ++k) {
+        auto vit = index.find(ch->vertex(k));
+        if (vit == index.end()) {
+          vit = index.emplace(ch->vertex(k), Index(vertices.size())).first;
+          vertices.push_back(ch->vertex(k));
+        }
+        cell[k] = vit->second;
+      }
+      cells.push_back(ch);
+      cell_vertices.push_back(cell);
+    }
+  }
+};
+
 } // namespace internal
 
 /// The cells of the complex of `c3t3` (any `CGAL::Mesh_complex_3_in_triangulation_3`) as a
@@ -81,7 +108,6 @@ Tetrahedral_mesh_3 make_tetrahedral_mesh_from_c3t3(const C3T3& c3t3,
                                                    const NP& np = parameters::default_values()) {
   using parameters::choose_parameter;
   using parameters::get_parameter;
-  typedef typename C3T3::Triangulation Tr;
   const auto to_point =
       choose_parameter(get_parameter(np, internal_np::point_transform), internal::Point_to_eigen());
   const auto to_label = choose_parameter(get_parameter(np, internal_np::subdomain_to_label),
@@ -92,30 +118,21 @@ Tetrahedral_mesh_3 make_tetrahedral_mesh_from_c3t3(const C3T3& c3t3,
     throw Error(Error_code::EMPTY_MESH, "the C3T3 has no cell in its complex");
 
   Tetrahedral_mesh_3 m;
-  const Tr& tr = c3t3.triangulation();
-  const auto cp = tr.geom_traits().construct_point_3_object();
-  std::unordered_map<typename Tr::Vertex_handle, Index> vindex;
+  const auto cp = c3t3.triangulation().geom_traits().construct_point_3_object();
+  const internal::C3t3_numbering<C3T3> numbering(c3t3);
+  m.points.reserve(numbering.vertices.size());
+  for (const auto& v : numbering.vertices)
+    m.points.push_back(to_point(cp(v->point())));
   std::size_t flipped = 0;
-  for (auto it = c3t3.cells_in_complex_begin(); it != c3t3.cells_in_complex_end(); ++it) {
-    const typename Tr::Cell_handle ch = it;
-    Cell cell;
-    for (int k = 0; k < 4; ++k) {
-      const typename Tr::Vertex_handle v = ch->vertex(k);
-      auto vit = vindex.find(v);
-      if (vit == vindex.end()) {
-        vit = vindex.emplace(v, Index(m.points.size())).first;
-        m.points.push_back(to_point(cp(v->point())));
-      }
-      cell[k] = vit->second;
-    }
+  m.cells = numbering.cell_vertices;
+  for (Cell& cell : m.cells)
     if (signed_volume(m.points[cell[0]], m.points[cell[1]], m.points[cell[2]], m.points[cell[3]]) <
         0) {
       std::swap(cell[2], cell[3]);
       ++flipped;
     }
-    m.cells.push_back(cell);
+  for (const auto& ch : numbering.cells)
     m.labels.push_back(to_label(c3t3.subdomain_index(ch)));
-  }
   m.texture = m.points;
   m.is_boundary = compute_boundary_vertices(m);
   if (flipped_out) *flipped_out = flipped;
@@ -282,6 +299,72 @@ C3T3 make_c3t3(const Tetrahedral_mesh_3& mesh, const std::vector<Point_3>& point
                 "mesh must be one closed surface of genus 0)");
   internal::mark_c3t3_complex(c3t3, sd);
   return c3t3;
+}
+
+/// Writes `points` (one per vertex of `mesh`, e.g. a `Magnification_result`'s output positions,
+/// in the C3T3's frame) into `c3t3`, the C3T3 that `mesh` was made from by
+/// `make_tetrahedral_mesh_from_c3t3()` (without `point_transform`): vertex i of `mesh` is the
+/// i-th vertex of the complex in that function's numbering; weights are kept. Unlike
+/// `make_c3t3()`, this works for any topology (the triangulation's cells outside the complex
+/// stay): with the mesh's outer boundary fixed, as `magnify()` does, those cells do not move.
+///
+/// Throws `Error`: INVALID_MESH when `mesh` is not numbered as this C3T3's complex (sizes or
+/// cells differ), INVERTED_CELL, before writing anything, when a finite cell of the
+/// triangulation would not be positively oriented (exact predicate).
+template <typename C3T3>
+void copy_points_to_c3t3(const Tetrahedral_mesh_3& mesh, const std::vector<Point_3>& points,
+                         C3T3& c3t3) {
+  typedef typename C3T3::Triangulation Tr;
+  typedef typename Tr::Geom_traits::Point_3 Bare_point;
+  const internal::C3t3_numbering<C3T3> n(c3t3);
+  bool same = n.vertices.size() == mesh.points.size() && points.size() == mesh.points.size() &&
+              n.cells.size() == mesh.cells.size();
+  for (std::size_t c = 0; same && c < n.cells.size(); ++c) {
+    Cell a = n.cell_vertices[c], b = mesh.cells[c];
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    same = a == b;
+  }
+  if (!same)
+    throw Error(
+        Error_code::INVALID_MESH,
+        "copy_points_to_c3t3: the mesh (" + std::to_string(mesh.points.size()) + " vertices, " +
+            std::to_string(mesh.cells.size()) + " cells, " + std::to_string(points.size()) +
+            " positions) is not the complex of this C3T3 (" + std::to_string(n.vertices.size()) +
+            " vertices, " + std::to_string(n.cells.size()) + " cells)");
+  Tr& tr = c3t3.triangulation();
+  const auto cp = tr.geom_traits().construct_point_3_object();
+  std::unordered_map<typename Tr::Vertex_handle, Bare_point> moved;
+  for (std::size_t i = 0; i < n.vertices.size(); ++i)
+    moved.emplace(n.vertices[i], Bare_point(points[i][0], points[i][1], points[i][2]));
+  const auto point = [&](typename Tr::Vertex_handle v) {
+    const auto it = moved.find(v);
+    return it == moved.end() ? cp(v->point()) : it->second;
+  };
+  const auto orientation = tr.geom_traits().orientation_3_object();
+  for (auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c)
+    if (orientation(point(c->vertex(0)), point(c->vertex(1)), point(c->vertex(2)),
+                    point(c->vertex(3))) != CGAL::POSITIVE)
+      throw Error(Error_code::INVERTED_CELL, std::string("copy_points_to_c3t3: a ") +
+                                                 (c3t3.is_in_complex(c) ? "" : "non-complex ") +
+                                                 "cell of the triangulation would be inverted");
+  for (const auto& v : n.vertices) {
+    if constexpr (std::is_same<typename Tr::Point, Bare_point>::value)
+      v->set_point(moved.at(v));
+    else
+      v->set_point(typename Tr::Point(moved.at(v), v->point().weight()));
+  }
+}
+
+/// The magnified mesh as a copy of `original`, the C3T3 `mesh` was made from, with the output
+/// positions of `result`: `copy_points_to_c3t3()` on a copy (any topology; curves, corners and
+/// surface patches of `original` kept).
+template <typename C3T3>
+C3T3 make_deformed_c3t3(const C3T3& original, const Tetrahedral_mesh_3& mesh,
+                        const Magnification_result& result) {
+  C3T3 out(original);
+  copy_points_to_c3t3(mesh, result.points, out);
+  return out;
 }
 
 } // namespace Lens4D
