@@ -18,6 +18,16 @@
 
 #include <CGAL/Named_function_parameters.h>
 
+// ---- interop (include/CGAL_Lens4D/interop/: C3T3, FaceGraph, Eigen V/T adapters) ----------
+#define CGAL_LENS4D_INTEROP_NAMED_PARAMETER_LIST(X)                                                \
+  X(point_transform_t, point_transform, point_transform)                                           \
+  X(subdomain_to_label_t, subdomain_to_label, subdomain_to_label)                                  \
+  X(label_to_subdomain_t, label_to_subdomain, label_to_subdomain)                                  \
+  X(flipped_cell_count_t, flipped_cell_count, flipped_cell_count)                                  \
+  X(cell_labels_t, cell_labels, cell_labels)                                                       \
+  X(vertex_texture_t, vertex_texture, vertex_texture)                                              \
+  X(kept_vertices_t, kept_vertices, kept_vertices)
+
 // X-macro list of the parameters that CGAL_Lens4D adds: (tag type, tag value, function name).
 #define CGAL_LENS4D_NAMED_PARAMETER_LIST(X)                                                        \
   X(lens_height_t, lens_height, lens_height)                                                       \
@@ -57,7 +67,8 @@
   X(polycube_layers_t, polycube_layers, polycube_layers)                                           \
   X(lens_support_t, lens_support, lens_support)                                                    \
   X(focus_fraction_t, focus_fraction, focus_fraction)                                              \
-  X(focus_zoom_t, focus_zoom, focus_zoom)
+  X(focus_zoom_t, focus_zoom, focus_zoom) \
+  CGAL_LENS4D_INTEROP_NAMED_PARAMETER_LIST(X)
 
 namespace CGAL {
 namespace Lens4D {

@@ -13,5 +13,5 @@ target_sources(CGAL_Lens4D PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/surface_pictures.
 set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/surface_comparison.cpp
   APPEND PROPERTY COMPILE_DEFINITIONS CGAL_EIGEN3_ENABLED)
 # GCC 12 false positive inside OpenMesh's Property.hh (vector resize with a default value)
-set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/surface_io.cpp
+set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/surface_io.cpp TARGET_DIRECTORY CGAL_Lens4D
   APPEND PROPERTY COMPILE_OPTIONS -Wno-maybe-uninitialized)
