@@ -15,6 +15,8 @@ endif()
 option(CGAL_LENS4D_BUILD_TESTS "Build the Boost.Test suites" ON)
 option(CGAL_LENS4D_BUILD_EXAMPLES "Build the examples and the lens4d program" ON)
 option(CGAL_LENS4D_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+# TetGen 1.5 is AGPL-3+: a program linked with it must be distributed under the AGPL (README).
+option(CGAL_LENS4D_WITH_TETGEN "Mesh closed surfaces with TetGen (AGPL-3+, libtet1.5-dev)" ON)
 
 # Order matters (DESIGN.md 4): Eigen and OpenMesh before CGAL, which prepends its Find modules.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -45,7 +47,7 @@ target_compile_options(CGAL_Lens4D PRIVATE -Wall -Wextra)
 set_target_properties(CGAL_Lens4D PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME CGAL_Lens4D)
 
 # Further areas add their sources, dependencies and link libraries to CGAL_Lens4D themselves.
-foreach(area io mesh_io pictures volume segmentation ${CGAL_LENS4D_EXTRA_AREAS})
+foreach(area io mesh_io pictures volume segmentation solid ${CGAL_LENS4D_EXTRA_AREAS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${area}/CMakeLists.txt AND NOT area IN_LIST CGAL_LENS4D_SKIP_AREAS)
     add_subdirectory(src/${area})
   endif()

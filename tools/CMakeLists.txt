@@ -1,3 +1,7 @@
 # The lens4d command-line program (the main job).
-lens4d_program(lens4d lens4d.cpp)
+include(${PROJECT_SOURCE_DIR}/cmake/Lens4DDemoMeshes.cmake)
+lens4d_extract_demo_meshes(ellipsoid)
+lens4d_program(lens4d lens4d.cpp lens4d_solid.cpp)
+set_property(SOURCE lens4d_solid.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  LENS4D_DEFAULT_MESH_DIR="${LENS4D_DEMO_MESH_DIR}")
 install(TARGETS lens4d RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -12,6 +12,8 @@
 #include <CGAL_Lens4D/segmentation.h>
 #include <CGAL_Lens4D/volume_lens.h>
 
+#include "lens4d_solid.h"
+
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -56,6 +58,7 @@ usage:
   lens4d magnify [INPUT] [options] [-o OUTDIR]
   lens4d apply DEFORMATION INPUT -o OUTPUT [--interpolation auto|trilinear|nearest]
   lens4d info INPUT
+  lens4d solid [SURFACE] [options] [-o OUTDIR]   (a solid textured model; lens4d solid --help)
   lens4d --help
 
 INPUT: a volume (.nii, .nii.gz, .inr, .inr.gz, .nrrd, .nhdr). Default for `magnify`:
@@ -802,6 +805,7 @@ int main(int argc, char** argv) {
     if (args.empty()) return run_magnify({});
     const std::string cmd = args[0];
     const std::vector<std::string> rest(args.begin() + 1, args.end());
+    if (cmd == "solid") return run_solid(rest); // solid textured models (lens4d_solid.cpp)
     if (cmd == "--help" || cmd == "-h" || cmd == "help") {
       std::cout << kHelp;
       return 0;
@@ -816,7 +820,7 @@ int main(int argc, char** argv) {
       return run_magnify(args); // `lens4d -o DIR`: magnify the default
     if (cmd == "apply") return run_apply(rest);
     if (cmd == "info") return run_info(rest);
-    throw Usage_error("unknown command '" + cmd + "' (magnify, apply, info; see lens4d --help)");
+    throw Usage_error("unknown command '" + cmd + "' (magnify, apply, info, solid; see lens4d --help)");
   } catch (const Usage_error& e) {
     std::cerr << "lens4d: usage error: " << e.what() << "\n";
     return 2;

@@ -29,7 +29,14 @@ enum class Error_code {
   IO_ERROR,            ///< a file cannot be opened, read or written
   MALFORMED_FILE,      ///< a file is read but its content is wrong or truncated
   UNSUPPORTED_FORMAT,  ///< a format, data type or layout that the package does not handle
-  MAGNIFICATION_OUT_OF_REACH ///< a requested zoom needs inverted cells (or absurd heights)
+  MAGNIFICATION_OUT_OF_REACH, ///< a requested zoom needs inverted cells (or absurd heights)
+  // ---- solid models (closed surfaces, issue 11) ----
+  SURFACE_NOT_CLOSED,      ///< a closed surface has a border edge (an edge of one triangle)
+  SURFACE_NOT_MANIFOLD,    ///< an edge of three or more triangles, or a pinched vertex
+  SURFACE_NOT_ORIENTED,    ///< two triangles run through their common edge in the same direction
+  SURFACE_SELF_INTERSECTS, ///< two triangles of a closed surface intersect
+  SURFACE_ZERO_VOLUME,     ///< a closed surface encloses (almost) no volume
+  MESHER_FAILED            ///< TetGen or Mesh_3 failed or made no cell
 };
 
 /// The name of a code, as printed in messages ("INVALID_LENS").
@@ -63,6 +70,19 @@ inline const char* error_code_name(Error_code c) {
     return "UNSUPPORTED_FORMAT";
   case Error_code::MAGNIFICATION_OUT_OF_REACH:
     return "MAGNIFICATION_OUT_OF_REACH";
+  // ---- solid models ----
+  case Error_code::SURFACE_NOT_CLOSED:
+    return "SURFACE_NOT_CLOSED";
+  case Error_code::SURFACE_NOT_MANIFOLD:
+    return "SURFACE_NOT_MANIFOLD";
+  case Error_code::SURFACE_NOT_ORIENTED:
+    return "SURFACE_NOT_ORIENTED";
+  case Error_code::SURFACE_SELF_INTERSECTS:
+    return "SURFACE_SELF_INTERSECTS";
+  case Error_code::SURFACE_ZERO_VOLUME:
+    return "SURFACE_ZERO_VOLUME";
+  case Error_code::MESHER_FAILED:
+    return "MESHER_FAILED";
   }
   return "UNKNOWN";
 }

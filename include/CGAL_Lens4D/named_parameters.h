@@ -46,7 +46,11 @@
   X(mesh_cell_size_t, mesh_cell_size, mesh_cell_size)                                              \
   X(mesh_cell_radius_edge_ratio_t, mesh_cell_radius_edge_ratio, mesh_cell_radius_edge_ratio)       \
   X(mesh_background_t, mesh_background, mesh_background)                                           \
-  X(mesh_label_ids_t, mesh_label_ids, mesh_label_ids)
+  X(mesh_label_ids_t, mesh_label_ids, mesh_label_ids)                                             \
+  /* ---- solid models (closed surfaces, issue 11) ---- */                                        \
+  X(mesher_t, mesher, mesher)                                                                      \
+  X(mesh_max_cell_volume_t, mesh_max_cell_volume, mesh_max_cell_volume)                            \
+  X(keep_surface_vertices_t, keep_surface_vertices, keep_surface_vertices)
 
 namespace CGAL {
 namespace Lens4D {

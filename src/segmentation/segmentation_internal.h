@@ -8,6 +8,7 @@
 #ifndef CGAL_LENS4D_SRC_SEGMENTATION_INTERNAL_H
 #define CGAL_LENS4D_SRC_SEGMENTATION_INTERNAL_H
 
+#include <CGAL_Lens4D/internal/seeded_random.h>
 #include <CGAL_Lens4D/segmentation.h>
 
 #include <CGAL/Random.h>
@@ -19,21 +20,6 @@
 namespace CGAL {
 namespace Lens4D {
 namespace internal {
-
-/// Seeds CGAL's default random generator (parts of Mesh_3 and of the skeletonization draw from
-/// it) for a reproducible result, and gives the caller's generator back afterwards.
-class Seeded_default_random {
-public:
-  explicit Seeded_default_random(unsigned int seed) : saved_(CGAL::get_default_random()) {
-    CGAL::get_default_random() = CGAL::Random(seed);
-  }
-  ~Seeded_default_random() { CGAL::get_default_random() = saved_; }
-  Seeded_default_random(const Seeded_default_random&) = delete;
-  Seeded_default_random& operator=(const Seeded_default_random&) = delete;
-
-private:
-  CGAL::Random saved_;
-};
 
 /// Mesh_3 criteria, in mm and degrees (all set, > 0 except cell_size: <= 0 = none).
 struct Mesh_3_criteria {

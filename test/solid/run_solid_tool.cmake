@@ -1,0 +1,31 @@
+# Runs `lens4d solid` (issue 11): the default watermelon writes every output; a usage error exits
+# with 2, a bad surface with 1, and neither writes anything.
+# -DPROGRAM=lens4d -DDIR=scratch folder -DOPEN=an open surface
+file(REMOVE_RECURSE ${DIR})
+execute_process(COMMAND ${PROGRAM} solid -q -o ${DIR}/melon RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "lens4d solid: exit ${rc}: ${out}")
+endif()
+message(STATUS "${out}")
+foreach(f deformed.mesh deformed.sol deformed.vtu deformed.node deformed.ele report.json cuts.png)
+  if(NOT EXISTS ${DIR}/melon/${f})
+    message(FATAL_ERROR "lens4d solid did not write ${f}")
+  endif()
+endforeach()
+if(NOT out MATCHES "inverted 0")
+  message(FATAL_ERROR "lens4d solid: inverted cells: ${out}")
+endif()
+execute_process(COMMAND ${PROGRAM} solid --mesher nonsense -o ${DIR}/usage RESULT_VARIABLE rc
+  ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR EXISTS ${DIR}/usage)
+  message(FATAL_ERROR "a usage error gave exit ${rc} (expected 2): ${err}")
+endif()
+execute_process(COMMAND ${PROGRAM} solid ${OPEN} -o ${DIR}/open RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 1 OR EXISTS ${DIR}/open OR NOT err MATCHES "one triangle only")
+  message(FATAL_ERROR "an open surface gave exit ${rc} (expected 1): ${err}")
+endif()
+execute_process(COMMAND ${PROGRAM} solid --centre 100,100,100 -o ${DIR}/outside
+  RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 1 OR EXISTS ${DIR}/outside OR NOT err MATCHES "outside the solid model")
+  message(FATAL_ERROR "a lens outside the model gave exit ${rc} (expected 1): ${err}")
+endif()

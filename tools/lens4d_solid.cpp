@@ -1,0 +1,293 @@
+// lens4d solid: the 4D lens on a solid textured model (a closed surface meshed by TetGen or
+// Mesh_3, a watermelon, kiwi or volume texture), from the command line. See kSolidHelp.
+#include "lens4d_solid.h"
+
+#include <CGAL_Lens4D/IO/json_writer.h>
+#include <CGAL_Lens4D/IO/mesh_io.h>
+#include <CGAL_Lens4D/IO/solid_io.h>
+#include <CGAL_Lens4D/magnify.h>
+#include <CGAL_Lens4D/solid_mesh.h>
+#include <CGAL_Lens4D/solid_texture.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+namespace L4 = CGAL::Lens4D;
+namespace P = CGAL::Lens4D::parameters;
+
+namespace {
+
+const char* kSolidHelp = R"(lens4d solid - the 4D lens on a solid textured model
+
+usage: lens4d solid [INPUT] [options] [-o OUTDIR]
+
+INPUT: a closed triangle surface (.off, .obj, .ply, .stl), checked (closed, manifold, oriented,
+  no self-intersection, non-zero volume) and oriented outward. Default: ellipsoid.off of CGAL's
+  demo data (Debian package libcgal-demo) as a watermelon, the paper's Fig. 5.
+
+options (unit; default):
+  --mesher NAME            tetgen | mesh3 (-; tetgen; tetgen keeps the surface vertices)
+  --cell-size S            circumradius bound of the cells, relative to the bbox diagonal (1; 1/28)
+  --radius-edge Q          radius-edge ratio bound (1; 2)
+  --texture NAME           watermelon | kiwi | FILE (a volume placed in the model's box) (-; watermelon)
+  --seed N                 seed of the procedural texture's seeds (-; 1)
+  --centre X,Y,Z           a lens centre in model units; repeat for several lenses (-; -)
+  --centre-fraction U,V,W  a lens centre as fractions of the model's box (1; 0.5,0.68,0.5)
+  --radius R               lens radius in model units (-; 0.35 x the smallest box side)
+  --height H               lens height relative to the radius (1; 1)
+  --magnification M        target centre zoom instead of a height (1; -)
+  --profile NAME           smooth_bump | cut_gaussian | spherical_cap | plateau | paper (-; plateau)
+  --plateau-fraction T     flat top of the plateau profile (1; 0.5)
+  -o, --output OUTDIR      output folder (-; lens4d_solid_output)
+  -q, --quiet              no progress lines
+
+outputs in OUTDIR: deformed.mesh + deformed.sol (Medit; texture coordinates phi per vertex),
+  deformed.vtu (ParaView: phi, height; per-cell distortion s1/s3 and magnification),
+  deformed.node / deformed.ele (TetGen), report.json, cuts.png (three orthogonal cuts through the
+  lens centre: before | after with the lens outline, and the distortion heat map).
+
+exit status: 0 on success; 1 with a one-line reason on an error; 2 on a usage error.
+)";
+
+struct Solid_usage_error : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+std::vector<double> numbers(const std::string& opt, const std::string& s, std::size_t n) {
+  std::vector<double> v;
+  std::istringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    char* end = nullptr;
+    v.push_back(std::strtod(item.c_str(), &end));
+    if (item.empty() || *end != '\0' || !std::isfinite(v.back()))
+      throw Solid_usage_error(opt + ": '" + s + "' is not a number list");
+  }
+  if (v.size() != n) throw Solid_usage_error(opt + " needs " + std::to_string(n) + " numbers");
+  return v;
+}
+
+struct Solid_args {
+  std::string input, mesher = "tetgen", texture = "watermelon", out = "lens4d_solid_output";
+  std::string profile = "plateau";
+  double cell_size = 1.0 / 28, radius_edge = 2, radius = -1, height = 1, magnification = -1;
+  double plateau = 0.5;
+  unsigned seed = 1;
+  bool quiet = false;
+  std::vector<L4::Point_3> centres, fractions;
+};
+
+Solid_args parse(const std::vector<std::string>& a) {
+  Solid_args s;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const std::string& o = a[i];
+    auto value = [&]() -> const std::string& {
+      if (i + 1 >= a.size()) throw Solid_usage_error(o + " needs a value");
+      return a[++i];
+    };
+    auto number = [&]() { return numbers(o, value(), 1)[0]; };
+    auto point = [&]() {
+      const auto v = numbers(o, value(), 3);
+      return L4::Point_3(v[0], v[1], v[2]);
+    };
+    if (o == "--mesher")
+      s.mesher = value();
+    else if (o == "--cell-size")
+      s.cell_size = number();
+    else if (o == "--radius-edge")
+      s.radius_edge = number();
+    else if (o == "--texture")
+      s.texture = value();
+    else if (o == "--seed")
+      s.seed = unsigned(number());
+    else if (o == "--centre")
+      s.centres.push_back(point());
+    else if (o == "--centre-fraction")
+      s.fractions.push_back(point());
+    else if (o == "--radius")
+      s.radius = number();
+    else if (o == "--height")
+      s.height = number();
+    else if (o == "--magnification")
+      s.magnification = number();
+    else if (o == "--profile")
+      s.profile = value();
+    else if (o == "--plateau-fraction")
+      s.plateau = number();
+    else if (o == "-o" || o == "--output")
+      s.out = value();
+    else if (o == "-q" || o == "--quiet")
+      s.quiet = true;
+    else if (!o.empty() && o[0] == '-')
+      throw Solid_usage_error("unknown option " + o);
+    else if (s.input.empty())
+      s.input = o;
+    else
+      throw Solid_usage_error("more than one INPUT ('" + o + "')");
+  }
+  if (!(s.cell_size > 0 && s.cell_size < 1)) throw Solid_usage_error("--cell-size in (0, 1)");
+  if (!(s.radius_edge > 1)) throw Solid_usage_error("--radius-edge must be > 1");
+  if (!(s.height > 0)) throw Solid_usage_error("--height must be > 0");
+  if (s.magnification != -1 && !(s.magnification >= 1))
+    throw Solid_usage_error("--magnification must be >= 1");
+  if (s.radius != -1 && !(s.radius > 0)) throw Solid_usage_error("--radius must be > 0");
+  try {
+    L4::mesher_from_name(s.mesher);
+    L4::profile_from_name(s.profile);
+  } catch (const L4::Error& e) {
+    throw Solid_usage_error(e.what());
+  }
+  if (s.centres.empty() && s.fractions.empty()) s.fractions.push_back(L4::Point_3(0.5, 0.68, 0.5));
+  return s;
+}
+
+std::string default_input() {
+  for (const char* dir :
+       {static_cast<const char*>(std::getenv("LENS4D_DATA_DIR")), LENS4D_DEFAULT_MESH_DIR})
+    if (dir && std::filesystem::exists(std::string(dir) + "/ellipsoid.off"))
+      return std::string(dir) + "/ellipsoid.off";
+  throw L4::Error(L4::Error_code::IO_ERROR,
+                  "no INPUT and no ellipsoid.off: install libcgal-demo and extract it with `tar "
+                  "xzf /usr/share/doc/libcgal-dev/data.tar.gz data/meshes/ellipsoid.off`, then "
+                  "set LENS4D_DATA_DIR=data/meshes");
+}
+
+void progress(const Solid_args& a, const std::string& line) {
+  if (!a.quiet) std::cerr << "[lens4d solid] " << line << std::endl;
+}
+
+L4::Lens_set_3 make_lenses(const Solid_args& a, const std::pair<L4::Point_3, L4::Point_3>& box) {
+  const L4::Point_3 ext = box.second - box.first;
+  const double radius = a.radius > 0 ? a.radius : 0.35 * ext.minCoeff();
+  L4::Lens_set_3 lenses;
+  for (const L4::Point_3& c : a.centres)
+    lenses.add(L4::Sphere_lens_3(c, radius));
+  for (const L4::Point_3& f : a.fractions)
+    lenses.add(L4::Sphere_lens_3(box.first + f.cwiseProduct(ext), radius));
+  return lenses;
+}
+
+void write_report(const std::string& path, const std::string& input, const Solid_args& a,
+                  const L4::Solid_mesh_statistics& ms, const L4::Magnification_result& r,
+                  const L4::Lens_set_3& lenses, std::size_t focus_seeds, std::size_t found) {
+  L4::Json_writer j;
+  j.begin_object();
+  j.key("input").value(input);
+  j.key("texture").value(a.texture);
+  j.key("mesher").value(L4::mesher_name(ms.mesher));
+  j.key("mesh").begin_object();
+  j.key("vertices").value(ms.vertices).key("cells").value(ms.cells);
+  j.key("surface_vertices").value(ms.boundary_vertices);
+  j.key("volume").value(ms.mesh_volume).key("surface_volume").value(ms.surface_volume);
+  j.key("min_dihedral_angle").value(ms.quality.min_dihedral_angle);
+  j.key("max_radius_edge_ratio").value(ms.quality.max_radius_edge_ratio);
+  j.key("seconds").value(ms.seconds);
+  j.end_object();
+  j.key("lenses").begin_array();
+  for (std::size_t i = 0; i < lenses.size(); ++i) {
+    j.begin_object().key("description").value(lenses[i].lens->description());
+    j.key("height").value(r.lens_heights.at(i));
+    j.key("centre_magnification").value(r.centre_magnification(i));
+    j.key("focus_distortion_mean").value(r.distortion.lenses[i].focus.distortion_mean);
+    j.key("transition_distortion_mean").value(r.distortion.lenses[i].transition.distortion_mean);
+    j.end_object();
+  }
+  j.end_array();
+  j.key("profile").value(a.profile);
+  j.key("context_distortion_mean").value(r.distortion.context.distortion_mean);
+  j.key("distortion_mean").value(r.distortion.all.distortion_mean);
+  j.key("inverted_in_texture").value(r.distortion.inverted_in_texture);
+  j.key("inverted_in_output").value(r.distortion.inverted_in_output);
+  j.key("flattening_iterations").value(r.flattening.iterations);
+  j.key("magnify_seconds").value(r.times.total);
+  j.key("focus_seeds").value(focus_seeds).key("focus_seeds_found").value(found);
+  j.end_object();
+  L4::write_text_file_atomically(path, j.str() + "\n");
+}
+
+int run_solid_parsed(const std::string& input, const Solid_args& a) {
+  L4::Closed_surface_report rep;
+  const L4::Triangle_surface_3 s = L4::read_closed_surface(input, &rep);
+  progress(a, "surface " + input + ": " + std::to_string(rep.vertices) + " vertices, " +
+                  std::to_string(rep.triangles) + " triangles" +
+                  (rep.reoriented ? " (reoriented outward)" : ""));
+  const auto box = L4::bounding_box(s.points);
+  const double diagonal = (box.second - box.first).norm();
+  L4::Solid_mesh_statistics ms;
+  const L4::Tetrahedral_mesh_3 mesh =
+      L4::make_solid_tetrahedral_mesh(s,
+                                      P::mesher(L4::mesher_from_name(a.mesher))
+                                          .mesh_cell_size(a.cell_size * diagonal)
+                                          .mesh_cell_radius_edge_ratio(a.radius_edge),
+                                      &ms);
+  progress(a, std::string(L4::mesher_name(ms.mesher)) + ": " + std::to_string(ms.vertices) +
+                  " vertices, " + std::to_string(ms.cells) + " cells in " +
+                  std::to_string(ms.seconds) + " s");
+  const auto texture = L4::make_solid_texture(a.texture, box.first, box.second, a.seed);
+  const L4::Lens_set_3 lenses = make_lenses(a, box);
+  L4::require_lenses_inside(mesh, lenses);
+  const auto np = P::lens_profile(L4::profile_from_name(a.profile))
+                      .lens_height(a.height * lenses[0].lens->radius())
+                      .plateau_fraction(a.plateau);
+  const L4::Magnification_result r =
+      a.magnification > 0 ? L4::magnify(mesh, lenses, np.magnification(a.magnification))
+                          : L4::magnify(mesh, lenses, np);
+  progress(a, "magnified: centre zoom " + std::to_string(r.centre_magnification()) + ", " +
+                  std::to_string(r.flattening.iterations) + " iterations, " +
+                  std::to_string(r.times.total) + " s");
+  const auto tracks =
+      L4::track_seeds(*texture, mesh.cells, r.texture, r.points, r.centre_magnification());
+  std::size_t focus = 0, found = 0;
+  for (const auto& t : tracks)
+    if (lenses.normalized_distance(t.before) < 0.5) {
+      ++focus;
+      found += t.located && t.samples > 0 && t.components == 1;
+    }
+  const L4::Rgb_image cuts =
+      L4::solid_cuts_before_after(*texture, mesh.cells, mesh.points, r.points, r.texture,
+                                  r.distortion.distortion, lenses, lenses[0].lens->centre());
+  L4::Tetrahedral_mesh_3 out = mesh;
+  out.points = r.points;
+  out.texture = r.texture;
+  std::vector<double> phi;
+  for (const L4::Point_3& p : r.texture)
+    phi.insert(phi.end(), {p[0], p[1], p[2]});
+  std::filesystem::create_directories(a.out);
+  const std::string d = a.out + "/";
+  L4::write_medit_mesh(out, d + "deformed.mesh");
+  L4::write_medit_solution(r.texture, d + "deformed.sol");
+  L4::write_vtu(out, d + "deformed.vtu", {{"phi", 3, phi}, {"height", 1, r.heights}},
+                {{"distortion", 1, r.distortion.distortion},
+                 {"magnification", 1, r.distortion.magnification}});
+  L4::write_tetgen_mesh(out, d + "deformed");
+  L4::write_png(cuts, d + "cuts.png");
+  write_report(d + "report.json", input, a, ms, r, lenses, focus, found);
+  progress(a, "wrote " + a.out);
+  std::cout << "solid " << input << " (" << texture->description() << "): " << ms.vertices
+            << " vertices, " << ms.cells << " cells (" << L4::mesher_name(ms.mesher)
+            << "), centre zoom " << r.centre_magnification() << ", focus s1/s3 "
+            << r.distortion.lenses[0].focus.distortion_mean << ", mean s1/s3 "
+            << r.distortion.all.distortion_mean << ", inverted " << r.distortion.inverted_in_output
+            << ", focus seeds found " << found << "/" << focus << "\n";
+  return 0;
+}
+
+} // namespace
+
+int run_solid(const std::vector<std::string>& args) {
+  for (const std::string& a : args)
+    if (a == "--help" || a == "-h") {
+      std::cout << kSolidHelp;
+      return 0;
+    }
+  try {
+    const Solid_args a = parse(args);
+    return run_solid_parsed(a.input.empty() ? default_input() : a.input, a);
+  } catch (const Solid_usage_error& e) {
+    std::cerr << "lens4d solid: usage error: " << e.what() << "\n";
+    return 2;
+  }
+}
