@@ -8,7 +8,7 @@ if(TARGET CGAL_Lens4D AND EXISTS ${PROJECT_SOURCE_DIR}/src/segmentation/CMakeLis
 endif()
 if(TARGET CGAL_Lens4D AND EXISTS ${PROJECT_SOURCE_DIR}/src/solid/CMakeLists.txt AND NOT "solid" IN_LIST CGAL_LENS4D_SKIP_AREAS)
   include(${PROJECT_SOURCE_DIR}/cmake/Lens4DDemoMeshes.cmake)
-  lens4d_extract_demo_meshes(ellipsoid elephant blobby cow)
+  lens4d_extract_demo_meshes(ellipsoid elephant blobby knot)
   lens4d_program(bench_solid bench_solid.cpp)
   target_compile_definitions(bench_solid PRIVATE LENS4D_DEMO_MESH_DIR="${LENS4D_DEMO_MESH_DIR}")
 endif()

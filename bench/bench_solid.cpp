@@ -30,24 +30,31 @@ struct Run {
 
 Run mesh_with(const L4::Triangle_surface_3& s, L4::Solid_mesher m, double size) {
   Run r;
-  r.mesh = L4::make_solid_tetrahedral_mesh(s, P::mesher(m).mesh_cell_size(size), &r.stats);
+  // Mesh_3's surface criteria at the scale of the cells (its default facet distance, diagonal /
+  // 1000, samples the surface much more finely than TetGen's kept surface)
+  r.mesh = L4::make_solid_tetrahedral_mesh(
+      s, P::mesher(m).mesh_cell_size(size).mesh_facet_distance(size / 10), &r.stats);
   return r;
 }
 
-// A lens inside the model: at the interior vertex nearest the centroid of the surface points.
-L4::Sphere_lens_3 inner_lens(const L4::Tetrahedral_mesh_3& m, const L4::Triangle_surface_3& s,
-                             double radius) {
-  L4::Point_3 g = L4::Point_3::Zero();
-  for (const L4::Point_3& p : s.points)
-    g += p / double(s.points.size());
-  std::size_t best = 0;
-  double d = 1e300;
+// A lens inside the model: at its deepest mesh vertex (farthest from the surface vertices), of
+// radius 0.8 x that depth, so that every model gets a lens that fits in it.
+L4::Sphere_lens_3 inner_lens(const L4::Tetrahedral_mesh_3& m) {
+  std::vector<L4::Point_3> surface;
   for (std::size_t i = 0; i < m.points.size(); ++i)
-    if (!m.is_boundary[i] && (m.points[i] - g).norm() < d) {
-      d = (m.points[i] - g).norm();
+    if (m.is_boundary[i]) surface.push_back(m.points[i]);
+  std::size_t best = 0;
+  double depth = 0;
+  for (std::size_t i = 0; i < m.points.size(); ++i) {
+    double d = 1e300;
+    for (const L4::Point_3& q : surface)
+      d = std::min(d, (m.points[i] - q).norm());
+    if (d > depth) {
+      depth = d;
       best = i;
     }
-  return L4::Sphere_lens_3(m.points[best], radius);
+  }
+  return L4::Sphere_lens_3(m.points[best], 0.8 * depth);
 }
 
 void print_run(const char* model, const Run& r, const L4::Magnification_result& z,
@@ -70,7 +77,7 @@ void print_run(const char* model, const Run& r, const L4::Magnification_result& 
 
 void compare_meshers(const std::vector<std::string>& models, bool quick, const std::string& dir) {
   std::printf("== TetGen (surface kept) vs Mesh_3 at comparable cell counts; the same lens "
-              "(r = 0.12 diagonal, H = r, cut_gaussian) ==\n");
+              "(at the deepest vertex, r = 0.8 depth, H = r, cut_gaussian) ==\n");
   std::printf("%-10s %-7s %7s %7s %8s %7s %7s | %4s %6s %6s %6s %6s %4s\n", "model", "mesher",
               "verts", "cells", "mesh s", "min dih", "max r/e", "it", "zoom", "focus", "trans",
               "ctx", "inv");
@@ -87,11 +94,13 @@ void compare_meshers(const std::vector<std::string>& models, bool quick, const s
     const double diag = (box.second - box.first).norm();
     const Run t = mesh_with(s, L4::Solid_mesher::TETGEN, diag / (quick ? 10 : 18));
     Run m = mesh_with(s, L4::Solid_mesher::MESH_3, diag / (quick ? 10 : 18));
-    // one correction of Mesh_3's size bound towards TetGen's cell count
-    const double f = std::cbrt(double(m.stats.cells) / double(t.stats.cells));
-    if (!quick && (f < 0.85 || f > 1.15))
+    // corrections of Mesh_3's size bound towards TetGen's cell count
+    for (int k = 0; k < (quick ? 0 : 3); ++k) {
+      const double f = std::cbrt(double(m.stats.cells) / double(t.stats.cells));
+      if (f > 0.9 && f < 1.1) break;
       m = mesh_with(s, L4::Solid_mesher::MESH_3, m.stats.cell_size * f);
-    const L4::Sphere_lens_3 lens = inner_lens(t.mesh, s, 0.12 * diag);
+    }
+    const L4::Sphere_lens_3 lens = inner_lens(t.mesh);
     for (const Run* r : {&t, static_cast<const Run*>(&m)}) {
       L4::require_lenses_inside(r->mesh, lens);
       print_run(name.c_str(), *r, L4::magnify(r->mesh, lens), dir.empty() ? nullptr : &csv);
@@ -107,11 +116,12 @@ void fruit_row(const char* model, int vertices, bool kiwi, std::ofstream* csv) {
   const L4::Point_3 ext = box.second - box.first;
   double size = ext.norm() / 10;
   Run r;
-  for (int k = 0; k < 6; ++k) { // size bound to reach the vertex count (V ~ size^-3)
+  for (int k = 0; k < 12; ++k) { // size bound to reach the vertex count (interior ~ size^-3)
     r = mesh_with(s, L4::Solid_mesher::TETGEN, size);
-    const double ratio = double(r.stats.vertices) / vertices;
-    if (std::abs(ratio - 1) < 0.04) break;
-    size *= std::cbrt(std::max(0.5, std::min(2.0, ratio)) * 0.9 + 0.1);
+    const double surface = double(s.points.size());
+    const double ratio = (double(r.stats.vertices) - surface) / (vertices - surface);
+    if (std::abs(double(r.stats.vertices) / vertices - 1) < 0.03) break;
+    size *= std::cbrt(std::max(0.3, std::min(3.0, ratio)));
   }
   const auto t0 = std::chrono::steady_clock::now();
   const L4::Mesh_validity_report rep = L4::check_tetrahedral_mesh(r.mesh);
@@ -144,8 +154,8 @@ void seed_spread(bool quick) {
   const Run run = mesh_with(s, L4::Solid_mesher::TETGEN, ext.norm() / (quick ? 24 : 50));
   const L4::Watermelon_texture_3 melon(box.first, box.second, 1);
   const L4::Sphere_lens_3 lens(box.first + L4::Point_3(0.5, 0.68, 0.5).cwiseProduct(ext),
-                               0.35 * ext.minCoeff());
-  std::printf("\n== Focus seeds of the watermelon (%zu vertices, lens r = 0.35 smallest side): "
+                               0.3 * ext.minCoeff());
+  std::printf("\n== Focus seeds of the watermelon (%zu vertices, lens r = 0.3 smallest side): "
               "seed distance scale and spread against the zoom ==\n",
               run.stats.vertices);
   std::printf("%-14s %5s %7s %7s %7s %5s %5s\n", "profile", "H/r", "zoom", "scale", "spread",
@@ -185,7 +195,7 @@ int main(int argc, char** argv) {
   if (!parse_bench_options(argc, argv, "bench_solid", o)) return 2;
   try {
     compare_meshers(o.quick ? std::vector<std::string>{"blobby"}
-                            : std::vector<std::string>{"elephant", "blobby", "cow"},
+                            : std::vector<std::string>{"elephant", "blobby", "knot"},
                     o.quick, o.csv_dir);
     std::printf("\n== Table 1, solid models: ellipsoid.off meshed by TetGen, watermelon / kiwi "
                 "texture, plateau lens r = 0.3 smallest side, H = r; time = TetGen + magnify, "

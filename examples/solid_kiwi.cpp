@@ -22,8 +22,12 @@ int main(int argc, char** argv) {
     const L4::Point_3 size = box.second - box.first, mid = 0.5 * (box.first + box.second);
 
     L4::Solid_mesh_statistics stats;
-    const L4::Tetrahedral_mesh_3 mesh = L4::make_solid_tetrahedral_mesh(
-        surface, P::mesher(L4::Solid_mesher::MESH_3).mesh_cell_size(size.norm() / 14), &stats);
+    const L4::Tetrahedral_mesh_3 mesh =
+        L4::make_solid_tetrahedral_mesh(surface,
+                                        P::mesher(L4::Solid_mesher::MESH_3)
+                                            .mesh_cell_size(size.norm() / 30)
+                                            .mesh_facet_distance(size.norm() / 300),
+                                        &stats);
     const L4::Kiwi_texture_3 kiwi(box.first, box.second, /* seed value */ 1);
 
     // Two lenses on the ring of seeds, on either side of the core.
@@ -32,7 +36,7 @@ int main(int argc, char** argv) {
     lenses.add(L4::Sphere_lens_3(mid + L4::Point_3(0, 0.18 * size[1], 0), r));
     lenses.add(L4::Sphere_lens_3(mid - L4::Point_3(0, 0.18 * size[1], 0), r));
     L4::require_lenses_inside(mesh, lenses);
-    const L4::Magnification_result m = L4::magnify(mesh, lenses, P::lens_height(r));
+    const L4::Magnification_result m = L4::magnify(mesh, lenses, P::lens_height(1.5 * r));
 
     const L4::Rgb_image cuts = L4::solid_cuts_before_after(
         kiwi, mesh.cells, mesh.points, m.points, m.texture, m.distortion.distortion, lenses, mid);

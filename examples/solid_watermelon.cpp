@@ -23,11 +23,11 @@ int main(int argc, char** argv) {
 
     L4::Solid_mesh_statistics stats;
     const L4::Tetrahedral_mesh_3 mesh = L4::make_solid_tetrahedral_mesh(
-        surface, P::mesher(L4::Solid_mesher::TETGEN).mesh_cell_size(size.norm() / 12), &stats);
+        surface, P::mesher(L4::Solid_mesher::TETGEN).mesh_cell_size(size.norm() / 28), &stats);
     const L4::Watermelon_texture_3 melon(box.first, box.second, /* seed value */ 1);
 
     const L4::Sphere_lens_3 lens(box.first + L4::Point_3(0.5, 0.68, 0.5).cwiseProduct(size),
-                                 0.3 * size.minCoeff());
+                                 0.35 * size.minCoeff());
     L4::require_lenses_inside(mesh, lens);
     const L4::Magnification_result r = L4::magnify(
         mesh, lens, P::lens_profile(L4::Lens_profile::PLATEAU).lens_height(lens.radius()));

@@ -85,7 +85,7 @@ private:
 /// core (`seed_count` of them, angles and positions along the axis drawn from `seed`).
 class Kiwi_texture_3 : public Solid_texture_3 {
 public:
-  Kiwi_texture_3(const Point_3& lo, const Point_3& hi, unsigned seed = 1, int seed_count = 80);
+  Kiwi_texture_3(const Point_3& lo, const Point_3& hi, unsigned seed = 1, int seed_count = 200);
   Rgb_colour colour(const Point_3& phi) const override;
   double value(const Point_3& phi) const override;
   std::string description() const override { return "kiwi"; }

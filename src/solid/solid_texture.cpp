@@ -156,11 +156,11 @@ Kiwi_texture_3::Kiwi_texture_3(const Point_3& lo, const Point_3& hi, unsigned se
     q[i1] = r * std::cos(t);
     q[i2] = r * std::sin(t);
     const Point_3 p = c_ + a_.cwiseProduct(q);
-    if (!far_from_all(seeds_, p, 0.15 * s)) continue;
+    if (!far_from_all(seeds_, p, 0.19 * s)) continue;
     Point_3 radial = Point_3::Zero();
     radial[i1] = std::cos(t);
     radial[i2] = std::sin(t);
-    seeds_.push_back(oriented_seed(p, radial, 0.07 * s, 0.035 * s, 0.022 * s));
+    seeds_.push_back(oriented_seed(p, radial, 0.09 * s, 0.045 * s, 0.03 * s));
   }
 }
 
@@ -193,7 +193,7 @@ Rgb_colour Kiwi_texture_3::colour(const Point_3& phi) const {
   default: {
     const double t = std::atan2(q[(axis_ + 2) % 3], q[(axis_ + 1) % 3]);
     const double rp = std::hypot(q[(axis_ + 1) % 3], q[(axis_ + 2) % 3]);
-    const bool streak = rp < 0.75 && std::cos(36 * t + 4 * rp) > 0.85;
+    const bool streak = rp > 0.25 && rp < 0.75 && std::cos(36 * t + 4 * rp) > 0.85;
     return streak ? rgb(178, 220, 104) : scaled(rgb(118, 184, 48), 1.05 - 0.2 * rp);
   }
   }

@@ -2,7 +2,7 @@
 # textures, outputs. One executable, test_solid.
 find_package(Boost REQUIRED COMPONENTS unit_test_framework)
 include(${PROJECT_SOURCE_DIR}/cmake/Lens4DDemoMeshes.cmake)
-lens4d_extract_demo_meshes(sphere ellipsoid elephant blobby cow)
+lens4d_extract_demo_meshes(sphere ellipsoid elephant)
 add_executable(test_solid test_solid_main.cpp test_solid_mesh.cpp test_solid_texture.cpp)
 target_link_libraries(test_solid PRIVATE CGAL_Lens4D::CGAL_Lens4D Boost::unit_test_framework)
 target_compile_definitions(test_solid PRIVATE BOOST_TEST_DYN_LINK

@@ -46,7 +46,7 @@ BOOST_AUTO_TEST_CASE(fruits_know_their_seeds) {
   BOOST_TEST((a.material(L4::Point_3(0, 0, 0.97)) == L4::Fruit_material::SKIN));
   BOOST_TEST((a.material(L4::Point_3(0, 0, 0.89)) == L4::Fruit_material::LAYER));
   const L4::Kiwi_texture_3 k(lo, hi, 3);
-  BOOST_TEST(k.seeds().size() == 80u);
+  BOOST_TEST(k.seeds().size() > 100u);
   BOOST_TEST((k.material(L4::Point_3(0, 0, 0)) == L4::Fruit_material::CORE));
   BOOST_TEST((k.material(L4::Point_3(0, 0, 0.6)) == L4::Fruit_material::FLESH));
   for (std::size_t i = 0; i < k.seeds().size(); ++i)
