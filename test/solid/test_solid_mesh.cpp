@@ -75,6 +75,15 @@ const char* tetra_faces = "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
 
 BOOST_AUTO_TEST_CASE(sphere_tetgen_and_mesh_3) {
   mesh_both("sphere", 0.08);
+  // TetGen allowed to split the surface: still the same solid, more surface vertices
+  const L4::Triangle_surface_3 s = L4::read_closed_surface(demo_mesh("sphere"));
+  const L4::Tetrahedral_mesh_3 m =
+      L4::make_solid_tetrahedral_mesh(s, P::keep_surface_vertices(false).mesh_cell_size(0.05));
+  check_solid_mesh(s, m, 1e-9, false);
+  std::size_t boundary = 0;
+  for (char b : m.is_boundary)
+    boundary += b != 0;
+  BOOST_TEST(boundary > s.points.size());
 }
 
 BOOST_AUTO_TEST_CASE(elephant_tetgen_and_mesh_3) {
