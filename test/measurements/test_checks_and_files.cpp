@@ -26,13 +26,15 @@ std::string scratch(const std::string& name) {
   return lens4d_test::make_scratch_dir(LENS4D_MEASUREMENTS_OUTPUT_DIR, name);
 }
 
-// A deformation file of 5 vertices and 2 cells whose last cell index is `last`.
-void write_deformation_file(const std::string& path, long long last) {
+// A deformation file of 5 vertices and 2 cells whose last cell index is `last`, ending with `end`.
+void write_deformation_file(const std::string& path, long long last,
+                            const std::string& end = "end\n") {
   std::ofstream f(path);
   f << "CGAL_Lens4D deformation 1\ndims 2 2 2\nvoxel_to_world 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\n"
        "vertices 5\n0 0 0 0 0 0\n1 0 0 1 0 0\n0 1 0 0 1 0\n0 0 1 0 0 1\n1 1 1 1 1 1\n"
        "cells 2 0\n0 1 2 3\n1 2 3 "
-    << last << "\nend\n";
+    << last << "\n"
+    << end;
 }
 
 } // namespace
@@ -77,6 +79,32 @@ BOOST_AUTO_TEST_CASE(deformation_reader_rejects_a_vertex_index_equal_to_the_coun
       check_error([&] { L4::read_deformation(path); }, L4::Error_code::MALFORMED_FILE);
     }
   }
+  // a file cut after its last cell, or with something else than `end`, is refused
+  for (const char* end : {"", "\n", "ending\n", "1 2 3 4\n"}) {
+    BOOST_TEST_CONTEXT("file ending '" << end << "'") {
+      write_deformation_file(path, 4, end);
+      check_error([&] { L4::read_deformation(path); }, L4::Error_code::MALFORMED_FILE);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(validity_check_rejects_a_vertex_index_equal_to_the_count) {
+  const L4::Tetrahedral_mesh_3 good = L4::make_grid_tetrahedral_mesh({0, 0, 0}, {1, 1, 1}, 3, 3, 3);
+  const L4::Index n = L4::Index(good.points.size());
+  for (L4::Index bad : {n, n + 1}) {
+    BOOST_TEST_CONTEXT("cell vertex index " << bad << " of " << n << " vertices") {
+      L4::Tetrahedral_mesh_3 m = good;
+      m.cells[7][2] = bad;
+      BOOST_TEST(L4::check_tetrahedral_mesh(m).bad_indices == 1u);
+      check_error([&] { L4::require_valid_tetrahedral_mesh(m, true); },
+                  L4::Error_code::INVALID_MESH);
+    }
+  }
+  L4::Tetrahedral_mesh_3 m = good;
+  const L4::Cell& c = m.cells[7];
+  BOOST_TEST_REQUIRE((c[0] != n - 1 && c[1] != n - 1 && c[3] != n - 1));
+  m.cells[7][2] = n - 1; // the largest index is valid (the cell is then wrongly shaped, not bad)
+  BOOST_TEST(L4::check_tetrahedral_mesh(m).bad_indices == 0u);
 }
 
 BOOST_AUTO_TEST_CASE(atomic_writer_destructor_removes_its_temporary_file) {

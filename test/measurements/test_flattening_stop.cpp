@@ -1,6 +1,7 @@
 // The flattening's stopping rule against its definition: iterations stop at the first one whose
 // largest vertex move, divided by the bounding-box diagonal, is below the threshold. The moves
 // are measured here from the positions alone: the run limited to k iterations returns X_k.
+// And the transfer's boundary values: an affine texture on a flat lift is reproduced exactly.
 #include <CGAL_Lens4D/flatten_4d_mesh.h>
 #include <CGAL_Lens4D/grid_tetrahedralization.h>
 
@@ -99,6 +100,32 @@ BOOST_AUTO_TEST_CASE(moves_and_stop_follow_the_definition) {
       l.mesh, l.p4, P::convergence_threshold(moves[0] * 1.01).number_of_iterations(K));
   BOOST_TEST(one.converged);
   BOOST_TEST(one.iterations == 1);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(transfer_values)
+
+// On a flat lift the FEM Laplacian reproduces affine functions: with the texture an affine map
+// of the positions (not the positions themselves), the harmonic transfer returns it at every
+// vertex, the boundary values included.
+BOOST_AUTO_TEST_CASE(affine_texture_is_reproduced_from_its_boundary_values) {
+  L4::Tetrahedral_mesh_3 m = L4::make_grid_tetrahedral_mesh({0, 0, 0}, {2, 1, 1}, 7, 6, 5);
+  Eigen::Matrix3d M;
+  M << 0.8, 0.3, -0.2, 0.1, 1.4, 0.25, -0.3, 0.2, 0.6;
+  const L4::Point_3 t(5, -3, 0.5);
+  for (std::size_t i = 0; i < m.points.size(); ++i)
+    m.texture[i] = M * m.points[i] + t;
+  std::vector<L4::Point_4> p4;
+  for (const L4::Point_3& p : m.points)
+    p4.push_back(L4::Point_4(p[0], p[1], p[2], 0.0));
+  const std::vector<L4::Point_3> phi =
+      L4::harmonic_texture_transfer(m, p4, P::solver_tolerance(1e-12));
+  BOOST_TEST_REQUIRE(phi.size() == m.points.size());
+  double worst = 0;
+  for (std::size_t i = 0; i < phi.size(); ++i)
+    worst = std::max(worst, (phi[i] - m.texture[i]).norm());
+  BOOST_TEST(worst < 1e-8);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
