@@ -9,7 +9,8 @@ add_executable(test_measurements
   test_distortion_values.cpp
   test_flattening_stop.cpp
   test_checks_and_files.cpp
-  test_program_zoom.cpp)
+  test_program_zoom.cpp
+  test_profiles.cpp)
 target_link_libraries(test_measurements PRIVATE CGAL_Lens4D::CGAL_Lens4D Boost::unit_test_framework)
 target_compile_definitions(test_measurements PRIVATE BOOST_TEST_DYN_LINK
   LENS4D_PROGRAM="$<TARGET_FILE:lens4d>"
