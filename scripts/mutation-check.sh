@@ -99,8 +99,13 @@ run_suites() {
     sort -u | head -3 | tr '\n' ' ')
 }
 
-# ---- the baseline: every suite any plant uses must pass unplanted ----
-all_regex=$(grep -v '^#' "$plants" | grep ' @@ ' | awk -F' @@ ' '{print $5}' |
+# ---- the baseline: every suite the selected plants use must pass unplanted ----
+selected() { # the plant lines to run
+  grep -v '^#' "$plants" | grep ' @@ ' | while IFS= read -r l; do
+    [ -z "$only" ] || [[ "$only" == *",${l%% @@ *},"* ]] && echo "$l"
+  done
+}
+all_regex=$(selected | awk -F' @@ ' '{print $5}' |
   sed 's/^\^(//; s/)\$$//' | tr '|' '\n' | sort -u | paste -sd'|')
 all_regex="^($all_regex)\$"
 echo "mutation-check: scratch copy in $tree; building ($(targets_for "$all_regex"))" >&2

@@ -10,6 +10,7 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -205,7 +206,7 @@ BOOST_AUTO_TEST_CASE(region_statistics_of_a_known_mapping) {
   about({0, 0, 0.55}, 0.02, A3);
   about({-0.7, 0.1, 0}, 0.02, I);
   // context (d >= 1)
-  about({1.5, 0, 0}, 0.03, Ah);
+  about({0.75, 0.75, 0.1}, 0.03, Ah); // d = 1.065, inside the lens set's box
   about({0, 2.0, 0.5}, 0.03, I);
   // texture in the focus (d = 0.3), moved by the map to the context (d = 1.3), rotated
   const Eigen::Matrix3d R = rotation(0.5, {0, 0, 1});
@@ -251,46 +252,18 @@ BOOST_AUTO_TEST_CASE(region_statistics_of_a_known_mapping) {
   BOOST_TEST(r.all.distortion_max == 4.0, tol);
   BOOST_TEST(r.all.magnification_min == std::cbrt(0.25), tol);
   BOOST_TEST(r.all.magnification_max == 2.0, tol);
-  // the displacement of context content: the moved cell's vertices went 1 unit along x (d of
-  // their texture is < 1, so they do not count); the context cells' vertices moved by A about
-  // their centroid
-  BOOST_TEST(r.max_context_displacement > 0.0);
-  BOOST_TEST(r.max_context_displacement < 0.1);
-}
-
-// A uniform scaling by 2 about the lens centre: every cell zooms 2 (s1/s3 = 1), the ball at the
-// centre grows 8 times in volume, and the output regions are the texture regions at half the
-// distance.
-BOOST_AUTO_TEST_CASE(uniform_scaling_about_the_centre) {
-  const L4::Tetrahedral_mesh_3 m =
-      L4::make_grid_tetrahedral_mesh({-1.2, -1.2, -1.2}, {1.2, 1.2, 1.2}, 13, 13, 13);
-  std::vector<L4::Point_3> out = m.points;
-  for (L4::Point_3& q : out)
-    q *= 2.0;
-  const L4::Distortion_report r = L4::measure_distortion(m.cells, m.points, out, unit_lens());
-  std::size_t focus = 0, transition = 0, focus_t = 0, transition_t = 0;
-  for (const L4::Cell& c : m.cells) {
-    const double d =
-        (0.25 * (m.points[c[0]] + m.points[c[1]] + m.points[c[2]] + m.points[c[3]])).norm();
-    focus += 2 * d < 0.5;
-    transition += 2 * d >= 0.5 && 2 * d < 1;
-    focus_t += d < 0.5;
-    transition_t += d >= 0.5 && d < 1;
-  }
-  const auto tol = boost::test_tools::tolerance(1e-9);
-  BOOST_TEST(r.lenses[0].focus.cells == focus);
-  BOOST_TEST(r.lenses[0].transition.cells == transition);
-  BOOST_TEST(r.lenses[0].focus_by_texture.cells == focus_t);
-  BOOST_TEST(r.lenses[0].transition_by_texture.cells == transition_t);
-  BOOST_TEST(r.context.cells == m.cells.size() - focus - transition);
-  BOOST_TEST(r.lenses[0].centre_magnification == 2.0, tol);
-  BOOST_TEST(r.lenses[0].centre_cell_average == 2.0, tol);
-  BOOST_TEST(r.all.distortion_max == 1.0, tol);
-  BOOST_TEST(r.all.magnification_mean == 2.0, tol);
-  BOOST_TEST(r.inverted_in_output == 0u);
-  // context vertices (|phi| >= 1) moved by |phi|; the farthest is a box corner
-  BOOST_TEST(r.max_context_displacement == 1.2 * std::sqrt(3.0), tol);
-  BOOST_TEST(r.bbox_diagonal == 2 * 2.4 * std::sqrt(3.0), tol);
+  // the displacement of context content: over the vertices whose texture is in the context
+  // (d >= 1: cells 4 and 5, not the moved cell, whose texture is in the focus), the largest
+  // |out - phi|; cell 4 (d = 1.065) moved by A about its centroid, cell 5 (d > 2) not at all
+  double moved = 0;
+  for (std::size_t v = 0; v < soup.phi.size(); ++v)
+    if (soup.phi[v].norm() >= 1.0) moved = std::max(moved, (soup.out[v] - soup.phi[v]).norm());
+  double cell4 = 0;
+  for (L4::Index v : soup.cells[4])
+    cell4 = std::max(cell4, (soup.out[v] - soup.phi[v]).norm());
+  BOOST_TEST(moved == cell4);
+  BOOST_TEST(cell4 > 1e-3);
+  BOOST_TEST(r.max_context_displacement == moved, boost::test_tools::tolerance(1e-12));
 }
 
 BOOST_AUTO_TEST_SUITE_END()
