@@ -45,9 +45,24 @@ log="$scratch/logs"
 mkdir -p "$tree" "$log"
 start=$(date +%s)
 
-# ---- the scratch copy (tar keeps the modification times: unchanged files are not rebuilt) ----
-(cd "$repo" && git ls-files -z --cached --others --exclude-standard | grep -zv '^build' |
-  tar --null -T - -cf -) | tar -C "$tree" -xf -
+# ---- the scratch copy: files whose content changed are written (with a new modification time,
+# so that ninja rebuilds them); the files of every plant are touched, so that no object built
+# from a plant of an earlier, interrupted run survives ----
+(cd "$repo" && git ls-files -z --cached --others --exclude-standard) | python3 -c '
+import os, sys
+repo, tree = sys.argv[1], sys.argv[2]
+for name in sys.stdin.buffer.read().decode().split("\0"):
+    if not name or name.startswith("build"): continue
+    src, dst = os.path.join(repo, name), os.path.join(tree, name)
+    if not os.path.isfile(src): continue
+    data = open(src, "rb").read()
+    if os.path.isfile(dst) and open(dst, "rb").read() == data: continue
+    os.makedirs(os.path.dirname(dst), exist_ok=True)
+    open(dst, "wb").write(data)
+    os.chmod(dst, os.stat(src).st_mode)
+' "$repo" "$tree"
+grep -v '^#' "$plants" | grep ' @@ ' | awk -F' @@ ' '{print $2}' | sort -u |
+  while read -r f; do [ -f "$tree/$f" ] && touch "$tree/$f"; done
 if [ ! -f "$build/build.ninja" ]; then
   cmake -S "$tree" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release > "$log/configure.txt" 2>&1 ||
     { echo "mutation-check: configure failed, see $log/configure.txt" >&2; exit 1; }
