@@ -3,6 +3,8 @@
 
 #include <CGAL_Lens4D/segmentation.h>
 
+#include <nlohmann/json.hpp>
+
 #include <sys/stat.h>
 #include <sys/wait.h>
 
@@ -175,7 +177,7 @@ BOOST_AUTO_TEST_CASE(mesh3_runs_with_skeleton_and_sphere_lenses) {
     BOOST_TEST(exists(std::string("m3_tube/") + f), "missing output " << f);
   const std::string rep = slurp("m3_tube/report.json");
   BOOST_TEST(rep.find("\"kind\": \"mesh3\"") != std::string::npos);
-  BOOST_TEST(rep.find("\"mesh\": \"mesh3\"") != std::string::npos);
+  BOOST_TEST(rep.find("\"mesh3\"") == rep.rfind("\"mesh3\"")); // the mesh kind, written once
   BOOST_TEST(rep.find("\"mesh_resolution\"") == std::string::npos);
   BOOST_TEST(number_after(rep, "mesh_size_mm") == 4.0);
   BOOST_TEST(number_after(rep, "cell_size_mm") == 4.0);
@@ -282,6 +284,80 @@ BOOST_AUTO_TEST_CASE(bad_inputs_fail_cleanly_and_write_nothing) {
                  2);
   expect_failure(ch2 + " --mesh mesh3" + aal + " --mesh-resolution 20", "out_mesh3_resolution",
                  "--mesh-resolution is for --mesh grid", 2);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// The options named after the named parameters they set, and today's names kept as aliases: the
+// two spellings give the same report (parameters and results), each value reaches its parameter.
+BOOST_AUTO_TEST_SUITE(lens4d_option_names)
+
+nlohmann::json report_of(const std::string& options, const std::string& dir) {
+  const Run r =
+      run("magnify tube.nii --mesh-resolution 12 --radius-mm 12 --no-pictures --no-mesh -q " +
+          options + " -o " + dir);
+  BOOST_TEST_REQUIRE(r.status == 0, r.err);
+  return nlohmann::json::parse(slurp(dir + "/report.json"));
+}
+
+BOOST_AUTO_TEST_CASE(old_names_are_aliases_of_the_named_parameters) {
+  write_tube_volumes();
+  const nlohmann::json old_names = report_of(
+      "--profile plateau --laplacian paper --flattening uniform --solver ldlt --tolerance 3e-4 "
+      "--iterations 7 --background 5 --center-voxel 15,14,20 --no-transfer",
+      "names_old");
+  const nlohmann::json new_names =
+      report_of("--lens-profile plateau --laplacian-weights paper --flattening-weights uniform "
+                "--linear-solver ldlt --convergence-threshold 3e-4 --number-of-iterations 7 "
+                "--background-value 5 --centre-voxel 15,14,20 --texture-transfer false",
+                "names_new");
+  const nlohmann::json& p = new_names["parameters"];
+  BOOST_TEST(p["lens_profile"] == "plateau");
+  BOOST_TEST(p["laplacian_weights"] == "paper");
+  BOOST_TEST(p["flattening_weights"] == "uniform");
+  BOOST_TEST(p["linear_solver"] == "ldlt");
+  BOOST_TEST(p["convergence_threshold"].get<double>() == 3e-4);
+  BOOST_TEST(p["number_of_iterations"] == 7);
+  BOOST_TEST(p["background_value"].get<double>() == 5.0);
+  BOOST_TEST(p["texture_transfer"] == false);
+  BOOST_TEST(new_names["lens"]["centre_voxel"] == nlohmann::json::array({15.0, 14.0, 20.0}));
+  BOOST_TEST(old_names["parameters"] == p, old_names["parameters"].dump() << " vs " << p.dump());
+  BOOST_TEST(old_names["lens"] == new_names["lens"]);
+  BOOST_TEST(old_names["results"]["centre_magnification"] ==
+             new_names["results"]["centre_magnification"]);
+  BOOST_TEST(old_names["results"]["flattening_iterations"] ==
+             new_names["results"]["flattening_iterations"]);
+  // each parameter once: the mesh kind is under "mesh" only
+  BOOST_TEST(!p.contains("mesh"));
+  BOOST_TEST(new_names["mesh"]["kind"] == "grid");
+}
+
+BOOST_AUTO_TEST_CASE(new_names_reach_their_parameters) {
+  write_tube_volumes();
+  const nlohmann::json d = report_of("", "names_default");
+  BOOST_TEST(d["parameters"]["solver_tolerance"].get<double>() == 1e-8); // the library's default
+  const nlohmann::json n = report_of("--solver-tolerance 1e-6 --magnification-tolerance 0.05 "
+                                     "--centre-radius-fraction 0.5",
+                                     "names_solver");
+  const nlohmann::json& p = n["parameters"];
+  BOOST_TEST(p["solver_tolerance"].get<double>() == 1e-6);
+  BOOST_TEST(p["magnification_tolerance"].get<double>() == 0.05);
+  BOOST_TEST(p["centre_radius_fraction"].get<double>() == 0.5);
+  // the zoom is largest at the centre: measured on a larger ball, it is smaller
+  BOOST_TEST(n["results"]["centre_magnification"].get<double>() <
+             d["results"]["centre_magnification"].get<double>());
+  // the skeleton parameters: a margin of 2 mm makes d_m 2 mm larger
+  const std::string lens = "--lens-labels tube_labels.nii:5 --centre-skeleton false "
+                           "--extend-skeleton false";
+  const nlohmann::json s0 = report_of(lens, "names_skeleton0");
+  const nlohmann::json s2 = report_of(lens + " --lens-margin 2", "names_skeleton2");
+  BOOST_TEST(s2["parameters"]["lens_margin"].get<double>() == 2.0);
+  BOOST_TEST(s2["parameters"]["centre_skeleton"] == false);
+  BOOST_TEST(s2["parameters"]["extend_skeleton"] == false);
+  const double margin = s2["lens"]["objects"][0]["d_m_mm"].get<double>() -
+                        s0["lens"]["objects"][0]["d_m_mm"].get<double>();
+  BOOST_TEST(margin == 2.0, boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(run("magnify --extend-skeleton maybe -o names_bad").status == 2);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

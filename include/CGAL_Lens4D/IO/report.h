@@ -1,0 +1,83 @@
+// Copyright (c) 2026 CGAL_Lens4D developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// The JSON report of a volume magnification (report.json of `lens4d magnify`), built from the
+// result types and the named parameters of the run, written atomically.
+//
+// Layout (one object): program; input {path, dims, spacing_mm, type, labels}; lens {kind,
+// objects (skeleton lenses), centre_voxel, centre_mm, radius_mm, height_mm, profile};
+// parameters (each named parameter once, under its name, with the value the run used);
+// mesh {kind, vertices, cells, mesh_3 statistics}; results (zoom, regions, inverted cells,
+// flattening); times_s; outputs.
+
+#ifndef CGAL_LENS4D_IO_REPORT_H
+#define CGAL_LENS4D_IO_REPORT_H
+
+#include <CGAL_Lens4D/Skeleton_lens_3.h>
+#include <CGAL_Lens4D/internal/options.h>
+#include <CGAL_Lens4D/internal/segmentation_options.h>
+#include <CGAL_Lens4D/segmentation.h>
+#include <CGAL_Lens4D/volume_lens.h>
+
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Lens4D {
+
+/// One skeleton lens of a segmented object and the zoom measured on it.
+struct Object_lens_report {
+  int label = 0;
+  Skeleton_lens_statistics statistics;
+  double object_zoom = 0;      ///< (volume of the image / volume)^(1/3) over the deformation
+  double voxels_before = 0;    ///< voxels of the label before
+  double voxels_after = 0;     ///< and after the lens (label map resampled, nearest)
+  double voxel_count_zoom = 0; ///< cbrt(voxels_after / voxels_before)
+};
+
+/// What a report is made of besides the named parameters: the run's inputs and results.
+struct Volume_report {
+  std::string program = "lens4d magnify";
+  std::string input_path;
+  const Volume_3* input = nullptr;                        ///< required
+  std::string labels_path;                                ///< empty: no label volume
+  const Lens_set_3* lenses = nullptr;                     ///< required, at least one lens
+  Eigen::Vector3d centre_voxel = Eigen::Vector3d::Zero(); ///< of the first lens
+  std::vector<Object_lens_report> objects;                ///< empty: a sphere lens
+  std::string mesh_kind = "grid";                         ///< grid | mesh3
+  double mesh_size = -1;                                  ///< mesh3: the Mesh_3 cell size (mm)
+  const Labeled_mesh_statistics* mesh_3 = nullptr;        ///< mesh3 only
+  const Volume_magnification* magnification = nullptr;    ///< required
+  std::vector<std::string> outputs;                       ///< files written next to the report
+};
+
+namespace internal {
+/// The report as JSON text (2-space indentation, keys in the order above).
+std::string volume_report_json(const Volume_report& report, const Options& o,
+                               const Segmentation_options& s);
+void write_volume_report(const std::string& path, const Volume_report& report, const Options& o,
+                         const Segmentation_options& s);
+} // namespace internal
+
+/// The report as JSON text. Named parameters: those given to `magnify_volume()` and
+/// `make_skeleton_lens()` for the run (each is written with the value the run used: the given
+/// one or the default). Throws `Error` (INVALID_PARAMETER) when a required pointer is null.
+template <typename NP = parameters::Default_named_parameters>
+std::string volume_report_json(const Volume_report& report,
+                               const NP& np = parameters::default_values()) {
+  return internal::volume_report_json(report, internal::read_options(np),
+                                      internal::read_segmentation_options(np));
+}
+
+/// Writes `volume_report_json()` to `path` completely or not at all (IO_ERROR naming `path`).
+template <typename NP = parameters::Default_named_parameters>
+void write_volume_report(const std::string& path, const Volume_report& report,
+                         const NP& np = parameters::default_values()) {
+  internal::write_volume_report(path, report, internal::read_options(np),
+                                internal::read_segmentation_options(np));
+}
+
+} // namespace Lens4D
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,423 @@
+// lens4d magnify: reads the data, calls the library stage by stage with progress lines, writes
+// the outputs and the library's report. It computes nothing itself.
+#include "lens4d_options.h"
+
+#include <CGAL_Lens4D/IO/mesh_io.h>
+#include <CGAL_Lens4D/IO/pictures.h>
+#include <CGAL_Lens4D/IO/report.h>
+#include <CGAL_Lens4D/Skeleton_lens_3.h>
+#include <CGAL_Lens4D/segmentation.h>
+#include <CGAL_Lens4D/volume_lens.h>
+
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace L4 = CGAL::Lens4D;
+namespace P = CGAL::Lens4D::parameters;
+
+namespace lens4d {
+
+int run_magnify(const std::vector<std::string>& args);
+
+namespace {
+
+// Default region of ch2 (MNI space, 1 mm): the thalami and lateral ventricles around
+// MNI (0, -10, 10), a structure everyone recognizes, with a 30 mm lens.
+const double kDefaultCentreVoxel[3] = {91, 116, 82};
+
+std::string extension_of(const std::string& path) {
+  const std::string name =
+      path.substr(path.find_last_of('/') == std::string::npos ? 0 : path.find_last_of('/') + 1);
+  for (const char* e : {".nii.gz", ".inr.gz", ".nii", ".inr", ".nrrd", ".nhdr"}) {
+    const std::size_t n = std::strlen(e);
+    if (name.size() > n && name.compare(name.size() - n, n, e) == 0) return e + 1;
+  }
+  return "";
+}
+
+void make_directory(const std::string& dir) {
+  std::string partial;
+  std::stringstream ss(dir);
+  std::string part;
+  if (!dir.empty() && dir[0] == '/') partial = "/";
+  while (std::getline(ss, part, '/')) {
+    if (part.empty()) continue;
+    partial += part + "/";
+    if (mkdir(partial.c_str(), 0755) != 0 && errno != EEXIST)
+      throw L4::Error(L4::Error_code::IO_ERROR,
+                      "cannot create the output folder '" + dir + "': " + std::strerror(errno));
+  }
+}
+
+std::string vec3(const Eigen::Vector3d& v) {
+  std::ostringstream s;
+  s << std::setprecision(6) << v[0] << "," << v[1] << "," << v[2];
+  return s.str();
+}
+
+// A raw input: x fastest, little endian, dims/type/spacing from the command line.
+L4::Volume_3 read_raw_input(const Magnify_request& r) {
+  L4::Voxel_type t = L4::Voxel_type::UINT8;
+  bool found = false;
+  for (L4::Voxel_type v : {L4::Voxel_type::UINT8, L4::Voxel_type::INT16, L4::Voxel_type::UINT16,
+                           L4::Voxel_type::INT32, L4::Voxel_type::FLOAT32, L4::Voxel_type::FLOAT64})
+    if (r.raw_type == L4::voxel_type_name(v)) {
+      t = v;
+      found = true;
+    }
+  if (!found)
+    throw Usage_error("--raw-type: unknown '" + r.raw_type +
+                      "' (uint8, int16, uint16, int32, float32, float64)");
+  std::array<int, 3> d;
+  for (std::size_t a = 0; a < 3; ++a) {
+    if (!(r.raw_dims[a] >= 1) || r.raw_dims[a] != std::floor(r.raw_dims[a]))
+      throw Usage_error("--raw-dims must be three integers >= 1");
+    d[a] = int(r.raw_dims[a]);
+  }
+  const std::vector<double>& s = r.raw_spacing;
+  return L4::read_raw_volume(r.input, d, t, {{s[0], s[1], s[2]}});
+}
+
+/// The volumes read, and the lengths of the request resolved on their grid.
+struct Inputs {
+  L4::Volume_3 volume, labels;
+  double mean_spacing = 1, radius_mm = 30, mesh_size = -1;
+};
+
+Inputs read_inputs(const Magnify_request& r, Progress& progress) {
+  Inputs in;
+  in.volume = r.raw_dims.empty() ? L4::read_volume(r.input) : read_raw_input(r);
+  const L4::Volume_3& v = in.volume;
+  if (!r.labels_path.empty()) {
+    in.labels = L4::read_volume(r.labels_path);
+    L4::require_same_grid(in.labels, v, "--labels '" + r.labels_path + "' and '" + r.input + "'");
+    in.labels.is_label_image = true;
+  }
+  progress.stage("read", r.input + " " + std::to_string(v.dims[0]) + "x" +
+                             std::to_string(v.dims[1]) + "x" + std::to_string(v.dims[2]));
+  in.mean_spacing = std::cbrt(v.spacing[0] * v.spacing[1] * v.spacing[2]);
+  in.mesh_size = r.mesh_size;
+  if (r.mesh3() && in.mesh_size == -1) in.mesh_size = 12 * in.mean_spacing;
+  if (r.mesh3() && in.mesh_size < 4 * in.mean_spacing) {
+    std::ostringstream s;
+    s << "--mesh-size " << in.mesh_size << " mm is below 4 voxel spacings (" << 4 * in.mean_spacing
+      << " mm) of '" << r.input << "': too fine for Mesh_3 on this grid";
+    throw Usage_error(s.str());
+  }
+  in.radius_mm = r.radius_mm;
+  if (r.radius_voxels > -1) in.radius_mm = r.radius_voxels * in.mean_spacing;
+  if (in.radius_mm == -1) in.radius_mm = 30.0;
+  return in;
+}
+
+/// The lens set: a sphere, or one skeleton lens per object of --lens-labels.
+struct Lenses {
+  L4::Lens_set_3 set;
+  std::vector<L4::Object_lens_report> objects;
+  L4::Volume_3 objects_volume; ///< the --lens-labels volume
+  std::string objects_file;
+  std::vector<int> ids;
+  double height = -1; ///< lens_height: -1 = each lens's own radius
+  Eigen::Vector3d centre_voxel;
+};
+
+Eigen::Vector3d sphere_centre_voxel(const Magnify_request& r, const L4::Volume_3& v) {
+  if (!r.centre_mm.empty())
+    return v.voxel_of_world(Eigen::Vector3d(r.centre_mm[0], r.centre_mm[1], r.centre_mm[2]));
+  if (!r.centre_voxel.empty())
+    return Eigen::Vector3d(r.centre_voxel[0], r.centre_voxel[1], r.centre_voxel[2]);
+  if (r.default_input)
+    return Eigen::Vector3d(kDefaultCentreVoxel[0], kDefaultCentreVoxel[1], kDefaultCentreVoxel[2]);
+  return Eigen::Vector3d((v.dims[0] - 1) / 2.0, (v.dims[1] - 1) / 2.0, (v.dims[2] - 1) / 2.0);
+}
+
+void add_object_lenses(const Magnify_request& r, const L4::Volume_3& volume, Lenses& l,
+                       Progress& progress) {
+  const std::string& spec = r.lens_labels;
+  const std::size_t colon = spec.rfind(':');
+  if (colon == std::string::npos || colon + 1 >= spec.size())
+    throw Usage_error("--lens-labels needs FILE:ID[,ID...]");
+  l.objects_file = spec.substr(0, colon);
+  const std::size_t n = std::size_t(std::count(spec.begin() + long(colon), spec.end(), ',') + 1);
+  for (double x : parse_list("--lens-labels", spec.substr(colon + 1), n))
+    l.ids.push_back(int(x));
+  l.objects_volume = L4::read_volume(l.objects_file);
+  L4::require_same_grid(l.objects_volume, volume, "the --lens-labels volume");
+  l.objects_volume.is_label_image = true;
+  const L4::internal::Segmentation_options& s = r.segmentation;
+  for (int id : l.ids) {
+    L4::Skeleton_lens_result sk = L4::make_skeleton_lens(l.objects_volume, {id},
+                                                         P::lens_margin(s.lens_margin)
+                                                             .centre_skeleton(s.centre_skeleton)
+                                                             .extend_skeleton(s.extend_skeleton));
+    if (r.height_mm != -1)
+      l.set.add(sk.lens);
+    else
+      l.set.add(sk.lens, r.height_rel > 0 ? r.height_rel : 1.0);
+    L4::Object_lens_report o;
+    o.label = id;
+    o.statistics = sk.statistics;
+    l.objects.push_back(o);
+  }
+  if (r.height_mm != -1)
+    l.height = r.height_mm;
+  else if (r.height_rel == 0)
+    l.height = 0;
+  l.centre_voxel = volume.voxel_of_world(l.set[0].lens->centre());
+  progress.stage("objects",
+                 std::to_string(l.ids.size()) + " skeleton lens(es) from " + l.objects_file);
+}
+
+Lenses make_lenses(const Magnify_request& r, const Inputs& in, Progress& progress) {
+  Lenses l;
+  if (r.lens_labels.empty()) {
+    l.centre_voxel = sphere_centre_voxel(r, in.volume);
+    l.set.add(L4::sphere_lens_in_voxels(in.volume, l.centre_voxel, in.radius_mm / in.mean_spacing));
+    l.height = r.height_mm != -1 ? r.height_mm : r.height_rel * in.radius_mm;
+  } else {
+    add_object_lenses(r, in.volume, l, progress);
+  }
+  if (l.height != -1 && (!(l.height >= 0) || !std::isfinite(l.height)))
+    throw Usage_error("the lens height must be finite and >= 0");
+  return l;
+}
+
+L4::Labeled_tetrahedral_mesh make_mesh_3(const Inputs& in, Progress& progress) {
+  L4::Labeled_tetrahedral_mesh lm =
+      L4::make_labeled_tetrahedral_mesh(in.labels, P::mesh_cell_size(in.mesh_size)
+                                                       .mesh_facet_size(in.mesh_size / 2)
+                                                       .mesh_facet_distance(in.mesh_size / 8));
+  const L4::Labeled_mesh_statistics& st = lm.statistics;
+  std::ostringstream detail;
+  detail << std::setprecision(4) << st.vertices << " vertices, " << st.cells << " cells (";
+  for (std::size_t i = 0; i < st.labels.size(); ++i)
+    detail << (i ? ", " : "") << "label " << st.labels[i] << ": " << st.cells_per_label[i];
+  detail << "), " << st.facets << " boundary facets, make_mesh_3 " << st.seconds << " s, cell size "
+         << st.criteria.cell_size << " mm, facet size " << st.criteria.facet_size
+         << " mm, distance " << st.criteria.facet_distance << " mm, angle "
+         << st.criteria.facet_angle << ", " << st.outside_voxels << " voxels in no cell";
+  progress.stage("mesh_3", detail.str());
+  return lm;
+}
+
+/// The label volumes after the lens (nearest) and the zoom of each --lens-labels object.
+struct Label_outputs {
+  L4::Volume_3 labels, objects;
+  const L4::Volume_3* objects_after = &objects; ///< `labels` when it is the same file
+};
+
+Label_outputs resample_labels(const Magnify_request& r, const Inputs& in, Lenses& l,
+                              const L4::Volume_magnification& m, Progress& progress) {
+  // with Mesh_3, voxels in no cell keep theirs
+  auto resample = [&](const L4::Volume_3& v) {
+    const auto pack = P::interpolation(L4::Interpolation::NEAREST);
+    return r.mesh3() ? L4::resample_volume(v, m.deformation, pack)
+                     : L4::resample_volume(v, m.deformation, pack.background_value(0.0));
+  };
+  progress.reset();
+  Label_outputs out;
+  if (!r.labels_path.empty()) {
+    out.labels = resample(in.labels);
+    progress.stage("labels", r.labels_path);
+  }
+  if (l.objects.empty()) return out;
+  if (!r.labels_path.empty() && r.labels_path == l.objects_file)
+    out.objects_after = &out.labels;
+  else
+    out.objects = resample(l.objects_volume);
+  std::ostringstream detail;
+  detail << std::setprecision(4);
+  for (L4::Object_lens_report& o : l.objects) {
+    o.voxels_before = double(L4::count_label_voxels(l.objects_volume, {o.label}));
+    o.voxels_after = double(L4::count_label_voxels(*out.objects_after, {o.label}));
+    o.voxel_count_zoom = std::cbrt(o.voxels_after / o.voxels_before);
+    o.object_zoom =
+        L4::measure_object_magnification(m.deformation, l.objects_volume, {o.label}, 2).linear();
+    detail << (detail.tellp() > 0 ? ", " : "") << "label " << o.label << " zoom " << o.object_zoom
+           << " (voxels x" << o.voxels_after / o.voxels_before << ")";
+  }
+  progress.stage("zoom", detail.str());
+  return out;
+}
+
+using Pictures = std::vector<std::pair<std::string, L4::Rgb_image>>;
+
+Pictures make_pictures(const Inputs& in, const Lenses& l, const Label_outputs& labels,
+                       const L4::Volume_magnification& m, Progress& progress) {
+  const L4::Volume_3& volume = in.volume;
+  const L4::Lens_set_3& set = l.set;
+  const L4::Volume_3 before_d = L4::make_field_volume(
+      volume, [&](const L4::Point_3& p) { return set.normalized_distance(p); });
+  const L4::Volume_3 after_d = L4::deformed_lens_distance(volume, m.deformation, set);
+  const auto window = L4::percentile_window(volume);
+  const Eigen::Vector3d& c = l.centre_voxel;
+  const std::array<int, 3> voxel = {int(std::lround(c[0])), int(std::lround(c[1])),
+                                    int(std::lround(c[2]))};
+  std::vector<L4::Object_outline> outlines;
+  for (std::size_t i = 0; i < l.ids.size(); ++i)
+    outlines.push_back(
+        {{l.ids[i]}, L4::object_outline_colour(i), "label " + std::to_string(l.ids[i])});
+  Pictures pictures;
+  pictures.emplace_back(
+      "slices.png",
+      outlines.empty()
+          ? L4::orthogonal_slices_before_after(volume, m.output, voxel, &before_d, &after_d, window)
+          : L4::orthogonal_slices_before_after(volume, m.output, voxel, &before_d, &after_d, window,
+                                               &l.objects_volume, labels.objects_after, outlines));
+  pictures.emplace_back("mip.png",
+                        L4::mip_before_after(volume, m.output, &before_d, &after_d, window));
+  const L4::Volume_3 dist =
+      L4::cell_values_volume(volume, m.deformation, m.deformation.cell_distortion);
+  std::vector<L4::Rgb_image> row;
+  for (int axis : {0, 1, 2}) {
+    L4::Rgb_image img = L4::render_heat_slice(dist, axis, voxel[axis], 1.0, 2.0);
+    L4::draw_contour(img, after_d, axis, voxel[axis], 1.0, L4::Rgb_colour{255, 255, 255});
+    row.push_back(img);
+  }
+  pictures.emplace_back(
+      "distortion.png",
+      L4::add_colour_bar(L4::hconcat(row, 4, L4::Rgb_colour{0, 0, 0}), 1.0, 2.0, "s1/s3"));
+  progress.stage("pictures");
+  return pictures;
+}
+
+void write_deformed_mesh(const L4::Volume_magnification& m, const std::string& medit,
+                         const std::string& vtu) {
+  L4::Tetrahedral_mesh_3 deformed = m.mesh;
+  deformed.points = m.result.points;
+  deformed.texture = m.result.texture;
+  L4::write_medit_mesh(deformed, medit);
+  std::vector<double> phi(3 * deformed.texture.size());
+  for (std::size_t i = 0; i < deformed.texture.size(); ++i)
+    for (int k = 0; k < 3; ++k)
+      phi[3 * i + k] = deformed.texture[i][k];
+  L4::write_vtu(deformed, vtu, {{"height", 1, m.result.heights}, {"phi", 3, phi}},
+                {{"distortion", 1, m.result.distortion.distortion},
+                 {"magnification", 1, m.result.distortion.magnification}});
+}
+
+/// Writes the volumes, the deformation, the mesh and the pictures; returns the names written.
+std::vector<std::string> write_outputs(const Magnify_request& r, const std::string& ext,
+                                       const L4::Volume_magnification& m,
+                                       const Label_outputs& labels, const Pictures& pictures) {
+  make_directory(r.outdir);
+  std::vector<std::string> written;
+  auto out = [&](const std::string& name) {
+    written.push_back(name);
+    return r.outdir + "/" + name;
+  };
+  L4::write_volume(m.output, out("magnified." + ext), L4::Out_of_range_policy::CLAMP);
+  if (!r.labels_path.empty())
+    L4::write_volume(labels.labels, out("labels_magnified." + ext), L4::Out_of_range_policy::CLAMP);
+  L4::write_deformation(m.deformation, out("deformation.l4d"));
+  if (!r.no_mesh) {
+    const std::string medit = out("deformed.mesh");
+    write_deformed_mesh(m, medit, out("deformed.vtu"));
+  }
+  for (const auto& p : pictures)
+    L4::write_png(p.second, out(p.first));
+  return written;
+}
+
+void print_summary(const Magnify_request& r, const std::string& ext, const Lenses& l,
+                   const L4::Volume_magnification& m, const L4::Labeled_mesh_statistics* mesh_3) {
+  const L4::Distortion_report& d = m.result.distortion;
+  std::cout << std::fixed << std::setprecision(3) << "lens4d: " << r.input << " -> " << r.outdir
+            << "/magnified." << ext << "\n  lens: centre voxel (" << vec3(l.centre_voxel)
+            << "), radius " << l.set[0].lens->radius() << " mm, height "
+            << m.result.lens_heights.at(0) << " mm, profile " << L4::profile_name(r.library.profile)
+            << "\n  centre magnification " << d.lenses[0].centre_magnification
+            << ", focus s1/s3 mean " << d.lenses[0].focus.distortion_mean << ", context s1/s3 mean "
+            << d.context.distortion_mean << ", inverted cells " << d.inverted_in_texture
+            << " (texture) / " << d.inverted_in_output << " (output), "
+            << m.resampling.outside_voxels << " voxels outside\n";
+  if (mesh_3)
+    std::cout << "  mesh: Mesh_3 of " << r.labels_path << ", " << mesh_3->vertices << " vertices, "
+              << mesh_3->cells << " cells, " << mesh_3->seconds << " s\n";
+  for (const L4::Object_lens_report& o : l.objects)
+    std::cout << "  object label " << o.label << ": zoom " << o.object_zoom << " (voxels x"
+              << o.voxels_after / o.voxels_before << ")\n";
+}
+
+/// The run after the lenses, on the named parameters `np` of the library (also the report's).
+template <typename NP>
+int magnify_and_write(const Magnify_request& r, const Inputs& in, Lenses& l,
+                      const L4::Labeled_tetrahedral_mesh* lm, Progress& progress, const NP& np) {
+  // one volume pipeline: on the Mesh_3 mesh, or on the grid mesh source
+  const L4::Volume_magnification m =
+      lm ? L4::magnify_volume(in.volume, lm->mesh, l.set, np)
+         : L4::magnify_volume(in.volume, l.set, np.mesh_resolution(r.library.mesh_resolution));
+  const Label_outputs labels = resample_labels(r, in, l, m, progress);
+  // pictures are computed before writing, so that a failure writes nothing
+  const Pictures pictures = r.no_pictures ? Pictures() : make_pictures(in, l, labels, m, progress);
+  std::string ext = r.format.empty() ? extension_of(r.input) : r.format;
+  if (ext == "nhdr") ext = "nrrd";
+  if (ext.empty()) ext = "nii.gz";
+  L4::Volume_report report;
+  report.input_path = r.input;
+  report.input = &in.volume;
+  report.labels_path = r.labels_path;
+  report.lenses = &l.set;
+  report.centre_voxel = l.centre_voxel;
+  report.objects = l.objects;
+  report.mesh_kind = r.mesh_kind;
+  report.mesh_size = in.mesh_size;
+  report.mesh_3 = lm ? &lm->statistics : nullptr;
+  report.magnification = &m;
+  report.outputs = write_outputs(r, ext, m, labels, pictures);
+  const L4::internal::Segmentation_options& s = r.segmentation;
+  L4::write_volume_report(r.outdir + "/report.json", report,
+                          np.lens_margin(s.lens_margin)
+                              .centre_skeleton(s.centre_skeleton)
+                              .extend_skeleton(s.extend_skeleton)
+                              .mesh_resolution(r.library.mesh_resolution));
+  progress.stage("write", r.outdir + "/ (" + std::to_string(report.outputs.size()) + " files)");
+  print_summary(r, ext, l, m, report.mesh_3);
+  return 0;
+}
+
+} // namespace
+
+int run_magnify(const std::vector<std::string>& args) {
+  const Magnify_request r = parse_magnify_request(args);
+  Progress progress(!r.quiet);
+  // read and check everything before anything is written
+  const Inputs in = read_inputs(r, progress);
+  Lenses l = make_lenses(r, in, progress);
+  L4::Labeled_tetrahedral_mesh lm;
+  if (r.mesh3()) lm = make_mesh_3(in, progress);
+  const L4::internal::Options& o = r.library;
+  const auto np = P::lens_profile(o.profile)
+                      .lens_height(l.height)
+                      .plateau_fraction(o.shape.plateau_fraction)
+                      .gaussian_width(o.shape.gaussian_width)
+                      .laplacian_weights(o.laplacian_weights)
+                      .flattening_weights(o.flattening_weights)
+                      .linear_solver(o.linear_solver)
+                      .solver_tolerance(o.solver_tolerance)
+                      .convergence_threshold(o.convergence_threshold)
+                      .number_of_iterations(o.number_of_iterations)
+                      .texture_transfer(o.texture_transfer)
+                      .centre_radius_fraction(o.centre_radius_fraction)
+                      .magnification(o.magnification)
+                      .magnification_tolerance(o.magnification_tolerance)
+                      .interpolation(o.interpolation)
+                      .progress_stream(progress.stream());
+  const L4::Labeled_tetrahedral_mesh* mesh = r.mesh3() ? &lm : nullptr;
+  // with Mesh_3, voxels in no cell keep their input value unless --background is given
+  if (r.mesh3() && !r.background_given) return magnify_and_write(r, in, l, mesh, progress, np);
+  return magnify_and_write(r, in, l, mesh, progress, np.background_value(o.background_value));
+}
+
+} // namespace lens4d

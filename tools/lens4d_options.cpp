@@ -1,0 +1,327 @@
+#include "lens4d_options.h"
+
+#include <CGAL_Lens4D/Error.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+namespace L4 = CGAL::Lens4D;
+
+namespace lens4d {
+
+const char* const kDefaultInput = "/usr/share/mricron/templates/ch2.nii.gz";
+
+namespace {
+
+const char* kHelp = R"(lens4d - the 4D geometry lens (Li, Zhao & Qin) on volumes
+
+usage:
+  lens4d magnify [INPUT] [options] [-o OUTDIR]
+  lens4d apply DEFORMATION INPUT -o OUTPUT [--interpolation auto|trilinear|nearest]
+  lens4d info INPUT
+  lens4d --help
+
+INPUT: a volume (.nii, .nii.gz, .inr, .inr.gz, .nrrd, .nhdr). Default for `magnify`:
+  /usr/share/mricron/templates/ch2.nii.gz (Debian package mricron-data), with the lens on
+  the thalami and lateral ventricles (voxel 91,116,82, radius 30 mm).
+
+magnify options (unit; default):
+  --centre-voxel I,J,K     lens centre in voxel indices (voxels; volume centre, or the ch2 ROI)
+  --centre-mm X,Y,Z        lens centre in world coordinates (mm; -)
+  --radius-mm R            lens radius (mm; 30)
+  --radius-voxels R        lens radius in voxels, times the mean spacing (voxels; -)
+  --height H               lens height H relative to the radius (1; 1.0, i.e. H = r)
+  --height-mm H            lens height in mm (mm; -)
+  --magnification M        target centre zoom instead of a height: the height is searched until
+                           the measured zoom is within 2% of M (1; -), or the run fails with
+                           "out of reach" when M needs inverted cells
+  --magnification-tolerance T
+                           relative tolerance of that search (1; 0.02)
+  --centre-radius-fraction F
+                           the centre zoom is measured on the ball of radius F r (1; 0.1)
+  --lens-profile NAME      smooth_bump | cut_gaussian | spherical_cap | plateau | paper
+                           (-; cut_gaussian); alias --profile
+  --plateau-fraction T     flat top of the plateau profile, d < T (1; 0.5)
+  --gaussian-width W       width of cut_gaussian, in radii (1; 1)
+  --mesh NAME              grid | mesh3: the tetrahedral mesh of the volume's box (-; grid)
+                           grid: a uniform grid of --mesh-resolution vertices per longest axis;
+                           mesh3: CGAL Mesh_3 on the --labels volume (required), every cell
+                           carrying its label (subdomain), so label boundaries are mesh faces;
+                           its statistics go to the progress lines and report.json
+  --mesh-resolution N      grid: vertices along the longest axis (-; 40)
+  --mesh-size MM           mesh3: Mesh_3 cell size MM, facet size MM/2, facet distance MM/8,
+                           facet angle 30, radius-edge ratio 3; at least 4 voxel spacings
+                           (mm; 12 voxel spacings, the geometric mean of the spacing)
+  --laplacian-weights NAME fem | paper: weights of the texture transfer (-; fem);
+                           alias --laplacian
+  --flattening-weights NAME
+                           cotangent | scaled_cotangent | paper | uniform (-; cotangent);
+                           alias --flattening
+  --linear-solver NAME     auto | cg | cg_ssor | ldlt | lu (-; auto); alias --solver
+  --solver-tolerance EPS   relative residual of the iterative linear solvers (1; 1e-8)
+  --convergence-threshold EPS
+                           flattening stop: largest move / bbox diagonal (1; 1e-4);
+                           alias --tolerance
+  --number-of-iterations N flattening iteration limit (-; 100); alias --iterations
+  --no-transfer            skip the harmonic texture transfer (the paper's Fig. 4 ablation);
+                           the same as --texture-transfer false
+  --interpolation NAME     auto | trilinear | nearest (-; auto: nearest for label images)
+  --background-value V     grid: value of output voxels outside every cell (input units; 0);
+                           alias --background;
+                           with mesh3 such voxels (a thin layer along the box edges) keep
+                           their input value
+  --labels FILE            a label volume on the grid of INPUT: resampled with the same
+                           deformation (nearest), written as labels_magnified.EXT, and the
+                           volume that --mesh mesh3 meshes
+  --raw-dims NX,NY,NZ      read INPUT as raw voxels (x fastest, little endian) of these dims (-; -)
+  --raw-type T             uint8 | int16 | uint16 | int32 | float32 | float64 (-; required with raw)
+  --raw-spacing SX,SY,SZ   voxel size of a raw input (mm; 1,1,1)
+  --lens-labels FILE:ID[,ID...]
+                           magnify segmented objects instead of a sphere: one skeleton
+                           (medial-axis) lens per label ID of FILE (same grid as INPUT); the
+                           height is relative to each object's d_m (largest distance of the
+                           object to its skeleton) (-; -); slices.png outlines each object
+                           before (FILE) and after (FILE resampled, nearest), one colour each
+  --lens-margin MM         added to each object's d_m (mm; 0)
+  --centre-skeleton B      move the skeleton onto the medial ridge (true|false; true)
+  --extend-skeleton B      extend skeleton ends to the boundary (true|false; true)
+  --format EXT             nii.gz | nii | inr | inr.gz | nrrd (-; the input's format)
+  --no-pictures            do not write the PNG figures
+  --no-mesh                do not write deformed.mesh / deformed.vtu
+  -o, --output OUTDIR      output folder, created if needed (-; lens4d_output)
+  -q, --quiet              no progress lines on stderr
+
+outputs in OUTDIR: magnified.EXT, deformation.l4d (reuse with `lens4d apply`), deformed.mesh
+  (Medit), deformed.vtu (ParaView: per-cell distortion s1/s3 and magnification, per-vertex
+  height h and texture phi), report.json (every parameter and measured figure),
+  slices.png (orthogonal slices through the lens centre, before | after, lens outline, object
+  outlines with --lens-labels),
+  distortion.png (s1/s3 heat map with colour bar), mip.png (maximum intensity projection).
+
+exit status: 0 on success; 1 with a one-line reason on an error; 2 on a usage error.
+)";
+
+} // namespace
+
+namespace {
+
+using Setter = std::function<void(Magnify_request&, const std::string& name, const std::string& v)>;
+
+/// One option: its names (the named parameter's first, then today's aliases), whether it takes a
+/// value, and what it sets.
+struct Option {
+  std::vector<std::string> names;
+  bool takes_value;
+  Setter set;
+};
+
+Setter number(double L4::internal::Options::*field) {
+  return [field](Magnify_request& r, const std::string& n, const std::string& v) {
+    r.library.*field = parse_number(n, v);
+  };
+}
+
+Setter number(double Magnify_request::*field) {
+  return [field](Magnify_request& r, const std::string& n, const std::string& v) {
+    r.*field = parse_number(n, v);
+  };
+}
+
+Setter text(std::string Magnify_request::*field) {
+  return [field](Magnify_request& r, const std::string&, const std::string& v) { r.*field = v; };
+}
+
+Setter list3(std::vector<double> Magnify_request::*field) {
+  return [field](Magnify_request& r, const std::string& n, const std::string& v) {
+    r.*field = parse_list(n, v, 3);
+  };
+}
+
+Setter flag(bool Magnify_request::*field) {
+  return [field](Magnify_request& r, const std::string&, const std::string&) { r.*field = true; };
+}
+
+Setter segmentation_flag(bool L4::internal::Segmentation_options::*field) {
+  return [field](Magnify_request& r, const std::string& n, const std::string& v) {
+    r.segmentation.*field = parse_bool(n, v);
+  };
+}
+
+/// The options of `lens4d magnify` and their aliases, in the order of `lens4d --help`.
+const std::vector<Option>& magnify_options() {
+  using R = Magnify_request;
+  using O = L4::internal::Options;
+  static const std::vector<Option> options = {
+      {{"-o", "--output"}, true, text(&R::outdir)},
+      {{"--centre-voxel", "--center-voxel"}, true, list3(&R::centre_voxel)},
+      {{"--centre-mm", "--center-mm"}, true, list3(&R::centre_mm)},
+      {{"--radius-mm"}, true, number(&R::radius_mm)},
+      {{"--radius-voxels"}, true, number(&R::radius_voxels)},
+      {{"--height"}, true, number(&R::height_rel)},
+      {{"--height-mm"}, true, number(&R::height_mm)},
+      {{"--magnification"}, true, number(&O::magnification)},
+      {{"--magnification-tolerance"}, true, number(&O::magnification_tolerance)},
+      {{"--centre-radius-fraction", "--center-radius-fraction"},
+       true,
+       number(&O::centre_radius_fraction)},
+      {{"--lens-profile", "--profile"},
+       true,
+       [](R& r, const std::string&, const std::string& v) {
+         r.library.profile = L4::profile_from_name(v);
+       }},
+      {{"--plateau-fraction"},
+       true,
+       [](R& r, const std::string& n, const std::string& v) {
+         r.library.shape.plateau_fraction = parse_number(n, v);
+       }},
+      {{"--gaussian-width"},
+       true,
+       [](R& r, const std::string& n, const std::string& v) {
+         r.library.shape.gaussian_width = parse_number(n, v);
+       }},
+      {{"--mesh-resolution"},
+       true,
+       [](R& r, const std::string& n, const std::string& v) {
+         r.library.mesh_resolution = parse_int(n, v);
+         r.mesh_resolution_given = true;
+       }},
+      {{"--mesh"},
+       true,
+       [](R& r, const std::string&, const std::string& v) {
+         if (v != "grid" && v != "mesh3")
+           throw Usage_error("--mesh: unknown '" + v + "' (grid, mesh3)");
+         r.mesh_kind = v;
+       }},
+      {{"--mesh-size"},
+       true,
+       [](R& r, const std::string& n, const std::string& v) {
+         r.mesh_size = parse_number(n, v);
+         if (!(r.mesh_size > 0) || !std::isfinite(r.mesh_size))
+           throw Usage_error("--mesh-size must be a finite length > 0 (mm)");
+       }},
+      {{"--laplacian-weights", "--laplacian"},
+       true,
+       [](R& r, const std::string&, const std::string& v) {
+         r.library.laplacian_weights = L4::laplacian_weights_from_name(v);
+       }},
+      {{"--flattening-weights", "--flattening"},
+       true,
+       [](R& r, const std::string&, const std::string& v) {
+         r.library.flattening_weights = L4::flattening_weights_from_name(v);
+       }},
+      {{"--linear-solver", "--solver"},
+       true,
+       [](R& r, const std::string&, const std::string& v) {
+         r.library.linear_solver = L4::linear_solver_from_name(v);
+       }},
+      {{"--solver-tolerance"}, true, number(&O::solver_tolerance)},
+      {{"--convergence-threshold", "--tolerance"}, true, number(&O::convergence_threshold)},
+      {{"--number-of-iterations", "--iterations"},
+       true,
+       [](R& r, const std::string& n, const std::string& v) {
+         r.library.number_of_iterations = parse_int(n, v);
+       }},
+      {{"--no-transfer"},
+       false,
+       [](R& r, const std::string&, const std::string&) { r.library.texture_transfer = false; }},
+      {{"--texture-transfer"},
+       true,
+       [](R& r, const std::string& n, const std::string& v) {
+         r.library.texture_transfer = parse_bool(n, v);
+       }},
+      {{"--interpolation"},
+       true,
+       [](R& r, const std::string&, const std::string& v) {
+         r.library.interpolation = parse_interpolation(v);
+       }},
+      {{"--background-value", "--background"},
+       true,
+       [](R& r, const std::string& n, const std::string& v) {
+         r.library.background_value = parse_number(n, v);
+         r.background_given = true;
+       }},
+      {{"--labels"}, true, text(&R::labels_path)},
+      {{"--raw-dims"}, true, list3(&R::raw_dims)},
+      {{"--raw-type"}, true, text(&R::raw_type)},
+      {{"--raw-spacing"}, true, list3(&R::raw_spacing)},
+      {{"--lens-labels"}, true, text(&R::lens_labels)},
+      {{"--lens-margin"},
+       true,
+       [](R& r, const std::string& n, const std::string& v) {
+         r.segmentation.lens_margin = parse_number(n, v);
+       }},
+      {{"--centre-skeleton", "--center-skeleton"},
+       true,
+       segmentation_flag(&L4::internal::Segmentation_options::centre_skeleton)},
+      {{"--extend-skeleton"},
+       true,
+       segmentation_flag(&L4::internal::Segmentation_options::extend_skeleton)},
+      {{"--format"}, true, text(&R::format)},
+      {{"--no-pictures"}, false, flag(&R::no_pictures)},
+      {{"--no-mesh"}, false, flag(&R::no_mesh)},
+      {{"-q", "--quiet"}, false, flag(&R::quiet)},
+  };
+  return options;
+}
+
+const Option* find_option(const std::string& a) {
+  for (const Option& o : magnify_options())
+    if (std::find(o.names.begin(), o.names.end(), a) != o.names.end()) return &o;
+  return nullptr;
+}
+
+/// The checks of the command line that need no data.
+void check_request(const Magnify_request& r) {
+  if (!r.centre_voxel.empty() && !r.centre_mm.empty())
+    throw Usage_error("give --centre-voxel or --centre-mm, not both");
+  if (r.radius_mm > -1 && r.radius_voxels > -1)
+    throw Usage_error("give --radius-mm or --radius-voxels, not both");
+  if (r.height_mm != -1 && r.height_rel != 1.0)
+    throw Usage_error("give --height or --height-mm, not both");
+  if (!(r.height_rel >= 0) || !std::isfinite(r.height_rel))
+    throw Usage_error("--height must be finite and >= 0");
+  if (r.mesh3() && r.labels_path.empty())
+    throw Usage_error("--mesh mesh3 needs --labels FILE (the label volume Mesh_3 meshes)");
+  if (r.mesh3() && r.mesh_resolution_given)
+    throw Usage_error("--mesh-resolution is for --mesh grid; give --mesh-size with mesh3");
+  if (!r.mesh3() && r.mesh_size != -1)
+    throw Usage_error("--mesh-size is for --mesh mesh3 (the grid takes --mesh-resolution)");
+  const std::string& f = r.format;
+  if (!f.empty() && f != "nii.gz" && f != "nii" && f != "inr" && f != "inr.gz" && f != "nrrd")
+    throw Usage_error("--format: unknown '" + f + "' (nii.gz, nii, inr, inr.gz, nrrd)");
+}
+
+} // namespace
+
+Magnify_request parse_magnify_request(const std::vector<std::string>& args) {
+  Magnify_request r;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    const Option* o = find_option(a);
+    try {
+      if (o) {
+        if (o->takes_value && i + 1 >= args.size()) throw Usage_error(a + " needs a value");
+        o->set(r, a, o->takes_value ? args[++i] : std::string());
+      } else if (!a.empty() && a[0] == '-')
+        throw Usage_error("unknown option " + a + " (see lens4d --help)");
+      else if (r.input.empty())
+        r.input = a;
+      else
+        throw Usage_error("more than one INPUT given: '" + r.input + "' and '" + a + "'");
+    } catch (const L4::Error& e) {
+      if (e.code() == L4::Error_code::INVALID_PARAMETER) throw Usage_error(a + ": " + e.what());
+      throw;
+    }
+  }
+  r.default_input = r.input.empty();
+  if (r.default_input) r.input = kDefaultInput;
+  check_request(r);
+  return r;
+}
+
+const char* lens4d_help() {
+  return kHelp;
+}
+
+} // namespace lens4d
