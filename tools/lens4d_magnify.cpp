@@ -6,6 +6,7 @@
 #include <CGAL_Lens4D/IO/pictures.h>
 #include <CGAL_Lens4D/IO/report.h>
 #include <CGAL_Lens4D/Skeleton_lens_3.h>
+#include <CGAL_Lens4D/comparison_lenses.h>
 #include <CGAL_Lens4D/segmentation.h>
 #include <CGAL_Lens4D/volume_lens.h>
 
@@ -350,21 +351,58 @@ void print_summary(const Magnify_request& r, const std::string& ext, const Lense
               << o.voxels_after / o.voxels_before << ")\n";
 }
 
+/// A classical lens (--method) on the grid mesh of the volume, its parameter matched to the
+/// requested zoom, and the volume resampled through it.
+template <typename NP>
+L4::Volume_magnification classical_magnification(const Magnify_request& r, const Inputs& in,
+                                                 const Lenses& l, L4::Volume_report& report,
+                                                 const NP& np) {
+  const L4::internal::Options& o = r.library;
+  L4::Volume_magnification m;
+  m.mesh = L4::make_volume_mesh(in.volume, P::mesh_resolution(o.mesh_resolution));
+  const L4::Lens_3& sphere = *l.set[0].lens;
+  const L4::Comparison_lens lens =
+      r.method == "fisheye"
+          ? L4::Comparison_lens::fisheye(sphere.centre(), sphere.radius(), 0.0)
+          : L4::Comparison_lens::lamar(sphere.centre(), 0.5 * sphere.radius(), sphere.radius(), 1.0,
+                                       r.method == "lamar" ? L4::Comparison_lens_kind::LAMAR_LINEAR
+                                                           : L4::Comparison_lens_kind::LAMAR_CUBIC);
+  L4::Comparison_match match = L4::match_centre_magnification(
+      m.mesh, lens, o.magnification, o.centre_radius_fraction, o.magnification_tolerance);
+  report.method = r.method;
+  report.method_parameter_name = match.lens.parameter_name();
+  report.method_parameter = match.lens.parameter();
+  m.result.points = std::move(match.result.points);
+  m.result.texture = std::move(match.result.texture);
+  m.result.distortion = std::move(match.result.distortion);
+  m.result.heights.assign(m.mesh.number_of_vertices(), 0.0);
+  m.result.lens_heights = {0.0};
+  m.result.magnification_evaluations = match.evaluations;
+  m.deformation = L4::make_deformation(in.volume, m.mesh, &m.result);
+  m.output = L4::resample_volume(in.volume, m.deformation, np.resampling_statistics(&m.resampling));
+  return m;
+}
+
 /// The run after the lenses, on the named parameters `np` of the library (also the report's).
 template <typename NP>
 int magnify_and_write(const Magnify_request& r, const Inputs& in, Lenses& l,
                       const L4::Labeled_tetrahedral_mesh* lm, Progress& progress, const NP& np) {
-  // one volume pipeline: on the Mesh_3 mesh, or on the grid mesh source
+  L4::Volume_report report;
+  // one volume pipeline: on the Mesh_3 mesh, or on the grid mesh source; or a classical lens
   const L4::Volume_magnification m =
-      lm ? L4::magnify_volume(in.volume, lm->mesh, l.set, np)
-         : L4::magnify_volume(in.volume, l.set, np.mesh_resolution(r.library.mesh_resolution));
+      r.method != "4d" ? classical_magnification(r, in, l, report, np)
+      : lm             ? L4::magnify_volume(in.volume, lm->mesh, l.set, np)
+           : L4::magnify_volume(in.volume, l.set, np.mesh_resolution(r.library.mesh_resolution));
+  if (r.method != "4d")
+    progress.stage("lens", r.method + " " + report.method_parameter_name + " = " +
+                               std::to_string(report.method_parameter));
+
   const Label_outputs labels = resample_labels(r, in, l, m, progress);
   // pictures are computed before writing, so that a failure writes nothing
   const Pictures pictures = r.no_pictures ? Pictures() : make_pictures(in, l, labels, m, progress);
   std::string ext = r.format.empty() ? extension_of(r.input) : r.format;
   if (ext == "nhdr") ext = "nrrd";
   if (ext.empty()) ext = "nii.gz";
-  L4::Volume_report report;
   report.input_path = r.input;
   report.input = &in.volume;
   report.labels_path = r.labels_path;

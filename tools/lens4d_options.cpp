@@ -40,7 +40,11 @@ magnify options (unit; default):
                            relative tolerance of that search (1; 0.02)
   --centre-radius-fraction F
                            the centre zoom is measured on the ball of radius F r (1; 0.1)
-  --lens-profile NAME      smooth_bump | cut_gaussian | spherical_cap | plateau | paper
+    --method NAME            4d | lamar | lamar_cubic | fisheye: the 4D lens, or a classical
+                           lens (LaMar et al. 2001 with a linear or C1 cubic border, focus
+                           radius r/2; Sarkar-Brown fisheye) on the same sphere, its m or d
+                           found for --magnification M (required) (-; 4d)
+  --lens-profile NAME       smooth_bump | cut_gaussian | spherical_cap | plateau | paper
                            (-; cut_gaussian); alias --profile
   --plateau-fraction T     flat top of the plateau profile, d < T (1; 0.5)
   --gaussian-width W       width of cut_gaussian, in radii (1; 1)
@@ -186,6 +190,13 @@ const std::vector<Option>& magnify_options() {
          r.library.mesh_resolution = parse_int(n, v);
          r.mesh_resolution_given = true;
        }},
+      {{"--method"},
+       true,
+       [](R& r, const std::string&, const std::string& v) {
+         if (v != "4d" && v != "lamar" && v != "lamar_cubic" && v != "fisheye")
+           throw Usage_error("--method: unknown '" + v + "' (4d, lamar, lamar_cubic, fisheye)");
+         r.method = v;
+       }},
       {{"--mesh"},
        true,
        [](R& r, const std::string&, const std::string& v) {
@@ -287,6 +298,12 @@ void check_request(const Magnify_request& r) {
     throw Usage_error("--mesh-resolution is for --mesh grid; give --mesh-size with mesh3");
   if (!r.mesh3() && r.mesh_size != -1)
     throw Usage_error("--mesh-size is for --mesh mesh3 (the grid takes --mesh-resolution)");
+  if (r.method != "4d" && !(r.library.magnification > 0))
+    throw Usage_error("--method " + r.method + " needs --magnification M");
+  if (r.method != "4d" && (r.mesh3() || !r.lens_labels.empty()))
+    throw Usage_error("--method " + r.method +
+                      " is a sphere lens on the grid: not with --mesh "
+                      "mesh3 or --lens-labels");
   const std::string& f = r.format;
   if (!f.empty() && f != "nii.gz" && f != "nii" && f != "inr" && f != "inr.gz" && f != "nrrd")
     throw Usage_error("--format: unknown '" + f + "' (nii.gz, nii, inr, inr.gz, nrrd)");

@@ -62,7 +62,8 @@ Json objects_json(const Volume_report& r) {
 
 Json lens_json(const Volume_report& r, const Options& o) {
   const Lens_3& lens = *(*r.lenses)[0].lens;
-  Json j{{"kind", r.objects.empty() ? "sphere" : "skeleton"}};
+  Json j{{"kind", r.objects.empty() ? "sphere" : "skeleton"}, {"method", r.method}};
+  if (r.method != "4d") j[r.method_parameter_name] = r.method_parameter;
   if (!r.objects.empty()) {
     j["objects"] = objects_json(r);
     j["object_zoom_note"] =

@@ -361,3 +361,47 @@ BOOST_AUTO_TEST_CASE(new_names_reach_their_parameters) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(lens4d_methods)
+
+// lens4d magnify --method: each classical lens on ch2 reaches --magnification 2 within 2% (the
+// report's measured zoom) and leaves every voxel beyond the lens (and the cells it touches)
+// equal to the input.
+BOOST_AUTO_TEST_CASE(classical_methods_reach_the_zoom_and_keep_the_outside) {
+  const L4::Volume_3& in = ch2();
+  for (const std::string method : {"lamar", "lamar_cubic", "fisheye"}) {
+    BOOST_TEST_CONTEXT("--method " << method) {
+      const std::string dir = "method_" + method;
+      const Run r = run("magnify --method " + method +
+                        " --magnification 2 --no-pictures --no-mesh -q -o " + dir);
+      BOOST_TEST_REQUIRE(r.status == 0, r.err);
+      const nlohmann::json rep = nlohmann::json::parse(slurp(dir + "/report.json"));
+      BOOST_TEST(rep["lens"]["method"] == method);
+      const double zoom = rep["results"]["centre_magnification"].get<double>();
+      BOOST_TEST(std::abs(zoom / 2 - 1) <= 0.02, "zoom " << zoom);
+      const L4::Volume_3 out = L4::read_volume(dir + "/magnified.nii.gz");
+      const auto c = rep["lens"]["centre_mm"];
+      const Eigen::Vector3d centre(c[0].get<double>(), c[1].get<double>(), c[2].get<double>());
+      // the grid's cells (40 vertices along 217 mm): a diagonal is below 10 mm
+      const double beyond = rep["lens"]["radius_mm"].get<double>() + 10.0;
+      std::size_t outside = 0, differ = 0;
+      for (int k = 0; k < in.dims[2]; ++k)
+        for (int j = 0; j < in.dims[1]; ++j)
+          for (int i = 0; i < in.dims[0]; ++i)
+            if ((in.world_of_voxel(i, j, k) - centre).norm() > beyond) {
+              ++outside;
+              differ += out(i, j, k) != in(i, j, k);
+            }
+      BOOST_TEST(outside > in.data.size() / 2);
+      BOOST_TEST(differ == 0u);
+      std::size_t changed = 0; // and the lens did change the inside
+      for (std::size_t v = 0; v < in.data.size(); ++v)
+        changed += out.data[v] != in.data[v];
+      BOOST_TEST(changed > 1000u);
+    }
+  }
+  BOOST_TEST(run("magnify --method lamar -o method_no_zoom").status == 2);
+  BOOST_TEST(run("magnify --method bifocal --magnification 2 -o method_bad").status == 2);
+}
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -44,11 +44,15 @@ struct Volume_report {
   const Lens_set_3* lenses = nullptr;                     ///< required, at least one lens
   Eigen::Vector3d centre_voxel = Eigen::Vector3d::Zero(); ///< of the first lens
   std::vector<Object_lens_report> objects;                ///< empty: a sphere lens
-  std::string mesh_kind = "grid";                         ///< grid | mesh3
-  double mesh_size = -1;                                  ///< mesh3: the Mesh_3 cell size (mm)
-  const Labeled_mesh_statistics* mesh_3 = nullptr;        ///< mesh3 only
-  const Volume_magnification* magnification = nullptr;    ///< required
-  std::vector<std::string> outputs;                       ///< files written next to the report
+  /// 4d, or a comparison lens (comparison_lens_name) with its parameter m or d
+  std::string method = "4d";
+  std::string method_parameter_name;
+  double method_parameter = 0;
+  std::string mesh_kind = "grid";                      ///< grid | mesh3
+  double mesh_size = -1;                               ///< mesh3: the Mesh_3 cell size (mm)
+  const Labeled_mesh_statistics* mesh_3 = nullptr;     ///< mesh3 only
+  const Volume_magnification* magnification = nullptr; ///< required
+  std::vector<std::string> outputs;                    ///< files written next to the report
 };
 
 namespace internal {
