@@ -25,7 +25,9 @@ namespace {
 
 using Subcommand = int (*)(const std::vector<std::string>&);
 
-/// The subcommand called `cmd`, or null.
+/// The subcommand called `cmd`, or null. A new one is one line here, e.g.
+/// `if (cmd == "solid") return lens4d_solid_main;` with its declaration above (or one line
+/// `if (cmd == "solid") return lens4d_solid_main(rest);` in `dispatch()`).
 Subcommand subcommand(const std::string& cmd) {
   if (cmd == "magnify") return lens4d::run_magnify;
   if (cmd == "apply") return lens4d::run_apply;

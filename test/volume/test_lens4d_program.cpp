@@ -333,6 +333,13 @@ BOOST_AUTO_TEST_CASE(old_names_are_aliases_of_the_named_parameters) {
 }
 
 BOOST_AUTO_TEST_CASE(new_names_reach_their_parameters) {
+  const Run help = run("--help");
+  for (const char* opt : {"--lens-profile", "--laplacian-weights", "--flattening-weights",
+                          "--linear-solver", "--solver-tolerance", "--convergence-threshold",
+                          "--number-of-iterations", "--texture-transfer", "--background-value",
+                          "--magnification-tolerance", "--centre-radius-fraction", "--lens-margin",
+                          "--centre-skeleton", "--extend-skeleton", "--method"})
+    BOOST_TEST(help.out.find(opt) != std::string::npos, "--help does not mention " << opt);
   write_tube_volumes();
   const nlohmann::json d = report_of("", "names_default");
   BOOST_TEST(d["parameters"]["solver_tolerance"].get<double>() == 1e-8); // the library's default
