@@ -7,3 +7,6 @@ if(TARGET CGAL_Lens4D AND EXISTS ${PROJECT_SOURCE_DIR}/src/segmentation/CMakeLis
   lens4d_program(bench_segmentation bench_segmentation.cpp)
 endif()
 lens4d_program(bench_interactive bench_interactive.cpp)
+if(TARGET CGAL_Lens4D AND EXISTS ${PROJECT_SOURCE_DIR}/src/surface/CMakeLists.txt AND NOT "surface" IN_LIST CGAL_LENS4D_SKIP_AREAS)
+  lens4d_program(bench_surface bench_surface.cpp)
+endif()

@@ -3,6 +3,7 @@
 //   lens4d magnify [INPUT] [options] -o OUTDIR   magnify a region of a volume (default: ch2.nii.gz)
 //   lens4d apply DEFORMATION INPUT -o OUTPUT     resample another volume on the same grid
 //   lens4d info INPUT                            print a volume's grid and value range
+//   lens4d surface [INPUT] ... -o OUTDIR         the lens on a triangle surface
 //
 // Run `lens4d --help` for every option with its default and unit. This file only dispatches:
 // a subcommand is `int NAME_main(const std::vector<std::string>& args)` (the arguments after
@@ -20,6 +21,7 @@ int run_magnify(const std::vector<std::string>& args); // lens4d_magnify.cpp
 int run_apply(const std::vector<std::string>& args);   // lens4d_apply.cpp
 int run_info(const std::vector<std::string>& args);    // lens4d_apply.cpp
 } // namespace lens4d
+int lens4d_surface_main(const std::vector<std::string>& args); // lens4d_surface.cpp
 
 namespace {
 
@@ -39,6 +41,8 @@ int dispatch(const std::vector<std::string>& args) {
   if (args.empty()) return lens4d::run_magnify({});
   const std::string cmd = args[0];
   const std::vector<std::string> rest(args.begin() + 1, args.end());
+  // subcommands with their own --help
+  if (cmd == "surface") return lens4d_surface_main(rest);
   if (cmd == "--help" || cmd == "-h" || cmd == "help") {
     std::cout << lens4d::lens4d_help();
     return 0;

@@ -20,6 +20,7 @@ usage:
   lens4d magnify [INPUT] [options] [-o OUTDIR]
   lens4d apply DEFORMATION INPUT -o OUTPUT [--interpolation auto|trilinear|nearest]
   lens4d info INPUT
+  lens4d surface [INPUT] ... -o OUTDIR   the lens on a triangle surface (lens4d surface --help)
   lens4d --help
 
 INPUT: a volume (.nii, .nii.gz, .inr, .inr.gz, .nrrd, .nhdr). Default for `magnify`:
