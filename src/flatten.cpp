@@ -61,6 +61,39 @@ std::vector<Weights6> paper_edge_weights(const Tetrahedral_mesh_3& mesh,
   return k_cells;
 }
 
+// The weights of every (cell, edge) for the chosen flattening weights: the FEM weights of the
+// lifted geometry (COTANGENT) or a copy in `own` (the others).
+const std::vector<Weights6>& flattening_edge_weights(const Tetrahedral_mesh_3& mesh,
+                                                     const std::vector<Point_4>& p4,
+                                                     const Lifted_geometry& geometry,
+                                                     Flattening_weights kind,
+                                                     std::vector<Weights6>& own) {
+  const std::size_t nc = mesh.cells.size();
+  switch (kind) {
+  case Flattening_weights::COTANGENT:
+    return geometry.fem_weights;
+  case Flattening_weights::SCALED_COTANGENT:
+    own = geometry.fem_weights;
+    for (std::size_t ci = 0; ci < nc; ++ci) {
+      const Cell& c = mesh.cells[ci];
+      const double s = 1.0 + 0.25 * (p4[c[0]][3] + p4[c[1]][3] + p4[c[2]][3] + p4[c[3]][3]);
+      if (!(s > 0))
+        throw Error(Error_code::INVALID_PARAMETER,
+                    "scaled cotangent flattening weights need heights > -1");
+      for (double& x : own[ci])
+        x *= s;
+    }
+    return own;
+  case Flattening_weights::UNIFORM:
+    own.assign(nc, Weights6{1, 1, 1, 1, 1, 1});
+    return own;
+  case Flattening_weights::PAPER:
+    own = paper_edge_weights(mesh, p4);
+    return own;
+  }
+  return geometry.fem_weights;
+}
+
 } // namespace
 
 Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vector<Point_4>& p4,
@@ -86,37 +119,11 @@ Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vec
   }
   const std::vector<Copy>& copies = geometry->copies;
 
-  // The weights of every (cell, edge).
   const bool weighted_local = o.flattening_weights == Flattening_weights::COTANGENT ||
                               o.flattening_weights == Flattening_weights::SCALED_COTANGENT;
   std::vector<Weights6> own_w;
-  const std::vector<Weights6>* wp = &geometry->fem_weights;
-  switch (o.flattening_weights) {
-  case Flattening_weights::COTANGENT:
-    break;
-  case Flattening_weights::SCALED_COTANGENT:
-    own_w = geometry->fem_weights;
-    for (std::size_t ci = 0; ci < nc; ++ci) {
-      const Cell& c = mesh.cells[ci];
-      const double s = 1.0 + 0.25 * (p4[c[0]][3] + p4[c[1]][3] + p4[c[2]][3] + p4[c[3]][3]);
-      if (!(s > 0))
-        throw Error(Error_code::INVALID_PARAMETER,
-                    "scaled cotangent flattening weights need heights > -1");
-      for (double& x : own_w[ci])
-        x *= s;
-    }
-    wp = &own_w;
-    break;
-  case Flattening_weights::UNIFORM:
-    own_w.assign(nc, Weights6{1, 1, 1, 1, 1, 1});
-    wp = &own_w;
-    break;
-  case Flattening_weights::PAPER:
-    own_w = paper_edge_weights(mesh, p4);
-    wp = &own_w;
-    break;
-  }
-  const std::vector<Weights6>& w = *wp;
+  const std::vector<Weights6>& w =
+      flattening_edge_weights(mesh, p4, *geometry, o.flattening_weights, own_w);
   laplacian->set_weights(w);
   const Eigen::MatrixX3d fixed_rhs = laplacian->fixed_rhs(mesh.points);
   const bool spd = o.flattening_weights != Flattening_weights::PAPER;

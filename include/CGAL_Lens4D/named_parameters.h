@@ -67,8 +67,8 @@
   X(polycube_layers_t, polycube_layers, polycube_layers)                                           \
   X(lens_support_t, lens_support, lens_support)                                                    \
   X(focus_fraction_t, focus_fraction, focus_fraction)                                              \
-  X(focus_zoom_t, focus_zoom, focus_zoom) \
-  /* ---- solid models (closed surfaces, issue 11) ---- */                                        \
+  X(focus_zoom_t, focus_zoom, focus_zoom)                                                          \
+  /* ---- solid models (closed surfaces, issue 11) ---- */                                         \
   X(mesher_t, mesher, mesher)                                                                      \
   X(mesh_max_cell_volume_t, mesh_max_cell_volume, mesh_max_cell_volume)                            \
   X(keep_surface_vertices_t, keep_surface_vertices, keep_surface_vertices)                         \

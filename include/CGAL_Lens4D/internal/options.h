@@ -71,12 +71,10 @@ Options read_options(const NP& np) {
   using parameters::get_parameter;
   const Options d;
   Options o;
-  o.profile = choose_parameter(get_parameter(np, internal_np::lens_profile), d.profile);
-  o.lens_height = choose_parameter(get_parameter(np, internal_np::lens_height), d.lens_height);
-  o.shape.gaussian_width =
-      choose_parameter(get_parameter(np, internal_np::gaussian_width), d.shape.gaussian_width);
-  o.shape.plateau_fraction =
-      choose_parameter(get_parameter(np, internal_np::plateau_fraction), d.shape.plateau_fraction);
+  const Lens_height_options h = read_lens_height_options(np);
+  o.profile = h.profile;
+  o.lens_height = h.lens_height;
+  o.shape = h.shape;
   o.laplacian_weights =
       choose_parameter(get_parameter(np, internal_np::laplacian_weights), d.laplacian_weights);
   o.flattening_weights =
