@@ -1,7 +1,7 @@
 // A flip-book of a moving lens: a sphere lens slides across the Colin27 brain (ch2.nii.gz from
 // mricron-data) in STEPS steps; the mesh is precomputed once and each step is re-solved warm
 // from the previous one (Magnification_precomputation). One PNG of the axial slice through the
-// lens per step: OUTDIR/step_00.png, step_01.png, ...
+// lens per step, the lens border (yellow) where it ended up: OUTDIR/step_00.png, ...
 //
 //   lens_flipbook [OUTDIR] [STEPS] [VOLUME] [RESOLUTION]
 #include <CGAL_Lens4D/IO/pictures.h>
@@ -35,7 +35,10 @@ int main(int argc, char** argv) {
       const L4::Volume_magnification m = L4::magnify_volume(volume, pre, lens);
       char name[32];
       std::snprintf(name, sizeof name, "/step_%02d.png", s);
-      L4::write_png(L4::render_slice(m.output, 2, k, lo, hi), out + name);
+      L4::Rgb_image image = L4::render_slice(m.output, 2, k, lo, hi);
+      const L4::Volume_3 border = L4::deformed_lens_distance(volume, m.deformation, lens);
+      L4::draw_contour(image, border, 2, k, 1.0, L4::Rgb_colour{255, 220, 0}); // where d = r went
+      L4::write_png(image, out + name);
       std::cout << "step " << s << ": zoom " << m.result.centre_magnification() << ", "
                 << m.result.flattening.iterations << " flattening iterations"
                 << (m.result.warm_start ? " (warm)" : " (cold)") << ", " << m.result.times.total
