@@ -4,7 +4,12 @@
 
 #include <CGAL_Lens4D/grid_tetrahedralization.h>
 #include <CGAL_Lens4D/magnify.h>
+#include <CGAL_Lens4D/interop/face_graph.h>
 #include <CGAL_Lens4D/solid_mesh.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include "common/check_error.h"
 
@@ -84,6 +89,27 @@ BOOST_AUTO_TEST_CASE(sphere_tetgen_and_mesh_3) {
   for (char b : m.is_boundary)
     boundary += b != 0;
   BOOST_TEST(boundary > s.points.size());
+}
+
+// A CGAL FaceGraph is a solid source through the interop adapter: a Surface_mesh of sphere.off
+// gives the same surface and the same TetGen mesh as the file read by read_closed_surface.
+BOOST_AUTO_TEST_CASE(a_cgal_surface_mesh_is_a_solid_source) {
+  typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+  CGAL::Surface_mesh<K::Point_3> sm;
+  BOOST_TEST_REQUIRE(CGAL::IO::read_polygon_mesh(demo_mesh("sphere"), sm));
+  L4::Triangle_surface_3 from_graph = L4::make_triangle_surface_from_face_graph(sm);
+  L4::prepare_closed_surface(from_graph);
+  const L4::Triangle_surface_3 from_file = L4::read_closed_surface(demo_mesh("sphere"));
+  BOOST_TEST_REQUIRE(from_graph.points.size() == from_file.points.size());
+  BOOST_TEST_REQUIRE(from_graph.triangles.size() == from_file.triangles.size());
+  for (std::size_t i = 0; i < from_file.points.size(); ++i)
+    BOOST_TEST((from_graph.points[i] - from_file.points[i]).norm() == 0.0);
+  BOOST_TEST((from_graph.triangles == from_file.triangles));
+  const L4::Tetrahedral_mesh_3 a = L4::make_solid_tetrahedral_mesh(from_graph);
+  const L4::Tetrahedral_mesh_3 b = L4::make_solid_tetrahedral_mesh(from_file);
+  BOOST_TEST((a.cells == b.cells));
+  BOOST_TEST(a.points.size() == b.points.size());
+  check_solid_mesh(from_graph, a, 1e-9, true);
 }
 
 BOOST_AUTO_TEST_CASE(elephant_tetgen_and_mesh_3) {
