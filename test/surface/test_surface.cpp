@@ -11,7 +11,14 @@
 
 #include <CGAL_Lens4D/IO/surface_io.h>
 #include <CGAL_Lens4D/surface_comparison.h>
+#include <CGAL_Lens4D/interop/face_graph.h>
 #include <CGAL_Lens4D/surface_lens.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include <cstdio>
 
 #include <cmath>
 #include <filesystem>
@@ -322,4 +329,47 @@ BOOST_AUTO_TEST_CASE(sphere_two_lenses) {
   BOOST_CHECK_CLOSE_FRACTION(zoom[0], zoom[1], 0.03);
   BOOST_CHECK_EQUAL(m.flipped_triangles, 0u);
   BOOST_CHECK_EQUAL(m.self_intersections_after, 0);
+}
+
+// The same file through OpenMesh (the package's reader) and through a CGAL Surface_mesh (CGAL's
+// reader, then the FaceGraph adapter) gives the same surface and the same magnified output.
+// OpenMesh reads coordinates as floats and CGAL as doubles, so the file is first rewritten with
+// float coordinates printed exactly (%.17g): both readers then see the same numbers.
+BOOST_AUTO_TEST_CASE(openmesh_and_surface_mesh_inputs_give_identical_outputs) {
+  const std::string dir = lens4d_test::make_scratch_dir(".", "surface_two_readers");
+  const L4::Triangle_surface_3 read = L4::read_triangle_surface(mesh_path("sphere.off"));
+  const std::string path = dir + "/sphere_float.off";
+  {
+    std::ofstream out(path);
+    out << "OFF\n" << read.points.size() << " " << read.triangles.size() << " 0\n";
+    char line[128];
+    for (const L4::Point_3& p : read.points) {
+      std::snprintf(line, sizeof line, "%.17g %.17g %.17g\n", double(float(p[0])),
+                    double(float(p[1])), double(float(p[2])));
+      out << line;
+    }
+    for (const auto& t : read.triangles)
+      out << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
+  }
+  const L4::Triangle_surface_3 a = L4::read_triangle_surface(path);
+  CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3> sm;
+  BOOST_TEST_REQUIRE(CGAL::IO::read_polygon_mesh(path, sm));
+  const L4::Triangle_surface_3 b = L4::make_triangle_surface_from_face_graph(sm);
+  BOOST_TEST_REQUIRE(a.points.size() == b.points.size());
+  for (std::size_t i = 0; i < a.points.size(); ++i)
+    BOOST_TEST_REQUIRE((a.points[i] - b.points[i]).norm() == 0.0);
+  BOOST_TEST_REQUIRE((a.triangles == b.triangles));
+  const auto np = L4::parameters::polycube_resolution(12).polycube_layers(2);
+  const L4::Sphere_lens_3 lens = L4::surface_vertex_lens(a, extreme_vertex(a, 1), 0.6);
+  const L4::Surface_magnification_result ra =
+      L4::magnify_surface(a, L4::make_polycube_cover(a, np), lens);
+  const L4::Surface_magnification_result rb =
+      L4::magnify_surface(b, L4::make_polycube_cover(b, np), lens);
+  BOOST_TEST_REQUIRE(ra.points.size() == rb.points.size());
+  std::size_t moved = 0;
+  for (std::size_t i = 0; i < ra.points.size(); ++i) {
+    BOOST_TEST_REQUIRE((ra.points[i] - rb.points[i]).norm() == 0.0);
+    moved += (ra.points[i] - a.points[i]).norm() > 0;
+  }
+  BOOST_TEST(moved > 0u); // the lens did something
 }
