@@ -373,3 +373,52 @@ BOOST_AUTO_TEST_CASE(openmesh_and_surface_mesh_inputs_give_identical_outputs) {
   }
   BOOST_TEST(moved > 0u); // the lens did something
 }
+
+// The cover does not need a closed surface: an open sphere (its bottom cap removed), a second
+// component that touches it at one shared, non-manifold vertex, and a lens on the first.
+BOOST_AUTO_TEST_CASE(open_surfaces_components_and_non_manifold_vertices_are_allowed) {
+  const L4::Triangle_surface_3 sphere = L4::read_triangle_surface(mesh_path("sphere.off"));
+  L4::Triangle_surface_3 s;
+  s.points = sphere.points;
+  double bottom = sphere.points[0][2];
+  for (const L4::Point_3& p : sphere.points)
+    bottom = std::min(bottom, p[2]);
+  for (const auto& t : sphere.triangles) // the cap below z = bottom + 0.3 goes
+    if (sphere.points[t[0]][2] > bottom + 0.3 || sphere.points[t[1]][2] > bottom + 0.3 ||
+        sphere.points[t[2]][2] > bottom + 0.3)
+      s.triangles.push_back(t);
+  const std::size_t removed = sphere.triangles.size() - s.triangles.size();
+  BOOST_TEST_REQUIRE(removed > 0u);
+  // a translated copy whose leftmost vertex is the sphere's rightmost vertex (shared index)
+  std::size_t right = 0, left = 0;
+  for (std::size_t v = 1; v < sphere.points.size(); ++v) {
+    if (sphere.points[v][0] > sphere.points[right][0]) right = v;
+    if (sphere.points[v][0] < sphere.points[left][0]) left = v;
+  }
+  const L4::Point_3 t = sphere.points[right] - sphere.points[left];
+  const L4::Index base = L4::Index(s.points.size());
+  for (const L4::Point_3& p : sphere.points)
+    s.points.push_back(p + t);
+  for (const auto& tri : sphere.triangles) {
+    std::array<L4::Index, 3> u;
+    for (int k = 0; k < 3; ++k)
+      u[k] = tri[k] == left ? L4::Index(right) : base + tri[k];
+    s.triangles.push_back(u);
+  }
+  s.points[base + left] = s.points[right]; // the copy's own vertex is left unused
+  const L4::Polycube_cover_3 c =
+      L4::make_polycube_cover(s, L4::parameters::polycube_resolution(36).polycube_layers(4));
+  BOOST_TEST(L4::check_tetrahedral_mesh(c.mesh).is_valid());
+  const L4::Sphere_lens_3 lens = L4::surface_vertex_lens(s, extreme_vertex(sphere, 2), 0.6);
+  const L4::Surface_magnification_result r =
+      L4::magnify_surface(s, c, lens, L4::parameters::focus_zoom(1.3));
+  BOOST_CHECK_CLOSE_FRACTION(r.measures.focus_area_zoom, 1.3, 0.01);
+  BOOST_TEST(r.measures.flipped_triangles == 0u);
+  std::size_t moved_far = 0;
+  for (std::size_t v = 0; v < s.points.size(); ++v) {
+    BOOST_TEST_REQUIRE(r.points[v].allFinite());
+    if ((s.points[v] - lens.centre()).norm() > 3 * lens.radius())
+      moved_far += (r.points[v] - s.points[v]).norm() > 0;
+  }
+  BOOST_TEST(moved_far == 0u); // the second component, far from the lens, does not move
+}
