@@ -113,6 +113,9 @@ struct Volume_3 {
   Eigen::Vector3d voxel_of_world(const Eigen::Vector3d& p) const;
   /// The inverse of `voxel_to_world`; throws `Error` (INVALID_PARAMETER) when it is singular.
   Eigen::Matrix4d world_to_voxel() const;
+  /// True when this volume has `dims` and, up to a relative 1e-6, `voxel_to_world` `m`: the
+  /// grid test of resampling and of label volumes.
+  bool is_on_grid(const std::array<int, 3>& other_dims, const Eigen::Matrix4d& m) const;
   /// The world position (mm) of the centre of voxel (0, 0, 0).
   Eigen::Vector3d origin() const { return voxel_to_world.block<3, 1>(0, 3); }
   /// Sets `voxel_to_world` and the `spacing` that it implies (its column norms). Throws

@@ -112,6 +112,13 @@ double& Volume_3::at(int i, int j, int k) {
   return data[index(i, j, k)];
 }
 
+bool Volume_3::is_on_grid(const std::array<int, 3>& other_dims, const Eigen::Matrix4d& m) const {
+  if (dims != other_dims) return false;
+  const double scale =
+      voxel_to_world.topLeftCorner<3, 3>().norm() + voxel_to_world.col(3).head<3>().norm();
+  return (voxel_to_world - m).norm() <= 1e-6 * (1.0 + scale);
+}
+
 Eigen::Matrix4d Volume_3::world_to_voxel() const {
   Eigen::Matrix4d inverse;
   bool invertible = false;

@@ -46,9 +46,7 @@ std::size_t Skeleton_3::number_of_segments() const {
 }
 
 void require_same_grid(const Volume_3& a, const Volume_3& b, const std::string& what) {
-  const double scale =
-      a.voxel_to_world.topLeftCorner<3, 3>().norm() + a.voxel_to_world.col(3).head<3>().norm();
-  if (a.dims != b.dims || (a.voxel_to_world - b.voxel_to_world).norm() > 1e-6 * (1.0 + scale)) {
+  if (!a.is_on_grid(b.dims, b.voxel_to_world)) {
     std::ostringstream s;
     s << what << ": the volumes are not on the same grid (" << a.dims[0] << "x" << a.dims[1] << "x"
       << a.dims[2] << " vs " << b.dims[0] << "x" << b.dims[1] << "x" << b.dims[2]

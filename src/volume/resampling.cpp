@@ -122,13 +122,6 @@ std::size_t rasterize(const Deformation_3& d, const std::vector<Point_3>& attr, 
   return visited;
 }
 
-bool same_grid(const Volume_3& v, const Deformation_3& d) {
-  if (v.dims != d.dims) return false;
-  const double scale =
-      v.voxel_to_world.topLeftCorner<3, 3>().norm() + v.voxel_to_world.col(3).head<3>().norm();
-  return (v.voxel_to_world - d.voxel_to_world).norm() <= 1e-6 * (1.0 + scale);
-}
-
 inline double snap(double u) {
   const double r = std::round(u);
   return std::abs(u - r) < 1e-9 ? r : u;
@@ -148,7 +141,7 @@ Volume_3 resample_volume(const Volume_3& in, const Deformation_3& d, Interpolati
                          const double* background, Resampling_statistics* stats,
                          std::vector<int>* cell_of_voxel) {
   const Time_point t0 = now();
-  if (!same_grid(in, d))
+  if (!in.is_on_grid(d.dims, d.voxel_to_world))
     throw Error(Error_code::INVALID_PARAMETER, "the volume is not on the grid the deformation was "
                                                "computed for (dims or voxel-to-world differ)");
   if (background && !std::isfinite(*background))

@@ -43,10 +43,11 @@ Sphere_lens_3 sphere_lens_in_voxels(const Volume_3& v, const Point_3& centre_vox
 
 namespace internal {
 
-Volume_magnification magnify_volume(const Volume_3& volume, const Tetrahedral_mesh_3& mesh,
-                                    Magnification_precomputation* pre, const Lens_set_3& lenses,
-                                    const Options& o) {
-  check_volume(volume);
+namespace {
+// The volume pipeline on a checked volume.
+Volume_magnification magnify_checked_volume(const Volume_3& volume, const Tetrahedral_mesh_3& mesh,
+                                            Magnification_precomputation* pre,
+                                            const Lens_set_3& lenses, const Options& o) {
   if (lenses.empty()) throw Error(Error_code::INVALID_LENS, "magnify_volume: no lens given");
   for (const auto& e : lenses.entries())
     require_inside(volume, e.lens->centre());
@@ -65,10 +66,20 @@ Volume_magnification magnify_volume(const Volume_3& volume, const Tetrahedral_me
   return r;
 }
 
-Volume_magnification magnify_volume(const Volume_3& volume, const Lens_set_3& lenses,
+} // namespace
+
+Volume_magnification magnify_volume(const Volume_3& volume, const Tetrahedral_mesh_3& mesh,
+                                    Magnification_precomputation* pre, const Lens_set_3& lenses,
                                     const Options& o) {
   check_volume(volume);
-  return magnify_volume(volume, make_volume_mesh(volume, o.mesh_resolution), nullptr, lenses, o);
+  return magnify_checked_volume(volume, mesh, pre, lenses, o);
+}
+
+Volume_magnification magnify_volume(const Volume_3& volume, const Lens_set_3& lenses,
+                                    const Options& o) {
+  check_volume(volume); // once: the grid source needs a valid grid, the pipeline a valid volume
+  return magnify_checked_volume(volume, make_volume_mesh(volume, o.mesh_resolution), nullptr,
+                                lenses, o);
 }
 
 } // namespace internal
