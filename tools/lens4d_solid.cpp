@@ -27,6 +27,8 @@ usage: lens4d solid [INPUT] [options] [-o OUTDIR]
 INPUT: a closed triangle surface (.off, .obj, .ply, .stl), checked (closed, manifold, oriented,
   no self-intersection, non-zero volume) and oriented outward. Default: ellipsoid.off of CGAL's
   demo data (Debian package libcgal-demo) as a watermelon, the paper's Fig. 5.
+  Or a tetrahedral mesh (Medit .mesh, e.g. the deformed.mesh of an earlier run), used as it is
+  (checked, not re-meshed); its outer surface is the boundary that stays fixed.
 
 options (unit; default):
   --mesher NAME            tetgen | mesh3 (-; tetgen; tetgen keeps the surface vertices)
@@ -34,6 +36,8 @@ options (unit; default):
   --radius-edge Q          radius-edge ratio bound (1; 2)
   --texture NAME           watermelon | kiwi | FILE (a volume placed in the model's box) (-; watermelon)
   --seed N                 seed of the procedural texture's seeds (-; 1)
+  --texture-coordinates F  texture coordinates phi per vertex of a .mesh INPUT (Medit .sol, as
+                           deformed.sol; the texture is placed in phi's box) (-; rest positions)
   --centre X,Y,Z           a lens centre in model units; repeat for several lenses (-; -)
   --centre-fraction U,V,W  a lens centre as fractions of the model's box (1; 0.5,0.68,0.5)
   --radius R               lens radius in model units (-; 0.35 x the smallest box side)
@@ -70,14 +74,29 @@ std::vector<double> numbers(const std::string& opt, const std::string& s, std::s
   return v;
 }
 
+bool is_tetrahedral_input(const std::string& path) {
+  return path.size() > 5 && path.compare(path.size() - 5, 5, ".mesh") == 0;
+}
+
 struct Solid_args {
   std::string input, mesher = "tetgen", texture = "watermelon", out = "lens4d_solid_output";
+  std::string texture_coordinates;
   std::string profile = "plateau";
   double cell_size = 1.0 / 28, radius_edge = 2, radius = -1, height = 1, magnification = -1;
   double plateau = 0.5;
   unsigned seed = 1;
   bool quiet = false;
   std::vector<L4::Point_3> centres, fractions;
+};
+
+// A solid model: its tetrahedral mesh (texture = rest positions), the model's own texture
+// coordinates when given (else empty), the box the texture is placed in, the mesh figures.
+struct Solid_model {
+  L4::Tetrahedral_mesh_3 mesh;
+  std::vector<L4::Point_3> phi;
+  std::pair<L4::Point_3, L4::Point_3> box;
+  L4::Solid_mesh_statistics ms;
+  std::string mesher;
 };
 
 Solid_args parse(const std::vector<std::string>& a) {
@@ -101,6 +120,8 @@ Solid_args parse(const std::vector<std::string>& a) {
       s.radius_edge = number();
     else if (o == "--texture")
       s.texture = value();
+    else if (o == "--texture-coordinates")
+      s.texture_coordinates = value();
     else if (o == "--seed")
       s.seed = unsigned(number());
     else if (o == "--centre")
@@ -140,6 +161,9 @@ Solid_args parse(const std::vector<std::string>& a) {
   } catch (const L4::Error& e) {
     throw Solid_usage_error(e.what());
   }
+  if (!s.texture_coordinates.empty() && !is_tetrahedral_input(s.input))
+    throw Solid_usage_error("--texture-coordinates needs a tetrahedral INPUT (.mesh): a surface "
+                            "is meshed here, so its vertices are not known in advance");
   if (s.centres.empty() && s.fractions.empty()) s.fractions.push_back(L4::Point_3(0.5, 0.68, 0.5));
   return s;
 }
@@ -171,13 +195,16 @@ L4::Lens_set_3 make_lenses(const Solid_args& a, const std::pair<L4::Point_3, L4:
 }
 
 void write_report(const std::string& path, const std::string& input, const Solid_args& a,
-                  const L4::Solid_mesh_statistics& ms, const L4::Magnification_result& r,
+                  const Solid_model& model, const L4::Magnification_result& r,
                   const L4::Lens_set_3& lenses, std::size_t focus_seeds, std::size_t found) {
   L4::Json_writer j;
   j.begin_object();
   j.key("input").value(input);
   j.key("texture").value(a.texture);
-  j.key("mesher").value(L4::mesher_name(ms.mesher));
+  const L4::Solid_mesh_statistics& ms = model.ms;
+  j.key("texture_coordinates")
+      .value(a.texture_coordinates.empty() ? std::string("rest positions") : a.texture_coordinates);
+  j.key("mesher").value(model.mesher);
   j.key("mesh").begin_object();
   j.key("vertices").value(ms.vertices).key("cells").value(ms.cells);
   j.key("surface_vertices").value(ms.boundary_vertices);
@@ -208,24 +235,65 @@ void write_report(const std::string& path, const std::string& input, const Solid
   L4::write_text_file_atomically(path, j.str() + "\n");
 }
 
-int run_solid_parsed(const std::string& input, const Solid_args& a) {
+Solid_model read_tetrahedral_model(const std::string& input, const Solid_args& a) {
+  Solid_model m;
+  m.mesh = L4::read_medit_mesh(input);
+  L4::require_valid_tetrahedral_mesh(m.mesh, true);
+  if (!m.mesh.has_boundary_flags()) m.mesh.is_boundary = L4::compute_boundary_vertices(m.mesh);
+  m.mesh.texture = m.mesh.points;
+  m.mesher = "none (tetrahedral input)";
+  m.ms.vertices = m.mesh.points.size();
+  m.ms.cells = m.mesh.cells.size();
+  for (char b : m.mesh.is_boundary)
+    m.ms.boundary_vertices += b != 0;
+  m.ms.mesh_volume = m.ms.surface_volume = L4::tetrahedral_mesh_volume(m.mesh);
+  m.ms.quality = L4::tetrahedral_mesh_quality(m.mesh);
+  m.box = L4::bounding_box(m.mesh.points);
+  if (!a.texture_coordinates.empty()) {
+    m.phi = L4::read_medit_solution(a.texture_coordinates);
+    if (m.phi.size() != m.mesh.points.size())
+      throw L4::Error(L4::Error_code::MALFORMED_FILE,
+                      "'" + a.texture_coordinates + "' has " + std::to_string(m.phi.size()) +
+                          " texture coordinates but '" + input + "' has " +
+                          std::to_string(m.mesh.points.size()) + " vertices");
+    for (const L4::Point_3& p : m.phi)
+      if (!p.allFinite())
+        throw L4::Error(L4::Error_code::MALFORMED_FILE,
+                        "'" + a.texture_coordinates + "' has a non-finite texture coordinate");
+    m.box = L4::bounding_box(m.phi);
+  }
+  progress(a, "tetrahedral mesh " + input + ": " + std::to_string(m.ms.vertices) + " vertices, " +
+                  std::to_string(m.ms.cells) + " cells" +
+                  (m.phi.empty() ? "" : ", texture coordinates from " + a.texture_coordinates));
+  return m;
+}
+
+Solid_model load_model(const std::string& input, const Solid_args& a) {
+  if (is_tetrahedral_input(input)) return read_tetrahedral_model(input, a);
   L4::Closed_surface_report rep;
   const L4::Triangle_surface_3 s = L4::read_closed_surface(input, &rep);
   progress(a, "surface " + input + ": " + std::to_string(rep.vertices) + " vertices, " +
                   std::to_string(rep.triangles) + " triangles" +
                   (rep.reoriented ? " (reoriented outward)" : ""));
-  const auto box = L4::bounding_box(s.points);
-  const double diagonal = (box.second - box.first).norm();
-  L4::Solid_mesh_statistics ms;
-  const L4::Tetrahedral_mesh_3 mesh =
-      L4::make_solid_tetrahedral_mesh(s,
-                                      P::mesher(L4::mesher_from_name(a.mesher))
-                                          .mesh_cell_size(a.cell_size * diagonal)
-                                          .mesh_cell_radius_edge_ratio(a.radius_edge),
-                                      &ms);
-  progress(a, std::string(L4::mesher_name(ms.mesher)) + ": " + std::to_string(ms.vertices) +
-                  " vertices, " + std::to_string(ms.cells) + " cells in " +
-                  std::to_string(ms.seconds) + " s");
+  Solid_model m;
+  m.box = L4::bounding_box(s.points);
+  const double diagonal = (m.box.second - m.box.first).norm();
+  m.mesh = L4::make_solid_tetrahedral_mesh(s,
+                                           P::mesher(L4::mesher_from_name(a.mesher))
+                                               .mesh_cell_size(a.cell_size * diagonal)
+                                               .mesh_cell_radius_edge_ratio(a.radius_edge),
+                                           &m.ms);
+  m.mesher = L4::mesher_name(m.ms.mesher);
+  progress(a, m.mesher + ": " + std::to_string(m.ms.vertices) + " vertices, " +
+                  std::to_string(m.ms.cells) + " cells in " + std::to_string(m.ms.seconds) + " s");
+  return m;
+}
+
+int run_solid_parsed(const std::string& input, const Solid_args& a) {
+  const Solid_model model = load_model(input, a);
+  const L4::Tetrahedral_mesh_3& mesh = model.mesh;
+  const L4::Solid_mesh_statistics& ms = model.ms;
+  const auto& box = model.box;
   const auto texture = L4::make_solid_texture(a.texture, box.first, box.second, a.seed);
   const L4::Lens_set_3 lenses = make_lenses(a, box);
   L4::require_lenses_inside(mesh, lenses);
@@ -238,37 +306,47 @@ int run_solid_parsed(const std::string& input, const Solid_args& a) {
   progress(a, "magnified: centre zoom " + std::to_string(r.centre_magnification()) + ", " +
                   std::to_string(r.flattening.iterations) + " iterations, " +
                   std::to_string(r.times.total) + " s");
+  L4::Texture_composition_statistics composition;
+  const std::vector<L4::Point_3> phi_out =
+      model.phi.empty() ? r.texture
+                        : L4::compose_texture_coordinates(mesh, model.phi, r.texture, &composition);
+  if (!model.phi.empty())
+    progress(a, "texture coordinates: " + std::to_string(composition.located) + " interpolated, " +
+                    std::to_string(composition.at_rest) + " at rest, " +
+                    std::to_string(composition.nearest) + " from the nearest vertex");
+  const std::vector<L4::Point_3>& phi_rest = model.phi.empty() ? mesh.points : model.phi;
   const auto tracks =
-      L4::track_seeds(*texture, mesh.cells, r.texture, r.points, r.centre_magnification());
+      L4::track_seeds(*texture, mesh.cells, phi_out, r.points, r.centre_magnification());
   std::size_t focus = 0, found = 0;
   for (const auto& t : tracks)
     if (lenses.normalized_distance(t.before) < 0.5) {
       ++focus;
       found += t.located && t.samples > 0 && t.components == 1;
     }
-  const L4::Rgb_image cuts =
-      L4::solid_cuts_before_after(*texture, mesh.cells, mesh.points, r.points, r.texture,
-                                  r.distortion.distortion, lenses, lenses[0].lens->centre());
+  const L4::Rgb_image cuts = L4::solid_cuts_before_after(
+      *texture, L4::Textured_cells{&mesh.cells, &mesh.points, &phi_rest, nullptr, &mesh.points},
+      L4::Textured_cells{&mesh.cells, &r.points, &phi_out, &r.distortion.distortion, &r.texture},
+      lenses, lenses[0].lens->centre());
   L4::Tetrahedral_mesh_3 out = mesh;
   out.points = r.points;
-  out.texture = r.texture;
+  out.texture = phi_out;
   std::vector<double> phi;
-  for (const L4::Point_3& p : r.texture)
+  for (const L4::Point_3& p : phi_out)
     phi.insert(phi.end(), {p[0], p[1], p[2]});
   std::filesystem::create_directories(a.out);
   const std::string d = a.out + "/";
   L4::write_medit_mesh(out, d + "deformed.mesh");
-  L4::write_medit_solution(r.texture, d + "deformed.sol");
+  L4::write_medit_solution(phi_out, d + "deformed.sol");
   L4::write_vtu(out, d + "deformed.vtu", {{"phi", 3, phi}, {"height", 1, r.heights}},
                 {{"distortion", 1, r.distortion.distortion},
                  {"magnification", 1, r.distortion.magnification}});
   L4::write_tetgen_mesh(out, d + "deformed");
   L4::write_png(cuts, d + "cuts.png");
-  write_report(d + "report.json", input, a, ms, r, lenses, focus, found);
+  write_report(d + "report.json", input, a, model, r, lenses, focus, found);
   progress(a, "wrote " + a.out);
   std::cout << "solid " << input << " (" << texture->description() << "): " << ms.vertices
-            << " vertices, " << ms.cells << " cells (" << L4::mesher_name(ms.mesher)
-            << "), centre zoom " << r.centre_magnification() << ", focus s1/s3 "
+            << " vertices, " << ms.cells << " cells (" << model.mesher << "), centre zoom "
+            << r.centre_magnification() << ", focus s1/s3 "
             << r.distortion.lenses[0].focus.distortion_mean << ", mean s1/s3 "
             << r.distortion.all.distortion_mean << ", inverted " << r.distortion.inverted_in_output
             << ", focus seeds found " << found << "/" << focus << "\n";

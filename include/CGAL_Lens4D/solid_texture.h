@@ -139,6 +139,32 @@ std::vector<Seed_track> track_seeds(const Solid_texture_3& texture, const std::v
                                     const std::vector<Point_3>& phi,
                                     const std::vector<Point_3>& out, double zoom = 1.0, int n = 24);
 
+/// What `compose_texture_coordinates()` did.
+struct Texture_composition_statistics {
+  std::size_t at_rest = 0; ///< vertices whose rest-space position is their own rest point
+  std::size_t located = 0; ///< vertices located in a rest cell (barycentric interpolation)
+  std::size_t nearest = 0; ///< vertices in no rest cell: the nearest rest vertex's phi
+};
+
+/// Texture coordinates of a magnified solid model whose rest texture coordinates `phi` are given
+/// per vertex (e.g. read from a Medit .sol file with `read_medit_solution()`).
+///
+/// The magnification of a mesh whose texture is its rest positions gives, for each vertex, the
+/// rest-space position `psi` it shows (`Magnification_result::texture`). The model's own texture
+/// coordinates there are `phi` interpolated at `psi` in the rest mesh (barycentric, in the rest
+/// cell containing it; a vertex whose `psi` is exactly its rest point gets its own `phi`, so the
+/// fixed outer surface keeps its coordinates bit-exactly). For `phi` = the rest positions this
+/// is `psi` itself (up to rounding), i.e. the paper's transfer; for any other `phi` it keeps the
+/// model's own parametrization inside (re-solving phi harmonically from its boundary values, as
+/// the paper writes it, would replace the interior by the harmonic extension of the surface's).
+/// A `psi` in no rest cell (it can lie just outside a non-convex model) takes the nearest rest
+/// vertex's phi; `stats` counts each case. Throws INVALID_MESH for sizes that do not match the
+/// mesh and INVALID_PARAMETER for a non-finite phi or psi.
+std::vector<Point_3> compose_texture_coordinates(const Tetrahedral_mesh_3& rest,
+                                                 const std::vector<Point_3>& phi,
+                                                 const std::vector<Point_3>& psi,
+                                                 Texture_composition_statistics* stats = nullptr);
+
 } // namespace Lens4D
 } // namespace CGAL
 

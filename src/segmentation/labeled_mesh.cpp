@@ -32,6 +32,19 @@ namespace internal {
 
 // ---- Mesh_3 meshes of labelled volumes ---------------------------------------------------------
 
+Mesh_3_criteria resolve_mesh_3_criteria(const Segmentation_options& o, double spacing,
+                                        const Mesh_3_criteria_defaults& d) {
+  auto given_or = [](double v, double fallback) { return v > 0 ? v : fallback; };
+  Mesh_3_criteria c;
+  c.facet_angle = given_or(o.facet_angle, d.facet_angle);
+  c.facet_size = given_or(o.facet_size, d.facet_size * spacing);
+  c.facet_distance = given_or(o.facet_distance, d.facet_distance * spacing);
+  c.cell_size = d.surface_only ? 0.0 : given_or(o.cell_size, d.cell_size * spacing);
+  c.cell_radius_edge_ratio = given_or(o.cell_radius_edge_ratio, d.cell_radius_edge_ratio);
+  c.seed = o.random_seed;
+  return c;
+}
+
 Labeled_tetrahedral_mesh make_labeled_tetrahedral_mesh(const Volume_3& labels,
                                                        const Segmentation_options& o) {
   check_volume(labels);
@@ -77,14 +90,8 @@ Labeled_tetrahedral_mesh make_labeled_tetrahedral_mesh(const Volume_3& labels,
     auto it = to_index.find(int(std::lround(labels.data[i])));
     index[i] = it == to_index.end() ? bg : it->second;
   }
-  const double s = mean_spacing(labels);
-  Mesh_3_criteria c;
-  c.facet_angle = o.facet_angle > 0 ? o.facet_angle : 30.0;
-  c.facet_size = o.facet_size > 0 ? o.facet_size : 6.0 * s;
-  c.facet_distance = o.facet_distance > 0 ? o.facet_distance : 1.5 * s;
-  c.cell_size = o.cell_size > 0 ? o.cell_size : 12.0 * s;
-  c.cell_radius_edge_ratio = o.cell_radius_edge_ratio > 0 ? o.cell_radius_edge_ratio : 3.0;
-  c.seed = o.random_seed;
+  const Mesh_3_criteria c =
+      resolve_mesh_3_criteria(o, mean_spacing(labels), labeled_mesh_criteria_defaults);
   Labeled_tetrahedral_mesh r;
   r.mesh = mesh_labeled_image(labels, index, index_label, c, &r.statistics);
   std::map<int, std::size_t> used;

@@ -118,13 +118,8 @@ Triangle_surface_3 boundary_of_mask(const Volume_3& labels, const Object_mask& m
         box.mask[std::size_t(i) + std::size_t(box.n[0]) * (j + std::size_t(box.n[1]) * k)] =
             m.in[labels.index(I, J, K)];
       }
-  const double s = mean_spacing(labels);
-  Mesh_3_criteria c;
-  c.facet_angle = o.facet_angle > 0 ? o.facet_angle : 25.0;
-  c.facet_size = o.facet_size > 0 ? o.facet_size : 2.0 * s;
-  c.facet_distance = o.facet_distance > 0 ? o.facet_distance : 0.5 * s;
-  c.cell_size = 0;
-  c.seed = o.random_seed;
+  const Mesh_3_criteria c =
+      resolve_mesh_3_criteria(o, mean_spacing(labels), object_boundary_criteria_defaults);
   Boundary_statistics st;
   Triangle_surface_3 surface = mesh_binary_boundary(labels, box, c, &st);
   st.object_voxels = m.count;

@@ -28,6 +28,22 @@ struct Mesh_3_criteria {
   unsigned seed = 0;
 };
 
+/// The defaults of the Mesh_3 criteria of one use, facet size, facet distance and cell size in
+/// multiples of the mean voxel spacing. Every segmentation default is written here, once.
+struct Mesh_3_criteria_defaults {
+  double facet_angle, facet_size, facet_distance, cell_size, cell_radius_edge_ratio;
+  bool surface_only; ///< the boundary surface only: no cell criteria are used
+};
+/// `make_labeled_tetrahedral_mesh`: a whole labelled volume, coarse.
+constexpr Mesh_3_criteria_defaults labeled_mesh_criteria_defaults{30, 6, 1.5, 12, 3, false};
+/// The boundary of one object (skeleton lenses): fine, surface only.
+constexpr Mesh_3_criteria_defaults object_boundary_criteria_defaults{25, 2, 0.5, 0, 3, true};
+
+/// The criteria for a grid of mean spacing `spacing`: each parameter given (> 0) in `o`, else
+/// its default from `d`.
+Mesh_3_criteria resolve_mesh_3_criteria(const Segmentation_options& o, double spacing,
+                                        const Mesh_3_criteria_defaults& d);
+
 /// A binary mask on the voxel box [lo, lo + n) of `grid` (it may reach outside the grid; the
 /// mask is 0 there), x fastest.
 struct Binary_box {

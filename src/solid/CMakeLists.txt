@@ -7,6 +7,7 @@ target_sources(CGAL_Lens4D PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/mesh_3.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/solid_texture.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/seed_tracking.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/texture_composition.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/solid_io.cpp
 )
 if(CGAL_LENS4D_WITH_TETGEN)

@@ -123,8 +123,14 @@ Rgb_image render_textured_cut(const Solid_texture_3& texture, const Textured_cel
     img.set_pixel(x, y,
                   heat ? heat_colour(((*mesh.cell_values)[cell] - vmin) / (vmax - vmin))
                        : texture.colour(phi));
-    if (lenses) dist[idx] = lenses->normalized_distance(phi);
+    if (lenses && !mesh.lens_space) dist[idx] = lenses->normalized_distance(phi);
   });
+  if (lenses && mesh.lens_space) {
+    d.texture = *mesh.lens_space;
+    for_each_deformed_voxel(d, [&](std::size_t idx, int, const Point_3& q) {
+      dist[idx] = lenses->normalized_distance(q);
+    });
+  }
   if (lenses)
     for (int y = 0; y < nv; ++y)
       for (int x = 0; x < nu; ++x) {
@@ -148,11 +154,20 @@ Rgb_image solid_cuts_before_after(const Solid_texture_3& texture, const std::vec
                                   const std::vector<Point_3>& phi_out,
                                   const std::vector<double>& cell_distortion,
                                   const Lens_set_3& lenses, const Point_3& centre, int pixels) {
-  const auto box = bounding_box(rest);
+  return solid_cuts_before_after(texture, Textured_cells{&cells, &rest, &rest, nullptr},
+                                 Textured_cells{&cells, &out, &phi_out, &cell_distortion}, lenses,
+                                 centre, pixels);
+}
+
+Rgb_image solid_cuts_before_after(const Solid_texture_3& texture, const Textured_cells& before,
+                                  const Textured_cells& after, const Lens_set_3& lenses,
+                                  const Point_3& centre, int pixels) {
+  if (!before.points || !after.cells)
+    throw Error(Error_code::INVALID_PARAMETER, "solid_cuts_before_after: a mesh is missing");
+  const auto box = bounding_box(*before.points);
   const Point_3 margin = 0.03 * (box.second - box.first);
   const Point_3 lo = box.first - margin, hi = box.second + margin;
-  const Textured_cells before{&cells, &rest, &rest, nullptr};
-  const Textured_cells after{&cells, &out, &phi_out, &cell_distortion};
+  const bool heat_row = after.cell_values && !after.cell_values->empty();
   const char* names[3] = {"cut x", "cut y", "cut z"};
   std::vector<Rgb_image> rows[3];
   for (int axis = 0; axis < 3; ++axis) {
@@ -162,15 +177,14 @@ Rgb_image solid_cuts_before_after(const Solid_texture_3& texture, const std::vec
     rows[1].push_back(render_textured_cut(texture, after, axis, centre, lo, hi, pixels, &lenses));
     draw_label(rows[1].back(), 3, 3, std::string("after, ") + names[axis],
                Rgb_colour{255, 255, 255}, 1);
-    if (!cell_distortion.empty()) {
+    if (heat_row) {
       rows[2].push_back(
           render_textured_cut(texture, after, axis, centre, lo, hi, pixels, &lenses, true));
       draw_label(rows[2].back(), 3, 3, "s1/s3", Rgb_colour{255, 255, 255}, 1);
     }
   }
   std::vector<Rgb_image> lines{hconcat(rows[0], 4), hconcat(rows[1], 4)};
-  if (!cell_distortion.empty())
-    lines.push_back(add_colour_bar(hconcat(rows[2], 4), 1.0, 2.0, "s1/s3"));
+  if (heat_row) lines.push_back(add_colour_bar(hconcat(rows[2], 4), 1.0, 2.0, "s1/s3"));
   return vconcat(lines, 4);
 }
 

@@ -38,6 +38,9 @@ struct Textured_cells {
   const std::vector<Point_3>* points = nullptr;
   const std::vector<Point_3>* phi = nullptr;
   const std::vector<double>* cell_values = nullptr; ///< optional (heat map), one per cell
+  /// optional: the rest-space position per vertex at which the lens outlines are measured
+  /// (default: `phi`; differs from it when phi is a model's own texture coordinates)
+  const std::vector<Point_3>* lens_space = nullptr;
 };
 
 /// The cut of a textured mesh by the plane through `centre` perpendicular to `axis`
@@ -60,6 +63,13 @@ Rgb_image solid_cuts_before_after(const Solid_texture_3& texture, const std::vec
                                   const std::vector<double>& cell_distortion,
                                   const Lens_set_3& lenses, const Point_3& centre,
                                   int pixels = 300);
+
+/// The same figure for meshes given whole: `before` (rest points, the model's rest phi) and
+/// `after` (output points, output phi, optional per-cell distortion for the heat-map row; set
+/// `lens_space` of both when phi is not the rest position, so the lens outlines stay right).
+Rgb_image solid_cuts_before_after(const Solid_texture_3& texture, const Textured_cells& before,
+                                  const Textured_cells& after, const Lens_set_3& lenses,
+                                  const Point_3& centre, int pixels = 300);
 
 } // namespace Lens4D
 } // namespace CGAL
