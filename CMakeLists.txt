@@ -94,3 +94,6 @@ endif()
 if(CGAL_LENS4D_BUILD_TESTS)
   add_subdirectory(test)
 endif()
+
+# ---- reference manual (doxygen): target `doc`, ctest doc_build ----------------------------
+include(cmake/Lens4DDoc.cmake)

@@ -14,8 +14,15 @@
 #include <array>
 #include <vector>
 
+/// \file
+/// \ingroup PkgLens4DVolumes
+/// \brief A computed lens deformation of a volume's grid: the cells, their deformed positions and
+/// the texture phi they show.
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DVolumes
+/// @{
 
 /// A computed lens deformation: everything needed to resample volumes on the grid it was
 /// computed for (the paper: "pre-compute magnification and flattening ... and later use it on
@@ -35,6 +42,7 @@ struct Deformation_3 {
 Deformation_3 make_deformation(const Volume_3& grid, const Tetrahedral_mesh_3& mesh,
                                const Magnification_result* result);
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

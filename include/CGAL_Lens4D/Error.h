@@ -11,8 +11,16 @@
 #include <stdexcept>
 #include <string>
 
+/// \file
+/// \ingroup PkgLens4DErrors
+/// \brief The one exception type of CGAL_Lens4D: every failure (bad input, a solver that fails, an
+/// unreadable file) is reported by throwing `CGAL::Lens4D::Error` with a code and a sentence that
+/// names the problem.
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DErrors
+/// @{
 
 /// What went wrong, for programs that react to the cause rather than print the message.
 enum class Error_code {
@@ -97,6 +105,7 @@ private:
   Error_code code_;
 };
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

@@ -20,8 +20,14 @@
 #include <string>
 #include <vector>
 
+/// \file
+/// \ingroup PkgLens4DLenses
+/// \brief Lenses: where the 3D mesh is lifted into the fourth dimension, and by how much.
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DLenses
+/// @{
 
 /// Height profiles over the normalized distance d (0 at the core, 1 on the lens border).
 enum class Lens_profile {
@@ -142,6 +148,7 @@ std::vector<double> compute_lens_heights(const std::vector<Point_3>& points,
 std::vector<Point_4> lift_to_4d(const std::vector<Point_3>& points,
                                 const std::vector<double>& heights);
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

@@ -19,8 +19,15 @@
 #include <string>
 #include <vector>
 
+/// \file
+/// \ingroup PkgLens4DSegmentation
+/// \brief The skeleton lens of a segmented object (paper Sec. 4, Fig. 3b): an arbitrary-shape lens
+/// whose core is the object's curve skeleton.
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DSegmentation
+/// @{
 
 namespace internal {
 class Polyline_distance_3;
@@ -119,6 +126,7 @@ Skeleton_lens_result make_skeleton_lens(const Triangle_surface_3& surface,
   return internal::make_skeleton_lens(surface, internal::read_segmentation_options(np));
 }
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

@@ -16,8 +16,15 @@
 #include <string>
 #include <vector>
 
+/// \file
+/// \ingroup PkgLens4DMeshes
+/// \brief The tetrahedral mesh that every stage of the lens shares: positions, cells, texture
+/// parameters phi = (u, v, w), optional per-cell labels and outer-boundary flags.
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DMeshes
+/// @{
 
 typedef Eigen::Vector3d Point_3;   ///< a position or a texture parameter in R^3
 typedef Eigen::Vector4d Point_4;   ///< a lifted position (x, y, z, h)
@@ -87,6 +94,7 @@ std::vector<char> compute_boundary_vertices(const Tetrahedral_mesh_3& mesh);
 /// Axis-aligned bounding box of the points: (min, max).
 std::pair<Point_3, Point_3> bounding_box(const std::vector<Point_3>& points);
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

@@ -13,8 +13,15 @@
 #include <array>
 #include <vector>
 
+/// \file
+/// \ingroup PkgLens4DSurfaces
+/// \brief The package's triangle surface: the boundary of a segmented object, the closed surface of
+/// a solid model, the surface carried through a polycube cover.
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DSurfaces
+/// @{
 
 /// A triangle surface: points (world mm) and triangles (indices into `points`). The boundary of
 /// an object is closed, manifold and oriented with outward normals.
@@ -29,6 +36,7 @@ struct Triangle_surface_3 {
 /// the triangles around every vertex forming one fan (no pinched vertex).
 void check_closed_manifold_surface(const Triangle_surface_3& s);
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

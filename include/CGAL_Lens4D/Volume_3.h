@@ -21,8 +21,15 @@
 #include <utility>
 #include <vector>
 
+/// \file
+/// \ingroup PkgLens4DVolumes
+/// \brief The scalar 3D volume of the package: a regular grid of values with its voxel-to-world
+/// matrix (mm, RAS+), the NIfTI header it was read from, and its consistency check.
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DVolumes
+/// @{
 
 /// The storage type of the voxels of a volume file (values are held as `double` in memory).
 enum class Voxel_type { UINT8, INT16, UINT16, INT32, FLOAT32, FLOAT64 };
@@ -139,6 +146,7 @@ Volume_3 make_volume(const std::array<int, 3>& dims, const std::array<double, 3>
 /// value finite. Throws `Error` (INVALID_PARAMETER) or, for non-finite values, (NON_FINITE_INPUT).
 void check_volume(const Volume_3& v);
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

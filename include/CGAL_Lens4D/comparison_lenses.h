@@ -45,8 +45,15 @@
 #include <string>
 #include <vector>
 
+/// \file
+/// \ingroup PkgLens4DLenses
+/// \brief Comparison lenses: the classical magnification lenses a user would pick instead of the 4D
+/// lens, measured with the same yardstick (`measure_distortion`) on the same mesh.
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DLenses
+/// @{
 
 /// The comparison lenses.
 enum class Comparison_lens_kind {
@@ -159,6 +166,7 @@ Comparison_match match_centre_magnification(const Tetrahedral_mesh_3& mesh,
                                             double centre_radius_fraction = 0.1,
                                             double tolerance = 0.02);
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

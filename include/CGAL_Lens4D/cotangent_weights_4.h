@@ -22,8 +22,14 @@
 
 #include <Eigen/Sparse>
 
+/// \file
+/// \ingroup PkgLens4DWeights
+/// \brief Cotangent weights of a tetrahedral mesh embedded in R^4 (paper Sec. 4, Eq. 2-4).
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DWeights
+/// @{
 
 /// Local vertex pairs of the six edges of a cell, in the order documented above.
 constexpr int cell_edge_vertices[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
@@ -54,6 +60,7 @@ Eigen::SparseMatrix<double> cotangent_laplacian_4(const std::vector<Point_4>& po
 /// Points of R^3 embedded in R^4 with h = 0.
 std::vector<Point_4> embed_flat_4d(const std::vector<Point_3>& points);
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 CGAL_Lens4D developers.
 // SPDX-License-Identifier: LGPL-3.0-or-later
 //
-// Distortion of a magnification (paper Sec. 6, DESIGN Sec. 3).
+// Distortion of a magnification (paper Sec. 6).
 //
 // Per cell, A = d p_out / d phi (3 x 3) maps the texture to the output. Its singular values
 // s1 >= s2 >= s3 give the conformal distortion s1 / s3 (1 for a similarity) and the local
@@ -24,16 +24,32 @@
 
 #include <string>
 
+/// \file
+/// \ingroup PkgLens4DDistortion
+/// \brief Distortion of a magnification (paper Sec. 6).
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DDistortion
+/// @{
 
+/// Statistics of the cells of one region (folded cells left out).
 struct Region_statistics {
-  std::size_t cells = 0;
+  std::size_t cells = 0; ///< cells in the region
   double distortion_mean = 0, distortion_max = 0; ///< of s1/s3
   double magnification_mean = 0;                  ///< of det(A)^(1/3), volume-weighted in phi
   double magnification_min = 0, magnification_max = 0;
 };
+/// \var Region_statistics::distortion_mean
+/// mean of s1/s3
+/// \var Region_statistics::distortion_max
+/// largest s1/s3
+/// \var Region_statistics::magnification_min
+/// smallest det(A)^(1/3)
+/// \var Region_statistics::magnification_max
+/// largest det(A)^(1/3)
 
+/// The regions and the centre zoom of one lens.
 struct Lens_statistics {
   Region_statistics focus, transition; ///< by output position
   Region_statistics focus_by_texture, transition_by_texture;
@@ -47,17 +63,26 @@ struct Lens_statistics {
   /// (or the closest cell when none does). On coarse meshes (cells larger than the ball) it
   /// reflects the few cells at the peak of a fisheye-like profile.
   double centre_cell_average = 0;
-  std::size_t centre_cells = 0;
+  std::size_t centre_cells = 0; ///< cells of the literal average
   std::size_t centre_inverted_cells = 0; ///< folded cells near the core, left out of the mean
 };
+/// \var Lens_statistics::focus
+/// d < 0.5, by output position
+/// \var Lens_statistics::transition
+/// 0.5 <= d < 1, by output position
+/// \var Lens_statistics::focus_by_texture
+/// d < 0.5, by texture position
+/// \var Lens_statistics::transition_by_texture
+/// 0.5 <= d < 1, by texture position
 
+/// What `measure_distortion()` returns: per-cell values and region summaries.
 struct Distortion_report {
   // per cell
   std::vector<double> distortion;    ///< s1/s3 (0 for a cell degenerate in phi)
   std::vector<double> magnification; ///< det(A)^(1/3), signed
   std::vector<signed char> region;   ///< 0 focus, 1 transition, 2 context (output position)
   // summaries
-  std::vector<Lens_statistics> lenses;
+  std::vector<Lens_statistics> lenses; ///< one per lens, in the order of the lens set
   Region_statistics context, context_by_texture, all;
   std::size_t inverted_in_texture =
       0;                              ///< cells with det(phi edges) <= 0: folds of the harmonic map
@@ -71,6 +96,12 @@ struct Distortion_report {
 
   std::string to_string() const; ///< a readable multi-line summary
 };
+/// \var Distortion_report::context
+/// d >= 1 for every lens, by output position
+/// \var Distortion_report::context_by_texture
+/// d >= 1 for every lens, by texture position
+/// \var Distortion_report::all
+/// every cell
 
 namespace internal {
 Distortion_report measure_distortion(const std::vector<Cell>& cells,
@@ -81,11 +112,18 @@ Distortion_report measure_distortion(const std::vector<Cell>& cells,
 
 /// Measures the distortion of the map phi -> out over `cells`.
 ///
-/// Named parameters: `centre_radius_fraction(double)`: the ball d < f (in lens radii) over
-/// which the centre magnification is measured, default 0.1, in (0, 1].
+/// \param cells the cells (positively oriented in phi for a fold-free map)
+/// \param phi the texture position of each vertex (the map's domain)
+/// \param out the output position of each vertex (same unit as `phi`)
+/// \param lenses the lenses whose regions are measured (their normalized distance)
+/// \param np the named parameters below
 ///
-/// Throws `Error` (INVALID_MESH) when sizes disagree, (INVALID_LENS) for an empty lens set and
-/// (INVALID_PARAMETER) for a fraction outside (0, 1].
+/// \cgalNamedParamsBegin
+///   \np_centre_radius_fraction
+/// \cgalNamedParamsEnd
+/// \cgalThrows{INVALID_MESH} when sizes disagree
+/// \cgalThrows{INVALID_LENS} for an empty lens set
+/// \cgalThrows{INVALID_PARAMETER} for a fraction outside (0, 1]
 template <typename NP = parameters::Default_named_parameters>
 Distortion_report measure_distortion(const std::vector<Cell>& cells,
                                      const std::vector<Point_3>& phi,
@@ -100,6 +138,7 @@ Distortion_report measure_distortion(const std::vector<Cell>& cells,
   return internal::measure_distortion(cells, phi, out, lenses, f);
 }
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

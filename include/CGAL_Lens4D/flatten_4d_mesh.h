@@ -17,9 +17,16 @@
 
 #include <CGAL_Lens4D/texture_transfer.h>
 
+/// \file
+/// \ingroup PkgLens4DFlattening
+/// \brief Flattening of a 4D tetrahedral mesh back to R^3 (paper Sec. 5, Algorithm 1).
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DFlattening
+/// @{
 
+/// What `flatten_4d_mesh()` returns: the flattened positions and the iteration history.
 struct Flattening_result {
   std::vector<Point_3> points; ///< flattened positions, one per vertex
   int iterations = 0;          ///< global solves done
@@ -42,13 +49,22 @@ Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh,
 
 /// Flattens `points4` (with the cells of `mesh`) to R^3; boundary vertices stay at `mesh.points`.
 ///
-/// Named parameters:
-/// - `flattening_weights(Flattening_weights)`: default `COTANGENT` (standard cotangent ARAP).
-/// - `convergence_threshold(double)`: largest move / bbox diagonal, default 1e-4.
-/// - `number_of_iterations(int)` (CGAL's): iteration limit, default 100.
-/// - `linear_solver(Linear_solver)`, `solver_tolerance(double)`: as for the texture transfer.
+/// \param mesh the mesh (cells, `points`: the fixed boundary positions, optional `is_boundary`)
+/// \param points4 one lifted position per vertex (`lift_to_4d()`)
+/// \param np the named parameters below
+/// \return the flattened positions (in the unit of `mesh.points`) and the iteration history
 ///
-/// Throws `Error`: NO_FIXED_VERTEX, SOLVER_FAILED, DEGENERATE_CELL, INVALID_PARAMETER.
+/// \cgalNamedParamsBegin
+///   \np_flattening_weights
+///   \np_convergence_threshold
+///   \np_number_of_iterations
+///   \np_linear_solver
+///   \np_solver_tolerance
+/// \cgalNamedParamsEnd
+/// \cgalThrows{NO_FIXED_VERTEX} when no vertex is on the boundary
+/// \cgalThrows{SOLVER_FAILED} when a global solve fails
+/// \cgalThrows{DEGENERATE_CELL} for a flat 4D cell
+/// \cgalThrows{INVALID_PARAMETER} for a threshold <= 0 or an iteration limit < 1
 template <typename NP = parameters::Default_named_parameters>
 Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh,
                                   const std::vector<Point_4>& points4,
@@ -56,6 +72,7 @@ Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh,
   return internal::flatten_4d_mesh(mesh, points4, internal::read_options(np));
 }
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

@@ -8,8 +8,14 @@
 
 #include <CGAL_Lens4D/Tetrahedral_mesh_3.h>
 
+/// \file
+/// \ingroup PkgLens4DMeshes
+/// \brief Tetrahedral mesh of an axis-aligned box (the paper's input for volumes, Fig. 1 bottom).
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DMeshes
+/// @{
 
 /// Meshes the box [box_min, box_max] with nx * ny * nz vertices (each >= 2) on a regular grid;
 /// every grid cube is split into the six tetrahedra of its Kuhn (Freudenthal) subdivision
@@ -23,6 +29,7 @@ namespace Lens4D {
 Tetrahedral_mesh_3 make_grid_tetrahedral_mesh(const Point_3& box_min, const Point_3& box_max,
                                               int nx, int ny, int nz);
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

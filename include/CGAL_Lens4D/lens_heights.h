@@ -9,16 +9,28 @@
 #include <CGAL_Lens4D/Lens_3.h>
 #include <CGAL_Lens4D/internal/options.h>
 
+/// \file
+/// \ingroup PkgLens4DHeights
+/// \brief The first stage of the lens: a height per vertex, and the lift of the mesh into 4D.
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DHeights
+/// @{
 
 /// Per-vertex heights h_i = max over lenses of s * H * profile(d(p_i)), s the lens's strength.
 ///
-/// Named parameters (defaults as in `magnify()`): `lens_profile(Lens_profile)` (CUT_GAUSSIAN),
-/// `lens_height(double)` (H in mesh length units; default: each lens's radius),
-/// `gaussian_width(double)` (1), `plateau_fraction(double)` (0.5).
+/// \param points the vertex positions (the mesh's length unit, mm for volumes)
+/// \param lenses the lenses (at least one)
+/// \param np the named parameters below
+/// \return one height per point, in the unit of `points`, >= 0 (`PAPER` excepted, which is
+/// not zero outside the lens)
 ///
-/// Throws `Error` (INVALID_LENS, INVALID_PARAMETER) for an empty set or bad values.
+/// \cgalNamedParamsBegin
+///   \np_heights
+/// \cgalNamedParamsEnd
+/// \cgalThrows{INVALID_LENS} for an empty lens set
+/// \cgalThrows{INVALID_PARAMETER} or `NON_FINITE_INPUT` for a bad parameter value
 template <typename NP = parameters::Default_named_parameters>
 std::vector<double> compute_lens_heights(const std::vector<Point_3>& points,
                                          const Lens_set_3& lenses,
@@ -27,6 +39,7 @@ std::vector<double> compute_lens_heights(const std::vector<Point_3>& points,
   return internal::compute_lens_heights(points, lenses, o.profile, o.lens_height, o.shape);
 }
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

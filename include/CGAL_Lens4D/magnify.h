@@ -13,8 +13,15 @@
 
 #include <memory>
 
+/// \file
+/// \ingroup PkgLens4DMagnify
+/// \brief The one-call 4D geometry lens: heights -> 4D lift -> harmonic texture transfer ->
+/// flattening -> distortion.
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DMagnify
+/// @{
 
 /// Wall-clock seconds of each stage of `magnify()`. `check` is the precomputation (input
 /// checks and sparsity pattern): its time for the one-call `magnify(mesh, ...)`, 0 for
@@ -22,15 +29,31 @@ namespace Lens4D {
 struct Stage_times {
   double check = 0, lift = 0, weights = 0, transfer = 0, flatten = 0, distortion = 0, total = 0;
 };
+/// \var Stage_times::check
+/// input checks and sparsity pattern (the precomputation)
+/// \var Stage_times::lift
+/// heights and 4D lift
+/// \var Stage_times::weights
+/// 4D cotangent weights and system assembly
+/// \var Stage_times::transfer
+/// harmonic texture transfer
+/// \var Stage_times::flatten
+/// flattening
+/// \var Stage_times::distortion
+/// distortion measures
+/// \var Stage_times::total
+/// the whole call
 
+/// What `magnify()` returns: per vertex of the mesh its output position and the texture it
+/// shows, the heights, and the distortion, solver statistics and times.
 struct Magnification_result {
   std::vector<Point_3> points;  ///< output positions (the magnified mesh), one per vertex
   std::vector<Point_3> texture; ///< texture parameters phi shown at each output vertex
   std::vector<double> heights;  ///< lens heights h of the 4D lift
-  Distortion_report distortion;
+  Distortion_report distortion; ///< per-cell distortion and region statistics
   Flattening_result flattening; ///< iterations, energy per iteration (its `points` is moved out)
-  Solve_statistics transfer_solve;
-  Stage_times times;
+  Solve_statistics transfer_solve; ///< the texture transfer's solve
+  Stage_times times;               ///< wall-clock seconds per stage
   double lens_height_used = 0;       ///< H actually used (of the first lens when H defaults)
   std::vector<double> lens_heights;  ///< per lens: its H times its strength (what reached the zoom)
   int magnification_evaluations = 1; ///< pipeline runs (more than 1 with `magnification(m)`)
@@ -59,11 +82,15 @@ struct Precomputation_data;
 /// excepted), inverted or degenerate cells, NaN, or no boundary vertex.
 class Magnification_precomputation {
 public:
+  /// Checks `mesh` and builds what every solve on it shares (see the class description).
   explicit Magnification_precomputation(const Tetrahedral_mesh_3& mesh);
-  ~Magnification_precomputation();
+  ~Magnification_precomputation(); ///< releases everything
+  /// Moves (no copy: the data can be large).
   Magnification_precomputation(Magnification_precomputation&&) noexcept;
+  /// Moves (no copy: the data can be large).
   Magnification_precomputation& operator=(Magnification_precomputation&&) noexcept;
 
+  /// The checked copy of the mesh (with its boundary flags).
   const Tetrahedral_mesh_3& mesh() const;
   /// Seconds spent building it.
   double seconds() const;
@@ -74,7 +101,9 @@ public:
   /// Forgets the last solution: the next solve is cold.
   void clear_previous_solution();
 
+  /// \cond SKIP_IN_MANUAL
   internal::Precomputation_data& data() { return *d_; } ///< for the library's own use
+  /// \endcond
 private:
   std::unique_ptr<internal::Precomputation_data> d_;
 };
@@ -91,28 +120,37 @@ Magnification_result magnify(Magnification_precomputation& pre, const Lens_set_3
 /// The input mesh must be valid (`check_tetrahedral_mesh`, conformity excepted, which is not
 /// re-checked here); its outer boundary (`mesh.is_boundary`, computed when absent) is fixed.
 ///
-/// Named parameters (all optional; each default is shown):
-/// - `lens_profile(Lens_profile)`: `CUT_GAUSSIAN` (width 1: the paper's Gaussian exp(-(d/r)^2),
-///   shifted to vanish at d = 1; chosen from bench_distortion_bar, see doc/results.md).
-/// - `lens_height(double)`: H, in mesh length units; default (or < 0): each lens's radius.
-/// - `gaussian_width(double)`: 1 (CUT_GAUSSIAN); `plateau_fraction(double)`: 0.5 (PLATEAU).
-/// - `texture_transfer(bool)`: true; false skips the harmonic transfer (paper Fig. 4 ablation).
-/// - `laplacian_weights(Laplacian_weights)`: `FEM`.
-/// - `flattening_weights(Flattening_weights)`: `COTANGENT`.
-/// - `linear_solver(Linear_solver)`: `AUTOMATIC`; `solver_tolerance(double)`: 1e-8.
-/// - `convergence_threshold(double)`: 1e-4; `number_of_iterations(int)` (CGAL's): 100.
-/// - `centre_radius_fraction(double)`: 0.1 (ball of the centre magnification, in radii).
-/// - `progress_stream(std::ostream*)`: nullptr; when set, one line per stage with its time.
-/// - `warm_start(bool)`: true; used by `magnify(precomputation, ...)` only (the one-call form
-///   is always cold).
-/// - `magnification(double m)`: off; when given (m >= 1), each lens's strength is searched so
-///   that its measured centre magnification is within `magnification_tolerance(double)`
-///   (default 0.02, relative) of m, with no inverted cell; several lenses end up equal. The
-///   heights found are in `lens_heights`. Throws MAGNIFICATION_OUT_OF_REACH when m cannot be
-///   reached without inverted cells (the harmonic map folds first, at the centre).
+/// The default profile, `CUT_GAUSSIAN` of width 1 (the paper's Gaussian exp(-(d/r)^2),
+/// shifted to vanish at d = 1), was chosen by `bench_distortion_bar` (\ref results). With
+/// `magnification(m)`, each lens's strength is searched so that its measured centre
+/// magnification is within `magnification_tolerance` of m with no inverted cell; several
+/// lenses end up equal, and the heights found are in `Magnification_result::lens_heights`.
 ///
-/// Throws `Error` for an empty or invalid mesh, inverted or degenerate cells, NaN, a bad lens,
-/// a bad parameter, no boundary vertex or a failing solver. Never returns NaN.
+/// \param mesh a valid mesh; its length unit is that of the lenses (mm for volumes)
+/// \param lenses the lenses (a single lens converts to a `Lens_set_3`)
+/// \param np the named parameters below
+/// \return the output positions, texture, heights, distortion and stage times, one entry per
+/// vertex (cell for the distortion) of `mesh`; never NaN
+///
+/// \code
+/// Tetrahedral_mesh_3 mesh =
+///     make_grid_tetrahedral_mesh(Point_3(0, 0, 0), Point_3(1, 1, 1), 20, 20, 20);
+/// Magnification_result r = magnify(mesh, Sphere_lens_3(Point_3(0.5, 0.5, 0.5), 0.3),
+///                                  parameters::lens_height(0.3).number_of_iterations(20));
+/// \endcode
+///
+/// \cgalNamedParamsBegin
+///   \np_core
+/// \cgalNamedParamsEnd
+/// \cgalThrows{EMPTY_MESH} or `INVALID_MESH` for an empty or invalid mesh
+/// \cgalThrows{INVERTED_CELL} or `DEGENERATE_CELL` for a bad input cell
+/// \cgalThrows{NON_FINITE_INPUT} for NaN or infinite positions, texture or parameters
+/// \cgalThrows{INVALID_LENS} for an empty lens set or a bad lens
+/// \cgalThrows{INVALID_PARAMETER} for a parameter out of its range
+/// \cgalThrows{NO_FIXED_VERTEX} when the mesh has no boundary vertex
+/// \cgalThrows{SOLVER_FAILED} when a sparse solve fails
+/// \cgalThrows{MAGNIFICATION_OUT_OF_REACH} when `magnification(m)` cannot be reached without
+/// inverted cells (the harmonic map folds first, at the centre)
 template <typename NP = parameters::Default_named_parameters>
 Magnification_result magnify(const Tetrahedral_mesh_3& mesh, const Lens_set_3& lenses,
                              const NP& np = parameters::default_values()) {
@@ -126,12 +164,24 @@ Magnification_result magnify(const Tetrahedral_mesh_3& mesh, const Lens_set_3& l
 /// fewer iterations; the result agrees with the cold one to the solver and convergence
 /// tolerances. With `warm_start(false)` the result is bit-identical to the one-call form.
 /// A target-zoom search (`magnification(m)`) runs its trials cold and keeps its answer.
+///
+/// \param precomputation built once for the mesh; keeps the last solution
+/// \param lenses the lenses
+/// \param np the named parameters below
+///
+/// \cgalNamedParamsBegin
+///   \np_core
+///   \np_warm_start
+/// \cgalNamedParamsEnd
+/// \exception Error the errors of `magnify(mesh, lenses, np)`, but those of the mesh checks,
+/// done by the precomputation
 template <typename NP = parameters::Default_named_parameters>
 Magnification_result magnify(Magnification_precomputation& precomputation, const Lens_set_3& lenses,
                              const NP& np = parameters::default_values()) {
   return internal::magnify(precomputation, lenses, internal::read_options(np));
 }
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

@@ -74,8 +74,14 @@
   X(keep_surface_vertices_t, keep_surface_vertices, keep_surface_vertices)                         \
   CGAL_LENS4D_INTEROP_NAMED_PARAMETER_LIST(X)
 
+/// \file
+/// \ingroup PkgLens4DErrors
+/// \brief Named parameters of CGAL_Lens4D, in CGAL's style.
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DErrors
+/// @{
 namespace internal_np {
 #define CGAL_LENS4D_DECLARE_TAG(X, Y, Z) enum X { Y };
 CGAL_LENS4D_NAMED_PARAMETER_LIST(CGAL_LENS4D_DECLARE_TAG)
@@ -84,14 +90,28 @@ CGAL_LENS4D_NAMED_PARAMETER_LIST(CGAL_LENS4D_DECLARE_TAG)
 
 /// The named-parameter pack of CGAL_Lens4D: a `CGAL::Named_function_parameters` that also
 /// knows the members of CGAL_Lens4D.
+///
+/// A pack is started by a free function of `CGAL::Lens4D::parameters` named after the
+/// parameter (`parameters::lens_height(0.3)`) and extended by the member of the same name
+/// (`.number_of_iterations(20)`); CGAL's own parameters chain the same way, in any order. Every
+/// parameter, its type, default and unit is listed in \ref named_parameters_page; each
+/// function lists those it reads in its "Named parameters" table.
+/// \tparam T the value of the last parameter added
+/// \tparam Tag its tag
+/// \tparam Base the rest of the pack
 template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
 struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base> {
-  typedef CGAL::Named_function_parameters<T, Tag, Base> CGAL_pack;
-  typedef Named_function_parameters<T, Tag, Base> self;
+  typedef CGAL::Named_function_parameters<T, Tag, Base> CGAL_pack; ///< the CGAL pack it is
+  typedef Named_function_parameters<T, Tag, Base> self;             ///< this pack type
 
+  /// The empty pack.
   Named_function_parameters() : CGAL_pack() {}
+  /// A pack of one parameter of value `v`.
   explicit Named_function_parameters(const T& v) : CGAL_pack(v) {}
+  /// The pack `b` extended by the parameter of value `v`.
   Named_function_parameters(const T& v, const Base& b) : CGAL_pack(v, b) {}
+
+  /// \cond SKIP_IN_MANUAL (one chaining member per parameter, from the X-macro lists)
 
   // CGAL's own parameters, chaining into our pack type.
 #define CGAL_add_named_parameter(X, Y, Z)                                                          \
@@ -110,10 +130,14 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   }
   CGAL_LENS4D_NAMED_PARAMETER_LIST(CGAL_LENS4D_MEMBER)
 #undef CGAL_LENS4D_MEMBER
+  /// \endcond
 };
 
+/// The functions that start a named-parameter pack (one per parameter, see
+/// \ref named_parameters_page), and CGAL's readers of a pack.
 namespace parameters {
 
+/// The type of the empty pack (the default `np` of every function).
 typedef Named_function_parameters<bool, CGAL::internal_np::all_default_t> Default_named_parameters;
 
 /// The empty pack: every parameter takes its documented default.
@@ -121,6 +145,7 @@ inline Default_named_parameters default_values() {
   return Default_named_parameters();
 }
 
+/// \cond SKIP_IN_MANUAL (one free function per parameter, from the X-macro lists)
 #define CGAL_add_named_parameter(X, Y, Z)                                                          \
   template <typename K>                                                                            \
   Named_function_parameters<K, CGAL::internal_np::X> Z(const K& p) {                               \
@@ -136,12 +161,14 @@ inline Default_named_parameters default_values() {
   }
 CGAL_LENS4D_NAMED_PARAMETER_LIST(CGAL_LENS4D_FREE_FUNCTION)
 #undef CGAL_LENS4D_FREE_FUNCTION
+/// \endcond
 
 using CGAL::parameters::choose_parameter;
 using CGAL::parameters::get_parameter;
 using CGAL::parameters::is_default_parameter;
 
 } // namespace parameters
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

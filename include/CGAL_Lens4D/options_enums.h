@@ -9,8 +9,14 @@
 #include <iosfwd>
 #include <string>
 
+/// \file
+/// \ingroup PkgLens4DErrors
+/// \brief The typed choices that the named parameters take.
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DErrors
+/// @{
 
 /// Edge weights of the Laplacian of the texture transfer (named parameter `laplacian_weights`).
 enum class Laplacian_weights {
@@ -59,6 +65,7 @@ std::ostream& operator<<(std::ostream& s, Laplacian_weights w);
 std::ostream& operator<<(std::ostream& s, Flattening_weights w);
 std::ostream& operator<<(std::ostream& s, Linear_solver v);
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

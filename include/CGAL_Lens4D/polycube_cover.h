@@ -15,8 +15,16 @@
 #include <array>
 #include <vector>
 
+/// \file
+/// \ingroup PkgLens4DSurfaces
+/// \brief The polycube cover of a surface-only triangle mesh (paper Sec. 6, Fig. 12): the cubes of
+/// a regular grid that meet the surface or lie inside it, dilated by a few layers, split into
+/// tetrahedra (the Kuhn split of the volume grids), outer faces fixed.
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DSurfaces
+/// @{
 
 /// A cover mesh of a surface and where the surface's vertices lie in it.
 struct Polycube_cover_3 {
@@ -85,6 +93,7 @@ Polycube_cover_3 make_bounding_box_cover(const Triangle_surface_3& surface,
 Point_3 carried_position(const Polycube_cover_3& cover, const std::vector<Point_3>& points,
                          std::size_t v);
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

@@ -13,8 +13,15 @@
 #include <functional>
 #include <vector>
 
+/// \file
+/// \ingroup PkgLens4DSegmentation
+/// \brief The zoom of a region of a volume under a deformation, measured from the deformation alone
+/// (an object of a label volume, or any predicate on world positions).
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DSegmentation
+/// @{
 
 /// The zoom of a region of the texture (the input volume): the region R is given by a predicate
 /// on world positions; `input_volume` = |R| and `output_volume` = |image of R in the output|,
@@ -42,6 +49,7 @@ Region_magnification measure_object_magnification(const Deformation_3& d, const 
 /// The number of voxels of `labels` whose value is one of `label_ids`.
 std::size_t count_label_voxels(const Volume_3& labels, const std::vector<int>& label_ids);
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

@@ -23,8 +23,17 @@
 #include <functional>
 #include <vector>
 
+/// \file
+/// \ingroup PkgLens4DSegmentation
+/// \brief Segmented objects (DESIGN.md 2): the closed boundary surface of an object of a labelled
+/// volume, its curve skeleton (medial axis), conforming tetrahedral meshes of labelled volumes
+/// whose cells carry their label, the lens pipeline on such meshes, and the measured zoom of a
+/// region.
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DSegmentation
+/// @{
 
 /// What `extract_object_boundary()` did.
 struct Boundary_statistics {
@@ -193,6 +202,7 @@ make_labeled_tetrahedral_mesh(const Volume_3& labels, const NP& np = parameters:
   return internal::make_labeled_tetrahedral_mesh(labels, internal::read_segmentation_options(np));
 }
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

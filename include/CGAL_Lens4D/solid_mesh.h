@@ -21,8 +21,16 @@
 #include <iosfwd>
 #include <string>
 
+/// \file
+/// \ingroup PkgLens4DSolids
+/// \brief Solid models (DESIGN.md 2, issue 11): a closed triangle surface (OFF, OBJ, PLY, STL) is
+/// checked with CGAL Polygon_mesh_processing, oriented outward and filled with tetrahedra by TetGen
+/// 1.5 or by CGAL Mesh_3 on a polyhedral domain.
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DSolids
+/// @{
 
 /// The two meshers of `make_solid_tetrahedral_mesh()`.
 enum class Solid_mesher {
@@ -166,6 +174,7 @@ long locate_in_mesh(const Tetrahedral_mesh_3& m, const Point_3& p);
 /// every lens lies in a cell of `m`: a lens outside a solid model would magnify nothing.
 void require_lenses_inside(const Tetrahedral_mesh_3& m, const Lens_set_3& lenses);
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

@@ -19,8 +19,15 @@
 #include <string>
 #include <vector>
 
+/// \file
+/// \ingroup PkgLens4DSolids
+/// \brief Solid textures (paper Figs. 1, 5, 6): a colour for every texture position phi of a solid
+/// model.
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DSolids
+/// @{
 
 /// A seed: the solid ellipsoid {p : |axes^-1 (p - centre)| <= 1} (columns of `axes` are the
 /// three semi-axis vectors, mutually orthogonal).
@@ -139,6 +146,7 @@ std::vector<Seed_track> track_seeds(const Solid_texture_3& texture, const std::v
                                     const std::vector<Point_3>& phi,
                                     const std::vector<Point_3>& out, double zoom = 1.0, int n = 24);
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

@@ -10,8 +10,16 @@
 
 #include <CGAL_Lens4D/surface_lens.h>
 
+/// \file
+/// \ingroup PkgLens4DSurfaces
+/// \brief What the polycube lens is compared with on the same surface at the same focus zoom (issue
+/// 12, paper Sec. 6): a radial fisheye applied to the vertices directly, and mesh editing with
+/// CGAL's Surface_mesh_deformation (ARAP) with the focus patch scaled as the handle.
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DSurfaces
+/// @{
 
 /// The radial (Sarkar-Brown) fisheye of the vertices: a vertex at normalized distance d < 1 from
 /// the centre c of a sphere lens of radius r moves to c + (p - c) g(d) / d with
@@ -44,6 +52,7 @@ Surface_comparison_result arap_at_focus_zoom(const Triangle_surface_3& s, const 
                                              double focus_zoom, double focus_fraction = 0.3,
                                              double free_ring = 1.5);
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

@@ -13,8 +13,17 @@
 
 #include <functional>
 
+/// \file
+/// \ingroup PkgLens4DSurfaces
+/// \brief The 4D lens on a surface-only triangle mesh (paper Sec. 6, Fig. 12): the core's
+/// magnification of the surface's polycube cover, restricted to the cells near the lenses, carries
+/// the surface by the barycentric coordinates of its vertices; the result is measured on the
+/// surface.
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DSurfaces
+/// @{
 
 /// A sphere lens centred on vertex `vertex` of `s`. Throws INVALID_PARAMETER for a vertex out
 /// of range and INVALID_LENS for a radius that is not finite and > 0.
@@ -134,6 +143,7 @@ magnify_surface(const Triangle_surface_3& surface, const Polycube_cover_3& cover
   return internal::magnify_surface(surface, cover, lenses, o, core);
 }
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

@@ -9,8 +9,14 @@
 #include <CGAL_Lens4D/internal/options.h>
 #include <CGAL_Lens4D/cotangent_weights_4.h>
 
+/// \file
+/// \ingroup PkgLens4DTransfer
+/// \brief Harmonic texture transfer on the lifted mesh (paper Sec. 4, "Texture transfer").
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DTransfer
+/// @{
 
 /// What a sparse solve did.
 struct Solve_statistics {
@@ -36,15 +42,24 @@ std::vector<Point_3> harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh,
 /// `mesh.texture` on the outer-boundary vertices (`mesh.is_boundary`, computed when absent),
 /// starting from phi = mesh.texture. Returns the new texture parameters, one per vertex.
 ///
-/// Named parameters:
-/// - `laplacian_weights(Laplacian_weights)`: default `FEM`.
-/// - `linear_solver(Linear_solver)`: default `AUTOMATIC` (warm-started SSOR-preconditioned CG
-///   for FEM weights, SimplicialLDLT for the paper's weights, whose system may be indefinite).
-/// - `solver_tolerance(double)`: relative residual of CG (0.1 of it for SSOR), default 1e-8.
-/// - `solve_statistics(Solve_statistics*)`: receives the solver's iterations and residual.
+/// \param mesh the mesh (cells, `texture`, optional `is_boundary`)
+/// \param points4 one lifted position per vertex (`lift_to_4d()`)
+/// \param np the named parameters below
+/// \return the texture parameters phi, one per vertex, in the unit of `mesh.texture`
 ///
-/// Throws `Error`: NO_FIXED_VERTEX when no vertex is on the boundary, SOLVER_FAILED when the
-/// solver does not converge, DEGENERATE_CELL for a flat 4D cell.
+/// With `AUTOMATIC`, FEM weights are solved by warm-started SSOR-preconditioned CG (stopping
+/// at 0.1 `solver_tolerance`), the paper's weights, whose system may be indefinite, by
+/// SimplicialLDLT.
+///
+/// \cgalNamedParamsBegin
+///   \np_laplacian_weights
+///   \np_linear_solver
+///   \np_solver_tolerance
+///   \np_solve_statistics
+/// \cgalNamedParamsEnd
+/// \cgalThrows{NO_FIXED_VERTEX} when no vertex is on the boundary
+/// \cgalThrows{SOLVER_FAILED} when the solver does not converge
+/// \cgalThrows{DEGENERATE_CELL} for a flat 4D cell
 template <typename NP = parameters::Default_named_parameters>
 std::vector<Point_3> harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh,
                                                const std::vector<Point_4>& points4,
@@ -54,6 +69,7 @@ std::vector<Point_3> harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh,
   return internal::harmonic_texture_transfer(mesh, points4, internal::read_options(np), stats);
 }
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

@@ -22,8 +22,15 @@
 #include <functional>
 #include <string>
 
+/// \file
+/// \ingroup PkgLens4DVolumes
+/// \brief The lens on volumes: a tetrahedral mesh of a volume's extent, the deformation that the
+/// lens computes on it, and the resampling of any volume on that grid through the deformation.
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DVolumes
+/// @{
 
 /// What `magnify_volume()` returns.
 struct Volume_magnification {
@@ -31,7 +38,7 @@ struct Volume_magnification {
   Tetrahedral_mesh_3 mesh;     ///< the mesh of the input's extent (before the lens)
   Magnification_result result; ///< the lens on that mesh (zoom, distortion, iterations, times)
   Deformation_3 deformation;   ///< reusable for other volumes on the same grid
-  Resampling_statistics resampling;
+  Resampling_statistics resampling; ///< what the resampling did
 };
 
 namespace internal {
@@ -47,13 +54,18 @@ Volume_magnification magnify_volume(const Volume_3& volume, const Lens_set_3& le
 /// 4D lens (`magnify`) on `mesh`, then the resampling of `volume` through the deformation
 /// (`resample_volume`). Lens geometry in world millimetres.
 ///
-/// Named parameters: those of `magnify()`, and
-/// - `interpolation(Interpolation)`: AUTOMATIC (nearest for label images);
-/// - `background_value(double)`: value of output voxels in no deformed cell; not given: they
-///   keep their input value.
+/// \param volume the input volume (checked by `check_volume()`)
+/// \param mesh a mesh of the volume's world space (mm), `texture` = world positions
+/// \param lenses the lenses, in world mm
+/// \param np the named parameters below
 ///
-/// Throws `Error`: INVALID_LENS when a lens centre lies outside the volume, and the errors of
-/// the stages.
+/// \cgalNamedParamsBegin
+///   \np_core
+///   \np_interpolation
+///   \np_background_value
+/// \cgalNamedParamsEnd
+/// \cgalThrows{INVALID_LENS} when a lens centre lies outside the volume
+/// \exception Error the errors of `check_volume()`, `magnify()` and `resample_volume()`
 template <typename NP = parameters::Default_named_parameters>
 Volume_magnification magnify_volume(const Volume_3& volume, const Tetrahedral_mesh_3& mesh,
                                     const Lens_set_3& lenses,
@@ -63,6 +75,13 @@ Volume_magnification magnify_volume(const Volume_3& volume, const Tetrahedral_me
 
 /// The same on a precomputation of the mesh (re-solved warm when the lens moved; see
 /// `magnify(precomputation, ...)`).
+///
+/// \cgalNamedParamsBegin
+///   \np_core
+///   \np_warm_start
+///   \np_interpolation
+///   \np_background_value
+/// \cgalNamedParamsEnd
 template <typename NP = parameters::Default_named_parameters>
 Volume_magnification
 magnify_volume(const Volume_3& volume, Magnification_precomputation& precomputation,
@@ -72,7 +91,21 @@ magnify_volume(const Volume_3& volume, Magnification_precomputation& precomputat
 }
 
 /// Magnifies the lens region(s) of a volume: `magnify_volume(volume, make_volume_mesh(volume,
-/// np), lenses, np)`, the grid mesh source with `mesh_resolution(int)` (default 40).
+/// np), lenses, np)`, the grid mesh source.
+///
+/// \code
+/// Volume_3 v = read_volume("ch2.nii.gz");
+/// Volume_magnification m = magnify_volume(v, sphere_lens_in_mm(v, Point_3(0, -20, 10), 30),
+///                                         parameters::magnification(2.0));
+/// write_volume(m.output, "magnified.nii.gz");
+/// \endcode
+///
+/// \cgalNamedParamsBegin
+///   \np_mesh_resolution
+///   \np_core
+///   \np_interpolation
+///   \np_background_value
+/// \cgalNamedParamsEnd
 template <typename NP = parameters::Default_named_parameters>
 Volume_magnification magnify_volume(const Volume_3& volume, const Lens_set_3& lenses,
                                     const NP& np = parameters::default_values()) {
@@ -86,6 +119,7 @@ Sphere_lens_3 sphere_lens_in_voxels(const Volume_3& volume, const Point_3& centr
 /// The same with the centre in world mm and the radius in mm.
 Sphere_lens_3 sphere_lens_in_mm(const Volume_3& volume, const Point_3& centre_mm, double radius_mm);
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

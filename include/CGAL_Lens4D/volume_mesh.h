@@ -10,8 +10,14 @@
 #include <CGAL_Lens4D/Volume_3.h>
 #include <CGAL_Lens4D/named_parameters.h>
 
+/// \file
+/// \ingroup PkgLens4DMeshes
+/// \brief The grid mesh source of a volume: a Kuhn tetrahedralization of the volume's extent.
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DMeshes
+/// @{
 
 namespace internal {
 Tetrahedral_mesh_3 make_volume_mesh(const Volume_3& volume, int resolution);
@@ -21,11 +27,14 @@ Tetrahedral_mesh_3 make_volume_mesh(const Volume_3& volume, int resolution);
 /// first and last voxels on each axis), mapped to world coordinates (mm; oblique grids keep
 /// positive cells). texture == points, the outer boundary flagged.
 ///
-/// Named parameters: `mesh_resolution(int)`: vertices along the longest axis (in mm), default
-/// 40; the other axes get proportionally fewer (at least 2).
+/// The longest axis of the extent (in mm) gets `mesh_resolution` vertices, the other axes
+/// proportionally fewer (at least 2).
 ///
-/// Throws INVALID_PARAMETER for a resolution < 2 or a volume with fewer than 2 voxels on an
-/// axis.
+/// \cgalNamedParamsBegin
+///   \np_mesh_resolution
+/// \cgalNamedParamsEnd
+/// \cgalThrows{INVALID_PARAMETER} for a resolution < 2 or a volume with fewer than 2 voxels on
+/// an axis
 template <typename NP = parameters::Default_named_parameters>
 Tetrahedral_mesh_3 make_volume_mesh(const Volume_3& volume,
                                     const NP& np = parameters::default_values()) {
@@ -34,6 +43,7 @@ Tetrahedral_mesh_3 make_volume_mesh(const Volume_3& volume,
                   parameters::get_parameter(np, internal_np::mesh_resolution), 40));
 }
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

@@ -15,13 +15,21 @@
 #include <functional>
 #include <vector>
 
+/// \file
+/// \ingroup PkgLens4DVolumes
+/// \brief Resampling volumes through a deformation: an output voxel centre x is located in a
+/// deformed cell, phi(x) is interpolated barycentrically, and the input is sampled at phi(x).
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DVolumes
+/// @{
 
+/// What `resample_volume()` did (named parameter `resampling_statistics`).
 struct Resampling_statistics {
   std::size_t voxels = 0;         ///< output voxels
   std::size_t outside_voxels = 0; ///< voxels in no deformed cell (given the background value)
-  double seconds = 0;
+  double seconds = 0;             ///< wall-clock time of the resampling
 };
 
 namespace internal {
@@ -34,13 +42,16 @@ Volume_3 resample_volume(const Volume_3& input, const Deformation_3& d, Interpol
 /// and voxel_to_world, else INVALID_PARAMETER): the output voxel x shows the input at phi(x),
 /// phi interpolated in the deformed cell that contains x.
 ///
-/// Named parameters:
-/// - `interpolation(Interpolation)`: AUTOMATIC (nearest for label images, else trilinear);
-/// - `background_value(double)`: the value of output voxels in no deformed cell; when not given
-///   they keep their input value (a mesh that does not cover the grid, e.g. Mesh_3's, leaves
-///   the rest of the volume as it was; a grid mesh with a fixed boundary covers every voxel);
-/// - `resampling_statistics(Resampling_statistics*)`: receives counts and time;
-/// - `voxel_cells(std::vector<int>*)`: receives the deformed cell of each voxel (-1: none).
+/// Without `background_value`, a mesh that does not cover the grid (Mesh_3's, for example)
+/// leaves the rest of the volume as it was; a grid mesh with a fixed boundary covers every voxel.
+///
+/// \cgalNamedParamsBegin
+///   \np_interpolation
+///   \np_background_value
+///   \np_resampling_statistics
+///   \np_voxel_cells
+/// \cgalNamedParamsEnd
+/// \cgalThrows{INVALID_PARAMETER} when `input` is not on `d`'s grid
 template <typename NP = parameters::Default_named_parameters>
 Volume_3 resample_volume(const Volume_3& input, const Deformation_3& d,
                          const NP& np = parameters::default_values()) {
@@ -76,6 +87,7 @@ Volume_3 deformed_lens_distance(const Volume_3& grid, const Deformation_3& d,
 Volume_3 cell_values_volume(const Volume_3& grid, const Deformation_3& d,
                             const std::vector<double>& cell_values);
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

@@ -10,14 +10,21 @@
 
 #include <string>
 
+/// \file
+/// \ingroup PkgLens4DIO
+/// \brief Deformation files: a computed lens kept to resample other volumes on the same grid later.
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DIO
+/// @{
 
 /// Writes / reads a deformation (text, full double precision). Written completely or not at
 /// all. Reading throws IO_ERROR (missing file) or MALFORMED_FILE (bad magic, truncated, sizes).
 void write_deformation(const Deformation_3& d, const std::string& path);
 Deformation_3 read_deformation(const std::string& path);
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

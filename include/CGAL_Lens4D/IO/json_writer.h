@@ -19,8 +19,16 @@
 #include <type_traits>
 #include <vector>
 
+/// \file
+/// \ingroup PkgLens4DIO
+/// \brief A minimal JSON writer for reports (distortion statistics, timings, parameters): values
+/// are appended to a std::string with correct commas, escaped strings, `null` for non-finite
+/// numbers (JSON has no NaN or infinity) and, by default, two-space indentation.
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DIO
+/// @{
 
 /// Builds one JSON document (an object, an array or a single value) into a string.
 ///
@@ -286,6 +294,7 @@ inline void write_text_file_atomically(const std::string& path, const std::strin
   file.commit();
 }
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

@@ -15,8 +15,15 @@
 #include <string>
 #include <vector>
 
+/// \file
+/// \ingroup PkgLens4DIO
+/// \brief Reading and writing tetrahedral meshes: Medit .mesh (ASCII; read and write), the format
+/// of CGAL's Mesh_3, TetGen and Gmsh, and VTK XML UnstructuredGrid .vtu (write only) for ParaView.
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DIO
+/// @{
 
 /// Writes `mesh` as an ASCII Medit file (MeshVersionFormatted 2, Dimension 3, Vertices,
 /// Tetrahedra, End). Vertices get the reference 0; a tetrahedron gets its label, or 0 when the
@@ -83,6 +90,7 @@ void write_vtu(const Tetrahedral_mesh_3& mesh, const std::string& path,
                const std::vector<Vtu_field>& cell_fields = {},
                Vtu_encoding encoding = Vtu_encoding::BINARY);
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

@@ -32,8 +32,16 @@
 #include <utility>
 #include <vector>
 
+/// \file
+/// \ingroup PkgLens4DIO
+/// \brief Pictures that prove a magnification: gray slices and maximum intensity projections of a
+/// volume, lens outlines, heat maps of a scalar field with a colour bar, labels, side-by-side
+/// figures, written as PNG files (libpng).
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DIO
+/// @{
 
 /// An 8-bit RGB colour.
 struct Rgb_colour {
@@ -251,6 +259,7 @@ Rgb_image mip_before_after(const Volume_3& before, const Volume_3& after,
                            const Volume_3* lens_field_before, const Volume_3* lens_field_after,
                            const std::pair<double, double>& window);
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

@@ -22,8 +22,15 @@
 #include <string>
 #include <vector>
 
+/// \file
+/// \ingroup PkgLens4DIO
+/// \brief The JSON report of a volume magnification (report.json of `lens4d magnify`), built from
+/// the result types and the named parameters of the run, written atomically.
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DIO
+/// @{
 
 /// One skeleton lens of a segmented object and the zoom measured on it.
 struct Object_lens_report {
@@ -81,6 +88,7 @@ void write_volume_report(const std::string& path, const Volume_report& report,
                                 internal::read_segmentation_options(np));
 }
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

@@ -15,8 +15,16 @@
 #include <string>
 #include <vector>
 
+/// \file
+/// \ingroup PkgLens4DIO
+/// \brief Outputs of solid textured models (issue 11): the texture coordinates of a Medit mesh as a
+/// companion solution file (.sol), TetGen .node/.ele, and cut-plane pictures of a solid texture
+/// seen through a (magnified) mesh.
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DIO
+/// @{
 
 /// Writes a Medit solution file (ASCII .sol: MeshVersionFormatted 2, Dimension 3,
 /// SolAtVertices with one vector (type 2) per vertex, End), e.g. the texture coordinates phi
@@ -61,6 +69,7 @@ Rgb_image solid_cuts_before_after(const Solid_texture_3& texture, const std::vec
                                   const Lens_set_3& lenses, const Point_3& centre,
                                   int pixels = 300);
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

@@ -14,8 +14,15 @@
 #include <memory>
 #include <string>
 
+/// \file
+/// \ingroup PkgLens4DIO
+/// \brief Triangle surfaces in and out with OpenMesh::IO (OFF, OBJ, PLY, STL), for the polycube
+/// lens on surface-only meshes.
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DIO
+/// @{
 
 /// Throws `Error` unless `s` can be magnified: EMPTY_MESH (no point or no triangle),
 /// INVALID_MESH (an index out of range or repeated in a triangle), NON_FINITE_INPUT (a NaN or
@@ -54,6 +61,7 @@ Triangle_surface_3 read_triangle_surface(const std::string& path);
 /// Writes `s` as a new file (format from the extension of `path`), atomically.
 void write_triangle_surface(const Triangle_surface_3& s, const std::string& path);
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

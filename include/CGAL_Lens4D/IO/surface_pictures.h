@@ -10,8 +10,15 @@
 #include <CGAL_Lens4D/IO/pictures.h>
 #include <CGAL_Lens4D/Triangle_surface_3.h>
 
+/// \file
+/// \ingroup PkgLens4DIO
+/// \brief Headless pictures of triangle surfaces: an orthographic z-buffer rendering with two-sided
+/// Lambert shading, an optional colour per triangle and an outlined patch.
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DIO
+/// @{
 
 /// An orthographic camera: the picture shows the square of side `extent` (world units) centred
 /// on `centre` perpendicular to `direction` (from the eye into the scene), `up` upwards.
@@ -44,6 +51,7 @@ Rgb_image surface_before_after(const Triangle_surface_3& s, const std::vector<Po
                                const Point_3& close_up_centre = Point_3::Zero(),
                                double close_up_radius = 0);
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

@@ -25,8 +25,16 @@
 #include <utility>
 #include <vector>
 
+/// \file
+/// \ingroup PkgLens4DIO
+/// \brief Reading and writing scalar 3D volumes (the first stage of DESIGN.md 2): NIfTI-1 and
+/// NIfTI-2 (.nii, .nii.gz, through libnifti2), INR (.inr, .inr.gz, through CGAL ImageIO), NRRD
+/// (.nrrd, .nhdr, through Teem) and headerless raw files.
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DIO
+/// @{
 
 /// Reads the volume in `path`; the format is chosen by the (case-insensitive) extension:
 /// .nii / .nii.gz (NIfTI-1 or NIfTI-2; `voxel_to_world` is the sform if sform_code > 0, else the
@@ -89,6 +97,7 @@ void write_volume(const Volume_3& v, const std::string& path,
 void write_raw_volume(const Volume_3& v, const std::string& path,
                       Out_of_range_policy policy = Out_of_range_policy::THROW);
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

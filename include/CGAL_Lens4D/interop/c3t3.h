@@ -25,8 +25,15 @@
 #include <utility>
 #include <vector>
 
+/// \file
+/// \ingroup PkgLens4DInterop
+/// \brief CGAL Mesh_3 interop: a `Mesh_complex_3_in_triangulation_3` (C3T3) to the package's
+/// `Tetrahedral_mesh_3` and back.
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DInterop
+/// @{
 namespace internal {
 
 /// The default `point_transform`: a CGAL point to (x, y, z) in double.
@@ -367,6 +374,7 @@ C3T3 make_deformed_c3t3(const C3T3& original, const Tetrahedral_mesh_3& mesh,
   return out;
 }
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

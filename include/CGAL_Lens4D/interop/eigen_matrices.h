@@ -20,8 +20,16 @@
 #include <utility>
 #include <vector>
 
+/// \file
+/// \ingroup PkgLens4DInterop
+/// \brief libigl-style matrices: V (#V by 3, double: one vertex position per row) and T (#T by 4,
+/// integer: one tetrahedron per row, 0-based vertex indices) to `Tetrahedral_mesh_3` and back, and
+/// a `Magnification_result` as V.
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DInterop
+/// @{
 
 /// The mesh of the tetrahedra `T` (#T by 4, integer; row c = the 0-based rows of `V` of cell c)
 /// over the vertices `V` (#V by 3, positions). The vertices of no tetrahedron are left out (the
@@ -150,6 +158,7 @@ Tetrahedral_mesh_3 make_tetrahedral_mesh_from_matrices(const Eigen::MatrixBase<D
   return m;
 }
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

@@ -27,8 +27,17 @@
 #include <string>
 #include <vector>
 
+/// \file
+/// \ingroup PkgLens4DInterop
+/// \brief CGAL FaceGraph interop: any model of CGAL's `FaceGraph` (`CGAL::Surface_mesh`,
+/// `CGAL::Polyhedron_3`, OpenMesh's `PolyMesh_ArrayKernelT` / `TriMesh_ArrayKernelT` through
+/// <CGAL/boost/graph/graph_traits_PolyMesh_ArrayKernelT.h> / ..._TriMesh_ArrayKernelT.h, ...) to
+/// the package's `Triangle_surface_3`, and deformed points back into the same face graph.
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DInterop
+/// @{
 namespace internal {
 
 /// The numbering of a face graph's vertices in a `Triangle_surface_3`: the vertices of at least
@@ -159,6 +168,7 @@ FaceGraph make_deformed_face_graph(const FaceGraph& g, const Triangle_surface_3&
   return out;
 }
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 
