@@ -42,6 +42,9 @@ struct Deformation_3 {
 Deformation_3 make_deformation(const Volume_3& grid, const Tetrahedral_mesh_3& mesh,
                                const Magnification_result* result);
 
+
+/// \var Deformation_3::cells
+/// The cells of the mesh, indices into `points` and `texture`.
 /// @}
 } // namespace Lens4D
 } // namespace CGAL

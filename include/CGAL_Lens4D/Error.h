@@ -105,6 +105,11 @@ private:
   Error_code code_;
 };
 
+
+/// \var Error::Error
+/// An error of code `code` and one-line message `what`.
+/// \var Error::code
+/// The cause, for programs that react to it.
 /// @}
 } // namespace Lens4D
 } // namespace CGAL

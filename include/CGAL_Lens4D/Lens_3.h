@@ -43,6 +43,7 @@ const char* profile_name(Lens_profile p);
 /// Inverse of `profile_name()`; throws `Error` (INVALID_PARAMETER) for an unknown name.
 Lens_profile profile_from_name(const std::string& name);
 
+/// Prints `profile_name(p)`.
 std::ostream& operator<<(std::ostream& s, Lens_profile p);
 
 /// Shape parameters of the profiles that have one.
@@ -124,6 +125,7 @@ public:
 
   std::size_t size() const { return entries_.size(); }
   bool empty() const { return entries_.empty(); }
+  /// Lens i and its strength (not checked).
   const Entry& operator[](std::size_t i) const { return entries_[i]; }
   const std::vector<Entry>& entries() const { return entries_; }
   void set_strength(std::size_t i, double s);
@@ -148,6 +150,31 @@ std::vector<double> compute_lens_heights(const std::vector<Point_3>& points,
 std::vector<Point_4> lift_to_4d(const std::vector<Point_3>& points,
                                 const std::vector<double>& heights);
 
+
+/// \struct Lens_set_3::Entry
+/// One lens of a set, its strength and its support box.
+/// \var Lens_set_3::Entry::lens
+/// The lens (shared, immutable).
+/// \var Lens_set_3::Entry::strength
+/// Its relative strength s > 0.
+/// \var Lens_set_3::Entry::lo
+/// Low corner of the support box.
+/// \var Lens_set_3::Entry::hi
+/// High corner of the support box.
+/// \var Lens_set_3::Entry::may_contain
+/// False only when `p` is outside the support box (normalized distance >= 1 there).
+/// \fn Lens_set_3::Lens_set_3(const Lens &lens)
+/// A set of the single lens `lens`, of strength 1 (implicit, so that one lens is accepted where a set is).
+/// \var Lens_set_3::add_shared
+/// Adds a shared lens; throws `Error` (INVALID_PARAMETER) unless strength is finite and > 0.
+/// \var Lens_set_3::size
+/// The number of lenses.
+/// \var Lens_set_3::empty
+/// True for no lens.
+/// \var Lens_set_3::entries
+/// Every lens and its strength.
+/// \var Lens_set_3::set_strength
+/// Sets the strength of lens i; throws `Error` (INVALID_PARAMETER) unless s is finite and > 0.
 /// @}
 } // namespace Lens4D
 } // namespace CGAL

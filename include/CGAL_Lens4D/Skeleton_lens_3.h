@@ -126,6 +126,15 @@ Skeleton_lens_result make_skeleton_lens(const Triangle_surface_3& surface,
   return internal::make_skeleton_lens(surface, internal::read_segmentation_options(np));
 }
 
+
+/// \var Skeleton_lens_result::lens
+/// The lens.
+/// \var Skeleton_lens_result::statistics
+/// What making it did.
+/// \var Skeleton_lens_result::surface
+/// The object's boundary (world mm).
+/// \var Skeleton_lens_result::skeleton
+/// Its curve skeleton (world mm).
 /// @}
 } // namespace Lens4D
 } // namespace CGAL

@@ -94,6 +94,23 @@ std::vector<char> compute_boundary_vertices(const Tetrahedral_mesh_3& mesh);
 /// Axis-aligned bounding box of the points: (min, max).
 std::pair<Point_3, Point_3> bounding_box(const std::vector<Point_3>& points);
 
+
+/// \var Tetrahedral_mesh_3::points
+/// Vertex positions (the mesh's length unit; world mm for volumes).
+/// \var Tetrahedral_mesh_3::cells
+/// Cells, positively oriented.
+/// \var Tetrahedral_mesh_3::texture
+/// Texture parameter phi per vertex.
+/// \var Tetrahedral_mesh_3::number_of_vertices
+/// `points.size()`.
+/// \var Tetrahedral_mesh_3::number_of_cells
+/// `cells.size()`.
+/// \var Tetrahedral_mesh_3::has_labels
+/// True when `labels` is not empty.
+/// \var Tetrahedral_mesh_3::has_boundary_flags
+/// True when `is_boundary` has one flag per vertex.
+/// \var Mesh_validity_report::is_valid
+/// True when no problem was found (information counts excepted).
 /// @}
 } // namespace Lens4D
 } // namespace CGAL

@@ -36,6 +36,11 @@ struct Triangle_surface_3 {
 /// the triangles around every vertex forming one fan (no pinched vertex).
 void check_closed_manifold_surface(const Triangle_surface_3& s);
 
+
+/// \var Triangle_surface_3::points
+/// Vertex positions (world mm).
+/// \var Triangle_surface_3::triangles
+/// Triangles, three indices into `points`.
 /// @}
 } // namespace Lens4D
 } // namespace CGAL

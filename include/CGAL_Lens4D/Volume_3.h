@@ -146,6 +146,53 @@ Volume_3 make_volume(const std::array<int, 3>& dims, const std::array<double, 3>
 /// value finite. Throws `Error` (INVALID_PARAMETER) or, for non-finite values, (NON_FINITE_INPUT).
 void check_volume(const Volume_3& v);
 
+
+/// \var Nifti_header::quatern_b
+/// Qform quaternion b.
+/// \var Nifti_header::quatern_c
+/// Qform quaternion c.
+/// \var Nifti_header::quatern_d
+/// Qform quaternion d.
+/// \var Nifti_header::qoffset_x
+/// Qform offset x.
+/// \var Nifti_header::qoffset_y
+/// Qform offset y.
+/// \var Nifti_header::qoffset_z
+/// Qform offset z.
+/// \var Nifti_header::scl_slope
+/// Value = stored * scl_slope + scl_inter (slope 0: no scaling).
+/// \var Nifti_header::scl_inter
+/// See `scl_slope`.
+/// \var Nifti_header::cal_min
+/// Display range, low.
+/// \var Nifti_header::cal_max
+/// Display range, high.
+/// \var Nifti_header::xyz_units
+/// NIFTI_UNITS_* code of space.
+/// \var Nifti_header::time_units
+/// NIFTI_UNITS_* code of time.
+/// \var Nifti_header::intent_p1
+/// Intent parameter 1.
+/// \var Nifti_header::intent_p2
+/// Intent parameter 2.
+/// \var Nifti_header::intent_p3
+/// Intent parameter 3.
+/// \var Nifti_header::intent_name
+/// Intent name.
+/// \var Nifti_header::descrip
+/// Description.
+/// \var Nifti_header::aux_file
+/// Auxiliary file name.
+/// \var Nifti_header::freq_dim
+/// Frequency-encoding axis.
+/// \var Nifti_header::phase_dim
+/// Phase-encoding axis.
+/// \var Nifti_header::slice_dim
+/// Slice axis.
+/// \var Nifti_header::slice_start
+/// First slice of the timing pattern.
+/// \var Nifti_header::slice_end
+/// Last slice of the timing pattern.
 /// @}
 } // namespace Lens4D
 } // namespace CGAL

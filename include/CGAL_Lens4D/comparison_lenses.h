@@ -166,6 +166,15 @@ Comparison_match match_centre_magnification(const Tetrahedral_mesh_3& mesh,
                                             double centre_radius_fraction = 0.1,
                                             double tolerance = 0.02);
 
+
+/// \var Comparison_lens::kind
+/// Which classical lens.
+/// \var Comparison_lens::name
+/// Its name (`comparison_lens_name()`).
+/// \var Comparison_lens::centre
+/// The centre.
+/// \var Comparison_lens::outer_radius
+/// The radius beyond which the lens is the identity.
 /// @}
 } // namespace Lens4D
 } // namespace CGAL

@@ -50,19 +50,27 @@ enum class Interpolation {
   NEAREST    ///< for labels: the output holds only input values
 };
 
+/// "fem", "paper".
 const char* laplacian_weights_name(Laplacian_weights w);
+/// "cotangent", "scaled_cotangent", "paper", "uniform".
 const char* flattening_weights_name(Flattening_weights w);
+/// "auto", "cg", "ldlt", "lu", "cg_ssor".
 const char* linear_solver_name(Linear_solver s);
 const char* interpolation_name(Interpolation i); ///< "auto", "trilinear", "nearest"
 /// Inverses of the names above; throw `Error` (INVALID_PARAMETER) for an unknown name.
 Laplacian_weights laplacian_weights_from_name(const std::string& s);
+/// Inverse of `flattening_weights_name()`; throws `Error` (INVALID_PARAMETER) for an unknown name.
 Flattening_weights flattening_weights_from_name(const std::string& s);
+/// Inverse of `linear_solver_name()`; throws `Error` (INVALID_PARAMETER) for an unknown name.
 Linear_solver linear_solver_from_name(const std::string& s);
+/// Inverse of `interpolation_name()`; throws `Error` (INVALID_PARAMETER) for an unknown name.
 Interpolation interpolation_from_name(const std::string& s);
 
 /// Print the names above (for logs and test messages).
 std::ostream& operator<<(std::ostream& s, Laplacian_weights w);
+/// Prints `flattening_weights_name(w)`.
 std::ostream& operator<<(std::ostream& s, Flattening_weights w);
+/// Prints `linear_solver_name(v)`.
 std::ostream& operator<<(std::ostream& s, Linear_solver v);
 
 /// @}

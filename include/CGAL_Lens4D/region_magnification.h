@@ -49,6 +49,15 @@ Region_magnification measure_object_magnification(const Deformation_3& d, const 
 /// The number of voxels of `labels` whose value is one of `label_ids`.
 std::size_t count_label_voxels(const Volume_3& labels, const std::vector<int>& label_ids);
 
+
+/// \var Region_magnification::input_volume
+/// |R|, mm^3.
+/// \var Region_magnification::output_volume
+/// |image of R|, mm^3.
+/// \var Region_magnification::volume_ratio
+/// Output / input volume (0 for an empty region).
+/// \var Region_magnification::linear
+/// (output / input)^(1/3): the mean linear magnification.
 /// @}
 } // namespace Lens4D
 } // namespace CGAL

@@ -202,6 +202,33 @@ make_labeled_tetrahedral_mesh(const Volume_3& labels, const NP& np = parameters:
   return internal::make_labeled_tetrahedral_mesh(labels, internal::read_segmentation_options(np));
 }
 
+
+/// \var Boundary_statistics::vertices
+/// Vertices of the surface returned (largest component).
+/// \var Boundary_statistics::faces
+/// Faces of the surface returned.
+/// \var Boundary_statistics::dropped_vertices
+/// Vertices of the other, dropped components.
+/// \var Boundary_statistics::dropped_faces
+/// Faces of the dropped components.
+/// \var Skeleton_3::polylines
+/// The polylines, world mm.
+/// \var Skeleton_statistics::seconds
+/// Time of the skeletonization.
+/// \var Labeled_mesh_criteria::facet_angle
+/// Degrees.
+/// \var Labeled_mesh_criteria::facet_size
+/// Mm.
+/// \var Labeled_mesh_criteria::facet_distance
+/// Mm.
+/// \var Labeled_mesh_criteria::cell_size
+/// Mm (circumradius bound).
+/// \var Labeled_mesh_criteria::cell_radius_edge_ratio
+/// Radius-edge ratio bound.
+/// \var Labeled_tetrahedral_mesh::mesh
+/// The mesh (world mm), a label per cell.
+/// \var Labeled_tetrahedral_mesh::statistics
+/// Mesh_3's figures.
 /// @}
 } // namespace Lens4D
 } // namespace CGAL

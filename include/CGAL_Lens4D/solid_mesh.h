@@ -80,6 +80,7 @@ struct Tetrahedral_mesh_quality {
   double max_radius_edge_ratio = 0; ///< circumradius / shortest edge (regular tet: 0.612)
   double mean_radius_edge_ratio = 0;
 };
+/// The dihedral angles and radius-edge ratios of the cells of `m`.
 Tetrahedral_mesh_quality tetrahedral_mesh_quality(const Tetrahedral_mesh_3& m);
 
 /// The options of `make_solid_tetrahedral_mesh()` (read from named parameters).
@@ -174,6 +175,35 @@ long locate_in_mesh(const Tetrahedral_mesh_3& m, const Point_3& p);
 /// every lens lies in a cell of `m`: a lens outside a solid model would magnify nothing.
 void require_lenses_inside(const Tetrahedral_mesh_3& m, const Lens_set_3& lenses);
 
+
+/// \var Closed_surface_report::vertices
+/// Vertices of the surface.
+/// \var Closed_surface_report::triangles
+/// Triangles of the surface.
+/// \var Tetrahedral_mesh_quality::mean_radius_edge_ratio
+/// Mean circumradius / shortest edge.
+/// \var Solid_mesh_options::mesher
+/// TetGen or Mesh_3 (named parameter `mesher`).
+/// \var Solid_mesh_options::progress
+/// Progress lines (named parameter `progress_stream`).
+/// \var Solid_mesh_statistics::mesher
+/// The mesher that ran.
+/// \var Solid_mesh_statistics::vertices
+/// Vertices of the mesh.
+/// \var Solid_mesh_statistics::cells
+/// Cells of the mesh.
+/// \var Solid_mesh_statistics::boundary_vertices
+/// Vertices on the surface.
+/// \var Solid_mesh_statistics::surface_volume
+/// Volume enclosed by the surface.
+/// \var Solid_mesh_statistics::mesh_volume
+/// Sum of the cells' volumes.
+/// \var Solid_mesh_statistics::quality
+/// Shape figures of the cells.
+/// \var Solid_mesh_statistics::max_cell_volume
+/// The cell volume bound used.
+/// \var Solid_mesh_statistics::cell_size
+/// The cell size bound used.
 /// @}
 } // namespace Lens4D
 } // namespace CGAL

@@ -137,7 +137,7 @@ struct Seed_track {
 
 /// Tracks each seed of `texture` through the map phi -> out of a mesh (`cells`, texture
 /// positions `phi`, output positions `out`, e.g. `Magnification_result::points` and
-/// `::texture`): `after` interpolates `out` at the seed centre's barycentric coordinates in
+/// `Magnification_result::texture`): `after` interpolates `out` at the seed centre's barycentric coordinates in
 /// the phi-cell containing it; then a grid of `n`^3 sample points over a cube of side
 /// 4 * zoom * (largest semi-axis) centred at `after` is looked up through the deformed mesh
 /// (`zoom`: e.g. the lens's centre magnification) and the samples showing the seed are counted
@@ -146,6 +146,23 @@ std::vector<Seed_track> track_seeds(const Solid_texture_3& texture, const std::v
                                     const std::vector<Point_3>& phi,
                                     const std::vector<Point_3>& out, double zoom = 1.0, int n = 24);
 
+
+/// \var Solid_seed::centre
+/// The ellipsoid's centre.
+/// \var Solid_seed::axes
+/// Its semi-axis vectors, as columns.
+/// \var Solid_seed::contains
+/// True when `p` is in the ellipsoid.
+/// \var Solid_texture_3::seeds_
+/// The seeds of the texture (empty for a texture without seeds).
+/// \var Watermelon_texture_3::material
+/// The material at `phi` (rind, white layer, flesh, seed, outside).
+/// \var Kiwi_texture_3::Kiwi_texture_3
+/// A kiwi in the ellipsoid inscribed in [lo, hi], `seed_count` seeds drawn from `seed`.
+/// \var Kiwi_texture_3::material
+/// The material at `phi`.
+/// \var Volume_texture_3::Volume_texture_3
+/// The volume `volume` placed in the box [lo, hi].
 /// @}
 } // namespace Lens4D
 } // namespace CGAL

@@ -52,6 +52,15 @@ Surface_comparison_result arap_at_focus_zoom(const Triangle_surface_3& s, const 
                                              double focus_zoom, double focus_fraction = 0.3,
                                              double free_ring = 1.5);
 
+
+/// \var Surface_comparison_result::points
+/// The deformed surface, one position per vertex.
+/// \var Surface_comparison_result::measures
+/// Its measures.
+/// \var Surface_comparison_result::evaluations
+/// Deformations tried by the search.
+/// \var Surface_comparison_result::seconds
+/// Time of the search.
 /// @}
 } // namespace Lens4D
 } // namespace CGAL

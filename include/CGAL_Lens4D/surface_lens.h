@@ -143,6 +143,63 @@ magnify_surface(const Triangle_surface_3& surface, const Polycube_cover_3& cover
   return internal::magnify_surface(surface, cover, lenses, o, core);
 }
 
+
+/// \var Surface_landmarks::height_axis
+/// The longest box axis.
+/// \var Surface_landmarks::width_axis
+/// The second longest box axis.
+/// \var Surface_landmarks::bottom
+/// The lowest vertex outside the lens.
+/// \var Surface_landmarks::top
+/// The highest vertex outside the lens.
+/// \var Surface_landmarks::left
+/// The leftmost vertex of the shoulder band.
+/// \var Surface_landmarks::right
+/// The rightmost vertex of the shoulder band.
+/// \var Surface_landmarks::height_before
+/// |top - bottom| before.
+/// \var Surface_landmarks::width_before
+/// |right - left| before.
+/// \var Surface_landmarks::height_after
+/// |top - bottom| after.
+/// \var Surface_landmarks::width_after
+/// |right - left| after.
+/// \var Surface_landmarks::ratio_before
+/// Height / width before.
+/// \var Surface_landmarks::ratio_after
+/// Height / width after.
+/// \var Surface_measures::focus_triangles
+/// Triangles of the focus patch.
+/// \var Surface_measures::focus_distortion_mean
+/// Mean sigma1/sigma2 of the focus patch.
+/// \var Surface_measures::context_distortion_mean
+/// Mean sigma1/sigma2 of the triangles outside the lens.
+/// \var Surface_measures::context_distortion_max
+/// Largest sigma1/sigma2 of the triangles outside the lens.
+/// \var Surface_measures::self_intersections_before
+/// See `self_intersections_after`.
+/// \var Surface_measures::self_intersections_after
+/// Pairs of intersecting triangles after (-1: not tested).
+/// \var Surface_measures::landmarks
+/// The landmark proportion before and after.
+/// \struct Surface_stage_times
+/// Wall-clock seconds of the stages of `magnify_surface()`.
+/// \var Surface_stage_times::restrict
+/// The support mesh (cover cells near the lenses).
+/// \var Surface_stage_times::magnify
+/// The core on the support mesh (every run of the zoom search).
+/// \var Surface_stage_times::carry
+/// Moving the surface vertices through the deformed cells.
+/// \var Surface_stage_times::measure
+/// The surface measures.
+/// \var Surface_stage_times::total
+/// The whole call.
+/// \struct Surface_magnification_result
+/// What `magnify_surface()` returns.
+/// \var Surface_magnification_result::measures
+/// The surface measures of the result.
+/// \var Surface_magnification_result::times
+/// Seconds per stage.
 /// @}
 } // namespace Lens4D
 } // namespace CGAL

@@ -22,6 +22,7 @@ namespace Lens4D {
 /// Writes / reads a deformation (text, full double precision). Written completely or not at
 /// all. Reading throws IO_ERROR (missing file) or MALFORMED_FILE (bad magic, truncated, sizes).
 void write_deformation(const Deformation_3& d, const std::string& path);
+/// Reads a deformation written by `write_deformation()` (see there for the errors thrown).
 Deformation_3 read_deformation(const std::string& path);
 
 /// @}

@@ -90,6 +90,9 @@ void write_vtu(const Tetrahedral_mesh_3& mesh, const std::string& path,
                const std::vector<Vtu_field>& cell_fields = {},
                Vtu_encoding encoding = Vtu_encoding::BINARY);
 
+
+/// \var Vtu_field::values
+/// The values, one per cell or per vertex (as the field says).
 /// @}
 } // namespace Lens4D
 } // namespace CGAL

@@ -177,7 +177,7 @@ int text_width(const std::string& text, int scale = 2);
 int text_height(const std::string& text, int scale = 2);
 
 /// Draws `text` with the package's 5 x 7 bitmap font (digits, A-Z, a-z, space and
-/// . , - + / : = ( ) % _ < > | ?; other characters as a hollow box; '\n' starts a new line),
+/// the signs . , - + / : = ( ) \% _ \< \> | ?; other characters as a hollow box; '\n' starts a new line),
 /// each font pixel a `scale` x `scale` block, top-left corner at (x, y). Pixels outside the
 /// picture are skipped. Throws `Error` (INVALID_PARAMETER) if `scale` < 1.
 void draw_label(Rgb_image& image, int x, int y, const std::string& text,
@@ -259,6 +259,19 @@ Rgb_image mip_before_after(const Volume_3& before, const Volume_3& after,
                            const Volume_3* lens_field_before, const Volume_3* lens_field_after,
                            const std::pair<double, double>& window);
 
+
+/// \var Rgb_colour::r
+/// Red, 0..255.
+/// \var Rgb_colour::g
+/// Green, 0..255.
+/// \var Rgb_colour::b
+/// Blue, 0..255.
+/// \var Rgb_image::width
+/// Pixels per row.
+/// \var Rgb_image::height
+/// Rows.
+/// \var Rgb_image::rgb
+/// Width * height * 3 bytes, row by row from the top, r g b.
 /// @}
 } // namespace Lens4D
 } // namespace CGAL

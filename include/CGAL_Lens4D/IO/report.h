@@ -88,6 +88,19 @@ void write_volume_report(const std::string& path, const Volume_report& report,
                                 internal::read_segmentation_options(np));
 }
 
+
+/// \var Object_lens_report::label
+/// The label ids of the object.
+/// \var Object_lens_report::statistics
+/// What making its skeleton lens did.
+/// \var Volume_report::program
+/// The program that wrote the report ("lens4d magnify").
+/// \var Volume_report::input_path
+/// The input volume file.
+/// \var Volume_report::method_parameter_name
+/// The name of the method's own strength parameter.
+/// \var Volume_report::method_parameter
+/// Its value.
 /// @}
 } // namespace Lens4D
 } // namespace CGAL

@@ -69,6 +69,13 @@ Rgb_image solid_cuts_before_after(const Solid_texture_3& texture, const std::vec
                                   const Lens_set_3& lenses, const Point_3& centre,
                                   int pixels = 300);
 
+
+/// \var Textured_cells::cells
+/// The cells.
+/// \var Textured_cells::points
+/// The positions drawn (rest or deformed).
+/// \var Textured_cells::phi
+/// The texture position of each vertex.
 /// @}
 } // namespace Lens4D
 } // namespace CGAL

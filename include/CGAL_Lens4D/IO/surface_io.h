@@ -40,6 +40,7 @@ public:
   /// of `check_triangle_surface()`.
   static Surface_file_3 read(const std::string& path);
 
+  /// The surface read (positions and triangles; the file's other attributes are kept inside).
   const Triangle_surface_3& surface() const;
   /// The extension of the file read, lower case without the dot ("off").
   const std::string& format() const;

@@ -51,6 +51,15 @@ Rgb_image surface_before_after(const Triangle_surface_3& s, const std::vector<Po
                                const Point_3& close_up_centre = Point_3::Zero(),
                                double close_up_radius = 0);
 
+
+/// \var Surface_camera::centre
+/// The point at the centre of the picture (world units).
+/// \var Surface_camera::direction
+/// The viewing direction (towards the scene).
+/// \var Surface_camera::up
+/// The up direction of the picture.
+/// \var Surface_camera::extent
+/// The world length shown across the picture's larger side.
 /// @}
 } // namespace Lens4D
 } // namespace CGAL

@@ -22,7 +22,7 @@
 
 /// \file
 /// \ingroup PkgLens4DInterop
-/// \brief libigl-style matrices: V (#V by 3, double: one vertex position per row) and T (#T by 4,
+/// \brief libigl-style matrices: V (\#V by 3, double: one vertex position per row) and T (\#T by 4,
 /// integer: one tetrahedron per row, 0-based vertex indices) to `Tetrahedral_mesh_3` and back, and
 /// a `Magnification_result` as V.
 
@@ -31,8 +31,8 @@ namespace Lens4D {
 /// \addtogroup PkgLens4DInterop
 /// @{
 
-/// The mesh of the tetrahedra `T` (#T by 4, integer; row c = the 0-based rows of `V` of cell c)
-/// over the vertices `V` (#V by 3, positions). The vertices of no tetrahedron are left out (the
+/// The mesh of the tetrahedra `T` (\#T by 4, integer; row c = the 0-based rows of `V` of cell c)
+/// over the vertices `V` (\#V by 3, positions). The vertices of no tetrahedron are left out (the
 /// others keep their relative order), so the mesh has no isolated vertex; a tetrahedron whose
 /// signed volume det(p1 - p0, p2 - p0, p3 - p0) / 6 is negative (the sign of libigl's
 /// `igl::volume`) has its vertices 2 and 3 swapped; the other rows are kept as they are. Outer
@@ -41,7 +41,7 @@ namespace Lens4D {
 /// Named parameters:
 /// - `cell_labels(L)`: one label per tetrahedron (`L.size() == T.rows()`, `L[c]` convertible to
 ///   int: `Eigen::VectorXi`, `std::vector<int>`); default: no labels.
-/// - `vertex_texture(W)`: #V by 3, the texture parameters phi of the vertices (a solid
+/// - `vertex_texture(W)`: \#V by 3, the texture parameters phi of the vertices (a solid
 ///   textured model's (u, v, w)); default: phi = V.
 /// - `kept_vertices(std::vector<Index>* J)`: receives, for each vertex of the mesh, its row in
 ///   `V` (libigl's `remove_unreferenced` J); default: none.
@@ -54,7 +54,7 @@ Tetrahedral_mesh_3 make_tetrahedral_mesh_from_matrices(const Eigen::MatrixBase<D
                                                        const Eigen::MatrixBase<DerivedT>& T,
                                                        const NP& np = parameters::default_values());
 
-/// The mesh as libigl matrices: V (#V by 3) the positions, T (#T by 4) the cells, as stored
+/// The mesh as libigl matrices: V (\#V by 3) the positions, T (\#T by 4) the cells, as stored
 /// (positively oriented). With `make_tetrahedral_mesh_from_matrices()` this is an exact round
 /// trip for matrices with positively oriented rows and no unreferenced vertex.
 template <typename DerivedV, typename DerivedT>
@@ -71,7 +71,7 @@ void tetrahedral_mesh_to_matrices(const Tetrahedral_mesh_3& mesh,
       T(Eigen::Index(c), k) = typename DerivedT::Scalar(mesh.cells[c][k]);
 }
 
-/// The output positions of a magnification as V (#V by 3); the cells are the input mesh's
+/// The output positions of a magnification as V (\#V by 3); the cells are the input mesh's
 /// (`tetrahedral_mesh_to_matrices(mesh, ...)`'s T).
 template <typename DerivedV>
 void magnification_to_matrix(const Magnification_result& result,
