@@ -106,11 +106,17 @@ Skeleton_lens_result make_skeleton_lens(const Triangle_surface_3& surface,
 /// d_m = the largest distance to the skeleton over the surface vertices and the object's voxel
 /// centres, plus `lens_margin`; the centre is the skeleton point nearest the voxels' centroid.
 ///
-/// Named parameters: those of `extract_object_boundary()`, `lens_margin` (mm, >= 0; 0),
-/// `extend_skeleton` (bool; true: see `compute_skeleton()`), `centre_skeleton` (bool; true:
-/// move the flow's skeleton onto the medial ridge, see `compute_skeleton()`), `progress_stream`
-/// (nullptr).
-/// Throws `Error` as `extract_object_boundary()` and `compute_skeleton()`.
+/// \cgalNamedParamsBegin
+///   \np_seg_mesh_facet_angle
+///   \np_seg_mesh_facet_size
+///   \np_seg_mesh_facet_distance
+///   \np_random_seed
+///   \np_lens_margin
+///   \np_extend_skeleton
+///   \np_centre_skeleton
+///   \np_progress_stream
+/// \cgalNamedParamsEnd
+/// \exception Error the errors of `extract_object_boundary()` and `compute_skeleton()`
 template <typename NP = parameters::Default_named_parameters>
 Skeleton_lens_result make_skeleton_lens(const Volume_3& labels, const std::vector<int>& label_ids,
                                         const NP& np = parameters::default_values()) {
@@ -119,7 +125,15 @@ Skeleton_lens_result make_skeleton_lens(const Volume_3& labels, const std::vecto
 
 /// The skeleton lens of a closed manifold surface (world mm): `compute_skeleton()`, d_m = the
 /// largest distance over its vertices plus `lens_margin`, centre nearest its volume centroid.
-/// Throws `Error` as `compute_skeleton()` (INVALID_PARAMETER for an open or non-manifold one).
+///
+/// \cgalNamedParamsBegin
+///   \np_lens_margin
+///   \np_extend_skeleton
+///   \np_centre_skeleton
+///   \np_progress_stream
+/// \cgalNamedParamsEnd
+/// \exception Error the errors of `compute_skeleton()` (INVALID_PARAMETER for an open or
+/// non-manifold surface)
 template <typename NP = parameters::Default_named_parameters>
 Skeleton_lens_result make_skeleton_lens(const Triangle_surface_3& surface,
                                         const NP& np = parameters::default_values()) {

@@ -72,8 +72,14 @@ constexpr int max_polycube_resolution = 1024;
 /// components and non-manifold vertices are accepted (no inside test then).
 /// Each surface vertex is located in its grid cube and the Kuhn tetrahedron there (barycentric
 /// coordinates in [0, 1], distance 0).
-/// Throws `Error`: the errors of `check_triangle_surface()`, INVALID_PARAMETER for a bad
-/// resolution or number of layers or a cover too large for 32-bit indices.
+///
+/// \cgalNamedParamsBegin
+///   \np_polycube_resolution
+///   \np_polycube_layers
+/// \cgalNamedParamsEnd
+/// \cgalThrows{INVALID_PARAMETER} for a bad resolution or number of layers or a cover too
+/// large for 32-bit indices
+/// \exception Error the errors of `check_triangle_surface()`
 template <typename NP = parameters::Default_named_parameters>
 Polycube_cover_3 make_polycube_cover(const Triangle_surface_3& surface,
                                      const NP& np = parameters::default_values()) {
@@ -81,7 +87,12 @@ Polycube_cover_3 make_polycube_cover(const Triangle_surface_3& surface,
 }
 
 /// The same for every cube of the grid of the (dilated) bounding box: the cover the paper says
-/// hides the distortion in empty space. Same parameters and errors.
+/// hides the distortion in empty space. Same errors.
+///
+/// \cgalNamedParamsBegin
+///   \np_polycube_resolution
+///   \np_polycube_layers
+/// \cgalNamedParamsEnd
 template <typename NP = parameters::Default_named_parameters>
 Polycube_cover_3 make_bounding_box_cover(const Triangle_surface_3& surface,
                                          const NP& np = parameters::default_values()) {

@@ -86,13 +86,18 @@ Triangle_surface_3 extract_object_boundary(const Volume_3& labels, const std::ve
 /// indicator, iso-value 1/2, manifold criteria), then `facets_in_complex_3_to_triangle_mesh`;
 /// only the largest connected component is kept (`stats` says what was dropped).
 ///
-/// Named parameters: `mesh_facet_angle` (degrees; 25), `mesh_facet_size` (mm; 2 s),
-/// `mesh_facet_distance` (mm; 0.5 s), s being the geometric mean of the spacing;
-/// `random_seed` (CGAL's; 0).
+/// s below is the geometric mean of the voxel spacing; the boundary defaults apply.
 ///
-/// Throws `Error`: INVALID_PARAMETER for an empty id list or an id absent from `labels`,
-/// INVALID_LENS for an object too thin to mesh (no voxel whose 6 neighbours are in the object,
-/// or no surface found), and the errors of `check_volume()`.
+/// \cgalNamedParamsBegin
+///   \np_seg_mesh_facet_angle
+///   \np_seg_mesh_facet_size
+///   \np_seg_mesh_facet_distance
+///   \np_random_seed
+/// \cgalNamedParamsEnd
+/// \cgalThrows{INVALID_PARAMETER} for an empty id list or an id absent from `labels`
+/// \cgalThrows{INVALID_LENS} for an object too thin to mesh (no voxel whose 6 neighbours are
+/// in the object, or no surface found)
+/// \exception Error the errors of `check_volume()`
 template <typename NP = parameters::Default_named_parameters>
 Triangle_surface_3 extract_object_boundary(const Volume_3& labels,
                                            const std::vector<int>& label_ids,
@@ -123,11 +128,15 @@ Triangle_surface_3 extract_object_boundary(const Volume_3& labels,
 /// re-centred in its cross-section (the extension follows a bend to the cap); without, along
 /// the end tangent in a straight line.
 ///
-/// Throws `Error`: INVALID_PARAMETER when `check_closed_manifold_surface()` fails, INVALID_LENS
-/// when the flow yields no skeleton edge (object too thin or too small).
+/// `centre` and `extend_ends` are the named parameters `centre_skeleton` and `extend_skeleton`.
 ///
-/// Named parameters: `extend_skeleton(bool)` (true), `centre_skeleton(bool)` (true),
-/// `skeleton_statistics(Skeleton_statistics*)` (receives what was done).
+/// \cgalNamedParamsBegin
+///   \np_extend_skeleton
+///   \np_centre_skeleton
+///   \np_skeleton_statistics
+/// \cgalNamedParamsEnd
+/// \cgalThrows{INVALID_PARAMETER} when `check_closed_manifold_surface()` fails
+/// \cgalThrows{INVALID_LENS} when the flow yields no skeleton edge (object too thin or small)
 template <typename NP = parameters::Default_named_parameters>
 Skeleton_3 compute_skeleton(const Triangle_surface_3& surface,
                             const NP& np = parameters::default_values()) {
@@ -188,14 +197,23 @@ Labeled_tetrahedral_mesh make_labeled_tetrahedral_mesh(const Volume_3& labels,
 /// default limit is wall-clock time, which made the mesh vary from run to run), the exudation
 /// to a minimal dihedral angle of 25 degrees: the same volume and parameters give the same mesh.
 ///
-/// Named parameters: `mesh_facet_angle` (degrees; 30), `mesh_facet_size` (mm; 6 s),
-/// `mesh_facet_distance` (mm; 1.5 s), `mesh_cell_size` (mm; 12 s), `mesh_cell_radius_edge_ratio`
-/// (3), `mesh_background` (true), `mesh_label_ids` (std::vector<int>; empty = every label; the
-/// labels not listed are merged into label 0), `random_seed` (0).
+/// s below is the geometric mean of the voxel spacing; the tetrahedral-mesh defaults apply.
 ///
-/// Throws `Error`: INVALID_PARAMETER for bad criteria, a non-integer label, no label to mesh
-/// (with `mesh_background(false)`) or a listed label absent from the volume; INVALID_MESH when
-/// Mesh_3 makes no cell; the errors of `check_volume()`.
+/// \cgalNamedParamsBegin
+///   \np_seg_mesh_facet_angle
+///   \np_seg_mesh_facet_size
+///   \np_seg_mesh_facet_distance
+///   \np_seg_mesh_cell_size
+///   \np_seg_mesh_cell_radius_edge_ratio
+///   \np_mesh_background
+///   \np_mesh_label_ids
+///   \np_random_seed
+///   \np_progress_stream
+/// \cgalNamedParamsEnd
+/// \cgalThrows{INVALID_PARAMETER} for bad criteria, a non-integer label, no label to mesh
+/// (with `mesh_background(false)`) or a listed label absent from the volume
+/// \cgalThrows{INVALID_MESH} when Mesh_3 makes no cell
+/// \exception Error the errors of `check_volume()`
 template <typename NP = parameters::Default_named_parameters>
 Labeled_tetrahedral_mesh
 make_labeled_tetrahedral_mesh(const Volume_3& labels, const NP& np = parameters::default_values()) {

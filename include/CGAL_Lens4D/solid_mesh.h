@@ -145,21 +145,22 @@ Solid_mesh_options read_solid_mesh_options(const NP& np) {
 /// the surface kept, every input vertex is a mesh vertex at the same coordinates and the mesh
 /// volume equals the surface's.
 ///
-/// Named parameters (default):
-/// - `mesher(Solid_mesher)`: TETGEN;
-/// - `mesh_cell_radius_edge_ratio(double)`: 2 (circumradius / shortest edge bound, > 1 for TetGen);
-/// - `mesh_cell_size(double)`: bbox diagonal / 12 (circumradius bound, length units);
-/// - `mesh_max_cell_volume(double)`: the volume of a regular tet of that circumradius;
-///   (when only one of the two is given, the other follows from it);
-/// - `keep_surface_vertices(bool)`: true for TETGEN (TetGen -Y: the surface is not split),
-///   false for MESH_3 (Mesh_3 cannot keep it: true throws INVALID_PARAMETER);
-/// - Mesh_3 only: `mesh_facet_size` (cell size), `mesh_facet_distance` (diagonal / 1000),
-///   `mesh_facet_angle` (25 degrees), `random_seed` (0);
-/// - `progress_stream(std::ostream*)`: one line with the mesher's figures.
-///
-/// Throws `Error`: the errors of `prepare_closed_surface()`, INVALID_PARAMETER for a bad value,
-/// MESHER_FAILED when the mesher fails or makes no cell, UNSUPPORTED_FORMAT for TETGEN when
-/// the package was built without it.
+/// \cgalNamedParamsBegin
+///   \np_mesher
+///   \np_solid_mesh_cell_radius_edge_ratio
+///   \np_solid_mesh_cell_size
+///   \np_mesh_max_cell_volume
+///   \np_keep_surface_vertices
+///   \np_solid_mesh_facet_size
+///   \np_solid_mesh_facet_distance
+///   \np_solid_mesh_facet_angle
+///   \np_random_seed
+///   \np_progress_stream
+/// \cgalNamedParamsEnd
+/// \cgalThrows{INVALID_PARAMETER} for a bad value
+/// \cgalThrows{MESHER_FAILED} when the mesher fails or makes no cell
+/// \cgalThrows{UNSUPPORTED_FORMAT} for TETGEN when the package was built without it
+/// \exception Error the errors of `prepare_closed_surface()`
 template <typename NP = parameters::Default_named_parameters>
 Tetrahedral_mesh_3 make_solid_tetrahedral_mesh(const Triangle_surface_3& surface,
                                                const NP& np = parameters::default_values(),

@@ -122,8 +122,16 @@ Surface_magnification_result magnify_surface(const Triangle_surface_3& s,
 /// `focus_zoom(double z)` (z >= 1): the core's `magnification` target is searched so that the
 /// focus patch's area zoom (`Surface_measures::focus_area_zoom`, focus patch by
 /// `focus_fraction(double)`, default 0.3) is within 1% of z.
-/// Throws `Error`: INVALID_PARAMETER (cover not of this surface, bad parameters), the core's
-/// errors (MAGNIFICATION_OUT_OF_REACH when the zoom needs folds).
+///
+/// \cgalNamedParamsBegin
+///   \np_lens_support
+///   \np_focus_fraction
+///   \np_focus_zoom
+///   \np_core
+/// \cgalNamedParamsEnd
+/// \cgalThrows{INVALID_PARAMETER} for a cover not of this surface or a bad parameter
+/// \cgalThrows{MAGNIFICATION_OUT_OF_REACH} when the zoom needs folds
+/// \exception Error the errors of `magnify()`
 template <typename NP = parameters::Default_named_parameters>
 Surface_magnification_result
 magnify_surface(const Triangle_surface_3& surface, const Polycube_cover_3& cover,

@@ -72,7 +72,16 @@ void write_volume_report(const std::string& path, const Volume_report& report, c
 
 /// The report as JSON text. Named parameters: those given to `magnify_volume()` and
 /// `make_skeleton_lens()` for the run (each is written with the value the run used: the given
-/// one or the default). Throws `Error` (INVALID_PARAMETER) when a required pointer is null.
+/// one or the default).
+///
+/// \cgalNamedParamsBegin
+///   \np_core
+///   \np_mesh_resolution
+///   \np_interpolation
+///   \np_background_value
+///   \np_segmentation
+/// \cgalNamedParamsEnd
+/// \cgalThrows{INVALID_PARAMETER} when a required pointer is null
 template <typename NP = parameters::Default_named_parameters>
 std::string volume_report_json(const Volume_report& report,
                                const NP& np = parameters::default_values()) {
@@ -80,7 +89,16 @@ std::string volume_report_json(const Volume_report& report,
                                       internal::read_segmentation_options(np));
 }
 
-/// Writes `volume_report_json()` to `path` completely or not at all (IO_ERROR naming `path`).
+/// Writes `volume_report_json()` to `path` completely or not at all.
+///
+/// \cgalNamedParamsBegin
+///   \np_core
+///   \np_mesh_resolution
+///   \np_interpolation
+///   \np_background_value
+///   \np_segmentation
+/// \cgalNamedParamsEnd
+/// \cgalThrows{IO_ERROR} naming `path` when it cannot be written
 template <typename NP = parameters::Default_named_parameters>
 void write_volume_report(const std::string& path, const Volume_report& report,
                          const NP& np = parameters::default_values()) {

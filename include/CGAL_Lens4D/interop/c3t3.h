@@ -103,13 +103,12 @@ struct C3t3_numbering {
 /// order is negative in the transformed points has its vertices 2 and 3 swapped), `labels[c]`
 /// the label of its subdomain, texture = points, outer-boundary flags computed.
 ///
-/// Named parameters:
-/// - `point_transform(F)`: `Point_3 F(const Bare_point&)` maps a (bare) point of the
-///   triangulation to the mesh's frame; default: its (x, y, z) as double.
-/// - `subdomain_to_label(G)`: `int G(const Subdomain_index&)`; default: the index as int.
-/// - `flipped_cell_count(std::size_t*)`: receives the number of re-oriented cells; default none.
-///
-/// Throws `Error` (EMPTY_MESH) when the complex has no cell.
+/// \cgalNamedParamsBegin
+///   \np_point_transform
+///   \np_subdomain_to_label
+///   \np_flipped_cell_count
+/// \cgalNamedParamsEnd
+/// \cgalThrows{EMPTY_MESH} when the complex has no cell
 template <typename C3T3, typename NP = parameters::Default_named_parameters>
 Tetrahedral_mesh_3 make_tetrahedral_mesh_from_c3t3(const C3T3& c3t3,
                                                    const NP& np = parameters::default_values()) {
@@ -159,26 +158,35 @@ Tetrahedral_mesh_3 make_tetrahedral_mesh_from_c3t3(const C3T3& c3t3,
 /// boundary, so that boundary must be one closed surface of genus 0 (a ball, as Mesh_3's
 /// output and the grid); other topologies throw NON_CONFORMING_MESH.
 ///
-/// Named parameters:
-/// - `label_to_subdomain(F)`: `Subdomain_index F(int label)`; default: the label itself, but 0
-///   (the index of "outside the complex") becomes the largest label + 1, as CGAL's Medit reader
-///   does; a mesh without labels has subdomain 1 everywhere.
+/// The default label-to-subdomain map turns label 0 into the largest label + 1, as CGAL's
+/// Medit reader does.
 ///
-/// Throws `Error`: EMPTY_MESH, INVALID_MESH, INVERTED_CELL, DEGENERATE_CELL or
-/// NON_CONFORMING_MESH for a mesh that is not a valid, conforming, positively oriented mesh
-/// (orientation by CGAL's exact predicate), INVALID_PARAMETER when a label maps to the
-/// "outside" subdomain index.
+/// \cgalNamedParamsBegin
+///   \np_label_to_subdomain
+/// \cgalNamedParamsEnd
+/// \cgalThrows{EMPTY_MESH}, `INVALID_MESH`, `INVERTED_CELL`, `DEGENERATE_CELL` or
+/// `NON_CONFORMING_MESH` for a mesh that is not a valid, conforming, positively oriented mesh
+/// (orientation by CGAL's exact predicate)
+/// \cgalThrows{INVALID_PARAMETER} when a label maps to the "outside" subdomain index
 template <typename C3T3, typename NP = parameters::Default_named_parameters>
 C3T3 make_c3t3(const Tetrahedral_mesh_3& mesh, const std::vector<Point_3>& points,
                const NP& np = parameters::default_values());
 
 /// The same with the positions of `mesh` itself.
+///
+/// \cgalNamedParamsBegin
+///   \np_label_to_subdomain
+/// \cgalNamedParamsEnd
 template <typename C3T3, typename NP = parameters::Default_named_parameters>
 C3T3 make_c3t3(const Tetrahedral_mesh_3& mesh, const NP& np = parameters::default_values()) {
   return make_c3t3<C3T3>(mesh, mesh.points, np);
 }
 
 /// The magnified mesh (`mesh` with the output positions of `result`) as a C3T3: `make_c3t3()`.
+///
+/// \cgalNamedParamsBegin
+///   \np_label_to_subdomain
+/// \cgalNamedParamsEnd
 template <typename C3T3, typename NP = parameters::Default_named_parameters>
 C3T3 make_deformed_c3t3(const Tetrahedral_mesh_3& mesh, const Magnification_result& result,
                         const NP& np = parameters::default_values()) {

@@ -38,17 +38,15 @@ namespace Lens4D {
 /// `igl::volume`) has its vertices 2 and 3 swapped; the other rows are kept as they are. Outer
 /// boundary flags are computed; texture = points unless given.
 ///
-/// Named parameters:
-/// - `cell_labels(L)`: one label per tetrahedron (`L.size() == T.rows()`, `L[c]` convertible to
-///   int: `Eigen::VectorXi`, `std::vector<int>`); default: no labels.
-/// - `vertex_texture(W)`: \#V by 3, the texture parameters phi of the vertices (a solid
-///   textured model's (u, v, w)); default: phi = V.
-/// - `kept_vertices(std::vector<Index>* J)`: receives, for each vertex of the mesh, its row in
-///   `V` (libigl's `remove_unreferenced` J); default: none.
-/// - `flipped_cell_count(std::size_t*)`: receives the number of re-oriented tetrahedra.
-///
-/// Throws `Error`: INVALID_MESH for wrong column counts, an index out of range, label or texture
-/// sizes that do not match; EMPTY_MESH when T has no row.
+/// \cgalNamedParamsBegin
+///   \np_cell_labels
+///   \np_vertex_texture
+///   \np_kept_vertices
+///   \np_flipped_cell_count
+/// \cgalNamedParamsEnd
+/// \cgalThrows{INVALID_MESH} for wrong column counts, an index out of range, label or texture
+/// sizes that do not match
+/// \cgalThrows{EMPTY_MESH} when T has no row
 template <typename DerivedV, typename DerivedT, typename NP = parameters::Default_named_parameters>
 Tetrahedral_mesh_3 make_tetrahedral_mesh_from_matrices(const Eigen::MatrixBase<DerivedV>& V,
                                                        const Eigen::MatrixBase<DerivedT>& T,

@@ -95,13 +95,12 @@ Face_graph_numbering number_face_graph(const FaceGraph& g, const VIM& vim, const
 /// order, its vertices in the order of the face's halfedges from `halfedge(f, g)` (so the
 /// orientation is the face's).
 ///
-/// Named parameters (CGAL's):
-/// - `vertex_point_map(m)`: a readable property map from the vertices of `g` to its points
-///   (x(), y(), z()); default: `get_const_property_map(CGAL::vertex_point, g)`.
-/// - `vertex_index_map(m)`: the vertices' index map; default: the graph's, initialised.
-///
-/// Throws `Error`: INVALID_MESH naming the first face that is not a triangle, EMPTY_MESH when
-/// `g` has no face.
+/// \cgalNamedParamsBegin
+///   \np_vertex_point_map
+///   \np_vertex_index_map
+/// \cgalNamedParamsEnd
+/// \cgalThrows{INVALID_MESH} naming the first face that is not a triangle
+/// \cgalThrows{EMPTY_MESH} when `g` has no face
 template <typename FaceGraph, typename NP = parameters::Default_named_parameters>
 Triangle_surface_3
 make_triangle_surface_from_face_graph(const FaceGraph& g,
@@ -129,11 +128,12 @@ make_triangle_surface_from_face_graph(const FaceGraph& g,
 /// vertex of `g` that has a face; isolated vertices keep their points. E.g. `s` is a deformed
 /// copy of the surface of `g`.
 ///
-/// Named parameters (CGAL's): `vertex_point_map(m)`, a writable property map; default:
-/// `get_property_map(CGAL::vertex_point, g)`; `vertex_index_map(m)` as above.
-///
-/// Throws `Error` (INVALID_MESH) unless `s` has the connectivity of `g` (as many points as
-/// vertices with a face, the same triangles), INVALID_MESH for a face that is not a triangle.
+/// \cgalNamedParamsBegin
+///   \np_vertex_point_map
+///   \np_vertex_index_map
+/// \cgalNamedParamsEnd
+/// \cgalThrows{INVALID_MESH} unless `s` has the connectivity of `g` (as many points as
+/// vertices with a face, the same triangles), or for a face that is not a triangle
 template <typename FaceGraph, typename NP = parameters::Default_named_parameters>
 void copy_points_to_face_graph(const Triangle_surface_3& s, FaceGraph& g,
                                const NP& np = parameters::default_values()) {
