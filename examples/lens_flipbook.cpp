@@ -22,8 +22,10 @@ int main(int argc, char** argv) {
   const int resolution = argc > 4 ? std::atoi(argv[4]) : 30;
   try {
     const L4::Volume_3 volume = L4::read_volume(path);
+    //! [precompute]
     L4::Magnification_precomputation pre(
         L4::make_volume_mesh(volume, P::mesh_resolution(resolution)));
+    //! [precompute]
     std::filesystem::create_directories(out);
     const auto [lo, hi] = L4::percentile_window(volume);
     const int k = volume.dims[2] / 2; // the lens moves in this axial slice
@@ -32,7 +34,9 @@ int main(int argc, char** argv) {
       const Eigen::Vector3d centre = volume.world_of_voxel((0.3 + 0.4 * t) * (volume.dims[0] - 1),
                                                            0.55 * (volume.dims[1] - 1), k);
       const L4::Sphere_lens_3 lens = L4::sphere_lens_in_mm(volume, centre, 25.0);
+      //! [re-solve]
       const L4::Volume_magnification m = L4::magnify_volume(volume, pre, lens);
+      //! [re-solve]
       char name[32];
       std::snprintf(name, sizeof name, "/step_%02d.png", s);
       L4::Rgb_image image = L4::render_slice(m.output, 2, k, lo, hi);

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
     ids.erase(0);
     const int organ = argc > 3 ? std::atoi(argv[3]) : *ids.rbegin();
 
+    //! [mesh3 and skeleton lens]
     const L4::Labeled_tetrahedral_mesh lm = L4::make_labeled_tetrahedral_mesh(labels);
     std::cout << "Mesh_3: " << lm.statistics.vertices << " vertices, " << lm.statistics.cells
               << " cells, " << lm.statistics.seconds << " s\n";
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
     const L4::Volume_magnification m = L4::magnify_volume(
         labels, lm.mesh, s.lens,
         P::lens_profile(L4::Lens_profile::PLATEAU).lens_height(0.5 * s.lens.radius()));
+    //! [mesh3 and skeleton lens]
     const double grow = double(L4::count_label_voxels(m.output, {organ})) /
                         double(L4::count_label_voxels(labels, {organ}));
     std::cout << "organ volume x" << grow << ", pipeline object zoom (linear) "

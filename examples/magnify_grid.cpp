@@ -17,12 +17,14 @@ int main(int argc, char** argv) {
     const double h0 = argc > 2 ? std::stod(argv[2]) : 0.3;
     const L4::Lens_profile profile = L4::profile_from_name(argc > 3 ? argv[3] : "cut_gaussian");
 
+    //! [magnify]
     L4::Tetrahedral_mesh_3 mesh = L4::make_grid_tetrahedral_mesh({0, 0, 0}, {1, 1, 1}, n, n, n);
     L4::Sphere_lens_3 lens({0.5, 0.5, 0.5}, 0.3);
 
     L4::Magnification_result r = L4::magnify(
         mesh, lens,
         L4::parameters::lens_height(h0).lens_profile(profile).progress_stream(&std::cerr));
+    //! [magnify]
 
     std::cout << n << "^3 grid, " << mesh.number_of_cells() << " cells, lens " << lens.description()
               << ", profile " << L4::profile_name(profile) << ", h0 = " << h0 << "\n"

@@ -10,6 +10,7 @@ PKGS=(
   libcgal-dev libeigen3-dev libboost-test-dev libtet1.5-dev libopenmesh-dev
   libnifti2-dev libteem-dev zlib1g-dev libpng-dev nlohmann-json3-dev
   mricron-data libcgal-demo
+  doxygen  # the reference manual (doc/Doxyfile; ctest doc_build fails on any doxygen warning)
 )
 missing=()
 for p in "${PKGS[@]}"; do
