@@ -116,7 +116,7 @@ Skeleton_lens_result make_skeleton_lens(const Triangle_surface_3& surface,
 ///   \np_centre_skeleton
 ///   \np_progress_stream
 /// \cgalNamedParamsEnd
-/// \exception Error the errors of `extract_object_boundary()` and `compute_skeleton()`
+/// \exception Error the errors of <code>extract_object_boundary()</code> and <code>compute_skeleton()</code>
 template <typename NP = parameters::Default_named_parameters>
 Skeleton_lens_result make_skeleton_lens(const Volume_3& labels, const std::vector<int>& label_ids,
                                         const NP& np = parameters::default_values()) {
@@ -132,7 +132,7 @@ Skeleton_lens_result make_skeleton_lens(const Volume_3& labels, const std::vecto
 ///   \np_centre_skeleton
 ///   \np_progress_stream
 /// \cgalNamedParamsEnd
-/// \exception Error the errors of `compute_skeleton()` (INVALID_PARAMETER for an open or
+/// \exception Error the errors of <code>compute_skeleton()</code> (INVALID_PARAMETER for an open or
 /// non-manifold surface)
 template <typename NP = parameters::Default_named_parameters>
 Skeleton_lens_result make_skeleton_lens(const Triangle_surface_3& surface,

@@ -30,7 +30,7 @@ namespace Lens4D {
 ///   \np_heights
 /// \cgalNamedParamsEnd
 /// \cgalThrows{INVALID_LENS} for an empty lens set
-/// \cgalThrows{INVALID_PARAMETER} or `NON_FINITE_INPUT` for a bad parameter value
+/// \cgalThrows{INVALID_PARAMETER} or <code>NON_FINITE_INPUT</code> for a bad parameter value
 template <typename NP = parameters::Default_named_parameters>
 std::vector<double> compute_lens_heights(const std::vector<Point_3>& points,
                                          const Lens_set_3& lenses,

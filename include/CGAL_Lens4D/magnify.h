@@ -142,14 +142,14 @@ Magnification_result magnify(Magnification_precomputation& pre, const Lens_set_3
 /// \cgalNamedParamsBegin
 ///   \np_core
 /// \cgalNamedParamsEnd
-/// \cgalThrows{EMPTY_MESH} or `INVALID_MESH` for an empty or invalid mesh
-/// \cgalThrows{INVERTED_CELL} or `DEGENERATE_CELL` for a bad input cell
+/// \cgalThrows{EMPTY_MESH} or <code>INVALID_MESH</code> for an empty or invalid mesh
+/// \cgalThrows{INVERTED_CELL} or <code>DEGENERATE_CELL</code> for a bad input cell
 /// \cgalThrows{NON_FINITE_INPUT} for NaN or infinite positions, texture or parameters
 /// \cgalThrows{INVALID_LENS} for an empty lens set or a bad lens
 /// \cgalThrows{INVALID_PARAMETER} for a parameter out of its range
 /// \cgalThrows{NO_FIXED_VERTEX} when the mesh has no boundary vertex
 /// \cgalThrows{SOLVER_FAILED} when a sparse solve fails
-/// \cgalThrows{MAGNIFICATION_OUT_OF_REACH} when `magnification(m)` cannot be reached without
+/// \cgalThrows{MAGNIFICATION_OUT_OF_REACH} when <code>magnification(m)</code> cannot be reached without
 /// inverted cells (the harmonic map folds first, at the centre)
 template <typename NP = parameters::Default_named_parameters>
 Magnification_result magnify(const Tetrahedral_mesh_3& mesh, const Lens_set_3& lenses,
@@ -173,7 +173,7 @@ Magnification_result magnify(const Tetrahedral_mesh_3& mesh, const Lens_set_3& l
 ///   \np_core
 ///   \np_warm_start
 /// \cgalNamedParamsEnd
-/// \exception Error the errors of `magnify(mesh, lenses, np)`, but those of the mesh checks,
+/// \exception Error the errors of <code>magnify(mesh, lenses, np)</code>, but those of the mesh checks,
 /// done by the precomputation
 template <typename NP = parameters::Default_named_parameters>
 Magnification_result magnify(Magnification_precomputation& precomputation, const Lens_set_3& lenses,

@@ -79,7 +79,7 @@ constexpr int max_polycube_resolution = 1024;
 /// \cgalNamedParamsEnd
 /// \cgalThrows{INVALID_PARAMETER} for a bad resolution or number of layers or a cover too
 /// large for 32-bit indices
-/// \exception Error the errors of `check_triangle_surface()`
+/// \exception Error the errors of <code>check_triangle_surface()</code>
 template <typename NP = parameters::Default_named_parameters>
 Polycube_cover_3 make_polycube_cover(const Triangle_surface_3& surface,
                                      const NP& np = parameters::default_values()) {

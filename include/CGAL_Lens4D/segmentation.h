@@ -94,10 +94,10 @@ Triangle_surface_3 extract_object_boundary(const Volume_3& labels, const std::ve
 ///   \np_seg_mesh_facet_distance
 ///   \np_random_seed
 /// \cgalNamedParamsEnd
-/// \cgalThrows{INVALID_PARAMETER} for an empty id list or an id absent from `labels`
+/// \cgalThrows{INVALID_PARAMETER} for an empty id list or an id absent from <code>labels</code>
 /// \cgalThrows{INVALID_LENS} for an object too thin to mesh (no voxel whose 6 neighbours are
 /// in the object, or no surface found)
-/// \exception Error the errors of `check_volume()`
+/// \exception Error the errors of <code>check_volume()</code>
 template <typename NP = parameters::Default_named_parameters>
 Triangle_surface_3 extract_object_boundary(const Volume_3& labels,
                                            const std::vector<int>& label_ids,
@@ -135,7 +135,7 @@ Triangle_surface_3 extract_object_boundary(const Volume_3& labels,
 ///   \np_centre_skeleton
 ///   \np_skeleton_statistics
 /// \cgalNamedParamsEnd
-/// \cgalThrows{INVALID_PARAMETER} when `check_closed_manifold_surface()` fails
+/// \cgalThrows{INVALID_PARAMETER} when <code>check_closed_manifold_surface()</code> fails
 /// \cgalThrows{INVALID_LENS} when the flow yields no skeleton edge (object too thin or small)
 template <typename NP = parameters::Default_named_parameters>
 Skeleton_3 compute_skeleton(const Triangle_surface_3& surface,
@@ -211,9 +211,9 @@ Labeled_tetrahedral_mesh make_labeled_tetrahedral_mesh(const Volume_3& labels,
 ///   \np_progress_stream
 /// \cgalNamedParamsEnd
 /// \cgalThrows{INVALID_PARAMETER} for bad criteria, a non-integer label, no label to mesh
-/// (with `mesh_background(false)`) or a listed label absent from the volume
+/// (with <code>mesh_background(false)</code>) or a listed label absent from the volume
 /// \cgalThrows{INVALID_MESH} when Mesh_3 makes no cell
-/// \exception Error the errors of `check_volume()`
+/// \exception Error the errors of <code>check_volume()</code>
 template <typename NP = parameters::Default_named_parameters>
 Labeled_tetrahedral_mesh
 make_labeled_tetrahedral_mesh(const Volume_3& labels, const NP& np = parameters::default_values()) {

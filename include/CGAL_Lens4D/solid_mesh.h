@@ -160,7 +160,7 @@ Solid_mesh_options read_solid_mesh_options(const NP& np) {
 /// \cgalThrows{INVALID_PARAMETER} for a bad value
 /// \cgalThrows{MESHER_FAILED} when the mesher fails or makes no cell
 /// \cgalThrows{UNSUPPORTED_FORMAT} for TETGEN when the package was built without it
-/// \exception Error the errors of `prepare_closed_surface()`
+/// \exception Error the errors of <code>prepare_closed_surface()</code>
 template <typename NP = parameters::Default_named_parameters>
 Tetrahedral_mesh_3 make_solid_tetrahedral_mesh(const Triangle_surface_3& surface,
                                                const NP& np = parameters::default_values(),

@@ -131,7 +131,7 @@ Surface_magnification_result magnify_surface(const Triangle_surface_3& s,
 /// \cgalNamedParamsEnd
 /// \cgalThrows{INVALID_PARAMETER} for a cover not of this surface or a bad parameter
 /// \cgalThrows{MAGNIFICATION_OUT_OF_REACH} when the zoom needs folds
-/// \exception Error the errors of `magnify()`
+/// \exception Error the errors of <code>magnify()</code>
 template <typename NP = parameters::Default_named_parameters>
 Surface_magnification_result
 magnify_surface(const Triangle_surface_3& surface, const Polycube_cover_3& cover,

@@ -65,7 +65,7 @@ Volume_magnification magnify_volume(const Volume_3& volume, const Lens_set_3& le
 ///   \np_background_value
 /// \cgalNamedParamsEnd
 /// \cgalThrows{INVALID_LENS} when a lens centre lies outside the volume
-/// \exception Error the errors of `check_volume()`, `magnify()` and `resample_volume()`
+/// \exception Error the errors of <code>check_volume()</code>, <code>magnify()</code> and <code>resample_volume()</code>
 template <typename NP = parameters::Default_named_parameters>
 Volume_magnification magnify_volume(const Volume_3& volume, const Tetrahedral_mesh_3& mesh,
                                     const Lens_set_3& lenses,

@@ -51,7 +51,7 @@ Volume_3 resample_volume(const Volume_3& input, const Deformation_3& d, Interpol
 ///   \np_resampling_statistics
 ///   \np_voxel_cells
 /// \cgalNamedParamsEnd
-/// \cgalThrows{INVALID_PARAMETER} when `input` is not on `d`'s grid
+/// \cgalThrows{INVALID_PARAMETER} when <code>input</code> is not on <code>d</code>'s grid
 template <typename NP = parameters::Default_named_parameters>
 Volume_3 resample_volume(const Volume_3& input, const Deformation_3& d,
                          const NP& np = parameters::default_values()) {

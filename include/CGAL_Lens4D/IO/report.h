@@ -98,7 +98,7 @@ std::string volume_report_json(const Volume_report& report,
 ///   \np_background_value
 ///   \np_segmentation
 /// \cgalNamedParamsEnd
-/// \cgalThrows{IO_ERROR} naming `path` when it cannot be written
+/// \cgalThrows{IO_ERROR} naming <code>path</code> when it cannot be written
 template <typename NP = parameters::Default_named_parameters>
 void write_volume_report(const std::string& path, const Volume_report& report,
                          const NP& np = parameters::default_values()) {

@@ -164,8 +164,8 @@ Tetrahedral_mesh_3 make_tetrahedral_mesh_from_c3t3(const C3T3& c3t3,
 /// \cgalNamedParamsBegin
 ///   \np_label_to_subdomain
 /// \cgalNamedParamsEnd
-/// \cgalThrows{EMPTY_MESH}, `INVALID_MESH`, `INVERTED_CELL`, `DEGENERATE_CELL` or
-/// `NON_CONFORMING_MESH` for a mesh that is not a valid, conforming, positively oriented mesh
+/// \cgalThrows{EMPTY_MESH}, <code>INVALID_MESH</code>, <code>INVERTED_CELL</code>, <code>DEGENERATE_CELL</code> or
+/// <code>NON_CONFORMING_MESH</code> for a mesh that is not a valid, conforming, positively oriented mesh
 /// (orientation by CGAL's exact predicate)
 /// \cgalThrows{INVALID_PARAMETER} when a label maps to the "outside" subdomain index
 template <typename C3T3, typename NP = parameters::Default_named_parameters>

@@ -100,7 +100,7 @@ Face_graph_numbering number_face_graph(const FaceGraph& g, const VIM& vim, const
 ///   \np_vertex_index_map
 /// \cgalNamedParamsEnd
 /// \cgalThrows{INVALID_MESH} naming the first face that is not a triangle
-/// \cgalThrows{EMPTY_MESH} when `g` has no face
+/// \cgalThrows{EMPTY_MESH} when <code>g</code> has no face
 template <typename FaceGraph, typename NP = parameters::Default_named_parameters>
 Triangle_surface_3
 make_triangle_surface_from_face_graph(const FaceGraph& g,
@@ -132,7 +132,7 @@ make_triangle_surface_from_face_graph(const FaceGraph& g,
 ///   \np_vertex_point_map
 ///   \np_vertex_index_map
 /// \cgalNamedParamsEnd
-/// \cgalThrows{INVALID_MESH} unless `s` has the connectivity of `g` (as many points as
+/// \cgalThrows{INVALID_MESH} unless <code>s</code> has the connectivity of <code>g</code> (as many points as
 /// vertices with a face, the same triangles), or for a face that is not a triangle
 template <typename FaceGraph, typename NP = parameters::Default_named_parameters>
 void copy_points_to_face_graph(const Triangle_surface_3& s, FaceGraph& g,
