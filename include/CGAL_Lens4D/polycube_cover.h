@@ -15,8 +15,16 @@
 #include <array>
 #include <vector>
 
+/// \file
+/// \ingroup PkgLens4DSurfaces
+/// \brief The polycube cover of a surface-only triangle mesh (paper Sec. 6, Fig. 12): the cubes of
+/// a regular grid that meet the surface or lie inside it, dilated by a few layers, split into
+/// tetrahedra (the Kuhn split of the volume grids), outer faces fixed.
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DSurfaces
+/// @{
 
 /// A cover mesh of a surface and where the surface's vertices lie in it.
 struct Polycube_cover_3 {
@@ -64,8 +72,14 @@ constexpr int max_polycube_resolution = 1024;
 /// components and non-manifold vertices are accepted (no inside test then).
 /// Each surface vertex is located in its grid cube and the Kuhn tetrahedron there (barycentric
 /// coordinates in [0, 1], distance 0).
-/// Throws `Error`: the errors of `check_triangle_surface()`, INVALID_PARAMETER for a bad
-/// resolution or number of layers or a cover too large for 32-bit indices.
+///
+/// \cgalNamedParamsBegin
+///   \np_polycube_resolution
+///   \np_polycube_layers
+/// \cgalNamedParamsEnd
+/// \cgalThrows{INVALID_PARAMETER} for a bad resolution or number of layers or a cover too
+/// large for 32-bit indices
+/// \exception Error the errors of <code>check_triangle_surface()</code>
 template <typename NP = parameters::Default_named_parameters>
 Polycube_cover_3 make_polycube_cover(const Triangle_surface_3& surface,
                                      const NP& np = parameters::default_values()) {
@@ -73,7 +87,12 @@ Polycube_cover_3 make_polycube_cover(const Triangle_surface_3& surface,
 }
 
 /// The same for every cube of the grid of the (dilated) bounding box: the cover the paper says
-/// hides the distortion in empty space. Same parameters and errors.
+/// hides the distortion in empty space. Same errors.
+///
+/// \cgalNamedParamsBegin
+///   \np_polycube_resolution
+///   \np_polycube_layers
+/// \cgalNamedParamsEnd
 template <typename NP = parameters::Default_named_parameters>
 Polycube_cover_3 make_bounding_box_cover(const Triangle_surface_3& surface,
                                          const NP& np = parameters::default_values()) {
@@ -85,6 +104,7 @@ Polycube_cover_3 make_bounding_box_cover(const Triangle_surface_3& surface,
 Point_3 carried_position(const Polycube_cover_3& cover, const std::vector<Point_3>& points,
                          std::size_t v);
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

@@ -21,8 +21,16 @@
 #include <iosfwd>
 #include <string>
 
+/// \file
+/// \ingroup PkgLens4DSolids
+/// \brief Solid models (DESIGN.md 2, issue 11): a closed triangle surface (OFF, OBJ, PLY, STL) is
+/// checked with CGAL Polygon_mesh_processing, oriented outward and filled with tetrahedra by TetGen
+/// 1.5 or by CGAL Mesh_3 on a polyhedral domain.
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DSolids
+/// @{
 
 /// The two meshers of `make_solid_tetrahedral_mesh()`.
 enum class Solid_mesher {
@@ -72,6 +80,7 @@ struct Tetrahedral_mesh_quality {
   double max_radius_edge_ratio = 0; ///< circumradius / shortest edge (regular tet: 0.612)
   double mean_radius_edge_ratio = 0;
 };
+/// The dihedral angles and radius-edge ratios of the cells of `m`.
 Tetrahedral_mesh_quality tetrahedral_mesh_quality(const Tetrahedral_mesh_3& m);
 
 /// The options of `make_solid_tetrahedral_mesh()` (read from named parameters).
@@ -136,21 +145,22 @@ Solid_mesh_options read_solid_mesh_options(const NP& np) {
 /// the surface kept, every input vertex is a mesh vertex at the same coordinates and the mesh
 /// volume equals the surface's.
 ///
-/// Named parameters (default):
-/// - `mesher(Solid_mesher)`: TETGEN;
-/// - `mesh_cell_radius_edge_ratio(double)`: 2 (circumradius / shortest edge bound, > 1 for TetGen);
-/// - `mesh_cell_size(double)`: bbox diagonal / 12 (circumradius bound, length units);
-/// - `mesh_max_cell_volume(double)`: the volume of a regular tet of that circumradius;
-///   (when only one of the two is given, the other follows from it);
-/// - `keep_surface_vertices(bool)`: true for TETGEN (TetGen -Y: the surface is not split),
-///   false for MESH_3 (Mesh_3 cannot keep it: true throws INVALID_PARAMETER);
-/// - Mesh_3 only: `mesh_facet_size` (cell size), `mesh_facet_distance` (diagonal / 1000),
-///   `mesh_facet_angle` (25 degrees), `random_seed` (0);
-/// - `progress_stream(std::ostream*)`: one line with the mesher's figures.
-///
-/// Throws `Error`: the errors of `prepare_closed_surface()`, INVALID_PARAMETER for a bad value,
-/// MESHER_FAILED when the mesher fails or makes no cell, UNSUPPORTED_FORMAT for TETGEN when
-/// the package was built without it.
+/// \cgalNamedParamsBegin
+///   \np_mesher
+///   \np_solid_mesh_cell_radius_edge_ratio
+///   \np_solid_mesh_cell_size
+///   \np_mesh_max_cell_volume
+///   \np_keep_surface_vertices
+///   \np_solid_mesh_facet_size
+///   \np_solid_mesh_facet_distance
+///   \np_solid_mesh_facet_angle
+///   \np_random_seed
+///   \np_progress_stream
+/// \cgalNamedParamsEnd
+/// \cgalThrows{INVALID_PARAMETER} for a bad value
+/// \cgalThrows{MESHER_FAILED} when the mesher fails or makes no cell
+/// \cgalThrows{UNSUPPORTED_FORMAT} for TETGEN when the package was built without it
+/// \exception Error the errors of <code>prepare_closed_surface()</code>
 template <typename NP = parameters::Default_named_parameters>
 Tetrahedral_mesh_3 make_solid_tetrahedral_mesh(const Triangle_surface_3& surface,
                                                const NP& np = parameters::default_values(),
@@ -166,6 +176,36 @@ long locate_in_mesh(const Tetrahedral_mesh_3& m, const Point_3& p);
 /// every lens lies in a cell of `m`: a lens outside a solid model would magnify nothing.
 void require_lenses_inside(const Tetrahedral_mesh_3& m, const Lens_set_3& lenses);
 
+
+/// \var Closed_surface_report::vertices
+/// Vertices of the surface.
+/// \var Closed_surface_report::triangles
+/// Triangles of the surface.
+/// \var Tetrahedral_mesh_quality::mean_radius_edge_ratio
+/// Mean circumradius / shortest edge.
+/// \var Solid_mesh_options::mesher
+/// TetGen or Mesh_3 (named parameter `mesher`).
+/// \var Solid_mesh_options::progress
+/// Progress lines (named parameter `progress_stream`).
+/// \var Solid_mesh_statistics::mesher
+/// The mesher that ran.
+/// \var Solid_mesh_statistics::vertices
+/// Vertices of the mesh.
+/// \var Solid_mesh_statistics::cells
+/// Cells of the mesh.
+/// \var Solid_mesh_statistics::boundary_vertices
+/// Vertices on the surface.
+/// \var Solid_mesh_statistics::surface_volume
+/// Volume enclosed by the surface.
+/// \var Solid_mesh_statistics::mesh_volume
+/// Sum of the cells' volumes.
+/// \var Solid_mesh_statistics::quality
+/// Shape figures of the cells.
+/// \var Solid_mesh_statistics::max_cell_volume
+/// The cell volume bound used.
+/// \var Solid_mesh_statistics::cell_size
+/// The cell size bound used.
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

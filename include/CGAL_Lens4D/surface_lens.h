@@ -13,8 +13,17 @@
 
 #include <functional>
 
+/// \file
+/// \ingroup PkgLens4DSurfaces
+/// \brief The 4D lens on a surface-only triangle mesh (paper Sec. 6, Fig. 12): the core's
+/// magnification of the surface's polycube cover, restricted to the cells near the lenses, carries
+/// the surface by the barycentric coordinates of its vertices; the result is measured on the
+/// surface.
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DSurfaces
+/// @{
 
 /// A sphere lens centred on vertex `vertex` of `s`. Throws INVALID_PARAMETER for a vertex out
 /// of range and INVALID_LENS for a radius that is not finite and > 0.
@@ -113,8 +122,16 @@ Surface_magnification_result magnify_surface(const Triangle_surface_3& s,
 /// `focus_zoom(double z)` (z >= 1): the core's `magnification` target is searched so that the
 /// focus patch's area zoom (`Surface_measures::focus_area_zoom`, focus patch by
 /// `focus_fraction(double)`, default 0.3) is within 1% of z.
-/// Throws `Error`: INVALID_PARAMETER (cover not of this surface, bad parameters), the core's
-/// errors (MAGNIFICATION_OUT_OF_REACH when the zoom needs folds).
+///
+/// \cgalNamedParamsBegin
+///   \np_lens_support
+///   \np_focus_fraction
+///   \np_focus_zoom
+///   \np_core
+/// \cgalNamedParamsEnd
+/// \cgalThrows{INVALID_PARAMETER} for a cover not of this surface or a bad parameter
+/// \cgalThrows{MAGNIFICATION_OUT_OF_REACH} when the zoom needs folds
+/// \exception Error the errors of <code>magnify()</code>
 template <typename NP = parameters::Default_named_parameters>
 Surface_magnification_result
 magnify_surface(const Triangle_surface_3& surface, const Polycube_cover_3& cover,
@@ -134,6 +151,64 @@ magnify_surface(const Triangle_surface_3& surface, const Polycube_cover_3& cover
   return internal::magnify_surface(surface, cover, lenses, o, core);
 }
 
+
+/// \var Surface_landmarks::height_axis
+/// The longest box axis.
+/// \var Surface_landmarks::width_axis
+/// The second longest box axis.
+/// \var Surface_landmarks::bottom
+/// The lowest vertex outside the lens.
+/// \var Surface_landmarks::top
+/// The highest vertex outside the lens.
+/// \var Surface_landmarks::left
+/// The leftmost vertex of the shoulder band.
+/// \var Surface_landmarks::right
+/// The rightmost vertex of the shoulder band.
+/// \var Surface_landmarks::height_before
+/// |top - bottom| before.
+/// \var Surface_landmarks::width_before
+/// |right - left| before.
+/// \var Surface_landmarks::height_after
+/// |top - bottom| after.
+/// \var Surface_landmarks::width_after
+/// |right - left| after.
+/// \var Surface_landmarks::ratio_before
+/// Height / width before.
+/// \var Surface_landmarks::ratio_after
+/// Height / width after.
+/// \var Surface_measures::focus_triangles
+/// Triangles of the focus patch.
+/// \var Surface_measures::focus_distortion_mean
+/// Mean sigma1/sigma2 of the focus patch.
+/// \var Surface_measures::context_distortion_mean
+/// Mean sigma1/sigma2 of the triangles outside the lens.
+/// \var Surface_measures::context_distortion_max
+/// Largest sigma1/sigma2 of the triangles outside the lens.
+/// \var Surface_measures::self_intersections_before
+/// See `self_intersections_after`.
+/// \var Surface_measures::self_intersections_after
+/// Pairs of intersecting triangles after (-1: not tested).
+/// \var Surface_measures::landmarks
+/// The landmark proportion before and after.
+/// \struct Surface_stage_times
+/// Wall-clock seconds of the stages of `magnify_surface()`.
+/// \var Surface_stage_times::restrict
+/// The support mesh (cover cells near the lenses).
+/// \var Surface_stage_times::magnify
+/// The core on the support mesh (every run of the zoom search).
+/// \var Surface_stage_times::carry
+/// Moving the surface vertices through the deformed cells.
+/// \var Surface_stage_times::measure
+/// The surface measures.
+/// \var Surface_stage_times::total
+/// The whole call.
+/// \struct Surface_magnification_result
+/// What `magnify_surface()` returns.
+/// \var Surface_magnification_result::measures
+/// The surface measures of the result.
+/// \var Surface_magnification_result::times
+/// Seconds per stage.
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

@@ -22,8 +22,15 @@
 #include <string>
 #include <vector>
 
+/// \file
+/// \ingroup PkgLens4DIO
+/// \brief The JSON report of a volume magnification (report.json of `lens4d magnify`), built from
+/// the result types and the named parameters of the run, written atomically.
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DIO
+/// @{
 
 /// One skeleton lens of a segmented object and the zoom measured on it.
 struct Object_lens_report {
@@ -65,7 +72,16 @@ void write_volume_report(const std::string& path, const Volume_report& report, c
 
 /// The report as JSON text. Named parameters: those given to `magnify_volume()` and
 /// `make_skeleton_lens()` for the run (each is written with the value the run used: the given
-/// one or the default). Throws `Error` (INVALID_PARAMETER) when a required pointer is null.
+/// one or the default).
+///
+/// \cgalNamedParamsBegin
+///   \np_core
+///   \np_mesh_resolution
+///   \np_interpolation
+///   \np_background_value
+///   \np_segmentation
+/// \cgalNamedParamsEnd
+/// \cgalThrows{INVALID_PARAMETER} when a required pointer is null
 template <typename NP = parameters::Default_named_parameters>
 std::string volume_report_json(const Volume_report& report,
                                const NP& np = parameters::default_values()) {
@@ -73,7 +89,16 @@ std::string volume_report_json(const Volume_report& report,
                                       internal::read_segmentation_options(np));
 }
 
-/// Writes `volume_report_json()` to `path` completely or not at all (IO_ERROR naming `path`).
+/// Writes `volume_report_json()` to `path` completely or not at all.
+///
+/// \cgalNamedParamsBegin
+///   \np_core
+///   \np_mesh_resolution
+///   \np_interpolation
+///   \np_background_value
+///   \np_segmentation
+/// \cgalNamedParamsEnd
+/// \cgalThrows{IO_ERROR} naming <code>path</code> when it cannot be written
 template <typename NP = parameters::Default_named_parameters>
 void write_volume_report(const std::string& path, const Volume_report& report,
                          const NP& np = parameters::default_values()) {
@@ -81,6 +106,20 @@ void write_volume_report(const std::string& path, const Volume_report& report,
                                 internal::read_segmentation_options(np));
 }
 
+
+/// \var Object_lens_report::label
+/// The label ids of the object.
+/// \var Object_lens_report::statistics
+/// What making its skeleton lens did.
+/// \var Volume_report::program
+/// The program that wrote the report ("lens4d magnify").
+/// \var Volume_report::input_path
+/// The input volume file.
+/// \var Volume_report::method_parameter_name
+/// The name of the method's own strength parameter.
+/// \var Volume_report::method_parameter
+/// Its value.
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

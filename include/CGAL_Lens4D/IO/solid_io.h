@@ -15,8 +15,16 @@
 #include <string>
 #include <vector>
 
+/// \file
+/// \ingroup PkgLens4DIO
+/// \brief Outputs of solid textured models (issue 11): the texture coordinates of a Medit mesh as a
+/// companion solution file (.sol), TetGen .node/.ele, and cut-plane pictures of a solid texture
+/// seen through a (magnified) mesh.
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DIO
+/// @{
 
 /// Writes a Medit solution file (ASCII .sol: MeshVersionFormatted 2, Dimension 3,
 /// SolAtVertices with one vector (type 2) per vertex, End), e.g. the texture coordinates phi
@@ -64,6 +72,7 @@ Rgb_image solid_cuts_before_after(const Solid_texture_3& texture, const std::vec
                                   const Lens_set_3& lenses, const Point_3& centre,
                                   int pixels = 300);
 
+<<<<<<< HEAD
 /// The same figure for meshes given whole: `before` (rest points, the model's rest phi) and
 /// `after` (output points, output phi, optional per-cell distortion for the heat-map row; set
 /// `lens_space` of both when phi is not the rest position, so the lens outlines stay right).
@@ -71,6 +80,16 @@ Rgb_image solid_cuts_before_after(const Solid_texture_3& texture, const Textured
                                   const Textured_cells& after, const Lens_set_3& lenses,
                                   const Point_3& centre, int pixels = 300);
 
+=======
+
+/// \var Textured_cells::cells
+/// The cells.
+/// \var Textured_cells::points
+/// The positions drawn (rest or deformed).
+/// \var Textured_cells::phi
+/// The texture position of each vertex.
+/// @}
+>>>>>>> doxygen
 } // namespace Lens4D
 } // namespace CGAL
 

@@ -20,33 +20,39 @@
 #include <utility>
 #include <vector>
 
+/// \file
+/// \ingroup PkgLens4DInterop
+/// \brief libigl-style matrices: V (\#V by 3, double: one vertex position per row) and T (\#T by 4,
+/// integer: one tetrahedron per row, 0-based vertex indices) to `Tetrahedral_mesh_3` and back, and
+/// a `Magnification_result` as V.
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DInterop
+/// @{
 
-/// The mesh of the tetrahedra `T` (#T by 4, integer; row c = the 0-based rows of `V` of cell c)
-/// over the vertices `V` (#V by 3, positions). The vertices of no tetrahedron are left out (the
+/// The mesh of the tetrahedra `T` (\#T by 4, integer; row c = the 0-based rows of `V` of cell c)
+/// over the vertices `V` (\#V by 3, positions). The vertices of no tetrahedron are left out (the
 /// others keep their relative order), so the mesh has no isolated vertex; a tetrahedron whose
 /// signed volume det(p1 - p0, p2 - p0, p3 - p0) / 6 is negative (the sign of libigl's
 /// `igl::volume`) has its vertices 2 and 3 swapped; the other rows are kept as they are. Outer
 /// boundary flags are computed; texture = points unless given.
 ///
-/// Named parameters:
-/// - `cell_labels(L)`: one label per tetrahedron (`L.size() == T.rows()`, `L[c]` convertible to
-///   int: `Eigen::VectorXi`, `std::vector<int>`); default: no labels.
-/// - `vertex_texture(W)`: #V by 3, the texture parameters phi of the vertices (a solid
-///   textured model's (u, v, w)); default: phi = V.
-/// - `kept_vertices(std::vector<Index>* J)`: receives, for each vertex of the mesh, its row in
-///   `V` (libigl's `remove_unreferenced` J); default: none.
-/// - `flipped_cell_count(std::size_t*)`: receives the number of re-oriented tetrahedra.
-///
-/// Throws `Error`: INVALID_MESH for wrong column counts, an index out of range, label or texture
-/// sizes that do not match; EMPTY_MESH when T has no row.
+/// \cgalNamedParamsBegin
+///   \np_cell_labels
+///   \np_vertex_texture
+///   \np_kept_vertices
+///   \np_flipped_cell_count
+/// \cgalNamedParamsEnd
+/// \cgalThrows{INVALID_MESH} for wrong column counts, an index out of range, label or texture
+/// sizes that do not match
+/// \cgalThrows{EMPTY_MESH} when T has no row
 template <typename DerivedV, typename DerivedT, typename NP = parameters::Default_named_parameters>
 Tetrahedral_mesh_3 make_tetrahedral_mesh_from_matrices(const Eigen::MatrixBase<DerivedV>& V,
                                                        const Eigen::MatrixBase<DerivedT>& T,
                                                        const NP& np = parameters::default_values());
 
-/// The mesh as libigl matrices: V (#V by 3) the positions, T (#T by 4) the cells, as stored
+/// The mesh as libigl matrices: V (\#V by 3) the positions, T (\#T by 4) the cells, as stored
 /// (positively oriented). With `make_tetrahedral_mesh_from_matrices()` this is an exact round
 /// trip for matrices with positively oriented rows and no unreferenced vertex.
 template <typename DerivedV, typename DerivedT>
@@ -63,7 +69,7 @@ void tetrahedral_mesh_to_matrices(const Tetrahedral_mesh_3& mesh,
       T(Eigen::Index(c), k) = typename DerivedT::Scalar(mesh.cells[c][k]);
 }
 
-/// The output positions of a magnification as V (#V by 3); the cells are the input mesh's
+/// The output positions of a magnification as V (\#V by 3); the cells are the input mesh's
 /// (`tetrahedral_mesh_to_matrices(mesh, ...)`'s T).
 template <typename DerivedV>
 void magnification_to_matrix(const Magnification_result& result,
@@ -150,6 +156,7 @@ Tetrahedral_mesh_3 make_tetrahedral_mesh_from_matrices(const Eigen::MatrixBase<D
   return m;
 }
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 

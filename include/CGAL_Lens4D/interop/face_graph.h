@@ -27,8 +27,17 @@
 #include <string>
 #include <vector>
 
+/// \file
+/// \ingroup PkgLens4DInterop
+/// \brief CGAL FaceGraph interop: any model of CGAL's `FaceGraph` (`CGAL::Surface_mesh`,
+/// `CGAL::Polyhedron_3`, OpenMesh's `PolyMesh_ArrayKernelT` / `TriMesh_ArrayKernelT` through
+/// <CGAL/boost/graph/graph_traits_PolyMesh_ArrayKernelT.h> / ..._TriMesh_ArrayKernelT.h, ...) to
+/// the package's `Triangle_surface_3`, and deformed points back into the same face graph.
+
 namespace CGAL {
 namespace Lens4D {
+/// \addtogroup PkgLens4DInterop
+/// @{
 namespace internal {
 
 /// The numbering of a face graph's vertices in a `Triangle_surface_3`: the vertices of at least
@@ -86,13 +95,12 @@ Face_graph_numbering number_face_graph(const FaceGraph& g, const VIM& vim, const
 /// order, its vertices in the order of the face's halfedges from `halfedge(f, g)` (so the
 /// orientation is the face's).
 ///
-/// Named parameters (CGAL's):
-/// - `vertex_point_map(m)`: a readable property map from the vertices of `g` to its points
-///   (x(), y(), z()); default: `get_const_property_map(CGAL::vertex_point, g)`.
-/// - `vertex_index_map(m)`: the vertices' index map; default: the graph's, initialised.
-///
-/// Throws `Error`: INVALID_MESH naming the first face that is not a triangle, EMPTY_MESH when
-/// `g` has no face.
+/// \cgalNamedParamsBegin
+///   \np_vertex_point_map
+///   \np_vertex_index_map
+/// \cgalNamedParamsEnd
+/// \cgalThrows{INVALID_MESH} naming the first face that is not a triangle
+/// \cgalThrows{EMPTY_MESH} when <code>g</code> has no face
 template <typename FaceGraph, typename NP = parameters::Default_named_parameters>
 Triangle_surface_3
 make_triangle_surface_from_face_graph(const FaceGraph& g,
@@ -120,11 +128,12 @@ make_triangle_surface_from_face_graph(const FaceGraph& g,
 /// vertex of `g` that has a face; isolated vertices keep their points. E.g. `s` is a deformed
 /// copy of the surface of `g`.
 ///
-/// Named parameters (CGAL's): `vertex_point_map(m)`, a writable property map; default:
-/// `get_property_map(CGAL::vertex_point, g)`; `vertex_index_map(m)` as above.
-///
-/// Throws `Error` (INVALID_MESH) unless `s` has the connectivity of `g` (as many points as
-/// vertices with a face, the same triangles), INVALID_MESH for a face that is not a triangle.
+/// \cgalNamedParamsBegin
+///   \np_vertex_point_map
+///   \np_vertex_index_map
+/// \cgalNamedParamsEnd
+/// \cgalThrows{INVALID_MESH} unless <code>s</code> has the connectivity of <code>g</code> (as many points as
+/// vertices with a face, the same triangles), or for a face that is not a triangle
 template <typename FaceGraph, typename NP = parameters::Default_named_parameters>
 void copy_points_to_face_graph(const Triangle_surface_3& s, FaceGraph& g,
                                const NP& np = parameters::default_values()) {
@@ -159,6 +168,7 @@ FaceGraph make_deformed_face_graph(const FaceGraph& g, const Triangle_surface_3&
   return out;
 }
 
+/// @}
 } // namespace Lens4D
 } // namespace CGAL
 
