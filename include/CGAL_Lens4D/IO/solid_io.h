@@ -72,7 +72,6 @@ Rgb_image solid_cuts_before_after(const Solid_texture_3& texture, const std::vec
                                   const Lens_set_3& lenses, const Point_3& centre,
                                   int pixels = 300);
 
-<<<<<<< HEAD
 /// The same figure for meshes given whole: `before` (rest points, the model's rest phi) and
 /// `after` (output points, output phi, optional per-cell distortion for the heat-map row; set
 /// `lens_space` of both when phi is not the rest position, so the lens outlines stay right).
@@ -80,7 +79,6 @@ Rgb_image solid_cuts_before_after(const Solid_texture_3& texture, const Textured
                                   const Textured_cells& after, const Lens_set_3& lenses,
                                   const Point_3& centre, int pixels = 300);
 
-=======
 
 /// \var Textured_cells::cells
 /// The cells.
@@ -89,7 +87,6 @@ Rgb_image solid_cuts_before_after(const Solid_texture_3& texture, const Textured
 /// \var Textured_cells::phi
 /// The texture position of each vertex.
 /// @}
->>>>>>> doxygen
 } // namespace Lens4D
 } // namespace CGAL
 
