@@ -9,7 +9,7 @@ target_compile_definitions(test_core PRIVATE BOOST_TEST_DYN_LINK)
 target_compile_options(test_core PRIVATE -Wall -Wextra)
 add_test(NAME core COMMAND test_core --log_level=test_suite --report_level=short)
 
-foreach(area io mesh_io pictures volume segmentation surface interop solid measurements ${CGAL_LENS4D_EXTRA_AREAS})
+foreach(area io mesh_io pictures volume segmentation surface interop solid measurements hostile ${CGAL_LENS4D_EXTRA_AREAS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt AND NOT area IN_LIST CGAL_LENS4D_SKIP_AREAS AND NOT area IN_LIST CGAL_LENS4D_SKIP_TEST_AREAS)
     add_subdirectory(${area})
   endif()

@@ -15,6 +15,8 @@
 #include <CGAL_Lens4D/Error.h>
 
 #include <iostream>
+#include <new>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -70,6 +72,17 @@ int main(int argc, char** argv) {
   } catch (const lens4d::Usage_error& e) {
     std::cerr << "lens4d: usage error: " << e.what() << "\n";
     return 2;
+  } catch (const lens4d::Fold_error& e) {
+    std::cerr << "lens4d: error: " << e.what() << "\n";
+    return 3;
+  } catch (const std::length_error&) { // a size beyond what a container can hold
+    std::cerr << "lens4d: error: out of memory while " << lens4d::current_stage()
+              << " (a size beyond what can be allocated was asked for)\n";
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "lens4d: error: out of memory while " << lens4d::current_stage()
+              << " (the data or the options ask for more memory than is available)\n";
+    return 1;
   } catch (const CGAL::Lens4D::Error& e) {
     std::cerr << "lens4d: error: " << e.what() << "\n";
     return 1;

@@ -12,6 +12,18 @@ namespace L4 = CGAL::Lens4D;
 
 namespace lens4d {
 
+namespace {
+const char* g_stage = "starting";
+}
+
+void set_stage(const char* what) {
+  g_stage = what;
+}
+
+const char* current_stage() {
+  return g_stage;
+}
+
 Progress::Progress(bool on) : on_(on), t_(std::chrono::steady_clock::now()) {}
 
 void Progress::stage(const std::string& name, const std::string& detail) {
@@ -46,8 +58,8 @@ std::vector<double> parse_list(const std::string& opt, const std::string& s, std
   while (std::getline(ss, item, ',')) {
     char* end = nullptr;
     const double x = std::strtod(item.c_str(), &end);
-    if (item.empty() || *end != '\0')
-      throw Usage_error(opt + ": '" + s + "' is not a list of numbers");
+    if (item.empty() || *end != '\0' || !std::isfinite(x))
+      throw Usage_error(opt + ": '" + s + "' is not a list of finite numbers");
     v.push_back(x);
   }
   if (v.size() != n)
@@ -59,6 +71,13 @@ double parse_number(const std::string& opt, const std::string& s) {
   char* end = nullptr;
   const double x = std::strtod(s.c_str(), &end);
   if (s.empty() || *end != '\0') throw Usage_error(opt + ": '" + s + "' is not a number");
+  if (!std::isfinite(x)) throw Usage_error(opt + ": '" + s + "' is not a finite number");
+  return x;
+}
+
+double parse_positive(const std::string& opt, const std::string& s) {
+  const double x = parse_number(opt, s);
+  if (!(x > 0)) throw Usage_error(opt + ": '" + s + "' must be > 0");
   return x;
 }
 

@@ -18,6 +18,17 @@ struct Usage_error : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The result would contain inverted cells (folds) and --allow-folds was not given: main prints
+/// "lens4d: error: ..." and returns 3.
+struct Fold_error : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// What the program is doing now ("reading the input", "magnifying", ...), for the one-line
+/// message of an out-of-memory failure (std::bad_alloc names nothing).
+void set_stage(const char* what);
+const char* current_stage();
+
 /// One "[lens4d] stage  seconds  detail" line per stage on stderr (none when off).
 class Progress {
 public:
@@ -34,7 +45,10 @@ private:
 /// The library's names (auto, trilinear, nearest); anything else is a usage error.
 CGAL::Lens4D::Interpolation parse_interpolation(const std::string& s);
 std::vector<double> parse_list(const std::string& opt, const std::string& s, std::size_t n);
+/// A finite number (NaN and infinities are usage errors).
 double parse_number(const std::string& opt, const std::string& s);
+/// A finite number > 0 (a length, a radius, a height).
+double parse_positive(const std::string& opt, const std::string& s);
 int parse_int(const std::string& opt, const std::string& s);
 bool parse_bool(const std::string& opt, const std::string& s);
 

@@ -1,6 +1,7 @@
 // lens4d magnify: reads the data, calls the library stage by stage with progress lines, writes
 // the outputs and the library's report. It computes nothing itself.
 #include "lens4d_options.h"
+#include "lens4d_output.h"
 
 #include <CGAL_Lens4D/IO/mesh_io.h>
 #include <CGAL_Lens4D/IO/pictures.h>
@@ -14,6 +15,7 @@
 
 #include <algorithm>
 #include <array>
+#include <climits>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -45,20 +47,6 @@ std::string extension_of(const std::string& path) {
     if (name.size() > n && name.compare(name.size() - n, n, e) == 0) return e + 1;
   }
   return "";
-}
-
-void make_directory(const std::string& dir) {
-  std::string partial;
-  std::stringstream ss(dir);
-  std::string part;
-  if (!dir.empty() && dir[0] == '/') partial = "/";
-  while (std::getline(ss, part, '/')) {
-    if (part.empty()) continue;
-    partial += part + "/";
-    if (mkdir(partial.c_str(), 0755) != 0 && errno != EEXIST)
-      throw L4::Error(L4::Error_code::IO_ERROR,
-                      "cannot create the output folder '" + dir + "': " + std::strerror(errno));
-  }
 }
 
 std::string vec3(const Eigen::Vector3d& v) {
@@ -96,6 +84,16 @@ struct Inputs {
   double mean_spacing = 1, radius_mm = 30, mesh_size = -1;
 };
 
+/// The cell size of the mesh the run will use (mm): the grid's step along the longest axis, or
+/// the Mesh_3 cell size.
+double mesh_cell_size(const Magnify_request& r, const Inputs& in) {
+  if (r.mesh3()) return in.mesh_size;
+  double ext = 0;
+  for (int a = 0; a < 3; ++a)
+    ext = std::max(ext, (in.volume.dims[a] - 1) * in.volume.spacing[a]);
+  return ext / std::max(1, r.library.mesh_resolution - 1);
+}
+
 Inputs read_inputs(const Magnify_request& r, Progress& progress) {
   Inputs in;
   in.volume = r.raw_dims.empty() ? L4::read_volume(r.input) : read_raw_input(r);
@@ -108,17 +106,30 @@ Inputs read_inputs(const Magnify_request& r, Progress& progress) {
   progress.stage("read", r.input + " " + std::to_string(v.dims[0]) + "x" +
                              std::to_string(v.dims[1]) + "x" + std::to_string(v.dims[2]));
   in.mean_spacing = std::cbrt(v.spacing[0] * v.spacing[1] * v.spacing[2]);
-  in.mesh_size = r.mesh_size;
-  if (r.mesh3() && in.mesh_size == -1) in.mesh_size = 12 * in.mean_spacing;
+  in.mesh_size = r.mesh_size.value_or(r.mesh3() ? 12 * in.mean_spacing : -1.0);
   if (r.mesh3() && in.mesh_size < 4 * in.mean_spacing) {
     std::ostringstream s;
     s << "--mesh-size " << in.mesh_size << " mm is below 4 voxel spacings (" << 4 * in.mean_spacing
       << " mm) of '" << r.input << "': too fine for Mesh_3 on this grid";
     throw Usage_error(s.str());
   }
-  in.radius_mm = r.radius_mm;
-  if (r.radius_voxels > -1) in.radius_mm = r.radius_voxels * in.mean_spacing;
-  if (in.radius_mm == -1) in.radius_mm = 30.0;
+  in.radius_mm = r.radius_voxels ? *r.radius_voxels * in.mean_spacing : r.radius_mm.value_or(30.0);
+  const double cell = mesh_cell_size(r, in);
+  if (r.lens_labels.empty() && in.radius_mm < cell) {
+    std::ostringstream s;
+    s << "the lens radius " << in.radius_mm << " mm is below one cell of the mesh (" << cell
+      << " mm): it would not magnify; give a larger radius or "
+      << (r.mesh3() ? "a smaller --mesh-size" : "a larger --mesh-resolution");
+    throw Usage_error(s.str());
+  }
+  double diagonal = 0;
+  for (int a = 0; a < 3; ++a)
+    diagonal += std::pow((v.dims[a] - 1) * v.spacing[a], 2);
+  diagonal = std::sqrt(diagonal);
+  if (r.lens_labels.empty() && in.radius_mm > diagonal)
+    std::cerr << "[lens4d] warning: the lens radius " << in.radius_mm
+              << " mm exceeds the volume's diagonal (" << diagonal
+              << " mm): the whole volume is in the lens, no cell in the context\n";
   return in;
 }
 
@@ -151,29 +162,38 @@ void add_object_lenses(const Magnify_request& r, const L4::Volume_3& volume, Len
     throw Usage_error("--lens-labels needs FILE:ID[,ID...]");
   l.objects_file = spec.substr(0, colon);
   const std::size_t n = std::size_t(std::count(spec.begin() + long(colon), spec.end(), ',') + 1);
-  for (double x : parse_list("--lens-labels", spec.substr(colon + 1), n))
+  for (double x : parse_list("--lens-labels", spec.substr(colon + 1), n)) {
+    if (x != std::floor(x) || x < 0 || x > INT_MAX)
+      throw Usage_error("--lens-labels: label id " + spec.substr(colon + 1) +
+                        " is not an integer in [1, " + std::to_string(INT_MAX) + "]");
+    if (x == 0) throw Usage_error("--lens-labels: label 0 is the background, not an object");
     l.ids.push_back(int(x));
+  }
   l.objects_volume = L4::read_volume(l.objects_file);
   L4::require_same_grid(l.objects_volume, volume, "the --lens-labels volume");
   l.objects_volume.is_label_image = true;
+  for (int id : l.ids)
+    if (L4::count_label_voxels(l.objects_volume, {id}) == 0)
+      throw Usage_error("--lens-labels: label " + std::to_string(id) + " is not in '" +
+                        l.objects_file + "' (no voxel has it)");
   const L4::internal::Segmentation_options& s = r.segmentation;
   for (int id : l.ids) {
     L4::Skeleton_lens_result sk = L4::make_skeleton_lens(l.objects_volume, {id},
                                                          P::lens_margin(s.lens_margin)
                                                              .centre_skeleton(s.centre_skeleton)
                                                              .extend_skeleton(s.extend_skeleton));
-    if (r.height_mm != -1)
+    if (r.height_mm)
       l.set.add(sk.lens);
     else
-      l.set.add(sk.lens, r.height_rel > 0 ? r.height_rel : 1.0);
+      l.set.add(sk.lens, r.height() > 0 ? r.height() : 1.0);
     L4::Object_lens_report o;
     o.label = id;
     o.statistics = sk.statistics;
     l.objects.push_back(o);
   }
-  if (r.height_mm != -1)
-    l.height = r.height_mm;
-  else if (r.height_rel == 0)
+  if (r.height_mm)
+    l.height = *r.height_mm;
+  else if (r.height() == 0)
     l.height = 0;
   l.centre_voxel = volume.voxel_of_world(l.set[0].lens->centre());
   progress.stage("objects",
@@ -184,8 +204,14 @@ Lenses make_lenses(const Magnify_request& r, const Inputs& in, Progress& progres
   Lenses l;
   if (r.lens_labels.empty()) {
     l.centre_voxel = sphere_centre_voxel(r, in.volume);
-    l.set.add(L4::sphere_lens_in_voxels(in.volume, l.centre_voxel, in.radius_mm / in.mean_spacing));
-    l.height = r.height_mm != -1 ? r.height_mm : r.height_rel * in.radius_mm;
+    try {
+      l.set.add(
+          L4::sphere_lens_in_voxels(in.volume, l.centre_voxel, in.radius_mm / in.mean_spacing));
+    } catch (const L4::Error& e) { // the centre given does not fit the volume
+      if (e.code() != L4::Error_code::INVALID_LENS) throw;
+      throw Usage_error(e.what());
+    }
+    l.height = r.height_mm ? *r.height_mm : r.height() * in.radius_mm;
   } else {
     add_object_lenses(r, in.volume, l, progress);
   }
@@ -309,14 +335,14 @@ void write_deformed_mesh(const L4::Volume_magnification& m, const std::string& m
 }
 
 /// Writes the volumes, the deformation, the mesh and the pictures; returns the names written.
-std::vector<std::string> write_outputs(const Magnify_request& r, const std::string& ext,
-                                       const L4::Volume_magnification& m,
+std::vector<std::string> write_outputs(const Magnify_request& r, const Output_folder& folder,
+                                       const std::string& ext, const L4::Volume_magnification& m,
                                        const Label_outputs& labels, const Pictures& pictures) {
-  make_directory(r.outdir);
   std::vector<std::string> written;
   auto out = [&](const std::string& name) {
+    check_test_failure_hook(written.size());
     written.push_back(name);
-    return r.outdir + "/" + name;
+    return folder.file(name);
   };
   L4::write_volume(m.output, out("magnified." + ext), L4::Out_of_range_policy::CLAMP);
   if (!r.labels_path.empty())
@@ -331,6 +357,14 @@ std::vector<std::string> write_outputs(const Magnify_request& r, const std::stri
   return written;
 }
 
+/// The mean s1/s3 of a region, or "no cell" when no cell is in it (a mean of nothing is not 0).
+std::string mean_of(const L4::Region_statistics& s) {
+  if (s.cells == 0) return "no cell";
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(3) << s.distortion_mean;
+  return o.str();
+}
+
 void print_summary(const Magnify_request& r, const std::string& ext, const Lenses& l,
                    const L4::Volume_magnification& m, const L4::Labeled_mesh_statistics* mesh_3) {
   const L4::Distortion_report& d = m.result.distortion;
@@ -339,10 +373,10 @@ void print_summary(const Magnify_request& r, const std::string& ext, const Lense
             << "), radius " << l.set[0].lens->radius() << " mm, height "
             << m.result.lens_heights.at(0) << " mm, profile " << L4::profile_name(r.library.profile)
             << "\n  centre magnification " << d.lenses[0].centre_magnification
-            << ", focus s1/s3 mean " << d.lenses[0].focus.distortion_mean << ", context s1/s3 mean "
-            << d.context.distortion_mean << ", inverted cells " << d.inverted_in_texture
-            << " (texture) / " << d.inverted_in_output << " (output), "
-            << m.resampling.outside_voxels << " voxels outside\n";
+            << ", focus s1/s3 mean " << mean_of(d.lenses[0].focus) << ", context s1/s3 mean "
+            << mean_of(d.context) << ", inverted cells " << d.inverted_in_texture << " (texture) / "
+            << d.inverted_in_output << " (output), " << m.resampling.outside_voxels
+            << " voxels outside\n";
   if (mesh_3)
     std::cout << "  mesh: Mesh_3 of " << r.labels_path << ", " << mesh_3->vertices << " vertices, "
               << mesh_3->cells << " cells, " << mesh_3->seconds << " s\n";
@@ -385,9 +419,10 @@ L4::Volume_magnification classical_magnification(const Magnify_request& r, const
 
 /// The run after the lenses, on the named parameters `np` of the library (also the report's).
 template <typename NP>
-int magnify_and_write(const Magnify_request& r, const Inputs& in, Lenses& l,
+int magnify_and_write(const Magnify_request& r, Output_folder& folder, const Inputs& in, Lenses& l,
                       const L4::Labeled_tetrahedral_mesh* lm, Progress& progress, const NP& np) {
   L4::Volume_report report;
+  set_stage("magnifying");
   // one volume pipeline: on the Mesh_3 mesh, or on the grid mesh source; or a classical lens
   const L4::Volume_magnification m =
       r.method != "4d" ? classical_magnification(r, in, l, report, np)
@@ -396,7 +431,12 @@ int magnify_and_write(const Magnify_request& r, const Inputs& in, Lenses& l,
   if (r.method != "4d")
     progress.stage("lens", r.method + " " + report.method_parameter_name + " = " +
                                std::to_string(report.method_parameter));
-
+  const L4::Distortion_report& d = m.result.distortion;
+  if (d.inverted_in_output > 0 && !r.allow_folds)
+    throw Fold_error("the result has " + std::to_string(d.inverted_in_output) +
+                     " inverted cells (folds): lower the height or the magnification, or give "
+                     "--allow-folds to write it anyway");
+  set_stage("resampling the labels and drawing the pictures");
   const Label_outputs labels = resample_labels(r, in, l, m, progress);
   // pictures are computed before writing, so that a failure writes nothing
   const Pictures pictures = r.no_pictures ? Pictures() : make_pictures(in, l, labels, m, progress);
@@ -413,13 +453,17 @@ int magnify_and_write(const Magnify_request& r, const Inputs& in, Lenses& l,
   report.mesh_size = in.mesh_size;
   report.mesh_3 = lm ? &lm->statistics : nullptr;
   report.magnification = &m;
-  report.outputs = write_outputs(r, ext, m, labels, pictures);
+  set_stage("writing the outputs");
+  report.outputs = write_outputs(r, folder, ext, m, labels, pictures);
   const L4::internal::Segmentation_options& s = r.segmentation;
-  L4::write_volume_report(r.outdir + "/report.json", report,
+  check_test_failure_hook(report.outputs.size());
+  L4::write_volume_report(folder.file("report.json"), report,
                           np.lens_margin(s.lens_margin)
                               .centre_skeleton(s.centre_skeleton)
                               .extend_skeleton(s.extend_skeleton)
                               .mesh_resolution(r.library.mesh_resolution));
+  check_test_failure_hook(report.outputs.size() + 1);
+  folder.commit();
   progress.stage("write", r.outdir + "/ (" + std::to_string(report.outputs.size()) + " files)");
   print_summary(r, ext, l, m, report.mesh_3);
   return 0;
@@ -430,10 +474,15 @@ int magnify_and_write(const Magnify_request& r, const Inputs& in, Lenses& l,
 int run_magnify(const std::vector<std::string>& args) {
   const Magnify_request r = parse_magnify_request(args);
   Progress progress(!r.quiet);
+  // the output folder is checked and locked first; the outputs go to its temporary folder
+  const std::string objects = r.lens_labels.substr(0, r.lens_labels.rfind(':'));
+  Output_folder folder(r.outdir, r.overwrite, {r.input, r.labels_path, objects});
   // read and check everything before anything is written
+  set_stage("reading the input");
   const Inputs in = read_inputs(r, progress);
   Lenses l = make_lenses(r, in, progress);
   L4::Labeled_tetrahedral_mesh lm;
+  set_stage("meshing with Mesh_3");
   if (r.mesh3()) lm = make_mesh_3(in, progress);
   const L4::internal::Options& o = r.library;
   const auto np = P::lens_profile(o.profile)
@@ -454,8 +503,10 @@ int run_magnify(const std::vector<std::string>& args) {
                       .progress_stream(progress.stream());
   const L4::Labeled_tetrahedral_mesh* mesh = r.mesh3() ? &lm : nullptr;
   // with Mesh_3, voxels in no cell keep their input value unless --background is given
-  if (r.mesh3() && !r.background_given) return magnify_and_write(r, in, l, mesh, progress, np);
-  return magnify_and_write(r, in, l, mesh, progress, np.background_value(o.background_value));
+  if (r.mesh3() && !r.background_given)
+    return magnify_and_write(r, folder, in, l, mesh, progress, np);
+  return magnify_and_write(r, folder, in, l, mesh, progress,
+                           np.background_value(o.background_value));
 }
 
 } // namespace lens4d

@@ -95,7 +95,10 @@ magnify options (unit; default):
   --format EXT             nii.gz | nii | inr | inr.gz | nrrd (-; the input's format)
   --no-pictures            do not write the PNG figures
   --no-mesh                do not write deformed.mesh / deformed.vtu
-  -o, --output OUTDIR      output folder, created if needed (-; lens4d_output)
+  --allow-folds            write a result that has inverted cells (else exit status 3)
+  -o, --output OUTDIR      output folder, created if needed (-; lens4d_output); an existing
+                           non-empty OUTDIR is refused unless --overwrite
+  --overwrite              replace a non-empty OUTDIR whole (never mixed with the old files)
   -q, --quiet              no progress lines on stderr
 
 outputs in OUTDIR: magnified.EXT, deformation.l4d (reuse with `lens4d apply`), deformed.mesh
@@ -105,7 +108,20 @@ outputs in OUTDIR: magnified.EXT, deformation.l4d (reuse with `lens4d apply`), d
   outlines with --lens-labels),
   distortion.png (s1/s3 heat map with colour bar), mip.png (maximum intensity projection).
 
-exit status: 0 on success; 1 with a one-line reason on an error; 2 on a usage error.
+every subcommand writes all its outputs or none: into a temporary folder .OUTDIR.tmp-PID beside
+OUTDIR, moved into place at the end; a second run into the same OUTDIR fails at once (lock
+.OUTDIR.lock); SIGINT/SIGTERM remove the temporary folder; no output may be an input.
+
+exit status (one line "lens4d: ..." on stderr gives the reason):
+  0  success
+  1  the data or the environment is wrong: unreadable or invalid input file, I/O error,
+     out of memory, another run holds the output's lock
+  2  the command line is wrong: unknown or malformed option, bad value (radius, height,
+     magnification, label id, ...), conflicting options, a value that does not fit the data
+     (centre outside the volume, radius below one mesh cell, label absent), an output path
+     refused (empty, root, not empty without --overwrite, an input)
+  3  the result would contain inverted cells (folds) and --allow-folds was not given
+  130, 143  interrupted by SIGINT, SIGTERM (nothing written)
 )";
 
 } // namespace
@@ -131,6 +147,12 @@ Setter number(double L4::internal::Options::*field) {
 Setter number(double Magnify_request::*field) {
   return [field](Magnify_request& r, const std::string& n, const std::string& v) {
     r.*field = parse_number(n, v);
+  };
+}
+
+Setter positive(std::optional<double> Magnify_request::*field) {
+  return [field](Magnify_request& r, const std::string& n, const std::string& v) {
+    r.*field = parse_positive(n, v);
   };
 }
 
@@ -162,11 +184,28 @@ const std::vector<Option>& magnify_options() {
       {{"-o", "--output"}, true, text(&R::outdir)},
       {{"--centre-voxel", "--center-voxel"}, true, list3(&R::centre_voxel)},
       {{"--centre-mm", "--center-mm"}, true, list3(&R::centre_mm)},
-      {{"--radius-mm"}, true, number(&R::radius_mm)},
-      {{"--radius-voxels"}, true, number(&R::radius_voxels)},
-      {{"--height"}, true, number(&R::height_rel)},
-      {{"--height-mm"}, true, number(&R::height_mm)},
-      {{"--magnification"}, true, number(&O::magnification)},
+      {{"--radius-mm"}, true, positive(&R::radius_mm)},
+      {{"--radius-voxels"}, true, positive(&R::radius_voxels)},
+      {{"--height"},
+       true,
+       [](R& r, const std::string& n, const std::string& v) {
+         r.height_rel = parse_number(n, v);
+         if (*r.height_rel < 0) throw Usage_error(n + ": '" + v + "' must be >= 0");
+       }},
+      {{"--height-mm"},
+       true,
+       [](R& r, const std::string& n, const std::string& v) {
+         r.height_mm = parse_number(n, v);
+         if (*r.height_mm < 0) throw Usage_error(n + ": '" + v + "' must be >= 0 (mm)");
+       }},
+      {{"--magnification"},
+       true,
+       [](R& r, const std::string& n, const std::string& v) {
+         r.magnification = parse_number(n, v);
+         if (!(*r.magnification > 1))
+           throw Usage_error(n + ": '" + v + "' must be > 1 (a zoom of the lens centre)");
+         r.library.magnification = *r.magnification;
+       }},
       {{"--magnification-tolerance"}, true, number(&O::magnification_tolerance)},
       {{"--centre-radius-fraction", "--center-radius-fraction"},
        true,
@@ -190,6 +229,7 @@ const std::vector<Option>& magnify_options() {
        true,
        [](R& r, const std::string& n, const std::string& v) {
          r.library.mesh_resolution = parse_int(n, v);
+         if (r.library.mesh_resolution < 2) throw Usage_error(n + ": '" + v + "' must be >= 2");
          r.mesh_resolution_given = true;
        }},
       {{"--method"},
@@ -209,9 +249,12 @@ const std::vector<Option>& magnify_options() {
       {{"--mesh-size"},
        true,
        [](R& r, const std::string& n, const std::string& v) {
-         r.mesh_size = parse_number(n, v);
-         if (!(r.mesh_size > 0) || !std::isfinite(r.mesh_size))
-           throw Usage_error("--mesh-size must be a finite length > 0 (mm)");
+         try {
+           r.mesh_size = parse_positive(n, v);
+         } catch (const Usage_error& e) {
+           throw Usage_error(std::string(e.what()) +
+                             " (--mesh-size must be a finite length > 0, mm)");
+         }
        }},
       {{"--laplacian-weights", "--laplacian"},
        true,
@@ -234,6 +277,8 @@ const std::vector<Option>& magnify_options() {
        true,
        [](R& r, const std::string& n, const std::string& v) {
          r.library.number_of_iterations = parse_int(n, v);
+         if (r.library.number_of_iterations < 1)
+           throw Usage_error(n + ": '" + v + "' must be >= 1");
        }},
       {{"--no-transfer"},
        false,
@@ -272,6 +317,8 @@ const std::vector<Option>& magnify_options() {
        segmentation_flag(&L4::internal::Segmentation_options::extend_skeleton)},
       {{"--format"}, true, text(&R::format)},
       {{"--no-pictures"}, false, flag(&R::no_pictures)},
+      {{"--overwrite"}, false, flag(&R::overwrite)},
+      {{"--allow-folds"}, false, flag(&R::allow_folds)},
       {{"--no-mesh"}, false, flag(&R::no_mesh)},
       {{"-q", "--quiet"}, false, flag(&R::quiet)},
   };
@@ -288,19 +335,20 @@ const Option* find_option(const std::string& a) {
 void check_request(const Magnify_request& r) {
   if (!r.centre_voxel.empty() && !r.centre_mm.empty())
     throw Usage_error("give --centre-voxel or --centre-mm, not both");
-  if (r.radius_mm > -1 && r.radius_voxels > -1)
+  if (r.radius_mm && r.radius_voxels)
     throw Usage_error("give --radius-mm or --radius-voxels, not both");
-  if (r.height_mm != -1 && r.height_rel != 1.0)
-    throw Usage_error("give --height or --height-mm, not both");
-  if (!(r.height_rel >= 0) || !std::isfinite(r.height_rel))
-    throw Usage_error("--height must be finite and >= 0");
+  if (r.height_mm && r.height_rel) throw Usage_error("give --height or --height-mm, not both");
+  if (r.magnification && (r.height_mm || r.height_rel))
+    throw Usage_error(std::string("give --magnification or ") +
+                      (r.height_mm ? "--height-mm" : "--height") +
+                      ", not both (the height is searched for the zoom)");
   if (r.mesh3() && r.labels_path.empty())
     throw Usage_error("--mesh mesh3 needs --labels FILE (the label volume Mesh_3 meshes)");
   if (r.mesh3() && r.mesh_resolution_given)
     throw Usage_error("--mesh-resolution is for --mesh grid; give --mesh-size with mesh3");
-  if (!r.mesh3() && r.mesh_size != -1)
+  if (!r.mesh3() && r.mesh_size)
     throw Usage_error("--mesh-size is for --mesh mesh3 (the grid takes --mesh-resolution)");
-  if (r.method != "4d" && !(r.library.magnification > 0))
+  if (r.method != "4d" && !r.magnification)
     throw Usage_error("--method " + r.method + " needs --magnification M");
   if (r.method != "4d" && (r.mesh3() || !r.lens_labels.empty()))
     throw Usage_error("--method " + r.method +
@@ -315,6 +363,7 @@ void check_request(const Magnify_request& r) {
 
 Magnify_request parse_magnify_request(const std::vector<std::string>& args) {
   Magnify_request r;
+  bool input_given = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     const Option* o = find_option(a);
@@ -324,16 +373,18 @@ Magnify_request parse_magnify_request(const std::vector<std::string>& args) {
         o->set(r, a, o->takes_value ? args[++i] : std::string());
       } else if (!a.empty() && a[0] == '-')
         throw Usage_error("unknown option " + a + " (see lens4d --help)");
-      else if (r.input.empty())
+      else if (!input_given) {
+        if (a.empty()) throw Usage_error("INPUT is empty ('')");
         r.input = a;
-      else
+        input_given = true;
+      } else
         throw Usage_error("more than one INPUT given: '" + r.input + "' and '" + a + "'");
     } catch (const L4::Error& e) {
       if (e.code() == L4::Error_code::INVALID_PARAMETER) throw Usage_error(a + ": " + e.what());
       throw;
     }
   }
-  r.default_input = r.input.empty();
+  r.default_input = !input_given;
   if (r.default_input) r.input = kDefaultInput;
   check_request(r);
   return r;

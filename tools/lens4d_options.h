@@ -8,25 +8,28 @@
 #include <CGAL_Lens4D/internal/options.h>
 #include <CGAL_Lens4D/internal/segmentation_options.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace lens4d {
 
 /// Every choice of `lens4d magnify`, as given (defaults: the library's, internal::Options).
-/// A length of -1 means "not given".
+/// An option not given is an empty std::optional.
 struct Magnify_request {
-  std::string input; ///< empty: the default ch2 volume and region
+  std::string input; ///< not given: the default ch2 volume and region
   bool default_input = false;
+  bool overwrite = false;   ///< replace a non-empty OUTDIR whole
+  bool allow_folds = false; ///< write a result with inverted cells (else exit status 3)
   std::string outdir = "lens4d_output", labels_path, format, lens_labels;
   std::vector<double> raw_dims, raw_spacing = {1, 1, 1};
   std::string raw_type;
   std::vector<double> centre_voxel, centre_mm;
-  double radius_mm = -1, radius_voxels = -1, height_rel = 1.0, height_mm = -1;
+  std::optional<double> radius_mm, radius_voxels, height_rel, height_mm, magnification;
   bool no_pictures = false, no_mesh = false, quiet = false;
-  std::string method = "4d";      ///< 4d | lamar | lamar_cubic | fisheye
-  std::string mesh_kind = "grid"; ///< grid | mesh3
-  double mesh_size = -1;          ///< mm; -1: 12 voxel spacings
+  std::string method = "4d";       ///< 4d | lamar | lamar_cubic | fisheye
+  std::string mesh_kind = "grid";  ///< grid | mesh3
+  std::optional<double> mesh_size; ///< mm; not given: 12 voxel spacings
   bool mesh_resolution_given = false;
   bool background_given = false; ///< mesh3: voxels in no cell keep their value unless given
   /// the library's named parameters, with the library's defaults
@@ -34,6 +37,8 @@ struct Magnify_request {
   CGAL::Lens4D::internal::Segmentation_options segmentation;
 
   bool mesh3() const { return mesh_kind == "mesh3"; }
+  /// --height, 1 (H = r) when not given
+  double height() const { return height_rel.value_or(1.0); }
 };
 
 /// Reads `args` (after `magnify`) and checks what can be checked without the data.

@@ -2,6 +2,9 @@
 // Mesh_3, a watermelon, kiwi or volume texture), from the command line. See kSolidHelp.
 #include "lens4d_solid.h"
 
+#include "lens4d_common.h"
+#include "lens4d_output.h"
+
 #include <CGAL_Lens4D/IO/json_writer.h>
 #include <CGAL_Lens4D/IO/mesh_io.h>
 #include <CGAL_Lens4D/IO/solid_io.h>
@@ -41,7 +44,9 @@ options (unit; default):
   --magnification M        target centre zoom instead of a height (1; -)
   --profile NAME           smooth_bump | cut_gaussian | spherical_cap | plateau | paper (-; plateau)
   --plateau-fraction T     flat top of the plateau profile (1; 0.5)
-  -o, --output OUTDIR      output folder (-; lens4d_solid_output)
+  --allow-folds            write a result with inverted cells (else exit status 3)
+  -o, --output OUTDIR      output folder (-; lens4d_solid_output); not empty: refused
+  --overwrite              replace a non-empty OUTDIR whole
   -q, --quiet              no progress lines
 
 outputs in OUTDIR: deformed.mesh + deformed.sol (Medit; texture coordinates phi per vertex),
@@ -49,7 +54,8 @@ outputs in OUTDIR: deformed.mesh + deformed.sol (Medit; texture coordinates phi 
   deformed.node / deformed.ele (TetGen), report.json, cuts.png (three orthogonal cuts through the
   lens centre: before | after with the lens outline, and the distortion heat map).
 
-exit status: 0 on success; 1 with a one-line reason on an error; 2 on a usage error.
+exit status: 0 on success; 1 the data or the environment is wrong; 2 the command line is
+wrong; 3 the result would contain inverted cells (see lens4d --help). Outputs: all or none.
 )";
 
 struct Solid_usage_error : std::runtime_error {
@@ -76,7 +82,7 @@ struct Solid_args {
   double cell_size = 1.0 / 28, radius_edge = 2, radius = -1, height = 1, magnification = -1;
   double plateau = 0.5;
   unsigned seed = 1;
-  bool quiet = false;
+  bool quiet = false, overwrite = false, allow_folds = false, input_given = false;
   std::vector<L4::Point_3> centres, fractions;
 };
 
@@ -107,13 +113,15 @@ Solid_args parse(const std::vector<std::string>& a) {
       s.centres.push_back(point());
     else if (o == "--centre-fraction")
       s.fractions.push_back(point());
-    else if (o == "--radius")
+    else if (o == "--radius") {
       s.radius = number();
-    else if (o == "--height")
+      if (!(s.radius > 0)) throw Solid_usage_error("--radius must be > 0");
+    } else if (o == "--height")
       s.height = number();
-    else if (o == "--magnification")
+    else if (o == "--magnification") {
       s.magnification = number();
-    else if (o == "--profile")
+      if (!(s.magnification > 1)) throw Solid_usage_error("--magnification must be > 1");
+    } else if (o == "--profile")
       s.profile = value();
     else if (o == "--plateau-fraction")
       s.plateau = number();
@@ -121,18 +129,26 @@ Solid_args parse(const std::vector<std::string>& a) {
       s.out = value();
     else if (o == "-q" || o == "--quiet")
       s.quiet = true;
+    else if (o == "--overwrite")
+      s.overwrite = true;
+    else if (o == "--allow-folds")
+      s.allow_folds = true;
     else if (!o.empty() && o[0] == '-')
       throw Solid_usage_error("unknown option " + o);
-    else if (s.input.empty())
+    else if (!s.input_given) {
+      if (o.empty()) throw Solid_usage_error("INPUT is empty ('')");
       s.input = o;
-    else
+      s.input_given = true;
+    } else
       throw Solid_usage_error("more than one INPUT ('" + o + "')");
   }
   if (!(s.cell_size > 0 && s.cell_size < 1)) throw Solid_usage_error("--cell-size in (0, 1)");
   if (!(s.radius_edge > 1)) throw Solid_usage_error("--radius-edge must be > 1");
   if (!(s.height > 0)) throw Solid_usage_error("--height must be > 0");
-  if (s.magnification != -1 && !(s.magnification >= 1))
-    throw Solid_usage_error("--magnification must be >= 1");
+  if (s.magnification != -1 && !(s.magnification > 1))
+    throw Solid_usage_error("--magnification must be > 1");
+  if (s.magnification != -1 && s.height != 1)
+    throw Solid_usage_error("give --magnification or --height, not both");
   if (s.radius != -1 && !(s.radius > 0)) throw Solid_usage_error("--radius must be > 0");
   try {
     L4::mesher_from_name(s.mesher);
@@ -209,6 +225,9 @@ void write_report(const std::string& path, const std::string& input, const Solid
 }
 
 int run_solid_parsed(const std::string& input, const Solid_args& a) {
+  // checked and locked first; the outputs go to its temporary folder
+  lens4d::Output_folder folder(a.out, a.overwrite, {input, a.texture});
+  lens4d::set_stage("reading and meshing the surface");
   L4::Closed_surface_report rep;
   const L4::Triangle_surface_3 s = L4::read_closed_surface(input, &rep);
   progress(a, "surface " + input + ": " + std::to_string(rep.vertices) + " vertices, " +
@@ -228,10 +247,16 @@ int run_solid_parsed(const std::string& input, const Solid_args& a) {
                   std::to_string(ms.seconds) + " s");
   const auto texture = L4::make_solid_texture(a.texture, box.first, box.second, a.seed);
   const L4::Lens_set_3 lenses = make_lenses(a, box);
-  L4::require_lenses_inside(mesh, lenses);
+  try {
+    L4::require_lenses_inside(mesh, lenses);
+  } catch (const L4::Error& e) { // the centre or radius given does not fit the model
+    if (e.code() != L4::Error_code::INVALID_LENS) throw;
+    throw Solid_usage_error(e.what());
+  }
   const auto np = P::lens_profile(L4::profile_from_name(a.profile))
                       .lens_height(a.height * lenses[0].lens->radius())
                       .plateau_fraction(a.plateau);
+  lens4d::set_stage("magnifying");
   const L4::Magnification_result r =
       a.magnification > 0 ? L4::magnify(mesh, lenses, np.magnification(a.magnification))
                           : L4::magnify(mesh, lenses, np);
@@ -255,8 +280,12 @@ int run_solid_parsed(const std::string& input, const Solid_args& a) {
   std::vector<double> phi;
   for (const L4::Point_3& p : r.texture)
     phi.insert(phi.end(), {p[0], p[1], p[2]});
-  std::filesystem::create_directories(a.out);
-  const std::string d = a.out + "/";
+  if (r.distortion.inverted_in_output > 0 && !a.allow_folds)
+    throw lens4d::Fold_error("the result has " + std::to_string(r.distortion.inverted_in_output) +
+                             " inverted cells (folds): lower the height or the magnification, or "
+                             "give --allow-folds to write it anyway");
+  lens4d::set_stage("writing the outputs");
+  const std::string d = folder.temporary() + "/";
   L4::write_medit_mesh(out, d + "deformed.mesh");
   L4::write_medit_solution(r.texture, d + "deformed.sol");
   L4::write_vtu(out, d + "deformed.vtu", {{"phi", 3, phi}, {"height", 1, r.heights}},
@@ -265,6 +294,8 @@ int run_solid_parsed(const std::string& input, const Solid_args& a) {
   L4::write_tetgen_mesh(out, d + "deformed");
   L4::write_png(cuts, d + "cuts.png");
   write_report(d + "report.json", input, a, ms, r, lenses, focus, found);
+  lens4d::check_test_failure_hook(6);
+  folder.commit();
   progress(a, "wrote " + a.out);
   std::cout << "solid " << input << " (" << texture->description() << "): " << ms.vertices
             << " vertices, " << ms.cells << " cells (" << L4::mesher_name(ms.mesher)

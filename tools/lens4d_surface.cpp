@@ -3,6 +3,9 @@
 //
 // lens4d surface: the polycube lens on a surface-only triangle mesh (issue 12).
 
+#include "lens4d_common.h"
+#include "lens4d_output.h"
+
 #include <CGAL_Lens4D/IO/json_writer.h>
 #include <CGAL_Lens4D/IO/mesh_io.h>
 #include <CGAL_Lens4D/IO/surface_io.h>
@@ -41,8 +44,10 @@ of the height).
   --lens-support S         cover cells within S lens radii move (1.3)
   --focus-fraction F       focus patch: triangles within F lens radii of the centre (0.5)
   --bounding-box-cover     cover the whole bounding box instead of the polycube
-outputs in OUTDIR: magnified.<input format>, report.json, surface.png, cover.vtu
-exit status: 0 on success; 1 with a one-line reason on an error; 2 on a usage error.
+  --overwrite              replace a non-empty OUTDIR whole (else it is refused)
+outputs in OUTDIR (all or none): magnified.<input format>, report.json, surface.png, cover.vtu
+exit status: 0 on success; 1 the data or the environment is wrong; 2 the command line is wrong
+(see lens4d --help).
 )";
 
 struct Usage : std::runtime_error {
@@ -53,6 +58,7 @@ double number(const std::string& opt, const std::string& s) {
   char* end = nullptr;
   const double x = std::strtod(s.c_str(), &end);
   if (s.empty() || *end != '\0') throw Usage(opt + ": '" + s + "' is not a number");
+  if (!std::isfinite(x)) throw Usage(opt + ": '" + s + "' is not a finite number");
   return x;
 }
 
@@ -134,7 +140,7 @@ struct Surface_args {
   std::vector<double> centre_mm;
   double radius = -1, zoom = 1.5, support = 1.3, focus = 0.5;
   int resolution = 48, layers = 4;
-  bool box_cover = false;
+  bool box_cover = false, overwrite = false, input_given = false;
   L4::Lens_profile profile = L4::Lens_profile::PLATEAU;
 };
 
@@ -158,9 +164,10 @@ Surface_args parse(const std::vector<std::string>& args) {
       while (std::getline(ss, item, ','))
         a.centre_mm.push_back(number(o, item));
       if (a.centre_mm.size() != 3) throw Usage("--centre-mm needs X,Y,Z");
-    } else if (o == "--radius-mm")
+    } else if (o == "--radius-mm") {
       a.radius = number(o, next());
-    else if (o == "--magnification")
+      if (!(a.radius > 0)) throw Usage("--radius-mm must be > 0");
+    } else if (o == "--magnification")
       a.zoom = number(o, next());
     else if (o == "--lens-support")
       a.support = number(o, next());
@@ -174,14 +181,21 @@ Surface_args parse(const std::vector<std::string>& args) {
       a.layers = int(number(o, next()));
     else if (o == "--bounding-box-cover")
       a.box_cover = true;
+    else if (o == "--overwrite")
+      a.overwrite = true;
     else if (!o.empty() && o[0] == '-')
       throw Usage("unknown option '" + o + "'");
-    else if (a.input.empty())
+    else if (!a.input_given) {
+      if (o.empty()) throw Usage("INPUT is empty ('')");
       a.input = o;
-    else
+      a.input_given = true;
+    } else
       throw Usage("more than one INPUT ('" + a.input + "', '" + o + "')");
   }
-  if (a.outdir.empty()) throw Usage("-o OUTDIR is required");
+  if (!(a.zoom > 1)) throw Usage("--magnification must be > 1");
+  if (!(a.support > 0)) throw Usage("--lens-support must be > 0");
+  if (!(a.focus > 0 && a.focus <= 1)) throw Usage("--focus-fraction must be in (0, 1]");
+  if (a.layers < 0) throw Usage("--polycube-layers must be >= 0");
   if (a.resolution < 1 || a.resolution > L4::max_polycube_resolution)
     throw Usage("--polycube-resolution must be in [1, " +
                 std::to_string(L4::max_polycube_resolution) + "]");
@@ -194,7 +208,13 @@ Surface_args parse(const std::vector<std::string>& args) {
 }
 
 int run(const std::vector<std::string>& args) {
+  bool outdir_given = false;
+  for (const std::string& o : args)
+    outdir_given = outdir_given || o == "-o";
+  if (!outdir_given) throw Usage("-o OUTDIR is required");
   Surface_args a = parse(args);
+  // checked and locked first; the outputs go to its temporary folder
+  lens4d::Output_folder folder(a.outdir, a.overwrite, {a.input});
   std::string input = a.input;
   L4::Surface_file_3 file;
   if (input.empty()) { // man.off from the archive, through a temporary file
@@ -236,22 +256,24 @@ int run(const std::vector<std::string>& args) {
   for (std::size_t t = 0; t < focus.size(); ++t)
     focus[t] = m.triangle_region[t] == 0;
   const std::string ext = file.format();
-  // everything is computed: now the outputs (nothing is written on an error before this)
-  if (mkdir(a.outdir.c_str(), 0755) != 0 && errno != EEXIST)
-    throw L4::Error(L4::Error_code::IO_ERROR, "cannot create the output folder '" + a.outdir + "'");
-  file.write(r.points, a.outdir + "/magnified." + ext);
+  // everything is computed: now the outputs, into the temporary folder
+  lens4d::set_stage("writing the outputs");
+  const std::string d = folder.temporary();
+  file.write(r.points, d + "/magnified." + ext);
   L4::write_png(L4::surface_before_after(s, r.points, m.triangle_distortion, focus, 2.0,
                                          lens.centre(), lens.radius()),
-                a.outdir + "/surface.png");
+                d + "/surface.png");
   L4::Tetrahedral_mesh_3 deformed = r.support_mesh;
   deformed.points = r.cover.points;
   std::vector<double> phi;
   for (const L4::Point_3& p : r.cover.texture)
     phi.insert(phi.end(), {p[0], p[1], p[2]});
-  L4::write_vtu(deformed, a.outdir + "/cover.vtu", {{"texture", 3, phi}},
+  L4::write_vtu(deformed, d + "/cover.vtu", {{"texture", 3, phi}},
                 {{"distortion", 1, r.cover.distortion.distortion}});
-  write_report(a.outdir + "/report.json", a.input.empty() ? "man.off (CGAL demo data)" : a.input,
-               cover, lens, r);
+  write_report(d + "/report.json", a.input.empty() ? "man.off (CGAL demo data)" : a.input, cover,
+               lens, r);
+  lens4d::check_test_failure_hook(4);
+  folder.commit();
   std::cout << "lens4d surface: " << (a.input.empty() ? "man.off" : a.input) << " -> " << a.outdir
             << "/magnified." << ext << "\n  cover: " << cover.cubes.size() << " cubes, "
             << cover.mesh.points.size() << " vertices, " << cover.mesh.cells.size()

@@ -41,7 +41,8 @@ std::string read_all(const std::string& path) {
 }
 
 int lens4d(const std::string& args) {
-  const std::string cmd = std::string(LENS4D_PROGRAM) + " " + args + " > /dev/null 2> zoom_err.txt";
+  const std::string cmd = std::string(LENS4D_PROGRAM) + " " + args +
+                          " --overwrite > /dev/null 2> zoom_err.txt"; // reruns replace outputs
   const int rc = std::system(cmd.c_str());
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }

@@ -26,6 +26,6 @@ if(NOT rc EQUAL 1 OR EXISTS ${DIR}/open OR NOT err MATCHES "one triangle only")
 endif()
 execute_process(COMMAND ${PROGRAM} solid --centre 100,100,100 -o ${DIR}/outside
   RESULT_VARIABLE rc ERROR_VARIABLE err)
-if(NOT rc EQUAL 1 OR EXISTS ${DIR}/outside OR NOT err MATCHES "outside the solid model")
-  message(FATAL_ERROR "a lens outside the model gave exit ${rc} (expected 1): ${err}")
+if(NOT rc EQUAL 2 OR EXISTS ${DIR}/outside OR NOT err MATCHES "outside the solid model")
+  message(FATAL_ERROR "a lens outside the model gave exit ${rc} (expected 2): ${err}")
 endif()

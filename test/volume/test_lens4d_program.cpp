@@ -31,8 +31,10 @@ std::string slurp(const std::string& path) {
 }
 
 Run run(const std::string& args) {
+  // a rerun of the tests replaces the outputs of the previous one (a non-empty OUTDIR is refused)
+  const std::string overwrite = args.find(" -o ") != std::string::npos ? " --overwrite" : "";
   const std::string cmd =
-      std::string(LENS4D_PROGRAM) + " " + args + " > prog_out.txt 2> prog_err.txt";
+      std::string(LENS4D_PROGRAM) + " " + args + overwrite + " > prog_out.txt 2> prog_err.txt";
   const int rc = std::system(cmd.c_str());
   Run r{WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp("prog_err.txt"), slurp("prog_out.txt")};
   return r;
@@ -252,16 +254,16 @@ BOOST_AUTO_TEST_CASE(bad_inputs_fail_cleanly_and_write_nothing) {
     BOOST_TEST(ok.status == 0, ok.err);
   }
   expect_failure("magnify " + mricron("ch2.nii.gz") + " --centre-voxel 500,10,10", "out_outside",
-                 "outside the volume");
-  expect_failure("magnify " + mricron("ch2.nii.gz") + " --radius-mm 0", "out_radius0", "radius");
-  expect_failure("magnify " + mricron("ch2.nii.gz") + " --radius-mm -3", "out_radius_neg",
-                 "radius");
+                 "outside the volume", 2);
+  expect_failure("magnify " + mricron("ch2.nii.gz") + " --radius-mm 0", "out_radius0", "radius", 2);
+  expect_failure("magnify " + mricron("ch2.nii.gz") + " --radius-mm -3", "out_radius_neg", "radius",
+                 2);
   expect_failure("magnify " + mricron("ch2.nii.gz") + " --height -1", "out_height", "height", 2);
   expect_failure("magnify " + mricron("ch2.nii.gz") + " --profile gauss", "out_profile", "profile",
                  2);
   expect_failure("magnify " + mricron("ch2.nii.gz") + " --lens-labels " + mricron("aal.nii.gz") +
                      ":9999",
-                 "out_absent_label", "9999");
+                 "out_absent_label", "9999", 2);
   write_nrrd("small.nrrd", 1.0f, "1 1 1");
   expect_failure("magnify " + mricron("ch2.nii.gz") + " --labels small.nrrd", "out_labels", "grid");
   // --mesh and its options
