@@ -432,10 +432,12 @@ int magnify_and_write(const Magnify_request& r, Output_folder& folder, const Inp
     progress.stage("lens", r.method + " " + report.method_parameter_name + " = " +
                                std::to_string(report.method_parameter));
   const L4::Distortion_report& d = m.result.distortion;
-  if (d.inverted_in_output > 0 && !r.allow_folds)
-    throw Fold_error("the result has " + std::to_string(d.inverted_in_output) +
-                     " inverted cells (folds): lower the height or the magnification, or give "
-                     "--allow-folds to write it anyway");
+  if (d.inverted_in_output + d.inverted_in_texture > 0 && !r.allow_folds)
+    throw Fold_error(
+        "the result has inverted cells (folds): " + std::to_string(d.inverted_in_texture) +
+        " in the texture, " + std::to_string(d.inverted_in_output) +
+        " in the output; lower the height or the magnification, or give "
+        "--allow-folds to write it anyway");
   set_stage("resampling the labels and drawing the pictures");
   const Label_outputs labels = resample_labels(r, in, l, m, progress);
   // pictures are computed before writing, so that a failure writes nothing

@@ -280,10 +280,11 @@ int run_solid_parsed(const std::string& input, const Solid_args& a) {
   std::vector<double> phi;
   for (const L4::Point_3& p : r.texture)
     phi.insert(phi.end(), {p[0], p[1], p[2]});
-  if (r.distortion.inverted_in_output > 0 && !a.allow_folds)
-    throw lens4d::Fold_error("the result has " + std::to_string(r.distortion.inverted_in_output) +
-                             " inverted cells (folds): lower the height or the magnification, or "
-                             "give --allow-folds to write it anyway");
+  const std::size_t folds = r.distortion.inverted_in_output + r.distortion.inverted_in_texture;
+  if (folds > 0 && !a.allow_folds)
+    throw lens4d::Fold_error("the result has " + std::to_string(folds) +
+                             " inverted cells (folds, texture and output): lower the height or "
+                             "the magnification, or give --allow-folds to write it anyway");
   lens4d::set_stage("writing the outputs");
   const std::string d = folder.temporary() + "/";
   L4::write_medit_mesh(out, d + "deformed.mesh");

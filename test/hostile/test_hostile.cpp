@@ -680,7 +680,12 @@ BOOST_AUTO_TEST_CASE(messages) {
        o},
       {M, "labels on another grid", magnify({"--labels", kV8}, o), 1, "grid", o},
       {M, "NaN in the volume is NaN", {"magnify", kNan, "-q", "-o", o}, 1, "NaN", o},
-      {M, "garbage deformation", {"apply", kV, kV, "-o", "rows/m_apply.nii"}, 1, "", o},
+      {M,
+       "garbage deformation",
+       {"apply", kV, kV, "-o", "rows/m_apply.nii"},
+       1,
+       "",
+       "rows/m_apply.nii"},
   });
   BOOST_TEST_MESSAGE("hostile-input table: " << g_rows << " rows");
   BOOST_TEST(g_rows >= 45);
