@@ -63,6 +63,10 @@ int run_apply(const std::vector<std::string>& args) {
   const L4::Volume_3 r = L4::resample_volume(
       v, d, P::interpolation(interp).background_value(0.0).resampling_statistics(&st));
   progress.stage("resample", std::to_string(st.outside_voxels) + " voxels outside every cell");
+  if (st.outside_voxels == r.number_of_voxels())
+    throw L4::Error(L4::Error_code::MALFORMED_FILE,
+                    "deformation '" + pos[0] + "': no voxel of '" + pos[1] +
+                        "' lies in one of its cells (degenerate cells or another grid)");
   set_stage("writing the output");
   L4::write_volume(r, folder.file(folder.name()), L4::Out_of_range_policy::CLAMP);
   check_test_failure_hook(1);

@@ -102,6 +102,25 @@ Inputs read_inputs(const Magnify_request& r, Progress& progress) {
     in.labels = L4::read_volume(r.labels_path);
     L4::require_same_grid(in.labels, v, "--labels '" + r.labels_path + "' and '" + r.input + "'");
     in.labels.is_label_image = true;
+    // checked now, not when labels_magnified is written after the whole computation
+    if (!L4::is_integer_voxel_type(in.labels.type))
+      throw L4::Error(L4::Error_code::MALFORMED_FILE,
+                      "--labels '" + r.labels_path +
+                          "': a label volume needs an integer voxel type, not " +
+                          L4::voxel_type_name(in.labels.type));
+  }
+  if (r.mesh3() &&
+      std::all_of(in.labels.data.begin(), in.labels.data.end(), [](double x) { return x == 0; }))
+    throw L4::Error(L4::Error_code::MALFORMED_FILE,
+                    "--labels '" + r.labels_path + "' has no label other than 0: nothing to mesh");
+  if (!r.no_pictures) { // the pictures' grey window, checked before the computation
+    const auto w = L4::percentile_window(v);
+    if (!(w.first < w.second) || !std::isfinite(w.second - w.first)) {
+      std::ostringstream s;
+      s << "'" << r.input << "' has no grey range to draw (window " << w.first << " .. " << w.second
+        << "): give --no-pictures";
+      throw L4::Error(L4::Error_code::MALFORMED_FILE, s.str());
+    }
   }
   progress.stage("read", r.input + " " + std::to_string(v.dims[0]) + "x" +
                              std::to_string(v.dims[1]) + "x" + std::to_string(v.dims[2]));

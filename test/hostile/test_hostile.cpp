@@ -5,6 +5,9 @@
 #define BOOST_TEST_MODULE hostile
 #include <boost/test/unit_test.hpp>
 
+#include "hostile_support.h"
+
+#include <CGAL_Lens4D/IO/deformation_io.h>
 #include <CGAL_Lens4D/volume_lens.h>
 
 #include <sys/file.h>
@@ -32,146 +35,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-using Args = std::vector<std::string>;
-
-struct Result {
-  int status = -1; // exit status, or 128 + signal
-  std::string out, err;
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-struct Child_options {
-  std::vector<std::pair<std::string, std::string>> env;
-  long memory_limit = 0; // bytes of address space (RLIMIT_AS); 0: none
-};
-
-pid_t spawn(const Args& args, const std::string& tag, const Child_options& o = {}) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int out = ::open((tag + ".out").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int err = ::open((tag + ".err").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(out, 1);
-    dup2(err, 2);
-    for (const auto& e : o.env)
-      setenv(e.first.c_str(), e.second.c_str(), 1);
-    if (o.memory_limit > 0) {
-      struct rlimit rl = {rlim_t(o.memory_limit), rlim_t(o.memory_limit)};
-      setrlimit(RLIMIT_AS, &rl);
-    }
-    std::vector<char*> argv;
-    argv.push_back(const_cast<char*>(LENS4D_PROGRAM));
-    for (const std::string& a : args)
-      argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(LENS4D_PROGRAM, argv.data());
-    _exit(127);
-  }
-  return pid;
-}
-
-Result wait_for(pid_t pid, const std::string& tag) {
-  int rc = 0;
-  waitpid(pid, &rc, 0);
-  Result r;
-  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : WIFSIGNALED(rc) ? 128 + WTERMSIG(rc) : -1;
-  r.out = slurp(tag + ".out");
-  r.err = slurp(tag + ".err");
-  return r;
-}
-
-Result run(const Args& args, const Child_options& o = {}) {
-  return wait_for(spawn(args, "child", o), "child");
-}
-
-// The state of an output path: absent, or each file with its size and content hash.
-std::map<std::string, std::string> snapshot(const std::string& path) {
-  std::map<std::string, std::string> s;
-  std::error_code ec;
-  if (!fs::exists(path, ec)) return s;
-  if (!fs::is_directory(path, ec)) {
-    s[""] = slurp(path);
-    return s;
-  }
-  for (const auto& e : fs::recursive_directory_iterator(path, ec))
-    s[e.path().string()] = e.is_directory() ? "<dir>" : slurp(e.path().string());
-  s["<exists>"] = "";
-  return s;
-}
-
-// Leftovers of a run into `path`: ".NAME.tmp-*", ".NAME.old-*" or ".NAME.lock" beside it.
-std::vector<std::string> leftovers(const std::string& path) {
-  std::vector<std::string> l;
-  fs::path p(path);
-  while (!p.empty() && !p.has_filename())
-    p = p.parent_path();
-  const fs::path parent = p.has_parent_path() ? p.parent_path() : fs::path(".");
-  const std::string name = p.filename().string();
-  if (name.empty() || name == "." || name == "..") return l;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(parent, ec)) {
-    const std::string n = e.path().filename().string();
-    if (n.rfind("." + name + ".", 0) == 0) l.push_back(e.path().string());
-  }
-  return l;
-}
-
-enum class Expect { NOTHING_WRITTEN, WRITTEN };
-
-struct Row {
-  std::string group, name;
-  Args args;
-  int status;
-  std::string fragment; // in stderr (or stdout for a success)
-  std::string output;   // the output path the row watches ("" : none)
-  Expect expect = Expect::NOTHING_WRITTEN;
-  std::function<void()> setup = {};
-  Child_options child = {};
-  std::function<void(const Result&)> check = {};
-};
-
-// One reason line "lens4d...: ..." on stderr, the last line, containing `fragment`.
-void check_message(const Result& r, const std::string& fragment) {
-  std::istringstream in(r.err);
-  std::string line, last;
-  int reasons = 0;
-  while (std::getline(in, line)) {
-    if (line.rfind("lens4d", 0) == 0) ++reasons;
-    if (!line.empty()) last = line;
-  }
-  BOOST_TEST(reasons == 1, "not one reason line: " << r.err);
-  BOOST_TEST(last.rfind("lens4d", 0) == 0, "the reason is not the last line: " << r.err);
-  BOOST_TEST(last.find(fragment) != std::string::npos,
-             "'" << fragment << "' not in the reason: " << r.err);
-}
-
-void run_row(const Row& row) {
-  BOOST_TEST_CONTEXT(row.group << " / " << row.name) {
-    if (row.setup) row.setup();
-    const auto before =
-        row.output.empty() ? std::map<std::string, std::string>() : snapshot(row.output);
-    const Result r = run(row.args, row.child);
-    BOOST_TEST(r.status == row.status, "exit " << r.status << ", stderr: " << r.err);
-    if (row.status != 0)
-      check_message(r, row.fragment);
-    else if (!row.fragment.empty())
-      BOOST_TEST((r.out + r.err).find(row.fragment) != std::string::npos, r.out << r.err);
-    if (!row.output.empty()) {
-      if (row.expect == Expect::NOTHING_WRITTEN)
-        BOOST_TEST((snapshot(row.output) == before), row.output << " was changed");
-      else
-        BOOST_TEST(fs::exists(row.output), row.output << " was not written");
-      const std::vector<std::string> l = leftovers(row.output);
-      BOOST_TEST(l.empty(), "left behind: " << (l.empty() ? "" : l[0]));
-    }
-    if (row.check) row.check(r);
-  }
-}
+using namespace hostile;
 
 // ---- inputs made by the test ------------------------------------------------------------
 
@@ -181,6 +45,10 @@ const std::string kV8 = "in/v8.nii";      // 8^3: another grid
 const std::string kNan = "in/nan16.nrrd"; // one NaN voxel
 const std::string kD = "in/base/deformation.l4d";
 const std::string kCube = "in/cube.off";
+const std::string kZeroLabels = "in/zero16.nii";  // labels, every voxel 0
+const std::string kFlat = "in/flat.l4d";          // a deformation whose only cell is degenerate
+const std::string kFloatLabels = "in/flab16.nii"; // labels stored as float, 1.5 and 0
+const std::string kConstant = "in/const16.nii";   // every voxel 1e20
 
 L4::Volume_3 volume(int n, L4::Voxel_type t) {
   return L4::make_volume({{n, n, n}}, {{1.0, 1.0, 1.0}}, Eigen::Vector3d(0, 0, 0), t, 0.0);
@@ -217,6 +85,23 @@ void make_inputs() {
   L4::write_volume(v, kV);
   L4::write_volume(lab, kLab);
   L4::write_volume(volume(8, L4::Voxel_type::FLOAT32), kV8);
+  L4::Volume_3 flab = volume(16, L4::Voxel_type::FLOAT32),
+               big = volume(16, L4::Voxel_type::FLOAT64);
+  for (std::size_t i = 0; i < flab.data.size(); ++i) {
+    flab.data[i] = i % 16 > 8 ? 1.5 : 0.0;
+    big.data[i] = 1e20;
+  }
+  L4::write_volume(flab, kFloatLabels);
+  L4::Volume_3 zero = volume(16, L4::Voxel_type::UINT8);
+  zero.is_label_image = true;
+  L4::write_volume(zero, kZeroLabels);
+  L4::Deformation_3 flat; // one cell, its four vertices at one point
+  flat.dims = {{16, 16, 16}};
+  flat.cells = {{{0, 1, 2, 3}}};
+  flat.points.assign(4, L4::Point_3(3, 3, 3));
+  flat.texture = flat.points;
+  L4::write_deformation(flat, kFlat);
+  L4::write_volume(big, kConstant);
   std::ofstream n(kNan, std::ios::binary);
   n << "NRRD0004\ntype: float\ndimension: 3\nsizes: 16 16 16\nspacings: 1 1 1\nencoding: "
        "raw\nendian: little\n\n";
@@ -618,6 +503,33 @@ BOOST_AUTO_TEST_CASE(partial_outputs) {
          fs::create_directories("rows/.p_stale.tmp-999999");
          std::ofstream("rows/.p_stale.tmp-999999/magnified.nii") << "half";
        }},
+  });
+  // failures that used to come after the whole computation are found before it
+  run_group({
+      {P, "float --labels volume (was a late failure)",
+       magnify({"--labels", kFloatLabels}, "rows/p_flab"), 1, "integer voxel type", "rows/p_flab"},
+      {P,
+       "constant 1e20 volume (was a late failure in the pictures)",
+       {"magnify", kConstant, "--mesh-resolution", "8", "--radius-mm", "5", "-q", "-o",
+        "rows/p_const"},
+       1,
+       "no grey range",
+       "rows/p_const"},
+      {P,
+       "mesh3 on an empty label volume (was a no-op)",
+       {"magnify", kV, "--mesh", "mesh3", "--labels", kZeroLabels, "-q", "-o", "rows/p_zero"},
+       1,
+       "nothing to mesh",
+       "rows/p_zero"},
+      {P,
+       "apply: a deformation of degenerate cells (was an all-zero volume)",
+       {"apply", kFlat, kV, "-o", "rows/p_flat.nii"},
+       1,
+       "lies in one of its cells",
+       "rows/p_flat.nii"},
+      {P, "lens at a box corner is a correct result",
+       magnify({"--centre-voxel", "0,0,0"}, "rows/p_corner"), 0, "", "rows/p_corner",
+       Expect::WRITTEN, [] { fs::remove_all("rows/p_corner"); }},
   });
   // a second run into a folder that a run is writing fails at once
   with_lock("rows/p_locked", [&] {
