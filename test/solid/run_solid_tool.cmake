@@ -26,8 +26,8 @@ if(NOT rc EQUAL 1 OR EXISTS ${DIR}/open OR NOT err MATCHES "one triangle only")
 endif()
 execute_process(COMMAND ${PROGRAM} solid --centre 100,100,100 -o ${DIR}/outside
   RESULT_VARIABLE rc ERROR_VARIABLE err)
-if(NOT rc EQUAL 1 OR EXISTS ${DIR}/outside OR NOT err MATCHES "outside the solid model")
-  message(FATAL_ERROR "a lens outside the model gave exit ${rc} (expected 1): ${err}")
+if(NOT rc EQUAL 2 OR EXISTS ${DIR}/outside OR NOT err MATCHES "outside the solid model")
+  message(FATAL_ERROR "a lens outside the model gave exit ${rc} (expected 2): ${err}")
 endif()
 # A tetrahedral INPUT with its texture coordinates (issue 11 item 3): the melon's output magnified
 # again, its phi read from deformed.sol and carried through; the fixed surface keeps its phi.
