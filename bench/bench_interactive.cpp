@@ -6,12 +6,16 @@
 // then where the warm re-solve spends its time, what the precomputation holds, and how far the
 // warm results are from the cold ones.
 //
-// usage: bench_interactive [--quick] [--moves K]   (--quick: 12^3 and 16^3, 4 moves)
+// usage: bench_interactive [--quick] [--moves K] [--grid N]...   (--quick: 12^3 and 16^3,
+// 4 moves; --grid: only these grids)
 #include <CGAL_Lens4D/grid_tetrahedralization.h>
 #include <CGAL_Lens4D/magnify.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <ctime>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -33,9 +37,10 @@ L4::Lens_set_3 lens_at(int n, int k) {
 }
 
 struct Totals {
-  double time = 0, lift = 0, weights = 0, transfer = 0, flatten = 0, distortion = 0;
+  double time = 0, cpu = 0, lift = 0, weights = 0, transfer = 0, flatten = 0, distortion = 0;
   int flatten_iterations = 0, cg = 0;
-  void add(const L4::Magnification_result& r) {
+  void add(const L4::Magnification_result& r, std::clock_t c0) {
+    cpu += double(std::clock() - c0) / CLOCKS_PER_SEC;
     time += r.times.total;
     lift += r.times.lift;
     weights += r.times.weights;
@@ -54,9 +59,10 @@ void run(int n, int moves) {
   std::vector<L4::Magnification_result> cold_results;
   for (int k = 0; k <= moves; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
     cold_results.push_back(L4::magnify(mesh, lens_at(n, k)));
     cold_results.back().times.total = seconds(t0);
-    if (k > 0) cold.add(cold_results.back());
+    if (k > 0) cold.add(cold_results.back(), c0);
   }
   // warm: one precomputation, then each move re-solved from the previous solution
   const auto tp = std::chrono::steady_clock::now();
@@ -67,9 +73,10 @@ void run(int n, int moves) {
   double max_dx = 0, max_dzoom = 0;
   for (int k = 1; k <= moves; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
     L4::Magnification_result r = L4::magnify(pre, lens_at(n, k));
     r.times.total = seconds(t0);
-    warm.add(r);
+    warm.add(r, c0);
     const L4::Magnification_result& c = cold_results[std::size_t(k)];
     for (std::size_t i = 0; i < r.points.size(); ++i)
       max_dx = std::max(max_dx, (r.points[i] - c.points[i]).norm());
@@ -88,7 +95,10 @@ void run(int n, int moves) {
               per_cold, cold.transfer / moves, cold.flatten / moves,
               double(cold.flatten_iterations) / moves, double(cold.cg) / moves,
               per_warm / per_cold);
-  std::printf("    precomputation %.3f s, %.1f MB (mesh copy, pattern + slots, last solution); "
+  std::printf("    processor time per move (less sensitive to the load than the wall times "
+              "above): warm %.3f s, cold %.3f s\n",
+              warm.cpu / moves, cold.cpu / moves);
+  std::printf("    precomputation %.3f s, %.1f MB (mesh copy, pattern + slots, last solution and its lifted cells); "
               "warm vs cold: max |dx| %.2e (box 1), centre zoom %.2e relative\n",
               pre_seconds, pre.memory_bytes() / 1048576.0, max_dx, max_dzoom);
 }
@@ -98,13 +108,16 @@ void run(int n, int moves) {
 int main(int argc, char** argv) {
   bool quick = false;
   int moves = 10;
+  std::vector<int> grids;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--quick"))
       quick = true;
     else if (!std::strcmp(argv[i], "--moves") && i + 1 < argc)
       moves = std::max(1, std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--grid") && i + 1 < argc)
+      grids.push_back(std::max(4, std::atoi(argv[++i])));
     else {
-      std::fprintf(stderr, "usage: bench_interactive [--quick] [--moves K]\n");
+      std::fprintf(stderr, "usage: bench_interactive [--quick] [--moves K] [--grid N]...\n");
       return 2;
     }
   }
@@ -112,7 +125,8 @@ int main(int argc, char** argv) {
   std::printf("== Interactive re-solve: sphere r = 0.25 moved by one cell per step, %d moves, "
               "single thread ==\n",
               moves);
-  for (int n : quick ? std::vector<int>{12, 16} : std::vector<int>{20, 30, 40})
+  if (grids.empty()) grids = quick ? std::vector<int>{12, 16} : std::vector<int>{20, 30, 40};
+  for (int n : grids)
     run(n, moves);
   return 0;
 }

@@ -126,12 +126,15 @@ Lifted_geometry compute_lifted_geometry(const std::vector<Cell>& cells,
   Lifted_geometry g;
   g.copies.resize(cells.size());
   g.fem_weights.resize(cells.size());
-  for (std::size_t ci = 0; ci < cells.size(); ++ci) {
-    const Cell& c = cells[ci];
-    g.copies[ci] = isometric_copy_3({p4[c[0]], p4[c[1]], p4[c[2]], p4[c[3]]});
-    g.fem_weights[ci] = fem_weights_from_copy(g.copies[ci]);
-  }
+  for (std::size_t ci = 0; ci < cells.size(); ++ci)
+    update_lifted_cell(cells[ci], p4, g, ci);
   return g;
+}
+
+void update_lifted_cell(const Cell& c, const std::vector<Point_4>& p4, Lifted_geometry& g,
+                        std::size_t ci) {
+  g.copies[ci] = isometric_copy_3({p4[c[0]], p4[c[1]], p4[c[2]], p4[c[3]]});
+  g.fem_weights[ci] = fem_weights_from_copy(g.copies[ci]);
 }
 
 } // namespace internal

@@ -124,11 +124,11 @@ Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vec
   std::vector<Weights6> own_w;
   const std::vector<Weights6>& w =
       flattening_edge_weights(mesh, p4, *geometry, o.flattening_weights, own_w);
-  laplacian->set_weights(w);
+  if (!laplacian->holds(w)) laplacian->set_weights(w); // the transfer's when they are the same
   const Eigen::MatrixX3d fixed_rhs = laplacian->fixed_rhs(mesh.points);
   const bool spd = o.flattening_weights != Flattening_weights::PAPER;
   Sparse_system_solver solver(laplacian->matrix(), o.linear_solver, spd, o.solver_tolerance,
-                              "flattening");
+                              "flattening", /*symmetric=*/true);
 
   // Initial guess: drop the fourth coordinate (paper Sec. 5), or (warm start) a previous
   // solution; fixed vertices at the input.
@@ -240,6 +240,7 @@ Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vec
       break;
     }
   }
+  if (&w == &own_w) laplacian->forget_weights(); // they are about to go
   if (!X.allFinite())
     throw Error(Error_code::SOLVER_FAILED, "flattening produced non-finite positions");
   res.points.resize(n);

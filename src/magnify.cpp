@@ -29,6 +29,35 @@ Precomputation_data::Precomputation_data(const Tetrahedral_mesh_3& m)
   mesh.is_boundary = laplacian.fixed();
 }
 
+std::size_t Precomputation_data::update_geometry(const std::vector<Point_4>& p4,
+                                                 const std::vector<double>& h) {
+  laplacian.forget_weights(); // the weights it holds may be the ones about to change
+  const std::size_t nc = mesh.cells.size();
+  if (geometry.copies.size() != nc || geometry_heights.size() != h.size()) {
+    geometry_heights.clear();
+    geometry = compute_lifted_geometry(mesh.cells, p4);
+    geometry_heights = h;
+    return nc;
+  }
+  std::size_t changed = 0;
+  try {
+    for (std::size_t ci = 0; ci < nc; ++ci) {
+      const Cell& c = mesh.cells[ci];
+      if (h[c[0]] == geometry_heights[c[0]] && h[c[1]] == geometry_heights[c[1]] &&
+          h[c[2]] == geometry_heights[c[2]] && h[c[3]] == geometry_heights[c[3]])
+        continue;
+      update_lifted_cell(c, p4, geometry, ci);
+      ++changed;
+    }
+  } catch (...) { // a degenerate cell: forget the half-updated geometry
+    geometry = Lifted_geometry();
+    geometry_heights.clear();
+    throw;
+  }
+  geometry_heights = h;
+  return changed;
+}
+
 std::size_t Precomputation_data::memory_bytes() const {
   const std::size_t n = mesh.points.size(), nc = mesh.cells.size();
   const Eigen::SparseMatrix<double>& A = laplacian.matrix();
@@ -36,6 +65,9 @@ std::size_t Precomputation_data::memory_bytes() const {
   b += std::size_t(A.nonZeros()) * (sizeof(double) + sizeof(int)) +              // pattern + values
        std::size_t(A.outerSize() + 1) * sizeof(int) + nc * 16 * sizeof(int) + n; // slots, flags
   b += (previous_points.size() + previous_texture.size()) * sizeof(Point_3);
+  b += geometry.copies.size() * sizeof(geometry.copies[0]) +
+       geometry.fem_weights.size() * sizeof(Cell_weights) +
+       geometry_heights.size() * sizeof(double);
   return b;
 }
 
@@ -94,9 +126,10 @@ Magnification_result magnify_once(Precomputation_data& d, const Lens_set_3& lens
   const std::vector<Point_4> p4 = lift_to_4d(m.points, res.heights);
   res.times.lift = clock.lap("lift");
 
-  // Isometric copies and FEM weights of the 4D cells: computed once, shared by the transfer
-  // and the flattening (as is the sparsity pattern).
-  const Lifted_geometry geometry = compute_lifted_geometry(m.cells, p4);
+  // Isometric copies and FEM weights of the 4D cells: shared by the transfer and the
+  // flattening (as is the sparsity pattern), recomputed only where the heights changed.
+  d.update_geometry(p4, res.heights);
+  const Lifted_geometry& geometry = d.geometry;
   res.times.weights = clock.lap("weights");
 
   const bool has_guess = res.warm_start > 0;

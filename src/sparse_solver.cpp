@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 namespace CGAL {
@@ -38,30 +39,45 @@ namespace {
 // A column is frozen once |b - Ax| <= tol |b| (from the start when the guess already is).
 struct Csr {
   Eigen::Index n = 0;
-  std::vector<int> outer, inner;
-  std::vector<double> values;
-  explicit Csr(const SpMat& A) {
-    const Eigen::SparseMatrix<double, Eigen::RowMajor> R = A; // transposes the storage
-    n = R.rows();
-    outer.assign(R.outerIndexPtr(), R.outerIndexPtr() + n + 1);
-    inner.assign(R.innerIndexPtr(), R.innerIndexPtr() + R.nonZeros());
-    values.assign(R.valuePtr(), R.valuePtr() + R.nonZeros());
+  const int* outer = nullptr; // row starts (n + 1), then column indices, values
+  const int* inner = nullptr;
+  const double* values = nullptr;
+  std::vector<int> own_outer, own_inner; // when the rows are not A's own columns
+  std::vector<double> own_values;
+  std::vector<int> diagonal; // position of each row's diagonal entry in `inner`
+  /// `symmetric`: A equals its transpose, pattern and values (a Dirichlet matrix): its
+  /// columns are its rows and are read in place.
+  Csr(const SpMat& A, bool symmetric) {
+    n = A.rows();
+    if (symmetric && A.isCompressed()) {
+      outer = A.outerIndexPtr();
+      inner = A.innerIndexPtr();
+      values = A.valuePtr();
+    } else {
+      const Eigen::SparseMatrix<double, Eigen::RowMajor> R = A; // transposes the storage
+      own_outer.assign(R.outerIndexPtr(), R.outerIndexPtr() + n + 1);
+      own_inner.assign(R.innerIndexPtr(), R.innerIndexPtr() + R.nonZeros());
+      own_values.assign(R.valuePtr(), R.valuePtr() + R.nonZeros());
+      outer = own_outer.data();
+      inner = own_inner.data();
+      values = own_values.data();
+    }
     diagonal.resize(std::size_t(n));
     for (Eigen::Index i = 0; i < n; ++i) { // rows are sorted; -1: no stored diagonal
-      const int* b = inner.data() + outer[std::size_t(i)];
-      const int* e = inner.data() + outer[std::size_t(i) + 1];
+      const int* b = inner + outer[std::size_t(i)];
+      const int* e = inner + outer[std::size_t(i) + 1];
       const int* d = std::lower_bound(b, e, int(i));
-      diagonal[std::size_t(i)] = (d != e && *d == int(i)) ? int(d - inner.data()) : -1;
+      diagonal[std::size_t(i)] = (d != e && *d == int(i)) ? int(d - inner) : -1;
     }
   }
-  Csr() = default;
-  std::vector<int> diagonal; // position of each row's diagonal entry in `inner`
+  Csr(const Csr&) = delete; // the pointers may refer to its own storage
+  Csr& operator=(const Csr&) = delete;
   // y = A x on interleaved 3-column vectors; returns the column dots of w and y in d
   void multiply(const double* x, double* y, const double* w, double d[3]) const {
     double d0 = 0, d1 = 0, d2 = 0;
-    const int* o = outer.data();
-    const int* idx = inner.data();
-    const double* v = values.data();
+    const int* o = outer;
+    const int* idx = inner;
+    const double* v = values;
     for (Eigen::Index i = 0; i < n; ++i) {
       double y0 = 0, y1 = 0, y2 = 0;
       for (int k = o[i]; k < o[i + 1]; ++k) {
@@ -236,10 +252,10 @@ int block_pcg_eisenstat(const Csr& A, const Eigen::VectorXd& diag, const double*
   double* w = W.data();
   const double* b = Bm.data();
   const double* dg = diag.data();
-  const int* o = A.outer.data();
+  const int* o = A.outer;
   const int* dp = A.diagonal.data();
-  const int* idx = A.inner.data();
-  const double* v = A.values.data();
+  const int* idx = A.inner;
+  const double* v = A.values;
   double dummy[3];
   A.multiply(x, w, nullptr, dummy);
   double bb[3] = {0, 0, 0}, rr[3] = {0, 0, 0}, rz0[3] = {0, 0, 0};
@@ -365,7 +381,7 @@ int block_pcg_eisenstat(const Csr& A, const Eigen::VectorXd& diag, const double*
 struct Sparse_system_solver::Impl {
   const SpMat& A;
   Eigen::VectorXd inv_diag;    // Jacobi preconditioner of the block CG
-  Csr csr;                     // A row by row, for the block CG
+  std::unique_ptr<Csr> csr;    // A row by row, for the block CG
   std::vector<double> ssor_wd; // w / d_i, for CONJUGATE_GRADIENT_SSOR
   std::vector<double> ssor_dt; // d_i / w
   Eigen::VectorXd diag;
@@ -375,7 +391,7 @@ struct Sparse_system_solver::Impl {
 };
 
 Sparse_system_solver::Sparse_system_solver(const SpMat& A, Linear_solver kind, bool spd, double tol,
-                                           const char* what)
+                                           const char* what, bool symmetric)
     : impl_(new Impl(A)), kind_(kind), tol_(tol), what_(what) {
   if (kind_ == Linear_solver::AUTOMATIC)
     kind_ = spd ? Linear_solver::CONJUGATE_GRADIENT_SSOR : Linear_solver::SIMPLICIAL_LDLT;
@@ -392,7 +408,7 @@ Sparse_system_solver::Sparse_system_solver(const SpMat& A, Linear_solver kind, b
         fail("needs a positive diagonal (the matrix is not positive definite)");
       impl_->inv_diag[i] = 1.0 / impl_->inv_diag[i];
     }
-    impl_->csr = Csr(A);
+    impl_->csr.reset(new Csr(A, symmetric));
     if (kind_ == Linear_solver::CONJUGATE_GRADIENT_SSOR) {
       impl_->diag = A.diagonal();
       impl_->ssor_wd.resize(std::size_t(A.rows()));
@@ -429,10 +445,10 @@ void Sparse_system_solver::solve(const Eigen::MatrixX3d& B, Eigen::MatrixX3d& X,
     double residual = 0;
     Eigen::MatrixX3d Xn = X;
     const int it = kind_ == Linear_solver::CONJUGATE_GRADIENT_SSOR
-                       ? block_pcg_eisenstat(impl_->csr, impl_->diag, impl_->ssor_wd.data(),
+                       ? block_pcg_eisenstat(*impl_->csr, impl_->diag, impl_->ssor_wd.data(),
                                              impl_->ssor_dt.data(), B, Xn,
                                              ssor_residual_factor * tol_, max_it, &residual)
-                       : block_pcg(impl_->csr, impl_->inv_diag, B, Xn, tol_, max_it, &residual);
+                       : block_pcg(*impl_->csr, impl_->inv_diag, B, Xn, tol_, max_it, &residual);
     if (it < 0 || !Xn.allFinite())
       throw Error(Error_code::SOLVER_FAILED,
                   std::string("the ") + what_ + " system: conjugate gradient did not converge in " +

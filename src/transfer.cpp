@@ -28,7 +28,7 @@ std::vector<Point_3> harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh,
   }
   std::vector<Cell_weights> weights;
   if (o.laplacian_weights == Laplacian_weights::FEM && geometry) {
-    laplacian->set_weights(geometry->fem_weights);
+    if (!laplacian->holds(geometry->fem_weights)) laplacian->set_weights(geometry->fem_weights);
   } else {
     weights.resize(mesh.cells.size());
     for (std::size_t ci = 0; ci < mesh.cells.size(); ++ci) {
@@ -41,7 +41,7 @@ std::vector<Point_3> harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh,
   const Eigen::MatrixX3d B = laplacian->fixed_rhs(mesh.texture);
   Sparse_system_solver solver(laplacian->matrix(), o.linear_solver,
                               o.laplacian_weights == Laplacian_weights::FEM, o.solver_tolerance,
-                              "harmonic texture transfer");
+                              "harmonic texture transfer", /*symmetric=*/true);
   Eigen::MatrixX3d X(Eigen::Index(n), 3);
   // Initial guess: the rest texture, or (warm start) a previous solution on the free vertices.
   const std::vector<char>& fixed = laplacian->fixed();
@@ -49,6 +49,7 @@ std::vector<Point_3> harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh,
   for (std::size_t i = 0; i < n; ++i)
     X.row(Eigen::Index(i)) = (warm && !fixed[i] ? (*initial)[i] : mesh.texture[i]).transpose();
   solver.solve(B, X, stats);
+  if (!weights.empty()) laplacian->forget_weights(); // they are about to go
   std::vector<Point_3> phi(n);
   for (std::size_t i = 0; i < n; ++i)
     phi[i] = X.row(Eigen::Index(i)).transpose();

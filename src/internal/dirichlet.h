@@ -28,6 +28,10 @@ public:
   Dirichlet_laplacian(std::size_t n, const std::vector<Cell>& cells, std::vector<char> fixed);
   /// Fills the matrix: A_ij = -sum w (i != j, both free), A_ii = sum w (free), A_ii = 1 (fixed).
   void set_weights(const std::vector<Cell_weights>& w);
+  /// True when the matrix was last filled with `w` (the same vector, not changed since:
+  /// callers that change it call `forget_weights`).
+  bool holds(const std::vector<Cell_weights>& w) const { return w_ == &w; }
+  void forget_weights() { w_ = nullptr; }
   const Eigen::SparseMatrix<double>& matrix() const { return A_; }
   const std::vector<char>& fixed() const { return fixed_; }
   /// Right-hand side of the fixed part for the last weights: values on fixed rows,
@@ -55,6 +59,9 @@ struct Lifted_geometry {
 /// Throws DEGENERATE_CELL for a flat 4D cell.
 Lifted_geometry compute_lifted_geometry(const std::vector<Cell>& cells,
                                         const std::vector<Point_4>& p4);
+/// Recomputes the copy and weights of cell `ci` (`c`) of `g` (sized) from `p4`.
+void update_lifted_cell(const Cell& c, const std::vector<Point_4>& p4, Lifted_geometry& g,
+                        std::size_t ci);
 
 } // namespace internal
 } // namespace Lens4D

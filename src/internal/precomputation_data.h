@@ -25,6 +25,14 @@ struct Precomputation_data {
   double seconds = 0;                    // to build the above
   std::unique_ptr<Cell_locator> locator; // built at the first shifted warm start
 
+  // The lifted per-cell geometry of the last run and the heights it was computed for: a
+  // cell whose four heights did not change keeps its copy and weights (bit for bit the same).
+  Lifted_geometry geometry;
+  std::vector<double> geometry_heights;
+  /// Brings `geometry` to the heights `h` (the lift of the mesh points), recomputing only the
+  /// cells with a changed height; returns the number recomputed.
+  std::size_t update_geometry(const std::vector<Point_4>& p4, const std::vector<double>& h);
+
   // The last solution, for warm starts.
   bool has_previous = false;
   std::vector<Point_3> previous_points, previous_texture;

@@ -19,10 +19,12 @@ namespace internal {
 
 class Sparse_system_solver {
 public:
-  /// `positive_definite`: what AUTOMATIC may assume of A. Throws SOLVER_FAILED when a
-  /// factorization fails.
+  /// `positive_definite`: what AUTOMATIC may assume of A; `symmetric`: A equals its
+  /// transpose (pattern and values), so the conjugate gradients read it in place (A must
+  /// then outlive the solver and not change). Throws SOLVER_FAILED when a factorization fails.
   Sparse_system_solver(const Eigen::SparseMatrix<double>& A, Linear_solver kind,
-                       bool positive_definite, double tolerance, const char* what);
+                       bool positive_definite, double tolerance, const char* what,
+                       bool symmetric = false);
   ~Sparse_system_solver();
   /// Solves A X = B; X holds the initial guess on entry. When the guess already meets the
   /// tolerance it is returned unchanged (so exact inputs stay exact). Throws SOLVER_FAILED.
