@@ -98,7 +98,8 @@ void run(int n, int moves) {
   std::printf("    processor time per move (less sensitive to the load than the wall times "
               "above): warm %.3f s, cold %.3f s\n",
               warm.cpu / moves, cold.cpu / moves);
-  std::printf("    precomputation %.3f s, %.1f MB (mesh copy, pattern + slots, last solution and its lifted cells); "
+  std::printf("    precomputation %.3f s, %.1f MB (mesh copy, pattern + slots, last solution and "
+              "its lifted cells); "
               "warm vs cold: max |dx| %.2e (box 1), centre zoom %.2e relative\n",
               pre_seconds, pre.memory_bytes() / 1048576.0, max_dx, max_dzoom);
 }

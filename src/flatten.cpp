@@ -19,6 +19,16 @@ namespace internal {
 
 namespace {
 
+// Warm starts (a previous solution as the initial guess): the conjugate gradients of each
+// global step stop once the residual is this factor times the one of their start (the previous
+// iterate), or at the solver tolerance. A warm result agrees with the cold one to the
+// convergence rule only (the outer iterations stop at another iterate), so the exact solve of
+// a step whose rotations are about to change is wasted work there; cold runs keep exact
+// solves (bit for bit the results of the one-call path, which agree across linear solvers to
+// 1e-6). Measured on cold runs at 30^3 (reference lenses): max |x - x_exact| 8e-5 for a box of
+// 1, below the 1.7e-4 of the rule, CG iterations 96 -> 48, outer iterations 5 -> 5 or 6.
+const double inner_residual_reduction = 0.1;
+
 typedef std::array<Point_3, 4> Copy;
 typedef std::array<double, 6> Weights6;
 
@@ -134,6 +144,7 @@ Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vec
   // solution; fixed vertices at the input.
   Eigen::MatrixX3d X(Eigen::Index(n), 3);
   const bool warm = initial && initial->size() == n;
+  if (warm) solver.set_relative_reduction(inner_residual_reduction);
   for (std::size_t i = 0; i < n; ++i)
     X.row(Eigen::Index(i)) = (fixed[i] ? mesh.points[i]
                               : warm   ? (*initial)[i]

@@ -109,11 +109,13 @@ struct Csr {
 struct Column_recurrences {
   double bn[3], limit[3], rz[3];
   bool active[3];
-  /// From the sums of b^2, r^2 and r.z of the start.
-  Column_recurrences(const double bb[3], const double rr[3], const double rz0[3], double tol) {
+  /// From the sums of b^2, r^2 and r.z of the start; a column also stops once its residual
+  /// is `reduction` times its first one.
+  Column_recurrences(const double bb[3], const double rr[3], const double rz0[3], double tol,
+                     double reduction) {
     for (int c = 0; c < 3; ++c) {
       bn[c] = std::sqrt(bb[c]);
-      limit[c] = tol * bn[c];
+      limit[c] = std::max(tol * bn[c], reduction * std::sqrt(rr[c]));
       rz[c] = rz0[c];
       active[c] = std::sqrt(rr[c]) > limit[c];
     }
@@ -155,7 +157,8 @@ struct Column_recurrences {
 
 // Jacobi: z = r / d, fused into the update pass.
 int block_pcg(const Csr& A, const Eigen::VectorXd& inv_diag, const Eigen::MatrixX3d& B,
-              Eigen::MatrixX3d& Xc, double tol, int max_iterations, double* max_residual) {
+              Eigen::MatrixX3d& Xc, double tol, double reduction, int max_iterations,
+              double* max_residual) {
   const std::size_t n = std::size_t(A.n);
   typedef Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> Rows;
   Rows X = Xc, R(A.n, 3), P(A.n, 3), Q(A.n, 3);
@@ -178,7 +181,7 @@ int block_pcg(const Csr& A, const Eigen::VectorXd& inv_diag, const Eigen::Matrix
       rr[c] += r[k] * r[k];
       rz0[c] += r[k] * p[k];
     }
-  Column_recurrences cg(bb, rr, rz0, tol);
+  Column_recurrences cg(bb, rr, rz0, tol, reduction);
   int it = 0;
   for (; it < max_iterations && cg.any(); ++it) {
     double pq[3], alpha[3];
@@ -238,7 +241,7 @@ int block_pcg(const Csr& A, const Eigen::VectorXd& inv_diag, const Eigen::Matrix
 // `wd`: w / d_i, `dtl`: d_i / w.
 int block_pcg_eisenstat(const Csr& A, const Eigen::VectorXd& diag, const double* wd,
                         const double* dtl, const Eigen::MatrixX3d& B, Eigen::MatrixX3d& Xc,
-                        double tol, int max_iterations, double* max_residual) {
+                        double tol, double reduction, int max_iterations, double* max_residual) {
   const std::size_t n = std::size_t(A.n);
   typedef Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> Rows;
   Rows X = Xc, R(A.n, 3), Rh(A.n, 3), P(A.n, 3), T(A.n, 3), U(A.n, 3), W(A.n, 3);
@@ -285,7 +288,7 @@ int block_pcg_eisenstat(const Csr& A, const Eigen::VectorXd& diag, const double*
       rz0[c] += rh[k] * p[k];
     }
   }
-  Column_recurrences cg(bb, rr, rz0, tol);
+  Column_recurrences cg(bb, rr, rz0, tol, reduction);
   int it = 0;
   for (; it < max_iterations && cg.any(); ++it) {
     // t = E^-T p
@@ -444,11 +447,12 @@ void Sparse_system_solver::solve(const Eigen::MatrixX3d& B, Eigen::MatrixX3d& X,
     const int max_it = int(std::max<Eigen::Index>(1000, 4 * impl_->A.rows()));
     double residual = 0;
     Eigen::MatrixX3d Xn = X;
-    const int it = kind_ == Linear_solver::CONJUGATE_GRADIENT_SSOR
-                       ? block_pcg_eisenstat(*impl_->csr, impl_->diag, impl_->ssor_wd.data(),
-                                             impl_->ssor_dt.data(), B, Xn,
-                                             ssor_residual_factor * tol_, max_it, &residual)
-                       : block_pcg(*impl_->csr, impl_->inv_diag, B, Xn, tol_, max_it, &residual);
+    const int it =
+        kind_ == Linear_solver::CONJUGATE_GRADIENT_SSOR
+            ? block_pcg_eisenstat(*impl_->csr, impl_->diag, impl_->ssor_wd.data(),
+                                  impl_->ssor_dt.data(), B, Xn, ssor_residual_factor * tol_,
+                                  reduction_, max_it, &residual)
+            : block_pcg(*impl_->csr, impl_->inv_diag, B, Xn, tol_, reduction_, max_it, &residual);
     if (it < 0 || !Xn.allFinite())
       throw Error(Error_code::SOLVER_FAILED,
                   std::string("the ") + what_ + " system: conjugate gradient did not converge in " +

@@ -30,12 +30,16 @@ public:
   /// tolerance it is returned unchanged (so exact inputs stay exact). Throws SOLVER_FAILED.
   void solve(const Eigen::MatrixX3d& B, Eigen::MatrixX3d& X, Solve_statistics* stats);
   Linear_solver kind() const { return kind_; }
+  /// The conjugate gradients also stop once the residual is `r` times the initial guess's
+  /// (0, the default: only the tolerance); for the inexact inner solves of an outer iteration.
+  void set_relative_reduction(double r) { reduction_ = r; }
 
 private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
   Linear_solver kind_;
   double tol_;
+  double reduction_ = 0;
   const char* what_;
 };
 
