@@ -49,11 +49,12 @@ struct Precomputation_data;
 }
 
 /// What does not depend on the lens, built once per mesh and reused by every
-/// `magnify(precomputation, lenses, np)`: a copy of the mesh, its checks (validity, boundary),
-/// the sparsity pattern and slots of the Dirichlet systems, and the last solution (texture
-/// and positions), from which the next solve warm-starts when the lens moved or changed
-/// strength (as libigl's `arap_precomputation`/`arap_solve` or CGAL's
-/// `Surface_mesh_deformation::preprocess()/deform()`).
+/// `magnify(precomputation, lenses, np)` (as libigl's `arap_precomputation`/`arap_solve` or
+/// CGAL's `Surface_mesh_deformation::preprocess()/deform()`): a copy of the mesh, its checks
+/// (validity, boundary), the sparsity pattern and slots of the Dirichlet systems, the last
+/// solution (texture and positions), from which the next solve warm-starts when the lens moved
+/// or changed strength, and the lifted cells of the last run (isometric copies and FEM
+/// weights: only the cells whose heights change are recomputed, to the same values).
 ///
 /// Throws `Error` for an empty or invalid mesh (`check_tetrahedral_mesh`, conformity
 /// excepted), inverted or degenerate cells, NaN, or no boundary vertex.
@@ -67,7 +68,8 @@ public:
   const Tetrahedral_mesh_3& mesh() const;
   /// Seconds spent building it.
   double seconds() const;
-  /// Bytes held (mesh copy, pattern, slots, last solution), an estimate from the sizes.
+  /// Bytes held (mesh copy, pattern, slots, last solution, lifted cells), an estimate from the
+  /// sizes.
   std::size_t memory_bytes() const;
   /// True after a successful `magnify(*this, ...)`: the next one may warm-start.
   bool has_previous_solution() const;
@@ -123,9 +125,10 @@ Magnification_result magnify(const Tetrahedral_mesh_3& mesh, const Lens_set_3& l
 /// as `magnify(mesh, lenses, np)`. With `warm_start(true)` (default) and a previous solution,
 /// the transfer and the flattening start from it (shifted with the lens when every lens moved
 /// by the same translation), so a lens moved by a cell or given another strength converges in
-/// fewer iterations; the result agrees with the cold one to the solver and convergence
-/// tolerances. With `warm_start(false)` the result is bit-identical to the one-call form.
-/// A target-zoom search (`magnification(m)`) runs its trials cold and keeps its answer.
+/// fewer iterations (each flattening step's linear solve then stops at a tenfold residual
+/// reduction); the result agrees with the cold one to the convergence tolerance. With
+/// `warm_start(false)` the result is bit-identical to the one-call form. A target-zoom search
+/// (`magnification(m)`) runs its trials cold and keeps its answer.
 template <typename NP = parameters::Default_named_parameters>
 Magnification_result magnify(Magnification_precomputation& precomputation, const Lens_set_3& lenses,
                              const NP& np = parameters::default_values()) {
