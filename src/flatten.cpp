@@ -19,6 +19,16 @@ namespace internal {
 
 namespace {
 
+// Warm starts (a previous solution as the initial guess): the conjugate gradients of each
+// global step stop once the residual is this factor times the one of their start (the previous
+// iterate), or at the solver tolerance. A warm result agrees with the cold one to the
+// convergence rule only (the outer iterations stop at another iterate), so the exact solve of
+// a step whose rotations are about to change is wasted work there; cold runs keep exact
+// solves (bit for bit the results of the one-call path, which agree across linear solvers to
+// 1e-6). Measured on cold runs at 30^3 (reference lenses): max |x - x_exact| 8e-5 for a box of
+// 1, below the 1.7e-4 of the rule, CG iterations 96 -> 48, outer iterations 5 -> 5 or 6.
+const double inner_residual_reduction = 0.1;
+
 typedef std::array<Point_3, 4> Copy;
 typedef std::array<double, 6> Weights6;
 
@@ -124,16 +134,17 @@ Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vec
   std::vector<Weights6> own_w;
   const std::vector<Weights6>& w =
       flattening_edge_weights(mesh, p4, *geometry, o.flattening_weights, own_w);
-  laplacian->set_weights(w);
+  if (!laplacian->holds(w)) laplacian->set_weights(w); // the transfer's when they are the same
   const Eigen::MatrixX3d fixed_rhs = laplacian->fixed_rhs(mesh.points);
   const bool spd = o.flattening_weights != Flattening_weights::PAPER;
   Sparse_system_solver solver(laplacian->matrix(), o.linear_solver, spd, o.solver_tolerance,
-                              "flattening");
+                              "flattening", /*symmetric=*/true);
 
   // Initial guess: drop the fourth coordinate (paper Sec. 5), or (warm start) a previous
   // solution; fixed vertices at the input.
   Eigen::MatrixX3d X(Eigen::Index(n), 3);
   const bool warm = initial && initial->size() == n;
+  if (warm) solver.set_relative_reduction(inner_residual_reduction);
   for (std::size_t i = 0; i < n; ++i)
     X.row(Eigen::Index(i)) = (fixed[i] ? mesh.points[i]
                               : warm   ? (*initial)[i]
@@ -240,6 +251,7 @@ Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vec
       break;
     }
   }
+  if (&w == &own_w) laplacian->forget_weights(); // they are about to go
   if (!X.allFinite())
     throw Error(Error_code::SOLVER_FAILED, "flattening produced non-finite positions");
   res.points.resize(n);

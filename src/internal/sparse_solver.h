@@ -19,21 +19,27 @@ namespace internal {
 
 class Sparse_system_solver {
 public:
-  /// `positive_definite`: what AUTOMATIC may assume of A. Throws SOLVER_FAILED when a
-  /// factorization fails.
+  /// `positive_definite`: what AUTOMATIC may assume of A; `symmetric`: A equals its
+  /// transpose (pattern and values), so the conjugate gradients read it in place (A must
+  /// then outlive the solver and not change). Throws SOLVER_FAILED when a factorization fails.
   Sparse_system_solver(const Eigen::SparseMatrix<double>& A, Linear_solver kind,
-                       bool positive_definite, double tolerance, const char* what);
+                       bool positive_definite, double tolerance, const char* what,
+                       bool symmetric = false);
   ~Sparse_system_solver();
   /// Solves A X = B; X holds the initial guess on entry. When the guess already meets the
   /// tolerance it is returned unchanged (so exact inputs stay exact). Throws SOLVER_FAILED.
   void solve(const Eigen::MatrixX3d& B, Eigen::MatrixX3d& X, Solve_statistics* stats);
   Linear_solver kind() const { return kind_; }
+  /// The conjugate gradients also stop once the residual is `r` times the initial guess's
+  /// (0, the default: only the tolerance); for the inexact inner solves of an outer iteration.
+  void set_relative_reduction(double r) { reduction_ = r; }
 
 private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
   Linear_solver kind_;
   double tol_;
+  double reduction_ = 0;
   const char* what_;
 };
 
