@@ -19,6 +19,7 @@
 #include <cstring>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -96,17 +97,45 @@ struct Inputs {
   double mean_spacing = 1, radius_mm = 30, mesh_size = -1;
 };
 
+/// The radius when none is given: 30 mm, or a sixth of the volume's shortest side when that is
+/// smaller (ch2: min(30, 181 / 6) = 30 mm exactly; a 0.5 mm macaque template: 10.7 mm).
+double default_radius_mm(const L4::Volume_3& v) {
+  double side = v.dims[0] * v.spacing[0];
+  for (int a = 1; a < 3; ++a)
+    side = std::min(side, v.dims[a] * v.spacing[a]);
+  return std::min(30.0, side / 6.0);
+}
+
+/// `v` on the grid of `input`: as it is when on it, else resampled (nearest) onto it through the
+/// two voxel-to-world matrices, with a progress line saying so.
+L4::Volume_3 on_input_grid(L4::Volume_3 v, const L4::Volume_3& input, const std::string& what,
+                           Progress& progress) {
+  if (v.is_on_grid(input.dims, input.voxel_to_world)) return v;
+  std::size_t inside = 0;
+  try {
+    v = L4::resample_onto_grid(v, input, 0.0, &inside);
+  } catch (const L4::Error& e) {
+    throw L4::Error(e.code(), what + " is on another grid than INPUT and " + e.what());
+  }
+  progress.stage("regrid", what + " is on another grid than INPUT: resampled (nearest) onto its " +
+                               "grid through the voxel-to-world matrices (" +
+                               std::to_string(inside) + " of " +
+                               std::to_string(input.number_of_voxels()) + " voxels inside it)");
+  return v;
+}
+
 Inputs read_inputs(const Magnify_request& r, Progress& progress) {
   Inputs in;
   in.volume = r.raw_dims.empty() ? L4::read_volume(r.input) : read_raw_input(r);
   const L4::Volume_3& v = in.volume;
   if (!r.labels_path.empty()) {
     in.labels = L4::read_volume(r.labels_path);
-    L4::require_same_grid(in.labels, v, "--labels '" + r.labels_path + "' and '" + r.input + "'");
     in.labels.is_label_image = true;
   }
   progress.stage("read", r.input + " " + std::to_string(v.dims[0]) + "x" +
                              std::to_string(v.dims[1]) + "x" + std::to_string(v.dims[2]));
+  if (!r.labels_path.empty())
+    in.labels = on_input_grid(in.labels, v, "--labels '" + r.labels_path + "'", progress);
   in.mean_spacing = std::cbrt(v.spacing[0] * v.spacing[1] * v.spacing[2]);
   in.mesh_size = r.mesh_size;
   if (r.mesh3() && in.mesh_size == -1) in.mesh_size = 12 * in.mean_spacing;
@@ -118,7 +147,7 @@ Inputs read_inputs(const Magnify_request& r, Progress& progress) {
   }
   in.radius_mm = r.radius_mm;
   if (r.radius_voxels > -1) in.radius_mm = r.radius_voxels * in.mean_spacing;
-  if (in.radius_mm == -1) in.radius_mm = 30.0;
+  if (in.radius_mm == -1) in.radius_mm = default_radius_mm(v);
   return in;
 }
 
@@ -153,8 +182,8 @@ void add_object_lenses(const Magnify_request& r, const L4::Volume_3& volume, Len
   const std::size_t n = std::size_t(std::count(spec.begin() + long(colon), spec.end(), ',') + 1);
   for (double x : parse_list("--lens-labels", spec.substr(colon + 1), n))
     l.ids.push_back(int(x));
-  l.objects_volume = L4::read_volume(l.objects_file);
-  L4::require_same_grid(l.objects_volume, volume, "the --lens-labels volume");
+  l.objects_volume = on_input_grid(L4::read_volume(l.objects_file), volume,
+                                   "the --lens-labels volume '" + l.objects_file + "'", progress);
   l.objects_volume.is_label_image = true;
   const L4::internal::Segmentation_options& s = r.segmentation;
   for (int id : l.ids) {
@@ -260,7 +289,17 @@ Pictures make_pictures(const Inputs& in, const Lenses& l, const Label_outputs& l
   const L4::Lens_set_3& set = l.set;
   const L4::Volume_3 before_d = L4::make_field_volume(
       volume, [&](const L4::Point_3& p) { return set.normalized_distance(p); });
-  const L4::Volume_3 after_d = L4::deformed_lens_distance(volume, m.deformation, set);
+  // deformed_lens_distance() and cell_values_volume(cell_distortion) in one pass over the cells
+  const std::vector<double>& cd = m.deformation.cell_distortion;
+  if (cd.size() != m.deformation.cells.size())
+    throw L4::Error(L4::Error_code::INVALID_MESH, "the deformation has no per-cell distortion");
+  L4::Volume_3 after_d = L4::make_field_volume(volume, [](const L4::Point_3&) { return 0.0; });
+  std::fill(after_d.data.begin(), after_d.data.end(), std::numeric_limits<double>::quiet_NaN());
+  L4::Volume_3 dist = after_d;
+  L4::for_each_deformed_voxel(m.deformation, [&](std::size_t i, int cell, const L4::Point_3& phi) {
+    after_d.data[i] = set.normalized_distance(phi);
+    dist.data[i] = cd[std::size_t(cell)];
+  });
   const auto window = L4::percentile_window(volume);
   const Eigen::Vector3d& c = l.centre_voxel;
   const std::array<int, 3> voxel = {int(std::lround(c[0])), int(std::lround(c[1])),
@@ -278,8 +317,6 @@ Pictures make_pictures(const Inputs& in, const Lenses& l, const Label_outputs& l
                                                &l.objects_volume, labels.objects_after, outlines));
   pictures.emplace_back("mip.png",
                         L4::mip_before_after(volume, m.output, &before_d, &after_d, window));
-  const L4::Volume_3 dist =
-      L4::cell_values_volume(volume, m.deformation, m.deformation.cell_distortion);
   std::vector<L4::Rgb_image> row;
   for (int axis : {0, 1, 2}) {
     L4::Rgb_image img = L4::render_heat_slice(dist, axis, voxel[axis], 1.0, 2.0);
@@ -321,7 +358,8 @@ std::vector<std::string> write_outputs(const Magnify_request& r, const std::stri
   L4::write_volume(m.output, out("magnified." + ext), L4::Out_of_range_policy::CLAMP);
   if (!r.labels_path.empty())
     L4::write_volume(labels.labels, out("labels_magnified." + ext), L4::Out_of_range_policy::CLAMP);
-  L4::write_deformation(m.deformation, out("deformation.l4d"));
+  L4::write_deformation(m.deformation, out("deformation.l4d"),
+                        L4::parse_deformation_format(r.deformation_format));
   if (!r.no_mesh) {
     const std::string medit = out("deformed.mesh");
     write_deformed_mesh(m, medit, out("deformed.vtu"));

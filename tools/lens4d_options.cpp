@@ -1,6 +1,7 @@
 #include "lens4d_options.h"
 
 #include <CGAL_Lens4D/Error.h>
+#include <CGAL_Lens4D/IO/deformation_io.h>
 
 #include <algorithm>
 #include <cmath>
@@ -31,7 +32,8 @@ INPUT: a volume (.nii, .nii.gz, .inr, .inr.gz, .nrrd, .nhdr). Default for `magni
 magnify options (unit; default):
   --centre-voxel I,J,K     lens centre in voxel indices (voxels; volume centre, or the ch2 ROI)
   --centre-mm X,Y,Z        lens centre in world coordinates (mm; -)
-  --radius-mm R            lens radius (mm; 30)
+  --radius-mm R            lens radius (mm; 30, or a sixth of the volume's shortest side
+                           (dims x spacing) when that is smaller: 30 for ch2's 181 mm)
   --radius-voxels R        lens radius in voxels, times the mean spacing (voxels; -)
   --height H               lens height H relative to the radius (1; 1.0, i.e. H = r)
   --height-mm H            lens height in mm (mm; -)
@@ -79,13 +81,16 @@ magnify options (unit; default):
                            their input value
   --labels FILE            a label volume on the grid of INPUT: resampled with the same
                            deformation (nearest), written as labels_magnified.EXT, and the
-                           volume that --mesh mesh3 meshes
+                           volume that --mesh mesh3 meshes. On another grid of the same
+                           world space (e.g. FSL's MNI 182x218x182 for ch2), FILE is first
+                           resampled (nearest) onto INPUT's grid through both voxel-to-world
+                           matrices; the same for --lens-labels
   --raw-dims NX,NY,NZ      read INPUT as raw voxels (x fastest, little endian) of these dims (-; -)
   --raw-type T             uint8 | int16 | uint16 | int32 | float32 | float64 (-; required with raw)
   --raw-spacing SX,SY,SZ   voxel size of a raw input (mm; 1,1,1)
   --lens-labels FILE:ID[,ID...]
                            magnify segmented objects instead of a sphere: one skeleton
-                           (medial-axis) lens per label ID of FILE (same grid as INPUT); the
+                           (medial-axis) lens per label ID of FILE (INPUT's world space); the
                            height is relative to each object's d_m (largest distance of the
                            object to its skeleton) (-; -); slices.png outlines each object
                            before (FILE) and after (FILE resampled, nearest), one colour each
@@ -94,6 +99,8 @@ magnify options (unit; default):
   --extend-skeleton B      extend skeleton ends to the boundary (true|false; true)
   --format EXT             nii.gz | nii | inr | inr.gz | nrrd (-; the input's format)
   --no-pictures            do not write the PNG figures
+  --deformation-format F   binary | text: the form of deformation.l4d (-; binary: compact, with
+                           a checksum; text: readable); `lens4d apply` reads both
   --no-mesh                do not write deformed.mesh / deformed.vtu
   -o, --output OUTDIR      output folder, created if needed (-; lens4d_output)
   -q, --quiet              no progress lines on stderr
@@ -272,6 +279,12 @@ const std::vector<Option>& magnify_options() {
        segmentation_flag(&L4::internal::Segmentation_options::extend_skeleton)},
       {{"--format"}, true, text(&R::format)},
       {{"--no-pictures"}, false, flag(&R::no_pictures)},
+      {{"--deformation-format"},
+       true,
+       [](R& r, const std::string&, const std::string& v) {
+         L4::parse_deformation_format(v); // throws INVALID_PARAMETER: a usage error
+         r.deformation_format = v;
+       }},
       {{"--no-mesh"}, false, flag(&R::no_mesh)},
       {{"-q", "--quiet"}, false, flag(&R::quiet)},
   };

@@ -24,6 +24,8 @@ struct Magnify_request {
   std::vector<double> centre_voxel, centre_mm;
   double radius_mm = -1, radius_voxels = -1, height_rel = 1.0, height_mm = -1;
   bool no_pictures = false, no_mesh = false, quiet = false;
+  /// binary | text: the form of deformation.l4d
+  std::string deformation_format = "binary";
   std::string method = "4d";      ///< 4d | lamar | lamar_cubic | fisheye
   std::string mesh_kind = "grid"; ///< grid | mesh3
   double mesh_size = -1;          ///< mm; -1: 12 voxel spacings

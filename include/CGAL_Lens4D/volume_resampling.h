@@ -64,6 +64,17 @@ Volume_3 resample_volume(const Volume_3& input, const Deformation_3& d,
 std::size_t for_each_deformed_voxel(const Deformation_3& d,
                                     const std::function<void(std::size_t, int, const Point_3&)>& f);
 
+/// `source` carried onto the grid of `grid` (its dims and voxel_to_world; the type, label flag
+/// and NIfTI fields stay those of `source`): each voxel of the grid takes the value of the
+/// nearest voxel of `source` at the same world position (through both voxel-to-world
+/// matrices), or `outside_value` when that position is outside `source`. Labels on another grid
+/// of the same world space (the FSL MNI grid 182 x 218 x 182 and ch2's 181 x 217 x 181) are so
+/// put on the input's grid. `inside` receives the number of grid voxels inside `source`.
+/// Throws INVALID_PARAMETER when no voxel centre of the grid is inside `source`, or when a
+/// NIfTI volume gives no orientation (qform_code and sform_code both 0).
+Volume_3 resample_onto_grid(const Volume_3& source, const Volume_3& grid, double outside_value = 0,
+                            std::size_t* inside = nullptr);
+
 /// A volume on `grid` whose voxel value is f(world position of the voxel centre).
 Volume_3 make_field_volume(const Volume_3& grid, const std::function<double(const Point_3&)>& f);
 

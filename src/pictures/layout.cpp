@@ -79,23 +79,31 @@ int title_block_height(const std::string& title) {
 const Rgb_colour white{255, 255, 255}, letter_colour{255, 120, 120}, gap_colour{60, 60, 60};
 constexpr int figure_gap = 4, title_strip_height = 24;
 
-// The world direction letters on the four edges of a picture of mapping `m`.
-void draw_direction_letters(Rgb_image& image, const Plane_mapping& m) {
-  const int s = 2, w = text_width("A", s), h = 7 * s;
-  draw_label(image, 3, (image.height - h) / 2, std::string(1, m.left), letter_colour, s);
-  draw_label(image, image.width - w - 3, (image.height - h) / 2, std::string(1, m.right),
-             letter_colour, s);
-  draw_label(image, (image.width - w) / 2, 3, std::string(1, m.up), letter_colour, s);
-  draw_label(image, (image.width - w) / 2, image.height - h - 3, std::string(1, m.down),
-             letter_colour, s);
+// The margin around each view that holds its direction letters (a letter is 14 pixels tall).
+constexpr int letter_margin = 20;
+
+// `image` in a black margin of letter_margin pixels, the world direction letters of mapping `m`
+// in the middle of each side: outside the image, never over it.
+Rgb_image with_direction_letters(const Rgb_image& image, const Plane_mapping& m) {
+  const int s = 2, w = text_width("A", s), h = 7 * s, e = letter_margin;
+  Rgb_image out(image.width + 2 * e, image.height + 2 * e);
+  blit(out, image, e, e);
+  const int ym = e + (image.height - h) / 2, xm = e + (image.width - w) / 2;
+  draw_label(out, (e - w) / 2, ym, std::string(1, m.left), letter_colour, s);
+  draw_label(out, out.width - e + (e - w) / 2, ym, std::string(1, m.right), letter_colour, s);
+  draw_label(out, xm, (e - h) / 2, std::string(1, m.up), letter_colour, s);
+  draw_label(out, xm, out.height - e + (e - h) / 2, std::string(1, m.down), letter_colour, s);
+  return out;
 }
 
-// `image` centred vertically in a black box `height` pixels tall, under a title strip.
+// `image` centred in a black box `height` pixels tall under a title strip, both as wide as the
+// wider of the image and the title (a title is never cut).
 Rgb_image with_title(const Rgb_image& image, const std::string& title, int height) {
-  Rgb_image strip(image.width, title_strip_height);
+  const int width = std::max(image.width, text_width(title, 2) + 8);
+  Rgb_image strip(width, title_strip_height);
   draw_label(strip, 4, (title_strip_height - 14) / 2, title, white, 2);
-  Rgb_image box(image.width, std::max(height, image.height));
-  blit(box, image, 0, (box.height - image.height) / 2);
+  Rgb_image box(width, std::max(height, image.height));
+  blit(box, image, (width - image.width) / 2, (box.height - image.height) / 2);
   return vconcat({strip, box});
 }
 
@@ -170,8 +178,7 @@ Rgb_image slice_row(const Volume_3& v, const Volume_3* field, const std::array<i
     if (labels != nullptr)
       for (const Object_outline& o : objects)
         draw_label_outline(image, *labels, axis, voxel[axis], o.label_ids, o.colour);
-    draw_direction_letters(image, plane_mapping(v, axis));
-    panels.push_back(image);
+    panels.push_back(with_direction_letters(image, plane_mapping(v, axis)));
     titles.push_back(std::string(view_names[axis]) + " " + index_names[axis] + "=" +
                      std::to_string(voxel[axis]));
   }
@@ -184,12 +191,13 @@ Rgb_image mip_row(const Volume_3& v, const Volume_3* field, const std::pair<doub
   std::vector<std::string> titles;
   for (int axis = 0; axis < 3; ++axis) {
     Rgb_image image = render_mip(v, axis, window.first, window.second);
-    if (field != nullptr) {
-      draw_projected_contour(image, *field, axis, 0.5, lens_half_colour);
-      draw_projected_contour(image, *field, axis, 1.0, lens_border_colour);
+    if (field != nullptr) { // draw_projected_contour() twice, projecting the field once
+      const Plane_mapping fm = plane_mapping(*field, axis);
+      const Plane lowest = project(*field, fm, false);
+      contour_on_picture(image, lowest, fm, 0.5, lens_half_colour);
+      contour_on_picture(image, lowest, fm, 1.0, lens_border_colour);
     }
-    draw_direction_letters(image, plane_mapping(v, axis));
-    panels.push_back(image);
+    panels.push_back(with_direction_letters(image, plane_mapping(v, axis)));
     titles.push_back(std::string("MIP ") + view_names[axis]);
   }
   return labelled_row(titled_views(panels, titles), label);

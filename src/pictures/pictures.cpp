@@ -42,6 +42,20 @@ void check_volume_data(const Volume_3& v) {
       fail(Error_code::INVALID_PARAMETER, "pictures: the volume has a spacing that is not > 0");
 }
 
+// The pixel size (mm) of the views of a volume whose longest side is `longest` mm, for a view
+// whose finest in-plane spacing is `finest`: `finest` (one pixel per voxel along the finer
+// axis), unless the longest side would then have more than panel_maximum_pixels (the size must
+// not depend on the spacing ratio: a 1e-4 x 100 mm grid would make gigapixel pictures) or fewer
+// than panel_enlarged_below (a 64^3 volume would make 64-pixel views): then it gets
+// panel_maximum_pixels, or is enlarged by the smallest integer factor that gives it at least
+// panel_readable_pixels.
+double panel_pixel_size(double longest, double finest) {
+  const double n = longest / finest;
+  if (n > panel_maximum_pixels) return longest / panel_maximum_pixels;
+  if (n < panel_enlarged_below) return finest / std::ceil(panel_readable_pixels / n);
+  return finest;
+}
+
 // The world axis (0, 1, 2) a voxel axis mainly points to, and whether it points to its negative
 // side.
 void dominant_direction(const Volume_3& v, int voxel_axis, int& world_axis, bool& negative) {
@@ -80,7 +94,11 @@ Plane_mapping plane_mapping(const Volume_3& v, int axis) {
   m.nu = v.dims[m.u_axis];
   m.nv = v.dims[m.v_axis];
   const double su = v.spacing[m.u_axis], sv = v.spacing[m.v_axis];
-  const double pixel = std::min(su, sv);
+  // one scale for the three views of a volume: decided on its longest side
+  double longest = 0;
+  for (int a = 0; a < 3; ++a)
+    longest = std::max(longest, v.dims[a] * v.spacing[a]);
+  const double pixel = panel_pixel_size(longest, std::min(su, sv));
   m.width = std::max(1, int(std::lround(m.nu * su / pixel)));
   m.height = std::max(1, int(std::lround(m.nv * sv / pixel)));
   static const char positive[] = "RAS", negative_letter[] = "LPI";
@@ -137,16 +155,28 @@ Plane project(const Volume_3& vol, const Plane_mapping& m, bool maximum) {
   p.nu = m.nu;
   p.nv = m.nv;
   p.values.assign(std::size_t(p.nu) * p.nv, std::numeric_limits<double>::quiet_NaN());
-  // Walk the volume in memory order and fold every voxel into its ray.
+  // Walk the volume in memory order and fold every voxel into its ray: ray (i, j, k) is at
+  // i * si + j * sj + k * sk in the plane (the stride of the projected axis is 0).
+  const std::size_t nu = std::size_t(p.nu);
+  std::size_t stride[3] = {0, 0, 0};
+  stride[m.u_axis] = 1;
+  stride[m.v_axis] = nu;
+  const double* value = vol.data.data();
+  double* rays = p.values.data();
+  const auto fold = [maximum](double x, double& out) {
+    if (!std::isfinite(x)) return;
+    if (std::isnan(out) || (maximum ? x > out : x < out)) out = x;
+  };
   for (int k = 0; k < vol.dims[2]; ++k)
-    for (int j = 0; j < vol.dims[1]; ++j)
-      for (int i = 0; i < vol.dims[0]; ++i) {
-        const double value = vol(i, j, k);
-        if (!std::isfinite(value)) continue;
-        const int ijk[3] = {i, j, k};
-        double& out = p.values[std::size_t(ijk[m.u_axis]) + std::size_t(p.nu) * ijk[m.v_axis]];
-        if (std::isnan(out) || (maximum ? value > out : value < out)) out = value;
-      }
+    for (int j = 0; j < vol.dims[1]; ++j) {
+      double* row = rays + stride[1] * std::size_t(j) + stride[2] * std::size_t(k);
+      if (stride[0] == 0) // one ray for the whole row
+        for (int i = 0; i < vol.dims[0]; ++i)
+          fold(*value++, *row);
+      else
+        for (int i = 0; i < vol.dims[0]; ++i)
+          fold(*value++, row[i]);
+    }
   return p;
 }
 
@@ -159,29 +189,6 @@ std::vector<double> sample_pixels(const Plane& p, const Plane_mapping& m) {
       out[std::size_t(x) + std::size_t(m.width) * y] = p.sample(u, v);
     }
   return out;
-}
-
-} // namespace pictures_internal
-
-using namespace pictures_internal;
-
-namespace {
-
-Rgb_image gray_picture(const Plane& p, const Plane_mapping& m, double lo, double hi) {
-  const std::vector<double> values = sample_pixels(p, m);
-  Rgb_image image(m.width, m.height);
-  for (int y = 0; y < m.height; ++y)
-    for (int x = 0; x < m.width; ++x) {
-      const double value = values[std::size_t(x) + std::size_t(m.width) * y];
-      if (!std::isfinite(value)) {
-        image.set_pixel(x, y, invalid_value_colour);
-        continue;
-      }
-      const double t = std::clamp((value - lo) / (hi - lo), 0.0, 1.0);
-      const auto g = std::uint8_t(std::lround(255.0 * t));
-      image.set_pixel(x, y, Rgb_colour{g, g, g});
-    }
-  return image;
 }
 
 void contour_on_picture(Rgb_image& image, const Plane& p, const Plane_mapping& m, double level,
@@ -214,6 +221,29 @@ void contour_on_picture(Rgb_image& image, const Plane& p, const Plane_mapping& m
       if (on[std::size_t(x) + w * y]) image.set_pixel(x, y, colour);
 }
 
+} // namespace pictures_internal
+
+using namespace pictures_internal;
+
+namespace {
+
+Rgb_image gray_picture(const Plane& p, const Plane_mapping& m, double lo, double hi) {
+  const std::vector<double> values = sample_pixels(p, m);
+  Rgb_image image(m.width, m.height);
+  for (int y = 0; y < m.height; ++y)
+    for (int x = 0; x < m.width; ++x) {
+      const double value = values[std::size_t(x) + std::size_t(m.width) * y];
+      if (!std::isfinite(value)) {
+        image.set_pixel(x, y, invalid_value_colour);
+        continue;
+      }
+      const double t = std::clamp((value - lo) / (hi - lo), 0.0, 1.0);
+      const auto g = std::uint8_t(std::lround(255.0 * t));
+      image.set_pixel(x, y, Rgb_colour{g, g, g});
+    }
+  return image;
+}
+
 struct Ramp_point {
   double t;
   double r, g, b;
@@ -238,10 +268,54 @@ Rgb_image::Rgb_image(int w, int h, Rgb_colour fill) : width(w), height(h) {
   }
 }
 
+namespace {
+
+// percentile_window() by counting when every value is an integer of a range of at most 2^16
+// (uint8 and int16 volumes such as ch2): the same order statistics as the sort below, without
+// copying and partially sorting 7 M doubles. Returns false (nothing set) otherwise.
+bool integer_percentile_window(const Volume_3& v, double lo, double hi,
+                               std::pair<double, double>& window) {
+  if (v.data.empty()) return false;
+  double vmin = v.data[0], vmax = v.data[0];
+  for (double x : v.data) {
+    if (!(std::abs(x) < 1e9) || x != double((long long)x)) return false; // NaN, inf, fractions
+    vmin = std::min(vmin, x);
+    vmax = std::max(vmax, x);
+  }
+  if (vmax - vmin > 65535) return false;
+  std::vector<std::size_t> count(std::size_t(vmax - vmin) + 1, 0);
+  for (double x : v.data)
+    ++count[std::size_t(x - vmin)];
+  // the value of rank r (0-based) in sorted order
+  const auto ranked = [&](std::size_t r) {
+    std::size_t seen = 0;
+    for (std::size_t b = 0; b < count.size(); ++b) {
+      seen += count[b];
+      if (r < seen) return vmin + double(b);
+    }
+    return vmax;
+  };
+  const std::size_t n = v.data.size();
+  const auto quantile = [&](double q) {
+    const double pos = q * double(n - 1);
+    const std::size_t i = std::size_t(std::floor(pos));
+    const double a = ranked(i);
+    if (i + 1 >= n) return a;
+    return a + (pos - double(i)) * (ranked(i + 1) - a);
+  };
+  const double a = quantile(lo), b = quantile(hi);
+  window = a < b ? std::make_pair(a, b) : std::make_pair(a - 0.5, a + 0.5);
+  return true;
+}
+
+} // namespace
+
 std::pair<double, double> percentile_window(const Volume_3& v, double lo, double hi) {
   if (!(lo >= 0 && lo < hi && hi <= 1))
     fail(Error_code::INVALID_PARAMETER, "percentile_window: the quantiles must satisfy 0 <= lo "
                                         "< hi <= 1");
+  std::pair<double, double> window;
+  if (integer_percentile_window(v, lo, hi, window)) return window;
   std::vector<double> values;
   values.reserve(v.data.size());
   for (double x : v.data)

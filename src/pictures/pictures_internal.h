@@ -60,6 +60,10 @@ Plane project(const Volume_3& v, const Plane_mapping& m, bool maximum);
 /// The plane sampled at the centre of every pixel of the mapping (width * height, row 0 top).
 std::vector<double> sample_pixels(const Plane& p, const Plane_mapping& m);
 
+/// Draws on `image` (of mapping m's size) the `level` curve of plane p (see draw_contour()).
+void contour_on_picture(Rgb_image& image, const Plane& p, const Plane_mapping& m, double level,
+                        Rgb_colour colour);
+
 /// Throws INVALID_PARAMETER unless lo and hi are finite with lo < hi; `what` names them.
 void check_range(double lo, double hi, const char* what);
 

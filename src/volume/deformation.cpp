@@ -1,6 +1,8 @@
 // Copyright (c) 2026 CGAL_Lens4D developers.
 // SPDX-License-Identifier: LGPL-3.0-or-later
 
+#include "deformation_binary.h"
+
 #include <CGAL_Lens4D/Deformation_3.h>
 #include <CGAL_Lens4D/IO/deformation_io.h>
 #include <CGAL_Lens4D/internal/atomic_file.h>
@@ -37,7 +39,7 @@ Deformation_3 make_deformation(const Volume_3& grid, const Tetrahedral_mesh_3& m
 
 static const char* kMagic = "CGAL_Lens4D deformation 1";
 
-void write_deformation(const Deformation_3& d, const std::string& path) {
+void internal::write_text_deformation(const Deformation_3& d, const std::string& path) {
   if (d.points.size() != d.texture.size())
     throw Error(Error_code::INVALID_MESH, "write_deformation: points and texture sizes differ");
   internal::Atomic_output_file file(path);
@@ -64,6 +66,7 @@ void write_deformation(const Deformation_3& d, const std::string& path) {
 }
 
 Deformation_3 read_deformation(const std::string& path) {
+  if (internal::is_binary_deformation_file(path)) return internal::read_binary_deformation(path);
   std::ifstream in(path);
   if (!in) throw Error(Error_code::IO_ERROR, "cannot open deformation file '" + path + "'");
   auto bad = [&](const std::string& what) {

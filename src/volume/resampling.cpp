@@ -17,6 +17,25 @@ namespace Lens4D {
 
 namespace {
 
+// The rounding below is std::ceil / std::floor / std::round / std::lround done with a truncating
+// conversion (a libm call each otherwise, without SSE4.1, which dominated the per-voxel cost);
+// every result equals the std:: function's on the ranges where it is used.
+
+// max(lo, ceil(x)), or hi + 1 when x > hi (an empty range); lo >= 0. NaN gives hi + 1.
+inline int ceil_at_least(double x, int lo, int hi) {
+  if (!(x <= hi)) return hi + 1;
+  if (x <= lo) return lo;
+  const int t = int(x); // x > lo >= 0: truncation is floor
+  return t < x ? t + 1 : t;
+}
+
+// min(hi, floor(x)), or lo - 1 when x < lo (an empty range); lo >= 0. NaN gives lo - 1.
+inline int floor_at_most(double x, int lo, int hi) {
+  if (!(x >= lo)) return lo - 1;
+  if (x >= hi) return hi;
+  return int(x); // x >= lo >= 0
+}
+
 void check_grid(const Deformation_3& d) {
   if (d.points.size() != d.texture.size() || d.points.empty() || d.cells.empty())
     throw Error(Error_code::INVALID_MESH,
@@ -25,6 +44,48 @@ void check_grid(const Deformation_3& d) {
     if (d.dims[a] < 1)
       throw Error(Error_code::INVALID_PARAMETER, "the deformation's grid has no voxel");
 }
+
+// The six edges of a deformed cell, for the y-range of its cross-section by a slice z = k (the
+// cross-section's vertices lie on the edges). An edge whose z-range (widened by far more than
+// the tolerance) misses k is skipped before its division; the others give exactly the values of
+// the plain loop over the six edges.
+struct Cell_edges {
+  const Point_3* p[6];
+  const Point_3* r[6];
+  double zlo[6], zhi[6];
+  Cell_edges(const std::vector<Point_3>& q, const Cell& c) {
+    static const int edge[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+    for (int e = 0; e < 6; ++e) {
+      p[e] = &q[c[edge[e][0]]];
+      r[e] = &q[c[edge[e][1]]];
+      const double a = (*p[e])[2], b = (*r[e])[2];
+      const double margin = 1e-6 + 1e-8 * std::abs(b - a);
+      zlo[e] = std::min(a, b) - margin;
+      zhi[e] = std::max(a, b) + margin;
+    }
+  }
+  void y_range(int k, double eps, double& ylo, double& yhi) const {
+    ylo = std::numeric_limits<double>::infinity();
+    yhi = -ylo;
+    for (int e = 0; e < 6; ++e) {
+      if (k < zlo[e] || k > zhi[e]) continue;
+      const Point_3 &pe = *p[e], &re = *r[e];
+      const double dz = re[2] - pe[2];
+      if (std::abs(dz) < 1e-300) {
+        if (std::abs(pe[2] - k) <= eps) {
+          ylo = std::min({ylo, pe[1], re[1]});
+          yhi = std::max({yhi, pe[1], re[1]});
+        }
+        continue;
+      }
+      const double t = (k - pe[2]) / dz;
+      if (t < -eps || t > 1 + eps) continue;
+      const double y = pe[1] + std::min(1.0, std::max(0.0, t)) * (re[1] - pe[1]);
+      ylo = std::min(ylo, y);
+      yhi = std::max(yhi, y);
+    }
+  }
+};
 
 // Visits every voxel centre in a deformed cell once; `attr` is a per-vertex 3-vector that is
 // interpolated barycentrically and handed to f together with the voxel index and the cell.
@@ -52,13 +113,13 @@ std::size_t rasterize(const Deformation_3& d, const std::vector<Point_3>& attr, 
       lo = lo.cwiseMin(q[c[k]]);
       hi = hi.cwiseMax(q[c[k]]);
     }
-    const int j0 = std::max(0, int(std::ceil(lo[1] - eps))),
-              j1 = std::min(ny - 1, int(std::floor(hi[1] + eps)));
-    const int k0 = std::max(0, int(std::ceil(lo[2] - eps))),
-              k1 = std::min(nz - 1, int(std::floor(hi[2] + eps)));
-    const int i0 = std::max(0, int(std::ceil(lo[0] - eps))),
-              i1 = std::min(nx - 1, int(std::floor(hi[0] + eps)));
-    if (i0 > i1) continue;
+    const int j0 = ceil_at_least(lo[1] - eps, 0, ny - 1),
+              j1 = floor_at_most(hi[1] + eps, 0, ny - 1);
+    const int k0 = ceil_at_least(lo[2] - eps, 0, nz - 1),
+              k1 = floor_at_most(hi[2] + eps, 0, nz - 1);
+    const int i0 = ceil_at_least(lo[0] - eps, 0, nx - 1),
+              i1 = floor_at_most(hi[0] + eps, 0, nx - 1);
+    if (i0 > i1 || j0 > j1 || k0 > k1) continue;
     // lambda_m(i, j, k) = a_m + b_m i + c_m j + e_m k for m = 1..3, lambda_0 = 1 - sum
     const Eigen::Vector3d b = T.col(0), cj = T.col(1), ck = T.col(2);
     const Eigen::Vector3d base = -(T * q[c[0]]);
@@ -69,28 +130,11 @@ std::size_t rasterize(const Deformation_3& d, const std::vector<Point_3>& attr, 
       inv_b[m] = bm != 0 ? 1.0 / bm : 0.0;
     }
     const Point_3 A0 = attr[c[0]], A1 = attr[c[1]], A2 = attr[c[2]], A3 = attr[c[3]];
-    static const int edge[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+    const Cell_edges edges(q, c);
     for (int k = k0; k <= k1; ++k) {
-      // rows of this slice: the y-range of the cross-section (its vertices lie on the edges)
-      double ylo = std::numeric_limits<double>::infinity(), yhi = -ylo;
-      for (const auto& e : edge) {
-        const Point_3 &p = q[c[e[0]]], &r = q[c[e[1]]];
-        const double dz = r[2] - p[2];
-        if (std::abs(dz) < 1e-300) {
-          if (std::abs(p[2] - k) <= eps) {
-            ylo = std::min({ylo, p[1], r[1]});
-            yhi = std::max({yhi, p[1], r[1]});
-          }
-          continue;
-        }
-        const double t = (k - p[2]) / dz;
-        if (t < -eps || t > 1 + eps) continue;
-        const double y = p[1] + std::min(1.0, std::max(0.0, t)) * (r[1] - p[1]);
-        ylo = std::min(ylo, y);
-        yhi = std::max(yhi, y);
-      }
-      const int jb = std::max(j0, int(std::ceil(ylo - eps))),
-                je = std::min(j1, int(std::floor(yhi + eps)));
+      double ylo, yhi;
+      edges.y_range(k, eps, ylo, yhi);
+      const int jb = ceil_at_least(ylo - eps, j0, j1), je = floor_at_most(yhi + eps, j0, j1);
       const Eigen::Vector3d ak = base + double(k) * ck;
       for (int j = jb; j <= je; ++j) {
         const Eigen::Vector3d a = ak + double(j) * cj;
@@ -105,7 +149,7 @@ std::size_t rasterize(const Deformation_3& d, const std::vector<Point_3>& attr, 
           else if (am[m] < -eps)
             to = -1;
         }
-        const int ib = std::max(i0, int(std::ceil(from))), ie = std::min(i1, int(std::floor(to)));
+        const int ib = ceil_at_least(from, i0, i1), ie = floor_at_most(to, i0, i1);
         std::size_t idx =
             std::size_t(ib) + std::size_t(nx) * (std::size_t(j) + std::size_t(ny) * k);
         for (int i = ib; i <= ie; ++i, ++idx) {
@@ -122,12 +166,36 @@ std::size_t rasterize(const Deformation_3& d, const std::vector<Point_3>& attr, 
   return visited;
 }
 
+// u snapped to the nearest integer when within 1e-9 of it. r is the nearest integer whenever u is
+// that close (and then equals std::round(u)); otherwise |u - r| >= 1e-9 whichever integer r is.
 inline double snap(double u) {
-  const double r = std::round(u);
+  if (!(std::abs(u) < 1e9)) return u; // beyond, a double within 1e-9 of an integer is one
+  const double r = double((long long)(u + (u >= 0 ? 0.5 : -0.5)));
   return std::abs(u - r) < 1e-9 ? r : u;
 }
 
+// std::min(n - 1, std::max(0, int(std::lround(u)))) (rounding half away from zero).
+inline int round_clamped(double u, int n) {
+  if (!(u > 0)) return 0;
+  if (u >= n - 1) return n - 1;
+  const int t = int(u);
+  return u - t >= 0.5 ? t + 1 : t; // u - t is exact
+}
+
 } // namespace
+
+// `v` without its voxel values (a copy of 7 M doubles costs as much as a resampling pass); every
+// field of Volume_3 but `data`.
+static Volume_3 copy_without_data(const Volume_3& v) {
+  Volume_3 out;
+  out.dims = v.dims;
+  out.spacing = v.spacing;
+  out.voxel_to_world = v.voxel_to_world;
+  out.type = v.type;
+  out.is_label_image = v.is_label_image;
+  out.nifti = v.nifti;
+  return out;
+}
 
 std::size_t
 for_each_deformed_voxel(const Deformation_3& d,
@@ -151,8 +219,12 @@ Volume_3 resample_volume(const Volume_3& in, const Deformation_3& d, Interpolati
                 "the volume's data size does not match its dimensions");
   if (interp == Interpolation::AUTOMATIC)
     interp = in.is_label_image ? Interpolation::NEAREST : Interpolation::TRILINEAR;
-  Volume_3 out = in; // voxels in no deformed cell keep their value, unless a background is given
-  if (background) out.data.assign(in.number_of_voxels(), *background);
+  // voxels in no deformed cell keep their value, unless a background is given
+  Volume_3 out = copy_without_data(in);
+  if (background)
+    out.data.assign(in.number_of_voxels(), *background);
+  else
+    out.data = in.data;
   if (cell_of_voxel) cell_of_voxel->assign(in.number_of_voxels(), -1);
   // phi in input voxel-index coordinates, interpolated directly
   const Eigen::Matrix4d W = in.world_to_voxel();
@@ -165,9 +237,8 @@ Volume_3 resample_volume(const Volume_3& in, const Deformation_3& d, Interpolati
   std::size_t visited;
   if (interp == Interpolation::NEAREST) {
     visited = rasterize(d, phi_idx, [&](std::size_t idx, int cell, const Point_3& u) {
-      const int i = std::min(nx - 1, std::max(0, int(std::lround(u[0]))));
-      const int j = std::min(ny - 1, std::max(0, int(std::lround(u[1]))));
-      const int k = std::min(nz - 1, std::max(0, int(std::lround(u[2]))));
+      const int i = round_clamped(u[0], nx), j = round_clamped(u[1], ny),
+                k = round_clamped(u[2], nz);
       dst[idx] = src[std::size_t(i) + std::size_t(nx) * (std::size_t(j) + std::size_t(ny) * k)];
       if (cell_of_voxel) (*cell_of_voxel)[idx] = cell;
     });
@@ -204,7 +275,7 @@ Volume_3 resample_volume(const Volume_3& in, const Deformation_3& d, Interpolati
 } // namespace internal
 
 Volume_3 make_field_volume(const Volume_3& grid, const std::function<double(const Point_3&)>& f) {
-  Volume_3 out = grid;
+  Volume_3 out = copy_without_data(grid);
   out.type = Voxel_type::FLOAT32;
   out.is_label_image = false;
   out.nifti.reset();

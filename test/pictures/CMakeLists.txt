@@ -12,10 +12,13 @@ add_executable(test_pictures
   test_pictures_main.cpp
   test_pictures_render.cpp
   test_pictures_layout.cpp
-  test_pictures_ch2.cpp)
+  test_pictures_ch2.cpp
+  test_pictures_sizes.cpp)
 target_link_libraries(test_pictures PRIVATE CGAL_Lens4D::CGAL_Lens4D Boost::unit_test_framework)
 target_compile_definitions(test_pictures PRIVATE BOOST_TEST_DYN_LINK
   LENS4D_CH2_PATH="${LENS4D_MRICRON_DIR}/ch2.nii.gz"
+  # extracted from libcgal-demo's data.tar.gz by test/io/CMakeLists.txt at configure time
+  LENS4D_SKULL_PATH="${CMAKE_BINARY_DIR}/data/images/skull_2.9.inr"
   LENS4D_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
 target_compile_options(test_pictures PRIVATE -Wall -Wextra)
 add_test(NAME pictures COMMAND test_pictures --report_level=short)

@@ -1,7 +1,8 @@
 # Tests of the lens on volumes and of the lens4d program: one executable, test_volume.
 set(LENS4D_MRICRON_DIR "/usr/share/mricron/templates" CACHE PATH
   "Directory of ch2.nii.gz and aal.nii.gz (Debian package mricron-data)")
-add_executable(test_volume test_volume_main.cpp test_volume_lens.cpp test_lens4d_program.cpp)
+add_executable(test_volume test_volume_main.cpp test_volume_lens.cpp test_lens4d_program.cpp
+  test_deformation_io.cpp)
 target_link_libraries(test_volume PRIVATE CGAL_Lens4D::CGAL_Lens4D Boost::unit_test_framework)
 target_compile_definitions(test_volume PRIVATE BOOST_TEST_DYN_LINK
   LENS4D_MRICRON_DIR="${LENS4D_MRICRON_DIR}"

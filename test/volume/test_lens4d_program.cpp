@@ -3,6 +3,7 @@
 
 #include <CGAL_Lens4D/segmentation.h>
 
+#include <Eigen/LU>
 #include <nlohmann/json.hpp>
 
 #include <sys/stat.h>
@@ -161,6 +162,76 @@ BOOST_AUTO_TEST_CASE(a_real_run_writes_every_output) {
                     "/aal_magnified.nii");
   BOOST_TEST(a.status == 0, a.err);
   BOOST_TEST(exists(dir + "/aal_magnified.nii"));
+}
+
+// deformation.l4d is binary by default, text with --deformation-format text; `lens4d apply`
+// reads both and writes byte-identical volumes from them.
+BOOST_AUTO_TEST_CASE(text_and_binary_deformations_apply_identically) {
+  write_tube_volumes();
+  const std::string base = "magnify tube.nii --mesh-resolution 10 --no-pictures --no-mesh -q ";
+  BOOST_TEST_REQUIRE(run(base + "-o def_bin").status == 0);
+  const Run t = run(base + "--deformation-format text -o def_text");
+  BOOST_TEST_REQUIRE(t.status == 0, t.err);
+  BOOST_TEST(slurp("def_bin/deformation.l4d").substr(0, 8) == "L4DDEFB\n");
+  BOOST_TEST(slurp("def_text/deformation.l4d").substr(0, 11) == "CGAL_Lens4D");
+  for (const char* d : {"def_bin", "def_text"})
+    BOOST_TEST(
+        run(std::string("apply ") + d + "/deformation.l4d tube.nii -o " + d + "/a.nii").status ==
+        0);
+  const std::string a = slurp("def_bin/a.nii");
+  BOOST_TEST(a.size() > 352u);
+  BOOST_TEST((a == slurp("def_text/a.nii")));
+  BOOST_TEST((slurp("def_bin/magnified.nii") == slurp("def_text/magnified.nii")));
+  BOOST_TEST(run(base + "--deformation-format xml -o def_bad").status == 2);
+}
+
+// Labels on another grid of the same world space (JHU, FSL's MNI grid 182x218x182, on ch2's
+// 181x217x181): resampled onto INPUT's grid (nearest, through both matrices), with a progress
+// line; the object zoom equals that of the same labels put on ch2's grid here, independently
+// (each ch2 voxel centre solved in the JHU sform by LU, rounded with lround).
+BOOST_AUTO_TEST_CASE(labels_on_another_grid_of_the_same_world_space) {
+  const std::string jhu_path = mricron("JHU-WhiteMatter-labels-1mm.nii.gz");
+  const L4::Volume_3 jhu = L4::read_volume(jhu_path);
+  BOOST_TEST_REQUIRE((jhu.dims == std::array<int, 3>{{182, 218, 182}}));
+  BOOST_TEST_REQUIRE(jhu.nifti.has_value());
+  const Eigen::Matrix4d S = jhu.nifti->sform_code > 0 ? jhu.nifti->sform : jhu.nifti->qform;
+  const L4::Volume_3& g = ch2();
+  L4::Volume_3 pre = g;
+  pre.type = L4::Voxel_type::UINT8;
+  pre.is_label_image = true;
+  const Eigen::PartialPivLU<Eigen::Matrix4d> lu(S);
+  for (int k = 0; k < g.dims[2]; ++k)
+    for (int j = 0; j < g.dims[1]; ++j)
+      for (int i = 0; i < g.dims[0]; ++i) {
+        const Eigen::Vector4d w = g.voxel_to_world * Eigen::Vector4d(i, j, k, 1);
+        const Eigen::Vector4d u = lu.solve(w);
+        const long a = std::lround(u[0]), b = std::lround(u[1]), c = std::lround(u[2]);
+        const bool in = a >= 0 && b >= 0 && c >= 0 && a < 182 && b < 218 && c < 182;
+        pre(i, j, k) = in ? jhu(int(a), int(b), int(c)) : 0.0;
+      }
+  L4::write_volume(pre, "jhu_on_ch2.nii.gz");
+  const std::string opts = " --lens-labels LABELS:4 --mesh-resolution 16 --no-pictures --no-mesh ";
+  auto zoom_of = [&](const std::string& labels, const std::string& dir, std::string* err) {
+    std::string o = opts;
+    o.replace(o.find("LABELS"), 6, labels);
+    const Run r = run("magnify " + mricron("ch2.nii.gz") + o + "-o " + dir);
+    BOOST_TEST_REQUIRE(r.status == 0, r.err);
+    if (err) *err = r.err;
+    return number_after(slurp(dir + "/report.json"), "object_zoom");
+  };
+  std::string err;
+  const double z_direct = zoom_of(jhu_path, "regrid_direct", &err);
+  const double z_pre = zoom_of("jhu_on_ch2.nii.gz", "regrid_pre", nullptr);
+  BOOST_TEST(err.find("resampled (nearest) onto its grid") != std::string::npos, err);
+  BOOST_TEST(std::isfinite(z_direct));
+  BOOST_TEST(z_direct > 1.05);
+  BOOST_TEST(z_direct == z_pre);
+  // no overlap: an error naming the problem, nothing written
+  L4::Volume_3 far = L4::make_volume({{8, 8, 8}}, {{1.0, 1.0, 1.0}},
+                                     Eigen::Vector3d(5000, 5000, 5000), L4::Voxel_type::UINT8, 1.0);
+  L4::write_volume(far, "far_labels.nii");
+  expect_failure("magnify " + mricron("ch2.nii.gz") + " --labels far_labels.nii --no-pictures",
+                 "regrid_far", "does not overlap");
 }
 
 // --mesh mesh3: Mesh_3 on the --labels volume, with a skeleton lens, a sphere lens and a target

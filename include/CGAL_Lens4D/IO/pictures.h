@@ -12,6 +12,12 @@
 // - Pixels are square in millimetres: the pixel size is the smaller of the two in-plane voxel
 //   spacings, the picture covers the whole slice (nu * su mm by nv * sv mm), values are sampled
 //   bilinearly at the pixel centres (exactly at the voxel centres for isotropic voxels).
+//   Whatever the grid, no side of a picture has more than `panel_maximum_pixels` (1024: the
+//   pixel size grows instead, so that the picture size does not depend on the spacing ratio),
+//   and when the volume's longest side would have fewer than `panel_enlarged_below` (200)
+//   pixels, the pictures of all three axes are enlarged by the smallest integer factor that
+//   gives it at least `panel_readable_pixels` (256): a 64^3 volume gives 256-pixel pictures,
+//   ch2 (181 x 217 x 181) keeps one pixel per voxel.
 // - Row 0 is the top of the picture. Increasing world coordinates (Right, Anterior, Superior in
 //   RAS+) point to the right and up: a voxel axis whose direction (column of `voxel_to_world`)
 //   points mainly to a negative world direction is displayed reversed. So for a RAS volume the
@@ -95,6 +101,13 @@ void write_png(const Rgb_image& image, const std::string& path);
 /// quantiles or a volume without any finite value.
 std::pair<double, double> percentile_window(const Volume_3& v, double lo = 0.01, double hi = 0.995);
 
+/// The largest number of pixels on the long side of a picture of a volume (see the conventions).
+constexpr int panel_maximum_pixels = 1024;
+/// Pictures whose long side would have fewer pixels than this are enlarged...
+constexpr int panel_enlarged_below = 200;
+/// ... by the smallest integer factor that gives the long side at least this many pixels.
+constexpr int panel_readable_pixels = 256;
+
 /// The size (width, height) in pixels of the pictures of `v` perpendicular to `axis` made by
 /// `render_slice()`, `render_mip()` and `render_heat_slice()`.
 /// Throws `Error` (INVALID_PARAMETER) if `axis` is not 0, 1 or 2 or the volume is empty.
@@ -145,7 +158,8 @@ void draw_contour(Rgb_image& image, const Volume_3& field, int axis, int index, 
 /// object made of the voxels of `labels` whose value (rounded to the nearest integer) is one of
 /// `label_ids`. Every pixel shows its nearest voxel of the slice; a pixel of the object is set
 /// when one of its 4 neighbouring pixels in the picture is not of the object (the picture edge
-/// is not a neighbour). So for square voxels in the slice (one pixel per voxel) exactly the
+/// is not a neighbour). So for square voxels in the slice (one pixel per voxel, a picture not
+/// enlarged or reduced) exactly the
 /// object voxels of the slice that have a non-object 4-neighbour in the slice are drawn, and
 /// nothing is drawn on a slice without object voxels. Returns the number of pixels set.
 /// Throws `Error` (INVALID_PARAMETER) as `render_slice()`, or if `image` does not have
@@ -209,9 +223,10 @@ constexpr Rgb_colour lens_border_colour{255, 215, 0};
 constexpr Rgb_colour lens_half_colour{0, 200, 255};
 
 /// A figure of two rows ("before", "after") and three columns: the sagittal, coronal and axial
-/// slices of `before` and `after` through `voxel` (i, j, k), gray in `window` (low, high), with
-/// the world direction letters (R/L, A/P, S/I) on the picture edges. When a lens field is given
-/// (a volume on the grid of its row's volume: distance to the lens divided by its radius, NaN
+/// slices of `before` and `after` through `voxel` (i, j, k), gray in `window` (low, high), each
+/// under its title (never cut: the panel is widened to the title) and with the world direction
+/// letters (R/L, A/P, S/I) in a black margin around it, outside the image. When a lens field is
+/// given (a volume on the grid of its row's volume: distance to the lens divided by its radius, NaN
 /// allowed), its level-1 curve (lens border, `lens_border_colour`) and level-0.5 curve
 /// (`lens_half_colour`) are drawn, and a legend is added below. Throws `Error`
 /// (INVALID_PARAMETER) if `voxel` is outside a volume or as `render_slice()`/`draw_contour()`.
