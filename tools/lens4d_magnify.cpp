@@ -321,7 +321,7 @@ Pictures make_pictures(const Inputs& in, const Lenses& l, const Label_outputs& l
   for (int axis : {0, 1, 2}) {
     L4::Rgb_image img = L4::render_heat_slice(dist, axis, voxel[axis], 1.0, 2.0);
     L4::draw_contour(img, after_d, axis, voxel[axis], 1.0, L4::Rgb_colour{255, 255, 255});
-    row.push_back(img);
+    row.push_back(L4::scale_picture(img, L4::readable_scale(dist)));
   }
   pictures.emplace_back(
       "distortion.png",

@@ -178,7 +178,8 @@ Rgb_image slice_row(const Volume_3& v, const Volume_3* field, const std::array<i
     if (labels != nullptr)
       for (const Object_outline& o : objects)
         draw_label_outline(image, *labels, axis, voxel[axis], o.label_ids, o.colour);
-    panels.push_back(with_direction_letters(image, plane_mapping(v, axis)));
+    panels.push_back(
+        with_direction_letters(scale_picture(image, readable_scale(v)), plane_mapping(v, axis)));
     titles.push_back(std::string(view_names[axis]) + " " + index_names[axis] + "=" +
                      std::to_string(voxel[axis]));
   }
@@ -197,7 +198,8 @@ Rgb_image mip_row(const Volume_3& v, const Volume_3* field, const std::pair<doub
       contour_on_picture(image, lowest, fm, 0.5, lens_half_colour);
       contour_on_picture(image, lowest, fm, 1.0, lens_border_colour);
     }
-    panels.push_back(with_direction_letters(image, plane_mapping(v, axis)));
+    panels.push_back(
+        with_direction_letters(scale_picture(image, readable_scale(v)), plane_mapping(v, axis)));
     titles.push_back(std::string("MIP ") + view_names[axis]);
   }
   return labelled_row(titled_views(panels, titles), label);

@@ -42,18 +42,19 @@ void check_volume_data(const Volume_3& v) {
       fail(Error_code::INVALID_PARAMETER, "pictures: the volume has a spacing that is not > 0");
 }
 
-// The pixel size (mm) of the views of a volume whose longest side is `longest` mm, for a view
-// whose finest in-plane spacing is `finest`: `finest` (one pixel per voxel along the finer
-// axis), unless the longest side would then have more than panel_maximum_pixels (the size must
-// not depend on the spacing ratio: a 1e-4 x 100 mm grid would make gigapixel pictures) or fewer
-// than panel_enlarged_below (a 64^3 volume would make 64-pixel views): then it gets
-// panel_maximum_pixels, or is enlarged by the smallest integer factor that gives it at least
-// panel_readable_pixels.
+// The pixel size (mm) of a view of a volume whose longest side is `longest` mm, for a view whose
+// finest in-plane spacing is `finest`: `finest` (one pixel per voxel along the finer axis),
+// unless the longest side would then have more than panel_maximum_pixels (the size must not
+// depend on the spacing ratio: a 1e-4 x 100 mm grid would make gigapixel pictures).
 double panel_pixel_size(double longest, double finest) {
-  const double n = longest / finest;
-  if (n > panel_maximum_pixels) return longest / panel_maximum_pixels;
-  if (n < panel_enlarged_below) return finest / std::ceil(panel_readable_pixels / n);
-  return finest;
+  return longest / finest > panel_maximum_pixels ? longest / panel_maximum_pixels : finest;
+}
+
+double longest_side(const Volume_3& v) {
+  double longest = 0;
+  for (int a = 0; a < 3; ++a)
+    longest = std::max(longest, v.dims[a] * v.spacing[a]);
+  return longest;
 }
 
 // The world axis (0, 1, 2) a voxel axis mainly points to, and whether it points to its negative
@@ -95,10 +96,7 @@ Plane_mapping plane_mapping(const Volume_3& v, int axis) {
   m.nv = v.dims[m.v_axis];
   const double su = v.spacing[m.u_axis], sv = v.spacing[m.v_axis];
   // one scale for the three views of a volume: decided on its longest side
-  double longest = 0;
-  for (int a = 0; a < 3; ++a)
-    longest = std::max(longest, v.dims[a] * v.spacing[a]);
-  const double pixel = panel_pixel_size(longest, std::min(su, sv));
+  const double pixel = panel_pixel_size(longest_side(v), std::min(su, sv));
   m.width = std::max(1, int(std::lround(m.nu * su / pixel)));
   m.height = std::max(1, int(std::lround(m.nv * sv / pixel)));
   static const char positive[] = "RAS", negative_letter[] = "LPI";
@@ -334,6 +332,27 @@ std::pair<double, double> percentile_window(const Volume_3& v, double lo, double
   const double a = quantile(lo), b = quantile(hi);
   if (!(a < b)) return {a - 0.5, a + 0.5};
   return {a, b};
+}
+
+int readable_scale(const Volume_3& v) {
+  check_volume_data(v);
+  double finest = v.spacing[0];
+  for (int a = 1; a < 3; ++a)
+    finest = std::min(finest, v.spacing[a]);
+  const double n = longest_side(v) / panel_pixel_size(longest_side(v), finest);
+  return n < panel_enlarged_below ? int(std::ceil(panel_readable_pixels / n)) : 1;
+}
+
+Rgb_image scale_picture(const Rgb_image& image, int factor) {
+  if (factor < 1 || factor > 64)
+    fail(Error_code::INVALID_PARAMETER,
+         "scale_picture: the factor " + std::to_string(factor) + " is not in [1, 64]");
+  if (factor == 1) return image;
+  Rgb_image out(image.width * factor, image.height * factor);
+  for (int y = 0; y < out.height; ++y)
+    for (int x = 0; x < out.width; ++x)
+      out.set_pixel(x, y, image.pixel(x / factor, y / factor));
+  return out;
 }
 
 std::array<int, 2> picture_size(const Volume_3& v, int axis) {

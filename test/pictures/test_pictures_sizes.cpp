@@ -49,9 +49,14 @@ BOOST_AUTO_TEST_CASE(picture_size_does_not_depend_on_the_spacing_ratio) {
   const std::array<int, 2> s = picture_size(big, 2);
   BOOST_TEST(s[0] == panel_maximum_pixels);
   BOOST_TEST(s[1] == panel_maximum_pixels / 2);
-  // ch2's grid keeps one pixel per voxel
+  // ch2's grid keeps one pixel per voxel; an extreme grid is not enlarged
   const Volume_3 ch2_grid = uniform_volume({{181, 217, 181}}, {{1.0, 1.0, 1.0}}, 5.0);
   BOOST_TEST((picture_size(ch2_grid, 0) == std::array<int, 2>{{217, 181}}));
+  BOOST_TEST(readable_scale(ch2_grid) == 1);
+  BOOST_TEST(readable_scale(v) == 1);
+  BOOST_TEST(readable_scale(uniform_volume({{64, 64, 64}}, {{1.0, 1.0, 1.0}}, 5.0)) == 4);
+  const Rgb_image two = scale_picture(render_slice(ch2_grid, 2, 3, 0.0, 10.0), 2);
+  BOOST_TEST(two.width == 362);
 }
 
 BOOST_AUTO_TEST_CASE(skull_panels_are_readable_with_letters_outside_the_image) {
@@ -60,9 +65,11 @@ BOOST_AUTO_TEST_CASE(skull_panels_are_readable_with_letters_outside_the_image) {
                         skull_path << " is missing: apt-get install libcgal-demo (data.tar.gz)");
   const Volume_3 skull = read_volume(skull_path);
   BOOST_REQUIRE(skull.dims == (std::array<int, 3>{{64, 64, 64}}));
+  const int f = readable_scale(skull);
+  BOOST_TEST(f == 4);
   for (int axis = 0; axis < 3; ++axis) {
     const std::array<int, 2> s = picture_size(skull, axis);
-    BOOST_TEST(std::max(s[0], s[1]) >= panel_readable_pixels);
+    BOOST_TEST(f * std::max(s[0], s[1]) >= panel_readable_pixels);
   }
   const std::string dir = scratch_dir("skull");
   const auto window = percentile_window(skull);
@@ -77,10 +84,11 @@ BOOST_AUTO_TEST_CASE(skull_panels_are_readable_with_letters_outside_the_image) {
   const Rgb_image fig = orthogonal_slices_before_after(u, u, centre, nullptr, nullptr, {0.0, 2.0});
   const Rgb_colour gray = render_slice(u, 2, 32, 0.0, 2.0).pixel(0, 0);
   std::size_t image_pixels = 0;
+  const std::size_t fu = std::size_t(readable_scale(u));
   for (int axis = 0; axis < 3; ++axis) {
     const std::array<int, 2> s = picture_size(u, axis);
-    BOOST_TEST(std::max(s[0], s[1]) >= panel_readable_pixels);
-    image_pixels += 2 * std::size_t(s[0]) * std::size_t(s[1]); // before and after
+    BOOST_TEST(fu * std::size_t(std::max(s[0], s[1])) >= std::size_t(panel_readable_pixels));
+    image_pixels += 2 * fu * fu * std::size_t(s[0]) * std::size_t(s[1]); // before and after
   }
   BOOST_TEST(count_colour(fig, gray) == image_pixels);
   // the letters are drawn, and none touches the image

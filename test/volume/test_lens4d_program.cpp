@@ -333,14 +333,19 @@ BOOST_AUTO_TEST_CASE(bad_inputs_fail_cleanly_and_write_nothing) {
   expect_failure("magnify " + mricron("ch2.nii.gz") + " --lens-labels " + mricron("aal.nii.gz") +
                      ":9999",
                  "out_absent_label", "9999");
-  write_nrrd("small.nrrd", 1.0f, "1 1 1");
-  expect_failure("magnify " + mricron("ch2.nii.gz") + " --labels small.nrrd", "out_labels", "grid");
+  // labels on another grid are resampled onto INPUT's; one that misses INPUT is refused
+  L4::write_volume(L4::make_volume({{4, 4, 4}}, {{1.0, 1.0, 1.0}}, Eigen::Vector3d(900, 900, 900),
+                                   L4::Voxel_type::UINT8, 1.0),
+                   "small_far.nii");
+  expect_failure("magnify " + mricron("ch2.nii.gz") + " --labels small_far.nii", "out_labels",
+                 "does not overlap");
   // --mesh and its options
   const std::string ch2 = "magnify " + mricron("ch2.nii.gz");
   const std::string aal = " --labels " + mricron("aal.nii.gz");
   expect_failure(ch2 + " --mesh tetgen", "out_mesh_name", "--mesh: unknown 'tetgen'", 2);
   expect_failure(ch2 + " --mesh mesh3", "out_mesh3_nolabels", "--mesh mesh3 needs --labels", 2);
-  expect_failure(ch2 + " --mesh mesh3 --labels small.nrrd", "out_mesh3_grid", "same grid");
+  expect_failure(ch2 + " --mesh mesh3 --labels small_far.nii", "out_mesh3_grid",
+                 "does not overlap");
   expect_failure(ch2 + " --mesh mesh3 --labels /nonexistent/labels.nii.gz", "out_mesh3_missing",
                  "/nonexistent/labels.nii.gz");
   expect_failure(ch2 + " --mesh mesh3" + aal + " --mesh-size -3", "out_mesh_size_neg",

@@ -13,11 +13,10 @@
 //   spacings, the picture covers the whole slice (nu * su mm by nv * sv mm), values are sampled
 //   bilinearly at the pixel centres (exactly at the voxel centres for isotropic voxels).
 //   Whatever the grid, no side of a picture has more than `panel_maximum_pixels` (1024: the
-//   pixel size grows instead, so that the picture size does not depend on the spacing ratio),
-//   and when the volume's longest side would have fewer than `panel_enlarged_below` (200)
-//   pixels, the pictures of all three axes are enlarged by the smallest integer factor that
-//   gives it at least `panel_readable_pixels` (256): a 64^3 volume gives 256-pixel pictures,
-//   ch2 (181 x 217 x 181) keeps one pixel per voxel.
+//   pixel size grows instead, so that the picture size does not depend on the spacing ratio).
+//   The figures (`orthogonal_slices_before_after()`, `mip_before_after()`) enlarge the views
+//   of a small volume by `readable_scale()`: a 64^3 volume gives 256-pixel views, ch2 (181 x
+//   217 x 181) keeps one pixel per voxel.
 // - Row 0 is the top of the picture. Increasing world coordinates (Right, Anterior, Superior in
 //   RAS+) point to the right and up: a voxel axis whose direction (column of `voxel_to_world`)
 //   points mainly to a negative world direction is displayed reversed. So for a RAS volume the
@@ -103,10 +102,20 @@ std::pair<double, double> percentile_window(const Volume_3& v, double lo = 0.01,
 
 /// The largest number of pixels on the long side of a picture of a volume (see the conventions).
 constexpr int panel_maximum_pixels = 1024;
-/// Pictures whose long side would have fewer pixels than this are enlarged...
+/// Figures of a volume whose longest side has fewer pixels than this are enlarged...
 constexpr int panel_enlarged_below = 200;
-/// ... by the smallest integer factor that gives the long side at least this many pixels.
+/// ... by the smallest integer factor that gives that side at least this many pixels.
 constexpr int panel_readable_pixels = 256;
+
+/// The integer factor by which the figures enlarge the pictures of `v`: 1 when the longest side
+/// of `v` has at least `panel_enlarged_below` pixels in `picture_size()`, else the smallest
+/// factor that gives it at least `panel_readable_pixels` (4 for a 64^3 volume). Throws `Error`
+/// (INVALID_PARAMETER) for an empty or inconsistent volume.
+int readable_scale(const Volume_3& v);
+
+/// `image` enlarged `factor` times (each pixel a factor x factor block). Throws `Error`
+/// (INVALID_PARAMETER) unless 1 <= factor <= 64.
+Rgb_image scale_picture(const Rgb_image& image, int factor);
 
 /// The size (width, height) in pixels of the pictures of `v` perpendicular to `axis` made by
 /// `render_slice()`, `render_mip()` and `render_heat_slice()`.
