@@ -11,6 +11,9 @@
 #include <CGAL_Lens4D/volume_lens.h>
 
 #include <sys/stat.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include <algorithm>
 #include <array>
@@ -466,6 +469,13 @@ int magnify_and_write(const Magnify_request& r, const Inputs& in, Lenses& l,
 } // namespace
 
 int run_magnify(const std::vector<std::string>& args) {
+#ifdef __GLIBC__
+  // The run allocates and frees volumes of 7 M doubles (56 MB for ch2): served by mmap, each
+  // costs fresh page faults (a sixth of the default run on a virtual machine). From the heap,
+  // and not trimmed, they are reused.
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
   const Magnify_request r = parse_magnify_request(args);
   Progress progress(!r.quiet);
   // read and check everything before anything is written
