@@ -7,6 +7,9 @@
 #include <CGAL_Lens4D/volume_lens.h>
 
 #include <sys/resource.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include <chrono>
 #include <cmath>
@@ -88,6 +91,12 @@ L4::Volume_3 synthetic(int n) {
 } // namespace
 
 int main(int argc, char** argv) {
+#ifdef __GLIBC__
+  // as lens4d magnify: freed volumes are reused from the heap, not page-faulted again (the copy
+  // below writes into a buffer it already has; the resampler makes a new output each time)
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
   try {
     std::printf("== Resampling through the deformed mesh vs a plain trilinear copy (best of 3, 1 "
