@@ -27,6 +27,8 @@ struct Magnify_request {
   std::vector<double> centre_voxel, centre_mm;
   std::optional<double> radius_mm, radius_voxels, height_rel, height_mm, magnification;
   bool no_pictures = false, no_mesh = false, quiet = false;
+  /// binary | text: the form of deformation.l4d
+  std::string deformation_format = "binary";
   std::string method = "4d";       ///< 4d | lamar | lamar_cubic | fisheye
   std::string mesh_kind = "grid";  ///< grid | mesh3
   std::optional<double> mesh_size; ///< mm; not given: 12 voxel spacings
