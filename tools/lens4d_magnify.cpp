@@ -181,9 +181,6 @@ Inputs read_inputs(const Magnify_request& r, Progress& progress) {
     std::cerr << "[lens4d] warning: the lens radius " << in.radius_mm
               << " mm exceeds the volume's diagonal (" << diagonal
               << " mm): the whole volume is in the lens, no cell in the context\n";
-  in.radius_mm = r.radius_mm;
-  if (r.radius_voxels > -1) in.radius_mm = r.radius_voxels * in.mean_spacing;
-  if (in.radius_mm == -1) in.radius_mm = default_radius_mm(v);
   return in;
 }
 

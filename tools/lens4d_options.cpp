@@ -151,12 +151,6 @@ Setter number(double L4::internal::Options::*field) {
   };
 }
 
-Setter number(double Magnify_request::*field) {
-  return [field](Magnify_request& r, const std::string& n, const std::string& v) {
-    r.*field = parse_number(n, v);
-  };
-}
-
 Setter positive(std::optional<double> Magnify_request::*field) {
   return [field](Magnify_request& r, const std::string& n, const std::string& v) {
     r.*field = parse_positive(n, v);
