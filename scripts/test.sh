@@ -15,3 +15,4 @@ cmake -S "$here/test/consumer" -B "$build/install-test/consumer" -G Ninja -DCMAK
   -DCMAKE_PREFIX_PATH="$prefix" > /dev/null
 cmake --build "$build/install-test/consumer" > /dev/null
 "$build/install-test/consumer/consumer"
+[ "${SKIP_SANITIZE:-0}" = 1 ] || "$here/scripts/sanitize.sh" # ASan+UBSan suite and fuzzers (issue 14)

@@ -98,10 +98,10 @@ struct Inputs {
 
 Inputs read_inputs(const Magnify_request& r, Progress& progress) {
   Inputs in;
-  in.volume = r.raw_dims.empty() ? L4::read_volume(r.input) : read_raw_input(r);
+  in.volume = r.raw_dims.empty() ? L4::read_volume(r.input, r.read_limits) : read_raw_input(r);
   const L4::Volume_3& v = in.volume;
   if (!r.labels_path.empty()) {
-    in.labels = L4::read_volume(r.labels_path);
+    in.labels = L4::read_volume(r.labels_path, r.read_limits);
     L4::require_same_grid(in.labels, v, "--labels '" + r.labels_path + "' and '" + r.input + "'");
     in.labels.is_label_image = true;
   }
@@ -153,7 +153,7 @@ void add_object_lenses(const Magnify_request& r, const L4::Volume_3& volume, Len
   const std::size_t n = std::size_t(std::count(spec.begin() + long(colon), spec.end(), ',') + 1);
   for (double x : parse_list("--lens-labels", spec.substr(colon + 1), n))
     l.ids.push_back(int(x));
-  l.objects_volume = L4::read_volume(l.objects_file);
+  l.objects_volume = L4::read_volume(l.objects_file, r.read_limits);
   L4::require_same_grid(l.objects_volume, volume, "the --lens-labels volume");
   l.objects_volume.is_label_image = true;
   const L4::internal::Segmentation_options& s = r.segmentation;

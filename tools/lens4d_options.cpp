@@ -97,6 +97,8 @@ magnify options (unit; default):
   --no-mesh                do not write deformed.mesh / deformed.vtu
   -o, --output OUTDIR      output folder, created if needed (-; lens4d_output)
   -q, --quiet              no progress lines on stderr
+  --max-memory SIZE        refuse inputs whose voxels need more (bytes, or 512M, 4G; half the RAM)
+  --allow-external-data    let an .nhdr read a data file outside its folder (-; no)
 
 outputs in OUTDIR: magnified.EXT, deformation.l4d (reuse with `lens4d apply`), deformed.mesh
   (Medit), deformed.vtu (ParaView: per-cell distortion s1/s3 and magnification, per-vertex
@@ -274,6 +276,20 @@ const std::vector<Option>& magnify_options() {
       {{"--no-pictures"}, false, flag(&R::no_pictures)},
       {{"--no-mesh"}, false, flag(&R::no_mesh)},
       {{"-q", "--quiet"}, false, flag(&R::quiet)},
+      {{"--max-memory"},
+       true,
+       [](R& r, const std::string& n, const std::string& v) {
+         try {
+           r.read_limits.maximum_memory = L4::parse_memory_size(v);
+         } catch (const L4::Error& e) {
+           throw Usage_error(n + ": " + e.what());
+         }
+       }},
+      {{"--allow-external-data"},
+       false,
+       [](R& r, const std::string&, const std::string&) {
+         r.read_limits.allow_external_data = true;
+       }},
   };
   return options;
 }

@@ -4,6 +4,7 @@
 
 #include "lens4d_common.h"
 
+#include <CGAL_Lens4D/IO/volume_io.h>
 #include <CGAL_Lens4D/Lens_3.h>
 #include <CGAL_Lens4D/internal/options.h>
 #include <CGAL_Lens4D/internal/segmentation_options.h>
@@ -32,6 +33,8 @@ struct Magnify_request {
   /// the library's named parameters, with the library's defaults
   CGAL::Lens4D::internal::Options library;
   CGAL::Lens4D::internal::Segmentation_options segmentation;
+  /// --max-memory, --allow-external-data (reader hardening, issue 14)
+  CGAL::Lens4D::Volume_read_limits read_limits;
 
   bool mesh3() const { return mesh_kind == "mesh3"; }
 };

@@ -28,6 +28,11 @@
   X(vertex_texture_t, vertex_texture, vertex_texture)                                              \
   X(kept_vertices_t, kept_vertices, kept_vertices)
 
+// ---- reader hardening (IO/volume_io.h, issue 14): memory budget, detached data files ------
+#define CGAL_LENS4D_READER_NAMED_PARAMETER_LIST(X)                                                 \
+  X(maximum_memory_t, maximum_memory, maximum_memory)                                              \
+  X(allow_external_data_t, allow_external_data, allow_external_data)
+
 // X-macro list of the parameters that CGAL_Lens4D adds: (tag type, tag value, function name).
 #define CGAL_LENS4D_NAMED_PARAMETER_LIST(X)                                                        \
   X(lens_height_t, lens_height, lens_height)                                                       \
@@ -72,7 +77,8 @@
   X(mesher_t, mesher, mesher)                                                                      \
   X(mesh_max_cell_volume_t, mesh_max_cell_volume, mesh_max_cell_volume)                            \
   X(keep_surface_vertices_t, keep_surface_vertices, keep_surface_vertices)                         \
-  CGAL_LENS4D_INTEROP_NAMED_PARAMETER_LIST(X)
+  CGAL_LENS4D_INTEROP_NAMED_PARAMETER_LIST(X)                                                      \
+  CGAL_LENS4D_READER_NAMED_PARAMETER_LIST(X)
 
 namespace CGAL {
 namespace Lens4D {

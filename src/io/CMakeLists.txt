@@ -30,6 +30,8 @@ target_sources(CGAL_Lens4D PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/volume_io_nifti.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/volume_io_inr.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/volume_io_nrrd.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/volume_io_nrrd_scan.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/volume_io_limits.cpp
 )
 # The public header IO/volume_io.h includes none of these libraries: their headers stay private.
 # nifti2_io.h includes "znzlib.h" and "nifti2.h" without the nifti/ prefix.

@@ -6,6 +6,9 @@
 
 #include "volume_io_internal.h"
 
+#include <CGAL_Lens4D/internal/atomic_file.h>
+#include <CGAL_Lens4D/internal/byte_order.h>
+
 #include <Eigen/LU>
 
 #include <algorithm>
@@ -396,58 +399,11 @@ void set_geometry_read(Volume_3& v, const Eigen::Matrix4d& m, const std::string&
   v.spacing = norms;
 }
 
-// ---- temporary file ------------------------------------------------------------------------
-
-Temporary_file::Temporary_file(const std::string& target, const std::string& extension)
-    : target_(target) {
-  namespace fs = std::filesystem;
-  const fs::path p(target);
-  fs::path dir = p.parent_path();
-  if (dir.empty()) dir = ".";
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec))
-    fail(Error_code::IO_ERROR,
-         "cannot write '" + target + "': directory '" + dir.string() + "' does not exist");
-  if (fs::is_directory(p, ec))
-    fail(Error_code::IO_ERROR, "cannot write '" + target + "': it is a directory");
-  const std::string name = p.filename().string();
-  if (name.size() <= extension.size())
-    fail(Error_code::IO_ERROR, "cannot write '" + target + "': empty file name");
-  const std::string stem = name.substr(0, name.size() - extension.size());
-  static std::atomic<unsigned long> counter{0};
-  for (;;) {
-    const fs::path candidate = dir / ("." + stem + ".tmp-" + std::to_string(::getpid()) + "-" +
-                                      std::to_string(counter++) + extension);
-    if (!fs::exists(candidate, ec)) {
-      path_ = candidate.string();
-      break;
-    }
-  }
-}
-
-Temporary_file::~Temporary_file() {
-  if (!committed_) std::remove(path_.c_str());
-}
-
-void Temporary_file::commit() {
-  if (std::rename(path_.c_str(), target_.c_str()) != 0)
-    fail(Error_code::IO_ERROR,
-         "cannot rename '" + path_ + "' onto '" + target_ + "': " + std::strerror(errno));
-  committed_ = true;
-}
-
 } // namespace internal
 
 // ---- raw files -----------------------------------------------------------------------------
 
 namespace {
-
-bool host_is_little_endian() {
-  const std::uint16_t one = 1;
-  unsigned char first;
-  std::memcpy(&first, &one, 1);
-  return first == 1;
-}
 
 void swap_bytes(std::vector<unsigned char>& bytes, std::size_t word) {
   if (word < 2) return;
@@ -457,7 +413,7 @@ void swap_bytes(std::vector<unsigned char>& bytes, std::size_t word) {
 
 void write_raw_file(const Volume_3& v, const std::string& path, Out_of_range_policy policy) {
   std::vector<unsigned char> bytes = internal::encode_values(v, policy);
-  if (!host_is_little_endian()) swap_bytes(bytes, voxel_type_size(v.type));
+  if (!internal::host_is_little_endian()) swap_bytes(bytes, voxel_type_size(v.type));
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (!out)
     internal::fail(Error_code::IO_ERROR, "cannot create '" + path + "': " + std::strerror(errno));
@@ -507,7 +463,9 @@ Volume_3 read_raw_volume(const std::string& path, const std::array<int, 3>& dims
   v.type = type;
   v.spacing = spacing;
   v.voxel_to_world = internal::axis_aligned_voxel_to_world(spacing, origin);
-  const std::size_t expected = v.number_of_voxels() * voxel_type_size(type);
+  Volume_read_limits limits;
+  const std::size_t expected = internal::check_volume_size(
+      {std::uint64_t(dims[0]), std::uint64_t(dims[1]), std::uint64_t(dims[2])}, type, limits, path);
   std::error_code ec;
   const auto actual = std::filesystem::file_size(path, ec);
   if (ec) internal::fail(Error_code::IO_ERROR, "cannot read the size of '" + path + "'");
@@ -524,26 +482,43 @@ Volume_3 read_raw_volume(const std::string& path, const std::array<int, 3>& dims
   if (!in || std::size_t(in.gcount()) != expected)
     internal::fail(Error_code::IO_ERROR,
                    "cannot read " + std::to_string(expected) + " bytes from '" + path + "'");
-  if (!host_is_little_endian()) swap_bytes(bytes, voxel_type_size(type));
+  if (!internal::host_is_little_endian()) swap_bytes(bytes, voxel_type_size(type));
   v.data = internal::decode_values(bytes.data(), type, v.number_of_voxels());
   internal::check_finite_values(v.data, path);
   return v;
 }
 
-Volume_3 read_volume(const std::string& path) {
+Volume_3 read_volume(const std::string& path, const Volume_read_limits& limits) {
   const Format f = format_of(path);
   Volume_3 v;
+  try {
+    switch (f.kind) {
+    case Format::NIFTI:
+      v = internal::read_nifti(path, limits);
+      break;
+    case Format::INR:
+    case Format::INR_GZ:
+      v = internal::read_inr(path, limits);
+      break;
+    case Format::NRRD:
+    case Format::NHDR:
+      v = internal::read_nrrd(path, limits);
+      break;
+    default:
+      break;
+    }
+  } catch (const std::bad_alloc&) {
+    internal::fail(Error_code::UNSUPPORTED_FORMAT,
+                   "'" + path + "': out of memory while reading (memory budget " +
+                       memory_size_string(internal::budget_of(limits)) +
+                       "; lower it with --max-memory to fail before allocating)");
+  }
   switch (f.kind) {
   case Format::NIFTI:
-    v = internal::read_nifti(path);
-    break;
   case Format::INR:
   case Format::INR_GZ:
-    v = internal::read_inr(path);
-    break;
   case Format::NRRD:
   case Format::NHDR:
-    v = internal::read_nrrd(path);
     break;
   case Format::RAW:
     internal::fail(Error_code::UNSUPPORTED_FORMAT,
@@ -573,22 +548,25 @@ void write_volume(const Volume_3& v, const std::string& path, Out_of_range_polic
                        "': .nhdr (detached header, two files) is only "
                        "read; write .nrrd");
   check_volume(v);
-  internal::Temporary_file tmp(path, f.extension);
+  // The format libraries write the temporary file by name, beside the (empty) stream of `tmp`;
+  // commit() then closes that stream, which wrote nothing, and renames the file into place.
+  internal::Atomic_output_file tmp(path);
+  const std::string& file = tmp.temporary_path();
   switch (f.kind) {
   case Format::NIFTI:
-    internal::write_nifti(v, tmp.path(), policy);
+    internal::write_nifti(v, path, file, policy);
     break;
   case Format::INR:
-    internal::write_inr(v, tmp.path(), false, policy);
+    internal::write_inr(v, file, false, policy);
     break;
   case Format::INR_GZ:
-    internal::write_inr(v, tmp.path(), true, policy);
+    internal::write_inr(v, file, true, policy);
     break;
   case Format::NRRD:
-    internal::write_nrrd(v, tmp.path(), policy);
+    internal::write_nrrd(v, file, policy);
     break;
   case Format::RAW:
-    write_raw_file(v, tmp.path(), policy);
+    write_raw_file(v, file, policy);
     break;
   case Format::NHDR:
   case Format::UNKNOWN:
@@ -599,11 +577,8 @@ void write_volume(const Volume_3& v, const std::string& path, Out_of_range_polic
 
 void write_raw_volume(const Volume_3& v, const std::string& path, Out_of_range_policy policy) {
   check_volume(v);
-  const Format f = format_of(path);
-  const std::string extension =
-      f.kind == Format::UNKNOWN ? std::filesystem::path(path).extension().string() : f.extension;
-  internal::Temporary_file tmp(path, extension);
-  write_raw_file(v, tmp.path(), policy);
+  internal::Atomic_output_file tmp(path);
+  write_raw_file(v, tmp.temporary_path(), policy);
   tmp.commit();
 }
 

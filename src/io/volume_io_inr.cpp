@@ -56,15 +56,17 @@ bool voxel_type_of_image(const _image& im, Voxel_type& type) {
 
 } // namespace
 
-Volume_3 read_inr(const std::string& path) {
+Volume_3 read_inr(const std::string& path, const Volume_read_limits& limits) {
   require_readable_file(path);
   int error = 0;
+  Stderr_capture capture;
   _image* header = ::_readImageHeaderAndGetError(path.c_str(), &error);
   if (header == nullptr)
     fail(Error_code::MALFORMED_FILE,
-         "'" + path +
-             "': not a readable INR image (bad header, zero or negative voxel size, "
-             "or a format CGAL ImageIO does not know)");
+         with_library_text("'" + path +
+                               "': not a readable INR image (bad header, zero or negative "
+                               "voxel size, or a format CGAL ImageIO does not know)",
+                           capture));
   CGAL::Image_3 image(header); // owns the descriptor, its data and its open file from here on
   _image* im = image.image();
   if (im->vdim != 1)
@@ -77,9 +79,11 @@ Volume_3 read_inr(const std::string& path) {
          "'" + path + "': voxel type of " + std::to_string(im->wdim) +
              " bytes is not supported (supported: uint8, int16, uint16, int32, float32, "
              "float64)");
-  if (im->xdim < 1 || im->ydim < 1 || im->zdim < 1 || im->xdim > (1u << 30) ||
-      im->ydim > (1u << 30) || im->zdim > (1u << 30))
-    fail(Error_code::MALFORMED_FILE, "'" + path + "': invalid dimensions");
+  const std::uint64_t bytes =
+      check_volume_size({std::uint64_t(im->xdim), std::uint64_t(im->ydim), std::uint64_t(im->zdim)},
+                        v.type, limits, path);
+  // An uncompressed INR file is a header of 256 * k bytes followed by the data.
+  if (!is_gzip_file(path)) check_data_fits_file(bytes, 256, path, path);
   v.dims = {{int(im->xdim), int(im->ydim), int(im->zdim)}};
   if (!(im->vx > 0.0 && im->vy > 0.0 && im->vz > 0.0))
     fail(Error_code::MALFORMED_FILE, "'" + path + "': voxel size is not positive");
@@ -88,9 +92,11 @@ Volume_3 read_inr(const std::string& path) {
                                                 Eigen::Vector3d(im->tx, im->ty, im->tz)),
                     path);
   if (im->data == nullptr && ::_readImageData(im) < 0)
-    fail(Error_code::MALFORMED_FILE, "'" + path + "': truncated or corrupt INR data (expected " +
-                                         std::to_string(v.number_of_voxels() * im->wdim) +
-                                         " bytes after the header)");
+    fail(Error_code::MALFORMED_FILE,
+         with_library_text("'" + path + "': truncated or corrupt INR data (expected " +
+                               std::to_string(bytes) + " bytes after the header)",
+                           capture));
+  capture.text();
   if (im->data == nullptr) fail(Error_code::MALFORMED_FILE, "'" + path + "': no image data");
   ::ImageIO_close(im);
   v.data = decode_values(im->data, v.type, v.number_of_voxels());

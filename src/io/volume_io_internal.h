@@ -10,6 +10,8 @@
 
 #include <Eigen/Core>
 
+#include <cstdint>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -55,33 +57,64 @@ Eigen::Matrix4d axis_aligned_voxel_to_world(const std::array<double, 3>& spacing
 /// matrix.
 void set_geometry_read(Volume_3& v, const Eigen::Matrix4d& m, const std::string& path);
 
-/// A temporary file next to `target` that is removed on destruction unless `commit()` renamed
-/// it onto `target`. Its name keeps the extension `extension` (the format libraries choose the
-/// format and compression from the name).
-class Temporary_file {
+// ---- limits (volume_io_limits.cpp) ----
+
+/// `limits.maximum_memory`, or `default_maximum_memory()` when it is 0.
+std::uint64_t budget_of(const Volume_read_limits& limits);
+
+/// Checks the dims a header of `path` claims (each >= 1, the first three <= 2^30, products
+/// without overflow) and that the voxels (stored bytes plus doubles) fit the budget; returns
+/// the stored bytes. Throws MALFORMED_FILE or UNSUPPORTED_FORMAT (over the budget).
+std::uint64_t check_volume_size(const std::vector<std::uint64_t>& dims, Voxel_type type,
+                                const Volume_read_limits& limits, const std::string& path);
+/// The same for voxels of `word` bytes named `type_name`.
+std::uint64_t check_volume_size(const std::vector<std::uint64_t>& dims, std::size_t word,
+                                const std::string& type_name, const Volume_read_limits& limits,
+                                const std::string& path);
+
+/// True if `path` starts with the gzip magic bytes.
+bool is_gzip_file(const std::string& path);
+
+/// Throws MALFORMED_FILE unless `data_path` holds `bytes` bytes after `offset`.
+void check_data_fits_file(std::uint64_t bytes, std::uint64_t offset, const std::string& data_path,
+                          const std::string& path);
+
+/// Sends stderr (file descriptor 2) to a temporary file while it lives; `text()` gives what was
+/// written, on one line. For the format libraries, which print their own diagnostics.
+class Stderr_capture {
 public:
-  Temporary_file(const std::string& target, const std::string& extension);
-  ~Temporary_file();
-  Temporary_file(const Temporary_file&) = delete;
-  Temporary_file& operator=(const Temporary_file&) = delete;
-  const std::string& path() const { return path_; }
-  /// Renames the temporary file onto the target; throws IO_ERROR on failure.
-  void commit();
+  Stderr_capture();
+  ~Stderr_capture();
+  Stderr_capture(const Stderr_capture&) = delete;
+  Stderr_capture& operator=(const Stderr_capture&) = delete;
+  /// Restores stderr and returns what was captured (newlines folded, at most ~300 characters).
+  std::string text();
 
 private:
-  std::string target_, path_;
-  bool committed_ = false;
+  void restore();
+  std::FILE* file_ = nullptr;
+  int saved_ = -1;
 };
 
+/// `message`, followed by what the library printed (if anything) in parentheses.
+std::string with_library_text(const std::string& message, Stderr_capture& capture);
+
+/// Checks the header of the .nrrd / .nhdr `path` before Teem parses it (nrrd_scan.cpp): lines
+/// of at most 512 characters, known fields only, sizes within the budget and the file, a
+/// detached data file inside the header's folder unless `limits.allow_external_data`.
+void scan_nrrd_header(const std::string& path, const Volume_read_limits& limits);
+
 // One reader and one writer per format library; writers receive a checked volume and write
-// `path` directly (the caller gives them a temporary path); they throw on failure.
-Volume_3 read_nifti(const std::string& path);
-void write_nifti(const Volume_3& v, const std::string& path, Out_of_range_policy policy);
-Volume_3 read_inr(const std::string& path);
-void write_inr(const Volume_3& v, const std::string& path, bool compressed,
+// `file` (a temporary file next to `path`, whose name does not tell the format); they throw
+// on failure.
+Volume_3 read_nifti(const std::string& path, const Volume_read_limits& limits);
+void write_nifti(const Volume_3& v, const std::string& path, const std::string& file,
+                 Out_of_range_policy policy);
+Volume_3 read_inr(const std::string& path, const Volume_read_limits& limits);
+void write_inr(const Volume_3& v, const std::string& file, bool compressed,
                Out_of_range_policy policy);
-Volume_3 read_nrrd(const std::string& path);
-void write_nrrd(const Volume_3& v, const std::string& path, Out_of_range_policy policy);
+Volume_3 read_nrrd(const std::string& path, const Volume_read_limits& limits);
+void write_nrrd(const Volume_3& v, const std::string& file, Out_of_range_policy policy);
 
 } // namespace internal
 } // namespace Lens4D

@@ -16,6 +16,7 @@
 
 #include <nifti/nifti2_io.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -121,21 +122,130 @@ bool same_matrix(const Eigen::Matrix4d& a, const Eigen::Matrix4d& b) {
   return (a - b).cwiseAbs().maxCoeff() <= 1e-9 * scale;
 }
 
-/// The voxel bytes of `nim` (header read with nifti_image_read(path, 0)), in CPU byte order.
-std::vector<unsigned char> read_nifti_data(const nifti_image& nim, const std::string& path) {
-  const std::int64_t size = nifti_get_volsize(&nim);
-  std::vector<unsigned char> bytes(std::size_t(size > 0 ? size : 0));
+/// The header fields checked before libnifti reads the file, as stored (byte-swapped to the
+/// CPU order).
+struct Stored_header {
+  int version = 0;
+  std::int64_t dim[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  double pixdim[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  int datatype = 0, bitpix = 0;
+  double vox_offset = 0.0;
+  bool single_file = false; // magic "n+1" / "n+2" (data in the same file)
+};
+
+template <typename Header>
+void copy_fields(const Header& h, int version, Stored_header& s) {
+  s.version = version;
+  for (int d = 0; d < 8; ++d) {
+    s.dim[d] = h.dim[d];
+    s.pixdim[d] = h.pixdim[d];
+  }
+  s.datatype = h.datatype;
+  s.bitpix = h.bitpix;
+  s.vox_offset = h.vox_offset;
+  s.single_file = h.magic[0] == 'n' && h.magic[1] == '+';
+}
+
+/// Reads and byte-swaps the first 540 bytes of `path` (gzip or not) as a NIfTI-1 or -2 header.
+Stored_header read_stored_header(const std::string& path) {
+  unsigned char buffer[sizeof(nifti_2_header)] = {};
+  znzFile fp = znzopen(path.c_str(), "rb", nifti_is_gzfile(path.c_str()));
+  if (znz_isnull(fp)) fail(Error_code::IO_ERROR, "cannot open '" + path + "'");
+  const std::size_t got = znzread(buffer, 1, sizeof(buffer), fp);
+  znzclose(fp);
+  const auto bad = [&]() {
+    fail(Error_code::MALFORMED_FILE, "'" + path +
+                                         "': not a readable NIfTI-1 or NIfTI-2 file (bad or "
+                                         "truncated header)");
+  };
+  if (got < sizeof(nifti_1_header) || got > sizeof(buffer)) bad();
+  std::int32_t size = 0;
+  std::memcpy(&size, buffer, 4);
+  const std::int32_t swapped = std::int32_t(__builtin_bswap32(std::uint32_t(size)));
+  Stored_header s;
+  if (size == 348 || swapped == 348) {
+    nifti_1_header h;
+    std::memcpy(&h, buffer, sizeof(h));
+    if (swapped == 348) nifti_swap_as_nifti1(&h);
+    copy_fields(h, 1, s);
+  } else if ((size == 540 || swapped == 540) && got == sizeof(nifti_2_header)) {
+    nifti_2_header h;
+    std::memcpy(&h, buffer, sizeof(h));
+    if (swapped == 540) nifti_swap_as_nifti2(&h);
+    copy_fields(h, 2, s);
+  } else
+    bad();
+  return s;
+}
+
+/// Validates dim, datatype, bitpix, pixdim and vox_offset of the stored header of `path` and
+/// the data size against the file (uncompressed) and the budget; returns the data bytes.
+std::uint64_t check_stored_header(const Stored_header& s, Voxel_type type,
+                                  const Volume_read_limits& limits, const std::string& path) {
+  if (s.dim[0] < 1 || s.dim[0] > 7)
+    fail(Error_code::MALFORMED_FILE, "'" + path + "': dim[0] = " + std::to_string(s.dim[0]) +
+                                         " is not a number of dimensions (1 to 7)");
+  std::vector<std::uint64_t> dims;
+  for (int d = 1; d <= 7; ++d) {
+    const std::int64_t n = d <= s.dim[0] ? s.dim[d] : 1;
+    if (n < 1)
+      fail(Error_code::MALFORMED_FILE, "'" + path + "': dim[" + std::to_string(d) +
+                                           "] = " + std::to_string(n) + " is not >= 1");
+    dims.push_back(std::uint64_t(n));
+  }
+  const std::uint64_t bytes = check_volume_size(dims, type, limits, path);
+  if (s.bitpix != int(8 * voxel_type_size(type)))
+    fail(Error_code::MALFORMED_FILE, "'" + path + "': bitpix = " + std::to_string(s.bitpix) +
+                                         " does not match datatype " + std::to_string(s.datatype) +
+                                         " (" + voxel_type_name(type) + ", " +
+                                         std::to_string(8 * voxel_type_size(type)) + " bits)");
+  for (int d = 1; d <= 3; ++d)
+    if (!(s.pixdim[d] > 0.0) || !std::isfinite(s.pixdim[d]))
+      fail(Error_code::MALFORMED_FILE, "'" + path + "': pixdim[" + std::to_string(d) +
+                                           "] = " + std::to_string(s.pixdim[d]) +
+                                           " is not a positive voxel size");
+  const double minimum = s.version == 2 ? 544.0 : 352.0;
+  if (s.single_file && !(s.vox_offset >= minimum && s.vox_offset < 9.0e18 &&
+                         s.vox_offset == std::floor(s.vox_offset))) {
+    std::ostringstream os;
+    os << "'" << path << "': vox_offset = " << s.vox_offset
+       << " is not a whole number >= " << minimum << " (the data would overlap the NIfTI-"
+       << s.version << " header)";
+    fail(Error_code::MALFORMED_FILE, os.str());
+  }
+  if (s.single_file && !is_gzip_file(path))
+    check_data_fits_file(bytes, std::uint64_t(s.vox_offset), path, path);
+  return bytes;
+}
+
+/// The `size` voxel bytes of `nim` (header read with nifti_image_read(path, 0)), in CPU byte
+/// order. Read in chunks, so a short compressed file fails after reading what it holds.
+std::vector<unsigned char> read_nifti_data(const nifti_image& nim, std::uint64_t size,
+                                           const std::string& path) {
   const char* data_file = nim.iname != nullptr ? nim.iname : path.c_str();
   znzFile fp = znzopen(data_file, "rb", nifti_is_gzfile(data_file));
   if (znz_isnull(fp)) fail(Error_code::IO_ERROR, "cannot open '" + path + "'");
+  std::vector<unsigned char> bytes;
   bool ok = nim.iname_offset >= 0 && znzseek(fp, znz_off_t(nim.iname_offset), SEEK_SET) >= 0;
-  const std::size_t got = ok ? znzread(bytes.data(), 1, bytes.size(), fp) : 0;
-  ok = ok && got == bytes.size();
+  const std::uint64_t chunk = std::uint64_t(1) << 24;
+  while (ok && bytes.size() < size) {
+    const std::size_t want = std::size_t(std::min<std::uint64_t>(chunk, size - bytes.size()));
+    const std::size_t old = bytes.size();
+    bytes.resize(old + want);
+    const std::size_t got = znzread(bytes.data() + old, 1, want, fp);
+    if (got > want) { // gzread's -1: corrupt compressed stream
+      znzclose(fp);
+      fail(Error_code::MALFORMED_FILE, "'" + path + "': corrupt compressed NIfTI data (after " +
+                                           std::to_string(old) + " bytes)");
+    }
+    bytes.resize(old + got);
+    ok = got == want;
+  }
   znzclose(fp);
   if (!ok) {
     std::ostringstream os;
-    os << "'" << path << "': truncated or corrupt NIfTI data (expected " << size
-       << " bytes after offset " << nim.iname_offset << ", read " << got << ")";
+    os << "'" << path << "': truncated NIfTI data (the header claims " << size
+       << " bytes after offset " << nim.iname_offset << ", the file holds " << bytes.size() << ")";
     fail(Error_code::MALFORMED_FILE, os.str());
   }
   if (nim.swapsize > 1 && nim.byteorder != nifti_short_order())
@@ -143,35 +253,25 @@ std::vector<unsigned char> read_nifti_data(const nifti_image& nim, const std::st
   return bytes;
 }
 
-/// Checks pixdim[1..3] of the header as stored in the file (libnifti replaces bad values) and
-/// returns the NIfTI version of the file (nifti_image::nifti_type says 1 for NIfTI-2 files too).
-int check_stored_pixdim(const std::string& path) {
-  int version = 0;
-  void* header = nifti_read_header(path.c_str(), &version, 0);
-  if (header == nullptr)
-    fail(Error_code::MALFORMED_FILE, "'" + path + "': unreadable NIfTI header");
-  double pixdim[4] = {0, 0, 0, 0};
-  for (int d = 1; d <= 3; ++d)
-    pixdim[d] = version == 2 ? static_cast<nifti_2_header*>(header)->pixdim[d]
-                             : static_cast<nifti_1_header*>(header)->pixdim[d];
-  std::free(header);
-  for (int d = 1; d <= 3; ++d)
-    if (!(pixdim[d] > 0.0) || !std::isfinite(pixdim[d]))
-      fail(Error_code::MALFORMED_FILE, "'" + path + "': pixdim[" + std::to_string(d) +
-                                           "] = " + std::to_string(pixdim[d]) +
-                                           " is not a positive voxel size");
-  return version == 2 ? 2 : 1;
-}
-
 } // namespace
 
-Volume_3 read_nifti(const std::string& path) {
+Volume_3 read_nifti(const std::string& path, const Volume_read_limits& limits) {
   require_readable_file(path);
+  const Stored_header stored = read_stored_header(path);
+  Voxel_type stored_type;
+  const bool known_type = voxel_type_of_datatype(stored.datatype, stored_type);
+  std::uint64_t bytes = 0;
+  if (known_type) bytes = check_stored_header(stored, stored_type, limits, path);
   nifti_set_debug_level(0); // errors are reported by the exceptions below
+  Stderr_capture capture;
   Nifti_ptr nim(nifti_image_read(path.c_str(), 0));
   if (!nim)
     fail(Error_code::MALFORMED_FILE,
-         "'" + path + "': not a readable NIfTI-1 or NIfTI-2 file (bad or truncated header)");
+         with_library_text("'" + path +
+                               "': not a readable NIfTI-1 or NIfTI-2 file (bad or truncated "
+                               "header)",
+                           capture));
+  capture.text(); // libnifti's warnings on a header it accepted are not ours to print
   for (int d = 4; d <= 7; ++d)
     if (nim->dim[d] > 1) {
       std::ostringstream os;
@@ -203,14 +303,13 @@ Volume_3 read_nifti(const std::string& path) {
 
   // pixdim is the voxel size for the qform and for files without transform; a spacing that is
   // zero, negative or not finite is a malformed header whatever the transform.
-  const int version = check_stored_pixdim(path);
+  const int version = stored.version;
   Eigen::Matrix4d m = nim->sform_code > 0 ? to_eigen(nim->sto_xyz) : to_eigen(nim->qto_xyz);
   m.block<3, 4>(0, 0) *= mm_per_unit(nim->xyz_units);
   set_geometry_read(v, m, path);
 
-  const std::vector<unsigned char> bytes = read_nifti_data(*nim, path);
-  v.data =
-      decode_values(bytes.data(), v.type, v.number_of_voxels(), nim->scl_slope, nim->scl_inter);
+  const std::vector<unsigned char> data = read_nifti_data(*nim, bytes, path);
+  v.data = decode_values(data.data(), v.type, v.number_of_voxels(), nim->scl_slope, nim->scl_inter);
   v.is_label_image = nim->intent_code == NIFTI_INTENT_LABEL && is_integer_voxel_type(v.type);
 
   Nifti_header h;
@@ -257,7 +356,8 @@ Volume_3 read_nifti(const std::string& path) {
   return v;
 }
 
-void write_nifti(const Volume_3& v, const std::string& path, Out_of_range_policy policy) {
+void write_nifti(const Volume_3& v, const std::string& path, const std::string& file,
+                 Out_of_range_policy policy) {
   const Nifti_header* h = v.nifti ? &*v.nifti : nullptr;
   const int datatype = datatype_of(v.type);
   const bool same_type = h != nullptr && h->datatype == datatype;
@@ -383,7 +483,7 @@ void write_nifti(const Volume_3& v, const std::string& path, Out_of_range_policy
     if (nifti_convert_nim2n2hdr(nim.get(), &n2) != 0)
       fail(Error_code::IO_ERROR, "cannot make a NIfTI header for '" + path + "'");
   }
-  znzFile fp = znzopen(path.c_str(), "wb", nifti_is_gzfile(path.c_str()));
+  znzFile fp = znzopen(file.c_str(), "wb", nifti_is_gzfile(path.c_str()));
   if (znz_isnull(fp))
     fail(Error_code::IO_ERROR, "cannot create '" + path + "': " + std::strerror(errno));
   const std::size_t header_size = version_2 ? sizeof(n2) : sizeof(n1);

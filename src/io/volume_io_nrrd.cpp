@@ -92,12 +92,15 @@ int nrrd_type_of(Voxel_type type) {
 
 } // namespace
 
-Volume_3 read_nrrd(const std::string& path) {
+Volume_3 read_nrrd(const std::string& path, const Volume_read_limits& limits) {
   require_readable_file(path);
+  scan_nrrd_header(path, limits);
   std::unique_ptr<Nrrd, Nrrd_nuker> nrrd(nrrdNew());
+  Stderr_capture capture;
   if (nrrdLoad(nrrd.get(), path.c_str(), nullptr) != 0)
     fail(Error_code::MALFORMED_FILE,
-         "'" + path + "': not a readable NRRD file (truncated or corrupt): " + teem_error());
+         with_library_text("'" + path + "': not a readable NRRD file: " + teem_error(), capture));
+  capture.text();
   const unsigned int dim = nrrd->dim;
   if (dim > 3)
     fail(Error_code::UNSUPPORTED_FORMAT,
@@ -161,6 +164,7 @@ Volume_3 read_nrrd(const std::string& path) {
 }
 
 void write_nrrd(const Volume_3& v, const std::string& path, Out_of_range_policy policy) {
+  // `path` is the temporary file of write_volume(); its name does not end in .nrrd.
   std::vector<unsigned char> bytes = encode_values(v, policy);
   const int type = nrrd_type_of(v.type);
   std::unique_ptr<Nrrd, Nrrd_nixer> nrrd(nrrdNew());

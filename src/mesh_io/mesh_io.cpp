@@ -7,6 +7,7 @@
 
 #include <CGAL_Lens4D/IO/mesh_io.h>
 #include <CGAL_Lens4D/internal/atomic_file.h>
+#include <CGAL_Lens4D/internal/byte_order.h>
 
 #include <algorithm>
 #include <cctype>
@@ -459,13 +460,6 @@ Tetrahedral_mesh_3 read_medit_mesh(const std::string& path) {
 
 namespace {
 
-bool machine_is_little_endian() {
-  const std::uint16_t one = 1;
-  unsigned char first;
-  std::memcpy(&first, &one, 1);
-  return first == 1;
-}
-
 /// Base64 of a byte stream, written into a Text_output; `finish()` writes the padding.
 class Base64_output {
 public:
@@ -643,7 +637,7 @@ void write_vtu(const Tetrahedral_mesh_3& mesh, const std::string& path,
   Text_output out(file.stream());
   out << "<?xml version=\"1.0\"?>\n"
       << "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\""
-      << (machine_is_little_endian() ? "LittleEndian" : "BigEndian")
+      << (internal::host_is_little_endian() ? "LittleEndian" : "BigEndian")
       << "\" header_type=\"UInt64\">\n"
       << "  <UnstructuredGrid>\n"
       << "    <Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << m << "\">\n";

@@ -5,6 +5,9 @@
 #include <CGAL_Lens4D/IO/deformation_io.h>
 #include <CGAL_Lens4D/internal/atomic_file.h>
 
+#include <CGAL_Lens4D/IO/volume_io.h>
+
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <limits>
@@ -69,6 +72,29 @@ Deformation_3 read_deformation(const std::string& path) {
   auto bad = [&](const std::string& what) {
     throw Error(Error_code::MALFORMED_FILE, "deformation file '" + path + "': " + what);
   };
+  // A value that does not parse ("nan", "1e999", "x") is not a truncation.
+  auto unreadable = [&](const std::string& where) {
+    bad((in.eof() ? "truncated at " : "unreadable number at ") + where);
+  };
+  // Counts are checked against the file size (each vertex needs >= 12 characters, each cell
+  // >= 8) and the memory budget before anything is allocated.
+  std::error_code size_error;
+  const std::uint64_t file_bytes = std::filesystem::file_size(path, size_error);
+  auto check_count = [&](std::uint64_t count, std::uint64_t min_chars, std::uint64_t bytes_each,
+                         const char* what) {
+    std::uint64_t chars = 0, bytes = 0;
+    const bool wraps = __builtin_mul_overflow(count, min_chars, &chars) ||
+                       __builtin_mul_overflow(count, bytes_each, &bytes);
+    if (wraps || (!size_error && chars > file_bytes))
+      bad("claims " + std::to_string(count) + " " + what + ", more than its " +
+          std::to_string(file_bytes) + " bytes can hold");
+    const std::uint64_t budget = default_maximum_memory();
+    if (bytes > budget)
+      throw Error(Error_code::UNSUPPORTED_FORMAT,
+                  "deformation file '" + path + "': " + std::to_string(count) + " " + what +
+                      " need " + memory_size_string(bytes) + "; the memory budget is " +
+                      memory_size_string(budget));
+  };
   std::string line, word;
   if (!std::getline(in, line) || line != kMagic)
     bad("not a CGAL_Lens4D deformation (bad first line)");
@@ -83,15 +109,17 @@ Deformation_3 read_deformation(const std::string& path) {
   int has_cd = 0;
   if (!(in >> word) || word != "vertices" || !(in >> nv) || nv == 0 || nv > (std::size_t(1) << 31))
     bad("bad vertex count");
+  check_count(nv, 12, sizeof(Point_3) * 2, "vertices");
   d.points.resize(nv);
   d.texture.resize(nv);
   for (std::size_t i = 0; i < nv; ++i)
     if (!(in >> d.points[i][0] >> d.points[i][1] >> d.points[i][2] >> d.texture[i][0] >>
           d.texture[i][1] >> d.texture[i][2]))
-      bad("truncated at vertex " + std::to_string(i));
+      unreadable("vertex " + std::to_string(i));
   if (!(in >> word) || word != "cells" || !(in >> nc >> has_cd) || nc == 0 ||
       nc > (std::size_t(1) << 32))
     bad("bad cell count");
+  check_count(nc, has_cd ? 12 : 8, sizeof(d.cells[0]) + (has_cd ? 2 * sizeof(double) : 0), "cells");
   d.cells.resize(nc);
   if (has_cd) {
     d.cell_distortion.resize(nc);
@@ -100,13 +128,13 @@ Deformation_3 read_deformation(const std::string& path) {
   for (std::size_t c = 0; c < nc; ++c) {
     for (int k = 0; k < 4; ++k) {
       long long x;
-      if (!(in >> x)) bad("truncated at cell " + std::to_string(c));
+      if (!(in >> x)) unreadable("cell " + std::to_string(c));
       if (x < 0 || std::size_t(x) >= nv)
         bad("cell " + std::to_string(c) + " has a vertex index out of range");
       d.cells[c][k] = Index(x);
     }
     if (has_cd && !(in >> d.cell_distortion[c] >> d.cell_magnification[c]))
-      bad("truncated at cell " + std::to_string(c));
+      unreadable("cell " + std::to_string(c));
   }
   if (!(in >> word) || word != "end") bad("missing 'end' (truncated file)");
   for (std::size_t i = 0; i < nv; ++i)

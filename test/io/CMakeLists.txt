@@ -38,7 +38,8 @@ add_executable(test_io
   test_io_main.cpp
   test_volume_roundtrip.cpp
   test_volume_errors.cpp
-  test_volume_real_data.cpp)
+  test_volume_real_data.cpp
+  test_hostile_readers.cpp)
 target_link_libraries(test_io PRIVATE CGAL_Lens4D::CGAL_Lens4D Boost::unit_test_framework)
 target_compile_definitions(test_io PRIVATE BOOST_TEST_DYN_LINK
   LENS4D_CH2_PATH="${LENS4D_MRICRON_DIR}/ch2.nii.gz"

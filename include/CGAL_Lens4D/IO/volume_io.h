@@ -4,7 +4,7 @@
 // Reading and writing scalar 3D volumes (the first stage of DESIGN.md 2): NIfTI-1 and NIfTI-2
 // (.nii, .nii.gz, through libnifti2), INR (.inr, .inr.gz, through CGAL ImageIO), NRRD (.nrrd,
 // .nhdr, through Teem) and headerless raw files. The format libraries stay behind this header:
-// including it pulls in only the standard library and Eigen.
+// including it pulls in only the standard library, Eigen and the named parameters.
 //
 // World coordinates are millimetres in the RAS+ convention of NIfTI (x to the Right, y to the
 // Anterior, z to the Superior). NRRD files in an LPS or LAS space are converted on reading; INR
@@ -14,6 +14,7 @@
 #define CGAL_LENS4D_IO_VOLUME_IO_H
 
 #include <CGAL_Lens4D/Volume_3.h>
+#include <CGAL_Lens4D/named_parameters.h>
 
 #include <Eigen/Core>
 
@@ -41,9 +42,54 @@ namespace Lens4D {
 /// - UNSUPPORTED_FORMAT: unknown extension (use `read_raw_volume()` for raw data), another voxel
 ///   type, more than one component (RGB, vector) or more than 3 dimensions (e.g. dim[4] > 1);
 /// - NON_FINITE_INPUT: NaN or infinite voxels (the message gives their count).
-/// Libnifti diagnostics on stderr are switched off (nifti_set_debug_level(0)); CGAL ImageIO and
-/// Teem may still print to stderr.
-Volume_3 read_volume(const std::string& path);
+/// - UNSUPPORTED_FORMAT also when the voxels would need more than `maximum_memory` bytes, or
+///   for an .nhdr whose detached data file lies outside the header's folder (the message says
+///   what was claimed and what is allowed).
+/// Every size is checked before anything is allocated: header dims with overflow-safe products,
+/// against the file size (uncompressed data; MALFORMED_FILE "the header claims N bytes, the
+/// file has M") and against the budget; compressed data are read in chunks, so a short .gz
+/// fails after reading what it holds. NRRD headers are pre-scanned (line length, known fields,
+/// sizes) before Teem parses them; NIfTI dims, datatype, bitpix and vox_offset are checked
+/// before libnifti reads data. What the format libraries print on stderr is captured and put
+/// into the one-line message.
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{maximum_memory}
+///     \cgalParamDescription{the most bytes the voxels may take (as doubles, 8 per voxel, plus
+///       the stored bytes)}
+///     \cgalParamType{`std::uint64_t`}
+///     \cgalParamDefault{`default_maximum_memory()` (half the physical memory)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{allow_external_data}
+///     \cgalParamDescription{whether an .nhdr may name a data file outside its own folder
+///       (an absolute path or one with `..`)}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+template <typename NamedParameters = parameters::Default_named_parameters>
+Volume_3 read_volume(const std::string& path,
+                     const NamedParameters& np = parameters::default_values());
+
+/// The limits a volume reader applies (the named parameters of `read_volume()`).
+struct Volume_read_limits {
+  std::uint64_t maximum_memory = 0; ///< 0: `default_maximum_memory()`
+  bool allow_external_data = false;
+};
+
+/// `read_volume()` with its limits as a struct.
+Volume_3 read_volume(const std::string& path, const Volume_read_limits& limits);
+
+/// Half the physical memory of the machine (sysconf), or 4 GiB if it cannot be known.
+std::uint64_t default_maximum_memory();
+
+/// Parses a memory size: a positive integer of bytes, optionally followed by K, M, G or T
+/// (powers of 1024, case-insensitive, an optional trailing B or iB): "512M", "4G", "1000000".
+/// Throws `Error` (INVALID_PARAMETER) naming `text` for anything else or a size past 2^64.
+std::uint64_t parse_memory_size(const std::string& text);
+
+/// Formats a byte count for messages: "1.0 GiB (1073741824 bytes)".
+std::string memory_size_string(std::uint64_t bytes);
 
 /// Reads a headerless file of `dims[0] * dims[1] * dims[2]` little-endian voxels of `type`,
 /// x fastest, with voxel size `spacing` (mm) and voxel (0, 0, 0) at `origin` (mm), axis aligned.
@@ -88,6 +134,18 @@ void write_volume(const Volume_3& v, const std::string& path,
 /// Throws `Error` as `write_volume()`.
 void write_raw_volume(const Volume_3& v, const std::string& path,
                       Out_of_range_policy policy = Out_of_range_policy::THROW);
+
+template <typename NamedParameters>
+Volume_3 read_volume(const std::string& path, const NamedParameters& np) {
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  Volume_read_limits limits;
+  limits.maximum_memory =
+      choose_parameter(get_parameter(np, internal_np::maximum_memory), std::uint64_t(0));
+  limits.allow_external_data =
+      choose_parameter(get_parameter(np, internal_np::allow_external_data), false);
+  return read_volume(path, limits);
+}
 
 } // namespace Lens4D
 } // namespace CGAL
