@@ -9,6 +9,7 @@
 
 #include <cctype>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
@@ -153,6 +154,8 @@ void check_data_fits_file(std::uint64_t bytes, std::uint64_t offset, const std::
 // ---- stderr capture ------------------------------------------------------------------------
 
 Stderr_capture::Stderr_capture() {
+  // The fuzzers keep stderr: a sanitizer report from inside a library must stay visible.
+  if (std::getenv("CGAL_LENS4D_KEEP_STDERR") != nullptr) return;
   std::fflush(stderr);
   file_ = std::tmpfile();
   if (file_ == nullptr) return;

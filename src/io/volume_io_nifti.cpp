@@ -178,6 +178,32 @@ Stored_header read_stored_header(const std::string& path) {
   return s;
 }
 
+/// The voxel type of the stored header of `path`; throws UNSUPPORTED_FORMAT for more than 3
+/// dimensions or a datatype we do not read (before libnifti sees the header).
+Voxel_type check_stored_layout(const Stored_header& s, const std::string& path) {
+  for (int d = 4; d <= 7 && d <= s.dim[0]; ++d)
+    if (s.dim[d] > 1) {
+      std::ostringstream os;
+      os << "'" << path << "': dim[" << d << "] = " << s.dim[d] << " > 1: "
+         << (d == 4 ? "a 4D (time series) volume"
+                    : "a multi-component (vector, tensor, ...) volume")
+         << "; only 3D scalar volumes are supported (extract one 3D volume first)";
+      fail(Error_code::UNSUPPORTED_FORMAT, os.str());
+    }
+  Voxel_type type;
+  if (!voxel_type_of_datatype(s.datatype, type)) {
+    const bool multi = s.datatype == DT_RGB24 || s.datatype == DT_RGBA32 ||
+                       s.datatype == DT_COMPLEX64 || s.datatype == DT_COMPLEX128 ||
+                       s.datatype == DT_COMPLEX256;
+    fail(Error_code::UNSUPPORTED_FORMAT,
+         "'" + path + "': NIfTI datatype " + std::to_string(s.datatype) + " (" +
+             nifti_datatype_string(s.datatype) + ") is not supported" +
+             (multi ? ": several components per voxel" : "") +
+             "; supported: uint8, int16, uint16, int32, float32, float64");
+  }
+  return type;
+}
+
 /// Validates dim, datatype, bitpix, pixdim and vox_offset of the stored header of `path` and
 /// the data size against the file (uncompressed) and the budget; returns the data bytes.
 std::uint64_t check_stored_header(const Stored_header& s, Voxel_type type,
@@ -258,10 +284,8 @@ std::vector<unsigned char> read_nifti_data(const nifti_image& nim, std::uint64_t
 Volume_3 read_nifti(const std::string& path, const Volume_read_limits& limits) {
   require_readable_file(path);
   const Stored_header stored = read_stored_header(path);
-  Voxel_type stored_type;
-  const bool known_type = voxel_type_of_datatype(stored.datatype, stored_type);
-  std::uint64_t bytes = 0;
-  if (known_type) bytes = check_stored_header(stored, stored_type, limits, path);
+  const Voxel_type type = check_stored_layout(stored, path);
+  const std::uint64_t bytes = check_stored_header(stored, type, limits, path);
   nifti_set_debug_level(0); // errors are reported by the exceptions below
   Stderr_capture capture;
   Nifti_ptr nim(nifti_image_read(path.c_str(), 0));
@@ -272,26 +296,8 @@ Volume_3 read_nifti(const std::string& path, const Volume_read_limits& limits) {
                                "header)",
                            capture));
   capture.text(); // libnifti's warnings on a header it accepted are not ours to print
-  for (int d = 4; d <= 7; ++d)
-    if (nim->dim[d] > 1) {
-      std::ostringstream os;
-      os << "'" << path << "': dim[" << d << "] = " << nim->dim[d] << " > 1: "
-         << (d == 4 ? "a 4D (time series) volume"
-                    : "a multi-component (vector, tensor, ...) volume")
-         << "; only 3D scalar volumes are supported (extract one 3D volume first)";
-      fail(Error_code::UNSUPPORTED_FORMAT, os.str());
-    }
   Volume_3 v;
-  if (!voxel_type_of_datatype(nim->datatype, v.type)) {
-    const bool multi = nim->datatype == DT_RGB24 || nim->datatype == DT_RGBA32 ||
-                       nim->datatype == DT_COMPLEX64 || nim->datatype == DT_COMPLEX128 ||
-                       nim->datatype == DT_COMPLEX256;
-    fail(Error_code::UNSUPPORTED_FORMAT,
-         "'" + path + "': NIfTI datatype " + std::to_string(nim->datatype) + " (" +
-             nifti_datatype_string(nim->datatype) + ") is not supported" +
-             (multi ? ": several components per voxel" : "") +
-             "; supported: uint8, int16, uint16, int32, float32, float64");
-  }
+  v.type = type;
   const std::int64_t n[3] = {nim->nx, nim->ny, nim->nz};
   for (int d = 0; d < 3; ++d)
     if (n[d] < 1 || n[d] > std::int64_t(1) << 30)

@@ -1,6 +1,7 @@
 // Copyright (c) 2026 CGAL_Lens4D developers.
 // SPDX-License-Identifier: LGPL-3.0-or-later
 
+#include <CGAL_Lens4D/IO/volume_io.h>
 #include <CGAL_Lens4D/grid_tetrahedralization.h>
 #include <CGAL_Lens4D/volume_mesh.h>
 
@@ -31,6 +32,18 @@ Tetrahedral_mesh_3 make_volume_mesh(const Volume_3& v, int resolution) {
   int n[3];
   for (int a = 0; a < 3; ++a)
     n[a] = std::max(2, int(std::lround((resolution - 1) * ext[a] / ext_max)) + 1);
+  // The magnification pipeline takes about 3 KB per grid vertex (mesh, 4D flattening, solver;
+  // resolution 150, 3.4 million vertices, took 10 GB): refuse a grid the memory cannot hold.
+  const double vertices = double(n[0]) * double(n[1]) * double(n[2]);
+  const double budget = double(default_maximum_memory());
+  if (vertices * 3000.0 > budget)
+    throw Error(Error_code::INVALID_PARAMETER,
+                "mesh resolution " + std::to_string(resolution) + " makes a " +
+                    std::to_string(n[0]) + " x " + std::to_string(n[1]) + " x " +
+                    std::to_string(n[2]) + " grid, which needs about " +
+                    memory_size_string(std::uint64_t(vertices * 3000.0)) +
+                    "; the memory budget is " + memory_size_string(std::uint64_t(budget)) +
+                    " (lower the mesh resolution)");
   // the grid in continuous voxel-index space, then mapped to world mm
   Tetrahedral_mesh_3 m = make_grid_tetrahedral_mesh(
       Point_3(0, 0, 0), Point_3(v.dims[0] - 1, v.dims[1] - 1, v.dims[2] - 1), n[0], n[1], n[2]);

@@ -50,6 +50,13 @@ inline std::string write_input(const std::uint8_t* data, std::size_t size,
   return write_file(data, size, "input" + extension);
 }
 
+/// libFuzzer's set-up hook: the readers keep stderr (see Stderr_capture), so that a sanitizer
+/// report from inside a format library reaches the fuzzer's log.
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  ::setenv("CGAL_LENS4D_KEEP_STDERR", "1", 1);
+  return 0;
+}
+
 /// Calls `read()`; our Error is fine, any other exception aborts (libFuzzer reports it).
 template <typename Read>
 void run(Read read) {

@@ -12,6 +12,7 @@
 #include "test_io_helpers.h"
 
 #include <CGAL_Lens4D/IO/deformation_io.h>
+#include <CGAL_Lens4D/volume_mesh.h>
 
 #include <nifti/nifti1.h>
 #include <nifti/nifti2.h>
@@ -59,12 +60,12 @@ void make_nifti1(const std::string& path, const std::array<int, 4>& dims, int da
 
 /// A NIfTI-2 single file with 64-bit dims.
 void make_nifti2(const std::string& path, const std::array<std::int64_t, 4>& dims,
-                 std::size_t data_bytes) {
+                 std::size_t data_bytes, short datatype = DT_UINT8) {
   nifti_2_header h;
   std::memset(&h, 0, sizeof(h));
   h.sizeof_hdr = 540;
   std::memcpy(h.magic, "n+2\0\r\n\032\n", 8);
-  h.datatype = DT_UINT8;
+  h.datatype = datatype;
   h.bitpix = 8;
   h.dim[0] = dims[0];
   for (int d = 1; d <= 3; ++d)
@@ -127,9 +128,9 @@ void read_default(const std::string& p) {
   read_volume(p);
 }
 
-std::vector<Row> rows() {
-  using E = Error_code;
-  const std::string long_line(1000, 'x');
+using E = Error_code;
+
+std::vector<Row> nifti_rows() {
   return {
       {"nifti2 dims 2^30 x 2^30 x 16 wrap past 2^64",
        [](const std::string& d) {
@@ -137,6 +138,18 @@ std::vector<Row> rows() {
          return d + "/wrap.nii";
        },
        read_default, E::MALFORMED_FILE, "past 2^64"},
+      {"nifti2 dim[0] = 1876326489246100992 (libnifti overflowed its stack; fuzz_nifti)",
+       [](const std::string& d) {
+         make_nifti2(d + "/dim0.nii", {1876326489246100992, 4, 3, 2}, 24);
+         return d + "/dim0.nii";
+       },
+       read_default, E::MALFORMED_FILE, "dim[0] = 1876326489246100992 is not"},
+      {"nifti2 datatype 7170 and a huge dim[0] (fuzz_nifti)",
+       [](const std::string& d) {
+         make_nifti2(d + "/type.nii", {1876326489246100992, 4, 3, 2}, 24, 7170);
+         return d + "/type.nii";
+       },
+       read_default, E::UNSUPPORTED_FORMAT, "NIfTI datatype 7170"},
       {"nifti2 dim 2^40 in one axis",
        [](const std::string& d) {
          make_nifti2(d + "/long.nii", {3, std::int64_t(1) << 40, 1, 1}, 8);
@@ -191,6 +204,12 @@ std::vector<Row> rows() {
          return d + "/neg.nii";
        },
        read_default, E::MALFORMED_FILE, "dim[2] = -3"},
+  };
+}
+
+std::vector<Row> nrrd_rows() {
+  const std::string long_line(1000, 'x');
+  return {
       {"nrrd unknown line of 1000 characters (Teem's stack buffer)",
        [long_line](const std::string& d) {
          make_text(d + "/long.nrrd",
@@ -305,6 +324,11 @@ std::vector<Row> rows() {
          return d + "/missing.nhdr";
        },
        read_default, E::IO_ERROR, "nothing.raw' does not exist"},
+  };
+}
+
+std::vector<Row> other_rows() {
+  return {
       {"inr 1024^3 claimed in 260 bytes",
        [](const std::string& d) {
          make_inr(d + "/big.inr", 1024, 1024, 1024, 4);
@@ -360,6 +384,14 @@ std::vector<Row> rows() {
          BOOST_CHECK_GT(default_maximum_memory(), std::uint64_t(0));
        },
        E::IO_ERROR, ""},
+      {"make_volume_mesh resolution 3000 on a 32^3 volume",
+       [](const std::string&) { return std::string(); },
+       [](const std::string&) {
+         internal::make_volume_mesh(make_volume({{32, 32, 32}}, {{1, 1, 1}},
+                                                Eigen::Vector3d::Zero(), Voxel_type::UINT8, 0.0),
+                                    3000);
+       },
+       E::INVALID_PARAMETER, "lower the mesh resolution"},
       {"memory size 20000000T (past 2^64)", [](const std::string&) { return std::string(); },
        [](const std::string&) { parse_memory_size("20000000T"); }, E::INVALID_PARAMETER,
        "memory size '20000000T'"},
@@ -373,7 +405,9 @@ std::vector<Row> rows() {
 
 BOOST_AUTO_TEST_CASE(hostile_reader_table) {
   const std::string dir = scratch_dir("hostile_readers");
-  const std::vector<Row> table = rows();
+  std::vector<Row> table = nifti_rows();
+  for (const auto& more : {nrrd_rows(), other_rows()})
+    table.insert(table.end(), more.begin(), more.end());
   BOOST_CHECK_GE(table.size(), std::size_t(15));
   for (const Row& row : table) {
     BOOST_TEST_CONTEXT(row.name) {
