@@ -148,6 +148,14 @@ void take_field(Scanned_header& h, const std::string& field, const std::string& 
     if (w[0] == "LIST")
       h.data_file = "LIST";
     else if (w.size() >= 4) {
+      // Teem formats the name with sprintf: only one %d (optionally %0Nd) is allowed.
+      const std::size_t percent = w[0].find('%');
+      std::size_t k = percent + 1;
+      while (percent != std::string::npos && k < w[0].size() && w[0][k] >= '0' && w[0][k] <= '9')
+        ++k;
+      if (percent == std::string::npos || k >= w[0].size() || w[0][k] != 'd' ||
+          w[0].find('%', k) != std::string::npos)
+        bad("the data file pattern " + shown(w[0]) + " is not a name with one %d");
       h.data_file = w[0];
       h.data_pattern = true;
     } else
@@ -171,6 +179,10 @@ Scanned_header read_header_lines(const std::string& path) {
                                            std::to_string(line.size()) +
                                            " characters (a NRRD header line may have at most " +
                                            std::to_string(max_line) + ")");
+    for (char c : line)
+      if ((static_cast<unsigned char>(c) < 0x20 && c != '\t') || c == 0x7f)
+        fail(Error_code::MALFORMED_FILE, "'" + path + "', line " + std::to_string(number) +
+                                             ": a control character (a NRRD header is text)");
     if (number > max_lines)
       fail(Error_code::MALFORMED_FILE,
            "'" + path + "': more than " + std::to_string(max_lines) + " header lines");
@@ -243,8 +255,13 @@ void scan_nrrd_header(const std::string& path, const Volume_read_limits& limits)
 
   std::vector<fs::path> files;
   if (h.data_file == "LIST")
-    for (const std::string& f : h.data_files)
+    for (const std::string& f : h.data_files) {
       files.push_back(data_file_path(f, path, limits.allow_external_data));
+      std::error_code ec;
+      if (!fs::is_regular_file(files.back(), ec))
+        fail(Error_code::IO_ERROR,
+             "'" + path + "': the detached data file " + shown(f) + " does not exist");
+    }
   else if (h.data_pattern) // the folder of the pattern decides
     data_file_path((fs::path(h.data_file).parent_path() / "x").string(), path,
                    limits.allow_external_data);

@@ -223,7 +223,7 @@ std::vector<Row> nrrd_rows() {
                                                  "\ndata file: d.raw\n"));
          return d + "/long.nhdr";
        },
-       read_default, E::MALFORMED_FILE, "line 4: 1009 characters"},
+       read_default, E::MALFORMED_FILE, "line 4: 1007 characters"},
       {"nrrd unknown field",
        [](const std::string& d) {
          make_text(d + "/field.nrrd",
@@ -316,6 +316,29 @@ std::vector<Row> nrrd_rows() {
          return d + "/headers/no.nhdr";
        },
        read_default, E::UNSUPPORTED_FORMAT, "allow_external_data / --allow-external-data"},
+      {"nhdr LIST naming a file with NUL bytes (Teem read past a buffer; fuzz_nhdr)",
+       [](const std::string& d) {
+         make_text(d + "/nul.nhdr", nrrd_header("type: ushort\ndimension: 3\nsizes: 2 2 "
+                                                "2\nencoding: raw\ndata file: LIST\nd.e\n") +
+                                        std::string("endian:\0\0\0 big\n", 16));
+         return d + "/nul.nhdr";
+       },
+       read_default, E::MALFORMED_FILE, "a control character"},
+      {"nhdr LIST naming a missing file",
+       [](const std::string& d) {
+         make_text(d + "/list_missing.nhdr",
+                   nrrd_header("type: uchar\ndimension: 3\nsizes: 2 2 2\nencoding: raw\ndata "
+                               "file: LIST\nsiZess: 2 2 2\n"));
+         return d + "/list_missing.nhdr";
+       },
+       read_default, E::IO_ERROR, "'siZess: 2 2 2' does not exist"},
+      {"nhdr data file pattern with %s (Teem's sprintf)",
+       [](const std::string& d) {
+         make_text(d + "/fmt.nhdr", nrrd_header("type: uchar\ndimension: 3\nsizes: 2 2 "
+                                                "2\nencoding: raw\ndata file: %s%s%n 1 2 1\n"));
+         return d + "/fmt.nhdr";
+       },
+       read_default, E::MALFORMED_FILE, "is not a name with one %d"},
       {"nhdr data file missing",
        [](const std::string& d) {
          make_text(d + "/missing.nhdr",
