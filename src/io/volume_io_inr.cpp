@@ -58,6 +58,15 @@ bool voxel_type_of_image(const _image& im, Voxel_type& type) {
 
 Volume_3 read_inr(const std::string& path, const Volume_read_limits& limits) {
   require_readable_file(path);
+  // CGAL ImageIO picks the format by the first bytes, not the extension: an ASCII PGM ("P2")
+  // named .inr sends it into a loop that never ends (found by fuzz_inr). Only INR goes in.
+  char magic[12] = {};
+  gzFile f = ::gzopen(path.c_str(), "rb");
+  const bool inr = f != nullptr && ::gzread(f, magic, sizeof(magic)) == int(sizeof(magic)) &&
+                   std::memcmp(magic, "#INRIMAGE-4#", sizeof(magic)) == 0;
+  if (f != nullptr) ::gzclose(f);
+  if (!inr)
+    fail(Error_code::MALFORMED_FILE, "'" + path + "': not an INR image (no #INRIMAGE-4# header)");
   int error = 0;
   Stderr_capture capture;
   _image* header = ::_readImageHeaderAndGetError(path.c_str(), &error);
