@@ -15,6 +15,7 @@ endif()
 option(CGAL_LENS4D_BUILD_TESTS "Build the Boost.Test suites" ON)
 option(CGAL_LENS4D_BUILD_EXAMPLES "Build the examples and the lens4d program" ON)
 option(CGAL_LENS4D_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+option(CGAL_LENS4D_BUILD_FUZZERS "Build the libFuzzer harnesses of the readers (clang; test/fuzz)" OFF)
 # TetGen 1.5 is AGPL-3+: a program linked with it must be distributed under the AGPL (README).
 option(CGAL_LENS4D_WITH_TETGEN "Mesh closed surfaces with TetGen (AGPL-3+, libtet1.5-dev)" ON)
 
@@ -93,6 +94,10 @@ if(CGAL_LENS4D_BUILD_BENCHMARKS)
 endif()
 if(CGAL_LENS4D_BUILD_TESTS)
   add_subdirectory(test)
+endif()
+if(CGAL_LENS4D_BUILD_FUZZERS)
+  enable_testing()
+  add_subdirectory(test/fuzz)
 endif()
 
 # ---- reference manual (doxygen): target `doc`, ctest doc_build ----------------------------

@@ -127,10 +127,10 @@ L4::Volume_3 on_input_grid(L4::Volume_3 v, const L4::Volume_3& input, const std:
 
 Inputs read_inputs(const Magnify_request& r, Progress& progress) {
   Inputs in;
-  in.volume = r.raw_dims.empty() ? L4::read_volume(r.input) : read_raw_input(r);
+  in.volume = r.raw_dims.empty() ? L4::read_volume(r.input, r.read_limits) : read_raw_input(r);
   const L4::Volume_3& v = in.volume;
   if (!r.labels_path.empty()) {
-    in.labels = L4::read_volume(r.labels_path);
+    in.labels = L4::read_volume(r.labels_path, r.read_limits);
     in.labels.is_label_image = true;
     // checked now, not when labels_magnified is written after the whole computation
     if (!L4::is_integer_voxel_type(in.labels.type))
@@ -220,7 +220,7 @@ void add_object_lenses(const Magnify_request& r, const L4::Volume_3& volume, Len
     if (x == 0) throw Usage_error("--lens-labels: label 0 is the background, not an object");
     l.ids.push_back(int(x));
   }
-  l.objects_volume = on_input_grid(L4::read_volume(l.objects_file), volume,
+  l.objects_volume = on_input_grid(L4::read_volume(l.objects_file, r.read_limits), volume,
                                    "the --lens-labels volume '" + l.objects_file + "'", progress);
   l.objects_volume.is_label_image = true;
   for (int id : l.ids)
