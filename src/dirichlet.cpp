@@ -30,7 +30,7 @@ Dirichlet_laplacian::Dirichlet_laplacian(std::size_t n, const std::vector<Cell>&
       ++first[v + 1];
   for (std::size_t i = 0; i < n; ++i)
     first[i + 1] += first[i];
-  std::vector<int> incident(std::size_t(first[n]));
+  std::vector<int> incident(static_cast<std::size_t>(first[n]));
   {
     std::vector<int> fill(first.begin(), first.end() - 1);
     for (std::size_t ci = 0; ci < cells.size(); ++ci)

@@ -164,7 +164,8 @@ Inputs read_inputs(const Magnify_request& r, Progress& progress) {
       << " mm) of '" << r.input << "': too fine for Mesh_3 on this grid";
     throw Usage_error(s.str());
   }
-  in.radius_mm = r.radius_voxels ? *r.radius_voxels * in.mean_spacing : r.radius_mm.value_or(30.0);
+  in.radius_mm = r.radius_voxels ? *r.radius_voxels * in.mean_spacing
+                                 : r.radius_mm.value_or(default_radius_mm(v));
   const double cell = mesh_cell_size(r, in);
   if (r.lens_labels.empty() && in.radius_mm < cell) {
     std::ostringstream s;

@@ -82,7 +82,7 @@ Volume_3 read_volume(const std::string& path,
 /// The limits a volume reader applies (the named parameters of `read_volume()`).
 struct Volume_read_limits {
   std::uint64_t maximum_memory = 0; ///< 0: `default_maximum_memory()`
-  bool allow_external_data = false;
+  bool allow_external_data = false; ///< an .nhdr may name a data file outside its folder
 };
 
 /// `read_volume()` with its limits as a struct.
