@@ -571,7 +571,7 @@ BOOST_AUTO_TEST_CASE(messages) {
   run_group({
       {M,
        "out of memory names the stage",
-       magnify({"--mesh-resolution", "400"}, o),
+       magnify({"--mesh-resolution", "100"}, o), // within the budget, not within 600 MB
        1,
        "out of memory while",
        o,
@@ -590,7 +590,9 @@ BOOST_AUTO_TEST_CASE(messages) {
        1,
        "in/missing.nii",
        o},
-      {M, "labels on another grid", magnify({"--labels", kV8}, o), 1, "grid", o},
+      // labels on another grid are resampled onto INPUT's (issue 10); the type is checked first
+      {M, "float labels on another grid", magnify({"--labels", kV8}, o), 1,
+       "needs an integer voxel type", o},
       {M, "NaN in the volume is NaN", {"magnify", kNan, "-q", "-o", o}, 1, "NaN", o},
       {M,
        "garbage deformation",

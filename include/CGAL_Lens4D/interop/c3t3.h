@@ -13,6 +13,8 @@
 #include <CGAL_Lens4D/magnify.h>
 #include <CGAL_Lens4D/named_parameters.h>
 
+// CGAL 5.5's tet_soup_to_c3t3.h calls CGAL::orientation in an assertion without including it
+#include <CGAL/Kernel/global_functions.h>
 #include <CGAL/Mesh_3/tet_soup_to_c3t3.h>
 #include <CGAL/number_utils.h>
 
