@@ -40,8 +40,10 @@ inline L4::Tetrahedral_mesh_3 jittered_grid(int n, double amount, unsigned seed 
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const double h = 1.0 / (n - 1);
   return deformed_grid(n, [&](const L4::Point_3& p) {
-    return L4::Point_3(p[0] + amount * h * u(rng), p[1] + amount * h * u(rng),
-                       p[2] + amount * h * u(rng));
+    // drawn in a fixed order (z, y, x: what GCC did with the three draws as arguments, whose
+    // order is unspecified; clang's left-to-right order made an inverted cell)
+    const double dz = u(rng), dy = u(rng), dx = u(rng);
+    return L4::Point_3(p[0] + amount * h * dx, p[1] + amount * h * dy, p[2] + amount * h * dz);
   });
 }
 
