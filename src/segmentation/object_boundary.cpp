@@ -3,7 +3,7 @@
 //
 // The boundary surface of a labelled object and the skeleton lens made from it.
 
-#include "../internal/common.h"
+#include "segmentation_common.h"
 #include "segmentation_internal.h"
 
 #include <CGAL_Lens4D/Skeleton_lens_3.h>
@@ -22,11 +22,6 @@
 
 namespace CGAL {
 namespace Lens4D {
-
-using internal::fail;
-using internal::mean_spacing;
-using internal::seconds_since;
-using internal::str;
 
 // ---- object boundary ---------------------------------------------------------------------------
 

@@ -4,7 +4,7 @@
 // The skeleton of an object: the mean curvature flow skeleton (skeleton.cpp), its pruning,
 // centring in the cross-sections and extension of its ends to the surface.
 
-#include "../internal/common.h"
+#include "segmentation_common.h"
 #include "segmentation_internal.h"
 
 #include <CGAL_Lens4D/Skeleton_lens_3.h>
@@ -23,11 +23,6 @@
 
 namespace CGAL {
 namespace Lens4D {
-
-using internal::fail;
-using internal::mean_spacing;
-using internal::seconds_since;
-using internal::str;
 
 // ---- skeleton ----------------------------------------------------------------------------------
 

@@ -3,7 +3,7 @@
 //
 // The skeleton lens: its distance structure (distance to the skeleton polylines) and the lens.
 
-#include "../internal/common.h"
+#include "segmentation_common.h"
 #include "segmentation_internal.h"
 
 #include <CGAL_Lens4D/Skeleton_lens_3.h>
@@ -22,11 +22,6 @@
 
 namespace CGAL {
 namespace Lens4D {
-
-using internal::fail;
-using internal::mean_spacing;
-using internal::seconds_since;
-using internal::str;
 
 namespace internal {
 
