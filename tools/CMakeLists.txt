@@ -3,7 +3,10 @@
 include(${PROJECT_SOURCE_DIR}/cmake/Lens4DDemoMeshes.cmake)
 lens4d_extract_demo_meshes(ellipsoid)
 lens4d_program(lens4d lens4d.cpp lens4d_common.cpp lens4d_options.cpp lens4d_magnify.cpp
-  lens4d_apply.cpp lens4d_surface.cpp lens4d_solid.cpp lens4d_output.cpp)
+  lens4d_apply.cpp lens4d_surface.cpp lens4d_solid.cpp lens4d_output.cpp lens4d_compare.cpp)
+# --compare adds its section to report.json with nlohmann-json (Debian nlohmann-json3-dev)
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(lens4d PRIVATE nlohmann_json::nlohmann_json)
 set_property(SOURCE lens4d_solid.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   LENS4D_DEFAULT_MESH_DIR="${LENS4D_DEMO_MESH_DIR}")
 install(TARGETS lens4d RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,5 +1,6 @@
 // lens4d magnify: reads the data, calls the library stage by stage with progress lines, writes
 // the outputs and the library's report. It computes nothing itself.
+#include "lens4d_compare.h"
 #include "lens4d_options.h"
 #include "lens4d_output.h"
 
@@ -22,6 +23,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <limits>
@@ -332,23 +334,16 @@ Label_outputs resample_labels(const Magnify_request& r, const Inputs& in, Lenses
 
 using Pictures = std::vector<std::pair<std::string, L4::Rgb_image>>;
 
+/// The pictures of the run; `fields` are `deformed_fields()` of `m`.
 Pictures make_pictures(const Inputs& in, const Lenses& l, const Label_outputs& labels,
-                       const L4::Volume_magnification& m, Progress& progress) {
+                       const L4::Volume_magnification& m, const Deformed_fields& fields,
+                       Progress& progress) {
   const L4::Volume_3& volume = in.volume;
   const L4::Lens_set_3& set = l.set;
   const L4::Volume_3 before_d = L4::make_field_volume(
       volume, [&](const L4::Point_3& p) { return set.normalized_distance(p); });
-  // deformed_lens_distance() and cell_values_volume(cell_distortion) in one pass over the cells
-  const std::vector<double>& cd = m.deformation.cell_distortion;
-  if (cd.size() != m.deformation.cells.size())
-    throw L4::Error(L4::Error_code::INVALID_MESH, "the deformation has no per-cell distortion");
-  L4::Volume_3 after_d = L4::make_field_volume(volume, [](const L4::Point_3&) { return 0.0; });
-  std::fill(after_d.data.begin(), after_d.data.end(), std::numeric_limits<double>::quiet_NaN());
-  L4::Volume_3 dist = after_d;
-  L4::for_each_deformed_voxel(m.deformation, [&](std::size_t i, int cell, const L4::Point_3& phi) {
-    after_d.data[i] = set.normalized_distance(phi);
-    dist.data[i] = cd[std::size_t(cell)];
-  });
+  const L4::Volume_3& after_d = fields.lens_distance;
+  const L4::Volume_3& dist = fields.distortion;
   const auto window = L4::percentile_window(volume);
   const Eigen::Vector3d& c = l.centre_voxel;
   const std::array<int, 3> voxel = {int(std::lround(c[0])), int(std::lround(c[1])),
@@ -397,7 +392,8 @@ void write_deformed_mesh(const L4::Volume_magnification& m, const std::string& m
 /// Writes the volumes, the deformation, the mesh and the pictures; returns the names written.
 std::vector<std::string> write_outputs(const Magnify_request& r, const Output_folder& folder,
                                        const std::string& ext, const L4::Volume_magnification& m,
-                                       const Label_outputs& labels, const Pictures& pictures) {
+                                       const Label_outputs& labels, const Pictures& pictures,
+                                       const Comparison* comparison) {
   std::vector<std::string> written;
   auto out = [&](const std::string& name) {
     check_test_failure_hook(written.size());
@@ -405,6 +401,9 @@ std::vector<std::string> write_outputs(const Magnify_request& r, const Output_fo
     return folder.file(name);
   };
   L4::write_volume(m.output, out("magnified." + ext), L4::Out_of_range_policy::CLAMP);
+  if (comparison) // --compare: the best classical lens's volume, to view beside magnified.EXT
+    L4::write_volume(comparison->best_output, out("magnified_" + comparison->best + "." + ext),
+                     L4::Out_of_range_policy::CLAMP);
   if (!r.labels_path.empty())
     L4::write_volume(labels.labels, out("labels_magnified." + ext), L4::Out_of_range_policy::CLAMP);
   L4::write_deformation(m.deformation, out("deformation.l4d"),
@@ -446,38 +445,6 @@ void print_summary(const Magnify_request& r, const std::string& ext, const Lense
               << o.voxels_after / o.voxels_before << ")\n";
 }
 
-/// A classical lens (--method) on the grid mesh of the volume, its parameter matched to the
-/// requested zoom, and the volume resampled through it.
-template <typename NP>
-L4::Volume_magnification classical_magnification(const Magnify_request& r, const Inputs& in,
-                                                 const Lenses& l, L4::Volume_report& report,
-                                                 const NP& np) {
-  const L4::internal::Options& o = r.library;
-  L4::Volume_magnification m;
-  m.mesh = L4::make_volume_mesh(in.volume, P::mesh_resolution(o.mesh_resolution));
-  const L4::Lens_3& sphere = *l.set[0].lens;
-  const L4::Comparison_lens lens =
-      r.method == "fisheye"
-          ? L4::Comparison_lens::fisheye(sphere.centre(), sphere.radius(), 0.0)
-          : L4::Comparison_lens::lamar(sphere.centre(), 0.5 * sphere.radius(), sphere.radius(), 1.0,
-                                       r.method == "lamar" ? L4::Comparison_lens_kind::LAMAR_LINEAR
-                                                           : L4::Comparison_lens_kind::LAMAR_CUBIC);
-  L4::Comparison_match match = L4::match_centre_magnification(
-      m.mesh, lens, o.magnification, o.centre_radius_fraction, o.magnification_tolerance);
-  report.method = r.method;
-  report.method_parameter_name = match.lens.parameter_name();
-  report.method_parameter = match.lens.parameter();
-  m.result.points = std::move(match.result.points);
-  m.result.texture = std::move(match.result.texture);
-  m.result.distortion = std::move(match.result.distortion);
-  m.result.heights.assign(m.mesh.number_of_vertices(), 0.0);
-  m.result.lens_heights = {0.0};
-  m.result.magnification_evaluations = match.evaluations;
-  m.deformation = L4::make_deformation(in.volume, m.mesh, &m.result);
-  m.output = L4::resample_volume(in.volume, m.deformation, np.resampling_statistics(&m.resampling));
-  return m;
-}
-
 /// The run after the lenses, on the named parameters `np` of the library (also the report's).
 template <typename NP>
 int magnify_and_write(const Magnify_request& r, Output_folder& folder, const Inputs& in, Lenses& l,
@@ -485,13 +452,20 @@ int magnify_and_write(const Magnify_request& r, Output_folder& folder, const Inp
   L4::Volume_report report;
   set_stage("magnifying");
   // one volume pipeline: on the Mesh_3 mesh, or on the grid mesh source; or a classical lens
-  const L4::Volume_magnification m =
-      r.method != "4d" ? classical_magnification(r, in, l, report, np)
-      : lm             ? L4::magnify_volume(in.volume, lm->mesh, l.set, np)
-           : L4::magnify_volume(in.volume, l.set, np.mesh_resolution(r.library.mesh_resolution));
-  if (r.method != "4d")
+  const auto classical = [&]() {
+    Classical_magnification c = classical_magnification(in.volume, *l.set[0].lens, r.method,
+                                                        r.library.magnification, r.library);
+    report.method = r.method;
+    report.method_parameter_name = c.parameter_name;
+    report.method_parameter = c.parameter;
     progress.stage("lens", r.method + " " + report.method_parameter_name + " = " +
                                std::to_string(report.method_parameter));
+    return std::move(c.magnification);
+  };
+  const L4::Volume_magnification m =
+      r.method != "4d" ? classical()
+      : lm             ? L4::magnify_volume(in.volume, lm->mesh, l.set, np)
+           : L4::magnify_volume(in.volume, l.set, np.mesh_resolution(r.library.mesh_resolution));
   const L4::Distortion_report& d = m.result.distortion;
   if (d.inverted_in_output + d.inverted_in_texture > 0 && !r.allow_folds)
     throw Fold_error(
@@ -502,7 +476,19 @@ int magnify_and_write(const Magnify_request& r, Output_folder& folder, const Inp
   set_stage("resampling the labels and drawing the pictures");
   const Label_outputs labels = resample_labels(r, in, l, m, progress);
   // pictures are computed before writing, so that a failure writes nothing
-  const Pictures pictures = r.no_pictures ? Pictures() : make_pictures(in, l, labels, m, progress);
+  const Deformed_fields fields =
+      r.no_pictures ? Deformed_fields() : deformed_fields(in.volume, l.set, m);
+  Pictures pictures =
+      r.no_pictures ? Pictures() : make_pictures(in, l, labels, m, fields, progress);
+  Comparison comparison;
+  if (r.compare) {
+    set_stage("comparing with the classical lenses");
+    comparison =
+        compare_methods(in.volume, l.set, l.centre_voxel, m,
+                        std::string("4D lens (") + L4::profile_name(r.library.profile) + ")",
+                        r.no_pictures ? nullptr : &fields, r.library, progress);
+    if (!r.no_pictures) pictures.emplace_back("compare.png", std::move(comparison.figure));
+  }
   std::string ext = r.format.empty() ? extension_of(r.input) : r.format;
   if (ext == "nhdr") ext = "nrrd";
   if (ext.empty()) ext = "nii.gz";
@@ -517,18 +503,27 @@ int magnify_and_write(const Magnify_request& r, Output_folder& folder, const Inp
   report.mesh_3 = lm ? &lm->statistics : nullptr;
   report.magnification = &m;
   set_stage("writing the outputs");
-  report.outputs = write_outputs(r, folder, ext, m, labels, pictures);
+  report.outputs =
+      write_outputs(r, folder, ext, m, labels, pictures, r.compare ? &comparison : nullptr);
   const L4::internal::Segmentation_options& s = r.segmentation;
   check_test_failure_hook(report.outputs.size());
-  L4::write_volume_report(folder.file("report.json"), report,
-                          np.lens_margin(s.lens_margin)
-                              .centre_skeleton(s.centre_skeleton)
-                              .extend_skeleton(s.extend_skeleton)
-                              .mesh_resolution(r.library.mesh_resolution));
+  const auto report_np = np.lens_margin(s.lens_margin)
+                             .centre_skeleton(s.centre_skeleton)
+                             .extend_skeleton(s.extend_skeleton)
+                             .mesh_resolution(r.library.mesh_resolution);
+  if (!r.compare) {
+    L4::write_volume_report(folder.file("report.json"), report, report_np);
+  } else { // the library's report with the "compare" section added
+    std::ofstream f(folder.file("report.json"), std::ios::binary);
+    f << report_with_comparison(L4::volume_report_json(report, report_np), comparison);
+    if (!f.flush())
+      throw L4::Error(L4::Error_code::IO_ERROR, "cannot write " + folder.file("report.json"));
+  }
   check_test_failure_hook(report.outputs.size() + 1);
   folder.commit();
   progress.stage("write", r.outdir + "/ (" + std::to_string(report.outputs.size()) + " files)");
   print_summary(r, ext, l, m, report.mesh_3);
+  if (r.compare) std::cout << comparison.summary;
   return 0;
 }
 

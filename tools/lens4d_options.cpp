@@ -48,6 +48,11 @@ magnify options (unit; default):
                            lens (LaMar et al. 2001 with a linear or C1 cubic border, focus
                            radius r/2; Sarkar-Brown fisheye) on the same sphere, its m or d
                            found for --magnification M (required) (-; 4d)
+  --compare                the 4D lens against each classical lens (lamar, lamar_cubic,
+                           fisheye) at its measured centre zoom, on the same sphere and grid:
+                           the best classical one (lowest mean s1/s3 inside the lens) in
+                           compare.png and magnified_METHOD.EXT, every method in report.json
+                           "compare" (-; off); a sphere lens on the grid, --method 4d only
   --lens-profile NAME       smooth_bump | cut_gaussian | spherical_cap | plateau | paper
                            (-; cut_gaussian); alias --profile
   --plateau-fraction T     flat top of the plateau profile, d < T (1; 0.5)
@@ -115,7 +120,9 @@ outputs in OUTDIR: magnified.EXT, deformation.l4d (reuse with `lens4d apply`), d
   height h and texture phi), report.json (every parameter and measured figure),
   slices.png (orthogonal slices through the lens centre, before | after, lens outline, object
   outlines with --lens-labels),
-  distortion.png (s1/s3 heat map with colour bar), mip.png (maximum intensity projection).
+  distortion.png (s1/s3 heat map with colour bar), mip.png (maximum intensity projection);
+  with --compare also compare.png (4D | best classical lens: slices and heat maps) and
+  magnified_METHOD.EXT (the best classical lens's volume).
 
 every subcommand writes all its outputs or none: into a temporary folder .OUTDIR.tmp-PID beside
 OUTDIR, moved into place at the end; a second run into the same OUTDIR fails at once (lock
@@ -320,6 +327,7 @@ const std::vector<Option>& magnify_options() {
        segmentation_flag(&L4::internal::Segmentation_options::extend_skeleton)},
       {{"--format"}, true, text(&R::format)},
       {{"--no-pictures"}, false, flag(&R::no_pictures)},
+      {{"--compare"}, false, flag(&R::compare)}, // issue 10, compare helper
       {{"--overwrite"}, false, flag(&R::overwrite)},
       {{"--allow-folds"}, false, flag(&R::allow_folds)},
       {{"--deformation-format"},
@@ -377,6 +385,15 @@ void check_request(const Magnify_request& r) {
     throw Usage_error("--method " + r.method +
                       " is a sphere lens on the grid: not with --mesh "
                       "mesh3 or --lens-labels");
+  // --compare (issue 10, compare helper): one sphere lens, the 4D method, the grid mesh
+  if (r.compare && r.method != "4d")
+    throw Usage_error("--compare runs every classical lens against the 4D lens: give it "
+                      "without --method " +
+                      r.method);
+  if (r.compare && !r.lens_labels.empty())
+    throw Usage_error("--compare is for one sphere lens: not with --lens-labels");
+  if (r.compare && r.mesh3())
+    throw Usage_error("--compare runs every lens on the grid mesh: not with --mesh mesh3");
   const std::string& f = r.format;
   if (!f.empty() && f != "nii.gz" && f != "nii" && f != "inr" && f != "inr.gz" && f != "nrrd")
     throw Usage_error("--format: unknown '" + f + "' (nii.gz, nii, inr, inr.gz, nrrd)");

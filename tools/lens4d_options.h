@@ -28,6 +28,8 @@ struct Magnify_request {
   std::vector<double> centre_voxel, centre_mm;
   std::optional<double> radius_mm, radius_voxels, height_rel, height_mm, magnification;
   bool no_pictures = false, no_mesh = false, quiet = false;
+  /// --compare (issue 10, compare helper): the 4D lens against the classical lenses at its zoom
+  bool compare = false;
   /// binary | text: the form of deformation.l4d
   std::string deformation_format = "binary";
   std::string method = "4d";       ///< 4d | lamar | lamar_cubic | fisheye

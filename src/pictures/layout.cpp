@@ -14,6 +14,39 @@ namespace Lens4D {
 
 using namespace pictures_internal;
 
+// ---- helpers shared with the other figures (pictures_internal.h) ----------------------------
+namespace pictures_internal {
+
+void blit(Rgb_image& dst, const Rgb_image& src, int x0, int y0) {
+  for (int y = 0; y < src.height; ++y)
+    for (int x = 0; x < src.width; ++x)
+      if (dst.contains(x0 + x, y0 + y)) dst.set_pixel(x0 + x, y0 + y, src.pixel(x, y));
+}
+
+Rgb_image with_direction_letters(const Rgb_image& image, const Plane_mapping& m) {
+  const Rgb_colour letter_colour{255, 120, 120};
+  const int s = 2, w = text_width("A", s), h = 7 * s, e = letter_margin;
+  Rgb_image out(image.width + 2 * e, image.height + 2 * e);
+  blit(out, image, e, e);
+  const int ym = e + (image.height - h) / 2, xm = e + (image.width - w) / 2;
+  draw_label(out, (e - w) / 2, ym, std::string(1, m.left), letter_colour, s);
+  draw_label(out, out.width - e + (e - w) / 2, ym, std::string(1, m.right), letter_colour, s);
+  draw_label(out, xm, (e - h) / 2, std::string(1, m.up), letter_colour, s);
+  draw_label(out, xm, out.height - e + (e - h) / 2, std::string(1, m.down), letter_colour, s);
+  return out;
+}
+
+Rgb_image with_title(const Rgb_image& image, const std::string& title, int height) {
+  const int width = std::max(image.width, text_width(title, 2) + 8);
+  Rgb_image strip(width, title_strip_height);
+  draw_label(strip, 4, (title_strip_height - 14) / 2, title, white, 2);
+  Rgb_image box(width, std::max(height, image.height));
+  blit(box, image, (width - image.width) / 2, (box.height - image.height) / 2);
+  return vconcat({strip, box});
+}
+
+} // namespace pictures_internal
+
 namespace {
 
 void check_images(const std::vector<Rgb_image>& images, int gap, const char* who) {
@@ -24,13 +57,6 @@ void check_images(const std::vector<Rgb_image>& images, int gap, const char* who
     if (im.width < 1 || im.height < 1 ||
         im.rgb.size() != 3 * std::size_t(im.width) * std::size_t(im.height))
       fail(Error_code::INVALID_PARAMETER, std::string(who) + ": an empty or inconsistent picture");
-}
-
-// Copies `src` into `dst` with its top-left corner at (x0, y0) (clipped).
-void blit(Rgb_image& dst, const Rgb_image& src, int x0, int y0) {
-  for (int y = 0; y < src.height; ++y)
-    for (int x = 0; x < src.width; ++x)
-      if (dst.contains(x0 + x, y0 + y)) dst.set_pixel(x0 + x, y0 + y, src.pixel(x, y));
 }
 
 void fill_rectangle(Rgb_image& image, int x0, int y0, int w, int h, Rgb_colour c) {
@@ -76,37 +102,6 @@ int title_block_height(const std::string& title) {
 }
 
 // ---- figures --------------------------------------------------------------------------------
-const Rgb_colour white{255, 255, 255}, letter_colour{255, 120, 120}, gap_colour{60, 60, 60};
-constexpr int figure_gap = 4, title_strip_height = 24;
-
-// The margin around each view that holds its direction letters (a letter is 14 pixels tall).
-constexpr int letter_margin = 20;
-
-// `image` in a black margin of letter_margin pixels, the world direction letters of mapping `m`
-// in the middle of each side: outside the image, never over it.
-Rgb_image with_direction_letters(const Rgb_image& image, const Plane_mapping& m) {
-  const int s = 2, w = text_width("A", s), h = 7 * s, e = letter_margin;
-  Rgb_image out(image.width + 2 * e, image.height + 2 * e);
-  blit(out, image, e, e);
-  const int ym = e + (image.height - h) / 2, xm = e + (image.width - w) / 2;
-  draw_label(out, (e - w) / 2, ym, std::string(1, m.left), letter_colour, s);
-  draw_label(out, out.width - e + (e - w) / 2, ym, std::string(1, m.right), letter_colour, s);
-  draw_label(out, xm, (e - h) / 2, std::string(1, m.up), letter_colour, s);
-  draw_label(out, xm, out.height - e + (e - h) / 2, std::string(1, m.down), letter_colour, s);
-  return out;
-}
-
-// `image` centred in a black box `height` pixels tall under a title strip, both as wide as the
-// wider of the image and the title (a title is never cut).
-Rgb_image with_title(const Rgb_image& image, const std::string& title, int height) {
-  const int width = std::max(image.width, text_width(title, 2) + 8);
-  Rgb_image strip(width, title_strip_height);
-  draw_label(strip, 4, (title_strip_height - 14) / 2, title, white, 2);
-  Rgb_image box(width, std::max(height, image.height));
-  blit(box, image, (width - image.width) / 2, (box.height - image.height) / 2);
-  return vconcat({strip, box});
-}
-
 // The three views of a row under their titles, all as tall as the tallest.
 std::vector<Rgb_image> titled_views(const std::vector<Rgb_image>& views,
                                     const std::vector<std::string>& titles) {

@@ -67,6 +67,24 @@ void contour_on_picture(Rgb_image& image, const Plane& p, const Plane_mapping& m
 /// Throws INVALID_PARAMETER unless lo and hi are finite with lo < hi; `what` names them.
 void check_range(double lo, double hi, const char* what);
 
+// ---- figure layout (src/pictures/layout.cpp), shared by the figures --------------------------
+const Rgb_colour white{255, 255, 255}, gap_colour{60, 60, 60};
+/// Pixels between the parts of a figure, and its frame; the height of a view's title strip.
+constexpr int figure_gap = 4, title_strip_height = 24;
+/// The margin around each view that holds its direction letters (a letter is 14 pixels tall).
+constexpr int letter_margin = 20;
+
+/// Copies `src` into `dst` with its top-left corner at (x0, y0) (clipped).
+void blit(Rgb_image& dst, const Rgb_image& src, int x0, int y0);
+
+/// `image` in a black margin of letter_margin pixels, the world direction letters of mapping `m`
+/// in the middle of each side: outside the image, never over it.
+Rgb_image with_direction_letters(const Rgb_image& image, const Plane_mapping& m);
+
+/// `image` centred in a black box `height` pixels tall under a title strip, both as wide as the
+/// wider of the image and the title (a title is never cut).
+Rgb_image with_title(const Rgb_image& image, const std::string& title, int height);
+
 } // namespace pictures_internal
 } // namespace Lens4D
 } // namespace CGAL

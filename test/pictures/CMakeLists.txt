@@ -13,7 +13,8 @@ add_executable(test_pictures
   test_pictures_render.cpp
   test_pictures_layout.cpp
   test_pictures_ch2.cpp
-  test_pictures_sizes.cpp)
+  test_pictures_sizes.cpp
+  test_pictures_compare.cpp)
 target_link_libraries(test_pictures PRIVATE CGAL_Lens4D::CGAL_Lens4D Boost::unit_test_framework)
 target_compile_definitions(test_pictures PRIVATE BOOST_TEST_DYN_LINK
   LENS4D_CH2_PATH="${LENS4D_MRICRON_DIR}/ch2.nii.gz"

@@ -1,5 +1,5 @@
 // The lens4d program: a real run, --help, and bad inputs that must fail cleanly, writing nothing.
-#include "volume_test_support.h"
+#include "lens4d_program_support.h"
 
 #include <CGAL_Lens4D/segmentation.h>
 
@@ -19,33 +19,6 @@ using namespace volume_test;
 
 namespace {
 
-struct Run {
-  int status;
-  std::string err, out;
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-Run run(const std::string& args) {
-  // a rerun of the tests replaces the outputs of the previous one (a non-empty OUTDIR is refused)
-  const std::string overwrite = args.find(" -o ") != std::string::npos ? " --overwrite" : "";
-  const std::string cmd =
-      std::string(LENS4D_PROGRAM) + " " + args + overwrite + " > prog_out.txt 2> prog_err.txt";
-  const int rc = std::system(cmd.c_str());
-  Run r{WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp("prog_err.txt"), slurp("prog_out.txt")};
-  return r;
-}
-
-bool exists(const std::string& p) {
-  struct stat st;
-  return stat(p.c_str(), &st) == 0;
-}
-
 // A 4x4x4 float NRRD written by hand (a test fixture), with one value and given spacings.
 void write_nrrd(const std::string& path, float value, const std::string& spacings) {
   std::ofstream f(path, std::ios::binary);
@@ -54,21 +27,6 @@ void write_nrrd(const std::string& path, float value, const std::string& spacing
   for (int i = 0; i < 64; ++i) {
     const float x = i == 21 ? value : float(i);
     f.write(reinterpret_cast<const char*>(&x), sizeof x);
-  }
-}
-
-void expect_failure(const std::string& args, const std::string& outdir, const std::string& words,
-                    int status = 1) {
-  BOOST_TEST_CONTEXT("lens4d " << args) {
-    const Run r = run(args + " -o " + outdir);
-    BOOST_TEST(r.status == status);
-    BOOST_TEST(r.err.find(words) != std::string::npos, "stderr was: " << r.err);
-    // one line gives the reason, and it is the last one (progress lines may come before it)
-    const std::size_t last = r.err.rfind("lens4d:");
-    BOOST_TEST((last != std::string::npos && r.err.find('\n', last) == r.err.size() - 1),
-               "stderr was: " << r.err);
-    BOOST_TEST(r.err.find("lens4d:") == last, "more than one reason line: " << r.err);
-    BOOST_TEST(!exists(outdir), "lens4d wrote " << outdir << " although it failed");
   }
 }
 
@@ -469,20 +427,7 @@ BOOST_AUTO_TEST_CASE(classical_methods_reach_the_zoom_and_keep_the_outside) {
       const Eigen::Vector3d centre(c[0].get<double>(), c[1].get<double>(), c[2].get<double>());
       // the grid's cells (40 vertices along 217 mm): a diagonal is below 10 mm
       const double beyond = rep["lens"]["radius_mm"].get<double>() + 10.0;
-      std::size_t outside = 0, differ = 0;
-      for (int k = 0; k < in.dims[2]; ++k)
-        for (int j = 0; j < in.dims[1]; ++j)
-          for (int i = 0; i < in.dims[0]; ++i)
-            if ((in.world_of_voxel(i, j, k) - centre).norm() > beyond) {
-              ++outside;
-              differ += out(i, j, k) != in(i, j, k);
-            }
-      BOOST_TEST(outside > in.data.size() / 2);
-      BOOST_TEST(differ == 0u);
-      std::size_t changed = 0; // and the lens did change the inside
-      for (std::size_t v = 0; v < in.data.size(); ++v)
-        changed += out.data[v] != in.data[v];
-      BOOST_TEST(changed > 1000u);
+      check_outside_kept(in, out, centre, beyond);
     }
   }
   BOOST_TEST(run("magnify --method lamar -o method_no_zoom").status == 2);

@@ -283,6 +283,41 @@ Rgb_image mip_before_after(const Volume_3& before, const Volume_3& after,
                            const Volume_3* lens_field_before, const Volume_3* lens_field_after,
                            const std::pair<double, double>& window);
 
+// ---- side-by-side comparison of lenses (lens4d magnify --compare) ---------------------------
+
+/// One method's column of `lens_comparison_figure()`: a magnified volume and what it shows.
+struct Lens_comparison_column {
+  std::string title;                    ///< e.g. "4D lens: zoom 2.31" (drawn above the column)
+  const Volume_3* volume = nullptr;     ///< the magnified volume (required)
+  const Volume_3* lens_field = nullptr; ///< lens distance of what each voxel shows, or null
+  const Volume_3* distortion = nullptr; ///< s1/s3 of the cell at each voxel, NaN outside
+};
+
+/// The integer factor by which `lens_comparison_figure()` enlarges the pictures of `v`: the
+/// smallest one that gives each of the three views at least `panel_readable_pixels` on its
+/// long side (2 for ch2, whose coronal view is 181 x 181; 4 for a 64^3 volume), and never less
+/// than `readable_scale(v)`. Throws `Error` as `readable_scale()`.
+int lens_comparison_scale(const Volume_3& v);
+
+/// A figure comparing magnifications side by side: one column per entry of `columns`, left to
+/// right, each under its title; in a column, one row per view (sagittal, coronal, axial through
+/// `voxel`), each row the gray slice of the column's volume in `window` (with the level-0.5 and
+/// level-1 curves of its lens field, as in `orthogonal_slices_before_after()`) and the heat map
+/// of its distortion field from `distortion_min` to `distortion_max` (with the level-1 curve of
+/// the lens field in white, as distortion.png of `lens4d magnify`). Every view is enlarged by
+/// `lens_comparison_scale()` and has its title and direction letters outside the image; one
+/// colour bar ("s1/s3") on the right serves every heat map; a legend line names the curves.
+/// For n^3 voxels of 1 mm and two columns the figure is 2 (2 (P + 40) + 4) + 12 + B + 8 pixels
+/// wide and 32 + 4 + 3 (P + 64) + 8 + 4 + 28 + 8 tall, P = n `lens_comparison_scale()` and B =
+/// `colour_bar_width(distortion_min, distortion_max, "s1/s3")`, when the titles fit.
+/// Throws `Error` (INVALID_PARAMETER) for an empty list, a null volume or distortion field,
+/// fields or volumes of other dims than the first column's volume, `voxel` outside it, or as
+/// `render_slice()` and `add_colour_bar()`.
+Rgb_image lens_comparison_figure(const std::vector<Lens_comparison_column>& columns,
+                                 const std::array<int, 3>& voxel,
+                                 const std::pair<double, double>& window, double distortion_min,
+                                 double distortion_max);
+
 
 /// \var Rgb_colour::r
 /// Red, 0..255.
