@@ -54,14 +54,17 @@ Rgb_image view_row(const Lens_comparison_column& c, int axis, int index, int sca
       figure_gap, gap_colour);
 }
 
-// A column: its title strip (larger letters when they fit) over its three view rows.
-Rgb_image column(const Lens_comparison_column& c, const std::array<int, 3>& voxel, int scale,
-                 const std::pair<double, double>& window, double dmin, double dmax) {
+// The three view rows of a column.
+Rgb_image column_body(const Lens_comparison_column& c, const std::array<int, 3>& voxel, int scale,
+                      const std::pair<double, double>& window, double dmin, double dmax) {
   std::vector<Rgb_image> rows;
   for (int axis = 0; axis < 3; ++axis)
     rows.push_back(view_row(c, axis, voxel[axis], scale, window, dmin, dmax));
-  const Rgb_image body = vconcat(rows, figure_gap, gap_colour);
-  const int text_scale = text_width(c.title, 3) + 16 <= body.width ? 3 : 2;
+  return vconcat(rows, figure_gap, gap_colour);
+}
+
+// A column: its title strip, letters `text_scale` times the font, over its body.
+Rgb_image titled_column(const Lens_comparison_column& c, const Rgb_image& body, int text_scale) {
   Rgb_image strip(std::max(body.width, text_width(c.title, text_scale) + 16), column_title_height);
   draw_label(strip, (strip.width - text_width(c.title, text_scale)) / 2,
              (column_title_height - text_height(c.title, text_scale)) / 2, c.title, white,
@@ -114,9 +117,15 @@ Rgb_image lens_comparison_figure(const std::vector<Lens_comparison_column>& colu
                std::to_string(voxel[1]) + ", " + std::to_string(voxel[2]) +
                ") is outside the volumes");
   const int scale = lens_comparison_scale(*columns[0].volume);
+  std::vector<Rgb_image> bodies;
+  int text_scale = 3; // the column titles: larger letters when every one fits its column
+  for (const Lens_comparison_column& c : columns) {
+    bodies.push_back(column_body(c, voxel, scale, window, distortion_min, distortion_max));
+    if (text_width(c.title, 3) + 16 > bodies.back().width) text_scale = 2;
+  }
   std::vector<Rgb_image> blocks;
-  for (const Lens_comparison_column& c : columns)
-    blocks.push_back(column(c, voxel, scale, window, distortion_min, distortion_max));
+  for (std::size_t i = 0; i < columns.size(); ++i)
+    blocks.push_back(titled_column(columns[i], bodies[i], text_scale));
   const Rgb_image with_bar = add_colour_bar(hconcat(blocks, column_gap, gap_colour), distortion_min,
                                             distortion_max, "s1/s3");
   const Rgb_image body =

@@ -1,5 +1,5 @@
 // lens4d magnify --compare: the 4D lens against the classical lenses at its measured zoom, on a
-// 64^3 volume made here (its own ctest entry, volume_compare: the suite is left out of `volume`).
+// 64^3 volume made here (its own ctest entry, volume_compare: the suite is disabled in `volume`).
 #include "lens4d_program_support.h"
 
 #include <CGAL_Lens4D/IO/pictures.h>
@@ -31,7 +31,7 @@ const L4::Volume_3& small_volume() {
           g(i, j, k) = ball ? 400 : 100 + 40 * std::sin(i / 2.5) * std::cos(j / 3.5) + 2 * k;
         }
     L4::write_volume(g, "compare64.nii");
-    return g;
+    return L4::read_volume("compare64.nii"); // the values as the program reads them (float32)
   }();
   return v;
 }
@@ -66,7 +66,8 @@ nlohmann::json report(const std::string& dir) {
 
 } // namespace
 
-BOOST_AUTO_TEST_SUITE(lens4d_compare)
+// disabled in the `volume` entry; the volume_compare entry runs it (--run_test=lens4d_compare)
+BOOST_AUTO_TEST_SUITE(lens4d_compare, *boost::unit_test::disabled())
 
 // One sphere lens at zoom 2: every classical lens is matched to the 4D lens's measured zoom
 // within 2%, leaves every voxel beyond the lens equal to the input (the report's count, and the
