@@ -64,27 +64,18 @@ nlohmann::json report(const std::string& dir) {
   return nlohmann::json::parse(slurp(dir + "/report.json"));
 }
 
-} // namespace
-
-// disabled in the `volume` entry; the volume_compare entry runs it (--run_test=lens4d_compare)
-BOOST_AUTO_TEST_SUITE(lens4d_compare, *boost::unit_test::disabled())
-
-// One sphere lens at zoom 2: every classical lens is matched to the 4D lens's measured zoom
-// within 2%, leaves every voxel beyond the lens equal to the input (the report's count, and the
-// best one's volume checked here), the best is the one with the lowest mean s1/s3 inside the
-// lens, compare.png is a valid PNG of the layout's size, and the 4D outputs are those of the
-// same run without --compare.
-BOOST_AUTO_TEST_CASE(the_classical_lenses_at_the_4d_zoom) {
-  const L4::Volume_3& in = small_volume();
-  const std::string base = "magnify compare64.nii --magnification 2 --no-mesh -q ";
-  const Run r = run(base + "--compare -o compare_small");
-  BOOST_TEST_REQUIRE(r.status == 0, r.err);
-  const nlohmann::json rep = report("compare_small");
+/// The compare section of `dir`/report.json of a run on `in`: every classical lens matched to
+/// the 4D lens's measured zoom within 2%, no inverted cell, every voxel beyond the lens equal to
+/// the input (the report's count, and the best one's volume `magnified_BEST.ext` checked here),
+/// the best is the lowest mean s1/s3 inside the lens, compare.png a valid PNG listed in the
+/// outputs. Returns the report.
+nlohmann::json check_comparison(const L4::Volume_3& in, const std::string& dir,
+                                const std::string& ext) {
+  const nlohmann::json rep = report(dir);
   BOOST_TEST_REQUIRE(rep.contains("compare"));
   const nlohmann::json& c = rep["compare"];
   const double zoom = rep["results"]["centre_magnification"].get<double>();
   BOOST_TEST(c["target_zoom"].get<double>() == zoom);
-  BOOST_TEST(std::abs(zoom / 2 - 1) <= 0.02, "4D zoom " << zoom);
   BOOST_TEST_REQUIRE(c["methods"].size() == 4u);
   BOOST_TEST(c["methods"][0]["method"] == "4d");
   std::string best;
@@ -109,22 +100,40 @@ BOOST_AUTO_TEST_CASE(the_classical_lenses_at_the_4d_zoom) {
   BOOST_TEST(c["best"] == best);
   BOOST_TEST(!c["criterion"].get<std::string>().empty());
   // the best classical lens's volume, checked here voxel by voxel
-  const std::string best_file = "magnified_" + best + ".nii";
+  const std::string best_file = "magnified_" + best + "." + ext;
   const auto& centre = rep["lens"]["centre_mm"];
   check_outside_kept(
-      in, L4::read_volume("compare_small/" + best_file),
+      in, L4::read_volume(dir + "/" + best_file),
       Eigen::Vector3d(centre[0].get<double>(), centre[1].get<double>(), centre[2].get<double>()),
       c["beyond_lens_mm"].get<double>(), 500);
-  // the figure
-  const nlohmann::json& bar = c["colour_bar_s1_s3"];
-  BOOST_TEST(bar[0].get<double>() == 1.0);
-  const std::array<int, 2> size = png_size("compare_small/compare.png");
-  const std::array<int, 2> expected = expected_figure_size(bar[1].get<double>());
-  BOOST_TEST(size[0] == expected[0]);
-  BOOST_TEST(size[1] == expected[1]);
+  BOOST_TEST(c["colour_bar_s1_s3"][0].get<double>() == 1.0);
+  BOOST_TEST(png_size(dir + "/compare.png")[0] > 0, "compare.png is not a valid PNG");
   for (const std::string f : {"compare.png", best_file.c_str()})
     BOOST_TEST((std::find(rep["outputs"].begin(), rep["outputs"].end(), f) != rep["outputs"].end()),
                f << " is not in the report's outputs");
+  return rep;
+}
+
+} // namespace
+
+// disabled in the `volume` entry; the volume_compare entry runs it (--run_test=lens4d_compare)
+BOOST_AUTO_TEST_SUITE(lens4d_compare, *boost::unit_test::disabled())
+
+// One sphere lens at zoom 2 on the 64^3 volume: check_comparison(), compare.png of the layout's
+// size, and the 4D outputs those of the same run without --compare.
+BOOST_AUTO_TEST_CASE(the_classical_lenses_at_the_4d_zoom) {
+  const std::string base = "magnify compare64.nii --magnification 2 --no-mesh -q ";
+  small_volume();
+  const Run r = run(base + "--compare -o compare_small");
+  BOOST_TEST_REQUIRE(r.status == 0, r.err);
+  const nlohmann::json rep = check_comparison(small_volume(), "compare_small", "nii");
+  const double zoom = rep["results"]["centre_magnification"].get<double>();
+  BOOST_TEST(std::abs(zoom / 2 - 1) <= 0.02, "4D zoom " << zoom);
+  const std::array<int, 2> size = png_size("compare_small/compare.png");
+  const std::array<int, 2> expected =
+      expected_figure_size(rep["compare"]["colour_bar_s1_s3"][1].get<double>());
+  BOOST_TEST(size[0] == expected[0]);
+  BOOST_TEST(size[1] == expected[1]);
   // --compare adds; the 4D outputs stay those of the run without it
   const Run plain = run(base + "-o compare_plain");
   BOOST_TEST_REQUIRE(plain.status == 0, plain.err);
@@ -134,6 +143,18 @@ BOOST_AUTO_TEST_CASE(the_classical_lenses_at_the_4d_zoom) {
         f << " differs with --compare");
   BOOST_TEST(!report("compare_plain").contains("compare"));
   BOOST_TEST(!exists("compare_plain/compare.png"));
+}
+
+// The default ch2 run (lens height 30 mm) with --compare: check_comparison(), and the views of
+// compare.png enlarged twice (ch2's 181-pixel views to 362): wider than the two columns of two
+// 362-pixel views.
+BOOST_AUTO_TEST_CASE(the_classical_lenses_at_the_4d_zoom_on_ch2) {
+  const Run r = run("magnify --compare --no-mesh -q -o compare_ch2");
+  BOOST_TEST_REQUIRE(r.status == 0, r.err);
+  check_comparison(ch2(), "compare_ch2", "nii.gz");
+  const std::array<int, 2> size = png_size("compare_ch2/compare.png");
+  BOOST_TEST(size[0] > 4 * (362 + 40));
+  BOOST_TEST(size[1] > 3 * (362 + 40));
 }
 
 // --compare is a sphere lens of the 4D method on the grid: anything else is a usage error.
