@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 
 #include <CGAL_Lens4D/internal/options.h>
+#include <CGAL_Lens4D/internal/parameter_list.h>
 
 #include <cmath>
 #include <ostream>
@@ -110,34 +111,25 @@ Interpolation interpolation_from_name(const std::string& s) {
 namespace internal {
 
 void Options::validate() const {
-  auto fail = [](const std::string& name, double v, const char* need) {
+  // each value against its range in the one list (internal/parameter_list.h)
+  auto check = [](const char* name, double v, const Parameter_range& range) {
+    if (range.contains(v)) return;
     std::ostringstream s;
-    s << "parameter " << name << " = " << v << " is invalid: it must be " << need;
+    s << "parameter " << name << " = " << v << " is invalid: it must be " << range.text;
     throw Error(std::isnan(v) ? Error_code::NON_FINITE_INPUT : Error_code::INVALID_PARAMETER,
                 s.str());
   };
-  // lens_height < 0 means "default"; only -1 (the documented sentinel) is accepted as negative
-  if (std::isnan(lens_height) || std::isinf(lens_height) ||
-      (lens_height < 0 && lens_height != -1.0))
-    fail("lens_height", lens_height, "finite and >= 0 (or omitted)");
-  if (!(shape.gaussian_width > 0) || !std::isfinite(shape.gaussian_width))
-    fail("gaussian_width", shape.gaussian_width, "finite and > 0");
-  if (!(shape.plateau_fraction >= 0 && shape.plateau_fraction < 1))
-    fail("plateau_fraction", shape.plateau_fraction, "in [0, 1)");
-  if (!(solver_tolerance > 0 && solver_tolerance < 1))
-    fail("solver_tolerance", solver_tolerance, "in (0, 1)");
-  if (!(convergence_threshold > 0) || !std::isfinite(convergence_threshold))
-    fail("convergence_threshold", convergence_threshold, "finite and > 0");
-  if (number_of_iterations < 1) fail("number_of_iterations", number_of_iterations, ">= 1");
-  if (!(centre_radius_fraction > 0 && centre_radius_fraction <= 1))
-    fail("centre_radius_fraction", centre_radius_fraction, "in (0, 1]");
-  if (std::isnan(magnification) || std::isinf(magnification) ||
-      (magnification > 0 && magnification < 1) || (magnification <= 0 && magnification != -1.0))
-    fail("magnification", magnification, ">= 1 (or omitted)");
-  if (mesh_resolution < 2) fail("mesh_resolution", mesh_resolution, ">= 2");
-  if (!std::isfinite(background_value)) fail("background_value", background_value, "finite");
-  if (!(magnification_tolerance > 0 && magnification_tolerance < 0.5))
-    fail("magnification_tolerance", magnification_tolerance, "in (0, 0.5)");
+  check("lens_height", lens_height, ranges::lens_height);
+  check("gaussian_width", shape.gaussian_width, ranges::gaussian_width);
+  check("plateau_fraction", shape.plateau_fraction, ranges::plateau_fraction);
+  check("solver_tolerance", solver_tolerance, ranges::solver_tolerance);
+  check("convergence_threshold", convergence_threshold, ranges::convergence_threshold);
+  check("number_of_iterations", number_of_iterations, ranges::number_of_iterations);
+  check("centre_radius_fraction", centre_radius_fraction, ranges::centre_radius_fraction);
+  check("magnification", magnification, ranges::magnification);
+  check("mesh_resolution", mesh_resolution, ranges::mesh_resolution);
+  check("background_value", background_value, ranges::background_value);
+  check("magnification_tolerance", magnification_tolerance, ranges::magnification_tolerance);
 }
 
 } // namespace internal

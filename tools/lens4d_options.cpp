@@ -2,10 +2,13 @@
 
 #include <CGAL_Lens4D/Error.h>
 #include <CGAL_Lens4D/IO/deformation_io.h>
+#include <CGAL_Lens4D/internal/parameter_list.h>
 
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <sstream>
+#include <type_traits>
 
 namespace L4 = CGAL::Lens4D;
 
@@ -15,7 +18,9 @@ const char* const kDefaultInput = "/usr/share/mricron/templates/ch2.nii.gz";
 
 namespace {
 
-const char* kHelp = R"(lens4d - the 4D geometry lens (Li, Zhao & Qin) on volumes
+// `lens4d --help` is this text, the option lines made from magnify_options() (the named
+// parameters' lines from the one list, internal/parameter_list.h), then kHelpTail.
+const char* kHelpHead = R"(lens4d - the 4D geometry lens (Li, Zhao & Qin) on volumes
 
 usage:
   lens4d magnify [INPUT] [options] [-o OUTDIR]
@@ -29,87 +34,9 @@ INPUT: a volume (.nii, .nii.gz, .inr, .inr.gz, .nrrd, .nhdr). Default for `magni
   /usr/share/mricron/templates/ch2.nii.gz (Debian package mricron-data), with the lens on
   the thalami and lateral ventricles (voxel 91,116,82, radius 30 mm).
 
-magnify options (unit; default):
-  --centre-voxel I,J,K     lens centre in voxel indices (voxels; volume centre, or the ch2 ROI)
-  --centre-mm X,Y,Z        lens centre in world coordinates (mm; -)
-  --radius-mm R            lens radius (mm; 30, or a sixth of the volume's shortest side
-                           (dims x spacing) when that is smaller: 30 for ch2's 181 mm)
-  --radius-voxels R        lens radius in voxels, times the mean spacing (voxels; -)
-  --height H               lens height H relative to the radius (1; 1.0, i.e. H = r)
-  --height-mm H            lens height in mm (mm; -)
-  --magnification M        target centre zoom instead of a height: the height is searched until
-                           the measured zoom is within 2% of M (1; -), or the run fails with
-                           "out of reach" when M needs inverted cells
-  --magnification-tolerance T
-                           relative tolerance of that search (1; 0.02)
-  --centre-radius-fraction F
-                           the centre zoom is measured on the ball of radius F r (1; 0.1)
-    --method NAME            4d | lamar | lamar_cubic | fisheye: the 4D lens, or a classical
-                           lens (LaMar et al. 2001 with a linear or C1 cubic border, focus
-                           radius r/2; Sarkar-Brown fisheye) on the same sphere, its m or d
-                           found for --magnification M (required) (-; 4d)
-  --lens-profile NAME       smooth_bump | cut_gaussian | spherical_cap | plateau | paper
-                           (-; cut_gaussian); alias --profile
-  --plateau-fraction T     flat top of the plateau profile, d < T (1; 0.5)
-  --gaussian-width W       width of cut_gaussian, in radii (1; 1)
-  --mesh NAME              grid | mesh3: the tetrahedral mesh of the volume's box (-; grid)
-                           grid: a uniform grid of --mesh-resolution vertices per longest axis;
-                           mesh3: CGAL Mesh_3 on the --labels volume (required), every cell
-                           carrying its label (subdomain), so label boundaries are mesh faces;
-                           its statistics go to the progress lines and report.json
-  --mesh-resolution N      grid: vertices along the longest axis (-; 40)
-  --mesh-size MM           mesh3: Mesh_3 cell size MM, facet size MM/2, facet distance MM/8,
-                           facet angle 30, radius-edge ratio 3; at least 4 voxel spacings
-                           (mm; 12 voxel spacings, the geometric mean of the spacing)
-  --laplacian-weights NAME fem | paper: weights of the texture transfer (-; fem);
-                           alias --laplacian
-  --flattening-weights NAME
-                           cotangent | scaled_cotangent | paper | uniform (-; cotangent);
-                           alias --flattening
-  --linear-solver NAME     auto | cg | cg_ssor | ldlt | lu (-; auto); alias --solver
-  --solver-tolerance EPS   relative residual of the iterative linear solvers (1; 1e-8)
-  --convergence-threshold EPS
-                           flattening stop: largest move / bbox diagonal (1; 1e-4);
-                           alias --tolerance
-  --number-of-iterations N flattening iteration limit (-; 100); alias --iterations
-  --no-transfer            skip the harmonic texture transfer (the paper's Fig. 4 ablation);
-                           the same as --texture-transfer false
-  --interpolation NAME     auto | trilinear | nearest (-; auto: nearest for label images)
-  --background-value V     grid: value of output voxels outside every cell (input units; 0);
-                           alias --background;
-                           with mesh3 such voxels (a thin layer along the box edges) keep
-                           their input value
-  --labels FILE            a label volume on the grid of INPUT: resampled with the same
-                           deformation (nearest), written as labels_magnified.EXT, and the
-                           volume that --mesh mesh3 meshes. On another grid of the same
-                           world space (e.g. FSL's MNI 182x218x182 for ch2), FILE is first
-                           resampled (nearest) onto INPUT's grid through both voxel-to-world
-                           matrices; the same for --lens-labels
-  --raw-dims NX,NY,NZ      read INPUT as raw voxels (x fastest, little endian) of these dims (-; -)
-  --raw-type T             uint8 | int16 | uint16 | int32 | float32 | float64 (-; required with raw)
-  --raw-spacing SX,SY,SZ   voxel size of a raw input (mm; 1,1,1)
-  --lens-labels FILE:ID[,ID...]
-                           magnify segmented objects instead of a sphere: one skeleton
-                           (medial-axis) lens per label ID of FILE (INPUT's world space); the
-                           height is relative to each object's d_m (largest distance of the
-                           object to its skeleton) (-; -); slices.png outlines each object
-                           before (FILE) and after (FILE resampled, nearest), one colour each
-  --lens-margin MM         added to each object's d_m (mm; 0)
-  --centre-skeleton B      move the skeleton onto the medial ridge (true|false; true)
-  --extend-skeleton B      extend skeleton ends to the boundary (true|false; true)
-  --format EXT             nii.gz | nii | inr | inr.gz | nrrd (-; the input's format)
-  --no-pictures            do not write the PNG figures
-  --deformation-format F   binary | text: the form of deformation.l4d (-; binary: compact, with
-                           a checksum; text: readable); `lens4d apply` reads both
-  --no-mesh                do not write deformed.mesh / deformed.vtu
-  --allow-folds            write a result that has inverted cells (else exit status 3)
-  -o, --output OUTDIR      output folder, created if needed (-; lens4d_output); an existing
-                           non-empty OUTDIR is refused unless --overwrite
-  --overwrite              replace a non-empty OUTDIR whole (never mixed with the old files)
-  -q, --quiet              no progress lines on stderr
-  --max-memory SIZE        refuse inputs whose voxels need more (bytes, or 512M, 4G; half the RAM)
-  --allow-external-data    let an .nhdr read a data file outside its folder (-; no)
+)";
 
+const char* kHelpTail = R"(
 outputs in OUTDIR: magnified.EXT, deformation.l4d (reuse with `lens4d apply`), deformed.mesh
   (Medit), deformed.vtu (ParaView: per-cell distortion s1/s3 and magnification, per-vertex
   height h and texture phi), report.json (every parameter and measured figure),
@@ -133,23 +60,84 @@ exit status (one line "lens4d: ..." on stderr gives the reason):
   130, 143  interrupted by SIGINT, SIGTERM (nothing written)
 )";
 
-} // namespace
-
-namespace {
-
 using Setter = std::function<void(Magnify_request&, const std::string& name, const std::string& v)>;
+using Info = L4::internal::Parameter_info;
 
-/// One option: its names (the named parameter's first, then today's aliases), whether it takes a
-/// value, and what it sets.
+/// One option: its names (the named parameter's first, then today's aliases), the name of its
+/// value ("" for a switch), its --help text and what it sets; `parameter`: its row in the list.
 struct Option {
   std::vector<std::string> names;
-  bool takes_value;
+  std::string value;
+  std::string help;
   Setter set;
+  const Info* parameter = nullptr;
+  bool takes_value() const { return !value.empty(); }
 };
 
-Setter number(double L4::internal::Options::*field) {
-  return [field](Magnify_request& r, const std::string& n, const std::string& v) {
-    r.library.*field = parse_number(n, v);
+/// A setter of a named parameter, made with its row (for its range).
+using Make_setter = std::function<Setter(const Info&)>;
+
+/// The option that sets the named parameter `name` (a row of the one list): its flag, aliases,
+/// value name and help come from the row; `extra` is added to the help (choices, a note).
+Option param(const char* name, const Make_setter& make, const std::string& extra = "") {
+  const Info* p = L4::internal::find_user_parameter(name);
+  if (!p || p->flag[0] == '\0')
+    throw std::logic_error(std::string("lens4d: no command-line row for parameter ") + name);
+  Option o;
+  o.names.push_back(p->flag);
+  std::istringstream aliases(p->aliases);
+  for (std::string a; aliases >> a;)
+    o.names.push_back(a);
+  o.value = p->value;
+  std::string doc = p->doc;
+  doc.erase(std::remove(doc.begin(), doc.end(), '`'), doc.end());
+  o.help =
+      doc + (extra.empty() ? "" : "; " + extra) + " (" + p->unit + "; " + p->help_default + ")";
+  o.set = make(*p);
+  o.parameter = p;
+  return o;
+}
+
+/// An option of the program alone (no named parameter): names, value name, help, setter.
+Option program(std::vector<std::string> names, const std::string& value, const std::string& help,
+               Setter set) {
+  return Option{std::move(names), value, help, std::move(set), nullptr};
+}
+
+Make_setter fixed(Setter s) {
+  return [s](const Info&) { return s; };
+}
+
+/// A number (an int field: an integer) of the library's options or a segmentation option,
+/// checked against its row's range.
+template <typename Field>
+Make_setter number(Field field) {
+  return [field](const Info& p) -> Setter {
+    const L4::internal::Parameter_range range = p.range;
+    return [field, range](Magnify_request& r, const std::string& n, const std::string& v) {
+      using T = std::decay_t<decltype(field(r))>;
+      const T x = std::is_integral<T>::value ? T(parse_int(n, v)) : T(parse_number(n, v));
+      if (!range.contains(x)) throw Usage_error(n + ": '" + v + "' must be " + range.text);
+      field(r) = x;
+    };
+  };
+}
+
+template <typename Field>
+Make_setter boolean(Field field) {
+  return fixed([field](Magnify_request& r, const std::string& n, const std::string& v) {
+    field(r) = parse_bool(n, v);
+  });
+}
+
+/// `make`'s setter, that also records in `given` that the option was given.
+Make_setter marking(const Make_setter& make, bool Magnify_request::*given) {
+  return [make, given](const Info& p) -> Setter {
+    const Setter set = make(p);
+    return [set, given](Magnify_request& r, const std::string& n, const std::string& v) {
+      set(r, n, v);
+      r.*given = true;
+    };
   };
 }
 
@@ -173,178 +161,209 @@ Setter flag(bool Magnify_request::*field) {
   return [field](Magnify_request& r, const std::string&, const std::string&) { r.*field = true; };
 }
 
-Setter segmentation_flag(bool L4::internal::Segmentation_options::*field) {
-  return [field](Magnify_request& r, const std::string& n, const std::string& v) {
-    r.segmentation.*field = parse_bool(n, v);
+/// The setter of a choice, through the library's reader of its names.
+template <typename Field, typename From_name>
+Make_setter choice(Field field, From_name from_name) {
+  return fixed([field, from_name](Magnify_request& r, const std::string&, const std::string& v) {
+    field(r) = from_name(v);
+  });
+}
+
+using R = Magnify_request;
+#define LENS4D_FIELD(expr)                                                                         \
+  [](R & r) -> auto& {                                                                             \
+    return r.expr;                                                                                 \
+  }
+
+std::vector<Option> lens_options() {
+  return {
+      program({"--centre-voxel", "--center-voxel"}, "I,J,K",
+              "lens centre in voxel indices (voxels; volume centre, or the ch2 ROI)",
+              list3(&R::centre_voxel)),
+      program({"--centre-mm", "--center-mm"}, "X,Y,Z", "lens centre in world coordinates (mm; -)",
+              list3(&R::centre_mm)),
+      program({"--radius-mm"}, "R",
+              "lens radius (mm; 30, or a sixth of the volume's shortest side (dims x spacing) "
+              "when that is smaller: 30 for ch2's 181 mm)",
+              positive(&R::radius_mm)),
+      program({"--radius-voxels"}, "R", "lens radius in voxels, times the mean spacing (voxels; -)",
+              positive(&R::radius_voxels)),
+      program({"--height"}, "H", "lens height H relative to the radius (1; 1.0, i.e. H = r)",
+              [](R& r, const std::string& n, const std::string& v) {
+                r.height_rel = parse_number(n, v);
+                if (*r.height_rel < 0) throw Usage_error(n + ": '" + v + "' must be >= 0");
+              }),
+      param("lens_height", fixed([](R& r, const std::string& n, const std::string& v) {
+              r.height_mm = parse_number(n, v);
+              if (*r.height_mm < 0) throw Usage_error(n + ": '" + v + "' must be >= 0 (mm)");
+            }),
+            "not with --height"),
+      param("magnification", fixed([](R& r, const std::string& n, const std::string& v) {
+              r.magnification = parse_number(n, v);
+              if (!(*r.magnification > 1))
+                throw Usage_error(n + ": '" + v + "' must be > 1 (a zoom of the lens centre)");
+              r.library.magnification = *r.magnification;
+            }),
+            "instead of a height: the run fails with \"out of reach\" when M needs inverted "
+            "cells"),
+      param("magnification_tolerance", number(LENS4D_FIELD(library.magnification_tolerance))),
+      param("centre_radius_fraction", number(LENS4D_FIELD(library.centre_radius_fraction))),
+      program({"--method"}, "NAME",
+              "4d | lamar | lamar_cubic | fisheye: the 4D lens, or a classical lens (LaMar et al. "
+              "2001 with a linear or C1 cubic border, focus radius r/2; Sarkar-Brown fisheye) on "
+              "the same sphere, its m or d found for --magnification M (required) (-; 4d)",
+              [](R& r, const std::string&, const std::string& v) {
+                if (v != "4d" && v != "lamar" && v != "lamar_cubic" && v != "fisheye")
+                  throw Usage_error("--method: unknown '" + v +
+                                    "' (4d, lamar, lamar_cubic, fisheye)");
+                r.method = v;
+              }),
+      param("lens_profile", choice(LENS4D_FIELD(library.profile), L4::profile_from_name),
+            "smooth_bump | cut_gaussian | spherical_cap | plateau | paper"),
+      param("plateau_fraction", number(LENS4D_FIELD(library.shape.plateau_fraction))),
+      param("gaussian_width", number(LENS4D_FIELD(library.shape.gaussian_width))),
   };
 }
 
-/// The options of `lens4d magnify` and their aliases, in the order of `lens4d --help`.
-const std::vector<Option>& magnify_options() {
-  using R = Magnify_request;
-  using O = L4::internal::Options;
-  static const std::vector<Option> options = {
-      {{"-o", "--output"}, true, text(&R::outdir)},
-      {{"--centre-voxel", "--center-voxel"}, true, list3(&R::centre_voxel)},
-      {{"--centre-mm", "--center-mm"}, true, list3(&R::centre_mm)},
-      {{"--radius-mm"}, true, positive(&R::radius_mm)},
-      {{"--radius-voxels"}, true, positive(&R::radius_voxels)},
-      {{"--height"},
-       true,
-       [](R& r, const std::string& n, const std::string& v) {
-         r.height_rel = parse_number(n, v);
-         if (*r.height_rel < 0) throw Usage_error(n + ": '" + v + "' must be >= 0");
-       }},
-      {{"--height-mm"},
-       true,
-       [](R& r, const std::string& n, const std::string& v) {
-         r.height_mm = parse_number(n, v);
-         if (*r.height_mm < 0) throw Usage_error(n + ": '" + v + "' must be >= 0 (mm)");
-       }},
-      {{"--magnification"},
-       true,
-       [](R& r, const std::string& n, const std::string& v) {
-         r.magnification = parse_number(n, v);
-         if (!(*r.magnification > 1))
-           throw Usage_error(n + ": '" + v + "' must be > 1 (a zoom of the lens centre)");
-         r.library.magnification = *r.magnification;
-       }},
-      {{"--magnification-tolerance"}, true, number(&O::magnification_tolerance)},
-      {{"--centre-radius-fraction", "--center-radius-fraction"},
-       true,
-       number(&O::centre_radius_fraction)},
-      {{"--lens-profile", "--profile"},
-       true,
-       [](R& r, const std::string&, const std::string& v) {
-         r.library.profile = L4::profile_from_name(v);
-       }},
-      {{"--plateau-fraction"},
-       true,
-       [](R& r, const std::string& n, const std::string& v) {
-         r.library.shape.plateau_fraction = parse_number(n, v);
-       }},
-      {{"--gaussian-width"},
-       true,
-       [](R& r, const std::string& n, const std::string& v) {
-         r.library.shape.gaussian_width = parse_number(n, v);
-       }},
-      {{"--mesh-resolution"},
-       true,
-       [](R& r, const std::string& n, const std::string& v) {
-         r.library.mesh_resolution = parse_int(n, v);
-         if (r.library.mesh_resolution < 2) throw Usage_error(n + ": '" + v + "' must be >= 2");
-         r.mesh_resolution_given = true;
-       }},
-      {{"--method"},
-       true,
-       [](R& r, const std::string&, const std::string& v) {
-         if (v != "4d" && v != "lamar" && v != "lamar_cubic" && v != "fisheye")
-           throw Usage_error("--method: unknown '" + v + "' (4d, lamar, lamar_cubic, fisheye)");
-         r.method = v;
-       }},
-      {{"--mesh"},
-       true,
-       [](R& r, const std::string&, const std::string& v) {
-         if (v != "grid" && v != "mesh3")
-           throw Usage_error("--mesh: unknown '" + v + "' (grid, mesh3)");
-         r.mesh_kind = v;
-       }},
-      {{"--mesh-size"},
-       true,
-       [](R& r, const std::string& n, const std::string& v) {
-         try {
-           r.mesh_size = parse_positive(n, v);
-         } catch (const Usage_error& e) {
-           throw Usage_error(std::string(e.what()) +
-                             " (--mesh-size must be a finite length > 0, mm)");
-         }
-       }},
-      {{"--laplacian-weights", "--laplacian"},
-       true,
-       [](R& r, const std::string&, const std::string& v) {
-         r.library.laplacian_weights = L4::laplacian_weights_from_name(v);
-       }},
-      {{"--flattening-weights", "--flattening"},
-       true,
-       [](R& r, const std::string&, const std::string& v) {
-         r.library.flattening_weights = L4::flattening_weights_from_name(v);
-       }},
-      {{"--linear-solver", "--solver"},
-       true,
-       [](R& r, const std::string&, const std::string& v) {
-         r.library.linear_solver = L4::linear_solver_from_name(v);
-       }},
-      {{"--solver-tolerance"}, true, number(&O::solver_tolerance)},
-      {{"--convergence-threshold", "--tolerance"}, true, number(&O::convergence_threshold)},
-      {{"--number-of-iterations", "--iterations"},
-       true,
-       [](R& r, const std::string& n, const std::string& v) {
-         r.library.number_of_iterations = parse_int(n, v);
-         if (r.library.number_of_iterations < 1)
-           throw Usage_error(n + ": '" + v + "' must be >= 1");
-       }},
-      {{"--no-transfer"},
-       false,
-       [](R& r, const std::string&, const std::string&) { r.library.texture_transfer = false; }},
-      {{"--texture-transfer"},
-       true,
-       [](R& r, const std::string& n, const std::string& v) {
-         r.library.texture_transfer = parse_bool(n, v);
-       }},
-      {{"--interpolation"},
-       true,
-       [](R& r, const std::string&, const std::string& v) {
-         r.library.interpolation = parse_interpolation(v);
-       }},
-      {{"--background-value", "--background"},
-       true,
-       [](R& r, const std::string& n, const std::string& v) {
-         r.library.background_value = parse_number(n, v);
-         r.background_given = true;
-       }},
-      {{"--labels"}, true, text(&R::labels_path)},
-      {{"--raw-dims"}, true, list3(&R::raw_dims)},
-      {{"--raw-type"}, true, text(&R::raw_type)},
-      {{"--raw-spacing"}, true, list3(&R::raw_spacing)},
-      {{"--lens-labels"}, true, text(&R::lens_labels)},
-      {{"--lens-margin"},
-       true,
-       [](R& r, const std::string& n, const std::string& v) {
-         r.segmentation.lens_margin = parse_number(n, v);
-       }},
-      {{"--centre-skeleton", "--center-skeleton"},
-       true,
-       segmentation_flag(&L4::internal::Segmentation_options::centre_skeleton)},
-      {{"--extend-skeleton"},
-       true,
-       segmentation_flag(&L4::internal::Segmentation_options::extend_skeleton)},
-      {{"--format"}, true, text(&R::format)},
-      {{"--no-pictures"}, false, flag(&R::no_pictures)},
-      {{"--overwrite"}, false, flag(&R::overwrite)},
-      {{"--allow-folds"}, false, flag(&R::allow_folds)},
-      {{"--deformation-format"},
-       true,
-       [](R& r, const std::string&, const std::string& v) {
-         L4::parse_deformation_format(v); // throws INVALID_PARAMETER: a usage error
-         r.deformation_format = v;
-       }},
-      {{"--no-mesh"}, false, flag(&R::no_mesh)},
-      {{"-q", "--quiet"}, false, flag(&R::quiet)},
-      {{"--max-memory"},
-       true,
-       [](R& r, const std::string& n, const std::string& v) {
-         try {
-           r.read_limits.maximum_memory = L4::parse_memory_size(v);
-         } catch (const L4::Error& e) {
-           throw Usage_error(n + ": " + e.what());
-         }
-       }},
-      {{"--allow-external-data"},
-       false,
-       [](R& r, const std::string&, const std::string&) {
-         r.read_limits.allow_external_data = true;
-       }},
+std::vector<Option> mesh_and_solver_options() {
+  return {
+      program({"--mesh"}, "NAME",
+              "grid | mesh3: the tetrahedral mesh of the volume's box (-; grid); grid: a uniform "
+              "grid of --mesh-resolution vertices per longest axis; mesh3: CGAL Mesh_3 on the "
+              "--labels volume (required), every cell carrying its label (subdomain), so label "
+              "boundaries are mesh faces; its statistics go to the progress lines and report.json",
+              [](R& r, const std::string&, const std::string& v) {
+                if (v != "grid" && v != "mesh3")
+                  throw Usage_error("--mesh: unknown '" + v + "' (grid, mesh3)");
+                r.mesh_kind = v;
+              }),
+      param("mesh_resolution",
+            marking(number(LENS4D_FIELD(library.mesh_resolution)), &R::mesh_resolution_given),
+            "--mesh grid"),
+      program({"--mesh-size"}, "MM",
+              "mesh3: Mesh_3 cell size MM, facet size MM/2, facet distance MM/8, facet angle 30, "
+              "radius-edge ratio 3; at least 4 voxel spacings (mm; 12 voxel spacings, the "
+              "geometric mean of the spacing)",
+              [](R& r, const std::string& n, const std::string& v) {
+                try {
+                  r.mesh_size = parse_positive(n, v);
+                } catch (const Usage_error& e) {
+                  throw Usage_error(std::string(e.what()) +
+                                    " (--mesh-size must be a finite length > 0, mm)");
+                }
+              }),
+      param("laplacian_weights",
+            choice(LENS4D_FIELD(library.laplacian_weights), L4::laplacian_weights_from_name),
+            "fem | paper"),
+      param("flattening_weights",
+            choice(LENS4D_FIELD(library.flattening_weights), L4::flattening_weights_from_name),
+            "cotangent | scaled_cotangent | paper | uniform"),
+      param("linear_solver",
+            choice(LENS4D_FIELD(library.linear_solver), L4::linear_solver_from_name),
+            "auto | cg | cg_ssor | ldlt | lu"),
+      param("solver_tolerance", number(LENS4D_FIELD(library.solver_tolerance))),
+      param("convergence_threshold", number(LENS4D_FIELD(library.convergence_threshold))),
+      param("number_of_iterations", number(LENS4D_FIELD(library.number_of_iterations))),
+      program(
+          {"--no-transfer"}, "",
+          "skip the harmonic texture transfer (the paper's Fig. 4 ablation); the same as "
+          "--texture-transfer false",
+          [](R& r, const std::string&, const std::string&) { r.library.texture_transfer = false; }),
+      param("texture_transfer", boolean(LENS4D_FIELD(library.texture_transfer))),
+      param("interpolation", fixed([](R& r, const std::string&, const std::string& v) {
+              r.library.interpolation = parse_interpolation(v);
+            }),
+            "auto | trilinear | nearest; auto: nearest for label images"),
+      param("background_value",
+            marking(number(LENS4D_FIELD(library.background_value)), &R::background_given),
+            "grid; with mesh3 such voxels (a thin layer along the box edges) keep their input "
+            "value unless it is given"),
   };
+}
+
+std::vector<Option> data_options() {
+  return {
+      program({"--labels"}, "FILE",
+              "a label volume on the grid of INPUT: resampled with the same deformation "
+              "(nearest), written as labels_magnified.EXT, and the volume that --mesh mesh3 "
+              "meshes. On another grid of the same world space (e.g. FSL's MNI 182x218x182 for "
+              "ch2), FILE is first resampled (nearest) onto INPUT's grid through both "
+              "voxel-to-world matrices; the same for --lens-labels",
+              text(&R::labels_path)),
+      program({"--raw-dims"}, "NX,NY,NZ",
+              "read INPUT as raw voxels (x fastest, little endian) of these dims (-; -)",
+              list3(&R::raw_dims)),
+      program({"--raw-type"}, "T",
+              "uint8 | int16 | uint16 | int32 | float32 | float64 (-; required with raw)",
+              text(&R::raw_type)),
+      program({"--raw-spacing"}, "SX,SY,SZ", "voxel size of a raw input (mm; 1,1,1)",
+              list3(&R::raw_spacing)),
+      program({"--lens-labels"}, "FILE:ID[,ID...]",
+              "magnify segmented objects instead of a sphere: one skeleton (medial-axis) lens per "
+              "label ID of FILE (INPUT's world space); the height is relative to each object's "
+              "d_m (largest distance of the object to its skeleton) (-; -); slices.png outlines "
+              "each object before (FILE) and after (FILE resampled, nearest), one colour each",
+              text(&R::lens_labels)),
+      param("lens_margin", number(LENS4D_FIELD(segmentation.lens_margin)), "--lens-labels"),
+      param("centre_skeleton", boolean(LENS4D_FIELD(segmentation.centre_skeleton)),
+            "--lens-labels; true | false"),
+      param("extend_skeleton", boolean(LENS4D_FIELD(segmentation.extend_skeleton)),
+            "--lens-labels; true | false"),
+  };
+}
+
+std::vector<Option> output_options() {
+  return {
+      program({"--format"}, "EXT", "nii.gz | nii | inr | inr.gz | nrrd (-; the input's format)",
+              text(&R::format)),
+      program({"--no-pictures"}, "", "do not write the PNG figures", flag(&R::no_pictures)),
+      program({"--deformation-format"}, "F",
+              "binary | text: the form of deformation.l4d (-; binary: compact, with a checksum; "
+              "text: readable); `lens4d apply` reads both",
+              [](R& r, const std::string&, const std::string& v) {
+                L4::parse_deformation_format(v); // throws INVALID_PARAMETER: a usage error
+                r.deformation_format = v;
+              }),
+      program({"--no-mesh"}, "", "do not write deformed.mesh / deformed.vtu", flag(&R::no_mesh)),
+      program({"--allow-folds"}, "", "write a result that has inverted cells (else exit status 3)",
+              flag(&R::allow_folds)),
+      program({"-o", "--output"}, "OUTDIR",
+              "output folder, created if needed (-; lens4d_output); an existing non-empty OUTDIR "
+              "is refused unless --overwrite",
+              text(&R::outdir)),
+      program({"--overwrite"}, "",
+              "replace a non-empty OUTDIR whole (never mixed with the old files)",
+              flag(&R::overwrite)),
+      program({"-q", "--quiet"}, "", "no progress lines on stderr", flag(&R::quiet)),
+      program({"--max-memory"}, "SIZE",
+              "refuse inputs whose voxels need more (bytes, or 512M, 4G; half the RAM)",
+              [](R& r, const std::string& n, const std::string& v) {
+                try {
+                  r.read_limits.maximum_memory = L4::parse_memory_size(v);
+                } catch (const L4::Error& e) {
+                  throw Usage_error(n + ": " + e.what());
+                }
+              }),
+      program({"--allow-external-data"}, "",
+              "let an .nhdr read a data file outside its folder (-; no)",
+              [](R& r, const std::string&, const std::string&) {
+                r.read_limits.allow_external_data = true;
+              }),
+  };
+}
+#undef LENS4D_FIELD
+
+/// The options of `lens4d magnify` and their aliases, in the order of `lens4d --help`.
+/// A new option is one row in one of the four groups above: `param("NAME", setter)` for a
+/// named parameter of the list (internal/parameter_list.h), `program(...)` for the others.
+const std::vector<Option>& magnify_options() {
+  static const std::vector<Option> options = [] {
+    std::vector<Option> all;
+    for (auto group : {lens_options, mesh_and_solver_options, data_options, output_options})
+      for (Option& o : group())
+        all.push_back(std::move(o));
+    return all;
+  }();
   return options;
 }
 
@@ -352,6 +371,49 @@ const Option* find_option(const std::string& a) {
   for (const Option& o : magnify_options())
     if (std::find(o.names.begin(), o.names.end(), a) != o.names.end()) return &o;
   return nullptr;
+}
+
+/// `text` as lines of at most `width` characters, the first after `first`, the others indented.
+std::string wrapped(const std::string& first, const std::string& text, std::size_t width) {
+  const std::size_t indent = 27;
+  std::string out = first, line;
+  if (out.size() + 1 > indent)
+    out += "\n" + std::string(indent, ' ');
+  else
+    out += std::string(indent - out.size(), ' ');
+  std::istringstream words(text);
+  std::size_t column = indent;
+  bool line_start = true;
+  for (std::string w; words >> w;) {
+    if (!line_start && column + 1 + w.size() > width) {
+      out += "\n" + std::string(indent, ' ');
+      column = indent;
+      line_start = true;
+    }
+    if (!line_start) {
+      out += ' ';
+      ++column;
+    }
+    out += w;
+    column += w.size();
+    line_start = false;
+  }
+  return out + "\n";
+}
+
+std::string option_help(const Option& o) {
+  std::string aliases;
+  for (std::size_t i = 1; i < o.names.size(); ++i)
+    if (o.names[i].rfind("--", 0) == 0) aliases += (aliases.empty() ? "" : ", ") + o.names[i];
+  std::string names = o.names[0];
+  // "-o, --output OUTDIR": a short name is shown with the long one
+  if (names.rfind("--", 0) != 0 && o.names.size() > 1) {
+    names += ", " + o.names[1];
+    aliases.clear();
+  }
+  const std::string help =
+      o.help + (aliases.empty() ? "" : (o.names.size() > 2 ? "; aliases " : "; alias ") + aliases);
+  return wrapped("  " + names + (o.takes_value() ? " " + o.value : ""), help, 99);
 }
 
 /// The checks of the command line that need no data.
@@ -392,8 +454,8 @@ Magnify_request parse_magnify_request(const std::vector<std::string>& args) {
     const Option* o = find_option(a);
     try {
       if (o) {
-        if (o->takes_value && i + 1 >= args.size()) throw Usage_error(a + " needs a value");
-        o->set(r, a, o->takes_value ? args[++i] : std::string());
+        if (o->takes_value() && i + 1 >= args.size()) throw Usage_error(a + " needs a value");
+        o->set(r, a, o->takes_value() ? args[++i] : std::string());
       } else if (!a.empty() && a[0] == '-')
         throw Usage_error("unknown option " + a + " (see lens4d --help)");
       else if (!input_given) {
@@ -414,7 +476,13 @@ Magnify_request parse_magnify_request(const std::vector<std::string>& args) {
 }
 
 const char* lens4d_help() {
-  return kHelp;
+  static const std::string help = [] {
+    std::string h = std::string(kHelpHead) + "magnify options (unit; default):\n";
+    for (const Option& o : magnify_options())
+      h += option_help(o);
+    return h + kHelpTail;
+  }();
+  return help.c_str();
 }
 
 } // namespace lens4d

@@ -60,7 +60,7 @@ Json objects_json(const Volume_report& r) {
   return objects;
 }
 
-Json lens_json(const Volume_report& r, const Options& o) {
+Json lens_json(const Volume_report& r) {
   const Lens_3& lens = *(*r.lenses)[0].lens;
   Json j{{"kind", r.objects.empty() ? "sphere" : "skeleton"}, {"method", r.method}};
   if (r.method != "4d") j[r.method_parameter_name] = r.method_parameter;
@@ -75,21 +75,27 @@ Json lens_json(const Volume_report& r, const Options& o) {
   j["centre_mm"] = vector_json(lens.centre());
   j["radius_mm"] = lens.radius();
   j["height_mm"] = r.magnification->result.lens_heights.at(0);
-  if (o.magnification > 0) j["requested_magnification"] = o.magnification;
   return j;
 }
 
-/// Each named parameter once, under its name, with the value the run used.
+/// `v`, or null when it is the documented "omitted" (-1).
+Json or_omitted(double v) {
+  return v == -1.0 ? Json(nullptr) : Json(v);
+}
+
+/// Each named parameter once, under its name, with the value the run used (every row of the
+/// list internal/parameter_list.h that `lens4d magnify` sets; test_hostile checks the keys).
 Json parameters_json(const Volume_report& r, const Options& o, const Segmentation_options& s) {
   Json j;
   if (r.mesh_kind == "mesh3")
-    j["mesh_size_mm"] = r.mesh_size;
+    j["mesh_size_mm"] = r.mesh_size; // the program's --mesh-size (Mesh_3 criteria: mesh.mesh_3)
   else
     j["mesh_resolution"] = o.mesh_resolution;
   j["lens_profile"] = profile_name(o.profile);
+  j["lens_height"] = or_omitted(o.lens_height); // null: each lens's radius (lens.height_mm)
   j["plateau_fraction"] = o.shape.plateau_fraction;
   j["gaussian_width"] = o.shape.gaussian_width;
-  // `magnification` is the lens's requested_magnification
+  j["magnification"] = or_omitted(o.magnification); // null: no search, the height is given
   j["magnification_tolerance"] = o.magnification_tolerance;
   j["centre_radius_fraction"] = o.centre_radius_fraction;
   j["texture_transfer"] = o.texture_transfer;
@@ -102,11 +108,10 @@ Json parameters_json(const Volume_report& r, const Options& o, const Segmentatio
   j["interpolation"] = interpolation_name(o.interpolation);
   // not given: voxels in no cell keep their input value
   j["background_value"] = o.has_background_value ? Json(o.background_value) : Json(nullptr);
-  if (!r.objects.empty()) {
-    j["lens_margin"] = s.lens_margin;
-    j["centre_skeleton"] = s.centre_skeleton;
-    j["extend_skeleton"] = s.extend_skeleton;
-  }
+  // skeleton lenses (--lens-labels); written for a sphere too, where they play no part
+  j["lens_margin"] = s.lens_margin;
+  j["centre_skeleton"] = s.centre_skeleton;
+  j["extend_skeleton"] = s.extend_skeleton;
   return j;
 }
 
@@ -199,7 +204,7 @@ std::string volume_report_json(const Volume_report& r, const Options& o,
   Json j;
   j["program"] = r.program;
   j["input"] = input_json(r);
-  j["lens"] = lens_json(r, o);
+  j["lens"] = lens_json(r);
   j["parameters"] = parameters_json(r, o, s);
   j["mesh"] = mesh_json(r);
   j["results"] = results_json(*r.magnification);

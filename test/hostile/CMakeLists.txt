@@ -1,9 +1,15 @@
 # Hostile command lines against the lens4d program (issue 14): one table, one executable.
-add_executable(test_hostile test_hostile.cpp)
-target_link_libraries(test_hostile PRIVATE CGAL_Lens4D::CGAL_Lens4D Boost::unit_test_framework)
+# test_options_list.cpp: the one list of named parameters against --help, the manual's table
+# and report.json (issue 10); it reads report.json with nlohmann-json (nlohmann-json3-dev).
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(test_hostile test_hostile.cpp test_options_list.cpp)
+target_link_libraries(test_hostile PRIVATE CGAL_Lens4D::CGAL_Lens4D Boost::unit_test_framework
+  nlohmann_json::nlohmann_json)
 target_compile_definitions(test_hostile PRIVATE BOOST_TEST_DYN_LINK
-  LENS4D_PROGRAM="$<TARGET_FILE:lens4d>")
+  LENS4D_PROGRAM="$<TARGET_FILE:lens4d>" LENS4D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(test_hostile PRIVATE -Wall -Wextra)
 add_dependencies(test_hostile lens4d)
-add_test(NAME hostile COMMAND test_hostile --report_level=short)
-set_tests_properties(hostile PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} TIMEOUT 120)
+add_test(NAME hostile COMMAND test_hostile --report_level=short --run_test=!options_list)
+add_test(NAME options_list COMMAND test_hostile --report_level=short --run_test=options_list)
+set_tests_properties(hostile options_list PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  TIMEOUT 120)

@@ -149,7 +149,7 @@ BOOST_AUTO_TEST_CASE(a_real_run_writes_every_output) {
   BOOST_TEST_REQUIRE(at != std::string::npos);
   const double zoom = std::stod(zr.substr(at + 24));
   BOOST_TEST(std::abs(zoom / 1.8 - 1.0) <= 0.02, "reached " << zoom);
-  BOOST_TEST(zr.find("\"requested_magnification\": 1.8") != std::string::npos);
+  BOOST_TEST(zr.find("\"magnification\": 1.8") != std::string::npos); // parameters.magnification
   // segmented objects: one skeleton lens per label of aal (left hippocampus)
   const Run o =
       run("magnify " + mricron("ch2.nii.gz") + " --lens-labels " + mricron("aal.nii.gz") +

@@ -1,0 +1,308 @@
+// The one list of named parameters (internal/parameter_list.h) against everything that repeats
+// it: the library's defaults, `lens4d magnify --help`, the manual's named-parameter table
+// (doc/named_parameters.doxy, used by doc/pages/named_parameters.md) and report.json, where each
+// flag and each of its older aliases must put the value given under the parameter's name.
+#include <boost/test/unit_test.hpp>
+
+#include "hostile_support.h"
+
+#include <CGAL_Lens4D/IO/volume_io.h>
+#include <CGAL_Lens4D/internal/options.h>
+#include <CGAL_Lens4D/internal/parameter_list.h>
+#include <CGAL_Lens4D/internal/segmentation_options.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace L4 = CGAL::Lens4D;
+namespace I = CGAL::Lens4D::internal;
+
+namespace {
+
+using namespace hostile;
+
+std::string squeeze(const std::string& s) { // words separated by one space, no backticks
+  std::istringstream in(s);
+  std::string out;
+  for (std::string w; in >> w;) {
+    w.erase(std::remove(w.begin(), w.end(), '`'), w.end());
+    out += (out.empty() ? "" : " ") + w;
+  }
+  return out;
+}
+
+std::vector<std::string> words(const std::string& s) {
+  std::istringstream in(s);
+  std::vector<std::string> w;
+  for (std::string x; in >> x;)
+    w.push_back(x);
+  return w;
+}
+
+/// The option blocks of --help: first line "  --flag VALUE ..." with its continuation lines.
+std::map<std::string, std::string> help_blocks(const std::string& help) {
+  std::map<std::string, std::string> blocks;
+  std::istringstream in(help);
+  std::string line, current;
+  while (std::getline(in, line)) {
+    if (line.rfind("  -", 0) == 0) {
+      current = words(line)[0];
+      if (current.back() == ',') current = words(line)[1]; // "-o, --output"
+      BOOST_TEST(blocks.count(current) == 0, current << " is listed twice in --help");
+      blocks[current] = line;
+    } else if (!current.empty() && line.rfind(std::string(27, ' '), 0) == 0)
+      blocks[current] += " " + line;
+    else
+      current.clear();
+  }
+  return blocks;
+}
+
+/// The text between `open` and the next "}\cgal" after it, in `row`.
+std::string field(const std::string& row, const std::string& open) {
+  const std::size_t a = row.find(open);
+  if (a == std::string::npos) return "<no " + open + ">";
+  const std::size_t b = row.find("}\\cgal", a + open.size());
+  return row.substr(a + open.size(), b - a - open.size());
+}
+
+/// ALIASES of the doxygen set-up: name -> its text.
+std::map<std::string, std::string> doxygen_aliases(const std::string& path) {
+  std::map<std::string, std::string> aliases;
+  std::istringstream in(slurp(path));
+  for (std::string line; std::getline(in, line);) {
+    const std::string start = "ALIASES += \"";
+    if (line.rfind(start, 0) != 0) continue;
+    const std::size_t eq = line.find('=', start.size());
+    aliases[line.substr(start.size(), eq - start.size())] =
+        line.substr(eq + 1, line.size() - eq - 2);
+  }
+  return aliases;
+}
+
+/// The \np_ rows that `text` uses, through the group aliases (\np_core, ...).
+void used_rows(const std::string& text, const std::map<std::string, std::string>& aliases,
+               std::set<std::string>& rows) {
+  for (std::size_t at = text.find("\\np_"); at != std::string::npos;
+       at = text.find("\\np_", at + 1)) {
+    std::size_t end = at + 1;
+    while (end < text.size() &&
+           (std::isalnum(static_cast<unsigned char>(text[end])) || text[end] == '_'))
+      ++end;
+    const std::string name = text.substr(at + 1, end - at - 1);
+    if (!rows.insert(name).second) continue;
+    const auto a = aliases.find(name);
+    if (a != aliases.end()) used_rows(a->second, aliases, rows);
+  }
+}
+
+// A value other than the default for each parameter the program sets, as given on the command
+// line and as report.json writes it. A new row of the list needs one here.
+const std::map<std::string, std::pair<std::string, nlohmann::json>>& test_values() {
+  static const std::map<std::string, std::pair<std::string, nlohmann::json>> v = {
+      {"lens_profile", {"plateau", "plateau"}},
+      {"lens_height", {"2", 2.0}},
+      {"gaussian_width", {"0.8", 0.8}},
+      {"plateau_fraction", {"0.4", 0.4}},
+      {"laplacian_weights", {"paper", "paper"}},
+      {"flattening_weights", {"scaled_cotangent", "scaled_cotangent"}},
+      {"linear_solver", {"ldlt", "ldlt"}},
+      {"solver_tolerance", {"1e-6", 1e-6}},
+      {"convergence_threshold", {"3e-4", 3e-4}},
+      {"number_of_iterations", {"7", 7}},
+      {"texture_transfer", {"false", false}},
+      {"centre_radius_fraction", {"0.5", 0.5}},
+      {"magnification", {"1.2", 1.2}}, // a run of its own (not with a height)
+      {"magnification_tolerance", {"0.05", 0.05}},
+      {"mesh_resolution", {"9", 9}},
+      {"interpolation", {"nearest", "nearest"}},
+      {"background_value", {"5", 5.0}},
+      {"lens_margin", {"1.5", 1.5}},
+      {"centre_skeleton", {"false", false}},
+      {"extend_skeleton", {"false", false}},
+  };
+  return v;
+}
+
+const std::string kVolume = "options_list/v16.nii";
+
+nlohmann::json report_of(const Args& options, const std::string& dir) {
+  if (!fs::exists(kVolume)) {
+    fs::create_directories("options_list");
+    L4::Volume_3 v = L4::make_volume({{16, 16, 16}}, {{1.0, 1.0, 1.0}}, Eigen::Vector3d(0, 0, 0),
+                                     L4::Voxel_type::FLOAT32, 0.0);
+    for (std::size_t i = 0; i < v.data.size(); ++i)
+      v.data[i] = double(i % 23);
+    L4::write_volume(v, kVolume);
+  }
+  Args a = {"magnify", kVolume,         "--radius-mm", "5",           "--mesh-resolution", "8",
+            "-q",      "--no-pictures", "--no-mesh",   "--overwrite", "--allow-folds"};
+  a.insert(a.end(), options.begin(), options.end());
+  a.insert(a.end(), {"-o", "options_list/" + dir});
+  const Result r = run(a);
+  BOOST_TEST_REQUIRE(r.status == 0, r.err);
+  return nlohmann::json::parse(slurp("options_list/" + dir + "/report.json"));
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_SUITE(options_list)
+
+// The library's structs start from the list's defaults.
+BOOST_AUTO_TEST_CASE(defaults_are_the_list) {
+  namespace D = I::defaults;
+  const I::Options o;
+  BOOST_TEST((o.profile == D::lens_profile));
+  BOOST_TEST(o.lens_height == D::lens_height);
+  BOOST_TEST(o.shape.gaussian_width == D::gaussian_width);
+  BOOST_TEST(o.shape.plateau_fraction == D::plateau_fraction);
+  BOOST_TEST((o.laplacian_weights == D::laplacian_weights));
+  BOOST_TEST((o.flattening_weights == D::flattening_weights));
+  BOOST_TEST((o.linear_solver == D::linear_solver));
+  BOOST_TEST(o.solver_tolerance == D::solver_tolerance);
+  BOOST_TEST(o.convergence_threshold == D::convergence_threshold);
+  BOOST_TEST(o.number_of_iterations == D::number_of_iterations);
+  BOOST_TEST(o.texture_transfer == D::texture_transfer);
+  BOOST_TEST(o.centre_radius_fraction == D::centre_radius_fraction);
+  BOOST_TEST(o.magnification == D::magnification);
+  BOOST_TEST(o.magnification_tolerance == D::magnification_tolerance);
+  BOOST_TEST(o.progress == D::progress_stream);
+  BOOST_TEST(o.warm_start == D::warm_start);
+  BOOST_TEST(o.mesh_resolution == D::mesh_resolution);
+  BOOST_TEST((o.interpolation == D::interpolation));
+  BOOST_TEST(o.background_value == D::background_value);
+  const I::Segmentation_options s;
+  BOOST_TEST(s.lens_margin == D::lens_margin);
+  BOOST_TEST(s.centre_skeleton == D::centre_skeleton);
+  BOOST_TEST(s.extend_skeleton == D::extend_skeleton);
+  // the defaults are in their ranges, and the ranges are what validate() refuses
+  for (const I::Parameter_info& p : I::user_parameters)
+    BOOST_TEST(p.range.is_any() == (p.range.text[0] == '\0'));
+  o.validate();
+  I::Options bad;
+  bad.solver_tolerance = 1;
+  BOOST_CHECK_THROW(bad.validate(), L4::Error);
+  bad = I::Options();
+  bad.centre_radius_fraction = 1; // (0, 1]: accepted
+  bad.validate();
+}
+
+// Each row with a flag has one block in --help: the flag, its value, its documentation, unit,
+// default and aliases; and no two rows share a flag or an alias.
+BOOST_AUTO_TEST_CASE(help_is_the_list) {
+  const Result help = run({"magnify", "--help"});
+  BOOST_TEST_REQUIRE(help.status == 0);
+  const std::map<std::string, std::string> blocks = help_blocks(help.out);
+  std::set<std::string> names;
+  for (const I::Parameter_info& p : I::user_parameters) {
+    BOOST_TEST_CONTEXT("parameter " << p.name) {
+      if (p.flag[0] == '\0') continue;
+      BOOST_TEST(names.insert(p.flag).second, p.flag << " twice in the list");
+      const auto b = blocks.find(p.flag);
+      BOOST_TEST_REQUIRE((b != blocks.end()), p.flag << " is not in --help");
+      const std::string text = squeeze(b->second);
+      BOOST_TEST(words(text).at(1) == p.value);
+      BOOST_TEST(text.find(squeeze(p.doc)) != std::string::npos, text);
+      const std::string unit_default =
+          "(" + std::string(p.unit) + "; " + std::string(p.help_default) + ")";
+      BOOST_TEST(text.find(unit_default) != std::string::npos, unit_default << " not in " << text);
+      for (const std::string& a : words(p.aliases)) {
+        BOOST_TEST(names.insert(a).second, a << " twice in the list");
+        BOOST_TEST(text.find(a) != std::string::npos, a << " not in " << text);
+      }
+    }
+  }
+}
+
+// The manual's row of each parameter has the list's description, type and default, and the
+// named-parameter page shows it (directly or through a group such as \np_core).
+BOOST_AUTO_TEST_CASE(manual_table_is_the_list) {
+  const std::string doc = LENS4D_SOURCE_DIR "/doc/";
+  const std::map<std::string, std::string> aliases = doxygen_aliases(doc + "named_parameters.doxy");
+  std::set<std::string> shown;
+  used_rows(slurp(doc + "pages/named_parameters.md"), aliases, shown);
+  for (const I::Parameter_info& p : I::user_parameters) {
+    BOOST_TEST_CONTEXT("parameter " << p.name) {
+      const auto row = aliases.find(std::string("np_") + p.name);
+      BOOST_TEST_REQUIRE((row != aliases.end()), "no row np_" << p.name);
+      const std::string& r = row->second;
+      BOOST_TEST(field(r, "\\cgalParamNBegin{") == p.name);
+      BOOST_TEST(field(r, "\\cgalParamDescription{") == p.doc);
+      BOOST_TEST(field(r, "\\cgalParamType{") == "`" + std::string(p.type) + "`");
+      BOOST_TEST(field(r, "\\cgalParamDefault{") == p.manual_default);
+      BOOST_TEST(shown.count(std::string("np_") + p.name) == 1,
+                 "named_parameters.md does not show np_" << p.name);
+    }
+  }
+}
+
+// Every flag and every older alias puts its value under the parameter's name in report.json,
+// once; the two spellings give the same parameters.
+BOOST_AUTO_TEST_CASE(flags_and_aliases_reach_the_report) {
+  Args by_flag, by_alias;
+  for (const I::Parameter_info& p : I::user_parameters) {
+    if (p.flag[0] == '\0' || std::string(p.name) == "magnification") continue;
+    const auto v = test_values().find(p.name);
+    BOOST_TEST_REQUIRE((v != test_values().end()), "no test value for " << p.name);
+    by_flag.insert(by_flag.end(), {p.flag, v->second.first});
+    const std::vector<std::string> a = words(p.aliases);
+    by_alias.insert(by_alias.end(), {a.empty() ? p.flag : a.back(), v->second.first});
+  }
+  const nlohmann::json f = report_of(by_flag, "by_flag");
+  const nlohmann::json a = report_of(by_alias, "by_alias");
+  const nlohmann::json m = report_of({"--magnification", "1.2"}, "magnification");
+  for (const I::Parameter_info& p : I::user_parameters) {
+    if (p.flag[0] == '\0') continue;
+    BOOST_TEST_CONTEXT("parameter " << p.name) {
+      const nlohmann::json& want = test_values().at(p.name).second;
+      const nlohmann::json& got =
+          std::string(p.name) == "magnification" ? m["parameters"] : f["parameters"];
+      BOOST_TEST_REQUIRE(got.contains(p.name));
+      BOOST_TEST(got[p.name] == want, got[p.name].dump() << " instead of " << want.dump());
+      // the default run writes the default (or null: omitted)
+      BOOST_TEST(m["parameters"].contains(p.name));
+    }
+  }
+  BOOST_TEST(a["parameters"] == f["parameters"], a["parameters"].dump()
+                                                     << " vs " << f["parameters"].dump());
+  // each parameter once: not again under "lens" or "mesh"
+  for (const nlohmann::json* r : {&f, &m})
+    for (const char* part : {"lens", "mesh", "results"})
+      for (const auto& item : (*r)[part].items())
+        BOOST_TEST(!(*r)["parameters"].contains(item.key()), item.key() << " twice");
+  BOOST_TEST(!m["lens"].contains("requested_magnification"));
+  BOOST_TEST(m["mesh"]["kind"] == "grid");
+  BOOST_TEST(!m["parameters"].contains("kind"));
+}
+
+// A value out of the list's range is a usage error (exit 2) naming the option and the range.
+BOOST_AUTO_TEST_CASE(ranges_are_usage_errors) {
+  const std::vector<std::pair<Args, std::string>> bad = {
+      {{"--solver-tolerance", "1"}, "--solver-tolerance: '1' must be in (0, 1)"},
+      {{"--magnification-tolerance", "0.5"}, "must be in (0, 0.5)"},
+      {{"--centre-radius-fraction", "0"}, "must be in (0, 1]"},
+      {{"--tolerance", "-1"}, "--tolerance: '-1' must be finite and > 0"},
+      {{"--plateau-fraction", "1"}, "must be in [0, 1)"},
+      {{"--lens-margin", "-1"}, "must be finite and >= 0"},
+      {{"--number-of-iterations", "0"}, "must be >= 1"},
+  };
+  for (const auto& b : bad) {
+    Args a = {"magnify", "options_list/none.nii"};
+    a.insert(a.end(), b.first.begin(), b.first.end());
+    a.insert(a.end(), {"-o", "options_list/bad"});
+    const Result r = run(a);
+    BOOST_TEST_CONTEXT(b.first[0]) {
+      BOOST_TEST(r.status == 2);
+      check_message(r, b.second);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
