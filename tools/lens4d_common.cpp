@@ -1,6 +1,7 @@
 #include "lens4d_common.h"
 
 #include <CGAL_Lens4D/Error.h>
+#include <CGAL_Lens4D/internal/atomic_file.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -92,6 +93,12 @@ bool parse_bool(const std::string& opt, const std::string& s) {
   if (s == "true" || s == "1" || s == "yes" || s == "on") return true;
   if (s == "false" || s == "0" || s == "no" || s == "off") return false;
   throw Usage_error(opt + ": '" + s + "' is not true or false");
+}
+
+void write_text_file(const std::string& path, const std::string& text) {
+  L4::internal::Atomic_output_file file(path);
+  file.stream().write(text.data(), static_cast<std::streamsize>(text.size()));
+  file.commit();
 }
 
 } // namespace lens4d

@@ -52,6 +52,10 @@ double parse_positive(const std::string& opt, const std::string& s);
 int parse_int(const std::string& opt, const std::string& s);
 bool parse_bool(const std::string& opt, const std::string& s);
 
+/// Writes `text` to `path` completely or not at all (report.json, an extracted file); throws
+/// `Error` (IO_ERROR) naming `path`.
+void write_text_file(const std::string& path, const std::string& text);
+
 } // namespace lens4d
 
 #endif

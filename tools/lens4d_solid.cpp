@@ -5,12 +5,13 @@
 #include "lens4d_common.h"
 #include "lens4d_output.h"
 
-#include <CGAL_Lens4D/IO/json_writer.h>
 #include <CGAL_Lens4D/IO/mesh_io.h>
 #include <CGAL_Lens4D/IO/solid_io.h>
 #include <CGAL_Lens4D/magnify.h>
 #include <CGAL_Lens4D/solid_mesh.h>
 #include <CGAL_Lens4D/solid_texture.h>
+
+#include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <cstdlib>
@@ -213,42 +214,41 @@ L4::Lens_set_3 make_lenses(const Solid_args& a, const std::pair<L4::Point_3, L4:
 void write_report(const std::string& path, const std::string& input, const Solid_args& a,
                   const Solid_model& model, const L4::Magnification_result& r,
                   const L4::Lens_set_3& lenses, std::size_t focus_seeds, std::size_t found) {
-  L4::Json_writer j;
-  j.begin_object();
-  j.key("input").value(input);
-  j.key("texture").value(a.texture);
+  using Json = nlohmann::ordered_json;
   const L4::Solid_mesh_statistics& ms = model.ms;
-  j.key("texture_coordinates")
-      .value(a.texture_coordinates.empty() ? std::string("rest positions") : a.texture_coordinates);
-  j.key("mesher").value(model.mesher);
-  j.key("mesh").begin_object();
-  j.key("vertices").value(ms.vertices).key("cells").value(ms.cells);
-  j.key("surface_vertices").value(ms.boundary_vertices);
-  j.key("volume").value(ms.mesh_volume).key("surface_volume").value(ms.surface_volume);
-  j.key("min_dihedral_angle").value(ms.quality.min_dihedral_angle);
-  j.key("max_radius_edge_ratio").value(ms.quality.max_radius_edge_ratio);
-  j.key("seconds").value(ms.seconds);
-  j.end_object();
-  j.key("lenses").begin_array();
-  for (std::size_t i = 0; i < lenses.size(); ++i) {
-    j.begin_object().key("description").value(lenses[i].lens->description());
-    j.key("height").value(r.lens_heights.at(i));
-    j.key("centre_magnification").value(r.centre_magnification(i));
-    j.key("focus_distortion_mean").value(r.distortion.lenses[i].focus.distortion_mean);
-    j.key("transition_distortion_mean").value(r.distortion.lenses[i].transition.distortion_mean);
-    j.end_object();
-  }
-  j.end_array();
-  j.key("profile").value(a.profile);
-  j.key("context_distortion_mean").value(r.distortion.context.distortion_mean);
-  j.key("distortion_mean").value(r.distortion.all.distortion_mean);
-  j.key("inverted_in_texture").value(r.distortion.inverted_in_texture);
-  j.key("inverted_in_output").value(r.distortion.inverted_in_output);
-  j.key("flattening_iterations").value(r.flattening.iterations);
-  j.key("magnify_seconds").value(r.times.total);
-  j.key("focus_seeds").value(focus_seeds).key("focus_seeds_found").value(found);
-  j.end_object();
-  L4::write_text_file_atomically(path, j.str() + "\n");
+  Json lens_rows = Json::array();
+  for (std::size_t i = 0; i < lenses.size(); ++i)
+    lens_rows.push_back(
+        Json{{"description", lenses[i].lens->description()},
+             {"height", r.lens_heights.at(i)},
+             {"centre_magnification", r.centre_magnification(i)},
+             {"focus_distortion_mean", r.distortion.lenses[i].focus.distortion_mean},
+             {"transition_distortion_mean", r.distortion.lenses[i].transition.distortion_mean}});
+  const Json j{{"input", input},
+               {"texture", a.texture},
+               {"texture_coordinates", a.texture_coordinates.empty() ? std::string("rest positions")
+                                                                     : a.texture_coordinates},
+               {"mesher", model.mesher},
+               {"mesh",
+                {{"vertices", ms.vertices},
+                 {"cells", ms.cells},
+                 {"surface_vertices", ms.boundary_vertices},
+                 {"volume", ms.mesh_volume},
+                 {"surface_volume", ms.surface_volume},
+                 {"min_dihedral_angle", ms.quality.min_dihedral_angle},
+                 {"max_radius_edge_ratio", ms.quality.max_radius_edge_ratio},
+                 {"seconds", ms.seconds}}},
+               {"lenses", lens_rows},
+               {"profile", a.profile},
+               {"context_distortion_mean", r.distortion.context.distortion_mean},
+               {"distortion_mean", r.distortion.all.distortion_mean},
+               {"inverted_in_texture", r.distortion.inverted_in_texture},
+               {"inverted_in_output", r.distortion.inverted_in_output},
+               {"flattening_iterations", r.flattening.iterations},
+               {"magnify_seconds", r.times.total},
+               {"focus_seeds", focus_seeds},
+               {"focus_seeds_found", found}};
+  lens4d::write_text_file(path, j.dump(2) + "\n");
 }
 
 Solid_model read_tetrahedral_model(const std::string& input, const Solid_args& a) {

@@ -6,12 +6,12 @@
 #include "lens4d_common.h"
 #include "lens4d_output.h"
 
-#include <CGAL_Lens4D/IO/json_writer.h>
 #include <CGAL_Lens4D/IO/mesh_io.h>
 #include <CGAL_Lens4D/IO/surface_io.h>
 #include <CGAL_Lens4D/IO/surface_pictures.h>
 #include <CGAL_Lens4D/surface_lens.h>
 
+#include <nlohmann/json.hpp>
 #include <zlib.h>
 
 #include <cmath>
@@ -76,7 +76,7 @@ bool extract_from_tar_gz(const std::string& archive, const std::string& member,
     std::string data(padded, '\0');
     if (gzread(in, &data[0], unsigned(padded)) != int(padded)) break;
     if (name == member) {
-      L4::write_text_file_atomically(dest, data.substr(0, size));
+      lens4d::write_text_file(dest, data.substr(0, size));
       found = true;
       break;
     }
@@ -89,49 +89,41 @@ void write_report(const std::string& path, const std::string& input,
                   const L4::Polycube_cover_3& cover, const L4::Sphere_lens_3& lens,
                   const L4::Surface_magnification_result& r) {
   const L4::Surface_measures& m = r.measures;
-  L4::Json_writer j;
-  j.begin_object();
-  j.key("input").value(input);
-  j.key("lens").begin_object();
-  j.key("centre").begin_array();
-  for (int a = 0; a < 3; ++a)
-    j.value(lens.centre()[a]);
-  j.end_array();
-  j.key("radius").value(lens.radius());
-  j.end_object();
-  j.key("cover").begin_object();
-  j.key("cubes").value(cover.cubes.size());
-  j.key("surface_cubes").value(cover.surface_cubes);
-  j.key("inside_cubes").value(cover.inside_cubes);
-  j.key("vertices").value(cover.mesh.points.size());
-  j.key("cells").value(cover.mesh.cells.size());
-  j.key("cube_size").value(cover.cube_size);
-  j.key("max_vertex_cell_distance").value(cover.max_vertex_cell_distance);
-  j.key("support_cells").value(r.support_mesh.cells.size());
-  j.end_object();
-  j.key("core_centre_magnification").value(r.cover.centre_magnification());
-  j.key("core_magnification_target").value(r.core_magnification);
-  j.key("core_focus_distortion_mean").value(r.cover.distortion.lenses[0].focus.distortion_mean);
-  j.key("focus_area_zoom").value(m.focus_area_zoom);
-  j.key("focus_triangles").value(m.focus_triangles);
-  j.key("focus_distortion_mean").value(m.focus_distortion_mean);
-  j.key("context_distortion_mean").value(m.context_distortion_mean);
-  j.key("context_distortion_max").value(m.context_distortion_max);
-  j.key("flipped_triangles").value(m.flipped_triangles);
-  j.key("self_intersections_before").value(m.self_intersections_before);
-  j.key("self_intersections_after").value(m.self_intersections_after);
-  j.key("max_displacement_beyond_lens").value(m.max_displacement_beyond_lens);
-  j.key("landmark_ratio_before").value(m.landmarks.ratio_before);
-  j.key("landmark_ratio_after").value(m.landmarks.ratio_after);
-  j.key("times").begin_object();
-  j.key("restrict").value(r.times.restrict);
-  j.key("magnify").value(r.times.magnify);
-  j.key("carry").value(r.times.carry);
-  j.key("measure").value(r.times.measure);
-  j.key("total").value(r.times.total);
-  j.end_object();
-  j.end_object();
-  L4::write_text_file_atomically(path, j.str() + "\n");
+  using Json = nlohmann::ordered_json;
+  const Json j{{"input", input},
+               {"lens",
+                {{"centre", Json::array({lens.centre()[0], lens.centre()[1], lens.centre()[2]})},
+                 {"radius", lens.radius()}}},
+               {"cover",
+                {{"cubes", cover.cubes.size()},
+                 {"surface_cubes", cover.surface_cubes},
+                 {"inside_cubes", cover.inside_cubes},
+                 {"vertices", cover.mesh.points.size()},
+                 {"cells", cover.mesh.cells.size()},
+                 {"cube_size", cover.cube_size},
+                 {"max_vertex_cell_distance", cover.max_vertex_cell_distance},
+                 {"support_cells", r.support_mesh.cells.size()}}},
+               {"core_centre_magnification", r.cover.centre_magnification()},
+               {"core_magnification_target", r.core_magnification},
+               {"core_focus_distortion_mean", r.cover.distortion.lenses[0].focus.distortion_mean},
+               {"focus_area_zoom", m.focus_area_zoom},
+               {"focus_triangles", m.focus_triangles},
+               {"focus_distortion_mean", m.focus_distortion_mean},
+               {"context_distortion_mean", m.context_distortion_mean},
+               {"context_distortion_max", m.context_distortion_max},
+               {"flipped_triangles", m.flipped_triangles},
+               {"self_intersections_before", m.self_intersections_before},
+               {"self_intersections_after", m.self_intersections_after},
+               {"max_displacement_beyond_lens", m.max_displacement_beyond_lens},
+               {"landmark_ratio_before", m.landmarks.ratio_before},
+               {"landmark_ratio_after", m.landmarks.ratio_after},
+               {"times",
+                {{"restrict", r.times.restrict},
+                 {"magnify", r.times.magnify},
+                 {"carry", r.times.carry},
+                 {"measure", r.times.measure},
+                 {"total", r.times.total}}}};
+  lens4d::write_text_file(path, j.dump(2) + "\n");
 }
 
 struct Surface_args {
