@@ -8,7 +8,7 @@ export DEBIAN_FRONTEND=noninteractive
 PKGS=(
   g++ cmake ninja-build pkg-config
   libcgal-dev libeigen3-dev libboost-test-dev libtet1.5-dev libopenmesh-dev
-  libnifti2-dev libteem-dev zlib1g-dev libpng-dev nlohmann-json3-dev
+  libnifti2-dev libteem-dev zlib1g-dev libpng-dev nlohmann-json3-dev libcli11-dev
   mricron-data libcgal-demo
   doxygen  # the reference manual (doc/Doxyfile; ctest doc_build fails on any doxygen warning)
 )

@@ -6,7 +6,9 @@ lens4d_program(lens4d lens4d.cpp lens4d_common.cpp lens4d_options.cpp lens4d_mag
   lens4d_apply.cpp lens4d_surface.cpp lens4d_solid.cpp lens4d_output.cpp)
 set_property(SOURCE lens4d_solid.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   LENS4D_DEFAULT_MESH_DIR="${LENS4D_DEMO_MESH_DIR}")
-# report.json of `lens4d solid` and `lens4d surface` through nlohmann-json (nlohmann-json3-dev)
+# report.json of `lens4d solid` and `lens4d surface` through nlohmann-json (nlohmann-json3-dev);
+# the command line of `lens4d magnify` through CLI11 (libcli11-dev, header-only)
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(lens4d PRIVATE nlohmann_json::nlohmann_json)
+find_package(CLI11 2 REQUIRED)
+target_link_libraries(lens4d PRIVATE nlohmann_json::nlohmann_json CLI11::CLI11)
 install(TARGETS lens4d RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

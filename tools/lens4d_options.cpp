@@ -4,6 +4,8 @@
 #include <CGAL_Lens4D/IO/deformation_io.h>
 #include <CGAL_Lens4D/internal/parameter_list.h>
 
+#include <CLI/CLI.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -367,12 +369,6 @@ const std::vector<Option>& magnify_options() {
   return options;
 }
 
-const Option* find_option(const std::string& a) {
-  for (const Option& o : magnify_options())
-    if (std::find(o.names.begin(), o.names.end(), a) != o.names.end()) return &o;
-  return nullptr;
-}
-
 /// `text` as lines of at most `width` characters, the first after `first`, the others indented.
 std::string wrapped(const std::string& first, const std::string& text, std::size_t width) {
   const std::size_t indent = 27;
@@ -444,33 +440,56 @@ void check_request(const Magnify_request& r) {
     throw Usage_error("--format: unknown '" + f + "' (nii.gz, nii, inr, inr.gz, nrrd)");
 }
 
+/// Calls the setter of `o` given as `name` with `v`; a library error on the value (an unknown
+/// choice) is a usage error naming the option.
+void set_option(const Option& o, Magnify_request& r, const std::string& name,
+                const std::string& v) {
+  try {
+    o.set(r, name, v);
+  } catch (const L4::Error& e) {
+    if (e.code() == L4::Error_code::INVALID_PARAMETER) throw Usage_error(name + ": " + e.what());
+    throw;
+  }
+}
+
 } // namespace
 
+// The arguments through CLI11: one CLI11 option per spelling (flag and aliases) of each row of
+// magnify_options(), its callback run as it is read (so values are set and checked in the order
+// given, and a message names the spelling given); --help is the dispatcher's. The messages are
+// today's: CLI11's own errors (a missing value, an unknown option) are replaced by ours.
 Magnify_request parse_magnify_request(const std::vector<std::string>& args) {
   Magnify_request r;
-  bool input_given = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    const Option* o = find_option(a);
-    try {
-      if (o) {
-        if (o->takes_value() && i + 1 >= args.size()) throw Usage_error(a + " needs a value");
-        o->set(r, a, o->takes_value() ? args[++i] : std::string());
-      } else if (!a.empty() && a[0] == '-')
-        throw Usage_error("unknown option " + a + " (see lens4d --help)");
-      else if (!input_given) {
-        if (a.empty()) throw Usage_error("INPUT is empty ('')");
-        r.input = a;
-        input_given = true;
-      } else
-        throw Usage_error("more than one INPUT given: '" + r.input + "' and '" + a + "'");
-    } catch (const L4::Error& e) {
-      if (e.code() == L4::Error_code::INVALID_PARAMETER) throw Usage_error(a + ": " + e.what());
-      throw;
+  CLI::App app("lens4d magnify");
+  app.set_help_flag();
+  app.allow_extras();
+  for (const Option& o : magnify_options())
+    for (const std::string& name : o.names) {
+      const auto set = [&r, &o, name](const std::string& v) { set_option(o, r, name, v); };
+      CLI::Option* c = o.takes_value() ? app.add_option_function<std::string>(name, set)
+                                       : app.add_flag_callback(name, [set] { set(""); });
+      c->trigger_on_parse()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
     }
+  std::vector<std::string> inputs;
+  app.add_option("INPUT", inputs)->expected(0, -1);
+  std::vector<std::string> reversed(args.rbegin(), args.rend()); // CLI11 reads from the back
+  try {
+    app.parse(reversed);
+  } catch (const CLI::ArgumentMismatch&) { // only the last argument can lack its value
+    throw Usage_error(args.back() + " needs a value");
+  } catch (const CLI::ParseError& e) {
+    throw Usage_error(e.what());
   }
-  r.default_input = !input_given;
-  if (r.default_input) r.input = kDefaultInput;
+  // what CLI11 left (unknown options) and positionals that look like options ("-5", after "--")
+  std::vector<std::string> unknown = app.remaining();
+  for (const std::string& a : inputs)
+    if (!a.empty() && a[0] == '-') unknown.push_back(a);
+  if (!unknown.empty()) throw Usage_error("unknown option " + unknown[0] + " (see lens4d --help)");
+  if (!inputs.empty() && inputs[0].empty()) throw Usage_error("INPUT is empty ('')");
+  if (inputs.size() > 1)
+    throw Usage_error("more than one INPUT given: '" + inputs[0] + "' and '" + inputs[1] + "'");
+  r.default_input = inputs.empty();
+  r.input = r.default_input ? kDefaultInput : inputs[0];
   check_request(r);
   return r;
 }

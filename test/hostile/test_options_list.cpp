@@ -282,9 +282,26 @@ BOOST_AUTO_TEST_CASE(flags_and_aliases_reach_the_report) {
   BOOST_TEST(!m["parameters"].contains("kind"));
 }
 
+namespace {
+
+// `magnify` with `options` last fails with exit status 2 and one line containing `fragment`.
+void usage_errors(const std::vector<std::pair<Args, std::string>>& rows) {
+  for (const auto& row : rows) {
+    Args a = {"magnify", "options_list/none.nii", "-o", "options_list/bad"};
+    a.insert(a.end(), row.first.begin(), row.first.end());
+    const Result r = run(a);
+    BOOST_TEST_CONTEXT(row.first[0]) {
+      BOOST_TEST(r.status == 2);
+      check_message(r, row.second);
+    }
+  }
+}
+
+} // namespace
+
 // A value out of the list's range is a usage error (exit 2) naming the option and the range.
 BOOST_AUTO_TEST_CASE(ranges_are_usage_errors) {
-  const std::vector<std::pair<Args, std::string>> bad = {
+  usage_errors({
       {{"--solver-tolerance", "1"}, "--solver-tolerance: '1' must be in (0, 1)"},
       {{"--magnification-tolerance", "0.5"}, "must be in (0, 0.5)"},
       {{"--centre-radius-fraction", "0"}, "must be in (0, 1]"},
@@ -292,17 +309,30 @@ BOOST_AUTO_TEST_CASE(ranges_are_usage_errors) {
       {{"--plateau-fraction", "1"}, "must be in [0, 1)"},
       {{"--lens-margin", "-1"}, "must be finite and >= 0"},
       {{"--number-of-iterations", "0"}, "must be >= 1"},
-  };
-  for (const auto& b : bad) {
-    Args a = {"magnify", "options_list/none.nii"};
-    a.insert(a.end(), b.first.begin(), b.first.end());
-    a.insert(a.end(), {"-o", "options_list/bad"});
-    const Result r = run(a);
-    BOOST_TEST_CONTEXT(b.first[0]) {
-      BOOST_TEST(r.status == 2);
-      check_message(r, b.second);
-    }
-  }
+  });
+}
+
+// The parser (CLI11) keeps the old parser's rules and messages: the spelling given is named,
+// a value is the next argument whatever it looks like, anything else starting with '-' is an
+// unknown option, one INPUT, and the last of repeated options counts.
+BOOST_AUTO_TEST_CASE(parser_keeps_todays_rules) {
+  usage_errors({
+      {{"--radius-mm"}, "--radius-mm needs a value"},
+      {{"-5"}, "unknown option -5 (see lens4d --help)"},
+      {{"--", "x"}, "unknown option --"},
+      {{"--frobnicate"}, "unknown option --frobnicate"},
+      {{"--center-skeleton", "maybe"}, "--center-skeleton: 'maybe' is not true or false"},
+      {{"--profile", "wobble"}, "--profile: unknown lens profile 'wobble'"},
+      {{"second.nii"}, "more than one INPUT given: 'options_list/none.nii' and 'second.nii'"},
+      {{"--centre-mm", "-1,-2,-3", "--centre-voxel", "1,2,3"}, "not both"},
+  });
+  const nlohmann::json r = report_of({"--iterations", "3", "--number-of-iterations", "7",
+                                      "--solver", "cg", "--linear-solver", "ldlt", "--profile",
+                                      "plateau", "--lens-profile", "spherical_cap"},
+                                     "repeated");
+  BOOST_TEST(r["parameters"]["number_of_iterations"] == 7);
+  BOOST_TEST(r["parameters"]["linear_solver"] == "ldlt");
+  BOOST_TEST(r["parameters"]["lens_profile"] == "spherical_cap");
 }
 
 BOOST_AUTO_TEST_SUITE_END()
