@@ -326,13 +326,14 @@ BOOST_AUTO_TEST_CASE(parser_keeps_todays_rules) {
       {{"second.nii"}, "more than one INPUT given: 'options_list/none.nii' and 'second.nii'"},
       {{"--centre-mm", "-1,-2,-3", "--centre-voxel", "1,2,3"}, "not both"},
   });
-  const nlohmann::json r = report_of({"--iterations", "3", "--number-of-iterations", "7",
-                                      "--solver", "cg", "--linear-solver", "ldlt", "--profile",
-                                      "plateau", "--lens-profile", "spherical_cap"},
-                                     "repeated");
+  const nlohmann::json r = report_of(
+      {"--iterations", "3", "--number-of-iterations", "7", "--solver", "cg", "--linear-solver",
+       "ldlt", "--profile", "plateau", "--lens-profile", "spherical_cap", "--center-mm", "7,6,5"},
+      "repeated");
   BOOST_TEST(r["parameters"]["number_of_iterations"] == 7);
   BOOST_TEST(r["parameters"]["linear_solver"] == "ldlt");
   BOOST_TEST(r["parameters"]["lens_profile"] == "spherical_cap");
+  BOOST_TEST(r["lens"]["centre_mm"] == nlohmann::json::array({7.0, 6.0, 5.0})); // old spelling
 }
 
 BOOST_AUTO_TEST_SUITE_END()
