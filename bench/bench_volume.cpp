@@ -3,10 +3,12 @@
 // location), for ch2 (7.1 M voxels) and a 256^3 synthetic volume; and the stages of a
 // magnify_volume run on ch2 with its peak memory.
 //
-// usage: bench_volume [--quick]     (--quick: a 64^3 synthetic volume only)
+// usage: bench_volume [--quick | --resampling]   (--quick: a 64^3 synthetic volume only;
+//        --resampling: the resampling rows only, without the magnify_volume stages)
 #include <CGAL_Lens4D/volume_lens.h>
 
 #include <sys/resource.h>
+#include <time.h>
 #ifdef __GLIBC__
 #include <malloc.h>
 #endif
@@ -26,6 +28,14 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// CPU time of this thread (s): on a machine shared with other jobs it moves much less than the
+// wall clock, and the ratio of two such times in one run is what is compared.
+double thread_cpu_seconds() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
 double peak_rss_mb() {
   rusage u;
   getrusage(RUSAGE_SELF, &u);
@@ -35,7 +45,7 @@ double peak_rss_mb() {
 // The baseline: every voxel sampled trilinearly at its own centre shifted by a fixed sub-voxel
 // offset, with the same clamping as the resampler.
 double plain_trilinear_copy(const L4::Volume_3& v, L4::Volume_3& out) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const double t0 = thread_cpu_seconds();
   const int nx = v.dims[0], ny = v.dims[1], nz = v.dims[2];
   const std::size_t sy = std::size_t(nx), sz = std::size_t(nx) * ny;
   const double* src = v.data.data();
@@ -56,21 +66,19 @@ double plain_trilinear_copy(const L4::Volume_3& v, L4::Volume_3& out) {
                                lerp(src[o + sz + sy], src[o + sz + sy + 1], fx), fy);
         out.data[std::size_t(i) + sy * j + sz * k] = lerp(c0, c1, fz);
       }
-  return seconds_since(t0);
+  return thread_cpu_seconds() - t0;
 }
 
 void resampling_row(const char* name, const L4::Volume_3& v, const L4::Lens_set_3& lens) {
   const L4::Volume_magnification m = L4::magnify_volume(v, lens);
-  // best of 3, for both
+  // best of 5, for both, in thread CPU seconds (the output allocation included)
   double t_resample = 1e9, t_copy = 1e9;
   L4::Volume_3 copy = v;
-  for (int rep = 0; rep < 3; ++rep) {
-    L4::Resampling_statistics st;
+  for (int rep = 0; rep < 5; ++rep) {
+    const double t0 = thread_cpu_seconds();
     L4::resample_volume(v, m.deformation,
-                        P::interpolation(L4::Interpolation::TRILINEAR)
-                            .background_value(0.0)
-                            .resampling_statistics(&st));
-    t_resample = std::min(t_resample, st.seconds);
+                        P::interpolation(L4::Interpolation::TRILINEAR).background_value(0.0));
+    t_resample = std::min(t_resample, thread_cpu_seconds() - t0);
     t_copy = std::min(t_copy, plain_trilinear_copy(v, copy));
   }
   std::printf("%-22s %10zu %9zu %9.3f %9.3f %7.2fx %9zu %8.0fMB\n", name, v.number_of_voxels(),
@@ -98,9 +106,10 @@ int main(int argc, char** argv) {
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
 #endif
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  const bool resampling_only = argc > 1 && std::strcmp(argv[1], "--resampling") == 0;
   try {
-    std::printf("== Resampling through the deformed mesh vs a plain trilinear copy (best of 3, 1 "
-                "thread) ==\n");
+    std::printf("== Resampling through the deformed mesh vs a plain trilinear copy (best of 5, "
+                "thread CPU s) ==\n");
     std::printf("%-22s %10s %9s %9s %9s %8s %9s %10s\n", "volume", "voxels", "cells", "resample",
                 "copy", "ratio", "outside", "peakRSS");
     if (quick) {
@@ -120,6 +129,7 @@ int main(int argc, char** argv) {
       const L4::Volume_3 s = synthetic(256);
       resampling_row("synthetic 256^3", s, L4::Sphere_lens_3({128, 128, 128}, 50));
     }
+    if (resampling_only) return 0;
 
     std::printf(
         "\n== magnify_volume on ch2, default settings (mesh resolution 40, cut Gaussian w = 1, H "

@@ -489,7 +489,10 @@ void write_nifti(const Volume_3& v, const std::string& path, const std::string& 
     if (nifti_convert_nim2n2hdr(nim.get(), &n2) != 0)
       fail(Error_code::IO_ERROR, "cannot make a NIfTI header for '" + path + "'");
   }
-  znzFile fp = znzopen(file.c_str(), "wb", nifti_is_gzfile(path.c_str()));
+  // .nii.gz: zlib's run-length strategy ("R"), a valid gzip stream that any reader inflates to
+  // the same bytes; on ch2 it deflates 4x faster than the default level 6 for a 5% larger file.
+  const bool gzip = nifti_is_gzfile(path.c_str());
+  znzFile fp = znzopen(file.c_str(), gzip ? "wb1R" : "wb", gzip);
   if (znz_isnull(fp))
     fail(Error_code::IO_ERROR, "cannot create '" + path + "': " + std::strerror(errno));
   const std::size_t header_size = version_2 ? sizeof(n2) : sizeof(n1);

@@ -58,6 +58,9 @@ bool encode_png(std::FILE* file, const Rgb_image& image, Png_error_state* state)
   png_set_IHDR(png, info, png_uint_32(image.width), png_uint_32(image.height), 8,
                PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                PNG_FILTER_TYPE_DEFAULT);
+  // zlib level 1: the figures are a few hundred KB; level 6 (the default) spent most of the
+  // encoding time for a few percent of size. The pixels are the same.
+  png_set_compression_level(png, 1);
   png_write_info(png, info);
   const std::size_t row_bytes = 3 * std::size_t(image.width);
   for (int y = 0; y < image.height; ++y)

@@ -7,11 +7,47 @@
 
 #include <Eigen/Dense>
 
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
+
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace CGAL {
 namespace Lens4D {
+
+// ---- volume-sized buffers ---------------------------------------------------------------------
+
+namespace {
+
+// Reserves room for n values in an empty vector; on Linux, asks for transparent huge pages on the
+// new buffer before it is first written. A 56 MB volume is otherwise 14 000 page faults when it
+// is first written, which on a virtual machine cost more than the pass that writes it (the
+// default ch2 run spent a fifth of its time in them). Only a hint: nothing changes if the kernel
+// does not take it, and memory already faulted in (a reused heap block) is unaffected.
+template <typename T>
+void reserve_fresh(std::vector<T>& v, std::size_t n) {
+  v.clear();
+  v.reserve(n);
+#ifdef __linux__
+  const std::uintptr_t huge = std::uintptr_t(2) << 20;
+  const std::uintptr_t begin = (std::uintptr_t(v.data()) + huge - 1) & ~(huge - 1);
+  const std::uintptr_t end = (std::uintptr_t(v.data() + n)) & ~(huge - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#endif
+}
+
+// v = n copies of x, in a fresh buffer (reserve_fresh).
+template <typename T>
+void assign_fresh(std::vector<T>& v, std::size_t n, const T& x) {
+  reserve_fresh(v, n);
+  v.assign(n, x);
+}
+
+} // namespace
 
 // ---- rasterization ---------------------------------------------------------------------------
 
@@ -87,19 +123,33 @@ struct Cell_edges {
   }
 };
 
-// Visits every voxel centre in a deformed cell once; `attr` is a per-vertex 3-vector that is
-// interpolated barycentrically and handed to f together with the voxel index and the cell.
-template <typename F>
-std::size_t rasterize(const Deformation_3& d, const std::vector<Point_3>& attr, F&& f) {
+// One row of voxels of a deformed cell: voxels i = ib..ie of row (j, k), first voxel at linear
+// index `idx`; the barycentric coordinates of voxel i are lambda_m = a[m] + b[m] * i (m = 1..3,
+// the vertices c[1..3]) and lambda_0 = 1 - lambda_1 - lambda_2 - lambda_3.
+struct Span {
+  std::size_t idx;
+  int ib, ie, cell;
+  Eigen::Vector3d a, b;
+};
+
+// Rasterizes every deformed cell by scanlines of its voxel box, in cell order; for each row of a
+// cell, span(s) is called once and returns the per-voxel functor g, called as g(idx, i) for each
+// voxel of the row not claimed by an earlier cell (each voxel centre is visited once, by the first
+// cell that contains it). Returns the number of voxels visited.
+template <typename Span_functor>
+std::size_t rasterize_spans(const Deformation_3& d, Span_functor&& span) {
   check_grid(d);
   const Eigen::Matrix4d W = d.voxel_to_world.inverse();
   std::vector<Point_3> q(d.points.size());
   for (std::size_t i = 0; i < q.size(); ++i)
     q[i] = (W * d.points[i].homogeneous()).head<3>();
   const int nx = d.dims[0], ny = d.dims[1], nz = d.dims[2];
-  std::vector<char> done(std::size_t(nx) * ny * nz, 0);
+  std::vector<char> done;
+  assign_fresh(done, std::size_t(nx) * ny * nz, char(0));
+  char* const claimed = done.data();
   std::size_t visited = 0;
   const double eps = 1e-9;
+  Span s;
   for (std::size_t ci = 0; ci < d.cells.size(); ++ci) {
     const Cell& c = d.cells[ci];
     Eigen::Matrix3d D;
@@ -129,7 +179,8 @@ std::size_t rasterize(const Deformation_3& d, const std::vector<Point_3>& attr, 
       const double bm = m < 3 ? b[m] : b0;
       inv_b[m] = bm != 0 ? 1.0 / bm : 0.0;
     }
-    const Point_3 A0 = attr[c[0]], A1 = attr[c[1]], A2 = attr[c[2]], A3 = attr[c[3]];
+    s.cell = int(ci);
+    s.b = b;
     const Cell_edges edges(q, c);
     for (int k = k0; k <= k1; ++k) {
       double ylo, yhi;
@@ -150,20 +201,40 @@ std::size_t rasterize(const Deformation_3& d, const std::vector<Point_3>& attr, 
             to = -1;
         }
         const int ib = ceil_at_least(from, i0, i1), ie = floor_at_most(to, i0, i1);
-        std::size_t idx =
-            std::size_t(ib) + std::size_t(nx) * (std::size_t(j) + std::size_t(ny) * k);
+        if (ib > ie) continue;
+        s.idx = std::size_t(ib) + std::size_t(nx) * (std::size_t(j) + std::size_t(ny) * k);
+        s.ib = ib;
+        s.ie = ie;
+        s.a = a;
+        auto voxel = span(s);
+        std::size_t idx = s.idx;
         for (int i = ib; i <= ie; ++i, ++idx) {
-          if (done[idx]) continue;
-          done[idx] = 1;
+          if (claimed[idx]) continue;
+          claimed[idx] = 1;
           ++visited;
-          const double l1 = a[0] + b[0] * i, l2 = a[1] + b[1] * i, l3 = a[2] + b[2] * i;
-          const double l0 = 1.0 - l1 - l2 - l3;
-          f(idx, int(ci), Point_3(l0 * A0 + l1 * A1 + l2 * A2 + l3 * A3));
+          voxel(idx, i);
         }
       }
     }
   }
   return visited;
+}
+
+// Visits every voxel centre in a deformed cell once; `attr` is a per-vertex 3-vector that is
+// interpolated barycentrically and handed to f together with the voxel index and the cell.
+template <typename F>
+std::size_t rasterize(const Deformation_3& d, const std::vector<Point_3>& attr, F&& f) {
+  return rasterize_spans(d, [&](const Span& s) {
+    const Cell& c = d.cells[std::size_t(s.cell)];
+    const Point_3 A0 = attr[c[0]], A1 = attr[c[1]], A2 = attr[c[2]], A3 = attr[c[3]];
+    const Eigen::Vector3d a = s.a, b = s.b;
+    const int cell = s.cell;
+    return [&f, A0, A1, A2, A3, a, b, cell](std::size_t idx, int i) {
+      const double l1 = a[0] + b[0] * i, l2 = a[1] + b[1] * i, l3 = a[2] + b[2] * i;
+      const double l0 = 1.0 - l1 - l2 - l3;
+      f(idx, cell, Point_3(l0 * A0 + l1 * A1 + l2 * A2 + l3 * A3));
+    };
+  });
 }
 
 // u snapped to the nearest integer when within 1e-9 of it. r is the nearest integer whenever u is
@@ -181,6 +252,35 @@ inline int round_clamped(double u, int n) {
   const int t = int(u);
   return u - t >= 0.5 ? t + 1 : t; // u - t is exact
 }
+
+// Trilinear interpolation of a volume at a point in voxel-index coordinates, snapped to the voxel
+// grid within 1e-9 and clamped to the volume: exact at voxel centres.
+struct Trilinear_sampler {
+  const double* src;
+  int nx, ny, nz;
+  std::size_t sy, sz, ox, oy, oz;
+  Trilinear_sampler(const double* values, const std::array<int, 3>& dims)
+      : src(values), nx(dims[0]), ny(dims[1]), nz(dims[2]), sy(std::size_t(nx)),
+        sz(std::size_t(nx) * std::size_t(ny)), ox(nx > 1 ? 1 : 0), oy(ny > 1 ? sy : 0),
+        oz(nz > 1 ? sz : 0) {}
+  double operator()(double ux, double uy, double uz) const {
+    const double x = std::min(double(nx - 1), std::max(0.0, snap(ux)));
+    const double y = std::min(double(ny - 1), std::max(0.0, snap(uy)));
+    const double z = std::min(double(nz - 1), std::max(0.0, snap(uz)));
+    const int i = std::min(nx - 2 < 0 ? 0 : nx - 2, int(x)),
+              j = std::min(ny - 2 < 0 ? 0 : ny - 2, int(y)),
+              k = std::min(nz - 2 < 0 ? 0 : nz - 2, int(z));
+    const double fx = nx > 1 ? x - i : 0, fy = ny > 1 ? y - j : 0, fz = nz > 1 ? z - k : 0;
+    const std::size_t o = std::size_t(i) + sy * j + sz * k;
+    // (1 - f) a + f b is exact at f = 0 and f = 1 (a + f (b - a) is not at f = 1)
+    auto lerp = [](double a, double b, double f) { return (1.0 - f) * a + f * b; };
+    const double c00 = lerp(src[o], src[o + ox], fx);
+    const double c10 = lerp(src[o + oy], src[o + oy + ox], fx);
+    const double c01 = lerp(src[o + oz], src[o + oz + ox], fx);
+    const double c11 = lerp(src[o + oz + oy], src[o + oz + oy + ox], fx);
+    return lerp(lerp(c00, c10, fy), lerp(c01, c11, fy), fz);
+  }
+};
 
 } // namespace
 
@@ -221,10 +321,11 @@ Volume_3 resample_volume(const Volume_3& in, const Deformation_3& d, Interpolati
     interp = in.is_label_image ? Interpolation::NEAREST : Interpolation::TRILINEAR;
   // voxels in no deformed cell keep their value, unless a background is given
   Volume_3 out = copy_without_data(in);
+  reserve_fresh(out.data, in.number_of_voxels());
   if (background)
     out.data.assign(in.number_of_voxels(), *background);
   else
-    out.data = in.data;
+    out.data.assign(in.data.begin(), in.data.end());
   if (cell_of_voxel) cell_of_voxel->assign(in.number_of_voxels(), -1);
   // phi in input voxel-index coordinates, interpolated directly
   const Eigen::Matrix4d W = in.world_to_voxel();
@@ -243,26 +344,27 @@ Volume_3 resample_volume(const Volume_3& in, const Deformation_3& d, Interpolati
       if (cell_of_voxel) (*cell_of_voxel)[idx] = cell;
     });
   } else {
-    const std::size_t sx = 1, sy = std::size_t(nx), sz = std::size_t(nx) * ny;
+    const Trilinear_sampler sample(src, in.dims);
+#ifdef LENS4D_RESAMPLE_AFFINE
+    visited = rasterize_spans(d, [&](const Span& s) {
+      const Cell& c = d.cells[std::size_t(s.cell)];
+      const Point_3 &A0 = phi_idx[c[0]], &A1 = phi_idx[c[1]], &A2 = phi_idx[c[2]],
+                    &A3 = phi_idx[c[3]];
+      const double a0 = 1.0 - s.a.sum(), b0 = -s.b.sum();
+      const Point_3 U = a0 * A0 + s.a[0] * A1 + s.a[1] * A2 + s.a[2] * A3;
+      const Point_3 G = b0 * A0 + s.b[0] * A1 + s.b[1] * A2 + s.b[2] * A3;
+      const int cell = s.cell;
+      return [&, U, G, cell](std::size_t idx, int i) {
+        dst[idx] = sample(U[0] + G[0] * i, U[1] + G[1] * i, U[2] + G[2] * i);
+        if (cell_of_voxel) (*cell_of_voxel)[idx] = cell;
+      };
+    });
+#else
     visited = rasterize(d, phi_idx, [&](std::size_t idx, int cell, const Point_3& u) {
-      const double x = std::min(double(nx - 1), std::max(0.0, snap(u[0])));
-      const double y = std::min(double(ny - 1), std::max(0.0, snap(u[1])));
-      const double z = std::min(double(nz - 1), std::max(0.0, snap(u[2])));
-      const int i = std::min(nx - 2 < 0 ? 0 : nx - 2, int(x)),
-                j = std::min(ny - 2 < 0 ? 0 : ny - 2, int(y)),
-                k = std::min(nz - 2 < 0 ? 0 : nz - 2, int(z));
-      const double fx = nx > 1 ? x - i : 0, fy = ny > 1 ? y - j : 0, fz = nz > 1 ? z - k : 0;
-      const std::size_t o = std::size_t(i) + sy * j + sz * k;
-      const std::size_t ox = nx > 1 ? sx : 0, oy = ny > 1 ? sy : 0, oz = nz > 1 ? sz : 0;
-      // (1 - f) a + f b is exact at f = 0 and f = 1 (a + f (b - a) is not at f = 1)
-      auto lerp = [](double a, double b, double f) { return (1.0 - f) * a + f * b; };
-      const double c00 = lerp(src[o], src[o + ox], fx);
-      const double c10 = lerp(src[o + oy], src[o + oy + ox], fx);
-      const double c01 = lerp(src[o + oz], src[o + oz + ox], fx);
-      const double c11 = lerp(src[o + oz + oy], src[o + oz + oy + ox], fx);
-      dst[idx] = lerp(lerp(c00, c10, fy), lerp(c01, c11, fy), fz);
+      dst[idx] = sample(u[0], u[1], u[2]);
       if (cell_of_voxel) (*cell_of_voxel)[idx] = cell;
     });
+#endif
   }
   if (stats) {
     stats->voxels = in.number_of_voxels();
@@ -274,23 +376,32 @@ Volume_3 resample_volume(const Volume_3& in, const Deformation_3& d, Interpolati
 
 } // namespace internal
 
-Volume_3 make_field_volume(const Volume_3& grid, const std::function<double(const Point_3&)>& f) {
+namespace {
+// A float volume on `grid` without values.
+Volume_3 empty_field_volume(const Volume_3& grid) {
   Volume_3 out = copy_without_data(grid);
   out.type = Voxel_type::FLOAT32;
   out.is_label_image = false;
   out.nifti.reset();
-  out.data.resize(grid.number_of_voxels());
+  return out;
+}
+} // namespace
+
+Volume_3 make_field_volume(const Volume_3& grid, const std::function<double(const Point_3&)>& f) {
+  Volume_3 out = empty_field_volume(grid);
+  // appended in memory order (i fastest): each value written once, no zero fill first
+  reserve_fresh(out.data, grid.number_of_voxels());
   for (int k = 0; k < grid.dims[2]; ++k)
     for (int j = 0; j < grid.dims[1]; ++j)
       for (int i = 0; i < grid.dims[0]; ++i)
-        out.data[grid.index(i, j, k)] = f(grid.world_of_voxel(i, j, k));
+        out.data.push_back(f(grid.world_of_voxel(i, j, k)));
   return out;
 }
 
 Volume_3 deformed_lens_distance(const Volume_3& grid, const Deformation_3& d,
                                 const Lens_set_3& lenses) {
-  Volume_3 out = make_field_volume(
-      grid, [](const Point_3&) { return std::numeric_limits<double>::quiet_NaN(); });
+  Volume_3 out = empty_field_volume(grid);
+  assign_fresh(out.data, grid.number_of_voxels(), std::numeric_limits<double>::quiet_NaN());
   rasterize(d, d.texture, [&](std::size_t idx, int, const Point_3& phi) {
     out.data[idx] = lenses.normalized_distance(phi);
   });
@@ -301,8 +412,8 @@ Volume_3 cell_values_volume(const Volume_3& grid, const Deformation_3& d,
                             const std::vector<double>& values) {
   if (values.size() != d.cells.size())
     throw Error(Error_code::INVALID_PARAMETER, "one value per deformed cell is needed");
-  Volume_3 out = make_field_volume(
-      grid, [](const Point_3&) { return std::numeric_limits<double>::quiet_NaN(); });
+  Volume_3 out = empty_field_volume(grid);
+  assign_fresh(out.data, grid.number_of_voxels(), std::numeric_limits<double>::quiet_NaN());
   rasterize(d, d.texture, [&](std::size_t idx, int cell, const Point_3&) {
     out.data[idx] = values[std::size_t(cell)];
   });

@@ -1,0 +1,194 @@
+// The scanline resampler against a brute-force reference written here: for a sample of voxels,
+// every cell is tested with its barycentric coordinates computed directly, and the voxel's value
+// is the trilinear sample of the input at the barycentric mix of the texture. Also: the .nii.gz
+// writer (run-length deflate) reads back the values it was given.
+#include "common/scratch_dir.h"
+#include "volume_test_support.h"
+
+#include <CGAL_Lens4D/grid_tetrahedralization.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <vector>
+
+using namespace volume_test;
+namespace P = CGAL::Lens4D::parameters;
+
+namespace {
+
+// Trilinear sample of v at continuous voxel coordinates u, clamped to the volume.
+double reference_trilinear(const L4::Volume_3& v, const Eigen::Vector3d& u) {
+  int i0[3];
+  double f[3];
+  for (int a = 0; a < 3; ++a) {
+    const double x = std::clamp(u[a], 0.0, double(v.dims[a] - 1));
+    i0[a] = std::min(int(std::floor(x)), std::max(0, v.dims[a] - 2));
+    f[a] = v.dims[a] > 1 ? x - i0[a] : 0.0;
+  }
+  double sum = 0;
+  for (int c = 0; c < 8; ++c) {
+    const int di = c & 1, dj = (c >> 1) & 1, dk = (c >> 2) & 1;
+    const double w = (di ? f[0] : 1 - f[0]) * (dj ? f[1] : 1 - f[1]) * (dk ? f[2] : 1 - f[2]);
+    if (w == 0) continue;
+    sum += w * v(std::min(i0[0] + di, v.dims[0] - 1), std::min(i0[1] + dj, v.dims[1] - 1),
+                 std::min(i0[2] + dk, v.dims[2] - 1));
+  }
+  return sum;
+}
+
+struct Reference_voxel {
+  std::vector<int> cells; ///< every cell containing the voxel centre (barycentrics >= -1e-7)
+  bool clear = false;     ///< exactly one cell, with every barycentric >= 1e-6
+  double value = 0;       ///< the reference value in that cell
+};
+
+// Brute force over all cells for voxel (i, j, k) of `in`.
+Reference_voxel reference_voxel(const L4::Volume_3& in, const L4::Deformation_3& d, int i, int j,
+                                int k) {
+  Reference_voxel r;
+  const Eigen::Vector3d x = in.world_of_voxel(i, j, k);
+  double best_margin = -1;
+  Eigen::Vector4d best_lambda;
+  int best = -1;
+  for (std::size_t c = 0; c < d.cells.size(); ++c) {
+    const L4::Cell& t = d.cells[c];
+    Eigen::Vector3d lo = d.points[t[0]], hi = lo;
+    for (int m = 1; m < 4; ++m) {
+      lo = lo.cwiseMin(d.points[t[m]]);
+      hi = hi.cwiseMax(d.points[t[m]]);
+    }
+    if ((x.array() < lo.array() - 1e-6).any() || (x.array() > hi.array() + 1e-6).any()) continue;
+    Eigen::Matrix3d D;
+    D << d.points[t[1]] - d.points[t[0]], d.points[t[2]] - d.points[t[0]],
+        d.points[t[3]] - d.points[t[0]];
+    if (std::abs(D.determinant()) < 1e-12) continue;
+    const Eigen::Vector3d l = D.partialPivLu().solve(x - d.points[t[0]]);
+    const Eigen::Vector4d lambda(1 - l.sum(), l[0], l[1], l[2]);
+    if (lambda.minCoeff() < -1e-7) continue;
+    r.cells.push_back(int(c));
+    if (lambda.minCoeff() > best_margin) {
+      best_margin = lambda.minCoeff();
+      best_lambda = lambda;
+      best = int(c);
+    }
+  }
+  if (r.cells.size() == 1 && best_margin >= 1e-6) {
+    r.clear = true;
+    const L4::Cell& t = d.cells[std::size_t(best)];
+    Eigen::Vector3d phi = Eigen::Vector3d::Zero();
+    for (int m = 0; m < 4; ++m)
+      phi += best_lambda[m] * d.texture[t[m]];
+    r.value = reference_trilinear(in, in.voxel_of_world(phi));
+  }
+  return r;
+}
+
+// Checks `n` random voxels of the resampling of `in` through `d` against the brute force, and
+// returns how many were checked against a value (not on a face shared by two cells).
+int check_against_reference(const L4::Volume_3& in, const L4::Deformation_3& d, int n,
+                            unsigned seed) {
+  std::vector<int> cell_of_voxel;
+  const L4::Volume_3 out = L4::resample_volume(in, d,
+                                               P::interpolation(L4::Interpolation::TRILINEAR)
+                                                   .background_value(-1.0)
+                                                   .voxel_cells(&cell_of_voxel));
+  std::mt19937 rng(seed);
+  int valued = 0;
+  double range = 0;
+  for (double x : in.data)
+    range = std::max(range, std::abs(x));
+  for (int s = 0; s < n; ++s) {
+    const int i = int(rng() % unsigned(in.dims[0])), j = int(rng() % unsigned(in.dims[1])),
+              k = int(rng() % unsigned(in.dims[2]));
+    const std::size_t idx = in.index(i, j, k);
+    const Reference_voxel r = reference_voxel(in, d, i, j, k);
+    if (r.cells.empty()) { // in no cell: the background, and no cell
+      BOOST_TEST(out.data[idx] == -1.0);
+      BOOST_TEST(cell_of_voxel[idx] == -1);
+      continue;
+    }
+    // the resampler's cell is one that contains the voxel (the first, on a shared face)
+    BOOST_TEST((std::find(r.cells.begin(), r.cells.end(), cell_of_voxel[idx]) != r.cells.end()),
+               "voxel " << i << "," << j << "," << k << " cell " << cell_of_voxel[idx]);
+    if (!r.clear) continue;
+    BOOST_TEST(cell_of_voxel[idx] == r.cells.front());
+    BOOST_TEST(std::abs(out.data[idx] - r.value) <= 1e-9 * (1 + range),
+               "voxel " << i << "," << j << "," << k << ": " << out.data[idx] << " vs " << r.value);
+    ++valued;
+  }
+  return valued;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_SUITE(resampling_reference)
+
+// A grid mesh whose deformed points and texture are jittered independently (interior vertices
+// by up to 0.15 of a cell), on an oblique grid, with part of the grid outside the mesh.
+BOOST_AUTO_TEST_CASE(resampler_agrees_with_brute_force_on_a_jittered_mesh) {
+  L4::Volume_3 v = L4::make_volume({{23, 19, 17}}, {{1.0, 1.2, 0.9}}, Eigen::Vector3d(3, -2, 5),
+                                   L4::Voxel_type::FLOAT64);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> value(0, 50), jitter(-0.15, 0.15);
+  for (double& x : v.data)
+    x = value(rng);
+  // the mesh in voxel space from (1, 1, 1) to (dims - 2): the outer voxels are in no cell
+  const int n[3] = {6, 5, 5};
+  L4::Tetrahedral_mesh_3 mesh = L4::make_grid_tetrahedral_mesh(
+      L4::Point_3(1, 1, 1), L4::Point_3(v.dims[0] - 2, v.dims[1] - 2, v.dims[2] - 2), n[0], n[1],
+      n[2]);
+  L4::Deformation_3 d;
+  d.dims = v.dims;
+  d.voxel_to_world = v.voxel_to_world;
+  d.cells = mesh.cells;
+  const double step[3] = {(v.dims[0] - 3.0) / (n[0] - 1), (v.dims[1] - 3.0) / (n[1] - 1),
+                          (v.dims[2] - 3.0) / (n[2] - 1)};
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i) {
+        const bool inner = i > 0 && j > 0 && k > 0 && i + 1 < n[0] && j + 1 < n[1] && k + 1 < n[2];
+        const L4::Point_3 p = mesh.points[std::size_t(i + n[0] * (j + n[1] * k))];
+        L4::Point_3 a = p, b = p;
+        if (inner)
+          for (int c = 0; c < 3; ++c) {
+            const double ja = jitter(rng), jb = jitter(rng); // drawn in a fixed order
+            a[c] += ja * step[c];
+            b[c] += jb * step[c];
+          }
+        d.points.push_back(v.world_of_voxel(a[0], a[1], a[2]));
+        d.texture.push_back(v.world_of_voxel(b[0], b[1], b[2]));
+      }
+  const int valued = check_against_reference(v, d, 600, 3);
+  BOOST_TEST(valued > 250); // 292 of 600 with this seed: the others are outside or on faces
+}
+
+// ch2 through a real magnification (mesh resolution 24): a few hundred voxels.
+BOOST_AUTO_TEST_CASE(resampler_agrees_with_brute_force_on_ch2) {
+  const L4::Sphere_lens_3 lens = L4::sphere_lens_in_mm(ch2(), {20.0, -20.0, 10.0}, 25.0);
+  const L4::Volume_magnification m = L4::magnify_volume(ch2(), lens, P::mesh_resolution(24));
+  const int valued = check_against_reference(ch2(), m.deformation, 300, 7);
+  BOOST_TEST(valued > 200);
+}
+
+// The .nii.gz writer deflates with zlib's run-length strategy: still a gzip file, and it reads
+// back to the values written (ch2 is uint8: exact).
+BOOST_AUTO_TEST_CASE(nifti_gz_written_fast_reads_back_identically) {
+  const std::string dir = lens4d_test::make_scratch_dir(".", "nifti_gz_rle");
+  const std::string path = dir + "/ch2.nii.gz";
+  L4::write_volume(ch2(), path);
+  std::ifstream f(path, std::ios::binary);
+  unsigned char magic[2] = {0, 0};
+  f.read(reinterpret_cast<char*>(magic), 2);
+  BOOST_TEST((magic[0] == 0x1f && magic[1] == 0x8b));
+  const L4::Volume_3 back = L4::read_volume(path);
+  BOOST_TEST((back.dims == ch2().dims));
+  BOOST_TEST((back.type == ch2().type));
+  BOOST_TEST((back.voxel_to_world == ch2().voxel_to_world));
+  BOOST_TEST((back.data == ch2().data));
+}
+
+BOOST_AUTO_TEST_SUITE_END()
