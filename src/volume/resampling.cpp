@@ -28,11 +28,12 @@ namespace {
 // is first written, which on a virtual machine cost more than the pass that writes it (the
 // default ch2 run spent a fifth of its time in them). Only a hint: nothing changes if the kernel
 // does not take it, and memory already faulted in (a reused heap block) is unaffected.
+// CGAL_LENS4D_NO_HUGE_PAGES turns it off.
 template <typename T>
 void reserve_fresh(std::vector<T>& v, std::size_t n) {
   v.clear();
   v.reserve(n);
-#ifdef __linux__
+#if defined(__linux__) && !defined(CGAL_LENS4D_NO_HUGE_PAGES)
   const std::uintptr_t huge = std::uintptr_t(2) << 20;
   const std::uintptr_t begin = (std::uintptr_t(v.data()) + huge - 1) & ~(huge - 1);
   const std::uintptr_t end = (std::uintptr_t(v.data() + n)) & ~(huge - 1);
