@@ -1,17 +1,25 @@
-// Benchmark of the arbitrary-shape lens (single thread): boundary extraction, skeletonization,
-// lens heights and the whole pipeline for the left hippocampus of ch2 (aal label 37), and the
-// zoom it gives next to a sphere lens enclosing the same object at the same relative strength,
-// which spends its zoom on the surroundings. Also the Mesh_3 mesh of CGAL's liver.inr.gz.
+// Benchmark of the arbitrary-shape lenses (single thread): boundary extraction, skeletonization,
+// lens heights and the whole pipeline for the left hippocampus of ch2 (aal label 37); then, for
+// both hippocampi (aal 37, 38), the object table: the skeleton lens, the enclosing sphere and the
+// object (gauge) lens at the same object growth (voxels x2), with the shape of the object after
+// (moment ellipsoid axis ratios), its cells' distortion and the spill on the 10 mm shell. Also
+// the Mesh_3 mesh of CGAL's liver.inr.gz.
 //
-// usage: bench_segmentation [LIVER.inr.gz]
+// usage: bench_segmentation [--ids 37,38] [--lenses skeleton,sphere,gauge2] [LIVER.inr.gz]
+#include <CGAL_Lens4D/Object_lens_3.h>
 #include <CGAL_Lens4D/Skeleton_lens_3.h>
+#include <CGAL_Lens4D/region_magnification.h>
 #include <CGAL_Lens4D/segmentation.h>
 #include <CGAL_Lens4D/volume_lens.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <string>
+#include <vector>
 
 namespace L4 = CGAL::Lens4D;
 namespace P = CGAL::Lens4D::parameters;
@@ -22,56 +30,148 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// Zoom of the object, of the 10 mm shell around it, and of everything else, for one lens.
-double compare_row(const char* name, const L4::Volume_3& ch2, const L4::Volume_3& aal,
-                   const L4::Lens_set_3& lens, double relative_height, double build_seconds,
-                   bool print = true) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const L4::Volume_magnification m =
-      L4::magnify_volume(ch2, lens,
-                         P::lens_profile(L4::Lens_profile::PLATEAU)
-                             .lens_height(relative_height * lens[0].lens->radius()));
-  const double t = seconds_since(t0);
-  const L4::Volume_3 lab =
-      L4::resample_volume(aal, m.deformation, P::interpolation(L4::Interpolation::NEAREST));
-  const std::size_t before = L4::count_label_voxels(aal, {37}),
-                    after = L4::count_label_voxels(lab, {37});
-  // the shell: voxels within 10 mm of the object, not in it (distance by a box search on the mask)
-  std::vector<char> object(aal.data.size());
-  for (std::size_t i = 0; i < aal.data.size(); ++i)
-    object[i] = aal.data[i] == 37;
-  const L4::Region_magnification obj = L4::measure_object_magnification(m.deformation, aal, {37});
-  std::vector<L4::Point_3> object_points;
+// One object of aal: its moments and the mask of its 10 mm shell (voxels within 10 mm of it,
+// not in it).
+struct Object_setup {
+  int id = 0;
+  L4::Object_moments before;
+  std::vector<char> object, shell;
+};
+
+Object_setup object_setup(const L4::Volume_3& aal, int id) {
+  Object_setup o;
+  o.id = id;
+  o.before = L4::measure_object_moments(aal, {id});
+  o.object.assign(aal.data.size(), 0);
+  o.shell.assign(aal.data.size(), 0);
+  std::vector<std::array<int, 3>> pts;
+  std::array<int, 3> lo{{1 << 30, 1 << 30, 1 << 30}}, hi{{-1, -1, -1}};
   for (int k = 0; k < aal.dims[2]; ++k)
     for (int j = 0; j < aal.dims[1]; ++j)
       for (int i = 0; i < aal.dims[0]; ++i)
-        if (object[aal.index(i, j, k)]) object_points.push_back(aal.world_of_voxel(i, j, k));
-  L4::Point_3 lo = object_points[0], hi = object_points[0];
-  for (const auto& p : object_points) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
+        if (aal(i, j, k) == id) {
+          o.object[aal.index(i, j, k)] = 1;
+          pts.push_back({{i, j, k}});
+          const int c[3] = {i, j, k};
+          for (int a = 0; a < 3; ++a) {
+            lo[a] = std::min(lo[a], c[a]);
+            hi[a] = std::max(hi[a], c[a]);
+          }
+        }
+  const int m = int(std::ceil(10.0 / std::min({aal.spacing[0], aal.spacing[1], aal.spacing[2]})));
+  for (int k = std::max(0, lo[2] - m); k <= std::min(aal.dims[2] - 1, hi[2] + m); ++k)
+    for (int j = std::max(0, lo[1] - m); j <= std::min(aal.dims[1] - 1, hi[1] + m); ++j)
+      for (int i = std::max(0, lo[0] - m); i <= std::min(aal.dims[0] - 1, hi[0] + m); ++i) {
+        const std::size_t x = aal.index(i, j, k);
+        if (o.object[x]) continue;
+        const L4::Point_3 p = aal.world_of_voxel(i, j, k);
+        for (const auto& q : pts)
+          if ((aal.world_of_voxel(q[0], q[1], q[2]) - p).squaredNorm() < 100.0) {
+            o.shell[x] = 1;
+            break;
+          }
+      }
+  return o;
+}
+
+struct Row {
+  double height = 0, voxel_ratio = 0, shell_ratio = 0, context_mean = 0;
+  L4::Object_shape_change shape;
+  L4::Object_cell_distortion cells;
+  std::size_t inverted = 0;
+  int evaluations = 0;
+};
+
+// The pipeline with the plateau profile at lens height H (mm), and the object's figures.
+Row run(const L4::Volume_3& ch2, const L4::Volume_3& aal, const L4::Tetrahedral_mesh_3& mesh,
+        const L4::Lens_set_3& lens, double height, const Object_setup& o) {
+  const L4::Volume_magnification m = L4::magnify_volume(
+      ch2, mesh, lens, P::lens_profile(L4::Lens_profile::PLATEAU).lens_height(height));
+  const L4::Volume_3 lab =
+      L4::resample_volume(aal, m.deformation, P::interpolation(L4::Interpolation::NEAREST));
+  Row r;
+  r.height = height;
+  r.shape = L4::object_shape_change(o.before, L4::measure_object_moments(lab, {o.id}));
+  r.voxel_ratio = r.shape.volume_ratio;
+  r.cells = L4::measure_object_cell_distortion(m.deformation, aal, {o.id});
+  auto mask_at = [&](const std::vector<char>& mask, const L4::Point_3& p) {
+    const Eigen::Vector3d u = aal.voxel_of_world(p);
+    const int i = int(std::lround(u[0])), j = int(std::lround(u[1])), k = int(std::lround(u[2]));
+    return i >= 0 && j >= 0 && k >= 0 && i < aal.dims[0] && j < aal.dims[1] && k < aal.dims[2] &&
+           mask[aal.index(i, j, k)];
+  };
+  r.shell_ratio = L4::measure_region_magnification(m.deformation, [&](const L4::Point_3& p) {
+                    return mask_at(o.shell, p);
+                  }).volume_ratio();
+  r.context_mean = m.result.distortion.context.distortion_mean;
+  r.inverted = m.result.distortion.inverted_in_output + m.result.distortion.inverted_in_texture;
+  return r;
+}
+
+// The height at which the object's voxel count grows by `target` (within 1%).
+Row at_object_growth(const L4::Volume_3& ch2, const L4::Volume_3& aal,
+                     const L4::Tetrahedral_mesh_3& mesh, const L4::Lens_set_3& lens,
+                     const Object_setup& o, double target) {
+  Row best;
+  int evaluations = 0;
+  try {
+    L4::search_lens_height(
+        [&](double h) {
+          best = run(ch2, aal, mesh, lens, h, o);
+          return best.voxel_ratio;
+        },
+        target, lens[0].lens->radius(), 0.01, 14, &evaluations);
+  } catch (const L4::Error& e) {
+    std::printf("  (search: %s)\n", e.what());
   }
-  const L4::Region_magnification shell =
-      L4::measure_region_magnification(m.deformation, [&](const L4::Point_3& p) {
-        if ((p - lo).minCoeff() < -10 || (hi - p).minCoeff() < -10) return false;
-        const Eigen::Vector3d u = aal.voxel_of_world(p);
-        const int i = int(std::lround(u[0])), j = int(std::lround(u[1])),
-                  k = int(std::lround(u[2]));
-        if (i >= 0 && j >= 0 && k >= 0 && i < aal.dims[0] && j < aal.dims[1] && k < aal.dims[2] &&
-            object[aal.index(i, j, k)])
-          return false;
-        for (const auto& q : object_points)
-          if ((q - p).squaredNorm() < 100.0) return true;
-        return false;
-      });
-  const L4::Distortion_report& d = m.result.distortion;
-  if (!print) return double(after) / double(before);
-  std::printf("%-26s %7.2f %8.3f %8.3f %9.3f %9.3f %8.3f %8.3f %6zu %7.2f %7.2f\n", name,
-              lens[0].lens->radius(), double(after) / double(before), obj.linear(),
-              shell.volume_ratio(), shell.linear(), d.context.distortion_mean,
-              d.lenses[0].focus.distortion_mean, d.inverted_in_output + d.inverted_in_texture,
-              build_seconds, t);
-  return double(after) / double(before);
+  best.evaluations = evaluations;
+  return best;
+}
+
+void print_row(const char* name, const L4::Lens_3& lens, const Row& r) {
+  std::printf("%-22s %6.2f %7.3f %6.3f %6.3f %6.3f %7.3f %7.3f %7.3f %9.3f %7.3f %5zu %3d\n", name,
+              lens.radius(), r.height / lens.radius(), r.voxel_ratio, r.shape.axis_ratios[0],
+              r.shape.axis_ratios[1], r.shape.axis_ratios[2], r.shape.spread, r.cells.mean,
+              r.shell_ratio, r.context_mean, r.inverted, r.evaluations);
+}
+
+// The skeleton lens, the enclosing sphere and object (gauge) lenses of one object at the same
+// object growth. `lenses`: "skeleton", "sphere", "gaugeK", "gaugeK/B", "gaugeK/B/M" or
+// "gaugeK/B/M/A" (support scale K, fall-off exponent B, core margin M mm, axial slope A).
+void object_table(const L4::Volume_3& ch2, const L4::Volume_3& aal,
+                  const L4::Tetrahedral_mesh_3& mesh, int id, double target,
+                  const std::vector<std::string>& lenses) {
+  const Object_setup o = object_setup(aal, id);
+  std::printf("\n== aal %d: object voxels x%.2f (plateau profile, fraction 0.5; searched height) "
+              "==\n",
+              id, target);
+  std::printf("moment semi-axes before: %.2f %.2f %.2f mm, %zu voxels\n", o.before.semi_axes[0],
+              o.before.semi_axes[1], o.before.semi_axes[2], o.before.voxels);
+  std::printf("%-22s %6s %7s %6s %6s %6s %7s %7s %7s %9s %7s %5s %3s\n", "lens", "r", "H/r",
+              "obj.v", "ax1", "ax2", "ax3", "spread", "obj.mn", "shell.vol", "ctx.mn", "inv", "ev");
+  for (const std::string& name : lenses) {
+    if (name == "skeleton") {
+      const L4::Skeleton_lens_result sk = L4::make_skeleton_lens(aal, {id});
+      print_row("skeleton", sk.lens, at_object_growth(ch2, aal, mesh, sk.lens, o, target));
+    } else if (name == "sphere") {
+      double r = 0;
+      for (int k = 0; k < aal.dims[2]; ++k)
+        for (int j = 0; j < aal.dims[1]; ++j)
+          for (int i = 0; i < aal.dims[0]; ++i)
+            if (o.object[aal.index(i, j, k)])
+              r = std::max(r, (aal.world_of_voxel(i, j, k) - o.before.centroid).norm());
+      const L4::Sphere_lens_3 sphere(o.before.centroid, r + 1.0);
+      print_row("enclosing sphere", sphere, at_object_growth(ch2, aal, mesh, sphere, o, target));
+    } else if (name.rfind("gauge", 0) == 0) {
+      double k = 2.0, b = 0.0, m = 0.0, a = 0.0;
+      std::sscanf(name.c_str() + 5, "%lf/%lf/%lf/%lf", &k, &b, &m, &a);
+      const L4::Object_lens_3 gauge(aal, {id}, k, 0.5, 33, "", b, m, a);
+      char label[64];
+      std::snprintf(label, sizeof label, "gauge k%.2g b%.2g m%.2g a%.2g", k, b, m, a);
+      print_row(label, gauge, at_object_growth(ch2, aal, mesh, gauge, o, target));
+    }
+    std::fflush(stdout);
+  }
 }
 
 } // namespace
@@ -87,6 +187,33 @@ int main(int argc, char** argv) {
       return 1;
     }
     const L4::Volume_3 ch2 = L4::read_volume(ch2_path), aal = L4::read_volume(aal_path);
+    // --ids A,B (37,38) and --lenses L,... (skeleton,sphere,gauge2): the object table's rows
+    std::vector<int> ids = {37, 38};
+    std::vector<std::string> lenses = {"skeleton", "sphere", "gauge2"};
+    const char* liver = nullptr;
+    for (int a = 1; a < argc; ++a) {
+      const std::string arg = argv[a];
+      if ((arg == "--ids" || arg == "--lenses") && a + 1 < argc) {
+        std::vector<std::string> items;
+        std::string item;
+        for (const char* c = argv[++a];; ++c) {
+          if (*c == ',' || !*c) {
+            items.push_back(item);
+            item.clear();
+            if (!*c) break;
+          } else
+            item += *c;
+        }
+        if (arg == "--lenses")
+          lenses = items;
+        else {
+          ids.clear();
+          for (const auto& i : items)
+            ids.push_back(std::stoi(i));
+        }
+      } else
+        liver = argv[a];
+    }
 
     std::printf("== Left hippocampus (aal 37) on ch2: skeleton lens ==\n");
     const auto t0 = std::chrono::steady_clock::now();
@@ -105,51 +232,19 @@ int main(int argc, char** argv) {
                 st.boundary.components, st.skeleton.seconds, st.skeleton.vertices,
                 st.skeleton.polylines, t_lens, st.d_m, mesh.number_of_vertices(), t_heights);
 
-    std::printf("\n== Same object, same profile (plateau) and relative height 1.5: skeleton lens "
-                "vs enclosing sphere ==\n");
-    std::printf("%-26s %7s %8s %8s %9s %9s %8s %8s %6s %7s %7s\n", "lens", "r/d_m", "obj.vol",
-                "obj.lin", "shell.vol", "shell.lin", "ctx.mn", "foc.mn", "inv", "lens s", "pipe s");
-    const double target =
-        compare_row("skeleton lens", ch2, aal, L4::Lens_set_3(sk.lens), 1.5, t_lens);
-    // the sphere enclosing the object: centroid and the largest distance of an object voxel
-    L4::Point_3 c = L4::Point_3::Zero();
-    std::size_t n = 0;
-    for (int k = 0; k < aal.dims[2]; ++k)
-      for (int j = 0; j < aal.dims[1]; ++j)
-        for (int i = 0; i < aal.dims[0]; ++i)
-          if (aal(i, j, k) == 37) {
-            c += aal.world_of_voxel(i, j, k);
-            ++n;
-          }
-    c /= double(n);
-    double r = 0;
-    for (int k = 0; k < aal.dims[2]; ++k)
-      for (int j = 0; j < aal.dims[1]; ++j)
-        for (int i = 0; i < aal.dims[0]; ++i)
-          if (aal(i, j, k) == 37) r = std::max(r, (aal.world_of_voxel(i, j, k) - c).norm());
-    const L4::Lens_set_3 sphere(L4::Sphere_lens_3(c, r + 1.0));
-    compare_row("enclosing sphere, same H/r", ch2, aal, sphere, 1.5, 0.0);
-    // the sphere's height for the same object growth (bisection on H / r)
-    double lo = 0.0, hi = 1.5;
-    for (int it = 0; it < 12; ++it) {
-      const double mid = 0.5 * (lo + hi);
-      const double g = compare_row("", ch2, aal, sphere, mid, 0.0, false);
-      if (std::abs(g / target - 1.0) < 0.02) {
-        lo = hi = mid;
-        break;
-      }
-      (g < target ? lo : hi) = mid;
-    }
-    compare_row("enclosing sphere, same obj", ch2, aal, sphere, 0.5 * (lo + hi), 0.0);
-    std::printf("(obj: object voxels after / before, and the mesh-integrated linear zoom of the "
-                "object; shell: the 10 mm\n"
-                " around the object, volume ratio and linear zoom; ctx/foc: s1/s3 means; inv: "
-                "inverted cells)\n");
+    for (int id : ids)
+      object_table(ch2, aal, mesh, id, 2.0, lenses);
+    std::printf("(H/r: lens height over the lens radius; obj.v: object voxels after / before "
+                "(label map resampled, nearest); ax1..3: the moment ellipsoid's semi-axes after / "
+                "before, largest first; spread: max / min of them; obj.mn: s1/s3 mean over the "
+                "cells whose input centroid is in the object; shell.vol: volume ratio of the "
+                "10 mm shell around the object; ctx.mn: s1/s3 mean beyond the lens; inv: inverted "
+                "cells; ev: pipeline runs of the height search)\n");
 
-    if (argc > 1) {
-      std::printf("\n== Mesh_3 mesh of %s ==\n", argv[1]);
-      const L4::Volume_3 liver = L4::read_volume(argv[1]);
-      const L4::Labeled_tetrahedral_mesh lm = L4::make_labeled_tetrahedral_mesh(liver);
+    if (liver) {
+      std::printf("\n== Mesh_3 mesh of %s ==\n", liver);
+      const L4::Volume_3 liver_volume = L4::read_volume(liver);
+      const L4::Labeled_tetrahedral_mesh lm = L4::make_labeled_tetrahedral_mesh(liver_volume);
       std::printf("%zu vertices, %zu cells, %zu surface facets, labels", lm.statistics.vertices,
                   lm.statistics.cells, lm.statistics.facets);
       for (int l : lm.statistics.labels)

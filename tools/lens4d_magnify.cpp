@@ -6,6 +6,7 @@
 #include <CGAL_Lens4D/IO/mesh_io.h>
 #include <CGAL_Lens4D/IO/pictures.h>
 #include <CGAL_Lens4D/IO/report.h>
+#include <CGAL_Lens4D/Object_lens_3.h>
 #include <CGAL_Lens4D/Skeleton_lens_3.h>
 #include <CGAL_Lens4D/comparison_lenses.h>
 #include <CGAL_Lens4D/segmentation.h>
@@ -229,18 +230,25 @@ void add_object_lenses(const Magnify_request& r, const L4::Volume_3& volume, Len
       throw Usage_error("--lens-labels: label " + std::to_string(id) + " is not in '" +
                         l.objects_file + "' (no voxel has it)");
   const L4::internal::Segmentation_options& s = r.segmentation;
+  const double strength = r.height_mm ? 1.0 : r.height() > 0 ? r.height() : 1.0;
   for (int id : l.ids) {
-    L4::Skeleton_lens_result sk = L4::make_skeleton_lens(l.objects_volume, {id},
-                                                         P::lens_margin(s.lens_margin)
-                                                             .centre_skeleton(s.centre_skeleton)
-                                                             .extend_skeleton(s.extend_skeleton));
-    if (r.height_mm)
-      l.set.add(sk.lens);
-    else
-      l.set.add(sk.lens, r.height() > 0 ? r.height() : 1.0);
     L4::Object_lens_report o;
     o.label = id;
-    o.statistics = sk.statistics;
+    o.lens = r.object_lens;
+    if (r.object_lens == "gauge") { // object lenses (issue 13): the object's gauge lens
+      l.set.add(L4::Object_lens_3(l.objects_volume, {id}, r.object_lens_scale,
+                                  r.library.shape.plateau_fraction, 33,
+                                  "label " + std::to_string(id)),
+                strength);
+    } else {
+      L4::Skeleton_lens_result sk = L4::make_skeleton_lens(l.objects_volume, {id},
+                                                           P::lens_margin(s.lens_margin)
+                                                               .centre_skeleton(s.centre_skeleton)
+                                                               .extend_skeleton(s.extend_skeleton));
+      l.set.add(sk.lens, strength);
+      o.statistics = sk.statistics;
+    }
+    o.requested_volume_ratio = r.object_magnification.value_or(0.0);
     l.objects.push_back(o);
   }
   if (r.height_mm)
@@ -248,8 +256,8 @@ void add_object_lenses(const Magnify_request& r, const L4::Volume_3& volume, Len
   else if (r.height() == 0)
     l.height = 0;
   l.centre_voxel = volume.voxel_of_world(l.set[0].lens->centre());
-  progress.stage("objects",
-                 std::to_string(l.ids.size()) + " skeleton lens(es) from " + l.objects_file);
+  progress.stage("objects", std::to_string(l.ids.size()) + " " + r.object_lens + " lens(es) from " +
+                                l.objects_file);
 }
 
 Lenses make_lenses(const Magnify_request& r, const Inputs& in, Progress& progress) {
@@ -321,10 +329,17 @@ Label_outputs resample_labels(const Magnify_request& r, const Inputs& in, Lenses
     o.voxels_before = double(L4::count_label_voxels(l.objects_volume, {o.label}));
     o.voxels_after = double(L4::count_label_voxels(*out.objects_after, {o.label}));
     o.voxel_count_zoom = std::cbrt(o.voxels_after / o.voxels_before);
+    // object lenses (issue 13): the shape of the object after, by its moment ellipsoid
+    const L4::Object_shape_change sc =
+        L4::object_shape_change(L4::measure_object_moments(l.objects_volume, {o.label}),
+                                L4::measure_object_moments(*out.objects_after, {o.label}));
+    o.axis_ratios = sc.axis_ratios;
+    o.axis_spread = sc.spread;
     o.object_zoom =
         L4::measure_object_magnification(m.deformation, l.objects_volume, {o.label}, 2).linear();
     detail << (detail.tellp() > 0 ? ", " : "") << "label " << o.label << " zoom " << o.object_zoom
-           << " (voxels x" << o.voxels_after / o.voxels_before << ")";
+           << " (voxels x" << o.voxels_after / o.voxels_before << ", axes x" << o.axis_ratios[0]
+           << " " << o.axis_ratios[1] << " " << o.axis_ratios[2] << ")";
   }
   progress.stage("zoom", detail.str());
   return out;
@@ -443,7 +458,9 @@ void print_summary(const Magnify_request& r, const std::string& ext, const Lense
               << mesh_3->cells << " cells, " << mesh_3->seconds << " s\n";
   for (const L4::Object_lens_report& o : l.objects)
     std::cout << "  object label " << o.label << ": zoom " << o.object_zoom << " (voxels x"
-              << o.voxels_after / o.voxels_before << ")\n";
+              << o.voxels_after / o.voxels_before << "), moment axes x" << o.axis_ratios[0] << " "
+              << o.axis_ratios[1] << " " << o.axis_ratios[2] << " (spread " << o.axis_spread
+              << ")\n";
 }
 
 /// A classical lens (--method) on the grid mesh of the volume, its parameter matched to the
@@ -478,6 +495,85 @@ L4::Volume_magnification classical_magnification(const Magnify_request& r, const
   return m;
 }
 
+/// --object-magnification V (issue 13): the strengths of the object lenses searched until every
+/// object's voxel count grows by V within 2%: a common factor first (geometric mean of the
+/// objects' ratios), then each object's own by the secant method on log(ratio - 1) vs
+/// log(strength). `run` is one pipeline run on the current strengths.
+template <typename Run>
+L4::Volume_magnification object_magnification(const Magnify_request& r, Lenses& l,
+                                              Progress& progress, const Run& run) {
+  const double target = *r.object_magnification;
+  const std::size_t n = l.set.size();
+  std::vector<double> base(n), before(n), ratio(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    base[i] = l.set[i].strength;
+    before[i] = double(L4::count_label_voxels(l.objects_volume, {l.objects[i].label}));
+  }
+  L4::Volume_magnification m;
+  int runs = 0;
+  auto evaluate = [&](const std::vector<double>& s) {
+    for (std::size_t i = 0; i < n; ++i)
+      l.set.set_strength(i, s[i]);
+    m = run();
+    ++runs;
+    const L4::Volume_3 after = L4::resample_volume(l.objects_volume, m.deformation,
+                                                   P::interpolation(L4::Interpolation::NEAREST));
+    double log_mean = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      ratio[i] = double(L4::count_label_voxels(after, {l.objects[i].label})) / before[i];
+      log_mean += std::log(std::max(ratio[i], 1e-12)) / double(n);
+    }
+    return std::exp(log_mean);
+  };
+  std::vector<double> s = base;
+  const double f = L4::search_lens_height(
+      [&](double x) {
+        for (std::size_t i = 0; i < n; ++i)
+          s[i] = base[i] * x;
+        return evaluate(s);
+      },
+      target, 1.0, 0.005, 16);
+  for (std::size_t i = 0; i < n; ++i)
+    s[i] = base[i] * f;
+  evaluate(s);
+  std::vector<double> s_prev(n, 0.0), r_prev(n, 1.0);
+  auto done = [&] {
+    for (std::size_t i = 0; i < n; ++i)
+      if (std::abs(ratio[i] / target - 1) > 0.02) return false;
+    return true;
+  };
+  for (int round = 0; round < 6 && !done(); ++round) {
+    std::vector<double> next = s;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (std::abs(ratio[i] / target - 1) <= 0.01) continue;
+      // slope of log(ratio - 1) in log(strength): 2 (small heights) until two points are known
+      double p = 2.0;
+      if (s_prev[i] > 0 && r_prev[i] > 1 && ratio[i] > 1 && s_prev[i] != s[i]) {
+        p = std::log((ratio[i] - 1) / (r_prev[i] - 1)) / std::log(s[i] / s_prev[i]);
+        if (!(p > 0.3 && p < 6)) p = 2.0;
+      }
+      next[i] = s[i] * std::pow((target - 1) / std::max(ratio[i] - 1, 1e-6), 1 / p);
+    }
+    s_prev = s;
+    r_prev = ratio;
+    s = next;
+    evaluate(s);
+  }
+  std::ostringstream detail;
+  detail << std::setprecision(4) << runs << " runs:";
+  for (std::size_t i = 0; i < n; ++i)
+    detail << " label " << l.objects[i].label << " voxels x" << ratio[i] << " (strength " << s[i]
+           << ")";
+  progress.stage("object magnification", detail.str());
+  if (!done()) {
+    std::ostringstream e;
+    e << "--object-magnification " << target << ": not reached within 2% in " << runs << " runs ("
+      << detail.str() << ")";
+    throw L4::Error(L4::Error_code::MAGNIFICATION_OUT_OF_REACH, e.str());
+  }
+  return m;
+}
+
 /// The run after the lenses, on the named parameters `np` of the library (also the report's).
 template <typename NP>
 int magnify_and_write(const Magnify_request& r, Output_folder& folder, const Inputs& in, Lenses& l,
@@ -485,10 +581,14 @@ int magnify_and_write(const Magnify_request& r, Output_folder& folder, const Inp
   L4::Volume_report report;
   set_stage("magnifying");
   // one volume pipeline: on the Mesh_3 mesh, or on the grid mesh source; or a classical lens
+  auto pipeline = [&] {
+    return lm ? L4::magnify_volume(in.volume, lm->mesh, l.set, np)
+              : L4::magnify_volume(in.volume, l.set, np.mesh_resolution(r.library.mesh_resolution));
+  };
   const L4::Volume_magnification m =
-      r.method != "4d" ? classical_magnification(r, in, l, report, np)
-      : lm             ? L4::magnify_volume(in.volume, lm->mesh, l.set, np)
-           : L4::magnify_volume(in.volume, l.set, np.mesh_resolution(r.library.mesh_resolution));
+      r.method != "4d"         ? classical_magnification(r, in, l, report, np)
+      : r.object_magnification ? object_magnification(r, l, progress, pipeline) // issue 13
+                               : pipeline();
   if (r.method != "4d")
     progress.stage("lens", r.method + " " + report.method_parameter_name + " = " +
                                std::to_string(report.method_parameter));

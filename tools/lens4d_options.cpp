@@ -95,6 +95,15 @@ magnify options (unit; default):
                            object to its skeleton) (-; -); slices.png outlines each object
                            before (FILE) and after (FILE resampled, nearest), one colour each
   --lens-margin MM         added to each object's d_m (mm; 0)
+  --object-lens NAME       skeleton | gauge: the lens of each --lens-labels object; gauge: the
+                           flat top of the plateau profile is the object itself and the lens's
+                           level sets are scaled copies of it about its centre, out to the
+                           object scaled by --object-lens-scale, so the object grows as a scaled
+                           copy of itself (-; skeleton)
+  --object-lens-scale K    gauge: the lens border is the object scaled by K > 1 (1; 2)
+  --object-magnification V the requested volume ratio of every --lens-labels object (voxels of
+                           FILE resampled, nearest): each object's lens height is searched until
+                           it is within 2% of V (1; -); not with --magnification or --height
   --centre-skeleton B      move the skeleton onto the medial ridge (true|false; true)
   --extend-skeleton B      extend skeleton ends to the boundary (true|false; true)
   --format EXT             nii.gz | nii | inr | inr.gz | nrrd (-; the input's format)
@@ -318,6 +327,28 @@ const std::vector<Option>& magnify_options() {
       {{"--extend-skeleton"},
        true,
        segmentation_flag(&L4::internal::Segmentation_options::extend_skeleton)},
+      // object lenses (issue 13): which lens, its support scale, the object volume ratio mode
+      {{"--object-lens"},
+       true,
+       [](R& r, const std::string&, const std::string& v) {
+         if (v != "gauge" && v != "skeleton")
+           throw Usage_error("--object-lens: unknown '" + v + "' (gauge, skeleton)");
+         r.object_lens = v;
+       }},
+      {{"--object-lens-scale"},
+       true,
+       [](R& r, const std::string& n, const std::string& v) {
+         r.object_lens_scale = parse_number(n, v);
+         if (!(r.object_lens_scale > 1) || !std::isfinite(r.object_lens_scale))
+           throw Usage_error(n + ": '" + v + "' must be a finite number > 1");
+       }},
+      {{"--object-magnification"},
+       true,
+       [](R& r, const std::string& n, const std::string& v) {
+         r.object_magnification = parse_number(n, v);
+         if (!(*r.object_magnification > 1) || !std::isfinite(*r.object_magnification))
+           throw Usage_error(n + ": '" + v + "' must be > 1 (an object volume ratio)");
+       }},
       {{"--format"}, true, text(&R::format)},
       {{"--no-pictures"}, false, flag(&R::no_pictures)},
       {{"--overwrite"}, false, flag(&R::overwrite)},
@@ -377,6 +408,12 @@ void check_request(const Magnify_request& r) {
     throw Usage_error("--method " + r.method +
                       " is a sphere lens on the grid: not with --mesh "
                       "mesh3 or --lens-labels");
+  // object lenses (issue 13)
+  if (r.object_magnification && r.lens_labels.empty())
+    throw Usage_error("--object-magnification needs --lens-labels FILE:ID[,ID...]");
+  if (r.object_magnification && (r.magnification || r.height_mm || r.height_rel))
+    throw Usage_error("give --object-magnification or --magnification / --height / "
+                      "--height-mm, not both (the height is searched for the object's growth)");
   const std::string& f = r.format;
   if (!f.empty() && f != "nii.gz" && f != "nii" && f != "inr" && f != "inr.gz" && f != "nrrd")
     throw Usage_error("--format: unknown '" + f + "' (nii.gz, nii, inr, inr.gz, nrrd)");

@@ -40,6 +40,10 @@ struct Magnify_request {
   CGAL::Lens4D::internal::Segmentation_options segmentation;
   /// --max-memory, --allow-external-data (reader hardening, issue 14)
   CGAL::Lens4D::Volume_read_limits read_limits;
+  /// --object-lens, --object-lens-scale, --object-magnification (object lenses, issue 13)
+  std::string object_lens = "skeleton"; ///< gauge | skeleton: the lens of each --lens-labels object
+  double object_lens_scale = 2.0;       ///< gauge: the lens border is the object scaled by it
+  std::optional<double> object_magnification; ///< requested object volume ratio (voxel counts)
 
   bool mesh3() const { return mesh_kind == "mesh3"; }
   /// --height, 1 (H = r) when not given

@@ -56,13 +56,19 @@ Json objects_json(const Volume_report& r) {
                            {"skeleton_polylines", o.statistics.skeleton.polylines},
                            {"boundary_seconds", o.statistics.boundary.seconds},
                            {"skeleton_seconds", o.statistics.skeleton.seconds}});
+    // object lenses (issue 13): the lens kind and the shape of the object after it
+    Json& j = objects.back();
+    j["lens"] = o.lens;
+    j["axis_ratios"] = vector_json(o.axis_ratios);
+    j["axis_spread"] = o.axis_spread;
+    if (o.requested_volume_ratio > 0) j["requested_volume_ratio"] = o.requested_volume_ratio;
   }
   return objects;
 }
 
 Json lens_json(const Volume_report& r, const Options& o) {
   const Lens_3& lens = *(*r.lenses)[0].lens;
-  Json j{{"kind", r.objects.empty() ? "sphere" : "skeleton"}, {"method", r.method}};
+  Json j{{"kind", r.objects.empty() ? "sphere" : r.objects[0].lens}, {"method", r.method}};
   if (r.method != "4d") j[r.method_parameter_name] = r.method_parameter;
   if (!r.objects.empty()) {
     j["objects"] = objects_json(r);

@@ -40,6 +40,12 @@ struct Object_lens_report {
   double voxels_before = 0;    ///< voxels of the label before
   double voxels_after = 0;     ///< and after the lens (label map resampled, nearest)
   double voxel_count_zoom = 0; ///< cbrt(voxels_after / voxels_before)
+  // object lenses (issue 13): the lens kind and the object's shape after it
+  std::string lens = "skeleton";                         ///< skeleton | gauge (`Object_lens_3`)
+  Eigen::Vector3d axis_ratios = Eigen::Vector3d::Zero(); ///< moment ellipsoid semi-axes after /
+                                                         ///< before, largest first
+  double axis_spread = 0;            ///< max / min of `axis_ratios` (1: a scaled copy)
+  double requested_volume_ratio = 0; ///< --object-magnification (0: not given)
 };
 
 /// What a report is made of besides the named parameters: the run's inputs and results.
@@ -105,7 +111,6 @@ void write_volume_report(const std::string& path, const Volume_report& report,
   internal::write_volume_report(path, report, internal::read_options(np),
                                 internal::read_segmentation_options(np));
 }
-
 
 /// \var Object_lens_report::label
 /// The label ids of the object.

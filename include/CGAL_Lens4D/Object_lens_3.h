@@ -1,0 +1,150 @@
+// Copyright (c) 2026 CGAL_Lens4D developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// The gauge lens of a segmented object: a lens whose level sets are scaled copies of the object
+// about its centre, so that the object, on the flat top of a plateau profile, grows as a scaled
+// copy of itself instead of getting fatter around a skeleton.
+//
+// For a point p = c + t u (u a unit direction from the object's centre c), R(u) is the distance
+// from c to the object's farthest boundary point along u (the object's star hull about c when it
+// is not star-shaped), sampled on a cube map of directions and interpolated bilinearly. The gauge
+// g(p) = t / R(u) is 0 at c, 1 on the object's boundary, and its level set g = s is the object
+// scaled by s about c. With support scale k > 1 and core fraction f (the plateau fraction of the
+// profile), the normalized distance is
+//   d = f g                              for g <= 1 (the object: the profile's flat top),
+//   d = f + (1 - f) (t - R(u)) / w(u)    for g >  1 (the fall-off, of width w(u) along u),
+// w(u) = (k - 1) R(u)^(1 - b) Rm^b, Rm the mean of R: with the fall-off exponent b = 0 (default)
+// w = (k - 1) R(u) and the lens border is the object scaled by k (every level set is a scaled
+// copy); with b = 1 the fall-off has the same width (k - 1) Rm in every direction; b > 1 makes it
+// narrower (steeper) where the object is longer.
+// Several objects are several lenses (max of their heights), as for skeleton lenses.
+
+#ifndef CGAL_LENS4D_OBJECT_LENS_3_H
+#define CGAL_LENS4D_OBJECT_LENS_3_H
+
+#include <CGAL_Lens4D/Lens_3.h>
+#include <CGAL_Lens4D/Deformation_3.h>
+#include <CGAL_Lens4D/Volume_3.h>
+
+#include <Eigen/Dense>
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+/// \file
+/// \ingroup PkgLens4DSegmentation
+/// \brief The gauge lens of a segmented object: level sets are scaled copies of the object about
+/// its centre, so the object grows as a scaled copy of itself.
+
+namespace CGAL {
+namespace Lens4D {
+/// \addtogroup PkgLens4DSegmentation
+/// @{
+
+/// The gauge lens of a segmented object (see the file comment).
+class Object_lens_3 : public Lens_3 {
+public:
+  /// The lens of the voxels of `labels` (world mm, nearest voxel) whose value is one of
+  /// `label_ids`. `support_scale` k > 1: the lens border is the object scaled by k about its
+  /// centre; `core_fraction` f in (0, 1): the normalized distance of the object's boundary (the
+  /// plateau fraction of the profile, so that the flat top is the object); `directions`: cube-map
+  /// nodes per face edge (>= 3). The centre is the voxels' centroid, or, when that is outside the
+  /// object, the object voxel nearest to it. Throws `Error` (INVALID_PARAMETER) for an absent
+  /// label or a parameter out of range.
+  /// `falloff_exponent` b in [0, 4]: see the file comment. `core_margin` (mm, >= 0) is added to
+  /// R(u): the flat top reaches that far beyond the object, so that the mesh cells straddling the
+  /// object's boundary are on it too. `axial_slope` a in [0, 1): the flat top becomes a ridge,
+  /// the relative height 1 - a |s| (s: the position along the object's longest moment axis over
+  /// its moment semi-axis), for the plateau profile of fraction f only (the normalized distance is
+  /// then the profile's inverse of the height wanted), so that the object's long axis is stretched
+  /// in 4D too.
+  Object_lens_3(const Volume_3& labels, const std::vector<int>& label_ids,
+                double support_scale = 2.0, double core_fraction = 0.5, int directions = 33,
+                const std::string& name = "", double falloff_exponent = 0.0,
+                double core_margin = 0.0, double axial_slope = 0.0);
+
+  double normalized_distance(const Point_3& p) const override;
+  /// k times the radius of the ball of the object's volume (mm).
+  double radius() const override;
+  Point_3 centre() const override { return centre_; }
+  /// "object NAME: gauge about (..), V mm^3, R in [a, b] mm, k=.., f=..".
+  std::string description() const override;
+  bool support_box(Point_3& lo, Point_3& hi) const override;
+
+  /// g(p): 0 at the centre, 1 on the object's (star hull's) boundary, s on the object scaled by s.
+  double gauge(const Point_3& p) const;
+  /// R(u) (mm) for a direction u (any length > 0).
+  double boundary_distance(const Point_3& u) const;
+  double support_scale() const { return k_; }
+  double core_fraction() const { return f_; }
+  /// The object's volume (mm^3: voxels x voxel volume).
+  double object_volume() const { return volume_; }
+
+private:
+  double width(double r) const; // w for R(u) = r
+  struct Table;
+  std::shared_ptr<const Table> table_;
+  Point_3 centre_;
+  double k_, f_, b_, slope_, semi_axis_ = 1;
+  Point_3 axis_ = Point_3::UnitX();
+  double volume_ = 0, rmin_ = 0, rmax_ = 0, rmean_ = 0, reach_ = 0;
+  std::string name_;
+};
+
+// ---- the measures of an object's shape change (used by the object lens's tests, bench and tool)
+/// The moment ellipsoid of an object of a label volume: the ellipsoid with the same volume
+/// centroid and second moments (a solid ellipsoid has variance a^2 / 5 along a semi-axis a).
+struct Object_moments {
+  std::size_t voxels = 0;
+  double volume = 0;                                   ///< mm^3
+  Point_3 centroid = Point_3::Zero();                  ///< world mm
+  Eigen::Vector3d semi_axes = Eigen::Vector3d::Zero(); ///< sqrt(5 lambda_i), largest first (mm)
+  Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();  ///< column i: the direction of semi-axis i
+};
+
+/// The moments of the voxels of `labels` whose value is one of `label_ids` (voxel centres, world
+/// mm). Throws `Error` (INVALID_PARAMETER) when no voxel has one of the labels.
+Object_moments measure_object_moments(const Volume_3& labels, const std::vector<int>& label_ids);
+
+/// How an object's moment ellipsoid changed: the volume ratio, the ratios of its three
+/// semi-axes (after / before, largest axis first: the axes are matched by their rank) and their
+/// spread max / min (1 for a scaled copy).
+struct Object_shape_change {
+  double volume_ratio = 0;
+  Eigen::Vector3d axis_ratios = Eigen::Vector3d::Zero();
+  double spread = 0;
+};
+Object_shape_change object_shape_change(const Object_moments& before, const Object_moments& after);
+
+/// The s1/s3 of the cells of a deformation whose texture centroid (input position) is in the
+/// object (nearest voxel of `labels`): their number, mean and largest value. Needs the
+/// deformation's `cell_distortion`; throws `Error` (INVALID_MESH) without it.
+struct Object_cell_distortion {
+  std::size_t cells = 0;
+  double mean = 0, max = 0;
+};
+Object_cell_distortion measure_object_cell_distortion(const Deformation_3& d,
+                                                      const Volume_3& labels,
+                                                      const std::vector<int>& label_ids);
+
+/// A lens height H for which `ratio(H)` (a measured magnification, increasing with H, e.g. an
+/// object's volume ratio) is within `tolerance` (relative) of `target` > 1: bracketing from
+/// `first_height` > 0, then the secant method on log ratio, safeguarded by bisection, at most
+/// `max_evaluations` calls. `evaluations` (if given) receives the number of calls, `reached` the
+/// ratio at the height returned. Throws `Error` (MAGNIFICATION_OUT_OF_REACH) when the tolerance is
+/// not met within the evaluations or `ratio` stops increasing.
+double search_lens_height(const std::function<double(double)>& ratio, double target,
+                          double first_height, double tolerance = 0.01, int max_evaluations = 16,
+                          int* evaluations = nullptr, double* reached = nullptr);
+
+/// \fn Object_lens_3::support_scale
+/// k: the lens border is the object scaled by k about its centre.
+/// \fn Object_lens_3::core_fraction
+/// f: the normalized distance on the object's boundary.
+/// @}
+} // namespace Lens4D
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,242 @@
+// Copyright (c) 2026 CGAL_Lens4D developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// The gauge lens of a segmented object: the distance R(u) from the object's centre to its
+// farthest boundary point along each direction of a cube map, and the gauge t / R(u).
+
+#include "segmentation_common.h"
+
+#include <CGAL_Lens4D/Object_lens_3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <sstream>
+
+namespace CGAL {
+namespace Lens4D {
+
+// Cube map: face 2a + (u_a < 0), the other two coordinates divided by |u_a| in [-1, 1], n x n
+// nodes per face. Nodes on a face's edge are the same directions as the neighbour's, so the
+// bilinear interpolation is continuous across edges.
+struct Object_lens_3::Table {
+  int n = 0;
+  std::vector<double> r; // 6 n^2
+
+  static void face_of(const Point_3& u, int& face, double& s, double& t) {
+    int a = 0;
+    for (int b = 1; b < 3; ++b)
+      if (std::abs(u[b]) > std::abs(u[a])) a = b;
+    face = 2 * a + (u[a] < 0);
+    const double m = std::abs(u[a]);
+    s = u[(a + 1) % 3] / m;
+    t = u[(a + 2) % 3] / m;
+  }
+  static Point_3 direction(int face, double s, double t) {
+    const int a = face / 2;
+    Point_3 u;
+    u[a] = face % 2 ? -1.0 : 1.0;
+    u[(a + 1) % 3] = s;
+    u[(a + 2) % 3] = t;
+    return u.normalized();
+  }
+  double at(int face, int i, int j) const {
+    return r[(std::size_t(face) * n + std::size_t(j)) * n + std::size_t(i)];
+  }
+  double value(const Point_3& u) const {
+    int face;
+    double s, t;
+    face_of(u, face, s, t);
+    const double x = std::min(double(n - 1), std::max(0.0, 0.5 * (s + 1) * (n - 1)));
+    const double y = std::min(double(n - 1), std::max(0.0, 0.5 * (t + 1) * (n - 1)));
+    const int i = std::min(n - 2, int(x)), j = std::min(n - 2, int(y));
+    const double a = x - i, b = y - j;
+    return (1 - a) * (1 - b) * at(face, i, j) + a * (1 - b) * at(face, i + 1, j) +
+           (1 - a) * b * at(face, i, j + 1) + a * b * at(face, i + 1, j + 1);
+  }
+};
+
+namespace {
+
+struct Mask {
+  std::vector<unsigned char> in;
+  std::size_t count = 0;
+  Point_3 centroid = Point_3::Zero();
+  double reach = 0; // the largest distance from the centroid to an object voxel
+};
+
+Mask object_voxels(const Volume_3& labels, const std::vector<int>& ids) {
+  if (ids.empty()) fail(Error_code::INVALID_PARAMETER, "no label id given for the object lens");
+  const std::set<int> want(ids.begin(), ids.end());
+  Mask m;
+  m.in.assign(labels.data.size(), 0);
+  for (std::size_t x = 0; x < labels.data.size(); ++x)
+    if (want.count(int(std::lround(labels.data[x])))) {
+      m.in[x] = 1;
+      ++m.count;
+    }
+  if (m.count == 0) {
+    std::ostringstream s;
+    s << "the object lens's label(s) are absent from the label volume (" << labels.dims[0] << "x"
+      << labels.dims[1] << "x" << labels.dims[2] << " voxels)";
+    fail(Error_code::INVALID_PARAMETER, s.str());
+  }
+  for (int k = 0; k < labels.dims[2]; ++k)
+    for (int j = 0; j < labels.dims[1]; ++j)
+      for (int i = 0; i < labels.dims[0]; ++i)
+        if (m.in[labels.index(i, j, k)]) m.centroid += labels.world_of_voxel(i, j, k);
+  m.centroid /= double(m.count);
+  return m;
+}
+
+bool inside(const Volume_3& labels, const Mask& m, const Point_3& p) {
+  const Eigen::Vector3d u = labels.voxel_of_world(p);
+  int q[3];
+  for (int a = 0; a < 3; ++a) {
+    q[a] = int(std::lround(u[a]));
+    if (q[a] < 0 || q[a] >= labels.dims[a]) return false;
+  }
+  return m.in[labels.index(q[0], q[1], q[2])] != 0;
+}
+
+// The centroid, or the object voxel nearest to it when it is outside the object; and the
+// largest distance from it to an object voxel.
+Point_3 object_centre(const Volume_3& labels, Mask& m) {
+  Point_3 c = m.centroid;
+  double best = std::numeric_limits<double>::infinity();
+  const bool in = inside(labels, m, c);
+  for (int k = 0; k < labels.dims[2]; ++k)
+    for (int j = 0; j < labels.dims[1]; ++j)
+      for (int i = 0; i < labels.dims[0]; ++i)
+        if (m.in[labels.index(i, j, k)]) {
+          const Point_3 p = labels.world_of_voxel(i, j, k);
+          if (!in && (p - m.centroid).norm() < best) {
+            best = (p - m.centroid).norm();
+            c = p;
+          }
+        }
+  for (int k = 0; k < labels.dims[2]; ++k)
+    for (int j = 0; j < labels.dims[1]; ++j)
+      for (int i = 0; i < labels.dims[0]; ++i)
+        if (m.in[labels.index(i, j, k)])
+          m.reach = std::max(m.reach, (labels.world_of_voxel(i, j, k) - c).norm());
+  return c;
+}
+
+} // namespace
+
+Object_lens_3::Object_lens_3(const Volume_3& labels, const std::vector<int>& ids,
+                             double support_scale, double core_fraction, int directions,
+                             const std::string& name, double falloff_exponent, double core_margin,
+                             double axial_slope)
+    : k_(support_scale), f_(core_fraction), b_(falloff_exponent), slope_(axial_slope), name_(name) {
+  if (!(axial_slope >= 0 && axial_slope < 1))
+    fail(Error_code::INVALID_PARAMETER, "the object lens's axial slope must be in [0, 1)");
+  if (!(core_margin >= 0) || !std::isfinite(core_margin))
+    fail(Error_code::INVALID_PARAMETER, "the object lens's core margin must be finite and >= 0");
+  if (!(falloff_exponent >= 0 && falloff_exponent <= 4))
+    fail(Error_code::INVALID_PARAMETER, "the object lens's fall-off exponent must be in [0, 4]");
+  if (!(support_scale > 1) || !std::isfinite(support_scale))
+    fail(Error_code::INVALID_PARAMETER, "the object lens's support scale must be finite and > 1");
+  if (!(core_fraction > 0 && core_fraction < 1))
+    fail(Error_code::INVALID_PARAMETER, "the object lens's core fraction must be in (0, 1)");
+  if (directions < 3)
+    fail(Error_code::INVALID_PARAMETER, "the object lens needs >= 3 directions per cube face");
+  Mask m = object_voxels(labels, ids);
+  centre_ = object_centre(labels, m);
+  const Object_moments mo = measure_object_moments(labels, ids);
+  axis_ = mo.axes.col(0);
+  semi_axis_ = mo.semi_axes[0];
+  volume_ = double(m.count) * labels.spacing[0] * labels.spacing[1] * labels.spacing[2];
+  // R(u): the farthest object sample along the ray, + half a step (nearest-voxel boundary)
+  const double h = 0.25 * std::min({labels.spacing[0], labels.spacing[1], labels.spacing[2]});
+  const double floor = 0.5 * std::min({labels.spacing[0], labels.spacing[1], labels.spacing[2]});
+  auto table = std::make_shared<Table>();
+  const int n = directions;
+  table->n = n;
+  table->r.assign(std::size_t(6) * n * n, floor);
+  rmin_ = std::numeric_limits<double>::infinity();
+  for (int face = 0; face < 6; ++face)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const Point_3 u = Table::direction(face, -1 + 2.0 * i / (n - 1), -1 + 2.0 * j / (n - 1));
+        double last = -1;
+        for (double t = 0; t <= m.reach + 2 * h; t += h)
+          if (inside(labels, m, centre_ + t * u)) last = t;
+        double& r = table->r[(std::size_t(face) * n + j) * n + i];
+        r = std::max(floor, last + 0.5 * h) + core_margin;
+        rmin_ = std::min(rmin_, r);
+        rmax_ = std::max(rmax_, r);
+        rmean_ += r / (6.0 * n * n);
+      }
+  table_ = table;
+  for (double r : table->r)
+    reach_ = std::max(reach_, r + width(r));
+}
+
+double Object_lens_3::boundary_distance(const Point_3& u) const {
+  return table_->value(u);
+}
+
+double Object_lens_3::gauge(const Point_3& p) const {
+  const Point_3 v = p - centre_;
+  const double t = v.norm();
+  if (!(t > 0)) return 0.0;
+  return t / table_->value(v);
+}
+
+double Object_lens_3::width(double r) const {
+  return (k_ - 1) * (b_ == 0 ? r : std::pow(r, 1 - b_) * std::pow(rmean_, b_));
+}
+
+namespace {
+// The plateau profile's step 1 - S(x), S(x) = x^3 (6 x^2 - 15 x + 10), and its inverse on [0, 1].
+double smooth_step(double x) {
+  return x * x * x * (x * (6 * x - 15) + 10);
+}
+double inverse_smooth_step(double y) {
+  double lo = 0, hi = 1;
+  for (int i = 0; i < 48; ++i) {
+    const double m = 0.5 * (lo + hi);
+    (smooth_step(m) < y ? lo : hi) = m;
+  }
+  return 0.5 * (lo + hi);
+}
+} // namespace
+
+double Object_lens_3::normalized_distance(const Point_3& p) const {
+  const Point_3 v = p - centre_;
+  const double t = v.norm();
+  if (!(t > 0)) return 0.0;
+  const double r = table_->value(v);
+  if (slope_ == 0) return t <= r ? f_ * t / r : f_ + (1 - f_) * (t - r) / width(r);
+  // the axial slope: relative height (1 - slope |s|) (1 - S(x)), s the position along the long
+  // axis over its semi-axis, x the position across the fall-off; the plateau profile's inverse
+  const double x = t <= r ? 0.0 : std::min(1.0, (t - r) / width(r));
+  const double top = std::max(0.05, 1 - slope_ * std::abs(v.dot(axis_)) / semi_axis_);
+  const double eta = top * (1 - smooth_step(x));
+  if (eta >= 1) return f_ * t / r;
+  return f_ + (1 - f_) * inverse_smooth_step(1 - eta);
+}
+
+double Object_lens_3::radius() const {
+  return k_ * std::cbrt(3 * volume_ / (4 * M_PI));
+}
+
+bool Object_lens_3::support_box(Point_3& lo, Point_3& hi) const {
+  lo = centre_ - Point_3::Constant(reach_);
+  hi = centre_ + Point_3::Constant(reach_);
+  return true;
+}
+
+std::string Object_lens_3::description() const {
+  std::ostringstream s;
+  s << "object" << (name_.empty() ? "" : " " + name_) << ": gauge about " << str(centre_) << ", "
+    << volume_ << " mm^3, R in [" << rmin_ << ", " << rmax_ << "] mm, k=" << k_ << ", f=" << f_
+    << ", b=" << b_ << ", slope=" << slope_;
+  return s.str();
+}
+
+} // namespace Lens4D
+} // namespace CGAL

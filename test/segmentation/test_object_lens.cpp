@@ -1,0 +1,163 @@
+// Object (gauge) lenses: the gauge of an ellipsoid, the magnified ellipsoid is a scaled copy
+// (moment fit), the bent tube's cells are less distorted than under its skeleton lens at the same
+// growth, the height search for an object volume ratio, and bad inputs.
+#include "segmentation_test_support.h"
+
+#include <CGAL_Lens4D/Object_lens_3.h>
+#include <CGAL_Lens4D/region_magnification.h>
+#include <CGAL_Lens4D/volume_lens.h>
+
+#include <cmath>
+
+using namespace segmentation_test;
+namespace P = CGAL::Lens4D::parameters;
+
+namespace {
+
+template <typename F>
+L4::Volume_3 label_volume(const std::array<int, 3>& dims, F inside) {
+  L4::Volume_3 v = L4::make_volume(dims, {{1.0, 1.0, 1.0}}, Eigen::Vector3d(0, 0, 0),
+                                   L4::Voxel_type::UINT8, 0.0);
+  v.is_label_image = true;
+  for (int k = 0; k < dims[2]; ++k)
+    for (int j = 0; j < dims[1]; ++j)
+      for (int i = 0; i < dims[0]; ++i)
+        v(i, j, k) = inside(Eigen::Vector3d(i, j, k)) ? 1.0 : 0.0;
+  return v;
+}
+
+// Semi-axes 12, 6, 6 voxels about (32, 24, 24), the long axis along x.
+L4::Volume_3 ellipsoid_label() {
+  return label_volume({{64, 48, 48}}, [](const Eigen::Vector3d& p) {
+    const Eigen::Vector3d q = p - Eigen::Vector3d(32, 24, 24);
+    return std::pow(q[0] / 12, 2) + std::pow(q[1] / 6, 2) + std::pow(q[2] / 6, 2) <= 1;
+  });
+}
+
+struct Grown {
+  double height = 0, ratio = 0;
+  int evaluations = 0;
+  L4::Object_shape_change shape;
+  L4::Object_cell_distortion cells;
+  std::size_t inverted = 0;
+};
+
+// The lens's height searched until the object's voxels grow by `target` (within 1%); the
+// labels are their own input volume (nearest interpolation).
+Grown grow_object(const L4::Volume_3& labels, const L4::Tetrahedral_mesh_3& mesh,
+                  const L4::Lens_set_3& lens, double target) {
+  const L4::Object_moments before = L4::measure_object_moments(labels, {1});
+  Grown g;
+  L4::Volume_magnification last;
+  g.height = L4::search_lens_height(
+      [&](double h) {
+        last = L4::magnify_volume(labels, mesh, lens,
+                                  P::lens_profile(L4::Lens_profile::PLATEAU)
+                                      .lens_height(h)
+                                      .interpolation(L4::Interpolation::NEAREST));
+        g.shape = L4::object_shape_change(before, L4::measure_object_moments(last.output, {1}));
+        return g.shape.volume_ratio;
+      },
+      target, lens[0].lens->radius(), 0.01, 16, &g.evaluations, &g.ratio);
+  g.cells = L4::measure_object_cell_distortion(last.deformation, labels, {1});
+  g.inverted =
+      last.result.distortion.inverted_in_output + last.result.distortion.inverted_in_texture;
+  return g;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_SUITE(object_lens)
+
+BOOST_AUTO_TEST_CASE(gauge_of_an_ellipsoid_is_its_scaled_copies) {
+  const L4::Volume_3 v = ellipsoid_label();
+  const L4::Object_lens_3 lens(v, {1}, 2.0, 0.5);
+  BOOST_TEST((lens.centre() - Eigen::Vector3d(32, 24, 24)).norm() < 0.1);
+  // R(u) is the ellipsoid's radius along u, within a voxel
+  for (const Eigen::Vector3d& u : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0),
+                                   Eigen::Vector3d(0, 0, -1), Eigen::Vector3d(1, 1, 1)}) {
+    const Eigen::Vector3d n = u.normalized();
+    const double exact =
+        1 / std::sqrt(std::pow(n[0] / 12, 2) + std::pow(n[1] / 6, 2) + std::pow(n[2] / 6, 2));
+    BOOST_TEST(std::abs(lens.boundary_distance(u) - exact) < 1.0, "R" << u.transpose());
+    // the object scaled by s about its centre is the gauge's level set s
+    for (double s : {0.5, 1.0, 1.7})
+      BOOST_TEST(std::abs(lens.gauge(lens.centre() + s * exact * n) - s) < s / exact + 1e-9);
+  }
+  // the object is the flat top (d <= f), the border is the object scaled by k
+  BOOST_TEST(lens.normalized_distance(lens.centre() + Eigen::Vector3d(11.5, 0, 0)) <= 0.5);
+  BOOST_TEST(std::abs(lens.normalized_distance(lens.centre() + Eigen::Vector3d(0, 0, 12)) - 1) <
+             0.1);
+  L4::Point_3 lo, hi;
+  BOOST_TEST(lens.support_box(lo, hi));
+  BOOST_TEST(lo[0] <= 32 - 24 + 1e-9);
+  BOOST_TEST(hi[0] >= 32 + 24 - 1e-9);
+}
+
+BOOST_AUTO_TEST_CASE(magnified_ellipsoid_keeps_its_axis_ratios_at_volume_x2) {
+  const L4::Volume_3 v = ellipsoid_label();
+  const L4::Tetrahedral_mesh_3 mesh = L4::make_volume_mesh(v, P::mesh_resolution(40));
+  const L4::Object_lens_3 lens(v, {1}, 2.0, 0.5);
+  const Grown g = grow_object(v, mesh, lens, 2.0);
+  BOOST_TEST_MESSAGE("ellipsoid 12x6x6, gauge lens k=2: voxels x"
+                     << g.ratio << " at H=" << g.height << " mm (" << g.evaluations
+                     << " runs), axes x" << g.shape.axis_ratios.transpose() << ", spread "
+                     << g.shape.spread << ", object s1/s3 mean " << g.cells.mean << ", inverted "
+                     << g.inverted);
+  // the object mode reaches its target within 2 %
+  BOOST_TEST(std::abs(g.ratio / 2.0 - 1) < 0.02);
+  // a scaled copy: the three axes grow by the same factor within 5 %, and that factor is the
+  // linear zoom cbrt(2)
+  BOOST_TEST(g.shape.spread < 1.05);
+  for (int a = 0; a < 3; ++a)
+    BOOST_TEST(std::abs(g.shape.axis_ratios[a] / std::cbrt(2.0) - 1) < 0.05);
+  BOOST_TEST(g.inverted == 0u);
+}
+
+BOOST_AUTO_TEST_CASE(bent_tube_cells_are_less_distorted_than_under_the_skeleton_lens) {
+  const double R = 20, r = 5;
+  auto arc = [&](const Eigen::Vector3d& p) {
+    const double a = std::min(M_PI / 2, std::max(0.0, std::atan2(p[1] - 12, p[0] - 12)));
+    return (p - Eigen::Vector3d(12 + R * std::cos(a), 12 + R * std::sin(a), 16)).norm();
+  };
+  const L4::Volume_3 v = label_volume({{56, 56, 32}}, [&](const Eigen::Vector3d& p) {
+    return p[0] >= 12 && p[1] >= 12 && arc(p) <= r;
+  });
+  const L4::Tetrahedral_mesh_3 mesh = L4::make_volume_mesh(v, P::mesh_resolution(40));
+  const L4::Skeleton_lens_result sk = L4::make_skeleton_lens(v, {1});
+  const Grown s = grow_object(v, mesh, sk.lens, 2.0);
+  const Grown o = grow_object(v, mesh, L4::Object_lens_3(v, {1}, 2.0, 0.5), 2.0);
+  BOOST_TEST_MESSAGE("bent tube at voxels x2: skeleton lens object s1/s3 mean "
+                     << s.cells.mean << " (axes x" << s.shape.axis_ratios.transpose() << ", spread "
+                     << s.shape.spread << "), object lens " << o.cells.mean << " (axes x"
+                     << o.shape.axis_ratios.transpose() << ", spread " << o.shape.spread << ")");
+  BOOST_TEST(s.cells.cells > 0u);
+  BOOST_TEST(o.cells.cells > 0u);
+  BOOST_TEST(o.cells.mean < s.cells.mean);
+  BOOST_TEST(o.shape.spread < s.shape.spread);
+}
+
+BOOST_AUTO_TEST_CASE(height_search_reaches_its_target_or_says_why) {
+  // an analytic ratio: 1 + h^2 reaches 3 at h = sqrt(2)
+  int n = 0;
+  double reached = 0;
+  const double h =
+      L4::search_lens_height([](double x) { return 1 + x * x; }, 3.0, 0.1, 0.005, 30, &n, &reached);
+  BOOST_TEST(std::abs(reached / 3.0 - 1) <= 0.005);
+  BOOST_TEST(std::abs(h - std::sqrt(2.0)) < 0.01);
+  // a ratio that never reaches the target
+  check_error([] { L4::search_lens_height([](double) { return 1.5; }, 2.0, 1.0, 0.01, 8); },
+              L4::Error_code::MAGNIFICATION_OUT_OF_REACH);
+  check_error([] { L4::search_lens_height([](double x) { return 1 + x; }, 0.5, 1.0); },
+              L4::Error_code::INVALID_PARAMETER);
+}
+
+BOOST_AUTO_TEST_CASE(bad_object_lens_parameters_are_errors) {
+  const L4::Volume_3 v = ellipsoid_label();
+  check_error([&] { L4::Object_lens_3(v, {2}); }, L4::Error_code::INVALID_PARAMETER);
+  check_error([&] { L4::Object_lens_3(v, {}); }, L4::Error_code::INVALID_PARAMETER);
+  check_error([&] { L4::Object_lens_3(v, {1}, 1.0); }, L4::Error_code::INVALID_PARAMETER);
+  check_error([&] { L4::Object_lens_3(v, {1}, 2.0, 1.0); }, L4::Error_code::INVALID_PARAMETER);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
