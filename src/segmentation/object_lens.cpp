@@ -131,8 +131,8 @@ Object_lens_3::Object_lens_3(const Volume_3& labels, const std::vector<int>& ids
                              const std::string& name, double falloff_exponent, double core_margin,
                              double axial_slope)
     : k_(support_scale), f_(core_fraction), b_(falloff_exponent), slope_(axial_slope), name_(name) {
-  if (!(axial_slope >= 0 && axial_slope < 1))
-    fail(Error_code::INVALID_PARAMETER, "the object lens's axial slope must be in [0, 1)");
+  if (!(axial_slope > -1 && axial_slope < 1))
+    fail(Error_code::INVALID_PARAMETER, "the object lens's axial slope must be in (-1, 1)");
   if (!(core_margin >= 0) || !std::isfinite(core_margin))
     fail(Error_code::INVALID_PARAMETER, "the object lens's core margin must be finite and >= 0");
   if (!(falloff_exponent >= 0 && falloff_exponent <= 4))
@@ -214,7 +214,10 @@ double Object_lens_3::normalized_distance(const Point_3& p) const {
   // the axial slope: relative height (1 - slope |s|) (1 - S(x)), s the position along the long
   // axis over its semi-axis, x the position across the fall-off; the plateau profile's inverse
   const double x = t <= r ? 0.0 : std::min(1.0, (t - r) / width(r));
-  const double top = std::max(0.05, 1 - slope_ * std::abs(v.dot(axis_)) / semi_axis_);
+  const double along = std::abs(v.dot(axis_)) / semi_axis_;
+  // a > 0: a ridge (highest at the centre); a < 0: a valley (highest at the object's ends)
+  const double top = slope_ > 0 ? std::max(0.05, 1 - slope_ * along)
+                                : 1 + slope_ * (1 - std::min(1.0, along));
   const double eta = top * (1 - smooth_step(x));
   if (eta >= 1) return f_ * t / r;
   return f_ + (1 - f_) * inverse_smooth_step(1 - eta);

@@ -17,7 +17,10 @@ target_compile_definitions(test_segmentation PRIVATE BOOST_TEST_DYN_LINK
   LENS4D_MRICRON_DIR="${LENS4D_MRICRON_DIR}"
   LENS4D_LIVER_PATH="${CMAKE_BINARY_DIR}/data/images/liver.inr.gz")
 target_compile_options(test_segmentation PRIVATE -Wall -Wextra)
-add_test(NAME segmentation COMMAND test_segmentation --report_level=short)
+add_test(NAME segmentation COMMAND test_segmentation --report_level=short --run_test=!object_lens)
+# object lenses (issue 13): several pipeline runs each, their own entry to stay within a minute
+add_test(NAME segmentation_object_lens COMMAND test_segmentation --report_level=short
+  --run_test=object_lens)
 # Determinism across processes (issue 4): the skeleton lens of the left hippocampus computed by
 # two processes whose heaps are laid out differently must be bit-identical.
 add_executable(skeleton_digest skeleton_digest.cpp)
