@@ -320,6 +320,33 @@ std::vector<Option> data_options() {
             "--lens-labels; true | false"),
       param("extend_skeleton", boolean(LENS4D_FIELD(segmentation.extend_skeleton)),
             "--lens-labels; true | false"),
+      // object lenses (issue 13): which lens, its support scale, the object volume ratio mode
+      program({"--object-lens"}, "NAME",
+              "skeleton | gauge: the lens of each --lens-labels object; gauge: the flat top of "
+              "the plateau profile is the object itself and the lens's level sets are scaled "
+              "copies of it about its centre, out to the object scaled by --object-lens-scale "
+              "(-; skeleton)",
+              [](R& r, const std::string&, const std::string& v) {
+                if (v != "gauge" && v != "skeleton")
+                  throw Usage_error("--object-lens: unknown '" + v + "' (gauge, skeleton)");
+                r.object_lens = v;
+              }),
+      program({"--object-lens-scale"}, "K",
+              "gauge: the lens border is the object scaled by K > 1 (1; 2)",
+              [](R& r, const std::string& n, const std::string& v) {
+                r.object_lens_scale = parse_number(n, v);
+                if (!(r.object_lens_scale > 1) || !std::isfinite(r.object_lens_scale))
+                  throw Usage_error(n + ": '" + v + "' must be a finite number > 1");
+              }),
+      program({"--object-magnification"}, "V",
+              "the requested volume ratio of every --lens-labels object (voxels of FILE "
+              "resampled, nearest): each object's lens height is searched until it is within "
+              "2% of V (1; -); not with --magnification or --height",
+              [](R& r, const std::string& n, const std::string& v) {
+                r.object_magnification = parse_number(n, v);
+                if (!(*r.object_magnification > 1) || !std::isfinite(*r.object_magnification))
+                  throw Usage_error(n + ": '" + v + "' must be > 1 (an object volume ratio)");
+              }),
   };
 }
 
@@ -444,6 +471,12 @@ void check_request(const Magnify_request& r) {
     throw Usage_error("--method " + r.method +
                       " is a sphere lens on the grid: not with --mesh "
                       "mesh3 or --lens-labels");
+  // object lenses (issue 13)
+  if (r.object_magnification && r.lens_labels.empty())
+    throw Usage_error("--object-magnification needs --lens-labels FILE:ID[,ID...]");
+  if (r.object_magnification && (r.magnification || r.height_mm || r.height_rel))
+    throw Usage_error("give --object-magnification or --magnification / --height / "
+                      "--height-mm, not both (the height is searched for the object's growth)");
   // --compare (issue 10): one sphere lens, the 4D method, the grid mesh
   if (r.compare && r.method != "4d")
     throw Usage_error("--compare runs every classical lens against the 4D lens: give it "
