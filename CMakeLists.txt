@@ -39,6 +39,7 @@ add_library(CGAL_Lens4D STATIC
   src/flatten.cpp
   src/distortion.cpp
   src/magnify.cpp
+  src/refinement.cpp
   src/cell_locator.cpp
   src/comparison_lenses.cpp
 )

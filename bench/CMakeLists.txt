@@ -1,6 +1,7 @@
 lens4d_program(bench_core bench_core.cpp)
 lens4d_program(bench_volume bench_volume.cpp)
 lens4d_program(bench_compare bench_compare.cpp)
+lens4d_program(bench_refinement bench_refinement.cpp) # issue 13: refinement on/off
 lens4d_program(bench_distortion_bar bench_distortion_bar.cpp)
 lens4d_program(make_results make_results.cpp)
 if(TARGET CGAL_Lens4D AND EXISTS ${PROJECT_SOURCE_DIR}/src/segmentation/CMakeLists.txt AND NOT "segmentation" IN_LIST CGAL_LENS4D_SKIP_AREAS)

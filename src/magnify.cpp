@@ -159,6 +159,43 @@ Magnification_result magnify_once(Precomputation_data& d, const Lens_set_3& lens
   return res;
 }
 
+// ---- refinement of over-stretched cells (issue 13, refinement.h) ---------------------------
+// With `refinement_stretch_ratio`, each run (each trial of a target-zoom search too, since its
+// heights change) first refines the precomputation's mesh for the heights of its lenses. When
+// that splits cells, the run is cold, on a precomputation built for the refined mesh, and the
+// result carries that mesh; the precomputation's warm start is neither used nor updated (its
+// previous solution is on its own mesh). When nothing is stretched beyond the ratio, the run
+// is the one without refinement, bit for bit.
+Magnification_result magnify_once_refined(Precomputation_data& d, const Lens_set_3& lenses,
+                                          const Options& o, bool warm) {
+  if (o.refinement_stretch_ratio == 0) return magnify_once(d, lenses, o, warm);
+  const Time_point t0 = now();
+  Refinement_result refined = refine_stretched_cells(d.mesh, lenses, o);
+  if (!refined.statistics.refined()) {
+    Magnification_result r = magnify_once(d, lenses, o, warm);
+    r.refinement = refined.statistics;
+    r.times.refine = seconds_since(t0);
+    r.times.total += r.times.refine;
+    return r;
+  }
+  if (o.progress)
+    *o.progress << "[lens4d] refine      " << std::fixed << std::setprecision(3)
+                << refined.statistics.seconds << " s (" << refined.statistics.cells_before << " -> "
+                << refined.statistics.cells_after << " cells, " << refined.statistics.rounds
+                << " rounds" << (refined.statistics.reached_cap ? ", stopped by the cell cap" : "")
+                << ")" << std::endl;
+  Precomputation_data rd(refined.mesh);
+  refined.mesh = Tetrahedral_mesh_3(); // rd holds its copy
+  const double refine_seconds = seconds_since(t0);
+  Magnification_result r = magnify_once(rd, lenses, o, false);
+  r.refinement = refined.statistics;
+  r.refined_mesh = std::make_shared<const Tetrahedral_mesh_3>(std::move(rd.mesh));
+  r.times.refine = refine_seconds;
+  r.times.total += refine_seconds;
+  return r;
+}
+// ---- end of the refinement hook -----------------------------------------------------------
+
 void keep_solution(Precomputation_data& d, const Lens_set_3& lenses,
                    const Magnification_result& r) {
   d.previous_points = r.points;
@@ -232,7 +269,7 @@ Magnification_result search_magnification(Precomputation_data& d, const Lens_set
   for (int ev = 1; ev <= max_evaluations; ++ev) {
     for (std::size_t l = 0; l < nl; ++l)
       trial.set_strength(l, lenses[l].strength * s[l].t);
-    Magnification_result r = magnify_once(d, trial, run, false);
+    Magnification_result r = magnify_once_refined(d, trial, run, false);
     const bool folds = r.distortion.inverted_in_texture > 0 || r.distortion.inverted_in_output > 0;
     bool done = !folds;
     std::ostringstream state;
@@ -263,9 +300,9 @@ Magnification_result search_magnification(Precomputation_data& d, const Lens_set
 Magnification_result run(Precomputation_data& d, const Lens_set_3& lenses, const Options& o,
                          bool warm) {
   if (lenses.empty()) throw Error(Error_code::INVALID_LENS, "magnify: no lens given");
-  Magnification_result r =
-      o.magnification > 0 ? search_magnification(d, lenses, o) : magnify_once(d, lenses, o, warm);
-  keep_solution(d, lenses, r);
+  Magnification_result r = o.magnification > 0 ? search_magnification(d, lenses, o)
+                                               : magnify_once_refined(d, lenses, o, warm);
+  if (!r.refined_mesh) keep_solution(d, lenses, r); // a refined result is on another mesh
   return r;
 }
 

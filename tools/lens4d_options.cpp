@@ -42,6 +42,10 @@ magnify options (unit; default):
                            "out of reach" when M needs inverted cells
   --magnification-tolerance T
                            relative tolerance of that search (1; 0.02)
+  --refinement-stretch-ratio R
+                           split the cells whose 4D edges are longer than R times their rest
+                           lengths before the transfer (longest-edge bisection); the outputs
+                           are on the refined mesh (1; off; R > 1, e.g. 1.5)
   --centre-radius-fraction F
                            the centre zoom is measured on the ball of radius F r (1; 0.1)
     --method NAME            4d | lamar | lamar_cubic | fisheye: the 4D lens, or a classical
@@ -210,6 +214,8 @@ const std::vector<Option>& magnify_options() {
          r.library.magnification = *r.magnification;
        }},
       {{"--magnification-tolerance"}, true, number(&O::magnification_tolerance)},
+      // issue 13, refinement of stretched cells (refinement.h); checked by the library
+      {{"--refinement-stretch-ratio"}, true, number(&O::refinement_stretch_ratio)},
       {{"--centre-radius-fraction", "--center-radius-fraction"},
        true,
        number(&O::centre_radius_fraction)},

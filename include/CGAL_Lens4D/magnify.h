@@ -10,6 +10,7 @@
 #include <CGAL_Lens4D/distortion.h>
 #include <CGAL_Lens4D/flatten_4d_mesh.h>
 #include <CGAL_Lens4D/lens_heights.h>
+#include <CGAL_Lens4D/refinement.h>
 
 #include <memory>
 
@@ -28,6 +29,7 @@ namespace Lens4D {
 /// `magnify(precomputation, ...)`, which reuses one built before.
 struct Stage_times {
   double check = 0, lift = 0, weights = 0, transfer = 0, flatten = 0, distortion = 0, total = 0;
+  double refine = 0; ///< refinement of stretched cells and the refined mesh's precomputation
 };
 /// \var Stage_times::check
 /// input checks and sparsity pattern (the precomputation)
@@ -60,6 +62,20 @@ struct Magnification_result {
   /// How the solves started: 0 cold (the rest texture, the projection of the 4D mesh), 1 from
   /// the previous solution of the precomputation, 2 from it shifted with the moved lens.
   int warm_start = 0;
+
+  /// The mesh the result was computed on when `refinement_stretch_ratio` split cells (see
+  /// `refine_stretched_cells()`): then every per-vertex entry (points, texture, heights) and
+  /// per-cell entry (distortion) refers to it, not to the input mesh, and every carrier must
+  /// use it (`mesh_computed_on()`). Null when the result is on the input mesh (refinement off,
+  /// or no edge stretched beyond the ratio).
+  std::shared_ptr<const Tetrahedral_mesh_3> refined_mesh;
+  Refinement_statistics refinement; ///< what the refinement did (`stretch_ratio` 0: off)
+
+  /// The mesh of the result: the refined one, or `input` (the mesh given to `magnify`, or
+  /// the precomputation's) when nothing was refined.
+  const Tetrahedral_mesh_3& mesh_computed_on(const Tetrahedral_mesh_3& input) const {
+    return refined_mesh ? *refined_mesh : input;
+  }
 
   /// Centre magnification of lens i (see `Lens_statistics::centre_magnification`).
   double centre_magnification(std::size_t i = 0) const {
@@ -128,6 +144,15 @@ Magnification_result magnify(Magnification_precomputation& pre, const Lens_set_3
 /// magnification is within `magnification_tolerance` of m with no inverted cell; several
 /// lenses end up equal, and the heights found are in `Magnification_result::lens_heights`.
 ///
+/// With `refinement_stretch_ratio(R)` (R > 1; default 0, off) the cells whose lifted edges are
+/// stretched beyond R times their rest lengths are split first (`refine_stretched_cells()`, cap
+/// `refinement_maximum_cells`, default 4 times the cells), and the run is on the refined mesh,
+/// which the result carries (`Magnification_result::refined_mesh`; every per-vertex and
+/// per-cell entry refers to it). With `magnification(m)` every trial height of the search is
+/// refined for (the refined mesh depends on the heights), so the heights found reproduce the
+/// zoom, and the mesh, in a one-call run. When no edge is stretched beyond R the result is the
+/// one without refinement, bit for bit.
+///
 /// \param mesh a valid mesh; its length unit is that of the lenses (mm for volumes)
 /// \param lenses the lenses (a single lens converts to a `Lens_set_3`)
 /// \param np the named parameters below
@@ -166,7 +191,11 @@ Magnification_result magnify(const Tetrahedral_mesh_3& mesh, const Lens_set_3& l
 /// fewer iterations (each flattening step's linear solve then stops at a tenfold residual
 /// reduction); the result agrees with the cold one to the convergence tolerance. With
 /// `warm_start(false)` the result is bit-identical to the one-call form. A target-zoom search
-/// (`magnification(m)`) runs its trials cold and keeps its answer.
+/// (`magnification(m)`) runs its trials cold and keeps its answer. With
+/// `refinement_stretch_ratio` and a lens that needs refinement, the run is on a refined mesh
+/// that differs from the precomputation's: it runs cold on a precomputation built for that
+/// mesh (its cost is in `Stage_times::refine`), gives the one-call result bit for bit, and
+/// neither uses nor replaces the precomputation's previous solution.
 ///
 /// \param precomputation built once for the mesh; keeps the last solution
 /// \param lenses the lenses

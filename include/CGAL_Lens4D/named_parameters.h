@@ -33,6 +33,11 @@
   X(maximum_memory_t, maximum_memory, maximum_memory)                                              \
   X(allow_external_data_t, allow_external_data, allow_external_data)
 
+// ---- refinement of over-stretched cells (refinement.h, issue 13) -----------------------------
+#define CGAL_LENS4D_REFINEMENT_NAMED_PARAMETER_LIST(X)                                             \
+  X(refinement_stretch_ratio_t, refinement_stretch_ratio, refinement_stretch_ratio)                \
+  X(refinement_maximum_cells_t, refinement_maximum_cells, refinement_maximum_cells)
+
 // X-macro list of the parameters that CGAL_Lens4D adds: (tag type, tag value, function name).
 #define CGAL_LENS4D_NAMED_PARAMETER_LIST(X)                                                        \
   X(lens_height_t, lens_height, lens_height)                                                       \
@@ -78,7 +83,8 @@
   X(mesh_max_cell_volume_t, mesh_max_cell_volume, mesh_max_cell_volume)                            \
   X(keep_surface_vertices_t, keep_surface_vertices, keep_surface_vertices)                         \
   CGAL_LENS4D_INTEROP_NAMED_PARAMETER_LIST(X)                                                      \
-  CGAL_LENS4D_READER_NAMED_PARAMETER_LIST(X)
+  CGAL_LENS4D_READER_NAMED_PARAMETER_LIST(X)                                                       \
+  CGAL_LENS4D_REFINEMENT_NAMED_PARAMETER_LIST(X)
 
 /// \file
 /// \ingroup PkgLens4DErrors

@@ -35,7 +35,9 @@ namespace Lens4D {
 /// What `magnify_volume()` returns.
 struct Volume_magnification {
   Volume_3 output;             ///< the magnified volume, on the input's grid and header
-  Tetrahedral_mesh_3 mesh;     ///< the mesh of the input's extent (before the lens)
+  /// the mesh of the input's extent (before the lens); with `refinement_stretch_ratio`, the
+  /// refined mesh the lens was computed on (`result.refined_mesh`), when it split cells
+  Tetrahedral_mesh_3 mesh;
   Magnification_result result; ///< the lens on that mesh (zoom, distortion, iterations, times)
   Deformation_3 deformation;   ///< reusable for other volumes on the same grid
   Resampling_statistics resampling; ///< what the resampling did

@@ -140,6 +140,21 @@ Json mesh_json(const Volume_report& r) {
          {"vertices", mesh.number_of_vertices()},
          {"cells", mesh.number_of_cells()}};
   if (r.mesh_3) j["mesh_3"] = mesh_3_json(r);
+  // issue 13, refinement of stretched cells: "vertices"/"cells" above are the refined mesh's
+  const Refinement_statistics& f = r.magnification->result.refinement;
+  if (f.stretch_ratio > 0)
+    j["refinement"] = Json{{"stretch_ratio", f.stretch_ratio},
+                           {"cells_before", f.cells_before},
+                           {"cells_after", f.cells_after},
+                           {"vertices_before", f.vertices_before},
+                           {"vertices_after", f.vertices_after},
+                           {"marked_cells", f.marked_cells},
+                           {"rounds", f.rounds},
+                           {"reached_cell_cap", f.reached_cap},
+                           {"maximum_cells", f.maximum_cells},
+                           {"largest_stretch_before", f.largest_stretch_before},
+                           {"largest_stretch_after", f.largest_stretch_after},
+                           {"seconds", f.seconds}};
   return j;
 }
 
@@ -182,6 +197,7 @@ Json times_json(const Volume_report& r) {
   j["transfer"] = m.times.transfer;
   j["flatten"] = m.times.flatten;
   j["distortion"] = m.times.distortion;
+  if (m.refinement.stretch_ratio > 0) j["refine"] = m.times.refine; // issue 13
   j["resample"] = r.magnification->resampling.seconds;
   return j;
 }

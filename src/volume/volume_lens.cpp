@@ -54,6 +54,8 @@ Volume_magnification magnify_checked_volume(const Volume_3& volume, const Tetrah
   Volume_magnification r;
   r.mesh = mesh;
   r.result = pre ? magnify(*pre, lenses, o) : magnify(mesh, lenses, o);
+  // refinement of stretched cells (issue 13): the deformation and outputs use the refined mesh
+  if (r.result.refined_mesh) r.mesh = *r.result.refined_mesh;
   r.deformation = make_deformation(volume, r.mesh, &r.result);
   const double* background = o.has_background_value ? &o.background_value : nullptr;
   r.output =

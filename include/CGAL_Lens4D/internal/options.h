@@ -37,6 +37,9 @@ struct Options {
   Interpolation interpolation = Interpolation::AUTOMATIC;
   double background_value = 0.0;
   bool has_background_value = false; // not given: voxels in no cell keep their input value
+  // ---- refinement of over-stretched cells (refinement.h, issue 13) ----
+  double refinement_stretch_ratio = 0.0;    // 0: off; else > 1 (4D length / rest length)
+  std::size_t refinement_maximum_cells = 0; // 0: 4 times the input's cells
 
   /// Throws `Error` (INVALID_PARAMETER or NON_FINITE_INPUT) naming the bad parameter.
   void validate() const;
@@ -105,6 +108,11 @@ Options read_options(const NP& np) {
       choose_parameter(get_parameter(np, internal_np::background_value), d.background_value);
   o.has_background_value =
       !parameters::is_default_parameter<NP, internal_np::background_value_t>::value;
+  // ---- refinement of over-stretched cells (refinement.h, issue 13) ----
+  o.refinement_stretch_ratio = choose_parameter(
+      get_parameter(np, internal_np::refinement_stretch_ratio), d.refinement_stretch_ratio);
+  o.refinement_maximum_cells = choose_parameter(
+      get_parameter(np, internal_np::refinement_maximum_cells), d.refinement_maximum_cells);
   o.validate();
   return o;
 }

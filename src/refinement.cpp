@@ -1,0 +1,261 @@
+// Copyright (c) 2026 CGAL_Lens4D developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Longest-edge bisection (Rivara's LEPP) of the cells whose lifted edges are stretched.
+
+#include "internal/dirichlet.h"
+#include "internal/stage_clock.h"
+
+#include <CGAL_Lens4D/lens_heights.h>
+#include <CGAL_Lens4D/refinement.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <sstream>
+#include <unordered_map>
+#include <utility>
+
+namespace CGAL {
+namespace Lens4D {
+namespace internal {
+
+namespace {
+
+typedef std::uint64_t Edge_key;
+Edge_key edge_key(Index a, Index b) {
+  if (a > b) std::swap(a, b);
+  return (Edge_key(a) << 32) | Edge_key(b);
+}
+
+// The six edges of a cell, as pairs of positions in it.
+constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+const int kMaximumRounds = 64;
+
+struct Edge {
+  Index a = 0, b = 0;
+  double length = -1; // 4D
+};
+
+// Strict total order of edges: by 4D length, ties by the vertex pair (so that a longest-edge
+// propagation path is deterministic and ends).
+bool longer(const Edge& f, const Edge& e) {
+  if (f.length != e.length) return f.length > e.length;
+  return edge_key(f.a, f.b) > edge_key(e.a, e.b);
+}
+
+// The mesh being refined, with what the bisection needs: the vertices' cells, the edges' rest
+// lengths, the heights and the lenses that give new vertices theirs.
+class Refiner {
+public:
+  Refiner(Tetrahedral_mesh_3& m, std::vector<double>& h, std::vector<std::array<Index, 2>>& edges,
+          const Lens_set_3& lenses, const Options& o)
+      : m_(m), h_(h), edges_(edges), lenses_(lenses), o_(o), incident_(m.points.size()) {
+    rest_.reserve(m.cells.size() * 2);
+    for (std::size_t c = 0; c < m.cells.size(); ++c) {
+      const Cell& t = m.cells[c];
+      for (int k = 0; k < 4; ++k)
+        incident_[t[k]].push_back(Index(c));
+      for (const auto& e : kEdges)
+        rest_.emplace(edge_key(t[e[0]], t[e[1]]), (m.points[t[e[0]]] - m.points[t[e[1]]]).norm());
+    }
+  }
+
+  double length4(Index a, Index b) const {
+    const double dh = h_[a] - h_[b];
+    return std::sqrt((m_.points[a] - m_.points[b]).squaredNorm() + dh * dh);
+  }
+  double rest(Index a, Index b) const { return rest_.at(edge_key(a, b)); }
+  double stretch(Index a, Index b) const { return length4(a, b) / rest(a, b); }
+
+  // Largest stretch of the cell's edges.
+  double cell_stretch(Index c) const {
+    const Cell& t = m_.cells[c];
+    double s = 0;
+    for (const auto& e : kEdges)
+      s = std::max(s, stretch(t[e[0]], t[e[1]]));
+    return s;
+  }
+
+  Edge longest_edge(Index c) const {
+    const Cell& t = m_.cells[c];
+    Edge best;
+    for (const auto& e : kEdges) {
+      const Edge f{t[e[0]], t[e[1]], length4(t[e[0]], t[e[1]])};
+      if (best.length < 0 || longer(f, best)) best = f;
+    }
+    return best;
+  }
+
+  void cells_around(Index a, Index b, std::vector<Index>& out) const {
+    out.clear();
+    for (Index c : incident_[a]) {
+      const Cell& t = m_.cells[c];
+      if (t[0] == b || t[1] == b || t[2] == b || t[3] == b) out.push_back(c);
+    }
+  }
+
+  // The terminal edge of the longest-edge propagation path of cell c: from its longest edge,
+  // move to the longest edge of a cell around it while that one is longer.
+  Edge terminal_edge(Index c) {
+    Edge e = longest_edge(c);
+    for (;;) { // ends: the order is strict and the mesh does not change meanwhile
+      cells_around(e.a, e.b, around_);
+      bool moved = false;
+      for (Index n : around_) {
+        const Edge f = longest_edge(n);
+        if (longer(f, e)) {
+          e = f;
+          moved = true;
+          break;
+        }
+      }
+      if (!moved) return e;
+    }
+  }
+
+  // Whether edge ab lies on a face of one cell only (its cells are in `around`).
+  bool on_boundary_face(Index a, Index b, const std::vector<Index>& around) const {
+    std::vector<std::pair<Index, int>> third; // opposite vertex of a face a b k, times seen
+    for (Index c : around)
+      for (Index k : m_.cells[c]) {
+        if (k == a || k == b) continue;
+        auto it = std::find_if(third.begin(), third.end(),
+                               [k](const std::pair<Index, int>& x) { return x.first == k; });
+        if (it == third.end())
+          third.emplace_back(k, 1);
+        else
+          ++it->second;
+      }
+    for (const auto& x : third)
+      if (x.second == 1) return true;
+    return false;
+  }
+
+  // Bisects edge ab: a new vertex at its midpoint, every cell around it split in two.
+  void bisect(Index a, Index b, const std::vector<Index>& around) {
+    const Index v = Index(m_.points.size());
+    const Point_3 p = 0.5 * (m_.points[a] + m_.points[b]);
+    const bool boundary = m_.is_boundary[a] && m_.is_boundary[b] && on_boundary_face(a, b, around);
+    m_.points.push_back(p);
+    m_.texture.push_back(0.5 * (m_.texture[a] + m_.texture[b]));
+    m_.is_boundary.push_back(boundary ? 1 : 0);
+    h_.push_back(compute_lens_heights({p}, lenses_, o_.profile, o_.lens_height, o_.shape)[0]);
+    incident_.emplace_back();
+    edges_.push_back({a, b});
+    const double l = rest(a, b);
+    rest_.erase(edge_key(a, b));
+    rest_[edge_key(a, v)] = l;
+    rest_[edge_key(v, b)] = l;
+    for (Index c : around) {
+      Cell t = m_.cells[c];
+      for (Index k : t)
+        if (k != a && k != b) rest_[edge_key(v, k)] = 0.5 * (rest(a, k) + rest(b, k));
+      // cell c keeps a (b replaced by v), the new cell keeps b (a replaced by v): each is half
+      // of c, with its orientation
+      Cell u = t;
+      for (int k = 0; k < 4; ++k) {
+        if (t[k] == b) t[k] = v;
+        if (u[k] == a) u[k] = v;
+      }
+      const Index n = Index(m_.cells.size());
+      m_.cells[c] = t;
+      m_.cells.push_back(u);
+      if (!m_.labels.empty()) m_.labels.push_back(m_.labels[c]);
+      std::vector<Index>& ib = incident_[b];
+      *std::find(ib.begin(), ib.end(), c) = n;
+      for (Index k : u)
+        if (k != b) incident_[k].push_back(n);
+      incident_[v].push_back(c);
+    }
+  }
+
+  // One round: each marked cell (still marked when its turn comes) bisects the terminal edge
+  // of its propagation path. False when the cap stopped it.
+  bool round(const std::vector<Index>& marked, double ratio, std::size_t cap,
+             std::size_t& bisected) {
+    for (Index c : marked) {
+      if (!(cell_stretch(c) > ratio)) continue;
+      const Edge e = terminal_edge(c);
+      cells_around(e.a, e.b, around_);
+      if (m_.cells.size() + around_.size() > cap) return false;
+      bisect(e.a, e.b, around_);
+      ++bisected;
+    }
+    return true;
+  }
+
+  std::vector<Index> marked_cells(double ratio, double* largest) const {
+    std::vector<Index> out;
+    double s_max = 1;
+    for (std::size_t c = 0; c < m_.cells.size(); ++c) {
+      const double s = cell_stretch(Index(c));
+      s_max = std::max(s_max, s);
+      if (s > ratio) out.push_back(Index(c));
+    }
+    if (largest) *largest = s_max;
+    return out;
+  }
+
+private:
+  Tetrahedral_mesh_3& m_;
+  std::vector<double>& h_;
+  std::vector<std::array<Index, 2>>& edges_;
+  const Lens_set_3& lenses_;
+  const Options& o_;
+  std::vector<std::vector<Index>> incident_;
+  std::unordered_map<Edge_key, double> rest_;
+  std::vector<Index> around_;
+};
+
+} // namespace
+
+void validate_refinement_options(const Options& o) {
+  const double r = o.refinement_stretch_ratio;
+  if (!(r > 1) || !std::isfinite(r)) {
+    std::ostringstream s;
+    s << "parameter refinement_stretch_ratio = " << r
+      << " is invalid: it must be finite and > 1 (a 4D edge length over its rest length)";
+    throw Error(std::isnan(r) ? Error_code::NON_FINITE_INPUT : Error_code::INVALID_PARAMETER,
+                s.str());
+  }
+}
+
+Refinement_result refine_stretched_cells(const Tetrahedral_mesh_3& mesh, const Lens_set_3& lenses,
+                                         const Options& o) {
+  const Time_point t0 = now();
+  validate_refinement_options(o);
+  require_valid_tetrahedral_mesh(mesh, /*check_conformity=*/false);
+  Refinement_result r;
+  r.mesh = mesh;
+  if (!r.mesh.has_boundary_flags()) r.mesh.is_boundary = boundary_flags_or_compute(mesh);
+  r.heights = compute_lens_heights(mesh.points, lenses, o.profile, o.lens_height, o.shape);
+  Refinement_statistics& s = r.statistics;
+  s.stretch_ratio = o.refinement_stretch_ratio;
+  s.cells_before = mesh.cells.size();
+  s.vertices_before = mesh.points.size();
+  s.maximum_cells =
+      o.refinement_maximum_cells > 0 ? o.refinement_maximum_cells : 4 * mesh.cells.size();
+  Refiner refiner(r.mesh, r.heights, r.bisected_edges, lenses, o);
+  const double ratio = o.refinement_stretch_ratio;
+  std::vector<Index> marked = refiner.marked_cells(ratio, &s.largest_stretch_before);
+  s.marked_cells = marked.size();
+  while (!marked.empty()) {
+    if (s.rounds == kMaximumRounds ||
+        !refiner.round(marked, ratio, s.maximum_cells, s.bisected_edges)) {
+      s.reached_cap = true;
+      break;
+    }
+    ++s.rounds;
+    marked = refiner.marked_cells(ratio, nullptr);
+  }
+  s.stretched_cells_left = refiner.marked_cells(ratio, &s.largest_stretch_after).size();
+  s.cells_after = r.mesh.cells.size();
+  s.vertices_after = r.mesh.points.size();
+  s.seconds = seconds_since(t0);
+  return r;
+}
+
+} // namespace internal
+} // namespace Lens4D
+} // namespace CGAL

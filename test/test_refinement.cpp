@@ -1,0 +1,205 @@
+// Refinement of over-stretched cells (refinement.h, paper §4): the refined mesh is valid and
+// conforming, new vertices are interpolated as documented, and the pipeline runs on it.
+#include "test_support.h"
+
+#include <CGAL_Lens4D/magnify.h>
+#include <CGAL_Lens4D/refinement.h>
+#include <CGAL_Lens4D/volume_lens.h>
+
+using namespace lens4d_test;
+namespace P = CGAL::Lens4D::parameters;
+
+namespace {
+
+const L4::Sphere_lens_3 kLens({0.5, 0.5, 0.5}, 0.3);
+
+// A 13^3 grid (planes at multiples of 1/12, so x = 1/2 is a grid plane) with labels 1 / 2 on
+// either side of x = 1/2 and a texture that is not the identity (so interpolation is seen).
+L4::Tetrahedral_mesh_3 labelled_grid() {
+  L4::Tetrahedral_mesh_3 m = L4::make_grid_tetrahedral_mesh({0, 0, 0}, {1, 1, 1}, 13, 13, 13);
+  for (std::size_t i = 0; i < m.points.size(); ++i) {
+    const L4::Point_3& p = m.points[i];
+    m.texture[i] = L4::Point_3(p[0] + 0.05 * std::sin(3 * p[1]), p[1] + 0.1 * p[0] * p[2], p[2]);
+  }
+  for (const L4::Cell& c : m.cells) {
+    const double x =
+        0.25 * (m.points[c[0]][0] + m.points[c[1]][0] + m.points[c[2]][0] + m.points[c[3]][0]);
+    m.labels.push_back(x < 0.5 ? 1 : 2);
+  }
+  return m;
+}
+
+bool on_box(const L4::Point_3& p) {
+  for (int a = 0; a < 3; ++a)
+    if (p[a] == 0.0 || p[a] == 1.0) return true;
+  return false;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_SUITE(refinement)
+
+// The refined mesh passes check_tetrahedral_mesh (conforming: no face shared by three cells or
+// by two with the same orientation, so no hanging node splits a face on one side only; every
+// cell positively oriented), its boundary flags are the outer boundary's, and labels are
+// inherited (each child lies in its parent, on one side of the label plane).
+BOOST_AUTO_TEST_CASE(refined_mesh_is_conforming_and_positively_oriented) {
+  const L4::Tetrahedral_mesh_3 m = labelled_grid();
+  const L4::Refinement_result r =
+      L4::refine_stretched_cells(m, kLens,
+                                 P::lens_height(0.3)
+                                     .lens_profile(L4::Lens_profile::SMOOTH_BUMP)
+                                     .refinement_stretch_ratio(1.15));
+  const L4::Refinement_statistics& s = r.statistics;
+  BOOST_TEST_MESSAGE("refinement: " << s.cells_before << " -> " << s.cells_after << " cells, "
+                                    << s.rounds << " rounds, stretch " << s.largest_stretch_before
+                                    << " -> " << s.largest_stretch_after);
+  BOOST_TEST(s.marked_cells > 0u);
+  BOOST_TEST(s.cells_after > s.cells_before);
+  BOOST_TEST(s.cells_after == r.mesh.cells.size());
+  BOOST_TEST(s.vertices_after == s.vertices_before + r.bisected_edges.size());
+  BOOST_TEST(!s.reached_cap);
+  BOOST_TEST(s.stretched_cells_left == 0u);
+  BOOST_TEST(s.largest_stretch_after <= 1.15);
+  const L4::Mesh_validity_report v = L4::check_tetrahedral_mesh(r.mesh, true);
+  BOOST_TEST(v.is_valid(), v.to_string());
+  BOOST_TEST(v.inverted_cells == 0u);
+  BOOST_TEST(v.non_manifold_faces == 0u);
+  BOOST_TEST(v.inconsistent_faces == 0u);
+  // the outer boundary is still the box's: 12 x 12 squares of two triangles per side, each
+  // boundary face split as often as the cells under it (the count grows only on the box)
+  const std::vector<char> computed = L4::compute_boundary_vertices(r.mesh);
+  BOOST_TEST(r.mesh.is_boundary == computed);
+  for (std::size_t i = 0; i < r.mesh.points.size(); ++i)
+    BOOST_TEST((r.mesh.is_boundary[i] != 0) == on_box(r.mesh.points[i]));
+  double volume = 0;
+  for (std::size_t c = 0; c < r.mesh.cells.size(); ++c) {
+    const L4::Cell& t = r.mesh.cells[c];
+    volume += L4::signed_volume(r.mesh.points[t[0]], r.mesh.points[t[1]], r.mesh.points[t[2]],
+                                r.mesh.points[t[3]]);
+    const double x = 0.25 * (r.mesh.points[t[0]][0] + r.mesh.points[t[1]][0] +
+                             r.mesh.points[t[2]][0] + r.mesh.points[t[3]][0]);
+    BOOST_TEST(r.mesh.labels[c] == (x < 0.5 ? 1 : 2));
+  }
+  BOOST_TEST(volume == 1.0, boost::test_tools::tolerance(1e-12));
+}
+
+// Each new vertex is the midpoint of the edge it bisected, in position and texture, and its
+// height is the lens's at it (not the mean of the endpoints' heights); magnify on the refined
+// mesh lifts it to that same height.
+BOOST_AUTO_TEST_CASE(new_vertices_interpolate_p_and_phi_and_take_the_lens_height) {
+  const L4::Tetrahedral_mesh_3 m = labelled_grid();
+  const auto np = P::lens_height(0.3).refinement_stretch_ratio(1.2);
+  const L4::Refinement_result r = L4::refine_stretched_cells(m, kLens, np);
+  const std::size_t n0 = m.points.size();
+  BOOST_TEST(r.bisected_edges.size() > 0u);
+  BOOST_TEST(r.mesh.points.size() == n0 + r.bisected_edges.size());
+  std::size_t not_mean_height = 0;
+  for (std::size_t i = 0; i < r.bisected_edges.size(); ++i) {
+    const std::size_t v = n0 + i;
+    const L4::Index a = r.bisected_edges[i][0], b = r.bisected_edges[i][1];
+    BOOST_TEST(a < v);
+    BOOST_TEST(b < v);
+    BOOST_TEST((r.mesh.points[v] == 0.5 * (r.mesh.points[a] + r.mesh.points[b])));
+    BOOST_TEST((r.mesh.texture[v] == 0.5 * (r.mesh.texture[a] + r.mesh.texture[b])));
+    const double lens_h = L4::compute_lens_heights({r.mesh.points[v]}, kLens, np)[0];
+    BOOST_TEST(r.heights[v] == lens_h);
+    if (std::abs(r.heights[v] - 0.5 * (r.heights[a] + r.heights[b])) > 1e-6) ++not_mean_height;
+  }
+  BOOST_TEST(not_mean_height > 0u); // the lens is curved: its height is not the chord's
+  // magnify refines the same way and lifts every vertex to the lens's height
+  const L4::Magnification_result res = L4::magnify(m, kLens, np.number_of_iterations(3));
+  BOOST_REQUIRE(res.refined_mesh);
+  BOOST_TEST(res.refined_mesh->points == r.mesh.points);
+  BOOST_TEST(res.refined_mesh->cells == r.mesh.cells);
+  BOOST_TEST(res.heights == r.heights);
+  BOOST_TEST(res.points.size() == r.mesh.points.size());
+  BOOST_TEST(res.distortion.distortion.size() == r.mesh.cells.size());
+  BOOST_TEST(res.refinement.cells_after == r.mesh.cells.size());
+}
+
+// With the ratio above every stretch nothing is split, and the pipeline's mesh and results are
+// bit for bit those without refinement (one-call, precomputation and target-zoom paths).
+BOOST_AUTO_TEST_CASE(ratio_above_every_stretch_changes_nothing) {
+  const L4::Tetrahedral_mesh_3 m = L4::make_grid_tetrahedral_mesh({0, 0, 0}, {1, 1, 1}, 12, 12, 12);
+  const L4::Refinement_result probe =
+      L4::refine_stretched_cells(m, kLens, P::lens_height(0.3).refinement_stretch_ratio(1.01));
+  const double above = probe.statistics.largest_stretch_before * 1.0001;
+  BOOST_TEST(probe.statistics.largest_stretch_before > 1.05);
+  const L4::Refinement_result same =
+      L4::refine_stretched_cells(m, kLens, P::lens_height(0.3).refinement_stretch_ratio(above));
+  BOOST_TEST(!same.statistics.refined());
+  BOOST_TEST(same.mesh.points == m.points);
+  BOOST_TEST(same.mesh.cells == m.cells);
+  auto check_same = [](const L4::Magnification_result& a, const L4::Magnification_result& b) {
+    BOOST_TEST(!b.refined_mesh);
+    BOOST_TEST(a.points == b.points);
+    BOOST_TEST(a.texture == b.texture);
+    BOOST_TEST(a.heights == b.heights);
+    BOOST_TEST(a.distortion.distortion == b.distortion.distortion);
+    BOOST_TEST(a.flattening.iterations == b.flattening.iterations);
+  };
+  const auto np = P::lens_height(0.3);
+  check_same(L4::magnify(m, kLens, np), L4::magnify(m, kLens, np.refinement_stretch_ratio(above)));
+  L4::Magnification_precomputation pre(m);
+  const L4::Magnification_result cold = L4::magnify(pre, kLens, np.warm_start(false));
+  check_same(cold, L4::magnify(pre, kLens, np.warm_start(false).refinement_stretch_ratio(above)));
+  const auto zoom = P::magnification(1.5);
+  check_same(L4::magnify(m, kLens, zoom),
+             L4::magnify(m, kLens, zoom.refinement_stretch_ratio(1e6)));
+}
+
+// On a precomputation, a lens that needs refinement runs cold on the refined mesh: the result
+// is the one-call result bit for bit, and the precomputation's warm start is left alone.
+BOOST_AUTO_TEST_CASE(precomputation_with_refinement_runs_cold_on_the_refined_mesh) {
+  const L4::Tetrahedral_mesh_3 m = L4::make_grid_tetrahedral_mesh({0, 0, 0}, {1, 1, 1}, 12, 12, 12);
+  const auto np = P::lens_height(0.3).refinement_stretch_ratio(1.2);
+  const L4::Magnification_result one = L4::magnify(m, kLens, np);
+  BOOST_REQUIRE(one.refined_mesh);
+  L4::Magnification_precomputation pre(m);
+  const L4::Magnification_result r = L4::magnify(pre, kLens, np);
+  BOOST_REQUIRE(r.refined_mesh);
+  BOOST_TEST(r.warm_start == 0);
+  BOOST_TEST(r.points == one.points);
+  BOOST_TEST(r.texture == one.texture);
+  BOOST_TEST(!pre.has_previous_solution());
+  BOOST_TEST(&r.mesh_computed_on(pre.mesh()) == r.refined_mesh.get());
+  BOOST_TEST(r.refinement.cells_before == m.cells.size());
+  check_error([&] { L4::magnify(m, kLens, np.refinement_stretch_ratio(0.5)); },
+              L4::Error_code::INVALID_PARAMETER);
+  check_error([&] { L4::refine_stretched_cells(m, kLens, P::refinement_stretch_ratio(1.0)); },
+              L4::Error_code::INVALID_PARAMETER);
+}
+
+// The volume pipeline resamples through the refined mesh: its mesh, deformation and result
+// agree in size, and the output is resampled through it.
+BOOST_AUTO_TEST_CASE(magnify_volume_uses_the_refined_mesh) {
+  L4::Volume_3 v = L4::make_volume({{16, 16, 16}}, {{1.0, 1.0, 1.0}}, Eigen::Vector3d(0, 0, 0),
+                                   L4::Voxel_type::FLOAT32);
+  for (int k = 0; k < 16; ++k)
+    for (int j = 0; j < 16; ++j)
+      for (int i = 0; i < 16; ++i)
+        v(i, j, k) = i;
+  const L4::Sphere_lens_3 lens({7.5, 7.5, 7.5}, 5.0);
+  const L4::Volume_magnification r = L4::magnify_volume(
+      v, lens, P::mesh_resolution(12).lens_height(5.0).refinement_stretch_ratio(1.3));
+  BOOST_REQUIRE(r.result.refined_mesh);
+  BOOST_TEST(r.mesh.cells == r.result.refined_mesh->cells);
+  BOOST_TEST(r.deformation.cells.size() == r.mesh.cells.size());
+  BOOST_TEST(r.deformation.points.size() == r.result.points.size());
+  BOOST_TEST(r.result.refinement.cells_after > r.result.refinement.cells_before);
+  // the resampling went through the refined mesh: values stay in the input's range and
+  // differ from those through the unrefined mesh
+  const L4::Volume_magnification plain =
+      L4::magnify_volume(v, lens, P::mesh_resolution(12).lens_height(5.0));
+  BOOST_TEST(!plain.result.refined_mesh);
+  double largest_difference = 0;
+  for (std::size_t i = 0; i < r.output.data.size(); ++i) {
+    BOOST_TEST((r.output.data[i] >= -1e-9 && r.output.data[i] <= 15 + 1e-9));
+    largest_difference =
+        std::max(largest_difference, std::abs(r.output.data[i] - plain.output.data[i]));
+  }
+  BOOST_TEST(largest_difference > 1e-3);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
