@@ -202,4 +202,27 @@ BOOST_AUTO_TEST_CASE(magnify_volume_uses_the_refined_mesh) {
   BOOST_TEST(largest_difference > 1e-3);
 }
 
+// The 30^3 reference set-up of bench_compare (unit box, sphere r = 0.3 at the centre): the
+// smooth bump at H = 0.42 reaches zoom 3.0 without refinement but folds (6 cells inverted in
+// the texture when measured; zoom 3 is out of reach of the target search, bench_refinement),
+// and does not fold with refinement_stretch_ratio 1.5 (zoom 3.1 there).
+BOOST_AUTO_TEST_CASE(zoom_3_that_folds_without_refinement_does_not_fold_with_it) {
+  const L4::Tetrahedral_mesh_3 m = L4::make_grid_tetrahedral_mesh({0, 0, 0}, {1, 1, 1}, 30, 30, 30);
+  const auto np = P::lens_height(0.42).lens_profile(L4::Lens_profile::SMOOTH_BUMP);
+  const L4::Magnification_result off = L4::magnify(m, kLens, np);
+  const L4::Magnification_result on = L4::magnify(m, kLens, np.refinement_stretch_ratio(1.5));
+  BOOST_TEST_MESSAGE(
+      "smooth bump H = 0.42: without refinement zoom "
+      << off.centre_magnification() << ", inverted " << off.distortion.inverted_in_texture << " / "
+      << off.distortion.inverted_in_output << "; with: zoom " << on.centre_magnification()
+      << ", inverted " << on.distortion.inverted_in_texture << " / "
+      << on.distortion.inverted_in_output << ", cells " << on.refinement.cells_before << " -> "
+      << on.refinement.cells_after);
+  BOOST_TEST(off.distortion.inverted_in_texture + off.distortion.inverted_in_output > 0u);
+  BOOST_REQUIRE(on.refined_mesh);
+  BOOST_TEST(on.distortion.inverted_in_texture == 0u);
+  BOOST_TEST(on.distortion.inverted_in_output == 0u);
+  BOOST_TEST(on.centre_magnification() > 2.9);
+}
+
 BOOST_AUTO_TEST_SUITE_END()
