@@ -211,6 +211,8 @@ std::vector<Option> lens_options() {
             "instead of a height: the run fails with \"out of reach\" when M needs inverted "
             "cells"),
       param("magnification_tolerance", number(LENS4D_FIELD(library.magnification_tolerance))),
+      // issue 13: refinement of stretched cells (refinement.h)
+      param("refinement_stretch_ratio", number(LENS4D_FIELD(library.refinement_stretch_ratio))),
       param("centre_radius_fraction", number(LENS4D_FIELD(library.centre_radius_fraction))),
       program({"--method"}, "NAME",
               "4d | lamar | lamar_cubic | fisheye: the 4D lens, or a classical lens (LaMar et al. "

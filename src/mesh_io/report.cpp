@@ -103,6 +103,7 @@ Json parameters_json(const Volume_report& r, const Options& o, const Segmentatio
   j["gaussian_width"] = o.shape.gaussian_width;
   j["magnification"] = or_omitted(o.magnification); // null: no search, the height is given
   j["magnification_tolerance"] = o.magnification_tolerance;
+  j["refinement_stretch_ratio"] = o.refinement_stretch_ratio; // 0: off
   j["centre_radius_fraction"] = o.centre_radius_fraction;
   j["texture_transfer"] = o.texture_transfer;
   j["laplacian_weights"] = laplacian_weights_name(o.laplacian_weights);
@@ -151,6 +152,21 @@ Json mesh_json(const Volume_report& r) {
          {"vertices", mesh.number_of_vertices()},
          {"cells", mesh.number_of_cells()}};
   if (r.mesh_3) j["mesh_3"] = mesh_3_json(r);
+  // issue 13, refinement of stretched cells: "vertices"/"cells" above are the refined mesh's
+  const Refinement_statistics& f = r.magnification->result.refinement;
+  if (f.stretch_ratio > 0)
+    j["refinement"] = Json{{"stretch_ratio", f.stretch_ratio},
+                           {"cells_before", f.cells_before},
+                           {"cells_after", f.cells_after},
+                           {"vertices_before", f.vertices_before},
+                           {"vertices_after", f.vertices_after},
+                           {"marked_cells", f.marked_cells},
+                           {"rounds", f.rounds},
+                           {"reached_cell_cap", f.reached_cap},
+                           {"maximum_cells", f.maximum_cells},
+                           {"largest_stretch_before", f.largest_stretch_before},
+                           {"largest_stretch_after", f.largest_stretch_after},
+                           {"seconds", f.seconds}};
   return j;
 }
 
@@ -193,6 +209,7 @@ Json times_json(const Volume_report& r) {
   j["transfer"] = m.times.transfer;
   j["flatten"] = m.times.flatten;
   j["distortion"] = m.times.distortion;
+  if (m.refinement.stretch_ratio > 0) j["refine"] = m.times.refine; // issue 13
   j["resample"] = r.magnification->resampling.seconds;
   return j;
 }
