@@ -9,10 +9,15 @@
 // are measured by the same `measure_distortion` with the regions of the sphere (r, centre), by
 // output position, and the same centre zoom (volume ratio of the texture ball d < 0.1).
 //
-// usage: bench_compare [--quick] [--csv DIR]
+// Last, the slice-preserving mode (preserved_axis z, with the sphere's heights and with a
+// cylinder's) next to the 3D lens at the same in-plane centre zoom: in-plane s1/s2 per region.
+//
+// usage: bench_compare [--quick] [--csv DIR] [--slice-only]
 //   --quick:   12^3 grid, zoom 2 only (for the test suite)
 //   --csv DIR: also write every table as CSV into DIR (created if needed), and slices z = 0.5 of
 //              the distortion field at zoom 2 for doc/results.md (bench/make_results).
+//   --slice-only: the slice-mode table alone (slice_mode.csv with --csv)
+#include "bench_configs.h"
 #include "bench_options.h"
 #include "paper_table1.h"
 
@@ -38,8 +43,8 @@ namespace P = CGAL::Lens4D::parameters;
 
 namespace {
 
-const L4::Point_3 kCentre(0.5, 0.5, 0.5);
-constexpr double kRadius = 0.3;
+using bench::kCentre;
+using bench::kRadius;
 const L4::Sphere_lens_3 kLens(kCentre, kRadius);
 constexpr double k4dTolerance = 0.01; // relative, of the measured centre zoom
 
@@ -92,53 +97,8 @@ std::string quoted(const std::string& s) { // a CSV field (RFC 4180)
   return q + "\"";
 }
 
-/// A configuration of the 4D lens: the default with one factor changed.
-struct Config {
-  std::string method, label;
-  L4::Lens_profile profile = L4::Lens_profile::CUT_GAUSSIAN; // the default, width 1
-  bool transfer = true;
-  L4::Laplacian_weights laplacian = L4::Laplacian_weights::FEM;
-  L4::Flattening_weights flattening = L4::Flattening_weights::COTANGENT;
-};
-
-std::vector<Config> configs() {
-  std::vector<Config> v;
-  v.push_back({"4d_default", "4D cut_gaussian w=1 (default)"});
-  for (L4::Lens_profile p : {L4::Lens_profile::SMOOTH_BUMP, L4::Lens_profile::SPHERICAL_CAP,
-                             L4::Lens_profile::PLATEAU, L4::Lens_profile::PAPER}) {
-    Config c;
-    c.method =
-        std::string("4d_") + L4::profile_name(p) + (p == L4::Lens_profile::PAPER ? "_profile" : "");
-    c.label =
-        std::string("4D ") + L4::profile_name(p) + (p == L4::Lens_profile::PAPER ? " profile" : "");
-    c.profile = p;
-    v.push_back(c);
-  }
-  {
-    Config c;
-    c.method = "4d_no_transfer";
-    c.label = "4D default, no texture transfer";
-    c.transfer = false;
-    v.push_back(c);
-  }
-  {
-    Config c;
-    c.method = "4d_paper_laplacian";
-    c.label = "4D default, paper Laplacian";
-    c.laplacian = L4::Laplacian_weights::PAPER_STRING;
-    v.push_back(c);
-  }
-  for (L4::Flattening_weights w :
-       {L4::Flattening_weights::SCALED_COTANGENT, L4::Flattening_weights::PAPER,
-        L4::Flattening_weights::UNIFORM}) {
-    Config c;
-    c.method = std::string("4d_flatten_") + L4::flattening_weights_name(w);
-    c.label = std::string("4D default, ") + L4::flattening_weights_name(w) + " flattening";
-    c.flattening = w;
-    v.push_back(c);
-  }
-  return v;
-}
+using bench::Config;
+using bench::configs;
 
 Row run_4d(const L4::Tetrahedral_mesh_3& mesh, const Config& c, double target,
            L4::Magnification_result* keep) {
@@ -339,11 +299,124 @@ void paper_table(bool quick, const std::vector<Row>& zoom2, const std::string& c
         << r.all_mean - 1.0 << "," << r.zoom << "\n";
 }
 
+// ---- slice-preserving mode (issue 13) next to the 3D lens ------------------------------------
+
+/// The lens of every slice z = c: the disc of radius r around the z axis through the centre
+/// (a normalized distance in the plane), so every slice gets the same in-plane lens.
+class Cylinder_lens_3 : public L4::Lens_3 {
+public:
+  double normalized_distance(const L4::Point_3& p) const override {
+    return (p - kCentre).head<2>().norm() / kRadius;
+  }
+  double radius() const override { return kRadius; }
+  L4::Point_3 centre() const override { return kCentre; }
+  std::string description() const override { return "cylinder along z"; }
+};
+
+/// In-plane figures (the xy block of A) of a result, with the sphere's regions.
+struct Slice_row {
+  std::string label;
+  double H = 0, zoom_in_plane = 0, zoom_3d = 0, dz = 0;
+  L4::Distortion_report d;
+  int iterations = 0;
+  double time = 0;
+  std::string status = "ok";
+};
+
+Slice_row slice_row(const L4::Tetrahedral_mesh_3& mesh, const std::string& label,
+                    const L4::Lens_set_3& lens, double z, L4::Preserved_axis axis) {
+  Slice_row row;
+  row.label = label;
+  try {
+    const L4::Magnification_result r = L4::magnify(
+        mesh, lens, P::magnification(z).magnification_tolerance(k4dTolerance).preserved_axis(axis));
+    row.d = L4::measure_distortion(mesh.cells, r.texture, r.points, kLens,
+                                   P::preserved_axis(L4::Preserved_axis::Z));
+    row.H = r.lens_heights.at(0);
+    row.zoom_in_plane = row.d.lenses[0].centre_in_plane_magnification;
+    row.zoom_3d = row.d.lenses[0].centre_magnification;
+    for (std::size_t i = 0; i < mesh.points.size(); ++i)
+      row.dz = std::max(row.dz, std::abs(r.points[i][2] - mesh.points[i][2]));
+    row.iterations = r.flattening.iterations;
+    row.time = r.times.total;
+  } catch (const L4::Error& e) {
+    row.status = one_line(e.what());
+  }
+  return row;
+}
+
+/// The 3D lens (zoom searched on its in-plane centre zoom, which is its 3D zoom at the centre
+/// up to the lens's anisotropy) against the slice mode with the sphere's heights and with a
+/// cylinder's (the same lens in every slice), at the same in-plane centre zoom.
+void slice_table(const L4::Tetrahedral_mesh_3& mesh, int n, const std::vector<double>& zooms,
+                 const std::string& csv_dir) {
+  std::printf("\n== Slice-preserving mode (preserved_axis z) next to the 3D lens, %d^3, sphere "
+              "r = 0.3: in-plane s1/s2 of the xy block of each cell, by output region ==\n",
+              n);
+  std::printf("%-34s %5s %6s %6s %6s %6s %6s %6s %6s %6s %6s %9s %4s %4s %6s\n", "method", "zoom",
+              "H", "zm.xy", "zm.3d", "foc.mn", "foc.mx", "tr.mn", "tr.mx", "ctx.mn", "ctx.mx",
+              "max|dz|", "inv", "iter", "time");
+  std::unique_ptr<std::ofstream> csv;
+  if (!csv_dir.empty()) {
+    csv = std::make_unique<std::ofstream>(csv_dir + "/slice_mode.csv");
+    *csv << "target_zoom,label,status,H,zoom_in_plane,zoom_3d,focus_mean,focus_max,"
+            "transition_mean,transition_max,context_mean,context_max,focus_3d_mean,max_dz,"
+            "inverted,iterations,time_s\n";
+  }
+  const Cylinder_lens_3 cylinder;
+  for (double z : zooms) {
+    // the 3D lens is searched on its 3D centre zoom: at the centre it is isotropic, and its
+    // in-plane zoom is printed next to it
+    const Slice_row rows[] = {
+        slice_row(mesh, "3D lens (default)", kLens, z, L4::Preserved_axis::NONE),
+        slice_row(mesh, "slice mode z, sphere heights", kLens, z, L4::Preserved_axis::Z),
+        slice_row(mesh, "slice mode z, cylinder heights", L4::Lens_set_3(cylinder), z,
+                  L4::Preserved_axis::Z)};
+    for (const Slice_row& r : rows) {
+      if (r.status != "ok") {
+        std::printf("%-34s %5.2g %s\n", r.label.c_str(), z, r.status.c_str());
+        if (csv) *csv << z << "," << quoted(r.label) << "," << quoted(r.status) << "\n";
+        continue;
+      }
+      const L4::Region_statistics &f = r.d.lenses[0].focus_in_plane,
+                                  &t = r.d.lenses[0].transition_in_plane, &c = r.d.context_in_plane;
+      const std::size_t inv = r.d.inverted_in_output + r.d.inverted_in_texture;
+      std::printf("%-34s %5.2g %6.3f %6.3f %6.3f %6.3f %6.3f %6.3f %6.3f %6.3f %6.3f %9.2e %4zu "
+                  "%4d %6.2f\n",
+                  r.label.c_str(), z, r.H, r.zoom_in_plane, r.zoom_3d, f.distortion_mean,
+                  f.distortion_max, t.distortion_mean, t.distortion_max, c.distortion_mean,
+                  c.distortion_max, r.dz, inv, r.iterations, r.time);
+      if (csv) {
+        char buf[512];
+        std::snprintf(buf, sizeof buf,
+                      "%.3g,%s,ok,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%zu,%d,"
+                      "%.4g\n",
+                      z, quoted(r.label).c_str(), r.H, r.zoom_in_plane, r.zoom_3d,
+                      f.distortion_mean, f.distortion_max, t.distortion_mean, t.distortion_max,
+                      c.distortion_mean, c.distortion_max, r.d.lenses[0].focus.distortion_mean,
+                      r.dz, inv, r.iterations, r.time);
+        *csv << buf;
+      }
+    }
+  }
+  std::printf("(zoom: the target, the in-plane centre zoom for the slice mode; zm.xy / zm.3d: "
+              "in-plane and 3D centre zoom measured; foc/tr/ctx: in-plane s1/s2 mean and max; "
+              "max|dz|: largest change of a vertex's z)\n");
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
+  // --slice-only: the slice-mode table alone (issue 13)
+  bool slice_only = false;
+  std::vector<char*> args;
+  for (int i = 0; i < argc; ++i)
+    if (std::strcmp(argv[i], "--slice-only") == 0)
+      slice_only = true;
+    else
+      args.push_back(argv[i]);
   Bench_options options;
-  if (!parse_bench_options(argc, argv, "bench_compare", options)) return 2;
+  if (!parse_bench_options(int(args.size()), args.data(), "bench_compare", options)) return 2;
   const bool quick = options.quick;
   const std::string& csv_dir = options.csv_dir;
   try {
@@ -353,6 +426,11 @@ int main(int argc, char** argv) {
         quick ? std::vector<double>{2.0} : std::vector<double>{1.5, 2.0, 3.0};
     const L4::Tetrahedral_mesh_3 mesh =
         L4::make_grid_tetrahedral_mesh({0, 0, 0}, {1, 1, 1}, n, n, n);
+    if (slice_only) {
+      if (!csv_dir.empty()) std::filesystem::create_directories(csv_dir);
+      slice_table(mesh, n, zooms, csv_dir);
+      return 0;
+    }
     const std::vector<Config> cfg = configs();
     std::unique_ptr<std::ofstream> all_csv;
     if (!csv_dir.empty()) {
@@ -374,16 +452,7 @@ int main(int argc, char** argv) {
           write_slice(csv_dir + "/slice_zoom2_4d_default.csv", mesh, r.points, r.texture,
                       r.distortion.distortion, pixels);
       }
-      const struct {
-        L4::Comparison_lens lens;
-        const char* label;
-      } classical[] = {
-          {L4::Comparison_lens::lamar(kCentre, 0.5 * kRadius, kRadius, 1.0),
-           "LaMar 2001, linear border, r_f = r/2"},
-          {L4::Comparison_lens::lamar(kCentre, 0.5 * kRadius, kRadius, 1.0,
-                                      L4::Comparison_lens_kind::LAMAR_CUBIC),
-           "LaMar, cubic C1 border, r_f = r/2"},
-          {L4::Comparison_lens::fisheye(kCentre, kRadius, 0.0), "Sarkar-Brown fisheye"}};
+      const std::vector<bench::Classical> classical = bench::classical_lenses();
       for (const auto& c : classical) {
         L4::Comparison_result r;
         rows.push_back(run_classical(mesh, c.lens, c.label, z, slices ? &r : nullptr));
@@ -414,6 +483,7 @@ int main(int argc, char** argv) {
                 "zoom search (s))\n",
                 100 * k4dTolerance);
     paper_table(quick, zoom2, csv_dir);
+    slice_table(mesh, n, zooms, csv_dir);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_compare: %s\n", e.what());
     return 1;

@@ -26,10 +26,17 @@
 //    The best configuration is then re-run on a finer grid: the figures that change are
 //    resolution effects (what refinement of stretched cells could gain), the others are not.
 //
-// usage: bench_distortion_bar [--quick] [--csv DIR]
+// 3. The frontier: every configuration of bench_compare (profiles, weights, the classical
+//    lenses) at zoom 2 and 3, its four loads next to the continuum bound of radial maps at that
+//    zoom (the bound of 1., with the core at the measuring ball's output radius 0.1 R z).
+//
+// usage: bench_distortion_bar [--quick] [--csv DIR] [--frontier-only]
 //   --quick: 12^3 grid, few evaluations (for the test suite)
-//   --csv DIR: bar_radial.csv and bar_4d.csv into DIR (for bench/make_results)
+//   --csv DIR: bar_radial.csv, bar_4d.csv and frontier.csv into DIR (for bench/make_results)
+//   --frontier-only: section 3 alone (frontier.csv only)
+#include "bench_configs.h"
 #include "bench_options.h"
+#include "nelder_mead.h"
 
 #include <CGAL_Lens4D/grid_tetrahedralization.h>
 #include <CGAL_Lens4D/magnify.h>
@@ -52,8 +59,8 @@ namespace P = CGAL::Lens4D::parameters;
 
 namespace {
 
-const L4::Point_3 kCentre(0.5, 0.5, 0.5);
-constexpr double kRadius = 0.3;
+using bench::kCentre;
+using bench::kRadius;
 constexpr double kTarget = 2.0;
 // the bar (issue 5, item 6)
 constexpr double kFocusMean = 1.10, kTransitionMax = 1.6, kContextMean = 1.03;
@@ -66,11 +73,15 @@ struct Figures {
   std::size_t inverted = 0;
   int iterations = -1;
   double seconds = 0;
-  /// the largest load, the load of each figure
+  /// the load of each figure: focus mean, transition max, context mean, worst cell
+  std::array<double, 4> loads() const {
+    return {(focus_mean - 1) / (kFocusMean - 1), (tr_max - 1) / (kTransitionMax - 1),
+            (ctx_mean - 1) / (kContextMean - 1), (worst - 1) / (kWorst - 1)};
+  }
+  /// the largest load (100 at least with an inverted cell)
   double load() const {
-    const double l[] = {(focus_mean - 1) / (kFocusMean - 1), (tr_max - 1) / (kTransitionMax - 1),
-                        (ctx_mean - 1) / (kContextMean - 1), (worst - 1) / (kWorst - 1)};
-    double m = *std::max_element(std::begin(l), std::end(l));
+    const std::array<double, 4> l = loads();
+    double m = *std::max_element(l.begin(), l.end());
     if (inverted > 0) m = std::max(m, 100.0);
     return m;
   }
@@ -95,69 +106,6 @@ Figures figures(const L4::Distortion_report& d) {
 
 double logistic(double x) {
   return 1.0 / (1.0 + std::exp(-x));
-}
-
-/// Nelder-Mead minimisation of f from x0 (initial step `step`), `budget` evaluations.
-std::vector<double> nelder_mead(const std::function<double(const std::vector<double>&)>& f,
-                                std::vector<double> x0, double step, int budget) {
-  const std::size_t n = x0.size();
-  std::vector<std::vector<double>> s(n + 1, x0);
-  std::vector<double> v(n + 1);
-  for (std::size_t i = 0; i < n; ++i)
-    s[i + 1][i] += step;
-  for (std::size_t i = 0; i <= n; ++i)
-    v[i] = f(s[i]);
-  int used = static_cast<int>(n + 1);
-  auto lerp = [&](const std::vector<double>& a, const std::vector<double>& b, double t) {
-    std::vector<double> r(n);
-    for (std::size_t i = 0; i < n; ++i)
-      r[i] = a[i] + t * (b[i] - a[i]);
-    return r;
-  };
-  while (used < budget) {
-    std::vector<std::size_t> o(n + 1);
-    for (std::size_t i = 0; i <= n; ++i)
-      o[i] = i;
-    std::sort(o.begin(), o.end(), [&](std::size_t a, std::size_t b) { return v[a] < v[b]; });
-    const std::size_t best = o[0], worst = o[n], second = o[n - 1];
-    std::vector<double> c(n, 0.0);
-    for (std::size_t i = 0; i <= n; ++i)
-      if (i != worst)
-        for (std::size_t k = 0; k < n; ++k)
-          c[k] += s[i][k] / n;
-    const std::vector<double> xr = lerp(c, s[worst], -1.0);
-    const double fr = f(xr);
-    ++used;
-    if (fr < v[best]) {
-      const std::vector<double> xe = lerp(c, s[worst], -2.0);
-      const double fe = f(xe);
-      ++used;
-      if (fe < fr)
-        s[worst] = xe, v[worst] = fe;
-      else
-        s[worst] = xr, v[worst] = fr;
-    } else if (fr < v[second]) {
-      s[worst] = xr, v[worst] = fr;
-    } else {
-      const std::vector<double> xc = lerp(c, s[worst], fr < v[worst] ? -0.5 : 0.5);
-      const double fc = f(xc);
-      ++used;
-      if (fc < std::min(fr, v[worst])) {
-        s[worst] = xc, v[worst] = fc;
-      } else {
-        for (std::size_t i = 0; i <= n; ++i)
-          if (i != best) {
-            s[i] = lerp(s[best], s[i], 0.5);
-            v[i] = f(s[i]);
-            ++used;
-          }
-      }
-    }
-  }
-  std::size_t b = 0;
-  for (std::size_t i = 1; i <= n; ++i)
-    if (v[i] < v[b]) b = i;
-  return s[b];
 }
 
 // ---------------------------------------------------------------- 1. radial maps
@@ -236,13 +184,15 @@ Radial_map apply_radial(const L4::Tetrahedral_mesh_3& mesh, const std::vector<do
 /// the smallest largest load any radial map can have (core: zoom 2 up to output radius 0.06,
 /// which holds the measuring ball; identity beyond 0.5, the box faces).
 struct Continuum_bound {
+  double zoom = kTarget; // the centre zoom whose log the bands remove
   double load = 0;
   double focus_band_end = 0, context_band_end = 0; // where the packed compression ends
   double zoom_after_focus_band = 0;
 };
 
-double continuum_removal(double L, Continuum_bound* where) {
-  const double pi = 3.14159265358979323846, core = 2 * 0.1 * kRadius;
+// core: the output radius of the measuring ball (texture radius 0.1 R) at centre zoom z.
+double continuum_removal(double L, double zoom, Continuum_bound* where) {
+  const double pi = 3.14159265358979323846, core = zoom * 0.1 * kRadius;
   const double v_focus = 4.0 / 3 * pi * std::pow(0.5 * kRadius, 3);
   const double v_context = 1.0 - 4.0 / 3 * pi * std::pow(kRadius, 3);
   const double cap = (kWorst - 1) * L;
@@ -268,20 +218,22 @@ double continuum_removal(double L, Continuum_bound* where) {
   if (where) {
     where->focus_band_end = focus_end;
     where->context_band_end = context_end;
-    where->zoom_after_focus_band = kTarget * std::exp(-in_focus);
+    where->zoom_after_focus_band = zoom * std::exp(-in_focus);
   }
   return in_focus + in_transition + in_context;
 }
 
-Continuum_bound continuum_bound() {
+/// The bound at centre zoom `zoom` (the same limits: the loads stay comparable across zooms).
+Continuum_bound continuum_bound(double zoom = kTarget) {
   double lo = 0, hi = 10;
   for (int it = 0; it < 60; ++it) {
     const double m = 0.5 * (lo + hi);
-    (continuum_removal(m, nullptr) >= std::log(kTarget) ? hi : lo) = m;
+    (continuum_removal(m, zoom, nullptr) >= std::log(zoom) ? hi : lo) = m;
   }
   Continuum_bound b;
+  b.zoom = zoom;
   b.load = hi;
-  continuum_removal(hi, &b);
+  continuum_removal(hi, zoom, &b);
   return b;
 }
 
@@ -291,12 +243,12 @@ Continuum_bound continuum_bound() {
 double check_bound(const Continuum_bound& b) {
   const double pi = 3.14159265358979323846, L = b.load, cap = (kWorst - 1) * L;
   Radial_schedule s;
-  s.t = {2 * 0.1 * kRadius, b.focus_band_end, 0.5 * kRadius, kRadius, b.context_band_end};
+  s.t = {b.zoom * 0.1 * kRadius, b.focus_band_end, 0.5 * kRadius, kRadius, b.context_band_end};
   s.K = {1 + cap, 1.0, 1 + std::min(cap, (kTransitionMax - 1) * L), 1 + cap};
   auto shell = [&](double a, double c) { return 4.0 / 3 * pi * (c * c * c - a * a * a); };
   const double focus_mean = 1 + cap * shell(s.t[0], s.t[1]) / shell(0, 0.5 * kRadius);
   const double context_mean = 1 + cap * shell(kRadius, s.t[4]) / (1.0 - shell(0, kRadius));
-  return std::max({std::abs(s.log_zoom(0) - std::log(kTarget)),
+  return std::max({std::abs(s.log_zoom(0) - std::log(b.zoom)),
                    std::abs(focus_mean - (1 + (kFocusMean - 1) * L)),
                    std::abs(context_mean - (1 + (kContextMean - 1) * L))});
 }
@@ -488,22 +440,114 @@ std::string schedule_text(const Radial_schedule& s) {
   return out;
 }
 
+// ---------------------------------------------------------------- 3. the frontier
+
+/// Every configuration of bench_compare (the 4D lens's profiles and weights, the classical
+/// lenses) at each zoom: its four loads next to the continuum bound of radial maps there (the
+/// same limits at every zoom, so the loads compare). frontier.csv for bench/make_results.
+void frontier(const L4::Tetrahedral_mesh_3& mesh, int n, bool quick, const std::string& csv_dir) {
+  const std::vector<double> zooms = quick ? std::vector<double>{2.0} : std::vector<double>{2, 3};
+  const L4::Sphere_lens_3 roi(kCentre, kRadius);
+  std::unique_ptr<std::ofstream> csv;
+  if (!csv_dir.empty()) {
+    csv = std::make_unique<std::ofstream>(csv_dir + "/frontier.csv");
+    *csv << "# bench_distortion_bar: " << n << "^3 grid; loads (figure - 1) / (limit - 1) with "
+         << "the limits of the bar at every zoom\n"
+         << "target_zoom,method,label,family,status,zoom,bound,load,load_focus_mean,"
+            "load_transition_max,load_context_mean,load_worst,binding,note\n";
+  }
+  const char* names[] = {"focus mean", "transition max", "context mean", "worst cell"};
+  std::printf("\n== 3. The frontier: each configuration's largest load next to the continuum "
+              "bound of radial maps, %d^3 ==\n%-36s %5s %6s %6s %6s | %6s %6s %6s %6s  %s\n",
+              n, "method", "zoom", "meas.", "bound", "load", "focus", "trans", "ctx", "worst",
+              "binding");
+  for (double z : zooms) {
+    const Continuum_bound b = continuum_bound(z);
+    std::vector<bench::Config> cfg = bench::configs();
+    std::vector<bench::Classical> cl = bench::classical_lenses();
+    if (quick) { // the default and the first classical lens
+      cfg.erase(cfg.begin() + 1, cfg.end());
+      cl.erase(cl.begin() + 1, cl.end());
+    }
+    for (std::size_t k = 0; k < cfg.size() + cl.size(); ++k) {
+      const bool is4d = k < cfg.size();
+      const std::string method = is4d ? cfg[k].method : cl[k - cfg.size()].lens.name();
+      const std::string label = is4d ? cfg[k].label : cl[k - cfg.size()].label;
+      Figures f;
+      std::string status = "ok", note;
+      try {
+        if (is4d) {
+          const bench::Config& c = cfg[k];
+          const L4::Magnification_result r = L4::magnify(mesh, roi,
+                                                         P::magnification(z)
+                                                             .magnification_tolerance(0.01)
+                                                             .lens_profile(c.profile)
+                                                             .texture_transfer(c.transfer)
+                                                             .laplacian_weights(c.laplacian)
+                                                             .flattening_weights(c.flattening));
+          f = figures(r.distortion);
+          f.iterations = r.flattening.iterations;
+        } else {
+          f = figures(L4::match_centre_magnification(mesh, cl[k - cfg.size()].lens, z, 0.1, 0.02)
+                          .result.distortion);
+          if (f.inverted > 0) status = "out of reach";
+        }
+      } catch (const L4::Error& e) {
+        status = "out of reach";
+        note = e.what();
+        for (char& ch : note)
+          if (ch == '\n' || ch == '"') ch = ' ';
+      }
+      const std::array<double, 4> l = f.loads();
+      const int bind = int(std::max_element(l.begin(), l.end()) - l.begin());
+      if (status == "ok")
+        std::printf("%-36s %5.2g %6.3f %6.3f %6.3f | %6.2f %6.2f %6.2f %6.2f  %s\n", label.c_str(),
+                    z, f.zoom, b.load, f.load(), l[0], l[1], l[2], l[3], names[bind]);
+      else
+        std::printf("%-36s %5.2g %s %.100s\n", label.c_str(), z, status.c_str(), note.c_str());
+      if (csv) {
+        char buf[400];
+        std::snprintf(
+            buf, sizeof buf, "%.3g,%s,\"%s\",%s,%s,%.5g,%.5g,%.5g,%.5g,%.5g,%.5g,%.5g,%s,", z,
+            method.c_str(), label.c_str(), is4d ? "4d" : "classical", status.c_str(), f.zoom,
+            b.load, f.load(), l[0], l[1], l[2], l[3], status == "ok" ? names[bind] : "");
+        *csv << buf << "\"" << note << "\"\n";
+      }
+    }
+  }
+  std::printf("(bound: the smallest largest load of any radial map at that zoom; a load below "
+              "it is impossible for a radial map, one above it is that far from the best)\n");
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
+  // --frontier-only: section 3 alone (the frontier of the results page, a few minutes)
+  bool frontier_only = false;
+  std::vector<char*> args;
+  for (int i = 0; i < argc; ++i)
+    if (std::strcmp(argv[i], "--frontier-only") == 0)
+      frontier_only = true;
+    else
+      args.push_back(argv[i]);
   Bench_options options;
-  if (!parse_bench_options(argc, argv, "bench_distortion_bar", options)) return 2;
+  if (!parse_bench_options(int(args.size()), args.data(), "bench_distortion_bar", options))
+    return 2;
   const bool quick = options.quick;
   const std::string& csv_dir = options.csv_dir;
   try {
     const int n = quick ? 12 : 30, fine = quick ? 16 : 45;
     const L4::Tetrahedral_mesh_3 mesh =
         L4::make_grid_tetrahedral_mesh({0, 0, 0}, {1, 1, 1}, n, n, n);
+    std::error_code ec;
+    if (!csv_dir.empty()) std::filesystem::create_directories(csv_dir, ec);
+    if (frontier_only) {
+      frontier(mesh, n, quick, csv_dir);
+      return 0;
+    }
     std::unique_ptr<std::ofstream> radial_csv, csv4d;
     if (!csv_dir.empty()) {
-      std::error_code ec;
-      std::filesystem::create_directories(csv_dir, ec);
       radial_csv = std::make_unique<std::ofstream>(csv_dir + "/bar_radial.csv");
       csv4d = std::make_unique<std::ofstream>(csv_dir + "/bar_4d.csv");
       if (!*radial_csv || !*csv4d)
@@ -625,6 +669,7 @@ int main(int argc, char** argv) {
     std::printf("\n(load: the largest of (figure - 1) / (limit - 1) over focus mean, transition "
                 "max, context mean and worst cell; the bar is met at load <= 1 with <= 5 "
                 "iterations and no inverted cell)\n");
+    frontier(mesh, n, quick, csv_dir);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_distortion_bar: %s\n", e.what());
     return 1;

@@ -57,13 +57,48 @@ void print_region(std::ostream& s, const char* name, const Region_statistics& r)
     << r.magnification_min << ", " << r.magnification_max << "]\n";
 }
 
+// Fixed barycentric sample points, uniform in the simplex.
+std::vector<Eigen::Vector4d> simplex_samples() {
+  std::vector<Eigen::Vector4d> samples(125);
+  std::mt19937 rng(12345);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (Eigen::Vector4d& b : samples) {
+    double x[3] = {u(rng), u(rng), u(rng)};
+    std::sort(x, x + 3);
+    b << x[0], x[1] - x[0], x[2] - x[1], 1.0 - x[2];
+  }
+  return samples;
+}
+
+// Slice mode (issue 13): the 2 x 2 block of A in the plane of the axes other than `axis`:
+// its s1/s2 (distortion within a slice) and its determinant (area ratio, signed).
+void in_plane_block(const Eigen::Matrix3d& A, int axis, double& distortion, double& det) {
+  const int i = (axis + 1) % 3, j = (axis + 2) % 3;
+  Eigen::Matrix2d B;
+  B << A(i, i), A(i, j), A(j, i), A(j, j);
+  det = B.determinant();
+  // s1 = q + r, s2 = |q - r| from the conformal and anti-conformal parts of B (no cancellation:
+  // a similarity gives r = 0, so s1/s2 = 1 to rounding)
+  const double q = std::hypot(0.5 * (B(0, 0) + B(1, 1)), 0.5 * (B(1, 0) - B(0, 1)));
+  const double r = std::hypot(0.5 * (B(0, 0) - B(1, 1)), 0.5 * (B(1, 0) + B(0, 1)));
+  const double s1 = q + r, s2 = std::abs(q - r);
+  distortion = s2 > 0 ? s1 / s2 : std::numeric_limits<double>::max();
+}
+
+// In-plane accumulators of the slice mode, by output region.
+struct In_plane_accumulators {
+  std::vector<Accumulator> focus, transition;
+  Accumulator context, all;
+  std::vector<double> ball_area; // sum of w det(block) over the centre samples, per lens
+};
+
 } // namespace
 
 namespace internal {
 Distortion_report measure_distortion(const std::vector<Cell>& cells,
                                      const std::vector<Point_3>& phi,
                                      const std::vector<Point_3>& out, const Lens_set_3& lenses,
-                                     double centre_fraction) {
+                                     double centre_fraction, int axis) {
   if (phi.size() != out.size())
     throw Error(Error_code::INVALID_MESH,
                 "distortion: texture and output have different vertex counts");
@@ -77,16 +112,14 @@ Distortion_report measure_distortion(const std::vector<Cell>& cells,
   Accumulator ctx, ctx_t, all;
   std::vector<std::size_t> centre_folded(nl, 0);
   std::vector<double> ball_tex(nl, 0.0), ball_out(nl, 0.0);
-  // fixed barycentric sample points, uniform in the simplex
-  std::vector<Eigen::Vector4d> samples(125);
-  {
-    std::mt19937 rng(12345);
-    std::uniform_real_distribution<double> u(0.0, 1.0);
-    for (Eigen::Vector4d& b : samples) {
-      double x[3] = {u(rng), u(rng), u(rng)};
-      std::sort(x, x + 3);
-      b << x[0], x[1] - x[0], x[2] - x[1], 1.0 - x[2];
-    }
+  const std::vector<Eigen::Vector4d> samples = simplex_samples();
+  In_plane_accumulators ip; // slice mode (issue 13)
+  if (axis >= 0) {
+    r.preserved_axis = axis;
+    r.in_plane_distortion.assign(nc, 0.0);
+    ip.focus.resize(nl);
+    ip.transition.resize(nl);
+    ip.ball_area.assign(nl, 0.0);
   }
   std::vector<double> nearest_d(nl, std::numeric_limits<double>::infinity()), nearest_m(nl, 0.0);
 
@@ -123,6 +156,11 @@ Distortion_report measure_distortion(const std::vector<Cell>& cells,
     r.distortion[ci] = dist;
     r.magnification[ci] = mag;
     const double weight = std::abs(det_p);
+    double dist2 = 0, det2 = 0; // slice mode: the in-plane block
+    if (axis >= 0) {
+      in_plane_block(A, axis, dist2, det2);
+      r.in_plane_distortion[ci] = dist2;
+    }
 
     const Point_3 co = 0.25 * (out[c[0]] + out[c[1]] + out[c[2]] + out[c[3]]);
     const Point_3 cp = 0.25 * (phi[c[0]] + phi[c[1]] + phi[c[2]] + phi[c[3]]);
@@ -159,6 +197,7 @@ Distortion_report measure_distortion(const std::vector<Cell>& cells,
             if (lens.normalized_distance(y) < centre_fraction) {
               ball_tex[l] += w;
               ball_out[l] += w * mag * mag * mag;
+              if (axis >= 0) ip.ball_area[l] += w * det2;
             }
           }
         }
@@ -166,6 +205,11 @@ Distortion_report measure_distortion(const std::vector<Cell>& cells,
     }
     if (folded) continue;
     all.add(dist, mag, weight);
+    if (axis >= 0) {
+      const double m2 = std::copysign(std::sqrt(std::abs(det2)), det2);
+      ip.all.add(dist2, m2, weight);
+      (ro == 0 ? ip.focus[lo] : ro == 1 ? ip.transition[lo] : ip.context).add(dist2, m2, weight);
+    }
     if (ro == 0)
       focus[lo].add(dist, mag, weight);
     else if (ro == 1)
@@ -191,6 +235,16 @@ Distortion_report measure_distortion(const std::vector<Cell>& cells,
     s.centre_cell_average = centre[l].n ? centre[l].sum_m_w / centre[l].sum_w : nearest_m[l];
     s.centre_magnification =
         ball_tex[l] > 0 ? std::cbrt(ball_out[l] / ball_tex[l]) : s.centre_cell_average;
+    if (axis >= 0) {
+      s.focus_in_plane = ip.focus[l].get();
+      s.transition_in_plane = ip.transition[l].get();
+      s.centre_in_plane_magnification =
+          ball_tex[l] > 0 ? std::sqrt(std::max(0.0, ip.ball_area[l] / ball_tex[l])) : 0.0;
+    }
+  }
+  if (axis >= 0) {
+    r.context_in_plane = ip.context.get();
+    r.all_in_plane = ip.all.get();
   }
   r.context = ctx.get();
   r.context_by_texture = ctx_t.get();
@@ -217,6 +271,17 @@ std::string Distortion_report::to_string() const {
     print_region(s, "transition (output)", L.transition);
     print_region(s, "focus (texture)", L.focus_by_texture);
     print_region(s, "transition (texture)", L.transition_by_texture);
+  }
+  if (preserved_axis >= 0) { // slice mode (issue 13)
+    s << "in the plane of the axes other than "
+      << "xyz"[preserved_axis] << " (s1/s2, zoom):\n";
+    for (std::size_t l = 0; l < lenses.size(); ++l) {
+      s << "lens " << l << ": in-plane centre zoom " << lenses[l].centre_in_plane_magnification
+        << "\n";
+      print_region(s, "focus in-plane", lenses[l].focus_in_plane);
+      print_region(s, "transition in-plane", lenses[l].transition_in_plane);
+    }
+    print_region(s, "context in-plane", context_in_plane);
   }
   print_region(s, "context (output)", context);
   print_region(s, "context (texture)", context_by_texture);

@@ -150,6 +150,17 @@ Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vec
                               : warm   ? (*initial)[i]
                                        : Point_3(p4[i].head<3>()))
                                  .transpose();
+  // Slice mode (issue 13): the preserved column stays at rest (also in a warm start's guess),
+  // the global step does not solve it (the columns are independent) and the local step is
+  // unchanged: the closest rotation in 3D, with that constraint on X. Alternating the two
+  // minimises the energy over the constrained X. Rotations restricted to those about the axis
+  // (the copy's slice normal, its gradient of z, mapped onto the axis; a 2D polar step) were
+  // measured worse at every zoom (bench_compare --slice-only, 30^3, in-plane focus s1/s2 mean
+  // 1.299 against 1.254 at in-plane zoom 2, 1.754 against 1.564 at 3), so they are not used.
+  const int axis = int(o.preserved_axis);
+  if (axis >= 0)
+    for (std::size_t i = 0; i < n; ++i)
+      X(Eigen::Index(i), axis) = mesh.points[i][axis];
   const auto bb = bounding_box(mesh.points);
   const double diag = (bb.second - bb.first).norm();
   if (!(diag > 0))
@@ -239,6 +250,9 @@ Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vec
     B = Br;
     Eigen::MatrixX3d Xn = X;
     solver.solve(B, Xn, &res.solve);
+    if (axis >= 0) // slice mode: not solved, the rest coordinate (decoupled columns)
+      for (std::size_t i = 0; i < n; ++i)
+        Xn(Eigen::Index(i), axis) = mesh.points[i][axis];
     res.solver_iterations += res.solve.iterations;
     const double move = (Xn - X).rowwise().norm().maxCoeff() / diag;
     X.swap(Xn);

@@ -147,7 +147,7 @@ Magnification_result magnify_once(Precomputation_data& d, const Lens_set_3& lens
   res.times.flatten = clock.lap("flatten");
 
   res.distortion = internal::measure_distortion(m.cells, res.texture, res.points, lenses,
-                                                o.centre_radius_fraction);
+                                                o.centre_radius_fraction, int(o.preserved_axis));
   res.times.distortion = clock.lap("distortion");
   res.times.total = clock.total();
   for (const Point_3& p : res.points)
@@ -167,6 +167,12 @@ void keep_solution(Precomputation_data& d, const Lens_set_3& lenses,
   for (const auto& e : lenses.entries())
     d.previous_centres.push_back(e.lens->centre());
   d.has_previous = true;
+}
+
+// The zoom that the search aims at: in the plane with a preserved axis (slice mode, issue 13).
+double searched_zoom(const Lens_statistics& s, const Options& o) {
+  return o.preserved_axis == Preserved_axis::NONE ? s.centre_magnification
+                                                  : s.centre_in_plane_magnification;
 }
 
 struct Search {
@@ -237,7 +243,7 @@ Magnification_result search_magnification(Precomputation_data& d, const Lens_set
     bool done = !folds;
     std::ostringstream state;
     for (std::size_t l = 0; l < nl; ++l) {
-      const double m = r.distortion.lenses[l].centre_magnification;
+      const double m = searched_zoom(r.distortion.lenses[l], o);
       state << (l ? ", " : "") << "lens " << l << ": H = " << r.lens_heights[l] << " -> zoom " << m;
       if (std::abs(m / target - 1.0) > tol) done = false;
     }
@@ -250,7 +256,7 @@ Magnification_result search_magnification(Precomputation_data& d, const Lens_set
       return r;
     }
     for (std::size_t l = 0; l < nl; ++l) {
-      const double m = r.distortion.lenses[l].centre_magnification;
+      const double m = searched_zoom(r.distortion.lenses[l], o);
       if (std::abs(m / target - 1.0) <= tol && !folds) continue; // there: keep its strength
       next_strength(s[l], m, folds, target, l);
     }

@@ -49,6 +49,14 @@ std::vector<Point_3> harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh,
   for (std::size_t i = 0; i < n; ++i)
     X.row(Eigen::Index(i)) = (warm && !fixed[i] ? (*initial)[i] : mesh.texture[i]).transpose();
   solver.solve(B, X, stats);
+  // Slice-preserving mode (issue 13): the preserved coordinate of phi is not the harmonic one
+  // (on the lifted mesh z is not harmonic) but its rest value, exactly, so that each output
+  // slice shows the same input slice; the columns are independent, the others are unchanged.
+  if (o.preserved_axis != Preserved_axis::NONE) {
+    const int a = int(o.preserved_axis);
+    for (std::size_t i = 0; i < n; ++i)
+      X(Eigen::Index(i), a) = mesh.texture[i][a];
+  }
   if (!weights.empty()) laplacian->forget_weights(); // they are about to go
   std::vector<Point_3> phi(n);
   for (std::size_t i = 0; i < n; ++i)

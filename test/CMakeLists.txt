@@ -3,7 +3,7 @@ include_directories(${CMAKE_CURRENT_SOURCE_DIR}) # test/common/
 # White-box tests of implementation-only headers (src/internal/, not installed).
 include_directories(${PROJECT_SOURCE_DIR}/src)
 # One executable per area (never one per test case): compile time is the scarce resource.
-add_executable(test_core test_main.cpp test_mesh.cpp test_weights.cpp test_pipeline.cpp test_parameters.cpp test_target_zoom.cpp test_comparison.cpp test_precomputation.cpp)
+add_executable(test_core test_main.cpp test_mesh.cpp test_weights.cpp test_pipeline.cpp test_parameters.cpp test_target_zoom.cpp test_comparison.cpp test_precomputation.cpp test_slice.cpp)
 target_link_libraries(test_core PRIVATE CGAL_Lens4D::CGAL_Lens4D Boost::unit_test_framework)
 target_compile_definitions(test_core PRIVATE BOOST_TEST_DYN_LINK)
 target_compile_options(test_core PRIVATE -Wall -Wextra)

@@ -570,6 +570,7 @@ int run_magnify(const std::vector<std::string>& args) {
                       .magnification(o.magnification)
                       .magnification_tolerance(o.magnification_tolerance)
                       .interpolation(o.interpolation)
+                      .preserved_axis(o.preserved_axis) // slice mode (issue 13)
                       .progress_stream(progress.stream());
   const L4::Labeled_tetrahedral_mesh* mesh = r.mesh3() ? &lm : nullptr;
   // with Mesh_3, voxels in no cell keep their input value unless --background is given

@@ -72,6 +72,9 @@ magnify options (unit; default):
                            flattening stop: largest move / bbox diagonal (1; 1e-4);
                            alias --tolerance
   --number-of-iterations N flattening iteration limit (-; 100); alias --iterations
+  --preserve-axis A        none | x | y | z: keep that coordinate of every vertex at its rest
+                           value, so each slice across A is an in-plane magnification of the
+                           same input slice; --magnification is then the in-plane zoom (-; none)
   --no-transfer            skip the harmonic texture transfer (the paper's Fig. 4 ablation);
                            the same as --texture-transfer false
   --interpolation NAME     auto | trilinear | nearest (-; auto: nearest for label images)
@@ -283,6 +286,15 @@ const std::vector<Option>& magnify_options() {
          if (r.library.number_of_iterations < 1)
            throw Usage_error(n + ": '" + v + "' must be >= 1");
        }},
+      // ---- slice-preserving mode (issue 13, branch slice): --preserve-axis none|x|y|z ----
+      {{"--preserve-axis"},
+       true,
+       [](R& r, const std::string&, const std::string& v) {
+         bool ok = true;
+         r.library.preserved_axis = L4::preserved_axis_from_name(v, &ok);
+         if (!ok) throw Usage_error("--preserve-axis: unknown '" + v + "' (none, x, y, z)");
+       }},
+      // ---- end slice-preserving mode ----
       {{"--no-transfer"},
        false,
        [](R& r, const std::string&, const std::string&) { r.library.texture_transfer = false; }},

@@ -35,7 +35,7 @@ namespace Lens4D {
 
 /// Statistics of the cells of one region (folded cells left out).
 struct Region_statistics {
-  std::size_t cells = 0; ///< cells in the region
+  std::size_t cells = 0;                          ///< cells in the region
   double distortion_mean = 0, distortion_max = 0; ///< of s1/s3
   double magnification_mean = 0;                  ///< of det(A)^(1/3), volume-weighted in phi
   double magnification_min = 0, magnification_max = 0;
@@ -63,8 +63,18 @@ struct Lens_statistics {
   /// (or the closest cell when none does). On coarse meshes (cells larger than the ball) it
   /// reflects the few cells at the peak of a fisheye-like profile.
   double centre_cell_average = 0;
-  std::size_t centre_cells = 0; ///< cells of the literal average
+  std::size_t centre_cells = 0;          ///< cells of the literal average
   std::size_t centre_inverted_cells = 0; ///< folded cells near the core, left out of the mean
+
+  // ---- slice-preserving mode (issue 13): filled when a preserved axis is given ----
+  /// In-plane figures by output position: s1/s2 of the 2 x 2 block of A in the plane of the
+  /// two other axes (the distortion within a slice), and the in-plane linear zoom
+  /// sqrt(det of that block).
+  Region_statistics focus_in_plane, transition_in_plane;
+  /// The in-plane zoom of the lens centre: on the ball of `centre_magnification`, the square
+  /// root of the mean area ratio det(block) (volume-weighted in phi). With a preserved axis it
+  /// is centre_magnification^(3/2) exactly; for a 3D lens, about centre_magnification.
+  double centre_in_plane_magnification = 0;
 };
 /// \var Lens_statistics::focus
 /// d < 0.5, by output position
@@ -94,6 +104,11 @@ struct Distortion_report {
   double max_context_displacement = 0;
   double bbox_diagonal = 0; ///< of the output points, for relative figures
 
+  // ---- slice-preserving mode (issue 13): filled when a preserved axis is given ----
+  int preserved_axis = -1;                 ///< the axis of the in-plane figures (0, 1, 2), -1: none
+  std::vector<double> in_plane_distortion; ///< per cell s1/s2 of the in-plane block
+  Region_statistics context_in_plane, all_in_plane; ///< in-plane figures, by output position
+
   std::string to_string() const; ///< a readable multi-line summary
 };
 /// \var Distortion_report::context
@@ -107,7 +122,7 @@ namespace internal {
 Distortion_report measure_distortion(const std::vector<Cell>& cells,
                                      const std::vector<Point_3>& phi,
                                      const std::vector<Point_3>& out, const Lens_set_3& lenses,
-                                     double centre_radius_fraction);
+                                     double centre_radius_fraction, int preserved_axis = -1);
 } // namespace internal
 
 /// Measures the distortion of the map phi -> out over `cells`.
@@ -120,6 +135,7 @@ Distortion_report measure_distortion(const std::vector<Cell>& cells,
 ///
 /// \cgalNamedParamsBegin
 ///   \np_centre_radius_fraction
+///   \np_preserved_axis
 /// \cgalNamedParamsEnd
 /// \cgalThrows{INVALID_MESH} when sizes disagree
 /// \cgalThrows{INVALID_LENS} for an empty lens set
@@ -135,7 +151,10 @@ Distortion_report measure_distortion(const std::vector<Cell>& cells,
   if (!(f > 0 && f <= 1))
     throw Error(Error_code::INVALID_PARAMETER,
                 "parameter centre_radius_fraction = " + std::to_string(f) + " must be in (0, 1]");
-  return internal::measure_distortion(cells, phi, out, lenses, f);
+  const Preserved_axis a = parameters::choose_parameter(
+      parameters::get_parameter(np, internal_np::preserved_axis), Preserved_axis::NONE);
+  internal::check_preserved_axis(a);
+  return internal::measure_distortion(cells, phi, out, lenses, f, int(a));
 }
 
 /// @}

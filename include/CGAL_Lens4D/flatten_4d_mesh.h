@@ -60,6 +60,7 @@ Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh,
 ///   \np_number_of_iterations
 ///   \np_linear_solver
 ///   \np_solver_tolerance
+///   \np_preserved_axis
 /// \cgalNamedParamsEnd
 /// \cgalThrows{NO_FIXED_VERTEX} when no vertex is on the boundary
 /// \cgalThrows{SOLVER_FAILED} when a global solve fails

@@ -33,6 +33,10 @@
   X(maximum_memory_t, maximum_memory, maximum_memory)                                              \
   X(allow_external_data_t, allow_external_data, allow_external_data)
 
+// ---- slice-preserving mode (issue 13): flatten_4d_mesh.h, texture_transfer.h, distortion.h --
+#define CGAL_LENS4D_SLICE_NAMED_PARAMETER_LIST(X)                                                  \
+  X(preserved_axis_t, preserved_axis, preserved_axis)
+
 // X-macro list of the parameters that CGAL_Lens4D adds: (tag type, tag value, function name).
 #define CGAL_LENS4D_NAMED_PARAMETER_LIST(X)                                                        \
   X(lens_height_t, lens_height, lens_height)                                                       \
@@ -78,7 +82,8 @@
   X(mesh_max_cell_volume_t, mesh_max_cell_volume, mesh_max_cell_volume)                            \
   X(keep_surface_vertices_t, keep_surface_vertices, keep_surface_vertices)                         \
   CGAL_LENS4D_INTEROP_NAMED_PARAMETER_LIST(X)                                                      \
-  CGAL_LENS4D_READER_NAMED_PARAMETER_LIST(X)
+  CGAL_LENS4D_READER_NAMED_PARAMETER_LIST(X)                                                       \
+  CGAL_LENS4D_SLICE_NAMED_PARAMETER_LIST(X)
 
 /// \file
 /// \ingroup PkgLens4DErrors
@@ -108,7 +113,7 @@ CGAL_LENS4D_NAMED_PARAMETER_LIST(CGAL_LENS4D_DECLARE_TAG)
 template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
 struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base> {
   typedef CGAL::Named_function_parameters<T, Tag, Base> CGAL_pack; ///< the CGAL pack it is
-  typedef Named_function_parameters<T, Tag, Base> self;             ///< this pack type
+  typedef Named_function_parameters<T, Tag, Base> self;            ///< this pack type
 
   /// The empty pack.
   Named_function_parameters() : CGAL_pack() {}

@@ -73,6 +73,38 @@ std::ostream& operator<<(std::ostream& s, Flattening_weights w);
 /// Prints `linear_solver_name(v)`.
 std::ostream& operator<<(std::ostream& s, Linear_solver v);
 
+// ---- slice-preserving mode (issue 13): the coordinate every vertex keeps ---------------------
+
+/// The axis whose coordinate every vertex keeps at its rest value (named parameter
+/// `preserved_axis`): with `Z`, each axial slice z = c of the output is an in-plane
+/// magnification of the input slice z = c (the output's and the texture's z are the rest z,
+/// exactly). `NONE`: the 3D lens (default).
+enum class Preserved_axis { NONE = -1, X = 0, Y = 1, Z = 2 };
+
+/// "none", "x", "y", "z".
+inline const char* preserved_axis_name(Preserved_axis a) {
+  switch (a) {
+  case Preserved_axis::X:
+    return "x";
+  case Preserved_axis::Y:
+    return "y";
+  case Preserved_axis::Z:
+    return "z";
+  default:
+    return "none";
+  }
+}
+/// Inverse of `preserved_axis_name()`; `ok` is set to false (and NONE returned) for an unknown
+/// name.
+inline Preserved_axis preserved_axis_from_name(const std::string& s, bool* ok = nullptr) {
+  if (ok) *ok = true;
+  if (s == "x") return Preserved_axis::X;
+  if (s == "y") return Preserved_axis::Y;
+  if (s == "z") return Preserved_axis::Z;
+  if (ok && s != "none") *ok = false;
+  return Preserved_axis::NONE;
+}
+
 /// @}
 } // namespace Lens4D
 } // namespace CGAL

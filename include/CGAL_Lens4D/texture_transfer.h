@@ -56,6 +56,7 @@ std::vector<Point_3> harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh,
 ///   \np_linear_solver
 ///   \np_solver_tolerance
 ///   \np_solve_statistics
+///   \np_preserved_axis
 /// \cgalNamedParamsEnd
 /// \cgalThrows{NO_FIXED_VERTEX} when no vertex is on the boundary
 /// \cgalThrows{SOLVER_FAILED} when the solver does not converge

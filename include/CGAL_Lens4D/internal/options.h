@@ -38,6 +38,10 @@ struct Options {
   double background_value = 0.0;
   bool has_background_value = false; // not given: voxels in no cell keep their input value
 
+  // ---- slice-preserving mode (issue 13): the transfer and the flattening keep this
+  // coordinate of every vertex at its rest value; the distortion adds in-plane measures.
+  Preserved_axis preserved_axis = Preserved_axis::NONE;
+
   /// Throws `Error` (INVALID_PARAMETER or NON_FINITE_INPUT) naming the bad parameter.
   void validate() const;
 };
@@ -63,6 +67,14 @@ Lens_height_options read_lens_height_options(const NP& np) {
       choose_parameter(get_parameter(np, internal_np::plateau_fraction), d.shape.plateau_fraction);
   o.validate();
   return {o.profile, o.lens_height, o.shape};
+}
+
+/// Throws INVALID_PARAMETER for a value that is not one of the enumerators (slice mode, issue 13).
+inline void check_preserved_axis(Preserved_axis a) {
+  if (int(a) < -1 || int(a) > 2)
+    throw Error(Error_code::INVALID_PARAMETER,
+                "parameter preserved_axis = " + std::to_string(int(a)) +
+                    " must be NONE, X, Y or Z");
 }
 
 template <typename NP>
@@ -105,6 +117,10 @@ Options read_options(const NP& np) {
       choose_parameter(get_parameter(np, internal_np::background_value), d.background_value);
   o.has_background_value =
       !parameters::is_default_parameter<NP, internal_np::background_value_t>::value;
+  // slice-preserving mode (issue 13)
+  o.preserved_axis =
+      choose_parameter(get_parameter(np, internal_np::preserved_axis), d.preserved_axis);
+  check_preserved_axis(o.preserved_axis);
   o.validate();
   return o;
 }
