@@ -408,15 +408,9 @@ void slice_table(const L4::Tetrahedral_mesh_3& mesh, int n, const std::vector<do
 
 int main(int argc, char** argv) {
   // --slice-only: the slice-mode table alone (issue 13)
-  bool slice_only = false;
-  std::vector<char*> args;
-  for (int i = 0; i < argc; ++i)
-    if (std::strcmp(argv[i], "--slice-only") == 0)
-      slice_only = true;
-    else
-      args.push_back(argv[i]);
+  const bool slice_only = take_flag(argc, argv, "--slice-only");
   Bench_options options;
-  if (!parse_bench_options(int(args.size()), args.data(), "bench_compare", options)) return 2;
+  if (!parse_bench_options(argc, argv, "bench_compare", options)) return 2;
   const bool quick = options.quick;
   const std::string& csv_dir = options.csv_dir;
   try {

@@ -524,16 +524,9 @@ void frontier(const L4::Tetrahedral_mesh_3& mesh, int n, bool quick, const std::
 int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   // --frontier-only: section 3 alone (the frontier of the results page, a few minutes)
-  bool frontier_only = false;
-  std::vector<char*> args;
-  for (int i = 0; i < argc; ++i)
-    if (std::strcmp(argv[i], "--frontier-only") == 0)
-      frontier_only = true;
-    else
-      args.push_back(argv[i]);
+  const bool frontier_only = take_flag(argc, argv, "--frontier-only");
   Bench_options options;
-  if (!parse_bench_options(int(args.size()), args.data(), "bench_distortion_bar", options))
-    return 2;
+  if (!parse_bench_options(argc, argv, "bench_distortion_bar", options)) return 2;
   const bool quick = options.quick;
   const std::string& csv_dir = options.csv_dir;
   try {

@@ -26,4 +26,18 @@ inline bool parse_bench_options(int argc, char** argv, const char* program, Benc
   return true;
 }
 
+/// Removes every `flag` from argv (argc updated) and says whether it was there: a program's own
+/// switch, taken out before parse_bench_options().
+inline bool take_flag(int& argc, char** argv, const char* flag) {
+  int kept = 0;
+  bool found = false;
+  for (int i = 0; i < argc; ++i)
+    if (i > 0 && std::strcmp(argv[i], flag) == 0)
+      found = true;
+    else
+      argv[kept++] = argv[i];
+  argc = kept;
+  return found;
+}
+
 #endif
