@@ -213,6 +213,14 @@ std::vector<Option> lens_options() {
       param("magnification_tolerance", number(LENS4D_FIELD(library.magnification_tolerance))),
       // issue 13: refinement of stretched cells (refinement.h)
       param("refinement_stretch_ratio", number(LENS4D_FIELD(library.refinement_stretch_ratio))),
+      // issue 13: slice-preserving mode
+      param("preserved_axis",
+            fixed([](R& r, const std::string& n, const std::string& v) {
+              bool ok = true;
+              r.library.preserved_axis = L4::preserved_axis_from_name(v, &ok);
+              if (!ok) throw Usage_error(n + ": unknown '" + v + "' (none, x, y, z)");
+            }),
+            "none | x | y | z"),
       param("centre_radius_fraction", number(LENS4D_FIELD(library.centre_radius_fraction))),
       program({"--method"}, "NAME",
               "4d | lamar | lamar_cubic | fisheye: the 4D lens, or a classical lens (LaMar et al. "

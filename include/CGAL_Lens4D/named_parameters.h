@@ -38,6 +38,10 @@
   X(refinement_stretch_ratio_t, refinement_stretch_ratio, refinement_stretch_ratio)                \
   X(refinement_maximum_cells_t, refinement_maximum_cells, refinement_maximum_cells)
 
+// ---- slice-preserving mode (issue 13): flatten_4d_mesh.h, texture_transfer.h, distortion.h --
+#define CGAL_LENS4D_SLICE_NAMED_PARAMETER_LIST(X)                                                  \
+  X(preserved_axis_t, preserved_axis, preserved_axis)
+
 // X-macro list of the parameters that CGAL_Lens4D adds: (tag type, tag value, function name).
 #define CGAL_LENS4D_NAMED_PARAMETER_LIST(X)                                                        \
   X(lens_height_t, lens_height, lens_height)                                                       \
@@ -84,7 +88,8 @@
   X(keep_surface_vertices_t, keep_surface_vertices, keep_surface_vertices)                         \
   CGAL_LENS4D_INTEROP_NAMED_PARAMETER_LIST(X)                                                      \
   CGAL_LENS4D_READER_NAMED_PARAMETER_LIST(X)                                                       \
-  CGAL_LENS4D_REFINEMENT_NAMED_PARAMETER_LIST(X)
+  CGAL_LENS4D_REFINEMENT_NAMED_PARAMETER_LIST(X)                                                   \
+  CGAL_LENS4D_SLICE_NAMED_PARAMETER_LIST(X)
 
 /// \file
 /// \ingroup PkgLens4DErrors
@@ -114,7 +119,7 @@ CGAL_LENS4D_NAMED_PARAMETER_LIST(CGAL_LENS4D_DECLARE_TAG)
 template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
 struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base> {
   typedef CGAL::Named_function_parameters<T, Tag, Base> CGAL_pack; ///< the CGAL pack it is
-  typedef Named_function_parameters<T, Tag, Base> self;             ///< this pack type
+  typedef Named_function_parameters<T, Tag, Base> self;            ///< this pack type
 
   /// The empty pack.
   Named_function_parameters() : CGAL_pack() {}

@@ -104,6 +104,7 @@ Json parameters_json(const Volume_report& r, const Options& o, const Segmentatio
   j["magnification"] = or_omitted(o.magnification); // null: no search, the height is given
   j["magnification_tolerance"] = o.magnification_tolerance;
   j["refinement_stretch_ratio"] = o.refinement_stretch_ratio; // 0: off
+  j["preserved_axis"] = preserved_axis_name(o.preserved_axis);
   j["centre_radius_fraction"] = o.centre_radius_fraction;
   j["texture_transfer"] = o.texture_transfer;
   j["laplacian_weights"] = laplacian_weights_name(o.laplacian_weights);

@@ -122,6 +122,7 @@ const std::map<std::string, std::pair<std::string, nlohmann::json>>& test_values
       {"magnification", {"1.2", 1.2}}, // a run of its own (not with a height)
       {"magnification_tolerance", {"0.05", 0.05}},
       {"refinement_stretch_ratio", {"1.5", 1.5}},
+      {"preserved_axis", {"z", "z"}},
       {"mesh_resolution", {"9", 9}},
       {"interpolation", {"nearest", "nearest"}},
       {"background_value", {"5", 5.0}},
@@ -176,6 +177,7 @@ BOOST_AUTO_TEST_CASE(defaults_are_the_list) {
   BOOST_TEST(o.magnification_tolerance == D::magnification_tolerance);
   BOOST_TEST(o.refinement_stretch_ratio == D::refinement_stretch_ratio);
   BOOST_TEST(o.refinement_maximum_cells == D::refinement_maximum_cells);
+  BOOST_TEST((o.preserved_axis == D::preserved_axis));
   BOOST_TEST(o.progress == D::progress_stream);
   BOOST_TEST(o.warm_start == D::warm_start);
   BOOST_TEST(o.mesh_resolution == D::mesh_resolution);

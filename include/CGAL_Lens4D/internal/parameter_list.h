@@ -115,6 +115,14 @@
   X(magnification_tolerance, double, 0.02, "`0.02`", "1",                                          \
     CGAL_LENS4D_RANGE(0, true, 0.5, true, "in (0, 0.5)"), "--magnification-tolerance", "", "T",    \
     "0.02", "relative tolerance of the `magnification` search, in (0, 0.5)")                       \
+  /* ---- slice-preserving mode (issue 13) ---- */                                                 \
+  X(preserved_axis, Preserved_axis, Preserved_axis::NONE, "`Preserved_axis::NONE`", "-",           \
+    CGAL_LENS4D_ANY_VALUE, "--preserved-axis", "--preserve-axis", "A", "none",                     \
+    "`Preserved_axis::X`, `Y` or `Z`: that coordinate of every vertex (output and "                \
+    "texture) stays at its rest value exactly, so each slice across the axis is an "               \
+    "in-plane magnification of the same input slice; the distortion adds in-plane "                \
+    "figures and a `magnification` target is the in-plane centre zoom; `NONE`: the 3D "            \
+    "lens")                                                                                        \
   /* ---- refinement of over-stretched cells (refinement.h, issue 13) ---- */                     \
   X(refinement_stretch_ratio, double, 0.0, "`0` (off)", "1",                                       \
     CGAL_LENS4D_RANGE(1, true, CGAL_LENS4D_INF, true, "finite and > 1"),                           \
