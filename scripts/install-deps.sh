@@ -11,6 +11,8 @@ PKGS=(
   libnifti2-dev libteem-dev zlib1g-dev libpng-dev nlohmann-json3-dev
   mricron-data libcgal-demo
   doxygen  # the reference manual (doc/Doxyfile; ctest doc_build fails on any doxygen warning)
+  # scripts/sanitize.sh (issue 14): clang 14 (clang++) with the ASan, UBSan and libFuzzer runtimes
+  clang clang-14 libclang-rt-14-dev
 )
 missing=()
 for p in "${PKGS[@]}"; do

@@ -15,6 +15,6 @@ cmake -S "$here/test/consumer" -B "$build/install-test/consumer" -G Ninja -DCMAK
   -DCMAKE_PREFIX_PATH="$prefix" > /dev/null
 cmake --build "$build/install-test/consumer" > /dev/null
 "$build/install-test/consumer/consumer"
-# The ASan+UBSan suite and the bounded fuzz runs (issue 14): opt-in until a whole run of it has
-# been timed on the CI machine (LENS4D_SANITIZE=1 bash scripts/test.sh).
-[ "${LENS4D_SANITIZE:-0}" != 1 ] || "$here/scripts/sanitize.sh"
+# The ASan+UBSan suites and the bounded fuzz runs of every reader (issue 14; about 10 minutes on
+# two cores without ccache, see scripts/sanitize.sh). LENS4D_SANITIZE=0 skips them.
+[ "${LENS4D_SANITIZE:-1}" = 0 ] || ASAN_BUILD_DIR="$build-asan" "$here/scripts/sanitize.sh"

@@ -32,6 +32,7 @@ int run_apply(const std::vector<std::string>& args) {
   std::string out;
   bool out_given = false, overwrite = false;
   L4::Interpolation interp = L4::Interpolation::AUTOMATIC;
+  L4::Volume_read_limits limits; // --max-memory, --allow-external-data (issue 14)
   for (std::size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "-o" || args[i] == "--output") {
       if (i + 1 >= args.size()) throw Usage_error(args[i] + " needs a value");
@@ -42,6 +43,15 @@ int run_apply(const std::vector<std::string>& args) {
     } else if (args[i] == "--interpolation") {
       if (i + 1 >= args.size()) throw Usage_error("--interpolation needs a value");
       interp = parse_interpolation(args[++i]);
+    } else if (args[i] == "--max-memory") {
+      if (i + 1 >= args.size()) throw Usage_error("--max-memory needs a value");
+      try {
+        limits.maximum_memory = L4::parse_memory_size(args[++i]);
+      } catch (const L4::Error& e) {
+        throw Usage_error(std::string("--max-memory: ") + e.what());
+      }
+    } else if (args[i] == "--allow-external-data") {
+      limits.allow_external_data = true;
     } else if (!args[i].empty() && args[i][0] == '-') {
       throw Usage_error("unknown option " + args[i]);
     } else {
@@ -55,8 +65,9 @@ int run_apply(const std::vector<std::string>& args) {
   Output_folder folder(out, overwrite, pos, true);
   Progress progress(true);
   set_stage("reading the deformation and the volume");
-  const L4::Deformation_3 d = L4::read_deformation(pos[0]);
-  const L4::Volume_3 v = L4::read_volume(pos[1]);
+  const L4::Deformation_3 d =
+      L4::read_deformation(pos[0], P::maximum_memory(limits.maximum_memory));
+  const L4::Volume_3 v = L4::read_volume(pos[1], limits);
   progress.stage("read");
   set_stage("resampling");
   L4::Resampling_statistics st;

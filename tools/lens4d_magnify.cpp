@@ -182,6 +182,24 @@ Inputs read_inputs(const Magnify_request& r, Progress& progress) {
     std::cerr << "[lens4d] warning: the lens radius " << in.radius_mm
               << " mm exceeds the volume's diagonal (" << diagonal
               << " mm): the whole volume is in the lens, no cell in the context\n";
+  // ---- issue 14 (hardening): the mesh against the memory budget (--max-memory), before any
+  // work: the grid source's vertex count, or Mesh_3's (about 1.5 per cell_size^3 of labels)
+  const std::uint64_t budget = r.read_limits.maximum_memory;
+  if (!r.mesh3()) L4::check_volume_mesh_memory(v, r.library.mesh_resolution, budget);
+  if (r.mesh3()) {
+    const double labelled = double(std::count_if(in.labels.data.begin(), in.labels.data.end(),
+                                                 [](double x) { return x != 0; })) *
+                            std::abs(v.voxel_to_world.topLeftCorner<3, 3>().determinant());
+    const double bytes = 1.5 * labelled / std::pow(in.mesh_size, 3) * 3000.0;
+    const std::uint64_t available = budget ? budget : L4::default_maximum_memory();
+    if (bytes > double(available))
+      throw L4::Error(L4::Error_code::INVALID_PARAMETER,
+                      "--mesh-size " + std::to_string(in.mesh_size) + " mm over the labels of '" +
+                          r.labels_path + "' makes a mesh that needs about " +
+                          L4::memory_size_string(std::uint64_t(bytes)) + "; the memory budget is " +
+                          L4::memory_size_string(available) +
+                          " (give a larger --mesh-size or raise --max-memory)");
+  }
   return in;
 }
 

@@ -45,9 +45,12 @@ of the height).
   --focus-fraction F       focus patch: triangles within F lens radii of the centre (0.5)
   --bounding-box-cover     cover the whole bounding box instead of the polycube
   --overwrite              replace a non-empty OUTDIR whole (else it is refused)
+  --allow-folds            write a result with flipped triangles (else exit status 3)
 outputs in OUTDIR (all or none): magnified.<input format>, report.json, surface.png, cover.vtu
 exit status: 0 on success; 1 the data or the environment is wrong; 2 the command line is wrong
-(see lens4d --help).
+(an out-of-range --centre-vertex included); 3 the result has flipped triangles (folds: a
+triangle whose normal turns by more than 90 degrees) and --allow-folds was not given (see
+lens4d --help).
 )";
 
 struct Usage : std::runtime_error {
@@ -140,7 +143,7 @@ struct Surface_args {
   std::vector<double> centre_mm;
   double radius = -1, zoom = 1.5, support = 1.3, focus = 0.5;
   int resolution = 48, layers = 4;
-  bool box_cover = false, overwrite = false, input_given = false;
+  bool box_cover = false, overwrite = false, input_given = false, allow_folds = false;
   L4::Lens_profile profile = L4::Lens_profile::PLATEAU;
 };
 
@@ -183,6 +186,8 @@ Surface_args parse(const std::vector<std::string>& args) {
       a.box_cover = true;
     else if (o == "--overwrite")
       a.overwrite = true;
+    else if (o == "--allow-folds")
+      a.allow_folds = true;
     else if (!o.empty() && o[0] == '-')
       throw Usage("unknown option '" + o + "'");
     else if (!a.input_given) {
@@ -237,6 +242,10 @@ int run(const std::vector<std::string>& args) {
   } else
     file = L4::Surface_file_3::read(input);
   const L4::Triangle_surface_3& s = file.surface();
+  if (a.centre_vertex >= 0 && std::size_t(a.centre_vertex) >= s.points.size())
+    throw Usage("--centre-vertex " + std::to_string(a.centre_vertex) +
+                " is out of range (the surface has " + std::to_string(s.points.size()) +
+                " vertices, 0 to " + std::to_string(s.points.size() - 1) + ")");
   const L4::Sphere_lens_3 lens =
       a.centre_vertex >= 0 ? L4::surface_vertex_lens(s, std::size_t(a.centre_vertex), a.radius)
       : !a.centre_mm.empty()
@@ -252,6 +261,10 @@ int run(const std::vector<std::string>& args) {
                                                                      .focus_fraction(a.focus)
                                                                      .lens_profile(a.profile));
   const L4::Surface_measures& m = r.measures;
+  if (m.flipped_triangles > 0 && !a.allow_folds)
+    throw lens4d::Fold_error("the result has " + std::to_string(m.flipped_triangles) +
+                             " flipped triangles (folds); lower the magnification or the lens "
+                             "support, or give --allow-folds to write it anyway");
   std::vector<char> focus(m.triangle_region.size());
   for (std::size_t t = 0; t < focus.size(); ++t)
     focus[t] = m.triangle_region[t] == 0;
@@ -302,6 +315,9 @@ int lens4d_surface_main(const std::vector<std::string>& args) {
   } catch (const Usage& e) {
     std::cerr << "lens4d surface: usage error: " << e.what() << "\n";
     return 2;
+  } catch (const lens4d::Fold_error& e) {
+    std::cerr << "lens4d surface: error: " << e.what() << "\n";
+    return 3;
   } catch (const L4::Error& e) {
     std::cerr << "lens4d surface: error: " << e.what() << "\n";
     return 1;

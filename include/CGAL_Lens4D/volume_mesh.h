@@ -10,6 +10,8 @@
 #include <CGAL_Lens4D/Volume_3.h>
 #include <CGAL_Lens4D/named_parameters.h>
 
+#include <cstdint>
+
 /// \file
 /// \ingroup PkgLens4DMeshes
 /// \brief The grid mesh source of a volume: a Kuhn tetrahedralization of the volume's extent.
@@ -20,8 +22,16 @@ namespace Lens4D {
 /// @{
 
 namespace internal {
-Tetrahedral_mesh_3 make_volume_mesh(const Volume_3& volume, int resolution);
+Tetrahedral_mesh_3 make_volume_mesh(const Volume_3& volume, int resolution,
+                                    std::uint64_t maximum_memory = 0);
 }
+
+/// Throws INVALID_PARAMETER when the magnification of the grid mesh `make_volume_mesh(volume,
+/// resolution)` would need more than `maximum_memory` bytes (0: `default_maximum_memory()`),
+/// about 3 KB per grid vertex; the message gives the grid, what it needs and the budget.
+/// `make_volume_mesh()` calls it; a program can call it before its other work.
+void check_volume_mesh_memory(const Volume_3& volume, int resolution,
+                              std::uint64_t maximum_memory = 0);
 
 /// The mesh of a volume: a grid tetrahedralization of the volume's extent (voxel centres of the
 /// first and last voxels on each axis), mapped to world coordinates (mm; oblique grids keep
@@ -32,15 +42,23 @@ Tetrahedral_mesh_3 make_volume_mesh(const Volume_3& volume, int resolution);
 ///
 /// \cgalNamedParamsBegin
 ///   \np_mesh_resolution
+///   \cgalParamNBegin{maximum_memory}
+///     \cgalParamDescription{the memory budget in bytes: a grid whose magnification needs more
+///       (`check_volume_mesh_memory()`) is refused before it is made}
+///     \cgalParamType{`std::uint64_t`}
+///     \cgalParamDefault{`default_maximum_memory()` (half the physical memory)}
+///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
-/// \cgalThrows{INVALID_PARAMETER} for a resolution < 2 or a volume with fewer than 2 voxels on
-/// an axis
+/// \cgalThrows{INVALID_PARAMETER} for a resolution < 2, a volume with fewer than 2 voxels on
+/// an axis, or a grid beyond the memory budget
 template <typename NP = parameters::Default_named_parameters>
 Tetrahedral_mesh_3 make_volume_mesh(const Volume_3& volume,
                                     const NP& np = parameters::default_values()) {
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
   return internal::make_volume_mesh(
-      volume, parameters::choose_parameter(
-                  parameters::get_parameter(np, internal_np::mesh_resolution), 40));
+      volume, choose_parameter(get_parameter(np, internal_np::mesh_resolution), 40),
+      choose_parameter(get_parameter(np, internal_np::maximum_memory), std::uint64_t(0)));
 }
 
 /// @}

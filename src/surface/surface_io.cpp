@@ -10,9 +10,14 @@
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -64,6 +69,164 @@ void reject_non_finite_text(const std::string& path, const std::string& format) 
   }
 }
 
+// ---- pre-scan: the checks OpenMesh does not make (issue 14) ---------------------------------
+// OpenMesh 9 trusts the counts of a file: the PLY header loop never ends when "end_header" is
+// missing (found by fuzz_surface_ply: it prints "Unsupported keyword" forever), the OFF reader
+// reserves and loops over the claimed vertex, face and per-face counts without looking at the
+// end of the file, and an OBJ "mtllib" line opens any path (a device or a FIFO never ends).
+// These are checked here, before OpenMesh sees the file.
+
+[[noreturn]] void malformed(const std::string& path, const std::string& what) {
+  throw Error(Error_code::MALFORMED_FILE, "surface file '" + path + "': " + what);
+}
+
+std::uint64_t file_bytes(const std::string& path) {
+  struct stat st;
+  if (::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode))
+    throw Error(Error_code::IO_ERROR, "surface file '" + path + "' is not a readable file");
+  return std::uint64_t(st.st_size);
+}
+
+/// A count of the header: a whole number in [0, 2^31).
+std::uint64_t header_count(const std::string& path, const std::string& word, const char* what) {
+  char* end = nullptr;
+  errno = 0;
+  const unsigned long long n = std::strtoull(word.c_str(), &end, 10);
+  if (word.empty() || word[0] == '-' || *end != '\0' || errno != 0 || n >= (1ull << 31))
+    malformed(path, std::string("bad ") + what + " '" + word.substr(0, 40) + "'");
+  return n;
+}
+
+/// The bytes a PLY property takes at least: its binary size, or 2 characters in ASCII.
+std::uint64_t ply_type_bytes(const std::string& path, const std::string& type, bool ascii) {
+  static const char* const one[] = {"char", "uchar", "int8", "uint8"};
+  static const char* const two[] = {"short", "ushort", "int16", "uint16"};
+  static const char* const four[] = {"int", "uint", "int32", "uint32", "float", "float32"};
+  std::uint64_t size = 0;
+  for (const char* t : one)
+    if (type == t) size = 1;
+  for (const char* t : two)
+    if (type == t) size = 2;
+  for (const char* t : four)
+    if (type == t) size = 4;
+  if (type == "double" || type == "float64") size = 8;
+  if (size == 0) malformed(path, "unknown PLY property type '" + type.substr(0, 40) + "'");
+  return ascii ? 2 : size;
+}
+
+void scan_ply(const std::string& path, std::uint64_t bytes) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  std::uint64_t header = 0, needed = 0, element_count = 0, element_bytes = 0;
+  bool ascii = true, ended = false, first = true;
+  const std::uint64_t max_header = 1 << 16;
+  while (!ended && header < max_header && std::getline(in, line)) {
+    header += line.size() + 1;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream words(line);
+    std::string key, a, b, c;
+    words >> key >> a >> b >> c;
+    if (first) {
+      if (key != "ply" || !a.empty()) malformed(path, "a PLY file starts with the line 'ply'");
+      first = false;
+    } else if (key == "format") {
+      if (a != "ascii" && a != "binary_little_endian" && a != "binary_big_endian")
+        malformed(path, "unknown PLY format '" + a.substr(0, 40) + "'");
+      ascii = a == "ascii";
+    } else if (key == "element") {
+      needed += element_count * element_bytes;
+      element_count = header_count(path, b, "PLY element count");
+      element_bytes = 0;
+    } else if (key == "property" && a == "list") {
+      // the list count comes from the file and OpenMesh reads that many entries unchecked
+      const std::uint64_t count_bytes = ply_type_bytes(path, b, false);
+      if (count_bytes > 2)
+        malformed(path, "a PLY list count of type '" + b +
+                            "' (wider than 16 bits) is not read: use uchar or ushort");
+      element_bytes += ply_type_bytes(path, b, ascii);
+      ply_type_bytes(path, c, ascii);
+    } else if (key == "property") {
+      element_bytes += ply_type_bytes(path, a, ascii);
+    } else if (key == "end_header") {
+      ended = true;
+    } else if (key != "comment" && key != "obj_info" && !key.empty()) {
+      malformed(path, "unknown PLY header keyword '" + key.substr(0, 40) + "'");
+    }
+  }
+  if (!ended)
+    malformed(path, "no 'end_header' line in the PLY header (first " +
+                        std::to_string(std::min(header, max_header)) + " bytes)");
+  needed += element_count * element_bytes;
+  const std::uint64_t body = bytes - std::min(bytes, header);
+  if (needed > body)
+    malformed(path, "the PLY header claims elements of at least " + std::to_string(needed) +
+                        " bytes, more than the " + std::to_string(body) + " bytes after it");
+}
+
+void scan_off(const std::string& path, std::uint64_t bytes) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head;
+  std::getline(in, head);
+  if (head.find("BINARY") != std::string::npos)
+    throw Error(Error_code::UNSUPPORTED_FORMAT,
+                "surface file '" + path +
+                    "': binary OFF is not read (its face sizes cannot be checked); use ASCII "
+                    "OFF or PLY");
+  const std::size_t off = head.find("OFF");
+  if (off == std::string::npos) malformed(path, "the first line of an OFF file names OFF");
+  const bool normals = head.find('N') < off, colours = head.find('C') < off;
+  std::string w[3];
+  in >> w[0] >> w[1] >> w[2];
+  const std::uint64_t nv = header_count(path, w[0], "OFF vertex count");
+  const std::uint64_t nf = header_count(path, w[1], "OFF face count");
+  if (nv * 6 + nf * 8 > bytes) // "x y z\n" and "3 a b c\n" at least
+    malformed(path, "the header claims " + std::to_string(nv) + " vertices and " +
+                        std::to_string(nf) + " faces, more than its " + std::to_string(bytes) +
+                        " bytes can hold");
+  std::string token, rest;
+  for (std::uint64_t i = 0; i < nv && in; ++i) { // OpenMesh: 3 (6) numbers, then the line
+    for (int k = 0; k < (normals ? 6 : 3); ++k)
+      in >> token;
+    std::getline(in, rest);
+  }
+  for (std::uint64_t f = 0; f < nf; ++f) {
+    long long k = 0;
+    if (!(in >> k)) malformed(path, "truncated at face " + std::to_string(f));
+    if (k < 3 || std::uint64_t(k) > nv)
+      malformed(path, "face " + std::to_string(f) + " claims " + std::to_string(k) +
+                          " vertices (the file has " + std::to_string(nv) + ")");
+    for (long long j = 0; j < k; ++j)
+      if (!(in >> token)) malformed(path, "truncated at face " + std::to_string(f));
+    if (colours) std::getline(in, rest);
+  }
+}
+
+void scan_obj(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  const std::size_t slash = path.find_last_of('/');
+  const std::string folder = slash == std::string::npos ? "" : path.substr(0, slash + 1);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::size_t b = line.find_first_not_of(" \t");
+    if (b == std::string::npos || line.compare(b, 6, "mtllib") != 0) continue;
+    std::string name = line.substr(b + 6);
+    name.erase(0, name.find_first_not_of(" \t"));
+    while (!name.empty() && std::isspace((unsigned char)name.back()))
+      name.pop_back();
+    struct stat st;
+    if (::stat((folder + name).c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+      malformed(path, "its material library '" + name.substr(0, 80) + "' is not a regular file");
+  }
+}
+
+/// The checks above for the format of `path`.
+void prescan_surface_file(const std::string& path, const std::string& format) {
+  const std::uint64_t bytes = file_bytes(path);
+  if (format == "ply") scan_ply(path, bytes);
+  if (format == "off") scan_off(path, bytes);
+  if (format == "obj") scan_obj(path);
+}
+
 } // namespace
 
 void check_triangle_surface(const Triangle_surface_3& s) {
@@ -113,6 +276,7 @@ Surface_file_3 Surface_file_3::read(const std::string& path) {
       throw Error(Error_code::EMPTY_MESH, "surface file '" + path + "' is empty");
   }
   reject_non_finite_text(path, format);
+  prescan_surface_file(path, format);
   auto impl = std::make_shared<Impl>();
   impl->format = format;
   impl->mesh.request_vertex_normals();

@@ -69,7 +69,12 @@ void internal::write_text_deformation(const Deformation_3& d, const std::string&
 }
 
 Deformation_3 read_deformation(const std::string& path) {
-  if (internal::is_binary_deformation_file(path)) return internal::read_binary_deformation(path);
+  return internal::read_deformation(path, 0);
+}
+
+Deformation_3 internal::read_deformation(const std::string& path, std::uint64_t maximum_memory) {
+  if (internal::is_binary_deformation_file(path))
+    return internal::read_binary_deformation(path, maximum_memory);
   std::ifstream in(path);
   if (!in) throw Error(Error_code::IO_ERROR, "cannot open deformation file '" + path + "'");
   auto bad = [&](const std::string& what) {
@@ -80,23 +85,26 @@ Deformation_3 read_deformation(const std::string& path) {
     bad((in.eof() ? "truncated at " : "unreadable number at ") + where);
   };
   // Counts are checked against the file size (each vertex needs >= 12 characters, each cell
-  // >= 8) and the memory budget before anything is allocated.
+  // >= 8) and the memory budget (the vertices and the cells together) before anything is
+  // allocated.
   std::error_code size_error;
   const std::uint64_t file_bytes = std::filesystem::file_size(path, size_error);
+  const std::uint64_t budget = maximum_memory ? maximum_memory : default_maximum_memory();
+  std::uint64_t claimed = 0; // bytes of what the counts read so far need
   auto check_count = [&](std::uint64_t count, std::uint64_t min_chars, std::uint64_t bytes_each,
                          const char* what) {
     std::uint64_t chars = 0, bytes = 0;
     const bool wraps = __builtin_mul_overflow(count, min_chars, &chars) ||
-                       __builtin_mul_overflow(count, bytes_each, &bytes);
+                       __builtin_mul_overflow(count, bytes_each, &bytes) ||
+                       __builtin_add_overflow(claimed, bytes, &claimed);
     if (wraps || (!size_error && chars > file_bytes))
       bad("claims " + std::to_string(count) + " " + what + ", more than its " +
           std::to_string(file_bytes) + " bytes can hold");
-    const std::uint64_t budget = default_maximum_memory();
-    if (bytes > budget)
+    if (claimed > budget)
       throw Error(Error_code::UNSUPPORTED_FORMAT,
                   "deformation file '" + path + "': " + std::to_string(count) + " " + what +
-                      " need " + memory_size_string(bytes) + "; the memory budget is " +
-                      memory_size_string(budget));
+                      " need " + memory_size_string(claimed) + " (with what is read before); " +
+                      "the memory budget is " + memory_size_string(budget) + " (--max-memory)");
   };
   std::string line, word;
   if (!std::getline(in, line) || line != kMagic)

@@ -8,6 +8,7 @@
 #include "deformation_binary.h"
 
 #include <CGAL_Lens4D/IO/deformation_io.h>
+#include <CGAL_Lens4D/IO/volume_io.h>
 #include <CGAL_Lens4D/internal/atomic_file.h>
 
 #include <cmath>
@@ -123,8 +124,8 @@ namespace {
 /// Reads the header and checks the counts against the file size (nothing else is allocated
 /// before); returns the whole file's bytes.
 std::vector<unsigned char> read_checked_bytes(const std::string& path, std::ifstream& in,
-                                              Deformation_3& d, std::uint64_t& nv,
-                                              std::uint64_t& nc, bool& has_cd) {
+                                              std::uint64_t budget, Deformation_3& d,
+                                              std::uint64_t& nv, std::uint64_t& nc, bool& has_cd) {
   auto bad = [&](const std::string& what) {
     throw Error(Error_code::MALFORMED_FILE, "deformation file '" + path + "': " + what);
   };
@@ -161,6 +162,14 @@ std::vector<unsigned char> read_checked_bytes(const std::string& path, std::ifst
         " cells, which do not fit the file's " + std::to_string(size) +
         " bytes (truncated or corrupted)");
   if (nv > std::numeric_limits<std::uint32_t>::max()) bad("more than 2^32 vertices");
+  // the file's bytes, then the vertices (2 x 3 doubles) and cells (4 indices, 2 doubles)
+  const std::uint64_t memory = std::uint64_t(size) + nv * 2 * sizeof(Point_3) +
+                               nc * (sizeof(Cell) + (has_cd ? 2 * sizeof(double) : 0));
+  if (memory > budget)
+    throw Error(Error_code::UNSUPPORTED_FORMAT,
+                "deformation file '" + path + "': " + std::to_string(nv) + " vertices and " +
+                    std::to_string(nc) + " cells need " + memory_size_string(memory) +
+                    "; the memory budget is " + memory_size_string(budget) + " (--max-memory)");
   std::vector<unsigned char> bytes(static_cast<std::size_t>(size));
   std::memcpy(bytes.data(), header, kHeaderBytes);
   if (!in.read(reinterpret_cast<char*>(bytes.data() + kHeaderBytes),
@@ -174,7 +183,7 @@ std::vector<unsigned char> read_checked_bytes(const std::string& path, std::ifst
 
 } // namespace
 
-Deformation_3 read_binary_deformation(const std::string& path) {
+Deformation_3 read_binary_deformation(const std::string& path, std::uint64_t maximum_memory) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(Error_code::IO_ERROR, "cannot open deformation file '" + path + "'");
   auto bad = [&](const std::string& what) {
@@ -183,7 +192,8 @@ Deformation_3 read_binary_deformation(const std::string& path) {
   Deformation_3 d;
   std::uint64_t nv = 0, nc = 0;
   bool has_cd = false;
-  const std::vector<unsigned char> bytes = read_checked_bytes(path, in, d, nv, nc, has_cd);
+  const std::vector<unsigned char> bytes = read_checked_bytes(
+      path, in, maximum_memory ? maximum_memory : default_maximum_memory(), d, nv, nc, has_cd);
   Byte_reader r{bytes.data() + kHeaderBytes};
   d.points.resize(nv);
   d.texture.resize(nv);

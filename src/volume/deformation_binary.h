@@ -9,6 +9,7 @@
 
 #include <CGAL_Lens4D/Deformation_3.h>
 
+#include <cstdint>
 #include <string>
 
 namespace CGAL {
@@ -19,7 +20,8 @@ namespace internal {
 /// opened: the text reader then reports it).
 bool is_binary_deformation_file(const std::string& path);
 void write_binary_deformation(const Deformation_3& d, const std::string& path);
-Deformation_3 read_binary_deformation(const std::string& path);
+/// Reads a binary deformation; `maximum_memory` bytes at most (0: `default_maximum_memory()`).
+Deformation_3 read_binary_deformation(const std::string& path, std::uint64_t maximum_memory);
 void write_text_deformation(const Deformation_3& d, const std::string& path);
 
 } // namespace internal

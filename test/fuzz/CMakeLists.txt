@@ -15,8 +15,16 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     "configure with -DCMAKE_CXX_COMPILER=clang++")
 endif()
 
-find_package(ZLIB REQUIRED)
 set(LENS4D_FUZZ_RUNS 20000 CACHE STRING "inputs per fuzzer in the bounded ctest runs")
+set(LENS4D_FUZZ_SECONDS 120 CACHE STRING "seconds per fuzzer at most in the bounded ctest runs")
+# ON (scripts/sanitize.sh): the whole build is compiled with -fsanitize=fuzzer-no-link, and the
+# harnesses link the library itself instead of compiling the readers a second time.
+option(CGAL_LENS4D_FUZZ_WITH_LIBRARY "fuzzers link CGAL_Lens4D (built with fuzzer-no-link)" OFF)
+if(CGAL_LENS4D_FUZZ_WITH_LIBRARY)
+  add_library(lens4d_fuzz_readers INTERFACE)
+  target_link_libraries(lens4d_fuzz_readers INTERFACE CGAL_Lens4D::CGAL_Lens4D)
+else() # the readers' sources only, instrumented here
+find_package(ZLIB REQUIRED)
 set(src ${PROJECT_SOURCE_DIR}/src)
 add_library(lens4d_fuzz_readers STATIC
   ${src}/io/volume_io.cpp ${src}/io/volume_io_nifti.cpp ${src}/io/volume_io_inr.cpp
@@ -33,6 +41,7 @@ target_include_directories(lens4d_fuzz_readers SYSTEM PRIVATE ${NIFTI2_INCLUDE_D
 target_link_libraries(lens4d_fuzz_readers PUBLIC CGAL::CGAL CGAL::CGAL_ImageIO Eigen3::Eigen
   OpenMeshCore ${NIFTI2_LIB} ${ZNZ_LIB} ${TEEM_LIB} ZLIB::ZLIB m)
 target_compile_features(lens4d_fuzz_readers PUBLIC cxx_std_17)
+endif()
 
 set(seeds ${CMAKE_CURRENT_BINARY_DIR}/seeds)
 execute_process(COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/make_seeds.sh ${seeds}
@@ -55,13 +64,9 @@ function(lens4d_fuzzer name source definition)
   if(name STREQUAL "fuzz_inr")
     set(leaks -detect_leaks=0)
   endif()
-  # fuzz_surface found a hang in OpenMesh's OBJ reader (it prints "Unsupported keyword"
-  # without end on one input, not yet guarded): built, run by hand, not in the bounded CI run.
-  if(name STREQUAL "fuzz_surface")
-    return()
-  endif()
-  add_test(NAME ${name} COMMAND ${name} -runs=${LENS4D_FUZZ_RUNS} -rss_limit_mb=2048
-    -max_len=65536 ${leaks} ${seeds}/${name})
+  add_test(NAME ${name} COMMAND ${name} -runs=${LENS4D_FUZZ_RUNS}
+    -max_total_time=${LENS4D_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048 -max_len=65536 ${leaks}
+    ${seeds}/${name})
   set_tests_properties(${name} PROPERTIES TIMEOUT 300 LABELS fuzz)
 endfunction()
 
@@ -71,4 +76,8 @@ lens4d_fuzzer(fuzz_nrrd fuzz_volume.cpp "LENS4D_FUZZ_EXTENSION=\".nrrd\"")
 lens4d_fuzzer(fuzz_nhdr fuzz_volume.cpp "LENS4D_FUZZ_EXTENSION=\".nhdr\"")
 lens4d_fuzzer(fuzz_deformation fuzz_text_readers.cpp LENS4D_FUZZ_READER=1)
 lens4d_fuzzer(fuzz_medit fuzz_text_readers.cpp LENS4D_FUZZ_READER=2)
-lens4d_fuzzer(fuzz_surface fuzz_text_readers.cpp LENS4D_FUZZ_READER=4)
+lens4d_fuzzer(fuzz_deformation_binary fuzz_text_readers.cpp LENS4D_FUZZ_READER=5)
+foreach(format off obj ply stl)
+  lens4d_fuzzer(fuzz_surface_${format} fuzz_text_readers.cpp
+    "LENS4D_FUZZ_READER=4;LENS4D_FUZZ_EXTENSION=\".${format}\"")
+endforeach()

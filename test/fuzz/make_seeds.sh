@@ -6,7 +6,8 @@
 set -eu
 OUT=${1:?usage: make_seeds.sh OUTDIR}
 mkdir -p "$OUT"/fuzz_nifti "$OUT"/fuzz_inr "$OUT"/fuzz_nrrd "$OUT"/fuzz_nhdr \
-  "$OUT"/fuzz_deformation "$OUT"/fuzz_medit "$OUT"/fuzz_surface
+  "$OUT"/fuzz_deformation "$OUT"/fuzz_deformation_binary "$OUT"/fuzz_medit \
+  "$OUT"/fuzz_surface_off "$OUT"/fuzz_surface_obj "$OUT"/fuzz_surface_ply "$OUT"/fuzz_surface_stl
 TEMPLATES=/usr/share/mricron/templates
 CGAL_DATA=/usr/share/doc/libcgal-dev/data.tar.gz
 
@@ -46,7 +47,7 @@ if [ -f "$CGAL_DATA" ]; then
   fi
   for m in elephant sphere; do
     if [ -f "$tmp/data/meshes/$m.off" ]; then
-      { printf '\000'; cat "$tmp/data/meshes/$m.off"; } > "$OUT/fuzz_surface/$m.off"
+      cp "$tmp/data/meshes/$m.off" "$OUT/fuzz_surface_off/$m.off"
     fi
   done
   rm -rf "$tmp"
@@ -76,7 +77,29 @@ printf 'CGAL_Lens4D deformation 1\ndims 2 2 2\nvoxel_to_world 1 0 0 0 0 1 0 0 0 
 printf 'MeshVersionFormatted 2\nDimension 3\nVertices\n4\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\nTetrahedra\n1\n1 2 3 4 7\nTriangles\n1\n1 2 3 0\nEnd\n' \
   > "$OUT/fuzz_medit/one_tet.mesh"
 
-# Surfaces: the first byte picks the format (0 .off, 1 .obj, 2 .ply, 3 .stl).
-printf '\001v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n' > "$OUT/fuzz_surface/tet.obj"
-printf '\002ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' > "$OUT/fuzz_surface/tri.ply"
-printf '\003solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n' > "$OUT/fuzz_surface/tri.stl"
+# Binary deformation: the bytes between the magic and the checksum (fuzz_deformation_binary
+# adds both): version 1, no cell data, dims 2 2 2, identity matrix, 4 vertices, 1 cell.
+python3 - "$OUT/fuzz_deformation_binary/one_cell.bin" <<'PY'
+import struct, sys
+b = struct.pack('<II3I', 1, 0, 2, 2, 2)
+b += struct.pack('<16d', *[1.0 if i % 5 == 0 else 0.0 for i in range(16)])
+b += struct.pack('<QQ', 4, 1)
+for p in [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1)]:
+    b += struct.pack('<6d', *(p + p))
+b += struct.pack('<4I', 0, 1, 2, 3)
+open(sys.argv[1], 'wb').write(b)
+PY
+
+# Surfaces, one corpus per format.
+printf 'OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n' > "$OUT/fuzz_surface_off/tet.off"
+printf 'COFF\n3 1 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n0 1 0 0 0 255 255\n3 0 1 2 10 20 30\n' > "$OUT/fuzz_surface_off/colour.off"
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nvt 0 0\nvn 0 0 1\nf 1 3 2\nf 1/1/1 2/1/1 4/1/1\nf 2 3 4\nf -4 -1 -2\n' > "$OUT/fuzz_surface_obj/tet.obj"
+printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' > "$OUT/fuzz_surface_ply/tri.ply"
+python3 - "$OUT/fuzz_surface_ply/tri_binary.ply" "$OUT/fuzz_surface_stl/tri_binary.stl" <<'PY'
+import struct, sys
+h = b'ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n'
+open(sys.argv[1], 'wb').write(h + struct.pack('<9f', 0, 0, 0, 1, 0, 0, 0, 1, 0) + struct.pack('<B3i', 3, 0, 1, 2))
+s = b'binary stl'.ljust(80, b' ') + struct.pack('<I', 1) + struct.pack('<12fH', 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0)
+open(sys.argv[2], 'wb').write(s)
+PY
+printf 'solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n' > "$OUT/fuzz_surface_stl/tri.stl"

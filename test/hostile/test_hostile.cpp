@@ -562,6 +562,54 @@ BOOST_AUTO_TEST_CASE(partial_outputs) {
   interrupted(SIGINT, "rows/p_int");
 }
 
+// --max-memory reaches every count read from a file (issue 14: the deformation, the grid
+// mesh, the Mesh_3 mesh), and the surface program's own checks (centre vertex, folds).
+BOOST_AUTO_TEST_CASE(memory_budget_and_surface) {
+  const std::string B = "budget";
+  const std::string o = "rows/b_out";
+  const std::string full = "in/full16.nii"; // labels: every voxel 3
+  make_inputs(); // once per process: it clears in/ first
+  if (!fs::exists(full)) {
+    L4::Volume_3 lab = volume(16, L4::Voxel_type::UINT8);
+    for (double& x : lab.data)
+      x = 3;
+    lab.is_label_image = true;
+    L4::write_volume(lab, full);
+  }
+  run_group({
+      {B, "grid mesh over --max-memory 1M", magnify({"--max-memory", "1M"}, o), 1,
+       "the memory budget is 1.0 MiB", o},
+      {B, "grid mesh within --max-memory 64M is written",
+       magnify({"--max-memory", "64M"}, "rows/b_written"), 0, "", "rows/b_written",
+       Expect::WRITTEN},
+      {B,
+       "Mesh_3 mesh over --max-memory 200K",
+       {"magnify", kV, "--mesh", "mesh3", "--labels", full, "--mesh-size", "4", "--radius-mm", "6",
+        "--max-memory", "200K", "--no-pictures", "-q", "-o", "rows/b_mesh3"},
+       1,
+       "makes a mesh that needs about",
+       "rows/b_mesh3"},
+      {B,
+       "apply: deformation over --max-memory 64K",
+       {"apply", kD, kV, "--max-memory", "64K", "-o", "rows/b_apply.nii"},
+       1,
+       "cells need",
+       "rows/b_apply.nii"},
+      {B,
+       "apply: bad --max-memory",
+       {"apply", kD, kV, "--max-memory", "-1G", "-o", "rows/b_apply.nii"},
+       2,
+       "--max-memory",
+       "rows/b_apply.nii"},
+      {B,
+       "surface: --centre-vertex past the last vertex",
+       {"surface", kCube, "--centre-vertex", "8", "--radius-mm", "3", "-o", o},
+       2,
+       "--centre-vertex 8 is out of range (the surface has 8 vertices",
+       o},
+  });
+}
+
 // One specific line per failure, the right exit status for each kind of fault.
 BOOST_AUTO_TEST_CASE(messages) {
   const std::string M = "messages";

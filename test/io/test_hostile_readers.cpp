@@ -12,6 +12,7 @@
 #include "test_io_helpers.h"
 
 #include <CGAL_Lens4D/IO/deformation_io.h>
+#include <CGAL_Lens4D/IO/surface_io.h>
 #include <CGAL_Lens4D/volume_mesh.h>
 
 #include <nifti/nifti1.h>
@@ -20,6 +21,9 @@
 
 #include <cstring>
 #include <functional>
+
+#include <sys/stat.h>
+#include <unistd.h>
 
 using namespace lens4d_test;
 namespace P = CGAL::Lens4D::parameters;
@@ -424,12 +428,140 @@ std::vector<Row> other_rows() {
   };
 }
 
+/// A deformation of `nv` vertices on a line (one cell), written as text or binary.
+std::string make_long_deformation(const std::string& path, std::size_t nv,
+                                  Deformation_format format) {
+  Deformation_3 d;
+  d.dims = {{2, 2, 2}};
+  d.voxel_to_world.setIdentity();
+  for (std::size_t i = 0; i < nv; ++i)
+    d.points.push_back(Point_3(double(i), double(i % 2), double(i % 3)));
+  d.texture = d.points;
+  d.cells = {{{0, 1, 2, 3}}};
+  write_deformation(d, path, format);
+  return path;
+}
+
+void read_surface(const std::string& p) {
+  read_triangle_surface(p);
+}
+
+const std::string kPlyHead = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                             "property float y\nproperty float z\n";
+
+// What the surface fuzzers found and what OpenMesh does not check (surface_io.cpp's pre-scan),
+// and the memory budget reaching the deformation reader and the grid mesh source.
+std::vector<Row> surface_and_budget_rows() {
+  const std::uint64_t mib = std::uint64_t(1) << 20;
+  return {
+      {"ply header without end_header (OpenMesh looped for ever; fuzz_surface_ply)",
+       [](const std::string& d) {
+         make_text(d + "/noend.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                                     "frobnicate\n");
+         return d + "/noend.ply";
+       },
+       read_surface, E::MALFORMED_FILE, "unknown PLY header keyword 'frobnicate'"},
+      {"ply header cut before end_header",
+       [](const std::string& d) {
+         make_text(d + "/cut.ply", kPlyHead);
+         return d + "/cut.ply";
+       },
+       read_surface, E::MALFORMED_FILE, "no 'end_header' line"},
+      {"ply 2^30 vertices claimed in a short file",
+       [](const std::string& d) {
+         make_text(d + "/count.ply", "ply\nformat binary_little_endian 1.0\nelement vertex "
+                                     "1073741824\nproperty float x\nend_header\n0000");
+         return d + "/count.ply";
+       },
+       read_surface, E::MALFORMED_FILE, "claims elements of at least 4294967296 bytes"},
+      {"ply face list counted by a 32-bit int",
+       [](const std::string& d) {
+         make_text(d + "/list.ply", kPlyHead + "element face 1\nproperty list int int "
+                                               "vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 "
+                                               "0\n3 0 1 2\n");
+         return d + "/list.ply";
+       },
+       read_surface, E::MALFORMED_FILE, "wider than 16 bits"},
+      {"ply accepted: uchar list count", // the rule above refuses nothing usual
+       [](const std::string& d) {
+         make_text(d + "/ok.ply", kPlyHead + "element face 1\nproperty list uchar int "
+                                             "vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 "
+                                             "0\n3 0 1 2\n");
+         return d + "/ok.ply";
+       },
+       [](const std::string& p) {
+         BOOST_CHECK_EQUAL(read_triangle_surface(p).triangles.size(), 1u);
+       },
+       E::IO_ERROR, ""},
+      {"off 2^30 faces claimed in a short file",
+       [](const std::string& d) {
+         make_text(d + "/count.off", "OFF\n3 1073741824 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+         return d + "/count.off";
+       },
+       read_surface, E::MALFORMED_FILE, "more than its"},
+      {"off face claiming 4 billion vertices",
+       [](const std::string& d) {
+         make_text(d + "/face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4000000000 0 1 2\n");
+         return d + "/face.off";
+       },
+       read_surface, E::MALFORMED_FILE, "face 0 claims 4000000000 vertices"},
+      {"off negative vertex count",
+       [](const std::string& d) {
+         make_text(d + "/neg.off", "OFF\n-3 1 0\n0 0 0\n");
+         return d + "/neg.off";
+       },
+       read_surface, E::MALFORMED_FILE, "bad OFF vertex count '-3'"},
+      {"off binary",
+       [](const std::string& d) {
+         make_text(d + "/bin.off", std::string("OFF BINARY\n") + std::string(12, '\0'));
+         return d + "/bin.off";
+       },
+       read_surface, E::UNSUPPORTED_FORMAT, "binary OFF is not read"},
+      {"obj whose mtllib is a FIFO (opening it would block for ever)",
+       [](const std::string& d) {
+         ::unlink((d + "/m.mtl").c_str());
+         BOOST_REQUIRE(::mkfifo((d + "/m.mtl").c_str(), 0600) == 0);
+         make_text(d + "/fifo.obj", "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+         return d + "/fifo.obj";
+       },
+       read_surface, E::MALFORMED_FILE, "material library 'm.mtl' is not a regular file"},
+      {"text deformation of 30000 vertices over a 1 MiB budget",
+       [](const std::string& d) {
+         return make_long_deformation(d + "/long.txt", 30000, Deformation_format::TEXT);
+       },
+       [mib](const std::string& p) { read_deformation(p, P::maximum_memory(mib)); },
+       E::UNSUPPORTED_FORMAT, "the memory budget is 1.0 MiB"},
+      {"binary deformation of 30000 vertices over a 1 MiB budget",
+       [](const std::string& d) {
+         return make_long_deformation(d + "/long.l4d", 30000, Deformation_format::BINARY);
+       },
+       [mib](const std::string& p) { read_deformation(p, P::maximum_memory(mib)); },
+       E::UNSUPPORTED_FORMAT, "the memory budget is 1.0 MiB"},
+      {"both deformations of 30000 vertices read with the default budget",
+       [](const std::string& d) { return d; },
+       [](const std::string& d) {
+         BOOST_CHECK_EQUAL(read_deformation(d + "/long.txt").points.size(), 30000u);
+         BOOST_CHECK_EQUAL(
+             read_deformation(d + "/long.l4d", P::maximum_memory(64 << 20)).points.size(), 30000u);
+       },
+       E::IO_ERROR, ""},
+      {"make_volume_mesh resolution 40 over a 1 MiB budget",
+       [](const std::string&) { return std::string(); },
+       [mib](const std::string&) {
+         make_volume_mesh(make_volume({{32, 32, 32}}, {{1, 1, 1}}, Eigen::Vector3d::Zero(),
+                                      Voxel_type::UINT8, 0.0),
+                          P::mesh_resolution(40).maximum_memory(mib));
+       },
+       E::INVALID_PARAMETER, "the memory budget is 1.0 MiB"},
+  };
+}
+
 } // namespace
 
 BOOST_AUTO_TEST_CASE(hostile_reader_table) {
   const std::string dir = scratch_dir("hostile_readers");
   std::vector<Row> table = nifti_rows();
-  for (const auto& more : {nrrd_rows(), other_rows()})
+  for (const auto& more : {nrrd_rows(), other_rows(), surface_and_budget_rows()})
     table.insert(table.end(), more.begin(), more.end());
   BOOST_CHECK_GE(table.size(), std::size_t(15));
   for (const Row& row : table) {

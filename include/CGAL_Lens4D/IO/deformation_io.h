@@ -8,6 +8,9 @@
 
 #include <CGAL_Lens4D/Deformation_3.h>
 
+#include <CGAL_Lens4D/named_parameters.h>
+
+#include <cstdint>
 #include <string>
 
 /// \file
@@ -49,8 +52,30 @@ void write_deformation(const Deformation_3& d, const std::string& path,
 /// Reads a deformation in either form (told apart by the first bytes). Throws IO_ERROR (missing
 /// file) or MALFORMED_FILE naming the file and the problem: bad magic or version, counts that do
 /// not fit the file size (checked before anything is allocated: a truncated file), a checksum
-/// mismatch (a changed byte), an index out of range, a non-finite position.
+/// mismatch (a changed byte), an index out of range, a non-finite position; UNSUPPORTED_FORMAT
+/// when the counts need more memory than the budget (`default_maximum_memory()`).
 Deformation_3 read_deformation(const std::string& path);
+
+namespace internal {
+/// `read_deformation()` with a memory budget of `maximum_memory` bytes (0: the default).
+Deformation_3 read_deformation(const std::string& path, std::uint64_t maximum_memory);
+} // namespace internal
+
+/// `read_deformation()` with named parameters.
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{maximum_memory}
+///     \cgalParamDescription{the memory budget in bytes for what the file's counts claim:
+///       more is refused with UNSUPPORTED_FORMAT before anything is allocated}
+///     \cgalParamType{`std::uint64_t`}
+///     \cgalParamDefault{`default_maximum_memory()` (half the physical memory)}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+template <typename NP>
+Deformation_3 read_deformation(const std::string& path, const NP& np) {
+  return internal::read_deformation(
+      path, parameters::choose_parameter(parameters::get_parameter(np, internal_np::maximum_memory),
+                                         std::uint64_t(0)));
+}
 
 /// @}
 } // namespace Lens4D
