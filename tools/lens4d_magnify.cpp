@@ -189,7 +189,7 @@ Inputs read_inputs(const Magnify_request& r, Progress& progress) {
   if (r.mesh3()) {
     const double labelled = double(std::count_if(in.labels.data.begin(), in.labels.data.end(),
                                                  [](double x) { return x != 0; })) *
-                            std::abs(v.voxel_to_world.topLeftCorner<3, 3>().determinant());
+                            std::pow(in.mean_spacing, 3); // mm^3 per voxel
     const double bytes = 1.5 * labelled / std::pow(in.mesh_size, 3) * 3000.0;
     const std::uint64_t available = budget ? budget : L4::default_maximum_memory();
     if (bytes > double(available))

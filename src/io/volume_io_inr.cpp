@@ -16,7 +16,9 @@
 
 #include <zlib.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <sstream>
 
@@ -54,6 +56,50 @@ bool voxel_type_of_image(const _image& im, Voxel_type& type) {
   return true;
 }
 
+/// Checks the header of the INR file `path` as CGAL's readInrimageHeader() will, before it
+/// does: CGAL 5.5 leaks its list of '#' user lines when it then refuses the header (found by
+/// fuzz_inr), and a header without its "##}" end is read to the end of the file. Throws
+/// MALFORMED_FILE naming the first problem.
+void scan_inr_header(const std::string& path) {
+  auto bad = [&](const std::string& what) {
+    fail(Error_code::MALFORMED_FILE, "'" + path + "': INR header: " + what);
+  };
+  std::string text(std::size_t(1) << 16, '\0');
+  gzFile f = ::gzopen(path.c_str(), "rb");
+  const int got = f == nullptr ? -1 : ::gzread(f, &text[0], unsigned(text.size()));
+  if (f != nullptr) ::gzclose(f);
+  text.resize(std::size_t(std::max(got, 0)));
+  const std::size_t end = text.find("\n##}");
+  if (end == std::string::npos) bad("no '##}' end in its first 64 KiB");
+  std::istringstream lines(text.substr(0, end));
+  std::string line;
+  std::getline(lines, line); // #INRIMAGE-4#{, checked by the caller
+  long long dims[4] = {0, 0, 0, 1};
+  bool type = false, cpu = false;
+  const char* const dim_keys[4] = {"XDIM=", "YDIM=", "ZDIM=", "VDIM="};
+  while (std::getline(lines, line)) {
+    for (int a = 0; a < 4; ++a)
+      if (line.rfind(dim_keys[a], 0) == 0) {
+        char* stop = nullptr;
+        dims[a] = std::strtoll(line.c_str() + 5, &stop, 10);
+        if (stop == line.c_str() + 5 || dims[a] < 1)
+          bad("'" + line.substr(0, 40) + "' is not a positive size");
+      }
+    if (line.size() > 3 &&
+        (line.rfind("VX=", 0) == 0 || line.rfind("VY=", 0) == 0 || line.rfind("VZ=", 0) == 0) &&
+        !(std::strtod(line.c_str() + 3, nullptr) > 0.0))
+      bad("'" + line.substr(0, 40) + "' is not a positive voxel size");
+    if (line.rfind("TYPE=", 0) == 0)
+      type = line == "TYPE=float" || line == "TYPE=unsigned fixed" || line == "TYPE=signed fixed";
+    if (line.rfind("CPU=", 0) == 0)
+      cpu = line == "CPU=decm" || line == "CPU=alpha" || line == "CPU=pc" || line == "CPU=sun" ||
+            line == "CPU=sgi";
+  }
+  if (dims[0] < 1 || dims[1] < 1 || dims[2] < 1) bad("XDIM, YDIM and ZDIM are required");
+  if (!type) bad("no valid TYPE (float, unsigned fixed or signed fixed)");
+  if (!cpu) bad("no valid CPU (decm, alpha, pc, sun or sgi)");
+}
+
 } // namespace
 
 Volume_3 read_inr(const std::string& path, const Volume_read_limits& limits) {
@@ -67,6 +113,7 @@ Volume_3 read_inr(const std::string& path, const Volume_read_limits& limits) {
   if (f != nullptr) ::gzclose(f);
   if (!inr)
     fail(Error_code::MALFORMED_FILE, "'" + path + "': not an INR image (no #INRIMAGE-4# header)");
+  scan_inr_header(path);
   int error = 0;
   Stderr_capture capture;
   _image* header = ::_readImageHeaderAndGetError(path.c_str(), &error);

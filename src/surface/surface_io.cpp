@@ -133,6 +133,9 @@ void scan_ply(const std::string& path, std::uint64_t bytes) {
       if (a != "ascii" && a != "binary_little_endian" && a != "binary_big_endian")
         malformed(path, "unknown PLY format '" + a.substr(0, 40) + "'");
       ascii = a == "ascii";
+      // OpenMesh reads the version as a number: a failed read ("$.0") stops the stream and
+      // its header loop never ends (fuzz_surface_ply)
+      if (b != "1.0") malformed(path, "PLY format version '" + b.substr(0, 40) + "' (not 1.0)");
     } else if (key == "element") {
       needed += element_count * element_bytes;
       element_count = header_count(path, b, "PLY element count");
@@ -201,15 +204,54 @@ void scan_off(const std::string& path, std::uint64_t bytes) {
   }
 }
 
+// OBJ: OpenMesh sets the normal, colour and texture of a face's vertex by the index the file
+// gives, unchecked (an index past the vertices asserted in fuzz_surface_obj, and is a write out
+// of bounds without assertions): every face index must name a vertex of the file.
+void scan_obj_face(const std::string& path, const std::string& line, std::uint64_t line_number,
+                   long long seen, long long total) {
+  std::istringstream words(line);
+  std::string word;
+  words >> word; // "f"
+  while (words >> word) {
+    const std::string first = word.substr(0, word.find('/'));
+    char* end = nullptr;
+    errno = 0;
+    long long k = std::strtoll(first.c_str(), &end, 10);
+    if (first.empty() || *end != '\0' || errno != 0)
+      malformed(path, "line " + std::to_string(line_number) + ": face vertex '" +
+                          word.substr(0, 40) + "' is not a vertex index");
+    if (k < 0) k = seen + k + 1; // relative to the vertices before the face
+    if (k < 1 || k > total)
+      malformed(path, "line " + std::to_string(line_number) + ": face vertex " + first +
+                          " is not one of the file's " + std::to_string(total) + " vertices");
+  }
+}
+
 void scan_obj(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
   const std::size_t slash = path.find_last_of('/');
   const std::string folder = slash == std::string::npos ? "" : path.substr(0, slash + 1);
+  long long total = 0; // the vertices OpenMesh's first pass reads ("v x y z")
+  {
+    std::ifstream in(path, std::ios::binary);
+    std::string line, key;
+    while (std::getline(in, line)) {
+      std::istringstream words(line);
+      double x, y, z;
+      if (words >> key && key == "v" && words >> x >> y >> z) ++total;
+    }
+  }
+  std::ifstream in(path, std::ios::binary);
   std::string line;
-  while (std::getline(in, line)) {
-    std::size_t b = line.find_first_not_of(" \t");
-    if (b == std::string::npos || line.compare(b, 6, "mtllib") != 0) continue;
-    std::string name = line.substr(b + 6);
+  long long seen = 0;
+  for (std::uint64_t number = 1; std::getline(in, line); ++number) {
+    line.erase(0, line.find_first_not_of(" \t\r")); // OpenMesh trims the line first
+    std::istringstream words(line);
+    std::string key;
+    words >> key;
+    if (key == "v") ++seen;
+    if (key == "f") scan_obj_face(path, line, number, seen, total);
+    if (key != "mtllib") continue;
+    std::string name = line.substr(6);
     name.erase(0, name.find_first_not_of(" \t"));
     while (!name.empty() && std::isspace((unsigned char)name.back()))
       name.pop_back();
@@ -280,11 +322,10 @@ Surface_file_3 Surface_file_3::read(const std::string& path) {
   auto impl = std::make_shared<Impl>();
   impl->format = format;
   impl->mesh.request_vertex_normals();
-  impl->mesh.request_vertex_colors();
   impl->mesh.request_vertex_texcoords2D();
-  impl->mesh.request_face_colors();
-  impl->options = OpenMesh::IO::Options::VertexNormal | OpenMesh::IO::Options::VertexColor |
-                  OpenMesh::IO::Options::VertexTexCoord | OpenMesh::IO::Options::FaceColor;
+  // Colours are not read: OpenMesh converts a float colour to bytes without a range check (an
+  // OFF colour of 10 is undefined behaviour; fuzz_surface_off), whatever the format.
+  impl->options = OpenMesh::IO::Options::VertexNormal | OpenMesh::IO::Options::VertexTexCoord;
   if (!OpenMesh::IO::read_mesh(impl->mesh, path, impl->options))
     throw Error(Error_code::MALFORMED_FILE,
                 "surface file '" + path + "' cannot be parsed as " + format);

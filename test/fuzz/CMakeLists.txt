@@ -58,8 +58,9 @@ function(lens4d_fuzzer name source definition)
     -fno-sanitize-recover=all -g -O1)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   file(MAKE_DIRECTORY ${seeds}/${name})
-  # CGAL 5.5's readInrimageHeader() leaks its string list on a malformed header (16 bytes):
-  # a library leak, not ours, so fuzz_inr runs without LeakSanitizer.
+  # CGAL 5.5's readInrimageHeader() leaks its list of '#' lines on a header it refuses: a
+  # library leak, not ours (read_inr now checks the header first, so that CGAL should not see
+  # such a header), so fuzz_inr runs without LeakSanitizer.
   set(leaks "")
   if(name STREQUAL "fuzz_inr")
     set(leaks -detect_leaks=0)
@@ -68,6 +69,10 @@ function(lens4d_fuzzer name source definition)
     -max_total_time=${LENS4D_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048 -max_len=65536 ${leaks}
     ${seeds}/${name})
   set_tests_properties(${name} PROPERTIES TIMEOUT 300 LABELS fuzz)
+  if(name STREQUAL "fuzz_inr") # LeakSanitizer's check at exit too (libFuzzer's flag is per input)
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT
+      "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:strict_string_checks=1")
+  endif()
 endfunction()
 
 lens4d_fuzzer(fuzz_nifti fuzz_volume.cpp "LENS4D_FUZZ_EXTENSION=\".nii\"")

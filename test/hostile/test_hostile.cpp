@@ -568,7 +568,7 @@ BOOST_AUTO_TEST_CASE(memory_budget_and_surface) {
   const std::string B = "budget";
   const std::string o = "rows/b_out";
   const std::string full = "in/full16.nii"; // labels: every voxel 3
-  make_inputs(); // once per process: it clears in/ first
+  make_inputs();                            // once per process: it clears in/ first
   if (!fs::exists(full)) {
     L4::Volume_3 lab = volume(16, L4::Voxel_type::UINT8);
     for (double& x : lab.data)
@@ -607,6 +607,15 @@ BOOST_AUTO_TEST_CASE(memory_budget_and_surface) {
        2,
        "--centre-vertex 8 is out of range (the surface has 8 vertices",
        o},
+      // the default run (man.off, lens on the head) flips one triangle of the surface
+      {B, "surface: flipped triangles are folds", {"surface", "-o", o}, 3, "flipped triangles", o},
+      {B,
+       "surface: flipped triangles with --allow-folds are written",
+       {"surface", "--allow-folds", "-o", "rows/b_surface"},
+       0,
+       "",
+       "rows/b_surface",
+       Expect::WRITTEN},
   });
 }
 

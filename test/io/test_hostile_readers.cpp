@@ -461,6 +461,14 @@ std::vector<Row> surface_and_budget_rows() {
          return d + "/noend.ply";
        },
        read_surface, E::MALFORMED_FILE, "unknown PLY header keyword 'frobnicate'"},
+      {"ply format version '$.0' (OpenMesh's header loop never ended; fuzz_surface_ply)",
+       [](const std::string& d) {
+         make_text(d + "/version.ply", "ply\nformat binary_little_endian $.0\nelement vertex 3\n"
+                                       "property float x\nend_header\n" +
+                                           std::string(12, '\0'));
+         return d + "/version.ply";
+       },
+       read_surface, E::MALFORMED_FILE, "PLY format version '$.0'"},
       {"ply header cut before end_header",
        [](const std::string& d) {
          make_text(d + "/cut.ply", kPlyHead);
@@ -525,6 +533,23 @@ std::vector<Row> surface_and_budget_rows() {
          return d + "/fifo.obj";
        },
        read_surface, E::MALFORMED_FILE, "material library 'm.mtl' is not a regular file"},
+      {"obj face naming a vertex past the file's (OpenMesh asserted; fuzz_surface_obj)",
+       [](const std::string& d) {
+         make_text(d + "/index.obj", "v 0 0 0\nv 0 0 0\nvvt 0 0\nvn 0 0 1\nf 1 3 2\n"
+                                     "f 1/1/1 2/1/1 4/1/1\n");
+         return d + "/index.obj";
+       },
+       read_surface, E::MALFORMED_FILE, "face vertex 3 is not one of the file's 2 vertices"},
+      {"coff with a float colour of 10 (OpenMesh's byte cast; fuzz_surface_off)",
+       [](const std::string& d) {
+         make_text(d + "/colour.off", "COFF\n3 1 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n"
+                                      "0 1 0 0 0 255 255\n3 0 1 2 10 20 0 255 0 255\n");
+         return d + "/colour.off";
+       },
+       [](const std::string& p) {
+         BOOST_CHECK_EQUAL(read_triangle_surface(p).triangles.size(), 1u); // colours not read
+       },
+       E::IO_ERROR, ""},
       {"text deformation of 30000 vertices over a 1 MiB budget",
        [](const std::string& d) {
          return make_long_deformation(d + "/long.txt", 30000, Deformation_format::TEXT);
@@ -545,6 +570,20 @@ std::vector<Row> surface_and_budget_rows() {
              read_deformation(d + "/long.l4d", P::maximum_memory(64 << 20)).points.size(), 30000u);
        },
        E::IO_ERROR, ""},
+      {"inr with a '#' line and no CPU (CGAL leaked its '#' lines; fuzz_inr)",
+       [](const std::string& d) {
+         std::string h = "#INRIMAGE-4#{\nXDIM=2\nYDIM=2\nZDIM=2\nTYPE=unsigned fixed\n#user\n";
+         make_text(d + "/nocpu.inr",
+                   h + std::string(252 - h.size(), '\n') + "##}\n" + std::string(8, '\1'));
+         return d + "/nocpu.inr";
+       },
+       read_default, E::MALFORMED_FILE, "no valid CPU"},
+      {"inr header without its ##} end",
+       [](const std::string& d) {
+         make_text(d + "/noend.inr", "#INRIMAGE-4#{\nXDIM=2\nYDIM=2\nZDIM=2\n#user\n");
+         return d + "/noend.inr";
+       },
+       read_default, E::MALFORMED_FILE, "no '##}' end"},
       {"make_volume_mesh resolution 40 over a 1 MiB budget",
        [](const std::string&) { return std::string(); },
        [mib](const std::string&) {

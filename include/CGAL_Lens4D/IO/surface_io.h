@@ -3,8 +3,9 @@
 //
 // Triangle surfaces in and out with OpenMesh::IO (OFF, OBJ, PLY, STL), for the polycube lens on
 // surface-only meshes. A read file keeps OpenMesh's polygon mesh (connectivity, normals,
-// colours, texture coordinates as the file had them); writing it back changes only the vertex
-// positions (normals are recomputed when the file had them).
+// texture coordinates as the file had them; not colours, which OpenMesh converts unchecked);
+// writing it back changes only the vertex positions (normals are recomputed when the file had
+// them).
 
 #ifndef CGAL_LENS4D_IO_SURFACE_IO_H
 #define CGAL_LENS4D_IO_SURFACE_IO_H
