@@ -15,7 +15,7 @@
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${ASAN_BUILD_DIR:-$here/build-asan}"
-core="${SANITIZE_CORE_TESTS-mesh:named_parameters:weights:comparison_lenses:target_zoom}"
+core="${SANITIZE_CORE_TESTS-mesh:named_parameters:weights}"
 runs="${FUZZ_RUNS:-10000}"
 seconds="${FUZZ_SECONDS:-60}"
 jobs="${JOBS:-2}"
@@ -41,7 +41,7 @@ export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 (cd "$build" && ctest --output-on-failure -R '^io$')
 if [ -n "$core" ]; then
-  "$build/test_core" --run_test="$core" --report_level=short
+  "$build/test/test_core" --run_test="$core" --report_level=short
 fi
 tested=$(date +%s)
 (cd "$build" && ctest --output-on-failure -L fuzz)

@@ -684,7 +684,7 @@ int run_magnify(const std::vector<std::string>& args) {
                       .magnification_tolerance(o.magnification_tolerance)
                       .interpolation(o.interpolation)
                       .refinement_stretch_ratio(o.refinement_stretch_ratio) // issue 13
-                      .preserved_axis(o.preserved_axis) // slice mode (issue 13)
+                      .preserved_axis(o.preserved_axis)                     // slice mode (issue 13)
                       .progress_stream(progress.stream());
   const L4::Labeled_tetrahedral_mesh* mesh = r.mesh3() ? &lm : nullptr;
   // with Mesh_3, voxels in no cell keep their input value unless --background is given

@@ -215,8 +215,7 @@ std::vector<Option> lens_options() {
       // issue 13: refinement of stretched cells (refinement.h)
       param("refinement_stretch_ratio", number(LENS4D_FIELD(library.refinement_stretch_ratio))),
       // issue 13: slice-preserving mode
-      param("preserved_axis",
-            fixed([](R& r, const std::string& n, const std::string& v) {
+      param("preserved_axis", fixed([](R& r, const std::string& n, const std::string& v) {
               bool ok = true;
               r.library.preserved_axis = L4::preserved_axis_from_name(v, &ok);
               if (!ok) throw Usage_error(n + ": unknown '" + v + "' (none, x, y, z)");

@@ -97,7 +97,7 @@ private:
 /// The moment ellipsoid of an object of a label volume: the ellipsoid with the same volume
 /// centroid and second moments (a solid ellipsoid has variance a^2 / 5 along a semi-axis a).
 struct Object_moments {
-  std::size_t voxels = 0;
+  std::size_t voxels = 0;                              ///< voxels with one of the labels
   double volume = 0;                                   ///< mm^3
   Point_3 centroid = Point_3::Zero();                  ///< world mm
   Eigen::Vector3d semi_axes = Eigen::Vector3d::Zero(); ///< sqrt(5 lambda_i), largest first (mm)
@@ -112,19 +112,24 @@ Object_moments measure_object_moments(const Volume_3& labels, const std::vector<
 /// semi-axes (after / before, largest axis first: the axes are matched by their rank) and their
 /// spread max / min (1 for a scaled copy).
 struct Object_shape_change {
-  double volume_ratio = 0;
-  Eigen::Vector3d axis_ratios = Eigen::Vector3d::Zero();
-  double spread = 0;
+  double volume_ratio = 0;                               ///< volume after / before
+  Eigen::Vector3d axis_ratios = Eigen::Vector3d::Zero(); ///< semi-axis i after / before
+  double spread = 0;                                     ///< largest / smallest axis ratio
 };
+/// The change from `before` to `after` (see `Object_shape_change`); a ratio whose `before`
+/// value is 0 is 0 (and so is the spread then).
 Object_shape_change object_shape_change(const Object_moments& before, const Object_moments& after);
 
 /// The s1/s3 of the cells of a deformation whose texture centroid (input position) is in the
 /// object (nearest voxel of `labels`): their number, mean and largest value. Needs the
 /// deformation's `cell_distortion`; throws `Error` (INVALID_MESH) without it.
 struct Object_cell_distortion {
-  std::size_t cells = 0;
-  double mean = 0, max = 0;
+  std::size_t cells = 0; ///< cells whose texture centroid is in the object
+  double mean = 0;       ///< mean s1/s3 of those cells
+  double max = 0;        ///< largest s1/s3 of those cells
 };
+/// The s1/s3 statistics of the cells of `d` in the objects `label_ids` of `labels` (see
+/// `Object_cell_distortion`).
 Object_cell_distortion measure_object_cell_distortion(const Deformation_3& d,
                                                       const Volume_3& labels,
                                                       const std::vector<int>& label_ids);

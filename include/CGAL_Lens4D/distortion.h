@@ -70,7 +70,8 @@ struct Lens_statistics {
   /// In-plane figures by output position: s1/s2 of the 2 x 2 block of A in the plane of the
   /// two other axes (the distortion within a slice), and the in-plane linear zoom
   /// sqrt(det of that block).
-  Region_statistics focus_in_plane, transition_in_plane;
+  Region_statistics focus_in_plane;      ///< in-plane figures of the focus
+  Region_statistics transition_in_plane; ///< in-plane figures of the transition
   /// The in-plane zoom of the lens centre: on the ball of `centre_magnification`, the square
   /// root of the mean area ratio det(block) (volume-weighted in phi). With a preserved axis it
   /// is centre_magnification^(3/2) exactly; for a 3D lens, about centre_magnification.
@@ -107,7 +108,8 @@ struct Distortion_report {
   // ---- slice-preserving mode (issue 13): filled when a preserved axis is given ----
   int preserved_axis = -1;                 ///< the axis of the in-plane figures (0, 1, 2), -1: none
   std::vector<double> in_plane_distortion; ///< per cell s1/s2 of the in-plane block
-  Region_statistics context_in_plane, all_in_plane; ///< in-plane figures, by output position
+  Region_statistics context_in_plane;      ///< in-plane figures of the context, by output position
+  Region_statistics all_in_plane;          ///< in-plane figures of every cell
 
   std::string to_string() const; ///< a readable multi-line summary
 };

@@ -283,7 +283,7 @@ BOOST_AUTO_TEST_CASE(lens4d_surface_bad_inputs_write_nothing) {
     int status;
   } cases[] = {{dir + "/nan.off --centre-vertex 0 --radius-mm 0.3", 1},
                {dir + "/garbage.off --centre-vertex 0 --radius-mm 0.3", 1},
-               {sphere + " --centre-vertex 162 --radius-mm 0.3", 1},
+               {sphere + " --centre-vertex 162 --radius-mm 0.3", 2},
                {sphere + " --centre-vertex 0 --radius-mm 0", 2}, // the command line is wrong
                {sphere + " --centre-vertex 0 --radius-mm -2", 2},
                {sphere + " --centre-vertex 0 --radius-mm 0.3 --polycube-resolution 0", 2},

@@ -123,15 +123,15 @@
     "in-plane magnification of the same input slice; the distortion adds in-plane "                \
     "figures and a `magnification` target is the in-plane centre zoom; `NONE`: the 3D "            \
     "lens")                                                                                        \
-  /* ---- refinement of over-stretched cells (refinement.h, issue 13) ---- */                     \
+  /* ---- refinement of over-stretched cells (refinement.h, issue 13) ---- */                      \
   X(refinement_stretch_ratio, double, 0.0, "`0` (off)", "1",                                       \
     CGAL_LENS4D_RANGE(1, true, CGAL_LENS4D_INF, true, "finite and > 1"),                           \
     "--refinement-stretch-ratio", "", "R", "off",                                                  \
-    "split the cells whose 4D edges are longer than R times their rest lengths before the "       \
-    "transfer (longest-edge bisection, conforming); the result is on the refined mesh; `0`: off") \
+    "split the cells whose 4D edges are longer than R times their rest lengths before the "        \
+    "transfer (longest-edge bisection, conforming); the result is on the refined mesh; `0`: off")  \
   X(refinement_maximum_cells, std::size_t, 0, "`0` (4 times the input's cells)", "-",              \
     CGAL_LENS4D_ANY_VALUE, "", "", "", "",                                                         \
-    "cap on the refined mesh's cell count; `0`: 4 times the input's cells")                       \
+    "cap on the refined mesh's cell count; `0`: 4 times the input's cells")                        \
   X(progress_stream, std::ostream*, nullptr, "`nullptr`", "-", CGAL_LENS4D_ANY_VALUE, "", "", "",  \
     "", "where one progress line per stage (with its time) is written; `nullptr`: nowhere")        \
   X(warm_start, bool, true, "`true`", "-", CGAL_LENS4D_ANY_VALUE, "", "", "", "",                  \
