@@ -92,7 +92,10 @@ std::uint64_t header_count(const std::string& path, const std::string& word, con
   char* end = nullptr;
   errno = 0;
   const unsigned long long n = std::strtoull(word.c_str(), &end, 10);
-  if (word.empty() || word[0] == '-' || *end != '\0' || errno != 0 || n >= (1ull << 31))
+  // the whole word must be digits: c_str() stops at an embedded NUL ("\0\0eces" read as 0
+  // by strtoull; fuzz_surface_ply)
+  if (word.empty() || word[0] == '-' || end == word.c_str() || end != word.c_str() + word.size() ||
+      errno != 0 || n >= (1ull << 31))
     malformed(path, std::string("bad ") + what + " '" + word.substr(0, 40) + "'");
   return n;
 }
@@ -137,6 +140,10 @@ void scan_ply(const std::string& path, std::uint64_t bytes) {
       // its header loop never ends (fuzz_surface_ply)
       if (b != "1.0") malformed(path, "PLY format version '" + b.substr(0, 40) + "' (not 1.0)");
     } else if (key == "element") {
+      // OpenMesh prints "unsupported element type" for any other element and its header loop
+      // never ends (fuzz_surface_ply, element "vert3xp")
+      if (a != "vertex" && a != "face")
+        malformed(path, "PLY element '" + a.substr(0, 40) + "' is not read (only vertex and face)");
       needed += element_count * element_bytes;
       element_count = header_count(path, b, "PLY element count");
       element_bytes = 0;

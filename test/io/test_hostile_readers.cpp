@@ -469,6 +469,13 @@ std::vector<Row> surface_and_budget_rows() {
          return d + "/version.ply";
        },
        read_surface, E::MALFORMED_FILE, "PLY format version '$.0'"},
+      {"ply element other than vertex/face (OpenMesh's header loop never ended; fuzz_surface_ply)",
+       [](const std::string& d) {
+         make_text(d + "/element.ply", "ply\nformat ascii 1.0\nelement vert3xp 3\n"
+                                       "property float x\nend_header\n0\n0\n0\n");
+         return d + "/element.ply";
+       },
+       read_surface, E::MALFORMED_FILE, "PLY element 'vert3xp' is not read"},
       {"ply header cut before end_header",
        [](const std::string& d) {
          make_text(d + "/cut.ply", kPlyHead);
