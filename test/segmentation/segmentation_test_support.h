@@ -8,6 +8,7 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include <array>
 #include <fstream>
 #include <string>
 
@@ -41,6 +42,19 @@ inline const L4::Volume_3& liver() {
 inline const L4::Labeled_tetrahedral_mesh& liver_mesh() {
   static const L4::Labeled_tetrahedral_mesh m = L4::make_labeled_tetrahedral_mesh(liver());
   return m;
+}
+
+/// A label volume of 1 mm voxels at the origin, label 1 where `inside(voxel centre)`, else 0.
+template <typename F>
+L4::Volume_3 make_label_volume(const std::array<int, 3>& dims, F inside) {
+  L4::Volume_3 v = L4::make_volume(dims, {{1.0, 1.0, 1.0}}, Eigen::Vector3d(0, 0, 0),
+                                   L4::Voxel_type::UINT8, 0.0);
+  v.is_label_image = true;
+  for (int k = 0; k < dims[2]; ++k)
+    for (int j = 0; j < dims[1]; ++j)
+      for (int i = 0; i < dims[0]; ++i)
+        v(i, j, k) = inside(Eigen::Vector3d(i, j, k)) ? 1.0 : 0.0;
+  return v;
 }
 
 using lens4d_test::check_error;

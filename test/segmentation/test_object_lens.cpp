@@ -14,21 +14,9 @@ namespace P = CGAL::Lens4D::parameters;
 
 namespace {
 
-template <typename F>
-L4::Volume_3 label_volume(const std::array<int, 3>& dims, F inside) {
-  L4::Volume_3 v = L4::make_volume(dims, {{1.0, 1.0, 1.0}}, Eigen::Vector3d(0, 0, 0),
-                                   L4::Voxel_type::UINT8, 0.0);
-  v.is_label_image = true;
-  for (int k = 0; k < dims[2]; ++k)
-    for (int j = 0; j < dims[1]; ++j)
-      for (int i = 0; i < dims[0]; ++i)
-        v(i, j, k) = inside(Eigen::Vector3d(i, j, k)) ? 1.0 : 0.0;
-  return v;
-}
-
 // Semi-axes 12, 6, 6 voxels about (32, 24, 24), the long axis along x.
 L4::Volume_3 ellipsoid_label() {
-  return label_volume({{64, 48, 48}}, [](const Eigen::Vector3d& p) {
+  return make_label_volume({{64, 48, 48}}, [](const Eigen::Vector3d& p) {
     const Eigen::Vector3d q = p - Eigen::Vector3d(32, 24, 24);
     return std::pow(q[0] / 12, 2) + std::pow(q[1] / 6, 2) + std::pow(q[2] / 6, 2) <= 1;
   });
@@ -122,7 +110,7 @@ BOOST_AUTO_TEST_CASE(bent_tube_cells_are_less_distorted_than_under_the_skeleton_
     const double a = std::min(M_PI / 2, std::max(0.0, std::atan2(p[1] - 12, p[0] - 12)));
     return (p - Eigen::Vector3d(12 + R * std::cos(a), 12 + R * std::sin(a), 16)).norm();
   };
-  const L4::Volume_3 v = label_volume({{56, 56, 32}}, [&](const Eigen::Vector3d& p) {
+  const L4::Volume_3 v = make_label_volume({{56, 56, 32}}, [&](const Eigen::Vector3d& p) {
     return p[0] >= 12 && p[1] >= 12 && arc(p) <= r;
   });
   const L4::Tetrahedral_mesh_3 mesh = L4::make_volume_mesh(v, P::mesh_resolution(40));

@@ -13,19 +13,6 @@ namespace P = CGAL::Lens4D::parameters;
 
 namespace {
 
-// A label volume of 1 mm voxels, label 1 where `inside(world point)`, else 0.
-template <typename F>
-L4::Volume_3 make_label_volume(const std::array<int, 3>& dims, F inside) {
-  L4::Volume_3 v = L4::make_volume(dims, {{1.0, 1.0, 1.0}}, Eigen::Vector3d(0, 0, 0),
-                                   L4::Voxel_type::UINT8, 0.0);
-  v.is_label_image = true;
-  for (int k = 0; k < dims[2]; ++k)
-    for (int j = 0; j < dims[1]; ++j)
-      for (int i = 0; i < dims[0]; ++i)
-        v(i, j, k) = inside(Eigen::Vector3d(i, j, k)) ? 1.0 : 0.0;
-  return v;
-}
-
 // Distance from p to the quarter circle of radius R around (cx, cy) in the plane z = cz,
 // angles [0, pi/2].
 double arc_distance(const Eigen::Vector3d& p, double cx, double cy, double cz, double R) {
