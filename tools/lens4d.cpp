@@ -24,6 +24,7 @@ namespace lens4d {
 int run_magnify(const std::vector<std::string>& args); // lens4d_magnify.cpp
 int run_apply(const std::vector<std::string>& args);   // lens4d_apply.cpp
 int run_info(const std::vector<std::string>& args);    // lens4d_apply.cpp
+const char* apply_help();                              // lens4d_apply.cpp
 } // namespace lens4d
 int lens4d_surface_main(const std::vector<std::string>& args); // lens4d_surface.cpp
 
@@ -53,8 +54,8 @@ int dispatch(const std::vector<std::string>& args) {
     return 0;
   }
   for (const std::string& a : rest)
-    if (a == "--help" || a == "-h") {
-      std::cout << lens4d::lens4d_help();
+    if (a == "--help" || a == "-h") { // apply and info: their options; the others: all
+      std::cout << (cmd == "apply" || cmd == "info" ? lens4d::apply_help() : lens4d::lens4d_help());
       return 0;
     }
   if (const Subcommand run = subcommand(cmd)) return run(rest);

@@ -1,5 +1,5 @@
 // lens4d apply and lens4d info: reuse a deformation on another volume; print a volume's grid.
-#include "lens4d_common.h"
+#include "lens4d_cli.h"
 #include "lens4d_output.h"
 
 #include <CGAL_Lens4D/volume_lens.h>
@@ -13,12 +13,52 @@ namespace P = CGAL::Lens4D::parameters;
 
 namespace lens4d {
 
+namespace {
+
+const char* kApplyUsage = R"(usage:
+  lens4d apply DEFORMATION INPUT -o OUTPUT [options]   resample INPUT (a volume on the grid the
+      deformation was made on, e.g. its labels) through DEFORMATION (deformation.l4d of
+      `lens4d magnify`, binary or text)
+  lens4d info INPUT                                    print a volume's grid and value range
+
+apply options (unit; default):
+)";
+
+/// `lens4d apply`: the output, the interpolation, the reader's limits.
+struct Apply_request : Lens_request {};
+
+const std::vector<Option<Apply_request>>& apply_options() {
+  using R = Apply_request;
+  static const std::vector<Option<R>> options = {
+      shared_option<R>("-o",
+                       "the output volume file (required); an existing file is refused "
+                       "unless --overwrite",
+                       "OUTPUT"),
+      shared_option<R>("--overwrite", "replace an existing OUTPUT whole"),
+      core_parameter<R>("interpolation"),
+      shared_option<R>("--max-memory"),
+      shared_option<R>("--allow-external-data"),
+  };
+  return options;
+}
+
+} // namespace
+
+const char* apply_help() {
+  static const std::string help = kApplyUsage + options_help(apply_options());
+  return help.c_str();
+}
+
 int run_info(const std::vector<std::string>& args) {
-  if (args.size() != 1) throw Usage_error("info needs exactly one INPUT");
-  if (args[0].empty()) throw Usage_error("INPUT is empty ('')");
-  const L4::Volume_3 v = L4::read_volume(args[0]);
+  Lens_request none; // info has no option: anything starting with '-' is an unknown option
+  const Command_line line = read_command_line(std::vector<Option<Lens_request>>(), none, args);
+  if (!line.unknown.empty()) throw Usage_error("unknown option " + line.unknown);
+  if (line.positionals.size() != 1) throw Usage_error("info needs exactly one INPUT");
+  const std::string& input = line.positionals[0];
+  if (input.empty()) throw Usage_error("INPUT is empty ('')");
+  const L4::Volume_3 v = L4::read_volume(input);
   const auto range = v.value_range();
-  std::cout << args[0] << "\n  dims " << v.dims[0] << " x " << v.dims[1] << " x " << v.dims[2]
+  std::cout << input << "\n  dims " << v.dims[0] << " x " << v.dims[1] << " x " << v.dims[2]
             << "\n  spacing " << v.spacing[0] << " x " << v.spacing[1] << " x " << v.spacing[2]
             << " mm\n  type " << L4::voxel_type_name(v.type)
             << (v.is_label_image ? " (labels)" : "") << "\n  values [" << range.first << ", "
@@ -27,42 +67,21 @@ int run_info(const std::vector<std::string>& args) {
   return 0;
 }
 
+// The arguments through CLI11 (read_command_line, lens4d_cli.cpp).
 int run_apply(const std::vector<std::string>& args) {
-  std::vector<std::string> pos;
-  std::string out;
-  bool out_given = false, overwrite = false;
-  L4::Interpolation interp = L4::Interpolation::AUTOMATIC;
-  L4::Volume_read_limits limits; // --max-memory, --allow-external-data (issue 14)
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "-o" || args[i] == "--output") {
-      if (i + 1 >= args.size()) throw Usage_error(args[i] + " needs a value");
-      out = args[++i];
-      out_given = true;
-    } else if (args[i] == "--overwrite") {
-      overwrite = true;
-    } else if (args[i] == "--interpolation") {
-      if (i + 1 >= args.size()) throw Usage_error("--interpolation needs a value");
-      interp = parse_interpolation(args[++i]);
-    } else if (args[i] == "--max-memory") {
-      if (i + 1 >= args.size()) throw Usage_error("--max-memory needs a value");
-      try {
-        limits.maximum_memory = L4::parse_memory_size(args[++i]);
-      } catch (const L4::Error& e) {
-        throw Usage_error(std::string("--max-memory: ") + e.what());
-      }
-    } else if (args[i] == "--allow-external-data") {
-      limits.allow_external_data = true;
-    } else if (!args[i].empty() && args[i][0] == '-') {
-      throw Usage_error("unknown option " + args[i]);
-    } else {
-      pos.push_back(args[i]);
-    }
-  }
-  if (pos.size() != 2 || !out_given) throw Usage_error("apply needs DEFORMATION INPUT -o OUTPUT");
+  Apply_request a;
+  const Command_line line = read_command_line(apply_options(), a, args);
+  if (!line.unknown.empty()) throw Usage_error("unknown option " + line.unknown);
+  const std::vector<std::string>& pos = line.positionals;
+  const std::string& out = a.outdir;
+  const L4::Interpolation interp = a.library.interpolation;
+  const L4::Volume_read_limits& limits = a.read_limits;
+  if (pos.size() != 2 || !a.outdir_given)
+    throw Usage_error("apply needs DEFORMATION INPUT -o OUTPUT");
   for (const std::string& p : pos)
     if (p.empty()) throw Usage_error("apply: an empty path ('') for DEFORMATION or INPUT");
   // checked and locked before reading: OUTPUT is neither input, written whole or not at all
-  Output_folder folder(out, overwrite, pos, true);
+  Output_folder folder(out, a.overwrite, pos, true);
   Progress progress(true);
   set_stage("reading the deformation and the volume");
   const L4::Deformation_3 d =

@@ -1,6 +1,7 @@
 // lens4d magnify: the classical lenses (--method) and --compare (see lens4d_compare.h).
 #include "lens4d_compare.h"
 
+#include <CGAL_Lens4D/IO/report.h>
 #include <CGAL_Lens4D/comparison_lenses.h>
 #include <CGAL_Lens4D/volume_mesh.h>
 
@@ -92,13 +93,6 @@ Method_figures figures_of(const std::string& method, const L4::Volume_magnificat
   return f;
 }
 
-Json region_json(const L4::Region_statistics& r) {
-  return Json{{"cells", r.cells},
-              {"distortion_mean", r.distortion_mean},
-              {"distortion_max", r.distortion_max},
-              {"magnification_mean", r.magnification_mean}};
-}
-
 Json method_json(const Method_figures& f, double target) {
   Json j{{"method", f.method}, {"status", f.status}};
   if (f.status != "ok") return j;
@@ -106,9 +100,9 @@ Json method_json(const Method_figures& f, double target) {
   j["parameter"] = f.parameter;
   j["centre_magnification"] = f.zoom;
   j["zoom_relative_difference"] = f.zoom / target - 1;
-  j["focus"] = region_json(f.focus);
-  j["transition"] = region_json(f.transition);
-  j["context"] = region_json(f.context);
+  j["focus"] = L4::region_json<Json>(f.focus);
+  j["transition"] = L4::region_json<Json>(f.transition);
+  j["context"] = L4::region_json<Json>(f.context);
   j["lens_distortion_mean"] = f.lens_mean;
   j["inverted_cells_texture"] = f.inverted_texture;
   j["inverted_cells_output"] = f.inverted_output;

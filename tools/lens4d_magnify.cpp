@@ -668,20 +668,9 @@ int run_magnify(const std::vector<std::string>& args) {
   set_stage("meshing with Mesh_3");
   if (r.mesh3()) lm = make_mesh_3(in, progress);
   const L4::internal::Options& o = r.library;
-  const auto np = P::lens_profile(o.profile)
-                      .lens_height(l.height)
-                      .plateau_fraction(o.shape.plateau_fraction)
-                      .gaussian_width(o.shape.gaussian_width)
-                      .laplacian_weights(o.laplacian_weights)
-                      .flattening_weights(o.flattening_weights)
-                      .linear_solver(o.linear_solver)
-                      .solver_tolerance(o.solver_tolerance)
-                      .convergence_threshold(o.convergence_threshold)
-                      .number_of_iterations(o.number_of_iterations)
-                      .texture_transfer(o.texture_transfer)
-                      .centre_radius_fraction(o.centre_radius_fraction)
+  // the core's named parameters as solid and surface pass them (lens4d_cli.h), then magnify's
+  const auto np = core_named_parameters(o, P::lens_height(l.height))
                       .magnification(o.magnification)
-                      .magnification_tolerance(o.magnification_tolerance)
                       .interpolation(o.interpolation)
                       .refinement_stretch_ratio(o.refinement_stretch_ratio) // issue 13
                       .preserved_axis(o.preserved_axis)                     // slice mode (issue 13)

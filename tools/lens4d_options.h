@@ -2,7 +2,7 @@
 #ifndef LENS4D_OPTIONS_H
 #define LENS4D_OPTIONS_H
 
-#include "lens4d_common.h"
+#include "lens4d_cli.h"
 
 #include <CGAL_Lens4D/IO/volume_io.h>
 #include <CGAL_Lens4D/Lens_3.h>
@@ -15,19 +15,19 @@
 
 namespace lens4d {
 
-/// Every choice of `lens4d magnify`, as given (defaults: the library's, internal::Options).
+/// Every choice of `lens4d magnify`, as given (defaults: the library's, internal::Options; the
+/// library's named parameters, the height and zoom, the output folder: Lens_request).
 /// An option not given is an empty std::optional.
-struct Magnify_request {
+struct Magnify_request : Lens_request {
+  Magnify_request() { outdir = "lens4d_output"; }
   std::string input; ///< not given: the default ch2 volume and region
   bool default_input = false;
-  bool overwrite = false;   ///< replace a non-empty OUTDIR whole
-  bool allow_folds = false; ///< write a result with inverted cells (else exit status 3)
-  std::string outdir = "lens4d_output", labels_path, format, lens_labels;
+  std::string labels_path, format, lens_labels;
   std::vector<double> raw_dims, raw_spacing = {1, 1, 1};
   std::string raw_type;
   std::vector<double> centre_voxel, centre_mm;
-  std::optional<double> radius_mm, radius_voxels, height_rel, height_mm, magnification;
-  bool no_pictures = false, no_mesh = false, quiet = false;
+  std::optional<double> radius_mm, radius_voxels;
+  bool no_pictures = false, no_mesh = false;
   /// --compare (issue 10, compare helper): the 4D lens against the classical lenses at its zoom
   bool compare = false;
   /// binary | text: the form of deformation.l4d
@@ -37,19 +37,12 @@ struct Magnify_request {
   std::optional<double> mesh_size; ///< mm; not given: 12 voxel spacings
   bool mesh_resolution_given = false;
   bool background_given = false; ///< mesh3: voxels in no cell keep their value unless given
-  /// the library's named parameters, with the library's defaults
-  CGAL::Lens4D::internal::Options library;
-  CGAL::Lens4D::internal::Segmentation_options segmentation;
-  /// --max-memory, --allow-external-data (reader hardening, issue 14)
-  CGAL::Lens4D::Volume_read_limits read_limits;
   /// --object-lens, --object-lens-scale, --object-magnification (object lenses, issue 13)
   std::string object_lens = "skeleton"; ///< gauge | skeleton: the lens of each --lens-labels object
   double object_lens_scale = 2.0;       ///< gauge: the lens border is the object scaled by it
   std::optional<double> object_magnification; ///< requested object volume ratio (voxel counts)
 
   bool mesh3() const { return mesh_kind == "mesh3"; }
-  /// --height, 1 (H = r) when not given
-  double height() const { return height_rel.value_or(1.0); }
 };
 
 /// Reads `args` (after `magnify`) and checks what can be checked without the data.

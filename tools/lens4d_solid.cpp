@@ -1,11 +1,12 @@
 // lens4d solid: the 4D lens on a solid textured model (a closed surface meshed by TetGen or
-// Mesh_3, a watermelon, kiwi or volume texture), from the command line. See kSolidHelp.
+// Mesh_3, a watermelon, kiwi or volume texture), from the command line. See kSolidHead.
 #include "lens4d_solid.h"
 
-#include "lens4d_common.h"
+#include "lens4d_cli.h"
 #include "lens4d_output.h"
 
 #include <CGAL_Lens4D/IO/mesh_io.h>
+#include <CGAL_Lens4D/IO/report.h>
 #include <CGAL_Lens4D/IO/solid_io.h>
 #include <CGAL_Lens4D/magnify.h>
 #include <CGAL_Lens4D/solid_mesh.h>
@@ -24,7 +25,7 @@ namespace P = CGAL::Lens4D::parameters;
 
 namespace {
 
-const char* kSolidHelp = R"(lens4d solid - the 4D lens on a solid textured model
+const char* kSolidHead = R"(lens4d solid - the 4D lens on a solid textured model
 
 usage: lens4d solid [INPUT] [options] [-o OUTDIR]
 
@@ -35,37 +36,20 @@ INPUT: a closed triangle surface (.off, .obj, .ply, .stl), checked (closed, mani
   (checked, not re-meshed); its outer surface is the boundary that stays fixed.
 
 options (unit; default):
-  --mesher NAME            tetgen | mesh3 (-; tetgen; tetgen keeps the surface vertices)
-  --cell-size S            circumradius bound of the cells, relative to the bbox diagonal (1; 1/28)
-  --radius-edge Q          radius-edge ratio bound (1; 2)
-  --texture NAME           watermelon | kiwi | FILE (a volume placed in the model's box) (-; watermelon)
-  --seed N                 seed of the procedural texture's seeds (-; 1)
-  --texture-coordinates F  texture coordinates phi per vertex of a .mesh INPUT (Medit .sol, as
-                           deformed.sol; the texture is placed in phi's box) (-; rest positions)
-  --centre X,Y,Z           a lens centre in model units; repeat for several lenses (-; -)
-  --centre-fraction U,V,W  a lens centre as fractions of the model's box (1; 0.5,0.68,0.5)
-  --radius R               lens radius in model units (-; 0.35 x the smallest box side)
-  --height H               lens height relative to the radius (1; 1)
-  --magnification M        target centre zoom instead of a height (1; -)
-  --profile NAME           smooth_bump | cut_gaussian | spherical_cap | plateau | paper (-; plateau)
-  --plateau-fraction T     flat top of the plateau profile (1; 0.5)
-  --allow-folds            write a result with inverted cells (else exit status 3)
-  -o, --output OUTDIR      output folder (-; lens4d_solid_output); not empty: refused
-  --overwrite              replace a non-empty OUTDIR whole
-  -q, --quiet              no progress lines
+)";
 
+const char* kSolidTail = R"(
 outputs in OUTDIR: deformed.mesh + deformed.sol (Medit; texture coordinates phi per vertex),
   deformed.vtu (ParaView: phi, height; per-cell distortion s1/s3 and magnification),
-  deformed.node / deformed.ele (TetGen), report.json, cuts.png (three orthogonal cuts through the
+  deformed.node / deformed.ele (TetGen), report.json (every named parameter once, under its
+  name, in "parameters"), cuts.png (three orthogonal cuts through the
   lens centre: before | after with the lens outline, and the distortion heat map).
 
 exit status: 0 on success; 1 the data or the environment is wrong; 2 the command line is
 wrong; 3 the result would contain inverted cells (see lens4d --help). Outputs: all or none.
 )";
 
-struct Solid_usage_error : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using Usage = lens4d::Usage_error;
 
 std::vector<double> numbers(const std::string& opt, const std::string& s, std::size_t n) {
   std::vector<double> v;
@@ -75,9 +59,9 @@ std::vector<double> numbers(const std::string& opt, const std::string& s, std::s
     char* end = nullptr;
     v.push_back(std::strtod(item.c_str(), &end));
     if (item.empty() || *end != '\0' || !std::isfinite(v.back()))
-      throw Solid_usage_error(opt + ": '" + s + "' is not a number list");
+      throw Usage(opt + ": '" + s + "' is not a number list");
   }
-  if (v.size() != n) throw Solid_usage_error(opt + " needs " + std::to_string(n) + " numbers");
+  if (v.size() != n) throw Usage(opt + " needs " + std::to_string(n) + " numbers");
   return v;
 }
 
@@ -85,16 +69,117 @@ bool is_tetrahedral_input(const std::string& path) {
   return path.size() > 5 && path.compare(path.size() - 5, 5, ".mesh") == 0;
 }
 
-struct Solid_args {
-  std::string input, mesher = "tetgen", texture = "watermelon", out = "lens4d_solid_output";
+/// Every choice of `lens4d solid`; the core's named parameters in `library` (Lens_request).
+struct Solid_args : lens4d::Lens_request {
+  Solid_args() {
+    outdir = "lens4d_solid_output";
+    library.profile = L4::Lens_profile::PLATEAU;
+  }
+  std::string input, mesher = "tetgen", texture = "watermelon";
   std::string texture_coordinates;
-  std::string profile = "plateau";
-  double cell_size = 1.0 / 28, radius_edge = 2, radius = -1, height = 1, magnification = -1;
-  double plateau = 0.5;
+  double cell_size = 1.0 / 28, radius_edge = 2, radius = -1;
   unsigned seed = 1;
-  bool quiet = false, overwrite = false, allow_folds = false, input_given = false;
   std::vector<L4::Point_3> centres, fractions;
 };
+
+/// A number option of the program: `check` refuses a value with its message.
+lens4d::Setter<Solid_args> solid_number(double Solid_args::*field, bool (*check)(double),
+                                        const char* message) {
+  return [=](Solid_args& s, const std::string& n, const std::string& v) {
+    s.*field = numbers(n, v, 1)[0];
+    if (!check(s.*field)) throw Usage(message);
+  };
+}
+
+lens4d::Setter<Solid_args> solid_point(std::vector<L4::Point_3> Solid_args::*field) {
+  return [=](Solid_args& s, const std::string& n, const std::string& v) {
+    const auto p = numbers(n, v, 3);
+    (s.*field).push_back(L4::Point_3(p[0], p[1], p[2]));
+  };
+}
+
+/// The options of `lens4d solid`, in the order of its --help: the core's named parameters come
+/// from the one list's rows (lens4d_cli.h), as in `lens4d magnify`.
+const std::vector<lens4d::Option<Solid_args>>& solid_options() {
+  using R = Solid_args;
+  using lens4d::core_parameter;
+  using lens4d::program;
+  using lens4d::shared_option;
+  static const std::vector<lens4d::Option<R>> options = lens4d::joined<R>(
+      {{
+           program({"--mesher"}, "NAME",
+                   "tetgen | mesh3 (-; tetgen; tetgen keeps the surface vertices)",
+                   [](R& s, const std::string&, const std::string& v) {
+                     L4::mesher_from_name(v); // an unknown name: a usage error naming the option
+                     s.mesher = v;
+                   }),
+           program({"--cell-size"}, "S",
+                   "circumradius bound of the cells, relative to the bbox diagonal (1; 1/28)",
+                   solid_number(
+                       &R::cell_size, [](double x) { return x > 0 && x < 1; },
+                       "--cell-size in (0, 1)")),
+           program(
+               {"--radius-edge"}, "Q", "radius-edge ratio bound (1; 2)",
+               solid_number(
+                   &R::radius_edge, [](double x) { return x > 1; }, "--radius-edge must be > 1")),
+           program({"--texture"}, "NAME",
+                   "watermelon | kiwi | FILE (a volume placed in the model's box) (-; watermelon)",
+                   lens4d::text(&R::texture)),
+           program({"--seed"}, "N", "seed of the procedural texture's seeds (-; 1)",
+                   [](R& s, const std::string& n, const std::string& v) {
+                     s.seed = unsigned(numbers(n, v, 1)[0]);
+                   }),
+           program(
+               {"--texture-coordinates"}, "F",
+               "texture coordinates phi per vertex of a .mesh INPUT (Medit .sol, as deformed.sol; "
+               "the texture is placed in phi's box) (-; rest positions)",
+               lens4d::text(&R::texture_coordinates)),
+           program({"--centre"}, "X,Y,Z",
+                   "a lens centre in model units; repeat for several lenses (-; -)",
+                   solid_point(&R::centres)),
+           program({"--centre-fraction"}, "U,V,W",
+                   "a lens centre as fractions of the model's box (1; 0.5,0.68,0.5)",
+                   solid_point(&R::fractions)),
+           program({"--radius"}, "R",
+                   "lens radius in model units (-; 0.35 x the smallest box side)",
+                   solid_number(
+                       &R::radius, [](double x) { return x > 0; }, "--radius must be > 0")),
+           shared_option<R>("--height"),
+           core_parameter<R>("lens_height"),
+           core_parameter<R>("magnification"),
+           core_parameter<R>("magnification_tolerance"),
+           core_parameter<R>("centre_radius_fraction"),
+           core_parameter<R>("lens_profile", "plateau"),
+           core_parameter<R>("plateau_fraction"),
+           core_parameter<R>("gaussian_width"),
+       },
+       lens4d::solver_parameters<R>(),
+       {
+           core_parameter<R>("texture_transfer"),
+           shared_option<R>("--allow-folds"),
+           shared_option<R>("-o", "output folder (-; lens4d_solid_output); not empty: refused"),
+           shared_option<R>("--overwrite"),
+           shared_option<R>("-q"),
+       }});
+  return options;
+}
+
+// The arguments through CLI11 (lens4d::read_command_line, lens4d_cli.cpp).
+Solid_args parse(const std::vector<std::string>& args) {
+  Solid_args s;
+  const lens4d::Command_line line = lens4d::read_command_line(solid_options(), s, args);
+  if (!line.unknown.empty()) throw Usage("unknown option " + line.unknown);
+  const std::vector<std::string>& pos = line.positionals;
+  if (!pos.empty() && pos[0].empty()) throw Usage("INPUT is empty ('')");
+  if (pos.size() > 1) throw Usage("more than one INPUT ('" + pos[1] + "')");
+  if (!pos.empty()) s.input = pos[0];
+  lens4d::check_lens_request(s);
+  if (!s.texture_coordinates.empty() && !is_tetrahedral_input(s.input))
+    throw Usage("--texture-coordinates needs a tetrahedral INPUT (.mesh): a surface "
+                "is meshed here, so its vertices are not known in advance");
+  if (s.centres.empty() && s.fractions.empty()) s.fractions.push_back(L4::Point_3(0.5, 0.68, 0.5));
+  return s;
+}
 
 // A solid model: its tetrahedral mesh (texture = rest positions), the model's own texture
 // coordinates when given (else empty), the box the texture is placed in, the mesh figures.
@@ -105,85 +190,6 @@ struct Solid_model {
   L4::Solid_mesh_statistics ms;
   std::string mesher;
 };
-
-Solid_args parse(const std::vector<std::string>& a) {
-  Solid_args s;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    const std::string& o = a[i];
-    auto value = [&]() -> const std::string& {
-      if (i + 1 >= a.size()) throw Solid_usage_error(o + " needs a value");
-      return a[++i];
-    };
-    auto number = [&]() { return numbers(o, value(), 1)[0]; };
-    auto point = [&]() {
-      const auto v = numbers(o, value(), 3);
-      return L4::Point_3(v[0], v[1], v[2]);
-    };
-    if (o == "--mesher")
-      s.mesher = value();
-    else if (o == "--cell-size")
-      s.cell_size = number();
-    else if (o == "--radius-edge")
-      s.radius_edge = number();
-    else if (o == "--texture")
-      s.texture = value();
-    else if (o == "--texture-coordinates")
-      s.texture_coordinates = value();
-    else if (o == "--seed")
-      s.seed = unsigned(number());
-    else if (o == "--centre")
-      s.centres.push_back(point());
-    else if (o == "--centre-fraction")
-      s.fractions.push_back(point());
-    else if (o == "--radius") {
-      s.radius = number();
-      if (!(s.radius > 0)) throw Solid_usage_error("--radius must be > 0");
-    } else if (o == "--height")
-      s.height = number();
-    else if (o == "--magnification") {
-      s.magnification = number();
-      if (!(s.magnification > 1)) throw Solid_usage_error("--magnification must be > 1");
-    } else if (o == "--profile")
-      s.profile = value();
-    else if (o == "--plateau-fraction")
-      s.plateau = number();
-    else if (o == "-o" || o == "--output")
-      s.out = value();
-    else if (o == "-q" || o == "--quiet")
-      s.quiet = true;
-    else if (o == "--overwrite")
-      s.overwrite = true;
-    else if (o == "--allow-folds")
-      s.allow_folds = true;
-    else if (!o.empty() && o[0] == '-')
-      throw Solid_usage_error("unknown option " + o);
-    else if (!s.input_given) {
-      if (o.empty()) throw Solid_usage_error("INPUT is empty ('')");
-      s.input = o;
-      s.input_given = true;
-    } else
-      throw Solid_usage_error("more than one INPUT ('" + o + "')");
-  }
-  if (!(s.cell_size > 0 && s.cell_size < 1)) throw Solid_usage_error("--cell-size in (0, 1)");
-  if (!(s.radius_edge > 1)) throw Solid_usage_error("--radius-edge must be > 1");
-  if (!(s.height > 0)) throw Solid_usage_error("--height must be > 0");
-  if (s.magnification != -1 && !(s.magnification > 1))
-    throw Solid_usage_error("--magnification must be > 1");
-  if (s.magnification != -1 && s.height != 1)
-    throw Solid_usage_error("give --magnification or --height, not both");
-  if (s.radius != -1 && !(s.radius > 0)) throw Solid_usage_error("--radius must be > 0");
-  try {
-    L4::mesher_from_name(s.mesher);
-    L4::profile_from_name(s.profile);
-  } catch (const L4::Error& e) {
-    throw Solid_usage_error(e.what());
-  }
-  if (!s.texture_coordinates.empty() && !is_tetrahedral_input(s.input))
-    throw Solid_usage_error("--texture-coordinates needs a tetrahedral INPUT (.mesh): a surface "
-                            "is meshed here, so its vertices are not known in advance");
-  if (s.centres.empty() && s.fractions.empty()) s.fractions.push_back(L4::Point_3(0.5, 0.68, 0.5));
-  return s;
-}
 
 std::string default_input() {
   for (const char* dir :
@@ -212,8 +218,9 @@ L4::Lens_set_3 make_lenses(const Solid_args& a, const std::pair<L4::Point_3, L4:
 }
 
 void write_report(const std::string& path, const std::string& input, const Solid_args& a,
-                  const Solid_model& model, const L4::Magnification_result& r,
-                  const L4::Lens_set_3& lenses, std::size_t focus_seeds, std::size_t found) {
+                  const nlohmann::ordered_json& parameters, const Solid_model& model,
+                  const L4::Magnification_result& r, const L4::Lens_set_3& lenses,
+                  std::size_t focus_seeds, std::size_t found) {
   using Json = nlohmann::ordered_json;
   const L4::Solid_mesh_statistics& ms = model.ms;
   Json lens_rows = Json::array();
@@ -225,6 +232,7 @@ void write_report(const std::string& path, const std::string& input, const Solid
              {"focus_distortion_mean", r.distortion.lenses[i].focus.distortion_mean},
              {"transition_distortion_mean", r.distortion.lenses[i].transition.distortion_mean}});
   const Json j{{"input", input},
+               {"parameters", parameters},
                {"texture", a.texture},
                {"texture_coordinates", a.texture_coordinates.empty() ? std::string("rest positions")
                                                                      : a.texture_coordinates},
@@ -239,7 +247,6 @@ void write_report(const std::string& path, const std::string& input, const Solid
                  {"max_radius_edge_ratio", ms.quality.max_radius_edge_ratio},
                  {"seconds", ms.seconds}}},
                {"lenses", lens_rows},
-               {"profile", a.profile},
                {"context_distortion_mean", r.distortion.context.distortion_mean},
                {"distortion_mean", r.distortion.all.distortion_mean},
                {"inverted_in_texture", r.distortion.inverted_in_texture},
@@ -307,7 +314,7 @@ Solid_model load_model(const std::string& input, const Solid_args& a) {
 
 int run_solid_parsed(const std::string& input, const Solid_args& a) {
   // checked and locked first; the outputs go to its temporary folder
-  lens4d::Output_folder folder(a.out, a.overwrite, {input, a.texture, a.texture_coordinates});
+  lens4d::Output_folder folder(a.outdir, a.overwrite, {input, a.texture, a.texture_coordinates});
   lens4d::set_stage("reading and meshing the surface");
   const Solid_model model = load_model(input, a);
   const L4::Tetrahedral_mesh_3& mesh = model.mesh;
@@ -319,15 +326,16 @@ int run_solid_parsed(const std::string& input, const Solid_args& a) {
     L4::require_lenses_inside(mesh, lenses);
   } catch (const L4::Error& e) { // the centre or radius given does not fit the model
     if (e.code() != L4::Error_code::INVALID_LENS) throw;
-    throw Solid_usage_error(e.what());
+    throw Usage(e.what());
   }
-  const auto np = P::lens_profile(L4::profile_from_name(a.profile))
-                      .lens_height(a.height * lenses[0].lens->radius())
-                      .plateau_fraction(a.plateau);
+  Solid_args used = a; // the report's parameters: the lens height used
+  used.library.lens_height = a.height_mm.value_or(a.height() * lenses[0].lens->radius());
+  const auto np =
+      lens4d::core_named_parameters(a.library, P::lens_height(used.library.lens_height));
   lens4d::set_stage("magnifying");
   const L4::Magnification_result r =
-      a.magnification > 0 ? L4::magnify(mesh, lenses, np.magnification(a.magnification))
-                          : L4::magnify(mesh, lenses, np);
+      a.magnification ? L4::magnify(mesh, lenses, np.magnification(*a.magnification))
+                      : L4::magnify(mesh, lenses, np);
   progress(a, "magnified: centre zoom " + std::to_string(r.centre_magnification()) + ", " +
                   std::to_string(r.flattening.iterations) + " iterations, " +
                   std::to_string(r.times.total) + " s");
@@ -372,10 +380,13 @@ int run_solid_parsed(const std::string& input, const Solid_args& a) {
                  {"magnification", 1, r.distortion.magnification}});
   L4::write_tetgen_mesh(out, d + "deformed");
   L4::write_png(cuts, d + "cuts.png");
-  write_report(d + "report.json", input, a, model, r, lenses, focus, found);
+  const nlohmann::ordered_json parameters =
+      nlohmann::ordered_json::parse(L4::internal::parameters_json(
+          used.library, used.segmentation, lens4d::parameter_names(solid_options())));
+  write_report(d + "report.json", input, a, parameters, model, r, lenses, focus, found);
   lens4d::check_test_failure_hook(6);
   folder.commit();
-  progress(a, "wrote " + a.out);
+  progress(a, "wrote " + a.outdir);
   std::cout << "solid " << input << " (" << texture->description() << "): " << ms.vertices
             << " vertices, " << ms.cells << " cells (" << model.mesher << "), centre zoom "
             << r.centre_magnification() << ", focus s1/s3 "
@@ -390,13 +401,13 @@ int run_solid_parsed(const std::string& input, const Solid_args& a) {
 int run_solid(const std::vector<std::string>& args) {
   for (const std::string& a : args)
     if (a == "--help" || a == "-h") {
-      std::cout << kSolidHelp;
+      std::cout << kSolidHead << lens4d::options_help(solid_options()) << kSolidTail;
       return 0;
     }
   try {
     const Solid_args a = parse(args);
     return run_solid_parsed(a.input.empty() ? default_input() : a.input, a);
-  } catch (const Solid_usage_error& e) {
+  } catch (const Usage& e) {
     std::cerr << "lens4d solid: usage error: " << e.what() << "\n";
     return 2;
   }

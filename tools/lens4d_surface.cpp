@@ -3,10 +3,11 @@
 //
 // lens4d surface: the polycube lens on a surface-only triangle mesh (issue 12).
 
-#include "lens4d_common.h"
+#include "lens4d_cli.h"
 #include "lens4d_output.h"
 
 #include <CGAL_Lens4D/IO/mesh_io.h>
+#include <CGAL_Lens4D/IO/report.h>
 #include <CGAL_Lens4D/IO/surface_io.h>
 #include <CGAL_Lens4D/IO/surface_pictures.h>
 #include <CGAL_Lens4D/surface_lens.h>
@@ -27,43 +28,32 @@ namespace L4 = CGAL::Lens4D;
 
 namespace {
 
-const char* kSurfaceHelp = R"(lens4d surface - the polycube 4D lens on a triangle surface
+const char* kSurfaceHead = R"(lens4d surface - the polycube 4D lens on a triangle surface
 
 usage:
   lens4d surface [INPUT] (--centre-vertex N | --centre-mm X,Y,Z) --radius-mm R
-                 [--polycube-resolution N] [--polycube-layers K] [--magnification M]
+                 [--polycube-resolution N] [--polycube-layers K] [--focus-zoom Z]
                  [--lens-support S] [--bounding-box-cover] -o OUTDIR
 
 INPUT: .off, .obj, .ply or .stl. Without INPUT: man.off from CGAL's demo data
 (/usr/share/doc/libcgal-dev/data.tar.gz, package libcgal-demo) with a lens on its head
 (centre: the mean of the vertices in the top 7% of the height; radius: --radius-mm, else 0.12
 of the height).
-  --polycube-resolution N  cubes along the longest axis of the surface (48)
-  --polycube-layers K      dilation of the cover in cubes (4)
-  --magnification M        area zoom of the focus patch (sqrt of its area ratio) (1.5)
-  --lens-support S         cover cells within S lens radii move (1.3)
-  --focus-fraction F       focus patch: triangles within F lens radii of the centre (0.5)
-  --bounding-box-cover     cover the whole bounding box instead of the polycube
-  --overwrite              replace a non-empty OUTDIR whole (else it is refused)
-  --allow-folds            write a result with flipped triangles (else exit status 3)
-outputs in OUTDIR (all or none): magnified.<input format>, report.json, surface.png, cover.vtu
+
+options (unit; default):
+)";
+
+const char* kSurfaceTail = R"(
+outputs in OUTDIR (all or none): magnified.<input format>, report.json (every named parameter
+once, under its name, in "parameters"), surface.png, cover.vtu
 exit status: 0 on success; 1 the data or the environment is wrong; 2 the command line is wrong
 (an out-of-range --centre-vertex included); 3 the result has flipped triangles (folds: a
 triangle whose normal turns by more than 90 degrees) and --allow-folds was not given (see
 lens4d --help).
 )";
 
-struct Usage : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-double number(const std::string& opt, const std::string& s) {
-  char* end = nullptr;
-  const double x = std::strtod(s.c_str(), &end);
-  if (s.empty() || *end != '\0') throw Usage(opt + ": '" + s + "' is not a number");
-  if (!std::isfinite(x)) throw Usage(opt + ": '" + s + "' is not a finite number");
-  return x;
-}
+using Usage = lens4d::Usage_error;
+using lens4d::parse_number;
 
 // Copies `member` of the gzipped tar `archive` to `dest`; false when not found.
 bool extract_from_tar_gz(const std::string& archive, const std::string& member,
@@ -89,11 +79,12 @@ bool extract_from_tar_gz(const std::string& archive, const std::string& member,
 }
 
 void write_report(const std::string& path, const std::string& input,
-                  const L4::Polycube_cover_3& cover, const L4::Sphere_lens_3& lens,
-                  const L4::Surface_magnification_result& r) {
+                  const nlohmann::ordered_json& parameters, const L4::Polycube_cover_3& cover,
+                  const L4::Sphere_lens_3& lens, const L4::Surface_magnification_result& r) {
   const L4::Surface_measures& m = r.measures;
   using Json = nlohmann::ordered_json;
   const Json j{{"input", input},
+               {"parameters", parameters},
                {"lens",
                 {{"centre", Json::array({lens.centre()[0], lens.centre()[1], lens.centre()[2]})},
                  {"radius", lens.radius()}}},
@@ -129,73 +120,120 @@ void write_report(const std::string& path, const std::string& input,
   lens4d::write_text_file(path, j.dump(2) + "\n");
 }
 
-struct Surface_args {
-  std::string input, outdir;
+/// Every choice of `lens4d surface`; the core's named parameters in `library` (Lens_request),
+/// the surface lens's own named parameters here, each under its name.
+struct Surface_request : lens4d::Lens_request {
+  Surface_request() { library.profile = L4::Lens_profile::PLATEAU; }
+  std::string input;
   long centre_vertex = -1;
   std::vector<double> centre_mm;
-  double radius = -1, zoom = 1.5, support = 1.3, focus = 0.5;
-  int resolution = 48, layers = 4;
-  bool box_cover = false, overwrite = false, input_given = false, allow_folds = false;
-  L4::Lens_profile profile = L4::Lens_profile::PLATEAU;
+  double radius = -1, focus_zoom = 1.5, lens_support = 1.3, focus_fraction = 0.5;
+  int polycube_resolution = 48, polycube_layers = 4;
+  bool box_cover = false;
 };
 
-Surface_args parse(const std::vector<std::string>& args) {
-  Surface_args a;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& o = args[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw Usage(o + " needs a value");
-      return args[++i];
-    };
-    if (o == "-o")
-      a.outdir = next();
-    else if (o == "--centre-vertex") {
-      const double v = number(o, next());
-      if (v < 0 || v != std::floor(v)) throw Usage("--centre-vertex needs an index >= 0");
-      a.centre_vertex = long(v);
-    } else if (o == "--centre-mm") {
-      std::stringstream ss(next());
-      std::string item;
-      while (std::getline(ss, item, ','))
-        a.centre_mm.push_back(number(o, item));
-      if (a.centre_mm.size() != 3) throw Usage("--centre-mm needs X,Y,Z");
-    } else if (o == "--radius-mm") {
-      a.radius = number(o, next());
-      if (!(a.radius > 0)) throw Usage("--radius-mm must be > 0");
-    } else if (o == "--magnification")
-      a.zoom = number(o, next());
-    else if (o == "--lens-support")
-      a.support = number(o, next());
-    else if (o == "--focus-fraction")
-      a.focus = number(o, next());
-    else if (o == "--profile")
-      a.profile = L4::profile_from_name(next());
-    else if (o == "--polycube-resolution")
-      a.resolution = int(number(o, next()));
-    else if (o == "--polycube-layers")
-      a.layers = int(number(o, next()));
-    else if (o == "--bounding-box-cover")
-      a.box_cover = true;
-    else if (o == "--overwrite")
-      a.overwrite = true;
-    else if (o == "--allow-folds")
-      a.allow_folds = true;
-    else if (!o.empty() && o[0] == '-')
-      throw Usage("unknown option '" + o + "'");
-    else if (!a.input_given) {
-      if (o.empty()) throw Usage("INPUT is empty ('')");
-      a.input = o;
-      a.input_given = true;
-    } else
-      throw Usage("more than one INPUT ('" + a.input + "', '" + o + "')");
-  }
-  if (!(a.zoom > 1)) throw Usage("--magnification must be > 1");
-  if (!(a.support > 0)) throw Usage("--lens-support must be > 0");
-  if (!(a.focus > 0 && a.focus <= 1)) throw Usage("--focus-fraction must be in (0, 1]");
-  if (a.layers < 0) throw Usage("--polycube-layers must be >= 0");
-  if (a.resolution < 1 || a.resolution > L4::max_polycube_resolution)
-    throw Usage("--polycube-resolution must be in [1, " +
-                std::to_string(L4::max_polycube_resolution) + "]");
+/// A number of the surface lens, in (low, inf) or [low, inf) (`closed`), or (0, 1] (`fraction`).
+template <typename T>
+lens4d::Setter<Surface_request> surface_number(T Surface_request::*field, double low, bool closed,
+                                               const char* what) {
+  return [=](Surface_request& r, const std::string& n, const std::string& v) {
+    const double x = parse_number(n, v);
+    if (std::is_integral<T>::value && x != std::floor(x))
+      throw Usage(n + ": '" + v + "' is not an integer");
+    if (closed ? !(x >= low) : !(x > low)) throw Usage(n + ": '" + v + "' must be " + what);
+    r.*field = T(x);
+  };
+}
+
+/// The options of `lens4d surface`, in the order of its --help: the core's named parameters
+/// come from the one list's rows (lens4d_cli.h), as in `lens4d magnify`.
+const std::vector<lens4d::Option<Surface_request>>& surface_options() {
+  using R = Surface_request;
+  using lens4d::core_parameter;
+  using lens4d::program;
+  using lens4d::shared_option;
+  static const std::vector<lens4d::Option<R>> options = lens4d::joined<R>(
+      {{
+           program({"--centre-vertex"}, "N", "the lens centre at this vertex of INPUT (-; -)",
+                   [](R& r, const std::string& n, const std::string& v) {
+                     const double x = parse_number(n, v);
+                     if (x < 0 || x != std::floor(x))
+                       throw Usage("--centre-vertex needs an index >= 0");
+                     r.centre_vertex = long(x);
+                   }),
+           program({"--centre-mm"}, "X,Y,Z", "the lens centre in the surface's coordinates (mm; -)",
+                   [](R& r, const std::string& n, const std::string& v) {
+                     r.centre_mm.clear();
+                     std::stringstream ss(v);
+                     for (std::string item; std::getline(ss, item, ',');)
+                       r.centre_mm.push_back(parse_number(n, item));
+                     if (r.centre_mm.size() != 3) throw Usage("--centre-mm needs X,Y,Z");
+                   }),
+           program({"--radius-mm"}, "R", "the lens radius (mm; 0.12 of the height without INPUT)",
+                   [](R& r, const std::string& n, const std::string& v) {
+                     r.radius = parse_number(n, v);
+                     if (!(r.radius > 0)) throw Usage("--radius-mm must be > 0");
+                   }),
+           // the surface lens's named parameters (surface_lens.h, polycube_cover.h), named after
+           // them
+           program({"--polycube-resolution"}, "N",
+                   "polycube_resolution: cubes along the longest axis of the surface (-; 48)",
+                   [](R& r, const std::string& n, const std::string& v) {
+                     surface_number(&R::polycube_resolution, 1, true, ">= 1")(r, n, v);
+                     if (r.polycube_resolution > L4::max_polycube_resolution)
+                       throw Usage("--polycube-resolution must be in [1, " +
+                                   std::to_string(L4::max_polycube_resolution) + "]");
+                   }),
+           program({"--polycube-layers"}, "K",
+                   "polycube_layers: dilation of the cover in cubes (-; 4)",
+                   surface_number(&R::polycube_layers, 0, true, ">= 0")),
+           program(
+               {"--focus-zoom", "--magnification"}, "Z",
+               "focus_zoom: area zoom of the focus patch (sqrt of its area ratio), > 1 (1; 1.5)",
+               surface_number(&R::focus_zoom, 1, false, "> 1")),
+           program({"--lens-support"}, "S",
+                   "lens_support: cover cells within S lens radii move (1; 1.3)",
+                   surface_number(&R::lens_support, 0, false, "> 0")),
+           program({"--focus-fraction"}, "F",
+                   "focus_fraction: focus patch: triangles within F lens radii of the centre, in "
+                   "(0, 1] (1; 0.5)",
+                   [](R& r, const std::string& n, const std::string& v) {
+                     surface_number(&R::focus_fraction, 0, false, "in (0, 1]")(r, n, v);
+                     if (r.focus_fraction > 1) throw Usage(n + ": '" + v + "' must be in (0, 1]");
+                   }),
+           program({"--bounding-box-cover"}, "",
+                   "cover the whole bounding box instead of the polycube",
+                   lens4d::flag(&R::box_cover)),
+           // the core's named parameters: the rows of `lens4d magnify`
+           core_parameter<R>("lens_profile", "plateau"),
+           shared_option<R>("--height"),
+           core_parameter<R>("lens_height"),
+           core_parameter<R>("plateau_fraction"),
+           core_parameter<R>("gaussian_width"),
+       },
+       lens4d::solver_parameters<R>(),
+       {
+           shared_option<R>("-o",
+                            "output folder (required); an existing non-empty OUTDIR is refused "
+                            "unless --overwrite"),
+           shared_option<R>("--overwrite"),
+           shared_option<R>("--allow-folds",
+                            "write a result with flipped triangles (else exit status 3)"),
+       }});
+  return options;
+}
+
+// The arguments through CLI11 (lens4d::read_command_line, lens4d_cli.cpp).
+Surface_request parse(const std::vector<std::string>& args) {
+  Surface_request a;
+  const lens4d::Command_line line = lens4d::read_command_line(surface_options(), a, args);
+  if (!line.unknown.empty()) throw Usage("unknown option '" + line.unknown + "'");
+  const std::vector<std::string>& pos = line.positionals;
+  if (!pos.empty() && pos[0].empty()) throw Usage("INPUT is empty ('')");
+  if (pos.size() > 1) throw Usage("more than one INPUT ('" + pos[0] + "', '" + pos[1] + "')");
+  if (!a.outdir_given) throw Usage("-o OUTDIR is required");
+  if (!pos.empty()) a.input = pos[0];
+  lens4d::check_lens_request(a);
   if (a.centre_vertex >= 0 && !a.centre_mm.empty())
     throw Usage("give --centre-vertex or --centre-mm, not both");
   if (!a.input.empty() && a.centre_vertex < 0 && a.centre_mm.empty())
@@ -204,12 +242,20 @@ Surface_args parse(const std::vector<std::string>& args) {
   return a;
 }
 
+/// The "parameters" of report.json: each named parameter once, under its name.
+nlohmann::ordered_json surface_parameters_json(const Surface_request& a) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(L4::internal::parameters_json(
+      a.library, a.segmentation, lens4d::parameter_names(surface_options())));
+  j["polycube_resolution"] = a.polycube_resolution;
+  j["polycube_layers"] = a.polycube_layers;
+  j["focus_zoom"] = a.focus_zoom;
+  j["lens_support"] = a.lens_support;
+  j["focus_fraction"] = a.focus_fraction;
+  return j;
+}
+
 int run(const std::vector<std::string>& args) {
-  bool outdir_given = false;
-  for (const std::string& o : args)
-    outdir_given = outdir_given || o == "-o";
-  if (!outdir_given) throw Usage("-o OUTDIR is required");
-  Surface_args a = parse(args);
+  const Surface_request a = parse(args);
   // checked and locked first; the outputs go to its temporary folder
   lens4d::Output_folder folder(a.outdir, a.overwrite, {a.input});
   std::string input = a.input;
@@ -244,14 +290,18 @@ int run(const std::vector<std::string>& args) {
           ? L4::Sphere_lens_3(L4::Point_3(a.centre_mm[0], a.centre_mm[1], a.centre_mm[2]), a.radius)
       : a.radius == -1 ? L4::top_of_surface_lens(s)
                        : L4::Sphere_lens_3(L4::top_of_surface_lens(s).centre(), a.radius);
-  auto np = L4::parameters::polycube_resolution(a.resolution).polycube_layers(a.layers);
+  auto np =
+      L4::parameters::polycube_resolution(a.polycube_resolution).polycube_layers(a.polycube_layers);
   const L4::Polycube_cover_3 cover =
       a.box_cover ? L4::make_bounding_box_cover(s, np) : L4::make_polycube_cover(s, np);
-  const L4::Surface_magnification_result r = L4::magnify_surface(s, cover, lens,
-                                                                 L4::parameters::focus_zoom(a.zoom)
-                                                                     .lens_support(a.support)
-                                                                     .focus_fraction(a.focus)
-                                                                     .lens_profile(a.profile));
+  const auto core =
+      lens4d::core_named_parameters(a.library, L4::parameters::focus_zoom(a.focus_zoom)
+                                                   .lens_support(a.lens_support)
+                                                   .focus_fraction(a.focus_fraction));
+  Surface_request used = a; // the report's parameters: the lens height used
+  used.library.lens_height = a.height_mm.value_or(a.height() * lens.radius());
+  const L4::Surface_magnification_result r =
+      L4::magnify_surface(s, cover, lens, core.lens_height(used.library.lens_height));
   const L4::Surface_measures& m = r.measures;
   if (m.flipped_triangles > 0 && !a.allow_folds)
     throw lens4d::Fold_error("the result has " + std::to_string(m.flipped_triangles) +
@@ -275,8 +325,8 @@ int run(const std::vector<std::string>& args) {
     phi.insert(phi.end(), {p[0], p[1], p[2]});
   L4::write_vtu(deformed, d + "/cover.vtu", {{"texture", 3, phi}},
                 {{"distortion", 1, r.cover.distortion.distortion}});
-  write_report(d + "/report.json", a.input.empty() ? "man.off (CGAL demo data)" : a.input, cover,
-               lens, r);
+  write_report(d + "/report.json", a.input.empty() ? "man.off (CGAL demo data)" : a.input,
+               surface_parameters_json(used), cover, lens, r);
   lens4d::check_test_failure_hook(4);
   folder.commit();
   std::cout << "lens4d surface: " << (a.input.empty() ? "man.off" : a.input) << " -> " << a.outdir
@@ -299,7 +349,7 @@ int run(const std::vector<std::string>& args) {
 int lens4d_surface_main(const std::vector<std::string>& args) {
   for (const std::string& a : args)
     if (a == "--help" || a == "-h") {
-      std::cout << kSurfaceHelp;
+      std::cout << kSurfaceHead << lens4d::options_help(surface_options()) << kSurfaceTail;
       return 0;
     }
   try {

@@ -8,6 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <functional>
+#include <map>
+
 namespace CGAL {
 namespace Lens4D {
 namespace internal {
@@ -15,15 +18,6 @@ namespace internal {
 namespace {
 
 using Json = nlohmann::ordered_json;
-
-Json region_json(const Region_statistics& r) {
-  return Json{{"cells", r.cells},
-              {"distortion_mean", r.distortion_mean},
-              {"distortion_max", r.distortion_max},
-              {"magnification_mean", r.magnification_mean},
-              {"magnification_min", r.magnification_min},
-              {"magnification_max", r.magnification_max}};
-}
 
 Json vector_json(const Eigen::Vector3d& v) {
   return Json::array({v[0], v[1], v[2]});
@@ -89,6 +83,41 @@ Json or_omitted(double v) {
   return v == -1.0 ? Json(nullptr) : Json(v);
 }
 
+/// The value of the named parameter `name` that the run used, as the report writes it (a
+/// choice by its name; -1, the documented "omitted", as null).
+Json parameter_json(const Options& o, const Segmentation_options& s, const std::string& name) {
+  const std::map<std::string, std::function<Json()>> values = {
+      {"mesh_resolution", [&] { return Json(o.mesh_resolution); }},
+      {"lens_profile", [&] { return Json(profile_name(o.profile)); }},
+      {"lens_height", [&] { return or_omitted(o.lens_height); }}, // null: each lens's radius
+      {"plateau_fraction", [&] { return Json(o.shape.plateau_fraction); }},
+      {"gaussian_width", [&] { return Json(o.shape.gaussian_width); }},
+      {"magnification", [&] { return or_omitted(o.magnification); }}, // null: no search
+      {"magnification_tolerance", [&] { return Json(o.magnification_tolerance); }},
+      {"refinement_stretch_ratio", [&] { return Json(o.refinement_stretch_ratio); }}, // 0: off
+      {"preserved_axis", [&] { return Json(preserved_axis_name(o.preserved_axis)); }},
+      {"centre_radius_fraction", [&] { return Json(o.centre_radius_fraction); }},
+      {"texture_transfer", [&] { return Json(o.texture_transfer); }},
+      {"laplacian_weights", [&] { return Json(laplacian_weights_name(o.laplacian_weights)); }},
+      {"flattening_weights", [&] { return Json(flattening_weights_name(o.flattening_weights)); }},
+      {"linear_solver", [&] { return Json(linear_solver_name(o.linear_solver)); }},
+      {"solver_tolerance", [&] { return Json(o.solver_tolerance); }},
+      {"convergence_threshold", [&] { return Json(o.convergence_threshold); }},
+      {"number_of_iterations", [&] { return Json(o.number_of_iterations); }},
+      {"interpolation", [&] { return Json(interpolation_name(o.interpolation)); }},
+      // not given: voxels in no cell keep their input value
+      {"background_value",
+       [&] { return o.has_background_value ? Json(o.background_value) : Json(nullptr); }},
+      {"lens_margin", [&] { return Json(s.lens_margin); }},
+      {"centre_skeleton", [&] { return Json(s.centre_skeleton); }},
+      {"extend_skeleton", [&] { return Json(s.extend_skeleton); }},
+  };
+  const auto v = values.find(name);
+  if (v == values.end())
+    throw Error(Error_code::INVALID_PARAMETER, "no report value for the parameter '" + name + "'");
+  return v->second();
+}
+
 /// Each named parameter once, under its name, with the value the run used (every row of the
 /// list internal/parameter_list.h that `lens4d magnify` sets; test_hostile checks the keys).
 Json parameters_json(const Volume_report& r, const Options& o, const Segmentation_options& s) {
@@ -97,29 +126,30 @@ Json parameters_json(const Volume_report& r, const Options& o, const Segmentatio
     j["mesh_size_mm"] = r.mesh_size; // the program's --mesh-size (Mesh_3 criteria: mesh.mesh_3)
   else
     j["mesh_resolution"] = o.mesh_resolution;
-  j["lens_profile"] = profile_name(o.profile);
-  j["lens_height"] = or_omitted(o.lens_height); // null: each lens's radius (lens.height_mm)
-  j["plateau_fraction"] = o.shape.plateau_fraction;
-  j["gaussian_width"] = o.shape.gaussian_width;
-  j["magnification"] = or_omitted(o.magnification); // null: no search, the height is given
-  j["magnification_tolerance"] = o.magnification_tolerance;
-  j["refinement_stretch_ratio"] = o.refinement_stretch_ratio; // 0: off
-  j["preserved_axis"] = preserved_axis_name(o.preserved_axis);
-  j["centre_radius_fraction"] = o.centre_radius_fraction;
-  j["texture_transfer"] = o.texture_transfer;
-  j["laplacian_weights"] = laplacian_weights_name(o.laplacian_weights);
-  j["flattening_weights"] = flattening_weights_name(o.flattening_weights);
-  j["linear_solver"] = linear_solver_name(o.linear_solver);
-  j["solver_tolerance"] = o.solver_tolerance;
-  j["convergence_threshold"] = o.convergence_threshold;
-  j["number_of_iterations"] = o.number_of_iterations;
-  j["interpolation"] = interpolation_name(o.interpolation);
-  // not given: voxels in no cell keep their input value
-  j["background_value"] = o.has_background_value ? Json(o.background_value) : Json(nullptr);
-  // skeleton lenses (--lens-labels); written for a sphere too, where they play no part
-  j["lens_margin"] = s.lens_margin;
-  j["centre_skeleton"] = s.centre_skeleton;
-  j["extend_skeleton"] = s.extend_skeleton;
+  // skeleton lenses (--lens-labels, the last three): written for a sphere too, where they play
+  // no part
+  for (const char* name : {"lens_profile",
+                           "lens_height",
+                           "plateau_fraction",
+                           "gaussian_width",
+                           "magnification",
+                           "magnification_tolerance",
+                           "refinement_stretch_ratio",
+                           "preserved_axis",
+                           "centre_radius_fraction",
+                           "texture_transfer",
+                           "laplacian_weights",
+                           "flattening_weights",
+                           "linear_solver",
+                           "solver_tolerance",
+                           "convergence_threshold",
+                           "number_of_iterations",
+                           "interpolation",
+                           "background_value",
+                           "lens_margin",
+                           "centre_skeleton",
+                           "extend_skeleton"})
+    j[name] = parameter_json(o, s, name);
   return j;
 }
 
@@ -181,12 +211,13 @@ Json results_json(const Volume_magnification& v) {
                                     "0.1 r around the lens centre"},
       {"centre_cell_average", l.centre_cell_average},
       {"centre_cells", l.centre_cells},
-      {"focus", region_json(l.focus)},
-      {"transition", region_json(l.transition)},
-      {"context", region_json(d.context)},
-      {"focus_by_texture", region_json(l.focus_by_texture)},
-      {"transition_by_texture", region_json(l.transition_by_texture)},
-      {"context_by_texture", region_json(d.context_by_texture)},
+      {"focus", region_json<Json>(l.focus)},
+      {"transition", region_json<Json>(l.transition)},
+      {"context", region_json<Json>(d.context)},
+      {"focus_by_texture", region_json<Json>(l.focus_by_texture)},
+      {"transition_by_texture", region_json<Json>(l.transition_by_texture)},
+      {"context_by_texture", region_json<Json>(d.context_by_texture)},
+      // the regions through the exported helper (IO/report.h), as the --compare section writes them
       {"regions_note", "focus: normalized lens distance < 0.5, transition: < 1, context: >= 1; "
                        "by output position of the cell, or by its texture position "
                        "(*_by_texture)"},
@@ -237,6 +268,14 @@ std::string volume_report_json(const Volume_report& r, const Options& o,
   outputs.push_back("report.json");
   j["outputs"] = outputs;
   return j.dump(2) + "\n";
+}
+
+std::string parameters_json(const Options& o, const Segmentation_options& s,
+                            const std::vector<std::string>& names) {
+  Json j = Json::object();
+  for (const std::string& name : names)
+    j[name] = parameter_json(o, s, name);
+  return j.dump();
 }
 
 void write_volume_report(const std::string& path, const Volume_report& r, const Options& o,

@@ -6,7 +6,9 @@
 
 #include "hostile_support.h"
 
+#include <CGAL_Lens4D/IO/mesh_io.h>
 #include <CGAL_Lens4D/IO/volume_io.h>
+#include <CGAL_Lens4D/grid_tetrahedralization.h>
 #include <CGAL_Lens4D/internal/options.h>
 #include <CGAL_Lens4D/internal/parameter_list.h>
 #include <CGAL_Lens4D/internal/segmentation_options.h>
@@ -14,6 +16,8 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <fstream>
 #include <cctype>
 #include <map>
 #include <set>
@@ -135,6 +139,15 @@ const std::map<std::string, std::pair<std::string, nlohmann::json>>& test_values
 
 const std::string kVolume = "options_list/v16.nii";
 
+/// report.json of the run `a` with `options` and `-o options_list/DIR` added (exit status 0).
+nlohmann::json run_report(Args a, const Args& options, const std::string& dir) {
+  a.insert(a.end(), options.begin(), options.end());
+  a.insert(a.end(), {"-o", "options_list/" + dir});
+  const Result r = run(a);
+  BOOST_TEST_REQUIRE(r.status == 0, r.err);
+  return nlohmann::json::parse(slurp("options_list/" + dir + "/report.json"));
+}
+
 nlohmann::json report_of(const Args& options, const std::string& dir) {
   if (!fs::exists(kVolume)) {
     fs::create_directories("options_list");
@@ -144,13 +157,9 @@ nlohmann::json report_of(const Args& options, const std::string& dir) {
       v.data[i] = double(i % 23);
     L4::write_volume(v, kVolume);
   }
-  Args a = {"magnify", kVolume,         "--radius-mm", "5",           "--mesh-resolution", "8",
-            "-q",      "--no-pictures", "--no-mesh",   "--overwrite", "--allow-folds"};
-  a.insert(a.end(), options.begin(), options.end());
-  a.insert(a.end(), {"-o", "options_list/" + dir});
-  const Result r = run(a);
-  BOOST_TEST_REQUIRE(r.status == 0, r.err);
-  return nlohmann::json::parse(slurp("options_list/" + dir + "/report.json"));
+  return run_report({"magnify", kVolume, "--radius-mm", "5", "--mesh-resolution", "8", "-q",
+                     "--no-pictures", "--no-mesh", "--overwrite", "--allow-folds"},
+                    options, dir);
 }
 
 } // namespace
@@ -199,30 +208,53 @@ BOOST_AUTO_TEST_CASE(defaults_are_the_list) {
   bad.validate();
 }
 
-// Each row with a flag has one block in --help: the flag, its value, its documentation, unit,
-// default and aliases; and no two rows share a flag or an alias.
-BOOST_AUTO_TEST_CASE(help_is_the_list) {
-  const Result help = run({"magnify", "--help"});
-  BOOST_TEST_REQUIRE(help.status == 0);
-  const std::map<std::string, std::string> blocks = help_blocks(help.out);
-  std::set<std::string> names;
+namespace {
+
+/// The rows of the list whose flag or an alias heads a block of `blocks` (a --help): each such
+/// block is headed by the row's flag (never by an alias), with the row's value name,
+/// documentation, unit and default (`defaults_here`: a subcommand's own default, by name), and
+/// lists every alias.
+std::set<std::string> check_help_rows(const std::map<std::string, std::string>& blocks,
+                                      const std::map<std::string, std::string>& defaults_here) {
+  std::set<std::string> found;
   for (const I::Parameter_info& p : I::user_parameters) {
+    if (p.flag[0] == '\0') continue;
     BOOST_TEST_CONTEXT("parameter " << p.name) {
-      if (p.flag[0] == '\0') continue;
-      BOOST_TEST(names.insert(p.flag).second, p.flag << " twice in the list");
+      for (const std::string& a : words(p.aliases))
+        BOOST_TEST(blocks.count(a) == 0, a << " heads its own block: it is an alias of " << p.flag);
       const auto b = blocks.find(p.flag);
-      BOOST_TEST_REQUIRE((b != blocks.end()), p.flag << " is not in --help");
+      if (b == blocks.end()) continue;
+      found.insert(p.name);
       const std::string text = squeeze(b->second);
       BOOST_TEST(words(text).at(1) == p.value);
       BOOST_TEST(text.find(squeeze(p.doc)) != std::string::npos, text);
+      const auto here = defaults_here.find(p.name);
       const std::string unit_default =
-          "(" + std::string(p.unit) + "; " + std::string(p.help_default) + ")";
+          "(" + std::string(p.unit) + "; " +
+          (here == defaults_here.end() ? p.help_default : here->second) + ")";
       BOOST_TEST(text.find(unit_default) != std::string::npos, unit_default << " not in " << text);
-      for (const std::string& a : words(p.aliases)) {
-        BOOST_TEST(names.insert(a).second, a << " twice in the list");
+      for (const std::string& a : words(p.aliases))
         BOOST_TEST(text.find(a) != std::string::npos, a << " not in " << text);
-      }
     }
+  }
+  return found;
+}
+
+} // namespace
+
+// Each row with a flag has one block in `lens4d magnify --help`: the flag, its value, its
+// documentation, unit, default and aliases; and no two rows share a flag or an alias.
+BOOST_AUTO_TEST_CASE(help_is_the_list) {
+  const Result help = run({"magnify", "--help"});
+  BOOST_TEST_REQUIRE(help.status == 0);
+  const std::set<std::string> found = check_help_rows(help_blocks(help.out), {});
+  std::set<std::string> names;
+  for (const I::Parameter_info& p : I::user_parameters) {
+    if (p.flag[0] == '\0') continue;
+    BOOST_TEST(found.count(p.name) == 1, p.flag << " is not in --help");
+    BOOST_TEST(names.insert(p.flag).second, p.flag << " twice in the list");
+    for (const std::string& a : words(p.aliases))
+      BOOST_TEST(names.insert(a).second, a << " twice in the list");
   }
 }
 
@@ -339,6 +371,147 @@ BOOST_AUTO_TEST_CASE(parser_keeps_todays_rules) {
   BOOST_TEST(r["parameters"]["linear_solver"] == "ldlt");
   BOOST_TEST(r["parameters"]["lens_profile"] == "spherical_cap");
   BOOST_TEST(r["lens"]["centre_mm"] == nlohmann::json::array({7.0, 6.0, 5.0})); // old spelling
+}
+
+namespace {
+
+/// The rows of the list that a subcommand sets (its --help shows exactly these), and its own
+/// defaults where they are not the library's.
+struct Subcommand_rows {
+  std::string name;
+  std::set<std::string> rows;
+  std::map<std::string, std::string> defaults_here;
+};
+
+std::vector<Subcommand_rows> subcommand_rows() {
+  const std::set<std::string> core = {
+      "lens_profile",          "lens_height",         "plateau_fraction", "gaussian_width",
+      "laplacian_weights",     "flattening_weights",  "linear_solver",    "solver_tolerance",
+      "convergence_threshold", "number_of_iterations"};
+  std::set<std::string> solid = core;
+  solid.insert(
+      {"magnification", "magnification_tolerance", "centre_radius_fraction", "texture_transfer"});
+  return {{"solid", solid, {{"lens_profile", "plateau"}}},
+          {"surface", core, {{"lens_profile", "plateau"}}},
+          {"apply", {"interpolation"}, {}}};
+}
+
+const std::string kSphere = "options_list/sphere.off";   // surface
+const std::string kSolidMesh = "options_list/grid.mesh"; // solid: a tetrahedral INPUT, used as is
+
+/// A UV sphere of radius 5 about (5, 5, 5): 24 meridians, 12 parallels, the poles first and last.
+void write_sphere(const std::string& path) {
+  const int nu = 24, nv = 12;
+  const double pi = std::acos(-1.0);
+  std::ofstream f(path);
+  f << "OFF\n" << 2 + (nv - 1) * nu << " " << 2 * nu * (nv - 1) << " 0\n5 5 10\n";
+  f.precision(17);
+  for (int j = 1; j < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      const double t = pi * j / nv, p = 2 * pi * i / nu;
+      f << 5 + 5 * std::sin(t) * std::cos(p) << " " << 5 + 5 * std::sin(t) * std::sin(p) << " "
+        << 5 + 5 * std::cos(t) << "\n";
+    }
+  f << "5 5 0\n";
+  const auto ring = [nu](int j, int i) { return 1 + (j - 1) * nu + i % nu; };
+  const int south = 1 + (nv - 1) * nu;
+  for (int i = 0; i < nu; ++i)
+    f << "3 0 " << ring(1, i) << " " << ring(1, i + 1) << "\n3 " << south << " "
+      << ring(nv - 1, i + 1) << " " << ring(nv - 1, i) << "\n";
+  for (int j = 1; j + 1 < nv; ++j)
+    for (int i = 0; i < nu; ++i)
+      f << "3 " << ring(j, i) << " " << ring(j + 1, i) << " " << ring(j + 1, i + 1) << "\n3 "
+        << ring(j, i) << " " << ring(j + 1, i + 1) << " " << ring(j, i + 1) << "\n";
+}
+
+/// report.json of `lens4d CMD` in the box [0, 10]^3 (solid: its grid mesh; surface: the sphere;
+/// a small lens, a coarse mesh) with `options`.
+nlohmann::json subcommand_report(const std::string& cmd, const Args& options,
+                                 const std::string& dir) {
+  if (!fs::exists(kSolidMesh)) {
+    fs::create_directories("options_list");
+    write_sphere(kSphere);
+    L4::write_medit_mesh(
+        L4::make_grid_tetrahedral_mesh(L4::Point_3(0, 0, 0), L4::Point_3(10, 10, 10), 9, 9, 9),
+        kSolidMesh);
+  }
+  Args a = cmd == "solid" ? Args{"solid", kSolidMesh, "--centre", "5,5,5", "--radius", "2.5", "-q"}
+                          : Args{"surface",     kSphere, "--centre-vertex",       "0",
+                                 "--radius-mm", "3",     "--polycube-resolution", "8"};
+  a.insert(a.end(), {"--overwrite", "--allow-folds"});
+  return run_report(a, options, dir);
+}
+
+} // namespace
+
+// The --help of solid, surface and apply shows the rows each sets, each block as the list
+// writes it; a row with no default of its own here is the very block of `magnify --help`.
+BOOST_AUTO_TEST_CASE(subcommand_help_is_the_list) {
+  const Result magnify = run({"magnify", "--help"});
+  const std::map<std::string, std::string> magnify_blocks = help_blocks(magnify.out);
+  for (const Subcommand_rows& c : subcommand_rows())
+    BOOST_TEST_CONTEXT("lens4d " << c.name) {
+      const Result help = run({c.name, "--help"});
+      BOOST_TEST_REQUIRE(help.status == 0);
+      const std::map<std::string, std::string> blocks = help_blocks(help.out);
+      const std::set<std::string> found = check_help_rows(blocks, c.defaults_here);
+      for (const std::string& name : c.rows)
+        BOOST_TEST(found.count(name) == 1, name << " is not in lens4d " << c.name << " --help");
+      for (const std::string& name : found) {
+        BOOST_TEST(c.rows.count(name) == 1, name << ": not expected in --help");
+        const std::string flag = I::find_user_parameter(name.c_str())->flag;
+        if (c.defaults_here.count(name) == 0)
+          BOOST_TEST(squeeze(blocks.at(flag)) == squeeze(magnify_blocks.at(flag)));
+      }
+    }
+}
+
+// Every flag and older alias of solid and surface puts its value under the parameter's name in
+// report.json's "parameters", once; the default run writes each of them.
+BOOST_AUTO_TEST_CASE(subcommand_flags_and_aliases_reach_the_report) {
+  for (const Subcommand_rows& c : subcommand_rows()) {
+    if (c.name == "apply") continue; // no report
+    BOOST_TEST_CONTEXT("lens4d " << c.name) {
+      const auto value = [&](const std::string& name) {
+        // the default profile here is plateau: another one shows that the option reaches it
+        return name == "lens_profile"
+                   ? std::pair<std::string, nlohmann::json>{"spherical_cap", "spherical_cap"}
+                   : test_values().at(name);
+      };
+      Args by_flag, by_alias;
+      for (const std::string& name : c.rows) {
+        if (name == "magnification") continue; // a run of its own (not with a height)
+        const I::Parameter_info& p = *I::find_user_parameter(name.c_str());
+        by_flag.insert(by_flag.end(), {p.flag, value(name).first});
+        const std::vector<std::string> a = words(p.aliases);
+        by_alias.insert(by_alias.end(), {a.empty() ? p.flag : a.back(), value(name).first});
+      }
+      const nlohmann::json f = subcommand_report(c.name, by_flag, c.name + "_by_flag");
+      const nlohmann::json a = subcommand_report(c.name, by_alias, c.name + "_by_alias");
+      const nlohmann::json d = subcommand_report(c.name, {}, c.name + "_default");
+      for (const std::string& name : c.rows)
+        BOOST_TEST_CONTEXT("parameter " << name) {
+          BOOST_TEST(d["parameters"].contains(name));
+          if (name == "magnification") continue;
+          BOOST_TEST(f["parameters"][name] == value(name).second,
+                     f["parameters"][name].dump() << " instead of " << value(name).second.dump());
+        }
+      BOOST_TEST(a["parameters"] == f["parameters"], a["parameters"].dump()
+                                                         << " vs " << f["parameters"].dump());
+      // the height used, when not given: H = r (2.5 for solid's, 3 for surface's lens)
+      BOOST_TEST(d["parameters"]["lens_height"] == (c.name == "solid" ? 2.5 : 3.0));
+      BOOST_TEST(d["parameters"]["lens_profile"] == "plateau");
+      // each parameter once: not again outside "parameters"
+      for (const auto& item : f.items())
+        BOOST_TEST(!f["parameters"].contains(item.key()), item.key() << " twice");
+      if (c.rows.count("magnification")) {
+        const nlohmann::json m =
+            subcommand_report(c.name, {"--magnification", "1.2"}, c.name + "_magnification");
+        BOOST_TEST(m["parameters"]["magnification"] == 1.2);
+        BOOST_TEST(d["parameters"]["magnification"] == nullptr);
+      }
+    }
+  }
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -98,6 +98,27 @@ nlohmann::json check_comparison(const L4::Volume_3& in, const std::string& dir,
     }
   }
   BOOST_TEST(c["best"] == best);
+  // every region of every method carries the keys of the report's regions (one writer,
+  // region_json of IO/report.h: magnification_min and _max were missing here), and the 4D
+  // method's regions are the report's own
+  std::vector<std::string> keys;
+  for (const auto& k : rep["results"]["focus"].items())
+    keys.push_back(k.key());
+  BOOST_TEST(keys.size() == 6u);
+  for (const nlohmann::json& m : c["methods"])
+    for (const char* region : {"focus", "transition", "context"})
+      BOOST_TEST_CONTEXT(m["method"] << " " << region) {
+        const nlohmann::json& g = m[region];
+        std::vector<std::string> got;
+        for (const auto& k : g.items())
+          got.push_back(k.key());
+        BOOST_TEST(got == keys, boost::test_tools::per_element());
+        if (g.value("cells", 0) > 0) {
+          BOOST_TEST(g["magnification_min"].get<double>() <= g["magnification_mean"].get<double>());
+          BOOST_TEST(g["magnification_mean"].get<double>() <= g["magnification_max"].get<double>());
+        }
+        if (m["method"] == "4d") BOOST_TEST(g == rep["results"][region]);
+      }
   BOOST_TEST(!c["criterion"].get<std::string>().empty());
   // the best classical lens's volume, checked here voxel by voxel
   const std::string best_file = "magnified_" + best + "." + ext;

@@ -68,12 +68,39 @@ struct Volume_report {
   std::vector<std::string> outputs;                    ///< files written next to the report
 };
 
+/// The figures of one region of a distortion report (`Region_statistics`: the focus, transition
+/// or context cells of a lens) as one JSON object with the six keys that report.json writes for
+/// each region, in this order: `cells`, `distortion_mean`, `distortion_max`,
+/// `magnification_mean`, `magnification_min`, `magnification_max`. The report of
+/// `volume_report_json()` and the `compare` section of `lens4d magnify --compare` both write
+/// their regions with it.
+///
+/// \tparam Json a JSON type of nlohmann-json (`nlohmann::ordered_json` keeps the key order
+///   above); the library does not depend on nlohmann-json in its interface, the caller includes
+///   it
+/// \param r the region's figures
+template <typename Json>
+Json region_json(const Region_statistics& r) {
+  return Json{{"cells", r.cells},
+              {"distortion_mean", r.distortion_mean},
+              {"distortion_max", r.distortion_max},
+              {"magnification_mean", r.magnification_mean},
+              {"magnification_min", r.magnification_min},
+              {"magnification_max", r.magnification_max}};
+}
+
 namespace internal {
 /// The report as JSON text (2-space indentation, keys in the order above).
 std::string volume_report_json(const Volume_report& report, const Options& o,
                                const Segmentation_options& s);
 void write_volume_report(const std::string& path, const Volume_report& report, const Options& o,
                          const Segmentation_options& s);
+/// The named parameters `names` (rows of internal/parameter_list.h) with their values in `o` and
+/// `s`, as one JSON object (text), each written as report.json's "parameters" writes it: the
+/// "parameters" of the reports of `lens4d solid` and `lens4d surface`. Throws INVALID_PARAMETER
+/// for a name the report does not write.
+std::string parameters_json(const Options& o, const Segmentation_options& s,
+                            const std::vector<std::string>& names);
 } // namespace internal
 
 /// The report as JSON text. Named parameters: those given to `magnify_volume()` and
