@@ -25,7 +25,7 @@ const char* kHelpHead = R"(lens4d - the 4D geometry lens (Li, Zhao & Qin) on vol
 usage:
   lens4d magnify [INPUT] [options] [-o OUTDIR]
   lens4d apply DEFORMATION INPUT -o OUTPUT [--interpolation auto|trilinear|nearest]
-               [--max-memory SIZE] [--allow-external-data]
+               [--max-memory SIZE] [--allow-external-data]   (lens4d apply --help)
   lens4d info INPUT
   lens4d surface [INPUT] ... -o OUTDIR   the lens on a triangle surface (lens4d surface --help)
   lens4d solid [SURFACE] [options] [-o OUTDIR]   (a solid textured model; lens4d solid --help)

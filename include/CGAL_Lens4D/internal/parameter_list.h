@@ -9,13 +9,15 @@
 // Made from this list (or checked against it):
 //   - the ranges that Options::validate() checks (`ranges::NAME`, src/options.cpp), with their
 //     messages, and the ranges the command line checks (exit status 2);
-//   - the option lines of `lens4d magnify --help` and the flag names and aliases that the
-//     parser accepts (tools/lens4d_options.cpp looks each row up by NAME);
+//   - the option lines of `lens4d magnify --help`, `lens4d solid --help`, `lens4d surface
+//     --help` and `lens4d apply --help`, and the flag names and aliases that their parsers
+//     accept (tools/lens4d_cli.h makes each shared row once, core_parameter(NAME); the
+//     subcommands list the rows they set);
 //   - checked by test_hostile's suite `options_list` (test/hostile/test_options_list.cpp): the
 //     defaults of internal::Options and internal::Segmentation_options (`defaults::NAME`), the
 //     manual's named-parameter table (doc/named_parameters.doxy, rows \np_NAME, used in
-//     doc/pages/named_parameters.md), --help, and the keys of report.json's "parameters", which
-//     each flag and alias reaches.
+//     doc/pages/named_parameters.md), each subcommand's --help, and the keys of the reports'
+//     "parameters" (magnify, solid, surface), which each flag and alias reaches.
 //
 // To add a named parameter that `lens4d magnify` sets:
 //   1. one row X(...) below (in a commented block of your area, like the segmentation block);
@@ -23,7 +25,10 @@
 //      space-separated ("" for none); FLAG "" when the program does not set it;
 //   2. its tag in named_parameters.h, its field in internal::Options (default: the row's) and
 //      its reading in read_options();
-//   3. one row `param("NAME", setter)` in magnify_options() of tools/lens4d_options.cpp;
+//   3. one row `param("NAME", setter)` in magnify_options() of tools/lens4d_options.cpp, or,
+//      when other subcommands set it too, its setter in core_parameter() (tools/lens4d_cli.h)
+//      and `core_parameter<R>("NAME")` in each subcommand's list (and the test's
+//      subcommand_rows());
 //   4. its \np_NAME row in doc/named_parameters.doxy with the same description, type and
 //      default text, its key in report.json's "parameters" (src/mesh_io/report.cpp), and a
 //      test value in test/hostile/test_options_list.cpp (the test fails until all are there).
