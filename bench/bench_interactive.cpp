@@ -18,12 +18,21 @@
 #include <ctime>
 #include <cstring>
 #include <string>
+#include <sys/resource.h>
 #include <vector>
 
 namespace L4 = CGAL::Lens4D;
 namespace P = CGAL::Lens4D::parameters;
 
 namespace {
+
+// Minor page faults so far: fresh memory touched (each costs microseconds in a VM, so the
+// allocations of a move show here rather than in its stage times).
+long page_faults() {
+  rusage u;
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_minflt;
+}
 
 double seconds(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -39,8 +48,10 @@ L4::Lens_set_3 lens_at(int n, int k) {
 struct Totals {
   double time = 0, cpu = 0, lift = 0, weights = 0, transfer = 0, flatten = 0, distortion = 0;
   int flatten_iterations = 0, cg = 0;
-  void add(const L4::Magnification_result& r, std::clock_t c0) {
+  long faults = 0;
+  void add(const L4::Magnification_result& r, std::clock_t c0, long f0) {
     cpu += double(std::clock() - c0) / CLOCKS_PER_SEC;
+    faults += page_faults() - f0;
     time += r.times.total;
     lift += r.times.lift;
     weights += r.times.weights;
@@ -60,9 +71,10 @@ void run(int n, int moves) {
   for (int k = 0; k <= moves; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
     const std::clock_t c0 = std::clock();
+    const long f0 = page_faults();
     cold_results.push_back(L4::magnify(mesh, lens_at(n, k)));
     cold_results.back().times.total = seconds(t0);
-    if (k > 0) cold.add(cold_results.back(), c0);
+    if (k > 0) cold.add(cold_results.back(), c0, f0);
   }
   // warm: one precomputation, then each move re-solved from the previous solution
   const auto tp = std::chrono::steady_clock::now();
@@ -74,9 +86,10 @@ void run(int n, int moves) {
   for (int k = 1; k <= moves; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
     const std::clock_t c0 = std::clock();
+    const long f0 = page_faults();
     L4::Magnification_result r = L4::magnify(pre, lens_at(n, k));
     r.times.total = seconds(t0);
-    warm.add(r, c0);
+    warm.add(r, c0, f0);
     const L4::Magnification_result& c = cold_results[std::size_t(k)];
     for (std::size_t i = 0; i < r.points.size(); ++i)
       max_dx = std::max(max_dx, (r.points[i] - c.points[i]).norm());
@@ -95,11 +108,13 @@ void run(int n, int moves) {
               per_cold, cold.transfer / moves, cold.flatten / moves,
               double(cold.flatten_iterations) / moves, double(cold.cg) / moves,
               per_warm / per_cold);
-  std::printf("    processor time per move (less sensitive to the load than the wall times "
-              "above): warm %.3f s, cold %.3f s\n",
-              warm.cpu / moves, cold.cpu / moves);
+  std::printf(
+      "    processor time per move (less sensitive to the load than the wall times "
+      "above): warm %.3f s, cold %.3f s; page faults (fresh 4 KB pages) per move: warm %ld, "
+      "cold %ld\n",
+      warm.cpu / moves, cold.cpu / moves, warm.faults / moves, cold.faults / moves);
   std::printf("    precomputation %.3f s, %.1f MB (mesh copy, pattern + slots, last solution and "
-              "its lifted cells); "
+              "its lifted cells, the buffers of a run); "
               "warm vs cold: max |dx| %.2e (box 1), centre zoom %.2e relative\n",
               pre_seconds, pre.memory_bytes() / 1048576.0, max_dx, max_dzoom);
 }

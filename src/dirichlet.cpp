@@ -106,7 +106,13 @@ void Dirichlet_laplacian::set_weights(const std::vector<Cell_weights>& w) {
 }
 
 Eigen::MatrixX3d Dirichlet_laplacian::fixed_rhs(const std::vector<Point_3>& values) const {
-  Eigen::MatrixX3d r = Eigen::MatrixX3d::Zero(A_.rows(), 3);
+  Eigen::MatrixX3d r;
+  fixed_rhs(values, r);
+  return r;
+}
+
+void Dirichlet_laplacian::fixed_rhs(const std::vector<Point_3>& values, Eigen::MatrixX3d& r) const {
+  r.setZero(A_.rows(), 3);
   for (std::size_t ci = 0; ci < cells_.size(); ++ci) {
     const Cell& c = cells_[ci];
     for (int e = 0; e < 6; ++e) {
@@ -118,14 +124,14 @@ Eigen::MatrixX3d Dirichlet_laplacian::fixed_rhs(const std::vector<Point_3>& valu
   }
   for (std::size_t i = 0; i < fixed_.size(); ++i)
     if (fixed_[i]) r.row(Eigen::Index(i)) = values[i].transpose();
-  return r;
 }
 
 Lifted_geometry compute_lifted_geometry(const std::vector<Cell>& cells,
                                         const std::vector<Point_4>& p4) {
   Lifted_geometry g;
-  g.copies.resize(cells.size());
   g.fem_weights.resize(cells.size());
+  g.fem_g.resize(cells.size());
+  g.fem_f_energy.resize(cells.size());
   for (std::size_t ci = 0; ci < cells.size(); ++ci)
     update_lifted_cell(cells[ci], p4, g, ci);
   return g;
@@ -133,8 +139,30 @@ Lifted_geometry compute_lifted_geometry(const std::vector<Cell>& cells,
 
 void update_lifted_cell(const Cell& c, const std::vector<Point_4>& p4, Lifted_geometry& g,
                         std::size_t ci) {
-  g.copies[ci] = isometric_copy_3({p4[c[0]], p4[c[1]], p4[c[2]], p4[c[3]]});
-  g.fem_weights[ci] = fem_weights_from_copy(g.copies[ci]);
+  const std::array<Point_3, 4> copy = isometric_copy_3({p4[c[0]], p4[c[1]], p4[c[2]], p4[c[3]]});
+  g.fem_weights[ci] = fem_weights_from_copy(copy);
+  copy_cell_vectors(copy, &g.fem_weights[ci], g.fem_g[ci], g.fem_f_energy[ci]);
+}
+
+void copy_cell_vectors(const std::array<Point_3, 4>& copy, const Cell_weights* w, Cell_vectors& g,
+                       double& f_energy) {
+  for (Eigen::Vector3d& v : g)
+    v.setZero();
+  double fe = 0;
+  for (int e = 0; e < 6; ++e) {
+    const int a = cell_edge_vertices[e][0], b = cell_edge_vertices[e][1];
+    const Eigen::Vector3d f = copy[a] - copy[b];
+    if (w) {
+      g[a] += (*w)[e] * f;
+      g[b] -= (*w)[e] * f;
+      fe += (*w)[e] * f.squaredNorm();
+    } else {
+      g[a] += f;
+      g[b] -= f;
+      fe += f.squaredNorm();
+    }
+  }
+  f_energy = fe;
 }
 
 } // namespace internal

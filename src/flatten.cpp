@@ -5,6 +5,7 @@
 #include "internal/dirichlet.h"
 #include "internal/polar_3.h"
 #include "internal/sparse_solver.h"
+#include "internal/workspace.h"
 
 #include <Eigen/Dense>
 #include <Eigen/SVD>
@@ -104,12 +105,30 @@ const std::vector<Weights6>& flattening_edge_weights(const Tetrahedral_mesh_3& m
   return geometry.fem_weights;
 }
 
+// G and sum_e w_e |f_e|^2 per cell for weights other than the FEM ones of `geometry` (and Gu,
+// G for unit weights, when the local step is unweighted), from the isometric copies again.
+void other_cell_vectors(const Tetrahedral_mesh_3& mesh, const std::vector<Point_4>& p4,
+                        const std::vector<Weights6>& w, bool unit, std::vector<Cell_vectors>& G,
+                        std::vector<double>& f_energy, std::vector<Cell_vectors>& Gu) {
+  const std::size_t nc = mesh.cells.size();
+  G.resize(nc);
+  f_energy.resize(nc);
+  Gu.resize(unit ? nc : 0);
+  for (std::size_t ci = 0; ci < nc; ++ci) {
+    const Cell& c = mesh.cells[ci];
+    const Copy copy = isometric_copy_3({p4[c[0]], p4[c[1]], p4[c[2]], p4[c[3]]});
+    copy_cell_vectors(copy, &w[ci], G[ci], f_energy[ci]);
+    double unused;
+    if (unit) copy_cell_vectors(copy, nullptr, Gu[ci], unused);
+  }
+}
+
 } // namespace
 
 Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vector<Point_4>& p4,
                                   const Options& o, const Lifted_geometry* geometry,
                                   Dirichlet_laplacian* laplacian,
-                                  const std::vector<Point_3>* initial) {
+                                  const std::vector<Point_3>* initial, Workspace* workspace) {
   const std::size_t n = mesh.points.size(), nc = mesh.cells.size();
   if (p4.size() != n)
     throw Error(Error_code::INVALID_MESH, "flattening: one 4D point per vertex needed");
@@ -127,7 +146,12 @@ Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vec
     own_geo = compute_lifted_geometry(mesh.cells, p4);
     geometry = &own_geo;
   }
-  const std::vector<Copy>& copies = geometry->copies;
+  std::unique_ptr<Workspace> own_ws;
+  if (!workspace) {
+    own_ws.reset(new Workspace);
+    workspace = own_ws.get();
+  }
+  Flatten_workspace& ws = workspace->flatten;
 
   const bool weighted_local = o.flattening_weights == Flattening_weights::COTANGENT ||
                               o.flattening_weights == Flattening_weights::SCALED_COTANGENT;
@@ -135,14 +159,16 @@ Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vec
   const std::vector<Weights6>& w =
       flattening_edge_weights(mesh, p4, *geometry, o.flattening_weights, own_w);
   if (!laplacian->holds(w)) laplacian->set_weights(w); // the transfer's when they are the same
-  const Eigen::MatrixX3d fixed_rhs = laplacian->fixed_rhs(mesh.points);
+  laplacian->fixed_rhs(mesh.points, ws.fixed_rhs);
+  ws.Br_fixed = ws.fixed_rhs;
   const bool spd = o.flattening_weights != Flattening_weights::PAPER;
   Sparse_system_solver solver(laplacian->matrix(), o.linear_solver, spd, o.solver_tolerance,
-                              "flattening", /*symmetric=*/true);
+                              "flattening", /*symmetric=*/true, &workspace->solver);
 
   // Initial guess: drop the fourth coordinate (paper Sec. 5), or (warm start) a previous
   // solution; fixed vertices at the input.
-  Eigen::MatrixX3d X(Eigen::Index(n), 3);
+  Eigen::MatrixX3d& X = ws.X;
+  X.resize(Eigen::Index(n), 3);
   const bool warm = initial && initial->size() == n;
   if (warm) solver.set_relative_reduction(inner_residual_reduction);
   for (std::size_t i = 0; i < n; ++i)
@@ -166,47 +192,30 @@ Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vec
   if (!(diag > 0))
     throw Error(Error_code::DEGENERATE_CELL, "flattening: the mesh has a zero bounding box");
 
-  std::vector<Eigen::Matrix3d> R(nc);
-  // Per cell and vertex a, G_a = sum over the cell's edges (a, b) of w_e f_e minus the same over
-  // its edges (b, a), f_e the edge of the isometric copy: with d_e = x_a - x_b,
-  // sum_e w_e d_e f_e^T = sum_a x_a G_a^T and the cell's part of the right-hand side at a is
-  // R G_a. They do not change between iterations (nor does sum_e w_e |f_e|^2), so the local
-  // step and the right-hand side read 4 vectors per cell instead of 6 edges.
-  typedef std::array<Eigen::Vector3d, 4> Cell_vectors;
-  std::vector<Cell_vectors> G(nc), Gu(weighted_local ? 0 : nc); // Gu: unit weights
-  std::vector<double> f_energy(nc);
-  for (std::size_t ci = 0; ci < nc; ++ci) {
-    Cell_vectors& g = G[ci];
-    for (Eigen::Vector3d& v : g)
-      v.setZero();
-    double fe = 0;
-    for (int e = 0; e < 6; ++e) {
-      const int a = cell_edge_vertices[e][0], b = cell_edge_vertices[e][1];
-      const Eigen::Vector3d f = copies[ci][a] - copies[ci][b];
-      g[a] += w[ci][e] * f;
-      g[b] -= w[ci][e] * f;
-      fe += w[ci][e] * f.squaredNorm();
-      if (!weighted_local) {
-        if (e == 0)
-          for (Eigen::Vector3d& v : Gu[ci])
-            v.setZero();
-        Gu[ci][a] += f;
-        Gu[ci][b] -= f;
-      }
-    }
-    f_energy[ci] = fe;
-  }
+  // The cells' G (dirichlet.h) and sum_e w_e |f_e|^2: they do not change between iterations;
+  // the lifted geometry holds them for the FEM weights.
+  std::vector<Cell_vectors> own_g, Gu; // Gu: unit weights
+  std::vector<double> own_fe;
+  const bool fem = &w == &geometry->fem_weights;
+  if (!fem || !weighted_local) other_cell_vectors(mesh, p4, w, !weighted_local, own_g, own_fe, Gu);
+  const std::vector<Cell_vectors>& G = fem ? geometry->fem_g : own_g;
+  const std::vector<double>& f_energy = fem ? geometry->fem_f_energy : own_fe;
   // Row-major copies for the per-cell loops (cache friendly); X, B stay column-major for the
   // solver.
-  typedef Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> Rows;
-  Rows Xr = X, Br(Eigen::Index(n), 3);
+  Rows_3& Xr = ws.Xr;
+  Rows_3& Br = ws.Br;
+  Xr = X;
   // Rotations and the energy E(X, R(X)) = sum_cells sum_e w_e |d_e - R f_e|^2, evaluated as
-  // sum_e w_e |d_e|^2 - 2 tr(R^T sum_e w_e d_e f_e^T) + sum_e w_e |f_e|^2.
-  auto local_step = [&]() {
+  // sum_e w_e |d_e|^2 - 2 tr(R^T sum_e w_e d_e f_e^T) + sum_e w_e |f_e|^2. With `rhs`, also the
+  // right-hand side of the next global step, sum over the cells of R G_a at each free vertex a
+  // (added cell by cell in their order, as a pass after the local step would): the rotations
+  // are used as they are found and not kept.
+  auto local_step = [&](bool rhs) {
     double energy = 0;
     constexpr std::size_t block = 64; // cells whose rotations are found together
-    Eigen::Matrix3d Sw[block], Su[block];
+    Eigen::Matrix3d Sw[block], Su[block], R[block];
     double dd[block];
+    if (rhs) Br = ws.Br_fixed;
     for (std::size_t c0 = 0; c0 < nc; c0 += block) {
       const std::size_t m = std::min(block, nc - c0);
       for (std::size_t k = 0; k < m; ++k) {
@@ -230,26 +239,26 @@ Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vec
             Su[k].noalias() += x[a] * Gu[ci][a].transpose();
         }
       }
-      closest_rotations(weighted_local ? Sw : Su, &R[c0], m);
+      closest_rotations(weighted_local ? Sw : Su, R, m);
       for (std::size_t k = 0; k < m; ++k)
-        energy += dd[k] - 2.0 * R[c0 + k].cwiseProduct(Sw[k]).sum() + f_energy[c0 + k];
+        energy += dd[k] - 2.0 * R[k].cwiseProduct(Sw[k]).sum() + f_energy[c0 + k];
+      if (rhs)
+        for (std::size_t k = 0; k < m; ++k) {
+          const Cell& c = mesh.cells[c0 + k];
+          for (int a = 0; a < 4; ++a)
+            if (!fixed[c[a]]) Br.row(Eigen::Index(c[a])) += (R[k] * G[c0 + k][a]).transpose();
+        }
     }
     return energy;
   };
 
   Flattening_result res;
-  Eigen::MatrixX3d B(Eigen::Index(n), 3);
-  res.energies.push_back(local_step());
+  res.energies.push_back(local_step(true));
   for (int it = 0; it < o.number_of_iterations; ++it) {
-    Br = fixed_rhs;
-    for (std::size_t ci = 0; ci < nc; ++ci) {
-      const Cell& c = mesh.cells[ci];
-      for (int a = 0; a < 4; ++a)
-        if (!fixed[c[a]]) Br.row(Eigen::Index(c[a])) += (R[ci] * G[ci][a]).transpose();
-    }
-    B = Br;
-    Eigen::MatrixX3d Xn = X;
-    solver.solve(B, Xn, &res.solve);
+    ws.B = Br;
+    Eigen::MatrixX3d& Xn = ws.Xn;
+    Xn = X;
+    solver.solve(ws.B, Xn, &res.solve);
     if (axis >= 0) // slice mode: not solved, the rest coordinate (decoupled columns)
       for (std::size_t i = 0; i < n; ++i)
         Xn(Eigen::Index(i), axis) = mesh.points[i][axis];
@@ -259,7 +268,8 @@ Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vec
     Xr = X;
     ++res.iterations;
     res.moves.push_back(move);
-    res.energies.push_back(local_step());
+    const bool last = move < o.convergence_threshold || it + 1 == o.number_of_iterations;
+    res.energies.push_back(local_step(!last));
     if (move < o.convergence_threshold) {
       res.converged = true;
       break;
@@ -272,6 +282,13 @@ Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vec
   for (std::size_t i = 0; i < n; ++i)
     res.points[i] = X.row(Eigen::Index(i)).transpose();
   return res;
+}
+
+Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vector<Point_4>& p4,
+                                  const Options& o, const Lifted_geometry* geometry,
+                                  Dirichlet_laplacian* laplacian,
+                                  const std::vector<Point_3>* initial) {
+  return flatten_4d_mesh(mesh, p4, o, geometry, laplacian, initial, nullptr);
 }
 
 } // namespace internal

@@ -33,7 +33,7 @@ std::size_t Precomputation_data::update_geometry(const std::vector<Point_4>& p4,
                                                  const std::vector<double>& h) {
   laplacian.forget_weights(); // the weights it holds may be the ones about to change
   const std::size_t nc = mesh.cells.size();
-  if (geometry.copies.size() != nc || geometry_heights.size() != h.size()) {
+  if (geometry.size() != nc || geometry_heights.size() != h.size()) {
     geometry_heights.clear();
     geometry = compute_lifted_geometry(mesh.cells, p4);
     geometry_heights = h;
@@ -65,10 +65,9 @@ std::size_t Precomputation_data::memory_bytes() const {
   b += std::size_t(A.nonZeros()) * (sizeof(double) + sizeof(int)) +              // pattern + values
        std::size_t(A.outerSize() + 1) * sizeof(int) + nc * 16 * sizeof(int) + n; // slots, flags
   b += (previous_points.size() + previous_texture.size()) * sizeof(Point_3);
-  b += geometry.copies.size() * sizeof(geometry.copies[0]) +
-       geometry.fem_weights.size() * sizeof(Cell_weights) +
+  b += geometry.size() * (sizeof(Cell_weights) + sizeof(Cell_vectors) + sizeof(double)) +
        geometry_heights.size() * sizeof(double);
-  return b;
+  return b + workspace.bytes();
 }
 
 namespace {
@@ -116,14 +115,19 @@ Magnification_result magnify_once(Precomputation_data& d, const Lens_set_3& lens
   Stage_clock clock(o.progress);
   Magnification_result res;
   const Tetrahedral_mesh_3& m = d.mesh;
-  std::vector<Point_3> guess_points, guess_texture;
+  Workspace& ws = d.workspace;
+  std::vector<Point_3>& guess_points = ws.guess_points;
+  std::vector<Point_3>& guess_texture = ws.guess_texture;
   if (warm) res.warm_start = warm_guess(d, lenses, guess_points, guess_texture);
 
   res.heights = internal::compute_lens_heights(m.points, lenses, o.profile, o.lens_height, o.shape);
   res.lens_height_used = o.lens_height < 0 ? lenses[0].lens->radius() : o.lens_height;
   for (const auto& e : lenses.entries())
     res.lens_heights.push_back((o.lens_height < 0 ? e.lens->radius() : o.lens_height) * e.strength);
-  const std::vector<Point_4> p4 = lift_to_4d(m.points, res.heights);
+  std::vector<Point_4>& p4 = ws.p4; // lift_to_4d, in a kept buffer
+  p4.resize(m.points.size());
+  for (std::size_t i = 0; i < m.points.size(); ++i)
+    p4[i] << m.points[i], res.heights[i];
   res.times.lift = clock.lap("lift");
 
   // Isometric copies and FEM weights of the 4D cells: shared by the transfer and the
@@ -135,13 +139,13 @@ Magnification_result magnify_once(Precomputation_data& d, const Lens_set_3& lens
   const bool has_guess = res.warm_start > 0;
   if (o.texture_transfer)
     res.texture = harmonic_texture_transfer(m, p4, o, &res.transfer_solve, &geometry, &d.laplacian,
-                                            has_guess ? &guess_texture : nullptr);
+                                            has_guess ? &guess_texture : nullptr, &ws);
   else
     res.texture = m.texture;
   res.times.transfer = clock.lap("transfer");
 
   res.flattening =
-      flatten_4d_mesh(m, p4, o, &geometry, &d.laplacian, has_guess ? &guess_points : nullptr);
+      flatten_4d_mesh(m, p4, o, &geometry, &d.laplacian, has_guess ? &guess_points : nullptr, &ws);
   res.points = std::move(res.flattening.points);
   res.flattening.points.clear();
   res.times.flatten = clock.lap("flatten");

@@ -44,10 +44,11 @@ struct Csr {
   const double* values = nullptr;
   std::vector<int> own_outer, own_inner; // when the rows are not A's own columns
   std::vector<double> own_values;
-  std::vector<int> diagonal; // position of each row's diagonal entry in `inner`
+  std::vector<int>& diagonal; // position of each row's diagonal entry in `inner`
   /// `symmetric`: A equals its transpose, pattern and values (a Dirichlet matrix): its
-  /// columns are its rows and are read in place.
-  Csr(const SpMat& A, bool symmetric) {
+  /// columns are its rows and are read in place. `diagonal_storage`: where `diagonal` lives.
+  Csr(const SpMat& A, bool symmetric, std::vector<int>& diagonal_storage)
+      : diagonal(diagonal_storage) {
     n = A.rows();
     if (symmetric && A.isCompressed()) {
       outer = A.outerIndexPtr();
@@ -158,16 +159,18 @@ struct Column_recurrences {
 // Jacobi: z = r / d, fused into the update pass.
 int block_pcg(const Csr& A, const Eigen::VectorXd& inv_diag, const Eigen::MatrixX3d& B,
               Eigen::MatrixX3d& Xc, double tol, double reduction, int max_iterations,
-              double* max_residual) {
+              double* max_residual, Solver_workspace& ws) {
   const std::size_t n = std::size_t(A.n);
-  typedef Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> Rows;
-  Rows X = Xc, R(A.n, 3), P(A.n, 3), Q(A.n, 3);
-  const Rows Bm = B;
-  double* x = X.data();
-  double* r = R.data();
-  double* p = P.data();
-  double* q = Q.data();
-  const double* b = Bm.data();
+  ws.x = Xc;
+  ws.r.resize(A.n, 3);
+  ws.p.resize(A.n, 3);
+  ws.t.resize(A.n, 3);
+  ws.b = B;
+  double* x = ws.x.data();
+  double* r = ws.r.data();
+  double* p = ws.p.data();
+  double* q = ws.t.data();
+  const double* b = ws.b.data();
   const double* id = inv_diag.data();
   double dummy[3];
   A.multiply(x, q, nullptr, dummy);
@@ -227,7 +230,7 @@ int block_pcg(const Csr& A, const Eigen::VectorXd& inv_diag, const Eigen::Matrix
     worst = std::max(worst, cg.bn[c] > 0 ? std::sqrt(s) / cg.bn[c] : 0.0);
   }
   *max_residual = worst;
-  Xc = X;
+  Xc = ws.x;
   return cg.any() ? -it : it;
 }
 
@@ -241,19 +244,21 @@ int block_pcg(const Csr& A, const Eigen::VectorXd& inv_diag, const Eigen::Matrix
 // `wd`: w / d_i, `dtl`: d_i / w.
 int block_pcg_eisenstat(const Csr& A, const Eigen::VectorXd& diag, const double* wd,
                         const double* dtl, const Eigen::MatrixX3d& B, Eigen::MatrixX3d& Xc,
-                        double tol, double reduction, int max_iterations, double* max_residual) {
+                        double tol, double reduction, int max_iterations, double* max_residual,
+                        Solver_workspace& ws) {
   const std::size_t n = std::size_t(A.n);
-  typedef Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> Rows;
-  Rows X = Xc, R(A.n, 3), Rh(A.n, 3), P(A.n, 3), T(A.n, 3), U(A.n, 3), W(A.n, 3);
-  const Rows Bm = B;
-  double* x = X.data();
-  double* r = R.data();
-  double* rh = Rh.data();
-  double* p = P.data();
-  double* t = T.data();
-  double* u = U.data();
-  double* w = W.data();
-  const double* b = Bm.data();
+  ws.x = Xc;
+  for (Rows_3* v : {&ws.r, &ws.rh, &ws.p, &ws.t, &ws.u, &ws.w})
+    v->resize(A.n, 3);
+  ws.b = B;
+  double* x = ws.x.data();
+  double* r = ws.r.data();
+  double* rh = ws.rh.data();
+  double* p = ws.p.data();
+  double* t = ws.t.data();
+  double* u = ws.u.data();
+  double* w = ws.w.data();
+  const double* b = ws.b.data();
   const double* dg = diag.data();
   const int* o = A.outer;
   const int* dp = A.diagonal.data();
@@ -376,26 +381,27 @@ int block_pcg_eisenstat(const Csr& A, const Eigen::VectorXd& diag, const double*
   for (int c = 0; c < 3; ++c)
     worst = std::max(worst, cg.bn[c] > 0 ? std::sqrt(rr[c]) / cg.bn[c] : 0.0);
   *max_residual = worst;
-  Xc = X;
+  Xc = ws.x;
   return cg.any() ? -it : it;
 }
 } // namespace
 
+// The block CG's vectors and diagonals (inv_diag: Jacobi preconditioner; wd = w / d_i and
+// dt = d_i / w, d = diag: CONJUGATE_GRADIENT_SSOR) are in the workspace.
 struct Sparse_system_solver::Impl {
   const SpMat& A;
-  Eigen::VectorXd inv_diag;    // Jacobi preconditioner of the block CG
-  std::unique_ptr<Csr> csr;    // A row by row, for the block CG
-  std::vector<double> ssor_wd; // w / d_i, for CONJUGATE_GRADIENT_SSOR
-  std::vector<double> ssor_dt; // d_i / w
-  Eigen::VectorXd diag;
+  Solver_workspace own;
+  Solver_workspace& ws;
+  std::unique_ptr<Csr> csr; // A row by row, for the block CG
   Eigen::SimplicialLDLT<SpMat> ldlt;
   Eigen::SparseLU<SpMat> lu;
-  explicit Impl(const SpMat& a) : A(a) {}
+  Impl(const SpMat& a, Solver_workspace* w) : A(a), ws(w ? *w : own) {}
 };
 
 Sparse_system_solver::Sparse_system_solver(const SpMat& A, Linear_solver kind, bool spd, double tol,
-                                           const char* what, bool symmetric)
-    : impl_(new Impl(A)), kind_(kind), tol_(tol), what_(what) {
+                                           const char* what, bool symmetric,
+                                           Solver_workspace* workspace)
+    : impl_(new Impl(A, workspace)), kind_(kind), tol_(tol), what_(what) {
   if (kind_ == Linear_solver::AUTOMATIC)
     kind_ = spd ? Linear_solver::CONJUGATE_GRADIENT_SSOR : Linear_solver::SIMPLICIAL_LDLT;
   auto fail = [&](const char* how) {
@@ -404,24 +410,26 @@ Sparse_system_solver::Sparse_system_solver(const SpMat& A, Linear_solver kind, b
   };
   switch (kind_) {
   case Linear_solver::CONJUGATE_GRADIENT:
-  case Linear_solver::CONJUGATE_GRADIENT_SSOR:
-    impl_->inv_diag = A.diagonal();
+  case Linear_solver::CONJUGATE_GRADIENT_SSOR: {
+    Solver_workspace& ws = impl_->ws;
+    ws.inv_diag = A.diagonal();
     for (Eigen::Index i = 0; i < A.rows(); ++i) {
-      if (!(impl_->inv_diag[i] > 0))
+      if (!(ws.inv_diag[i] > 0))
         fail("needs a positive diagonal (the matrix is not positive definite)");
-      impl_->inv_diag[i] = 1.0 / impl_->inv_diag[i];
+      ws.inv_diag[i] = 1.0 / ws.inv_diag[i];
     }
-    impl_->csr.reset(new Csr(A, symmetric));
+    impl_->csr.reset(new Csr(A, symmetric, ws.diagonal));
     if (kind_ == Linear_solver::CONJUGATE_GRADIENT_SSOR) {
-      impl_->diag = A.diagonal();
-      impl_->ssor_wd.resize(std::size_t(A.rows()));
-      impl_->ssor_dt.resize(std::size_t(A.rows()));
+      ws.diag = A.diagonal();
+      ws.wd.resize(std::size_t(A.rows()));
+      ws.dt.resize(std::size_t(A.rows()));
       for (Eigen::Index i = 0; i < A.rows(); ++i) {
-        impl_->ssor_wd[std::size_t(i)] = ssor_relaxation / impl_->diag[i];
-        impl_->ssor_dt[std::size_t(i)] = impl_->diag[i] / ssor_relaxation;
+        ws.wd[std::size_t(i)] = ssor_relaxation / ws.diag[i];
+        ws.dt[std::size_t(i)] = ws.diag[i] / ssor_relaxation;
       }
     }
     break;
+  }
   case Linear_solver::SIMPLICIAL_LDLT:
     impl_->ldlt.compute(A);
     if (impl_->ldlt.info() != Eigen::Success) fail("factorization failed (matrix singular?)");
@@ -446,13 +454,14 @@ void Sparse_system_solver::solve(const Eigen::MatrixX3d& B, Eigen::MatrixX3d& X,
       kind_ == Linear_solver::CONJUGATE_GRADIENT_SSOR) {
     const int max_it = int(std::max<Eigen::Index>(1000, 4 * impl_->A.rows()));
     double residual = 0;
-    Eigen::MatrixX3d Xn = X;
+    Solver_workspace& ws = impl_->ws;
+    Eigen::MatrixX3d& Xn = ws.xn;
+    Xn = X;
     const int it =
         kind_ == Linear_solver::CONJUGATE_GRADIENT_SSOR
-            ? block_pcg_eisenstat(*impl_->csr, impl_->diag, impl_->ssor_wd.data(),
-                                  impl_->ssor_dt.data(), B, Xn, ssor_residual_factor * tol_,
-                                  reduction_, max_it, &residual)
-            : block_pcg(*impl_->csr, impl_->inv_diag, B, Xn, tol_, reduction_, max_it, &residual);
+            ? block_pcg_eisenstat(*impl_->csr, ws.diag, ws.wd.data(), ws.dt.data(), B, Xn,
+                                  ssor_residual_factor * tol_, reduction_, max_it, &residual, ws)
+            : block_pcg(*impl_->csr, ws.inv_diag, B, Xn, tol_, reduction_, max_it, &residual, ws);
     if (it < 0 || !Xn.allFinite())
       throw Error(Error_code::SOLVER_FAILED,
                   std::string("the ") + what_ + " system: conjugate gradient did not converge in " +

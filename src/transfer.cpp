@@ -3,6 +3,7 @@
 
 #include "internal/dirichlet.h"
 #include "internal/sparse_solver.h"
+#include "internal/workspace.h"
 #include <CGAL_Lens4D/texture_transfer.h>
 
 #include <memory>
@@ -11,12 +12,11 @@ namespace CGAL {
 namespace Lens4D {
 namespace internal {
 
-std::vector<Point_3> harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh,
-                                               const std::vector<Point_4>& p4, const Options& o,
-                                               Solve_statistics* stats,
-                                               const Lifted_geometry* geometry,
-                                               Dirichlet_laplacian* laplacian,
-                                               const std::vector<Point_3>* initial) {
+std::vector<Point_3>
+harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh, const std::vector<Point_4>& p4,
+                          const Options& o, Solve_statistics* stats,
+                          const Lifted_geometry* geometry, Dirichlet_laplacian* laplacian,
+                          const std::vector<Point_3>* initial, Workspace* workspace) {
   const std::size_t n = mesh.points.size();
   if (p4.size() != n || mesh.texture.size() != n)
     throw Error(Error_code::INVALID_MESH,
@@ -38,11 +38,18 @@ std::vector<Point_3> harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh,
     }
     laplacian->set_weights(weights);
   }
-  const Eigen::MatrixX3d B = laplacian->fixed_rhs(mesh.texture);
+  std::unique_ptr<Workspace> own_ws;
+  if (!workspace) {
+    own_ws.reset(new Workspace);
+    workspace = own_ws.get();
+  }
+  Eigen::MatrixX3d& B = workspace->transfer_rhs;
+  laplacian->fixed_rhs(mesh.texture, B);
   Sparse_system_solver solver(laplacian->matrix(), o.linear_solver,
                               o.laplacian_weights == Laplacian_weights::FEM, o.solver_tolerance,
-                              "harmonic texture transfer", /*symmetric=*/true);
-  Eigen::MatrixX3d X(Eigen::Index(n), 3);
+                              "harmonic texture transfer", /*symmetric=*/true, &workspace->solver);
+  Eigen::MatrixX3d& X = workspace->transfer_x;
+  X.resize(Eigen::Index(n), 3);
   // Initial guess: the rest texture, or (warm start) a previous solution on the free vertices.
   const std::vector<char>& fixed = laplacian->fixed();
   const bool warm = initial && initial->size() == n;
@@ -62,6 +69,15 @@ std::vector<Point_3> harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh,
   for (std::size_t i = 0; i < n; ++i)
     phi[i] = X.row(Eigen::Index(i)).transpose();
   return phi;
+}
+
+std::vector<Point_3> harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh,
+                                               const std::vector<Point_4>& p4, const Options& o,
+                                               Solve_statistics* stats,
+                                               const Lifted_geometry* geometry,
+                                               Dirichlet_laplacian* laplacian,
+                                               const std::vector<Point_3>* initial) {
+  return harmonic_texture_transfer(mesh, p4, o, stats, geometry, laplacian, initial, nullptr);
 }
 
 } // namespace internal

@@ -37,6 +37,8 @@ public:
   /// Right-hand side of the fixed part for the last weights: values on fixed rows,
   /// sum w x_fixed on free rows next to fixed vertices, 0 elsewhere.
   Eigen::MatrixX3d fixed_rhs(const std::vector<Point_3>& values) const;
+  /// The same into `r` (resized; no allocation when it has the size already).
+  void fixed_rhs(const std::vector<Point_3>& values, Eigen::MatrixX3d& r) const;
 
 private:
   const std::vector<Cell>& cells_;
@@ -50,10 +52,25 @@ private:
 /// The mesh's boundary flags (computed when absent); throws NO_FIXED_VERTEX when none is set.
 std::vector<char> boundary_flags_or_compute(const Tetrahedral_mesh_3& mesh);
 
-/// Per-cell geometry of the lifted mesh that the transfer and the flattening share.
+/// Per cell and vertex a, G_a = sum over the cell's edges (a, b) of w_e f_e minus the same
+/// over its edges (b, a), f_e the edge of the isometric copy t^F and w_e its weight: with
+/// d_e = x_a - x_b, sum_e w_e d_e f_e^T = sum_a x_a G_a^T, and the cell's part of the
+/// flattening's right-hand side at a is R G_a (the local step and the right-hand side read 4
+/// vectors per cell instead of 6 edges).
+typedef std::array<Eigen::Vector3d, 4> Cell_vectors;
+
+/// G of `copy` for the weights `w` (unit weights when null), and sum_e w_e |f_e|^2.
+void copy_cell_vectors(const std::array<Point_3, 4>& copy, const Cell_weights* w, Cell_vectors& g,
+                       double& f_energy);
+
+/// Per-cell geometry of the lifted mesh that the transfer and the flattening share. The
+/// isometric copies are not kept (isometric_copy_3 recomputes them, bit for bit): only what
+/// the stages read.
 struct Lifted_geometry {
-  std::vector<std::array<Point_3, 4>> copies; ///< isometric 3D copies t^F of the 4D cells
-  std::vector<Cell_weights> fem_weights;      ///< FEM cotangent weights (from the copies)
+  std::vector<Cell_weights> fem_weights; ///< FEM cotangent weights (from the copies)
+  std::vector<Cell_vectors> fem_g;       ///< G of the copies for the FEM weights
+  std::vector<double> fem_f_energy;      ///< sum_e w_e |f_e|^2 for the FEM weights
+  std::size_t size() const { return fem_weights.size(); }
 };
 
 /// Throws DEGENERATE_CELL for a flat 4D cell.

@@ -9,6 +9,7 @@
 #include "cell_locator.h"
 
 #include "dirichlet.h"
+#include "workspace.h"
 #include <CGAL_Lens4D/magnify.h>
 
 #include <memory>
@@ -32,6 +33,8 @@ struct Precomputation_data {
   /// Brings `geometry` to the heights `h` (the lift of the mesh points), recomputing only the
   /// cells with a changed height; returns the number recomputed.
   std::size_t update_geometry(const std::vector<Point_4>& p4, const std::vector<double>& h);
+
+  Workspace workspace; // the buffers of a run, kept for the next one
 
   // The last solution, for warm starts.
   bool has_previous = false;

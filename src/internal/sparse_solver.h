@@ -8,6 +8,7 @@
 #define CGAL_LENS4D_INTERNAL_SPARSE_SOLVER_H
 
 #include <CGAL_Lens4D/texture_transfer.h>
+#include "workspace.h"
 
 #include <Eigen/Sparse>
 
@@ -21,10 +22,12 @@ class Sparse_system_solver {
 public:
   /// `positive_definite`: what AUTOMATIC may assume of A; `symmetric`: A equals its
   /// transpose (pattern and values), so the conjugate gradients read it in place (A must
-  /// then outlive the solver and not change). Throws SOLVER_FAILED when a factorization fails.
+  /// then outlive the solver and not change). `workspace`: the conjugate gradients' buffers
+  /// (own ones when null; it must outlive the solver). Throws SOLVER_FAILED when a
+  /// factorization fails.
   Sparse_system_solver(const Eigen::SparseMatrix<double>& A, Linear_solver kind,
                        bool positive_definite, double tolerance, const char* what,
-                       bool symmetric = false);
+                       bool symmetric = false, Solver_workspace* workspace = nullptr);
   ~Sparse_system_solver();
   /// Solves A X = B; X holds the initial guess on entry. When the guess already meets the
   /// tolerance it is returned unchanged (so exact inputs stay exact). Throws SOLVER_FAILED.
