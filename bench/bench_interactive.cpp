@@ -46,13 +46,15 @@ L4::Lens_set_3 lens_at(int n, int k) {
 }
 
 struct Totals {
-  double time = 0, cpu = 0, lift = 0, weights = 0, transfer = 0, flatten = 0, distortion = 0;
+  double time = 0, cpu = 0, check = 0, lift = 0, weights = 0, transfer = 0, flatten = 0,
+         distortion = 0;
   int flatten_iterations = 0, cg = 0;
   long faults = 0;
   void add(const L4::Magnification_result& r, std::clock_t c0, long f0) {
     cpu += double(std::clock() - c0) / CLOCKS_PER_SEC;
     faults += page_faults() - f0;
     time += r.times.total;
+    check += r.times.check;
     lift += r.times.lift;
     weights += r.times.weights;
     transfer += r.times.transfer;
@@ -103,9 +105,11 @@ void run(int n, int moves) {
               per_warm, warm.lift / moves, warm.weights / moves, warm.transfer / moves,
               warm.flatten / moves, warm.distortion / moves,
               double(warm.flatten_iterations) / moves, double(warm.cg) / moves);
-  std::printf("    cold one-call %.3f s (transfer %.3f, flatten %.3f); %.1f flattening iterations, "
+  std::printf("    cold one-call %.3f s (check %.3f, lift %.3f, weights %.3f, transfer %.3f, "
+              "flatten %.3f, distortion %.3f); %.1f flattening iterations, "
               "%.0f CG iterations per move; warm/cold time ratio %.2f\n",
-              per_cold, cold.transfer / moves, cold.flatten / moves,
+              per_cold, cold.check / moves, cold.lift / moves, cold.weights / moves,
+              cold.transfer / moves, cold.flatten / moves, cold.distortion / moves,
               double(cold.flatten_iterations) / moves, double(cold.cg) / moves,
               per_warm / per_cold);
   std::printf(

@@ -40,9 +40,21 @@ inline Eigen::Matrix3d closest_rotation_svd(const Eigen::Matrix3d& S) {
 /// than 1e-8 the new iterate is orthogonal to machine precision. R[l] is written for every
 /// lane; ok[l] is false where det S is not clearly positive or Newton did not settle (the
 /// caller then uses the SVD).
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__AVX__)
+// The lanes' loops are vectorized; on a processor with AVX they are also compiled for it (4
+// lanes per instruction instead of SSE2's 2), chosen at run time. Every lane computes the same
+// IEEE operations in the same order either way (no FMA: target "avx" does not allow the
+// compiler to contract, and Eigen's own packets stay SSE2: they follow __AVX__, which the
+// target attribute does not define), so the rotations are bit for bit the same.
+#define CGAL_LENS4D_POLAR_AVX 1
+#define CGAL_LENS4D_POLAR_INLINE __attribute__((always_inline)) inline
+#else
+#define CGAL_LENS4D_POLAR_INLINE inline
+#endif
+
 /// v[l] = sqrt(v[l]) (as SIMD where the compiler would not: std::sqrt may set errno).
 template <int L>
-inline void lane_sqrt(double* v) {
+CGAL_LENS4D_POLAR_INLINE void lane_sqrt(double* v) {
   int l = 0;
 #if defined(__SSE2__)
   for (; l + 1 < L; l += 2)
@@ -53,7 +65,8 @@ inline void lane_sqrt(double* v) {
 }
 
 template <int L>
-void newton_polar_lanes(const Eigen::Matrix3d* S, Eigen::Matrix3d* R, bool* ok) {
+CGAL_LENS4D_POLAR_INLINE void newton_polar_lanes(const Eigen::Matrix3d* S, Eigen::Matrix3d* R,
+                                                 bool* ok) {
   double x[9][L], c[9][L];
   bool active[L];
   for (int l = 0; l < L; ++l) {
@@ -141,7 +154,8 @@ inline Eigen::Matrix3d closest_rotation(const Eigen::Matrix3d& S) {
 }
 
 /// closest_rotation of S[0 .. count-1] into R (the same values), 8 matrices at a time.
-inline void closest_rotations(const Eigen::Matrix3d* S, Eigen::Matrix3d* R, std::size_t count) {
+CGAL_LENS4D_POLAR_INLINE void closest_rotations_lanes(const Eigen::Matrix3d* S, Eigen::Matrix3d* R,
+                                                      std::size_t count) {
   constexpr int L = 8;
   std::size_t i = 0;
   for (; i + L <= count; i += L) {
@@ -152,6 +166,24 @@ inline void closest_rotations(const Eigen::Matrix3d* S, Eigen::Matrix3d* R, std:
   }
   for (; i < count; ++i)
     R[i] = closest_rotation(S[i]);
+}
+
+#ifdef CGAL_LENS4D_POLAR_AVX
+__attribute__((target("avx"))) inline void
+closest_rotations_avx(const Eigen::Matrix3d* S, Eigen::Matrix3d* R, std::size_t count) {
+  closest_rotations_lanes(S, R, count);
+}
+#endif
+
+inline void closest_rotations(const Eigen::Matrix3d* S, Eigen::Matrix3d* R, std::size_t count) {
+#ifdef CGAL_LENS4D_POLAR_AVX
+  static const bool avx = __builtin_cpu_supports("avx");
+  if (avx) {
+    closest_rotations_avx(S, R, count);
+    return;
+  }
+#endif
+  closest_rotations_lanes(S, R, count);
 }
 
 } // namespace internal
