@@ -54,6 +54,12 @@ Dirichlet_laplacian::Dirichlet_laplacian(std::size_t n, const std::vector<Cell>&
     std::sort(inner.begin() + std::ptrdiff_t(begin), inner.end());
     outer[i + 1] = int(inner.size());
   }
+  for (std::size_t ci = 0; ci < cells.size(); ++ci) {
+    int f = 0;
+    for (Index v : cells[ci])
+      f += fixed_[v] ? 1 : 0;
+    if (f > 0 && f < 4) mixed_cells_.push_back(ci);
+  }
   A_.resize(Eigen::Index(n), Eigen::Index(n));
   A_.resizeNonZeros(Eigen::Index(inner.size()));
   std::copy(inner.begin(), inner.end(), A_.innerIndexPtr());
@@ -113,7 +119,7 @@ Eigen::MatrixX3d Dirichlet_laplacian::fixed_rhs(const std::vector<Point_3>& valu
 
 void Dirichlet_laplacian::fixed_rhs(const std::vector<Point_3>& values, Eigen::MatrixX3d& r) const {
   r.setZero(A_.rows(), 3);
-  for (std::size_t ci = 0; ci < cells_.size(); ++ci) {
+  for (std::size_t ci : mixed_cells_) { // the others add nothing
     const Cell& c = cells_[ci];
     for (int e = 0; e < 6; ++e) {
       const Index i = c[cell_edge_vertices[e][0]], j = c[cell_edge_vertices[e][1]];

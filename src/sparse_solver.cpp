@@ -295,9 +295,19 @@ int block_pcg_eisenstat(const Csr& A, const Eigen::VectorXd& diag, const double*
   }
   Column_recurrences cg(bb, rr, rz0, tol, reduction);
   int it = 0;
+  // The new direction p = (D/w) rh + beta p of the last iteration is formed row by row in the
+  // backward sweep of the next one (which reads p at its own row only): one pass less.
+  bool pending = false;
+  double beta[3] = {0, 0, 0};
   for (; it < max_iterations && cg.any(); ++it) {
     // t = E^-T p
     for (std::size_t i = n; i-- > 0;) {
+      double* pi = p + 3 * i;
+      if (pending) {
+        const double dt = dtl[i];
+        for (int c = 0; c < 3; ++c)
+          if (cg.active[c]) pi[c] = dt * rh[3 * i + std::size_t(c)] + beta[c] * pi[c];
+      }
       double s0 = 0, s1 = 0, s2 = 0;
       for (int k = o[i + 1] - 1; k > dp[i]; --k) { // descending: row i + 1 comes last
         const double a = v[k];
@@ -306,7 +316,6 @@ int block_pcg_eisenstat(const Csr& A, const Eigen::VectorXd& diag, const double*
         s1 += a * tj[1];
         s2 += a * tj[2];
       }
-      const double* pi = p + 3 * i;
       double* ti = t + 3 * i;
       ti[0] = (pi[0] - s0) * wd[i];
       ti[1] = (pi[1] - s1) * wd[i];
@@ -362,20 +371,12 @@ int block_pcg_eisenstat(const Csr& A, const Eigen::VectorXd& diag, const double*
         rz_new[c] += dt * rh[k] * rh[k];
       }
     }
-    double beta[3];
     bool update;
     if (!cg.directions(rr, rz_new, beta, &update)) {
       it = max_iterations;
       break;
     }
-    if (!update) continue;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double dt = dtl[i];
-      for (int c = 0; c < 3; ++c) {
-        const std::size_t k = 3 * i + std::size_t(c);
-        if (cg.active[c]) p[k] = dt * rh[k] + beta[c] * p[k];
-      }
-    }
+    pending = update;
   }
   double worst = 0;
   for (int c = 0; c < 3; ++c)

@@ -47,6 +47,7 @@ private:
   std::vector<std::array<int, 16>>
       slot_; // per cell: value index of (i,j),(j,i) per edge, then 4 diagonals
   const std::vector<Cell_weights>* w_ = nullptr;
+  std::vector<std::size_t> mixed_cells_; // cells with a fixed and a free vertex (fixed_rhs)
 };
 
 /// The mesh's boundary flags (computed when absent); throws NO_FIXED_VERTEX when none is set.
