@@ -84,7 +84,7 @@ void run(int n, int moves) {
   const double pre_seconds = seconds(tp);
   L4::magnify(pre, lens_at(n, 0));
   Totals warm;
-  double max_dx = 0, max_dzoom = 0;
+  double max_dx = 0, max_dphi = 0, max_dzoom = 0;
   for (int k = 1; k <= moves; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
     const std::clock_t c0 = std::clock();
@@ -95,6 +95,8 @@ void run(int n, int moves) {
     const L4::Magnification_result& c = cold_results[std::size_t(k)];
     for (std::size_t i = 0; i < r.points.size(); ++i)
       max_dx = std::max(max_dx, (r.points[i] - c.points[i]).norm());
+    for (std::size_t i = 0; i < r.texture.size(); ++i)
+      max_dphi = std::max(max_dphi, (r.texture[i] - c.texture[i]).norm());
     max_dzoom =
         std::max(max_dzoom, std::abs(r.centre_magnification() / c.centre_magnification() - 1));
   }
@@ -119,8 +121,8 @@ void run(int n, int moves) {
       warm.cpu / moves, cold.cpu / moves, warm.faults / moves, cold.faults / moves);
   std::printf("    precomputation %.3f s, %.1f MB (mesh copy, pattern + slots, last solution and "
               "its lifted cells, the buffers of a run); "
-              "warm vs cold: max |dx| %.2e (box 1), centre zoom %.2e relative\n",
-              pre_seconds, pre.memory_bytes() / 1048576.0, max_dx, max_dzoom);
+              "warm vs cold: max |dx| %.2e, max |dphi| %.2e (box 1), centre zoom %.2e relative\n",
+              pre_seconds, pre.memory_bytes() / 1048576.0, max_dx, max_dphi, max_dzoom);
 }
 
 } // namespace

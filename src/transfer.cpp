@@ -12,6 +12,13 @@ namespace CGAL {
 namespace Lens4D {
 namespace internal {
 
+// Warm starts: the conjugate gradients also stop once the residual is this factor times the
+// one of the guess (the shifted previous texture). Measured at 30^3 (bench_interactive, 6
+// moves): max |phi_warm - phi_cold| 1.1e-7 -> 8.9e-6 for a box of 1 (the warm positions are
+// 2.1e-4 from the cold ones), transfer CG iterations 17 -> 12 per move; with 1e-2, 8 and 9e-5.
+// Cold runs (no guess) solve to the tolerance only.
+const double warm_residual_reduction = 1e-3;
+
 std::vector<Point_3>
 harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh, const std::vector<Point_4>& p4,
                           const Options& o, Solve_statistics* stats,
@@ -55,6 +62,7 @@ harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh, const std::vector<Poin
   const bool warm = initial && initial->size() == n;
   for (std::size_t i = 0; i < n; ++i)
     X.row(Eigen::Index(i)) = (warm && !fixed[i] ? (*initial)[i] : mesh.texture[i]).transpose();
+  if (warm) solver.set_relative_reduction(warm_residual_reduction);
   solver.solve(B, X, stats);
   // Slice-preserving mode (issue 13): the preserved coordinate of phi is not the harmonic one
   // (on the lifted mesh z is not harmonic) but its rest value, exactly, so that each output
