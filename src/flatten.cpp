@@ -123,6 +123,32 @@ void other_cell_vectors(const Tetrahedral_mesh_3& mesh, const std::vector<Point_
   }
 }
 
+// Initial guess: drop the fourth coordinate (paper Sec. 5), or (warm start, returns true) a
+// previous solution; fixed vertices at the input.
+// Slice mode (issue 13): the preserved column stays at rest (also in a warm start's guess),
+// the global step does not solve it (the columns are independent) and the local step is
+// unchanged: the closest rotation in 3D, with that constraint on X. Alternating the two
+// minimises the energy over the constrained X. Rotations restricted to those about the axis
+// (the copy's slice normal, its gradient of z, mapped onto the axis; a 2D polar step) were
+// measured worse at every zoom (bench_compare --slice-only, 30^3, in-plane focus s1/s2 mean
+// 1.299 against 1.254 at in-plane zoom 2, 1.754 against 1.564 at 3), so they are not used.
+bool initial_positions(const Tetrahedral_mesh_3& mesh, const std::vector<Point_4>& p4,
+                       const std::vector<char>& fixed, const std::vector<Point_3>* initial,
+                       int axis, Eigen::MatrixX3d& X) {
+  const std::size_t n = mesh.points.size();
+  X.resize(Eigen::Index(n), 3);
+  const bool warm = initial && initial->size() == n;
+  for (std::size_t i = 0; i < n; ++i)
+    X.row(Eigen::Index(i)) = (fixed[i] ? mesh.points[i]
+                              : warm   ? (*initial)[i]
+                                       : Point_3(p4[i].head<3>()))
+                                 .transpose();
+  if (axis >= 0)
+    for (std::size_t i = 0; i < n; ++i)
+      X(Eigen::Index(i), axis) = mesh.points[i][axis];
+  return warm;
+}
+
 } // namespace
 
 Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vector<Point_4>& p4,
@@ -165,28 +191,10 @@ Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vec
   Sparse_system_solver solver(laplacian->matrix(), o.linear_solver, spd, o.solver_tolerance,
                               "flattening", /*symmetric=*/true, &workspace->solver);
 
-  // Initial guess: drop the fourth coordinate (paper Sec. 5), or (warm start) a previous
-  // solution; fixed vertices at the input.
   Eigen::MatrixX3d& X = ws.X;
-  X.resize(Eigen::Index(n), 3);
-  const bool warm = initial && initial->size() == n;
-  if (warm) solver.set_relative_reduction(inner_residual_reduction);
-  for (std::size_t i = 0; i < n; ++i)
-    X.row(Eigen::Index(i)) = (fixed[i] ? mesh.points[i]
-                              : warm   ? (*initial)[i]
-                                       : Point_3(p4[i].head<3>()))
-                                 .transpose();
-  // Slice mode (issue 13): the preserved column stays at rest (also in a warm start's guess),
-  // the global step does not solve it (the columns are independent) and the local step is
-  // unchanged: the closest rotation in 3D, with that constraint on X. Alternating the two
-  // minimises the energy over the constrained X. Rotations restricted to those about the axis
-  // (the copy's slice normal, its gradient of z, mapped onto the axis; a 2D polar step) were
-  // measured worse at every zoom (bench_compare --slice-only, 30^3, in-plane focus s1/s2 mean
-  // 1.299 against 1.254 at in-plane zoom 2, 1.754 against 1.564 at 3), so they are not used.
   const int axis = int(o.preserved_axis);
-  if (axis >= 0)
-    for (std::size_t i = 0; i < n; ++i)
-      X(Eigen::Index(i), axis) = mesh.points[i][axis];
+  if (initial_positions(mesh, p4, fixed, initial, axis, X))
+    solver.set_relative_reduction(inner_residual_reduction);
   const auto bb = bounding_box(mesh.points);
   const double diag = (bb.second - bb.first).norm();
   if (!(diag > 0))
