@@ -92,8 +92,10 @@ struct Precomputation_data;
 /// CGAL's `Surface_mesh_deformation::preprocess()/deform()`): a copy of the mesh, its checks
 /// (validity, boundary), the sparsity pattern and slots of the Dirichlet systems, the last
 /// solution (texture and positions), from which the next solve warm-starts when the lens moved
-/// or changed strength, and the lifted cells of the last run (isometric copies and FEM
-/// weights: only the cells whose heights change are recomputed, to the same values).
+/// or changed strength, the lifted cells of the last run (FEM weights and the flattening's
+/// per-cell vectors of the isometric copies: only the cells whose heights change are
+/// recomputed, to the same values), and the buffers of a run (solver vectors, iterates), so
+/// that a re-solve allocates no fresh memory.
 ///
 /// Throws `Error` for an empty or invalid mesh (`check_tetrahedral_mesh`, conformity
 /// excepted), inverted or degenerate cells, NaN, or no boundary vertex.
