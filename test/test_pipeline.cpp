@@ -195,12 +195,18 @@ BOOST_AUTO_TEST_CASE(closest_rotations_match_the_svd) {
     if (i % 5 == 1) S[i] = 1e-6 * Q;        // exact rotation
     if (i % 7 == 2) S[i] = -S[i];           // det < 0
     if (i % 11 == 3) S[i].col(2).setZero(); // rank 2
+    if (i % 13 == 4)                        // nearly singular (det > 0)
+      S[i] = 1e-6 * Q * Eigen::Vector3d(1.0, 0.5, 1e-7).asDiagonal() * Q2;
   }
   S[0].setZero();
-  std::vector<Eigen::Matrix3d> R(S.size());
+  std::vector<Eigen::Matrix3d> R(S.size()), R_generic(S.size());
   L4::internal::closest_rotations(S.data(), R.data(), S.size());
+  // the lanes compiled for the baseline instruction set (closest_rotations may run the AVX
+  // copy of the same code): bit for bit the same rotations
+  L4::internal::closest_rotations_lanes(S.data(), R_generic.data(), S.size());
   double worst = 0, orth = 0;
   for (std::size_t i = 0; i < S.size(); ++i) {
+    BOOST_TEST((R[i] - R_generic[i]).norm() == 0.0);
     BOOST_TEST((R[i] - L4::internal::closest_rotation(S[i])).norm() == 0.0);
     orth = std::max(orth, (R[i].transpose() * R[i] - Eigen::Matrix3d::Identity()).norm());
     BOOST_TEST(R[i].determinant() == 1.0, boost::test_tools::tolerance(1e-12));
