@@ -3,6 +3,7 @@
 
 #include "internal/dirichlet.h"
 #include "internal/sparse_solver.h"
+#include "internal/workspace.h"
 #include <CGAL_Lens4D/texture_transfer.h>
 
 #include <memory>
@@ -11,12 +12,18 @@ namespace CGAL {
 namespace Lens4D {
 namespace internal {
 
-std::vector<Point_3> harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh,
-                                               const std::vector<Point_4>& p4, const Options& o,
-                                               Solve_statistics* stats,
-                                               const Lifted_geometry* geometry,
-                                               Dirichlet_laplacian* laplacian,
-                                               const std::vector<Point_3>* initial) {
+// Warm starts: the conjugate gradients also stop once the residual is this factor times the
+// one of the guess (the shifted previous texture). Measured at 30^3 (bench_interactive, 6
+// moves): max |phi_warm - phi_cold| 1.1e-7 -> 8.9e-6 for a box of 1 (the warm positions are
+// 2.1e-4 from the cold ones), transfer CG iterations 17 -> 12 per move; with 1e-2, 8 and 9e-5.
+// Cold runs (no guess) solve to the tolerance only.
+const double warm_residual_reduction = 1e-3;
+
+std::vector<Point_3>
+harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh, const std::vector<Point_4>& p4,
+                          const Options& o, Solve_statistics* stats,
+                          const Lifted_geometry* geometry, Dirichlet_laplacian* laplacian,
+                          const std::vector<Point_3>* initial, Workspace* workspace) {
   const std::size_t n = mesh.points.size();
   if (p4.size() != n || mesh.texture.size() != n)
     throw Error(Error_code::INVALID_MESH,
@@ -38,16 +45,24 @@ std::vector<Point_3> harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh,
     }
     laplacian->set_weights(weights);
   }
-  const Eigen::MatrixX3d B = laplacian->fixed_rhs(mesh.texture);
+  std::unique_ptr<Workspace> own_ws;
+  if (!workspace) {
+    own_ws.reset(new Workspace);
+    workspace = own_ws.get();
+  }
+  Eigen::MatrixX3d& B = workspace->transfer_rhs;
+  laplacian->fixed_rhs(mesh.texture, B);
   Sparse_system_solver solver(laplacian->matrix(), o.linear_solver,
                               o.laplacian_weights == Laplacian_weights::FEM, o.solver_tolerance,
-                              "harmonic texture transfer", /*symmetric=*/true);
-  Eigen::MatrixX3d X(Eigen::Index(n), 3);
+                              "harmonic texture transfer", /*symmetric=*/true, &workspace->solver);
+  Eigen::MatrixX3d& X = workspace->transfer_x;
+  X.resize(Eigen::Index(n), 3);
   // Initial guess: the rest texture, or (warm start) a previous solution on the free vertices.
   const std::vector<char>& fixed = laplacian->fixed();
   const bool warm = initial && initial->size() == n;
   for (std::size_t i = 0; i < n; ++i)
     X.row(Eigen::Index(i)) = (warm && !fixed[i] ? (*initial)[i] : mesh.texture[i]).transpose();
+  if (warm) solver.set_relative_reduction(warm_residual_reduction);
   solver.solve(B, X, stats);
   // Slice-preserving mode (issue 13): the preserved coordinate of phi is not the harmonic one
   // (on the lifted mesh z is not harmonic) but its rest value, exactly, so that each output
@@ -62,6 +77,15 @@ std::vector<Point_3> harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh,
   for (std::size_t i = 0; i < n; ++i)
     phi[i] = X.row(Eigen::Index(i)).transpose();
   return phi;
+}
+
+std::vector<Point_3> harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh,
+                                               const std::vector<Point_4>& p4, const Options& o,
+                                               Solve_statistics* stats,
+                                               const Lifted_geometry* geometry,
+                                               Dirichlet_laplacian* laplacian,
+                                               const std::vector<Point_3>* initial) {
+  return harmonic_texture_transfer(mesh, p4, o, stats, geometry, laplacian, initial, nullptr);
 }
 
 } // namespace internal
