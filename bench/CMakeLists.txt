@@ -6,6 +6,7 @@ lens4d_program(bench_distortion_bar bench_distortion_bar.cpp)
 lens4d_program(make_results make_results.cpp results_frontier.cpp)
 if(TARGET CGAL_Lens4D AND EXISTS ${PROJECT_SOURCE_DIR}/src/segmentation/CMakeLists.txt AND NOT "segmentation" IN_LIST CGAL_LENS4D_SKIP_AREAS)
   lens4d_program(bench_segmentation bench_segmentation.cpp)
+  lens4d_program(bench_object_lens bench_object_lens.cpp) # issue 13: object lenses, synthetic
 endif()
 lens4d_program(bench_interactive bench_interactive.cpp)
 if(TARGET CGAL_Lens4D AND EXISTS ${PROJECT_SOURCE_DIR}/src/surface/CMakeLists.txt AND NOT "surface" IN_LIST CGAL_LENS4D_SKIP_AREAS)
