@@ -136,8 +136,11 @@ void print_row(const char* name, const L4::Lens_3& lens, const Row& r) {
 }
 
 // The skeleton lens, the enclosing sphere and object (gauge) lenses of one object at the same
-// object growth. `lenses`: "skeleton", "sphere", "gaugeK", "gaugeK/B", "gaugeK/B/M" or
-// "gaugeK/B/M/A" (support scale K, fall-off exponent B, core margin M mm, axial slope A).
+// object growth. `lenses`: "skeleton", "sphere" ("sphereS": S times the enclosing radius, e.g.
+// sphere2: the plateau's flat top holds the object, a uniform zoom), "gaugeK", "gaugeK/B",
+// "gaugeK/B/M" or "gaugeK/B/M/A" (support scale K, fall-off exponent B, core margin M mm, axial
+// slope A), "shape", "shapeK/BETA/M" (the gauge lens's shape-keeping mode, height exponent BETA =
+// 1).
 void object_table(const L4::Volume_3& ch2, const L4::Volume_3& aal,
                   const L4::Tetrahedral_mesh_3& mesh, int id, double target,
                   const std::vector<std::string>& lenses) {
@@ -153,15 +156,25 @@ void object_table(const L4::Volume_3& ch2, const L4::Volume_3& aal,
     if (name == "skeleton") {
       const L4::Skeleton_lens_result sk = L4::make_skeleton_lens(aal, {id});
       print_row("skeleton", sk.lens, at_object_growth(ch2, aal, mesh, sk.lens, o, target));
-    } else if (name == "sphere") {
+    } else if (name.rfind("sphere", 0) == 0) { // sphereS: S times the enclosing radius
+      double scale = 1.0;
+      std::sscanf(name.c_str() + 6, "%lf", &scale);
       double r = 0;
       for (int k = 0; k < aal.dims[2]; ++k)
         for (int j = 0; j < aal.dims[1]; ++j)
           for (int i = 0; i < aal.dims[0]; ++i)
             if (o.object[aal.index(i, j, k)])
               r = std::max(r, (aal.world_of_voxel(i, j, k) - o.before.centroid).norm());
-      const L4::Sphere_lens_3 sphere(o.before.centroid, r + 1.0);
-      print_row("enclosing sphere", sphere, at_object_growth(ch2, aal, mesh, sphere, o, target));
+      const L4::Sphere_lens_3 sphere(o.before.centroid, scale * (r + 1.0));
+      print_row(scale == 1.0 ? "enclosing sphere" : name.c_str(), sphere,
+                at_object_growth(ch2, aal, mesh, sphere, o, target));
+    } else if (name.rfind("shape", 0) == 0) { // the shape-keeping mode: shapeK/BETA/M
+      double k = 2.0, beta = 1.0, m = 0.0;
+      std::sscanf(name.c_str() + 5, "%lf/%lf/%lf", &k, &beta, &m);
+      const L4::Object_lens_3 shape(aal, {id}, k, 0.5, 33, "", 0.0, m, 0.0, beta);
+      char label[64];
+      std::snprintf(label, sizeof label, "shape k%.2g beta%.2g m%.2g", k, beta, m);
+      print_row(label, shape, at_object_growth(ch2, aal, mesh, shape, o, target));
     } else if (name.rfind("gauge", 0) == 0) {
       double k = 2.0, b = 0.0, m = 0.0, a = 0.0;
       std::sscanf(name.c_str() + 5, "%lf/%lf/%lf/%lf", &k, &b, &m, &a);

@@ -255,10 +255,12 @@ void add_object_lenses(const Magnify_request& r, const L4::Volume_3& volume, Len
     L4::Object_lens_report o;
     o.label = id;
     o.lens = r.object_lens;
-    if (r.object_lens == "gauge") { // object lenses (issue 13): the object's gauge lens
+    if (r.object_lens == "gauge" || r.object_lens == "shape") { // object lenses (issue 13)
+      // shape: the gauge lens in its shape-keeping mode (height exponent 1)
       l.set.add(L4::Object_lens_3(l.objects_volume, {id}, r.object_lens_scale,
                                   r.library.shape.plateau_fraction, 33,
-                                  "label " + std::to_string(id)),
+                                  "label " + std::to_string(id), 0.0, 0.0, 0.0,
+                                  r.object_lens == "shape" ? 1.0 : 0.0),
                 strength);
     } else {
       L4::Skeleton_lens_result sk = L4::make_skeleton_lens(l.objects_volume, {id},

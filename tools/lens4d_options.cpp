@@ -332,13 +332,15 @@ std::vector<Option> data_options() {
             "--lens-labels; true | false"),
       // object lenses (issue 13): which lens, its support scale, the object volume ratio mode
       program({"--object-lens"}, "NAME",
-              "skeleton | gauge: the lens of each --lens-labels object; gauge: the flat top of "
+              "skeleton | gauge | shape: the lens of each --lens-labels object; shape: gauge "
+              "with a drop proportional to the object's extent along each direction, so that "
+              "the object grows as a scaled copy (plateau profile); gauge: the flat top of "
               "the plateau profile is the object itself and the lens's level sets are scaled "
               "copies of it about its centre, out to the object scaled by --object-lens-scale "
               "(-; skeleton)",
               [](R& r, const std::string&, const std::string& v) {
-                if (v != "gauge" && v != "skeleton")
-                  throw Usage_error("--object-lens: unknown '" + v + "' (gauge, skeleton)");
+                if (v != "gauge" && v != "skeleton" && v != "shape") // shape: issue 13
+                  throw Usage_error("--object-lens: unknown '" + v + "' (gauge, shape, skeleton)");
                 r.object_lens = v;
               }),
       program({"--object-lens-scale"}, "K",

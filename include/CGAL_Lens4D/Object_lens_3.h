@@ -60,10 +60,19 @@ public:
   /// its moment semi-axis), for the plateau profile of fraction f only (the normalized distance is
   /// then the profile's inverse of the height wanted), so that the object's long axis is stretched
   /// in 4D too.
+  /// `height_exponent` beta in [0, 2] (0: off; not with an axial slope): the shape-keeping mode,
+  /// for the plateau profile of fraction f only (the normalized distance is the profile's inverse
+  /// of the height wanted). The relative height on the object's boundary along u is
+  /// (R(u) / Rmax)^beta, so that with beta = 1 the lift along every direction is the same profile
+  /// scaled by R(u): a thin direction gets a lower drop, and the harmonic transfer compresses the
+  /// texture by the same factor along every axis (a constant height compresses it most across
+  /// the object, which gets fatter). Inside the object the relative height is
+  /// (t^2 + (1 - g^2) Rmin^2)^(beta / 2) / Rmax^beta: R(u)^beta on the boundary, smooth at the
+  /// centre (a shallow valley along the object's long axis).
   Object_lens_3(const Volume_3& labels, const std::vector<int>& label_ids,
                 double support_scale = 2.0, double core_fraction = 0.5, int directions = 33,
                 const std::string& name = "", double falloff_exponent = 0.0,
-                double core_margin = 0.0, double axial_slope = 0.0);
+                double core_margin = 0.0, double axial_slope = 0.0, double height_exponent = 0.0);
 
   double normalized_distance(const Point_3& p) const override;
   /// k times the radius of the ball of the object's volume (mm).
@@ -79,15 +88,18 @@ public:
   double boundary_distance(const Point_3& u) const;
   double support_scale() const { return k_; }
   double core_fraction() const { return f_; }
+  /// beta: 0, or the shape-keeping mode's height exponent.
+  double height_exponent() const { return beta_; }
   /// The object's volume (mm^3: voxels x voxel volume).
   double object_volume() const { return volume_; }
 
 private:
-  double width(double r) const; // w for R(u) = r
+  double width(double r) const;                     // w for R(u) = r
+  double shaped_distance(double t, double r) const; // the shape-keeping mode (beta > 0)
   struct Table;
   std::shared_ptr<const Table> table_;
   Point_3 centre_;
-  double k_, f_, b_, slope_, semi_axis_ = 1;
+  double k_, f_, b_, slope_, beta_, semi_axis_ = 1;
   Point_3 axis_ = Point_3::UnitX();
   double volume_ = 0, rmin_ = 0, rmax_ = 0, rmean_ = 0, reach_ = 0;
   std::string name_;

@@ -129,8 +129,14 @@ Point_3 object_centre(const Volume_3& labels, Mask& m) {
 Object_lens_3::Object_lens_3(const Volume_3& labels, const std::vector<int>& ids,
                              double support_scale, double core_fraction, int directions,
                              const std::string& name, double falloff_exponent, double core_margin,
-                             double axial_slope)
-    : k_(support_scale), f_(core_fraction), b_(falloff_exponent), slope_(axial_slope), name_(name) {
+                             double axial_slope, double height_exponent)
+    : k_(support_scale), f_(core_fraction), b_(falloff_exponent), slope_(axial_slope),
+      beta_(height_exponent), name_(name) {
+  if (!(height_exponent >= 0 && height_exponent <= 2))
+    fail(Error_code::INVALID_PARAMETER, "the object lens's height exponent must be in [0, 2]");
+  if (height_exponent > 0 && axial_slope != 0)
+    fail(Error_code::INVALID_PARAMETER,
+         "the object lens's height exponent and axial slope cannot be combined");
   if (!(axial_slope > -1 && axial_slope < 1))
     fail(Error_code::INVALID_PARAMETER, "the object lens's axial slope must be in (-1, 1)");
   if (!(core_margin >= 0) || !std::isfinite(core_margin))
@@ -210,16 +216,36 @@ double Object_lens_3::normalized_distance(const Point_3& p) const {
   const double t = v.norm();
   if (!(t > 0)) return 0.0;
   const double r = table_->value(v);
-  if (slope_ == 0) return t <= r ? f_ * t / r : f_ + (1 - f_) * (t - r) / width(r);
+  if (slope_ == 0 && beta_ == 0) return t <= r ? f_ * t / r : f_ + (1 - f_) * (t - r) / width(r);
+  if (beta_ > 0) return shaped_distance(t, r);
   // the axial slope: relative height (1 - slope |s|) (1 - S(x)), s the position along the long
   // axis over its semi-axis, x the position across the fall-off; the plateau profile's inverse
   const double x = t <= r ? 0.0 : std::min(1.0, (t - r) / width(r));
   const double along = std::abs(v.dot(axis_)) / semi_axis_;
   // a > 0: a ridge (highest at the centre); a < 0: a valley (highest at the object's ends)
-  const double top = slope_ > 0 ? std::max(0.05, 1 - slope_ * along)
-                                : 1 + slope_ * (1 - std::min(1.0, along));
+  const double top =
+      slope_ > 0 ? std::max(0.05, 1 - slope_ * along) : 1 + slope_ * (1 - std::min(1.0, along));
   const double eta = top * (1 - smooth_step(x));
   if (eta >= 1) return f_ * t / r;
+  return f_ + (1 - f_) * inverse_smooth_step(1 - eta);
+}
+
+// The shape-keeping mode (height exponent beta > 0): the relative height is (R(u) / Rmax)^beta on
+// the object's boundary, so that the 4D lift along every direction u is the same profile scaled
+// by R(u) (for beta = 1); inside the object it is (t^2 + (1 - g^2) Rmin^2)^(beta / 2) / Rmax^beta,
+// which is R(u)^beta on the boundary (g = 1) and Rmin^beta at the centre, smooth there; beyond,
+// the boundary's value times the plateau's step over the fall-off. The normalized distance is
+// the plateau profile's inverse of that relative height.
+double Object_lens_3::shaped_distance(double t, double r) const {
+  double eta;
+  if (t <= r) {
+    const double g = t / r;
+    eta = std::pow((t * t + (1 - g * g) * rmin_ * rmin_) / (rmax_ * rmax_), 0.5 * beta_);
+  } else {
+    const double x = std::min(1.0, (t - r) / width(r));
+    eta = std::pow(r / rmax_, beta_) * (1 - smooth_step(x));
+  }
+  if (eta >= 1) return f_ * std::min(1.0, t / r);
   return f_ + (1 - f_) * inverse_smooth_step(1 - eta);
 }
 
@@ -238,6 +264,7 @@ std::string Object_lens_3::description() const {
   s << "object" << (name_.empty() ? "" : " " + name_) << ": gauge about " << str(centre_) << ", "
     << volume_ << " mm^3, R in [" << rmin_ << ", " << rmax_ << "] mm, k=" << k_ << ", f=" << f_
     << ", b=" << b_ << ", slope=" << slope_;
+  if (beta_ > 0) s << ", height exponent=" << beta_;
   return s.str();
 }
 

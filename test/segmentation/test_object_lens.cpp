@@ -1,6 +1,7 @@
 // Object (gauge) lenses: the gauge of an ellipsoid, the magnified ellipsoid's axis ratios (moment
-// fit) at volume x2, the bent tube's cells are less distorted than under its skeleton lens at the
-// same growth, the height search for an object volume ratio, and bad inputs.
+// fit) at volume x2 under the shape-keeping mode, the bent tube's cells are less distorted than
+// under its skeleton lens at the same growth, the height search for an object volume ratio, and bad
+// inputs.
 #include "segmentation_test_support.h"
 
 #include <CGAL_Lens4D/Object_lens_3.h>
@@ -85,22 +86,24 @@ BOOST_AUTO_TEST_CASE(gauge_of_an_ellipsoid_is_its_scaled_copies) {
 BOOST_AUTO_TEST_CASE(magnified_ellipsoid_keeps_its_axis_ratios_at_volume_x2) {
   const L4::Volume_3 v = ellipsoid_label();
   const L4::Tetrahedral_mesh_3 mesh = L4::make_volume_mesh(v, P::mesh_resolution(40));
-  const L4::Object_lens_3 lens(v, {1}, 2.0, 0.5);
+  // the shape-keeping mode (height exponent 1): the drop along u is proportional to R(u)
+  const L4::Object_lens_3 lens(v, {1}, 2.0, 0.5, 33, "", 0.0, 0.0, 0.0, 1.0);
+  BOOST_TEST(lens.height_exponent() == 1.0);
   const Grown g = grow_object(v, mesh, lens, 2.0);
-  BOOST_TEST_MESSAGE("ellipsoid 12x6x6, gauge lens k=2: voxels x"
+  BOOST_TEST_MESSAGE("ellipsoid 12x6x6, shape-keeping object lens k=2: voxels x"
                      << g.ratio << " at H=" << g.height << " mm (" << g.evaluations
                      << " runs), axes x" << g.shape.axis_ratios.transpose() << ", spread "
                      << g.shape.spread << ", object s1/s3 mean " << g.cells.mean << ", inverted "
                      << g.inverted);
   // the object mode reaches its target within 2 %
   BOOST_TEST(std::abs(g.ratio / 2.0 - 1) < 0.02);
-  // close to a scaled copy: the target (the three axes within 5 %) is NOT reached by the
-  // gauge lens: measured on this grid (40 vertices per axis) axes x1.171 1.333 1.308, spread
-  // 1.139; the bounds below hold that figure (the long axis grows least: see the segmented
-  // objects page), and each axis is within 8 % of the linear zoom cbrt(2)
-  BOOST_TEST(g.shape.spread < 1.16);
+  // a scaled copy: the three axes of the moment ellipsoid grow by the same factor within 5 %
+  // (measured on this grid, 40 vertices per axis: x1.243 1.297 1.261, spread 1.043; the gauge
+  // lens of constant height, height exponent 0, gives x1.171 1.333 1.308, spread 1.139), each
+  // within 5 % of the linear zoom cbrt(2)
+  BOOST_TEST(g.shape.spread <= 1.05);
   for (int a = 0; a < 3; ++a)
-    BOOST_TEST(std::abs(g.shape.axis_ratios[a] / std::cbrt(2.0) - 1) < 0.08);
+    BOOST_TEST(std::abs(g.shape.axis_ratios[a] / std::cbrt(2.0) - 1) < 0.05);
   BOOST_TEST(g.inverted == 0u);
 }
 
@@ -116,14 +119,17 @@ BOOST_AUTO_TEST_CASE(bent_tube_cells_are_less_distorted_than_under_the_skeleton_
   const L4::Tetrahedral_mesh_3 mesh = L4::make_volume_mesh(v, P::mesh_resolution(40));
   const L4::Skeleton_lens_result sk = L4::make_skeleton_lens(v, {1});
   const Grown s = grow_object(v, mesh, sk.lens, 2.0);
-  const Grown o = grow_object(v, mesh, L4::Object_lens_3(v, {1}, 2.0, 0.5), 2.0);
+  const Grown o =
+      grow_object(v, mesh, L4::Object_lens_3(v, {1}, 2.0, 0.5, 33, "", 0.0, 0.0, 0.0, 1.0), 2.0);
   BOOST_TEST_MESSAGE("bent tube at voxels x2: skeleton lens object s1/s3 mean "
                      << s.cells.mean << " (axes x" << s.shape.axis_ratios.transpose() << ", spread "
-                     << s.shape.spread << "), object lens " << o.cells.mean << " (axes x"
-                     << o.shape.axis_ratios.transpose() << ", spread " << o.shape.spread << ")");
+                     << s.shape.spread << "), shape-keeping object lens " << o.cells.mean
+                     << " (axes x" << o.shape.axis_ratios.transpose() << ", spread "
+                     << o.shape.spread << ")");
   BOOST_TEST(s.cells.cells > 0u);
   BOOST_TEST(o.cells.cells > 0u);
-  // measured: 1.40 against 2.45 (the spreads: 1.29 against 1.20, not better)
+  // measured: see the segmented objects page (the gauge lens of constant height: 1.40 against
+  // the skeleton lens's 2.45)
   BOOST_TEST(o.cells.mean < s.cells.mean);
 }
 
@@ -148,6 +154,10 @@ BOOST_AUTO_TEST_CASE(bad_object_lens_parameters_are_errors) {
   check_error([&] { L4::Object_lens_3(v, {}); }, L4::Error_code::INVALID_PARAMETER);
   check_error([&] { L4::Object_lens_3(v, {1}, 1.0); }, L4::Error_code::INVALID_PARAMETER);
   check_error([&] { L4::Object_lens_3(v, {1}, 2.0, 1.0); }, L4::Error_code::INVALID_PARAMETER);
+  check_error([&] { L4::Object_lens_3(v, {1}, 2.0, 0.5, 33, "", 0.0, 0.0, 0.0, -1.0); },
+              L4::Error_code::INVALID_PARAMETER);
+  check_error([&] { L4::Object_lens_3(v, {1}, 2.0, 0.5, 33, "", 0.0, 0.0, 0.5, 1.0); },
+              L4::Error_code::INVALID_PARAMETER);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
