@@ -98,9 +98,9 @@ BOOST_AUTO_TEST_CASE(magnified_ellipsoid_keeps_its_axis_ratios_at_volume_x2) {
   // the object mode reaches its target within 2 %
   BOOST_TEST(std::abs(g.ratio / 2.0 - 1) < 0.02);
   // a scaled copy: the three axes of the moment ellipsoid grow by the same factor within 5 %
-  // (measured on this grid, 40 vertices per axis: x1.243 1.297 1.261, spread 1.043; the gauge
-  // lens of constant height, height exponent 0, gives x1.171 1.333 1.308, spread 1.139), each
-  // within 5 % of the linear zoom cbrt(2)
+  // (measured on this grid, 40 vertices per axis: x1.251 1.291 1.265, spread 1.032, object
+  // s1/s3 mean 1.39; the gauge lens of constant height, height exponent 0, gives x1.171 1.333
+  // 1.308, spread 1.139), each within 5 % of the linear zoom cbrt(2)
   BOOST_TEST(g.shape.spread <= 1.05);
   for (int a = 0; a < 3; ++a)
     BOOST_TEST(std::abs(g.shape.axis_ratios[a] / std::cbrt(2.0) - 1) < 0.05);
