@@ -256,7 +256,10 @@ void add_object_lenses(const Magnify_request& r, const L4::Volume_3& volume, Len
     o.label = id;
     o.lens = r.object_lens;
     if (r.object_lens == "gauge" || r.object_lens == "shape") { // object lenses (issue 13)
-      // shape: the gauge lens in its shape-keeping mode (height exponent 1)
+      // shape: the gauge lens in its shape-keeping mode (height exponent 1), plateau only
+      if (r.object_lens == "shape" && r.library.profile != L4::Lens_profile::PLATEAU)
+        throw Usage_error("--object-lens shape needs --profile plateau (its heights are the "
+                          "plateau profile's)");
       l.set.add(L4::Object_lens_3(l.objects_volume, {id}, r.object_lens_scale,
                                   r.library.shape.plateau_fraction, 33,
                                   "label " + std::to_string(id), 0.0, 0.0, 0.0,

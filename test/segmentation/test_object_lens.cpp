@@ -128,8 +128,8 @@ BOOST_AUTO_TEST_CASE(bent_tube_cells_are_less_distorted_than_under_the_skeleton_
                      << o.shape.spread << ")");
   BOOST_TEST(s.cells.cells > 0u);
   BOOST_TEST(o.cells.cells > 0u);
-  // measured: see the segmented objects page (the gauge lens of constant height: 1.40 against
-  // the skeleton lens's 2.45)
+  // measured: the shape-keeping mode 1.97 against the skeleton lens's 2.45 (spreads 1.24 and
+  // 1.20; the gauge lens of constant height: 1.40, spread 1.29)
   BOOST_TEST(o.cells.mean < s.cells.mean);
 }
 
