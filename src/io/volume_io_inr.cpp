@@ -21,6 +21,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #ifndef CGAL_USE_ZLIB
 #error "CGAL_Lens4D volume I/O needs CGAL ImageIO with zlib (link CGAL::CGAL_ImageIO)"
@@ -56,10 +58,52 @@ bool voxel_type_of_image(const _image& im, Voxel_type& type) {
   return true;
 }
 
-/// Checks the header of the INR file `path` as CGAL's readInrimageHeader() will, before it
-/// does: CGAL 5.5 leaks its list of '#' user lines when it then refuses the header (found by
-/// fuzz_inr), and a header without its "##}" end is read to the end of the file. Throws
-/// MALFORMED_FILE naming the first problem.
+/// The first 64 KiB of an INR file cut into the "lines" CGAL 5.5's readInrimageHeader() reads:
+/// its fgetns() takes at most 256 bytes or up to a newline (gzgets), keeps them up to the first
+/// NUL and drops a final newline.
+std::vector<std::string> inr_header_lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    std::size_t j = i;
+    while (j < text.size() && j - i < 256 && text[j] != '\n')
+      ++j;
+    if (j < text.size() && j - i < 256) ++j; // the newline belongs to this line
+    std::string line = text.substr(i, j - i);
+    line.resize(std::strlen(line.c_str()));
+    if (!line.empty() && line.back() == '\n') line.pop_back();
+    out.push_back(line);
+    i = j;
+  }
+  return out;
+}
+
+/// The number of key lines (after the magic line) CGAL reads, and whether it then reaches the
+/// "##}" end: keys until a line that starts with '#' or is empty; '#' user lines, each continued
+/// while a piece is 256 bytes long; then any lines up to one that starts with "##}".
+std::size_t inr_key_lines(const std::vector<std::string>& lines, bool& complete) {
+  std::size_t k = 1;
+  while (k < lines.size() && !lines[k].empty() && lines[k][0] != '#')
+    ++k;
+  const std::size_t keys = k - 1;
+  while (k < lines.size() && lines[k][0] == '#' && lines[k].compare(0, 3, "##}") != 0) {
+    while (k < lines.size() && lines[k].size() == 256)
+      ++k; // the next piece continues this user line
+    ++k;
+  }
+  while (k < lines.size() && lines[k].compare(0, 3, "##}") != 0)
+    ++k;
+  complete = k < lines.size();
+  return keys;
+}
+
+/// Checks the header of the INR file `path` as CGAL's readInrimageHeader() will read it, before
+/// it does: CGAL 5.5 leaks its list of '#' user lines when it refuses the header after them
+/// (found by fuzz_inr twice: a missing CPU, then a TYPE placed after a '#' line, where CGAL no
+/// longer reads keys), and a header without its "##}" end is read to the end of the file. So
+/// the keys are those of the lines before the first line that starts with '#' or is empty, as
+/// CGAL reads them, and they must make a header CGAL accepts. Throws MALFORMED_FILE naming the
+/// first problem.
 void scan_inr_header(const std::string& path) {
   auto bad = [&](const std::string& what) {
     fail(Error_code::MALFORMED_FILE, "'" + path + "': INR header: " + what);
@@ -69,35 +113,41 @@ void scan_inr_header(const std::string& path) {
   const int got = f == nullptr ? -1 : ::gzread(f, &text[0], unsigned(text.size()));
   if (f != nullptr) ::gzclose(f);
   text.resize(std::size_t(std::max(got, 0)));
-  const std::size_t end = text.find("\n##}");
-  if (end == std::string::npos) bad("no '##}' end in its first 64 KiB");
-  std::istringstream lines(text.substr(0, end));
-  std::string line;
-  std::getline(lines, line); // #INRIMAGE-4#{, checked by the caller
-  long long dims[4] = {0, 0, 0, 1};
+  const std::vector<std::string> lines = inr_header_lines(text);
+  bool complete = false;
+  const std::size_t keys = inr_key_lines(lines, complete);
+  if (!complete) bad("no '##}' end in its first 64 KiB");
+  long long dims[4] = {1, 1, 1, 1};
   bool type = false, cpu = false;
   const char* const dim_keys[4] = {"XDIM=", "YDIM=", "ZDIM=", "VDIM="};
-  while (std::getline(lines, line)) {
+  bool seen_dims[3] = {false, false, false};
+  for (std::size_t k = 1; k <= keys; ++k) {
+    const std::string& line = lines[k];
     for (int a = 0; a < 4; ++a)
       if (line.rfind(dim_keys[a], 0) == 0) {
         char* stop = nullptr;
         dims[a] = std::strtoll(line.c_str() + 5, &stop, 10);
         if (stop == line.c_str() + 5 || dims[a] < 1)
           bad("'" + line.substr(0, 40) + "' is not a positive size");
+        if (a < 3) seen_dims[a] = true;
       }
-    if (line.size() > 3 &&
+    if (line.size() >= 3 &&
         (line.rfind("VX=", 0) == 0 || line.rfind("VY=", 0) == 0 || line.rfind("VZ=", 0) == 0) &&
         !(std::strtod(line.c_str() + 3, nullptr) > 0.0))
       bad("'" + line.substr(0, 40) + "' is not a positive voxel size");
+    // CGAL compares prefixes: "TYPE=float..." is float
     if (line.rfind("TYPE=", 0) == 0)
-      type = line == "TYPE=float" || line == "TYPE=unsigned fixed" || line == "TYPE=signed fixed";
+      type = line.compare(5, 5, "float") == 0 || line.compare(5, 12, "signed fixed") == 0 ||
+             line.compare(5, 14, "unsigned fixed") == 0;
     if (line.rfind("CPU=", 0) == 0)
-      cpu = line == "CPU=decm" || line == "CPU=alpha" || line == "CPU=pc" || line == "CPU=sun" ||
-            line == "CPU=sgi";
+      cpu = line.compare(4, 4, "decm") == 0 || line.compare(4, 5, "alpha") == 0 ||
+            line.compare(4, 2, "pc") == 0 || line.compare(4, 3, "sun") == 0 ||
+            line.compare(4, 3, "sgi") == 0;
   }
-  if (dims[0] < 1 || dims[1] < 1 || dims[2] < 1) bad("XDIM, YDIM and ZDIM are required");
-  if (!type) bad("no valid TYPE (float, unsigned fixed or signed fixed)");
-  if (!cpu) bad("no valid CPU (decm, alpha, pc, sun or sgi)");
+  if (!seen_dims[0] || !seen_dims[1] || !seen_dims[2])
+    bad("XDIM, YDIM and ZDIM are required before the first '#' line");
+  if (!type) bad("no valid TYPE (float, unsigned fixed or signed fixed) before the first '#' line");
+  if (!cpu) bad("no valid CPU (decm, alpha, pc, sun or sgi) before the first '#' line");
 }
 
 } // namespace

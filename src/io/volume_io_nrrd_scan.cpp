@@ -11,6 +11,7 @@
 
 #include <teem/nrrd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <filesystem>
@@ -170,6 +171,7 @@ Scanned_header read_header_lines(const std::string& path) {
   std::string line;
   std::size_t number = 0;
   bool in_list = false;
+  std::set<std::string> seen; // fields given, without their spaces ("data file" = "datafile")
   while (std::getline(in, line)) {
     ++number;
     h.header_bytes += line.size() + 1;
@@ -204,6 +206,13 @@ Scanned_header read_header_lines(const std::string& path) {
     if (colon == std::string::npos || known_fields().count(field) == 0)
       fail(Error_code::MALFORMED_FILE, "'" + path + "', line " + std::to_string(number) +
                                            ": unknown NRRD field " + shown(field));
+    // Teem refuses a field given twice ("already set"), and leaks its list of data file names
+    // on that path when the field is the data file (found by fuzz_nrrd): refused here first.
+    std::string canonical = field;
+    canonical.erase(std::remove(canonical.begin(), canonical.end(), ' '), canonical.end());
+    if (!seen.insert(canonical).second)
+      fail(Error_code::MALFORMED_FILE, "'" + path + "', line " + std::to_string(number) +
+                                           ": the NRRD field " + shown(field) + " is given twice");
     take_field(h, field, line.substr(colon + 2), path, number);
     in_list = h.data_file == "LIST";
   }

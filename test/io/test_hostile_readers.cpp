@@ -228,6 +228,20 @@ std::vector<Row> nrrd_rows() {
          return d + "/long.nhdr";
        },
        read_default, E::MALFORMED_FILE, "line 4: 1007 characters"},
+      {"nrrd data file given twice (Teem leaked its list of names; fuzz_nrrd)",
+       [](const std::string& d) {
+         make_text(d + "/twice.nrrd", nrrd_header("datafile: a.raw\n# c\ndatafile: b%d 1 2 1\n"
+                                                  "type: short\ndimension: 3\nsizes: 1 1 1\n\n"));
+         return d + "/twice.nrrd";
+       },
+       read_default, E::MALFORMED_FILE, "line 4: the NRRD field 'datafile' is given twice"},
+      {"nrrd byte skip and byteskip both given",
+       [](const std::string& d) {
+         make_text(d + "/skip.nrrd", nrrd_header("type: uchar\ndimension: 3\nsizes: 1 1 1\n"
+                                                 "byte skip: 0\nbyteskip: 0\n\n\1"));
+         return d + "/skip.nrrd";
+       },
+       read_default, E::MALFORMED_FILE, "'byteskip' is given twice"},
       {"nrrd unknown field",
        [](const std::string& d) {
          make_text(d + "/field.nrrd",
@@ -585,6 +599,36 @@ std::vector<Row> surface_and_budget_rows() {
          return d + "/nocpu.inr";
        },
        read_default, E::MALFORMED_FILE, "no valid CPU"},
+      {"inr TYPE after a '#' line, where CGAL reads no keys (it leaked its '#' lines; fuzz_inr)",
+       [](const std::string& d) {
+         std::string h = "#INRIMAGE-4#{\nXDIM=2\nYDIM=2\nZDIM=2\n#user\nTYPE=float\n"
+                         "PIXSIZE=32 bits\nCPU=decm\n";
+         make_text(d + "/late.inr",
+                   h + std::string(252 - h.size(), '\n') + "##}\n" + std::string(32, '\1'));
+         return d + "/late.inr";
+       },
+       read_default, E::MALFORMED_FILE,
+       "no valid TYPE (float, unsigned fixed or signed fixed) before"},
+      {"inr '##}' read by CGAL as the rest of a 256-byte '#' line",
+       [](const std::string& d) {
+         std::string h = "#INRIMAGE-4#{\nXDIM=2\nYDIM=2\nZDIM=2\nTYPE=unsigned fixed\n"
+                         "CPU=decm\n#" +
+                         std::string(255, 'u') + "##}\n";
+         make_text(d + "/cont.inr", h + std::string(8, '\1'));
+         return d + "/cont.inr";
+       },
+       read_default, E::MALFORMED_FILE, "no '##}' end"},
+      {"inr header with a '#' user line read fully (control: still accepted)",
+       [](const std::string& d) {
+         std::string h = "#INRIMAGE-4#{\nXDIM=2\nYDIM=2\nZDIM=2\nVDIM=1\nTYPE=unsigned fixed\n"
+                         "PIXSIZE=8 bits\nCPU=decm\n#" +
+                         std::string(300, 'u') + "\n";
+         make_text(d + "/user.inr",
+                   h + std::string(508 - h.size(), '\n') + "##}\n" + std::string(8, '\1'));
+         return d + "/user.inr";
+       },
+       [](const std::string& p) { BOOST_CHECK_EQUAL(read_volume(p).number_of_voxels(), 8u); },
+       E::IO_ERROR, ""},
       {"inr header without its ##} end",
        [](const std::string& d) {
          make_text(d + "/noend.inr", "#INRIMAGE-4#{\nXDIM=2\nYDIM=2\nZDIM=2\n#user\n");
