@@ -1,4 +1,4 @@
-// Benchmark of the volume path (single thread): resampling through the deformed mesh next to a
+// Benchmark of the volume path: resampling through the deformed mesh next to a
 // plain trilinear copy of the same volume in the same run (the sampling work without the point
 // location), for ch2 (7.1 M voxels) and a 256^3 synthetic volume; and the stages of a
 // magnify_volume run on ch2 with its peak memory.
@@ -18,6 +18,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <thread>
 
 namespace L4 = CGAL::Lens4D;
 namespace P = CGAL::Lens4D::parameters;
@@ -69,20 +70,33 @@ double plain_trilinear_copy(const L4::Volume_3& v, L4::Volume_3& out) {
   return thread_cpu_seconds() - t0;
 }
 
+// Best of 5 of the resampling and of the copy: wall clock with the rasterizer's default threads
+// (the copy is single-threaded), and thread CPU time with the rasterizer on one thread.
 void resampling_row(const char* name, const L4::Volume_3& v, const L4::Lens_set_3& lens) {
   const L4::Volume_magnification m = L4::magnify_volume(v, lens);
-  // best of 5, for both, in thread CPU seconds (the output allocation included)
-  double t_resample = 1e9, t_copy = 1e9;
+  double wall_resample = 1e9, wall_copy = 1e9, cpu_resample = 1e9, cpu_copy = 1e9;
   L4::Volume_3 copy = v;
-  for (int rep = 0; rep < 5; ++rep) {
-    const double t0 = thread_cpu_seconds();
+  const auto resample = [&] {
     L4::resample_volume(v, m.deformation,
                         P::interpolation(L4::Interpolation::TRILINEAR).background_value(0.0));
-    t_resample = std::min(t_resample, thread_cpu_seconds() - t0);
-    t_copy = std::min(t_copy, plain_trilinear_copy(v, copy));
+  };
+  for (int rep = 0; rep < 5; ++rep) {
+    auto t0 = std::chrono::steady_clock::now();
+    resample();
+    wall_resample = std::min(wall_resample, seconds_since(t0));
+    t0 = std::chrono::steady_clock::now();
+    plain_trilinear_copy(v, copy);
+    wall_copy = std::min(wall_copy, seconds_since(t0));
+    L4::internal::set_maximum_volume_threads(1);
+    const double c0 = thread_cpu_seconds();
+    resample();
+    cpu_resample = std::min(cpu_resample, thread_cpu_seconds() - c0);
+    L4::internal::set_maximum_volume_threads(0);
+    cpu_copy = std::min(cpu_copy, plain_trilinear_copy(v, copy));
   }
-  std::printf("%-22s %10zu %9zu %9.3f %9.3f %7.2fx %9zu %8.0fMB\n", name, v.number_of_voxels(),
-              m.deformation.cells.size(), t_resample, t_copy, t_resample / t_copy,
+  std::printf("%-18s %9zu %7zu %8.3f %8.3f %6.2fx %8.3f %8.3f %6.2fx %7zu %6.0fMB\n", name,
+              v.number_of_voxels(), m.deformation.cells.size(), wall_resample, wall_copy,
+              wall_resample / wall_copy, cpu_resample, cpu_copy, cpu_resample / cpu_copy,
               m.resampling.outside_voxels, peak_rss_mb());
 }
 
@@ -108,10 +122,11 @@ int main(int argc, char** argv) {
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
   const bool resampling_only = argc > 1 && std::strcmp(argv[1], "--resampling") == 0;
   try {
-    std::printf("== Resampling through the deformed mesh vs a plain trilinear copy (best of 5, "
-                "thread CPU s) ==\n");
-    std::printf("%-22s %10s %9s %9s %9s %8s %9s %10s\n", "volume", "voxels", "cells", "resample",
-                "copy", "ratio", "outside", "peakRSS");
+    std::printf("== Resampling through the deformed mesh vs a plain trilinear copy (best of 5; "
+                "wall s with the rasterizer's %u hardware threads, thread CPU s on one) ==\n",
+                std::thread::hardware_concurrency());
+    std::printf("%-18s %9s %7s %8s %8s %7s %8s %8s %7s %7s %8s\n", "volume", "voxels", "cells",
+                "resample", "copy", "ratio", "1-thread", "copy", "ratio", "outside", "peakRSS");
     if (quick) {
       const L4::Volume_3 s = synthetic(64);
       resampling_row("synthetic 64^3", s, L4::Sphere_lens_3({32, 32, 32}, 15));

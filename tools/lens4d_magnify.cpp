@@ -88,6 +88,7 @@ L4::Volume_3 read_raw_input(const Magnify_request& r) {
 /// The volumes read, and the lengths of the request resolved on their grid.
 struct Inputs {
   L4::Volume_3 volume, labels;
+  std::pair<double, double> window; ///< the pictures' grey window (percentile_window(volume))
   double mean_spacing = 1, radius_mm = 30, mesh_size = -1;
 };
 
@@ -147,7 +148,7 @@ Inputs read_inputs(const Magnify_request& r, Progress& progress) {
     throw L4::Error(L4::Error_code::MALFORMED_FILE,
                     "--labels '" + r.labels_path + "' has no label other than 0: nothing to mesh");
   if (!r.no_pictures) { // the pictures' grey window, checked before the computation
-    const auto w = L4::percentile_window(v);
+    const auto w = in.window = L4::percentile_window(v);
     if (!(w.first < w.second) || !std::isfinite(w.second - w.first)) {
       std::ostringstream s;
       s << "'" << r.input << "' has no grey range to draw (window " << w.first << " .. " << w.second
@@ -367,38 +368,41 @@ Label_outputs resample_labels(const Magnify_request& r, const Inputs& in, Lenses
 
 using Pictures = std::vector<std::pair<std::string, L4::Rgb_image>>;
 
-/// The pictures of the run; `fields` are `deformed_fields()` of `m`.
+/// The pictures of the run. The lens fields before and after and the distortion are computed
+/// only where the pictures show them (slices through the lens centre, minima along the axes for
+/// the MIP outlines): three whole volumes of them cost more than the rest of the pictures.
 Pictures make_pictures(const Inputs& in, const Lenses& l, const Label_outputs& labels,
-                       const L4::Volume_magnification& m, const Deformed_fields& fields,
-                       Progress& progress) {
+                       const L4::Volume_magnification& m, Progress& progress) {
   const L4::Volume_3& volume = in.volume;
   const L4::Lens_set_3& set = l.set;
-  const L4::Volume_3 before_d = L4::make_field_volume(
-      volume, [&](const L4::Point_3& p) { return set.normalized_distance(p); });
-  const L4::Volume_3& after_d = fields.lens_distance;
-  const L4::Volume_3& dist = fields.distortion;
-  const auto window = L4::percentile_window(volume);
+  const auto& window = in.window;
   const Eigen::Vector3d& c = l.centre_voxel;
   const std::array<int, 3> voxel = {int(std::lround(c[0])), int(std::lround(c[1])),
                                     int(std::lround(c[2]))};
+  const std::vector<double>& cd = m.deformation.cell_distortion;
+  if (cd.size() != m.deformation.cells.size())
+    throw L4::Error(L4::Error_code::INVALID_MESH, "the deformation has no per-cell distortion");
+  const L4::Field_views before_d = L4::lens_distance_views(volume, set, voxel);
+  const L4::Deformed_field_views after =
+      L4::deformed_field_views(volume, m.deformation, set, cd, voxel);
+  const L4::Field_views& after_d = after.lens_distance;
   std::vector<L4::Object_outline> outlines;
   for (std::size_t i = 0; i < l.ids.size(); ++i)
     outlines.push_back(
         {{l.ids[i]}, L4::object_outline_colour(i), "label " + std::to_string(l.ids[i])});
   Pictures pictures;
-  pictures.emplace_back(
-      "slices.png",
-      outlines.empty()
-          ? L4::orthogonal_slices_before_after(volume, m.output, voxel, &before_d, &after_d, window)
-          : L4::orthogonal_slices_before_after(volume, m.output, voxel, &before_d, &after_d, window,
-                                               &l.objects_volume, labels.objects_after, outlines));
+  pictures.emplace_back("slices.png",
+                        L4::orthogonal_slices_before_after_views(
+                            volume, m.output, voxel, &before_d, &after_d, window,
+                            outlines.empty() ? nullptr : &l.objects_volume,
+                            outlines.empty() ? nullptr : labels.objects_after, outlines));
   pictures.emplace_back("mip.png",
-                        L4::mip_before_after(volume, m.output, &before_d, &after_d, window));
+                        L4::mip_before_after_views(volume, m.output, &before_d, &after_d, window));
   std::vector<L4::Rgb_image> row;
   for (int axis : {0, 1, 2}) {
-    L4::Rgb_image img = L4::render_heat_slice(dist, axis, voxel[axis], 1.0, 2.0);
-    L4::draw_contour(img, after_d, axis, voxel[axis], 1.0, L4::Rgb_colour{255, 255, 255});
-    row.push_back(L4::scale_picture(img, L4::readable_scale(dist)));
+    L4::Rgb_image img = L4::render_heat_slice(volume, after.cell_values, axis, 1.0, 2.0);
+    L4::draw_contour(img, volume, after_d, axis, 1.0, L4::Rgb_colour{255, 255, 255});
+    row.push_back(L4::scale_picture(img, L4::readable_scale(volume)));
   }
   pictures.emplace_back(
       "distortion.png",
@@ -594,10 +598,10 @@ int magnify_and_write(const Magnify_request& r, Output_folder& folder, const Inp
   set_stage("resampling the labels and drawing the pictures");
   const Label_outputs labels = resample_labels(r, in, l, m, progress);
   // pictures are computed before writing, so that a failure writes nothing
+  Pictures pictures = r.no_pictures ? Pictures() : make_pictures(in, l, labels, m, progress);
+  // --compare draws the fields' whole volumes
   const Deformed_fields fields =
-      r.no_pictures ? Deformed_fields() : deformed_fields(in.volume, l.set, m);
-  Pictures pictures =
-      r.no_pictures ? Pictures() : make_pictures(in, l, labels, m, fields, progress);
+      r.no_pictures || !r.compare ? Deformed_fields() : deformed_fields(in.volume, l.set, m);
   Comparison comparison;
   if (r.compare) {
     set_stage("comparing with the classical lenses");

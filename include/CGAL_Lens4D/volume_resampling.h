@@ -8,6 +8,7 @@
 #define CGAL_LENS4D_VOLUME_RESAMPLING_H
 
 #include <CGAL_Lens4D/Deformation_3.h>
+#include <CGAL_Lens4D/IO/pictures.h>
 #include <CGAL_Lens4D/Volume_3.h>
 #include <CGAL_Lens4D/named_parameters.h>
 #include <CGAL_Lens4D/options_enums.h>
@@ -36,6 +37,11 @@ namespace internal {
 Volume_3 resample_volume(const Volume_3& input, const Deformation_3& d, Interpolation interpolation,
                          const double* background, Resampling_statistics* stats,
                          std::vector<int>* cell_of_voxel);
+/// The most threads the rasterization of deformed cells (resample_volume(), the pictures'
+/// fields) may use: n >= 1, or 0 for the hardware's (the default). The results do not depend
+/// on it (each thread takes a slab of slices, each cell in the order of the cells); for
+/// benchmarks and tests.
+void set_maximum_volume_threads(int n);
 } // namespace internal
 
 /// Resamples `input` through `d` onto `input`'s own grid (which must be `d`'s grid: same dims
@@ -97,6 +103,26 @@ Volume_3 deformed_lens_distance(const Volume_3& grid, const Deformation_3& d,
 /// Per-voxel value of a per-cell quantity (e.g. `d.cell_distortion`), NaN outside every cell.
 Volume_3 cell_values_volume(const Volume_3& grid, const Deformation_3& d,
                             const std::vector<double>& cell_values);
+
+/// The pictures' views (slices through `voxel` and minima along the axes, see `Field_views`) of
+/// `make_field_volume(grid, lenses.normalized_distance)`, the same values, without that volume.
+/// Throws `Error` (INVALID_PARAMETER) when `voxel` is outside the grid.
+Field_views lens_distance_views(const Volume_3& grid, const Lens_set_3& lenses,
+                                const std::array<int, 3>& voxel);
+
+/// What the pictures draw of a deformation: the views of `deformed_lens_distance(grid, d,
+/// lenses)` (with minima) and of `cell_values_volume(grid, d, cell_values)` (slices only), from
+/// one pass over the deformed cells, the same values, without those volumes.
+struct Deformed_field_views {
+  Field_views lens_distance; ///< lens distance of what each voxel shows
+  Field_views cell_values;   ///< the value of the cell at each voxel (e.g. its s1/s3)
+};
+/// Throws `Error` (INVALID_PARAMETER) as `cell_values_volume()` or when `voxel` is outside the
+/// grid or `grid` is not on `d`'s grid.
+Deformed_field_views deformed_field_views(const Volume_3& grid, const Deformation_3& d,
+                                          const Lens_set_3& lenses,
+                                          const std::vector<double>& cell_values,
+                                          const std::array<int, 3>& voxel);
 
 /// @}
 } // namespace Lens4D

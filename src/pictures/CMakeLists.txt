@@ -7,6 +7,7 @@ find_package(PNG REQUIRED)
 target_sources(CGAL_Lens4D PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/pictures.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/layout.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/field_views.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/comparison_figure.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/font.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/png_writer.cpp

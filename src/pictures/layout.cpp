@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 namespace CGAL {
 namespace Lens4D {
@@ -159,7 +160,17 @@ void check_field_grid(const Volume_3& volume, const Volume_3* field, const char*
          std::string(who) + ": a lens field does not have the dims of its volume");
 }
 
-Rgb_image slice_row(const Volume_3& v, const Volume_3* field, const std::array<int, 3>& voxel,
+void check_voxel(const Volume_3& before, const Volume_3& after, const std::array<int, 3>& voxel) {
+  for (const Volume_3* v : {&before, &after})
+    for (int a = 0; a < 3; ++a)
+      if (voxel[a] < 0 || voxel[a] >= v->dims[a])
+        fail(Error_code::INVALID_PARAMETER, "orthogonal_slices_before_after: voxel (" +
+                                                std::to_string(voxel[0]) + ", " +
+                                                std::to_string(voxel[1]) + ", " +
+                                                std::to_string(voxel[2]) + ") is outside a volume");
+}
+
+Rgb_image slice_row(const Volume_3& v, const Field_views* field, const std::array<int, 3>& voxel,
                     const std::pair<double, double>& window, const std::string& label,
                     const Volume_3* labels, const std::vector<Object_outline>& objects) {
   std::vector<Rgb_image> panels;
@@ -167,8 +178,10 @@ Rgb_image slice_row(const Volume_3& v, const Volume_3* field, const std::array<i
   for (int axis = 0; axis < 3; ++axis) {
     Rgb_image image = render_slice(v, axis, voxel[axis], window.first, window.second);
     if (field != nullptr) {
-      draw_contour(image, *field, axis, voxel[axis], 0.5, lens_half_colour);
-      draw_contour(image, *field, axis, voxel[axis], 1.0, lens_border_colour);
+      const Plane_mapping m = plane_mapping(v, axis);
+      const Plane slice = slice_plane(*field, m);
+      contour_on_picture(image, slice, m, 0.5, lens_half_colour);
+      contour_on_picture(image, slice, m, 1.0, lens_border_colour);
     }
     if (labels != nullptr)
       for (const Object_outline& o : objects)
@@ -181,23 +194,40 @@ Rgb_image slice_row(const Volume_3& v, const Volume_3* field, const std::array<i
   return labelled_row(titled_views(panels, titles), label);
 }
 
-Rgb_image mip_row(const Volume_3& v, const Volume_3* field, const std::pair<double, double>& window,
-                  const std::string& label) {
+Rgb_image mip_row(const Volume_3& v, const Field_views* field,
+                  const std::pair<double, double>& window, const std::string& label) {
   std::vector<Rgb_image> panels;
   std::vector<std::string> titles;
+  std::array<Rgb_image, 3> mips = render_mips(v, window.first, window.second);
   for (int axis = 0; axis < 3; ++axis) {
-    Rgb_image image = render_mip(v, axis, window.first, window.second);
-    if (field != nullptr) { // draw_projected_contour() twice, projecting the field once
-      const Plane_mapping fm = plane_mapping(*field, axis);
-      const Plane lowest = project(*field, fm, false);
-      contour_on_picture(image, lowest, fm, 0.5, lens_half_colour);
-      contour_on_picture(image, lowest, fm, 1.0, lens_border_colour);
+    Rgb_image& image = mips[std::size_t(axis)];
+    if (field != nullptr) {
+      const Plane_mapping m = plane_mapping(v, axis);
+      const Plane lowest = minimum_plane(*field, m, "mip_before_after");
+      contour_on_picture(image, lowest, m, 0.5, lens_half_colour);
+      contour_on_picture(image, lowest, m, 1.0, lens_border_colour);
     }
     panels.push_back(
         with_direction_letters(scale_picture(image, readable_scale(v)), plane_mapping(v, axis)));
     titles.push_back(std::string("MIP ") + view_names[axis]);
   }
   return labelled_row(titled_views(panels, titles), label);
+}
+
+// The views of a lens field volume (null: none), after the checks of the volume forms.
+std::optional<Field_views> views_of(const Volume_3* field, const Volume_3& v,
+                                    const std::array<int, 3>& voxel, bool minima) {
+  if (field == nullptr) return std::nullopt;
+  for (int axis = 0; axis < 3; ++axis) // the field's pictures must be the volume's
+    if (picture_size(*field, axis) != picture_size(v, axis))
+      fail(Error_code::INVALID_PARAMETER,
+           "pictures: a lens field's pictures along axis " + std::to_string(axis) +
+               " do not have the size of its volume's: the field is not on the picture's grid");
+  return field_views(*field, voxel, minima);
+}
+
+const Field_views* pointer(const std::optional<Field_views>& f) {
+  return f ? &*f : nullptr;
 }
 
 Rgb_image two_rows(const Rgb_image& top, const Rgb_image& bottom, bool lens_legend,
@@ -297,15 +327,25 @@ Rgb_image orthogonal_slices_before_after(
     const std::pair<double, double>& window, const Volume_3* labels_before,
     const Volume_3* labels_after, const std::vector<Object_outline>& objects) {
   check_range(window.first, window.second, "orthogonal_slices_before_after: the window");
-  for (const Volume_3* v : {&before, &after})
-    for (int a = 0; a < 3; ++a)
-      if (voxel[a] < 0 || voxel[a] >= v->dims[a])
-        fail(Error_code::INVALID_PARAMETER, "orthogonal_slices_before_after: voxel (" +
-                                                std::to_string(voxel[0]) + ", " +
-                                                std::to_string(voxel[1]) + ", " +
-                                                std::to_string(voxel[2]) + ") is outside a volume");
+  check_voxel(before, after, voxel);
   check_field_grid(before, lens_field_before, "orthogonal_slices_before_after");
   check_field_grid(after, lens_field_after, "orthogonal_slices_before_after");
+  const auto fb = views_of(lens_field_before, before, voxel, false),
+             fa = views_of(lens_field_after, after, voxel, false);
+  return orthogonal_slices_before_after_views(before, after, voxel, pointer(fb), pointer(fa),
+                                              window, labels_before, labels_after, objects);
+}
+
+Rgb_image orthogonal_slices_before_after_views(
+    const Volume_3& before, const Volume_3& after, const std::array<int, 3>& voxel,
+    const Field_views* lens_field_before, const Field_views* lens_field_after,
+    const std::pair<double, double>& window, const Volume_3* labels_before,
+    const Volume_3* labels_after, const std::vector<Object_outline>& objects) {
+  const char* who = "orthogonal_slices_before_after";
+  check_range(window.first, window.second, "orthogonal_slices_before_after: the window");
+  check_voxel(before, after, voxel);
+  check_field_views(lens_field_before, before, &voxel, who);
+  check_field_views(lens_field_after, after, &voxel, who);
   if ((labels_before != nullptr && labels_before->dims != before.dims) ||
       (labels_after != nullptr && labels_after->dims != after.dims))
     fail(Error_code::INVALID_PARAMETER,
@@ -330,6 +370,19 @@ Rgb_image mip_before_after(const Volume_3& before, const Volume_3& after,
   check_range(window.first, window.second, "mip_before_after: the window");
   check_field_grid(before, lens_field_before, "mip_before_after");
   check_field_grid(after, lens_field_after, "mip_before_after");
+  const std::array<int, 3> corner{{0, 0, 0}};
+  const auto fb = views_of(lens_field_before, before, corner, true),
+             fa = views_of(lens_field_after, after, corner, true);
+  return mip_before_after_views(before, after, pointer(fb), pointer(fa), window);
+}
+
+Rgb_image mip_before_after_views(const Volume_3& before, const Volume_3& after,
+                                 const Field_views* lens_field_before,
+                                 const Field_views* lens_field_after,
+                                 const std::pair<double, double>& window) {
+  check_range(window.first, window.second, "mip_before_after: the window");
+  check_field_views(lens_field_before, before, nullptr, "mip_before_after");
+  check_field_views(lens_field_after, after, nullptr, "mip_before_after");
   return two_rows(mip_row(before, lens_field_before, window, "before"),
                   mip_row(after, lens_field_after, window, "after"),
                   lens_field_before != nullptr || lens_field_after != nullptr);

@@ -375,6 +375,42 @@ Rgb_image render_slice(const Volume_3& v, int axis, int index, double window_min
   return gray_picture(extract_slice(v, m, index), m, window_min, window_max);
 }
 
+std::array<Rgb_image, 3> pictures_internal::render_mips(const Volume_3& v, double window_min,
+                                                        double window_max) {
+  check_range(window_min, window_max, "render_mip: the window");
+  std::array<Plane_mapping, 3> m;
+  std::array<Plane, 3> p;
+  for (int a = 0; a < 3; ++a) {
+    m[a] = plane_mapping(v, a);
+    p[a].nu = m[a].nu;
+    p[a].nv = m[a].nv;
+    p[a].values.assign(std::size_t(p[a].nu) * p[a].nv, std::numeric_limits<double>::quiet_NaN());
+  }
+  // project()'s fold, in its (memory) order, into the three planes at once
+  const auto fold = [](double x, double& out) {
+    if (std::isnan(out) || x > out) out = x;
+  };
+  const std::size_t nx = std::size_t(v.dims[0]), ny = std::size_t(v.dims[1]);
+  const double* value = v.data.data();
+  for (std::size_t k = 0; k < std::size_t(v.dims[2]); ++k)
+    for (std::size_t j = 0; j < ny; ++j) {
+      double& ray0 = p[0].values[j + ny * k];
+      double* row1 = p[1].values.data() + nx * k;
+      double* row2 = p[2].values.data() + nx * j;
+      for (std::size_t i = 0; i < nx; ++i) {
+        const double x = *value++;
+        if (!std::isfinite(x)) continue;
+        fold(x, ray0);
+        fold(x, row1[i]);
+        fold(x, row2[i]);
+      }
+    }
+  std::array<Rgb_image, 3> out;
+  for (int a = 0; a < 3; ++a)
+    out[a] = gray_picture(p[a], m[a], window_min, window_max);
+  return out;
+}
+
 Rgb_image render_mip(const Volume_3& v, int axis, double window_min, double window_max) {
   const Plane_mapping m = plane_mapping(v, axis);
   check_range(window_min, window_max, "render_mip: the window");
@@ -398,7 +434,12 @@ Rgb_colour heat_colour(double t) {
 Rgb_image render_heat_slice(const Volume_3& field, int axis, int index, double vmin, double vmax) {
   const Plane_mapping m = plane_mapping(field, axis);
   check_range(vmin, vmax, "render_heat_slice: the range");
-  const std::vector<double> values = sample_pixels(extract_slice(field, m, index), m);
+  return heat_picture(extract_slice(field, m, index), m, vmin, vmax);
+}
+
+Rgb_image pictures_internal::heat_picture(const Plane& p, const Plane_mapping& m, double vmin,
+                                          double vmax) {
+  const std::vector<double> values = sample_pixels(p, m);
   Rgb_image image(m.width, m.height);
   for (int y = 0; y < m.height; ++y)
     for (int x = 0; x < m.width; ++x) {

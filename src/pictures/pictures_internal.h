@@ -64,6 +64,22 @@ std::vector<double> sample_pixels(const Plane& p, const Plane_mapping& m);
 void contour_on_picture(Rgb_image& image, const Plane& p, const Plane_mapping& m, double level,
                         Rgb_colour colour);
 
+/// render_mip(v, axis, ...) for the three axes, from one pass over the volume.
+std::array<Rgb_image, 3> render_mips(const Volume_3& v, double window_min, double window_max);
+
+/// The heat-map picture of plane p (see render_heat_slice()).
+Rgb_image heat_picture(const Plane& p, const Plane_mapping& m, double vmin, double vmax);
+
+/// Slice m.axis of the views as a plane of mapping m (on the views' grid).
+Plane slice_plane(const Field_views& f, const Plane_mapping& m);
+/// The minimum along m.axis of the views as a plane; throws INVALID_PARAMETER (naming `who`)
+/// when the views have no minima.
+Plane minimum_plane(const Field_views& f, const Plane_mapping& m, const char* who);
+/// Throws INVALID_PARAMETER (naming `who`) unless `f` is null or complete views on the grid of
+/// `grid` (through `*voxel` when given).
+void check_field_views(const Field_views* f, const Volume_3& grid, const std::array<int, 3>* voxel,
+                       const char* who);
+
 /// Throws INVALID_PARAMETER unless lo and hi are finite with lo < hi; `what` names them.
 void check_range(double lo, double hi, const char* what);
 

@@ -4,5 +4,6 @@ target_sources(CGAL_Lens4D PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/deformation.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/deformation_binary.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/resampling.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/deformed_views.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/grid_transfer.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/volume_lens.cpp)

@@ -2,7 +2,8 @@
 set(LENS4D_MRICRON_DIR "/usr/share/mricron/templates" CACHE PATH
   "Directory of ch2.nii.gz and aal.nii.gz (Debian package mricron-data)")
 add_executable(test_volume test_volume_main.cpp test_volume_lens.cpp test_lens4d_program.cpp
-  test_deformation_io.cpp test_lens4d_compare.cpp test_resampling_reference.cpp)
+  test_deformation_io.cpp test_lens4d_compare.cpp test_resampling_reference.cpp
+  test_field_views.cpp)
 target_link_libraries(test_volume PRIVATE CGAL_Lens4D::CGAL_Lens4D Boost::unit_test_framework)
 target_compile_definitions(test_volume PRIVATE BOOST_TEST_DYN_LINK
   LENS4D_MRICRON_DIR="${LENS4D_MRICRON_DIR}"

@@ -31,6 +31,7 @@
 #include <CGAL_Lens4D/IO/volume_io.h>
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -200,8 +201,8 @@ int text_width(const std::string& text, int scale = 2);
 int text_height(const std::string& text, int scale = 2);
 
 /// Draws `text` with the package's 5 x 7 bitmap font (digits, A-Z, a-z, space and
-/// the signs . , - + / : = ( ) \% _ \< \> | ?; other characters as a hollow box; '\n' starts a new line),
-/// each font pixel a `scale` x `scale` block, top-left corner at (x, y). Pixels outside the
+/// the signs . , - + / : = ( ) \% _ \< \> | ?; other characters as a hollow box; '\n' starts a new
+/// line), each font pixel a `scale` x `scale` block, top-left corner at (x, y). Pixels outside the
 /// picture are skipped. Throws `Error` (INVALID_PARAMETER) if `scale` < 1.
 void draw_label(Rgb_image& image, int x, int y, const std::string& text,
                 Rgb_colour colour = Rgb_colour{255, 255, 255}, int scale = 2);
@@ -283,6 +284,86 @@ Rgb_image mip_before_after(const Volume_3& before, const Volume_3& after,
                            const Volume_3* lens_field_before, const Volume_3* lens_field_after,
                            const std::pair<double, double>& window);
 
+// ---- a field as the figures draw it, without its volume (issue 10: the default run's time) ----
+
+/// A scalar field on the grid of a volume as far as the figures draw it: its three slices
+/// through one voxel and, when computed, its minimum along each axis (what
+/// `draw_projected_contour()` projects). View `a` is perpendicular to voxel axis `a` and holds
+/// the values at (u, v), u and v the two other axes in increasing order, u fastest (a = 0:
+/// (j, k), a = 1: (i, k), a = 2: (i, j)). A slice value is NaN where the field is undefined, a
+/// minimum NaN where its ray has no finite value. Made from a whole volume by `field_views()`,
+/// or voxel by voxel with `add()` (e.g. `lens_distance_views()` and `deformed_field_views()`
+/// of volume_resampling.h, which need no volume of the field): the same values either way.
+struct Field_views {
+  std::array<int, 3> dims{{0, 0, 0}};        ///< the grid
+  std::array<int, 3> voxel{{0, 0, 0}};       ///< the voxel (i, j, k) the slices go through
+  std::array<std::vector<double>, 3> slices; ///< slice a: dims[u] * dims[v] values
+  std::array<std::vector<double>, 3> minima; ///< as the slices; empty when not computed
+
+  Field_views() = default;
+  /// NaN views of a field on `dims` through `voxel`, with minima when `with_minima`. Throws
+  /// `Error` (INVALID_PARAMETER) when a dim is < 1 or `voxel` is outside the grid.
+  Field_views(const std::array<int, 3>& dims, const std::array<int, 3>& voxel, bool with_minima);
+  /// Records the value of voxel (i, j, k) (in the grid; each voxel at most once): in the slices
+  /// it is on and, when finite, in the three minima (a value replaces a minimum only when
+  /// smaller: the first of equal values stays).
+  void add(int i, int j, int k, double value) {
+    const std::size_t nx = std::size_t(dims[0]), ny = std::size_t(dims[1]);
+    const std::size_t p0 = std::size_t(j) + ny * std::size_t(k),
+                      p1 = std::size_t(i) + nx * std::size_t(k),
+                      p2 = std::size_t(i) + nx * std::size_t(j);
+    if (i == voxel[0]) slices[0][p0] = value;
+    if (j == voxel[1]) slices[1][p1] = value;
+    if (k == voxel[2]) slices[2][p2] = value;
+    if (minima[0].empty() || !std::isfinite(value)) return;
+    fold(minima[0][p0], value);
+    fold(minima[1][p1], value);
+    fold(minima[2][p2], value);
+  }
+  /// Adds the values recorded in `other` (same grid and voxel, made from voxels not recorded
+  /// here, coming after them in the order of the minima). Throws `Error` (INVALID_PARAMETER)
+  /// when the grids, voxels or minima differ.
+  void merge(const Field_views& other);
+
+private:
+  static void fold(double& minimum, double value) {
+    if (std::isnan(minimum) || value < minimum) minimum = value; // NaN: none yet
+  }
+};
+
+/// The views of the whole field volume `field` through `voxel` (minima when `with_minima`),
+/// equal to those the figures take from it. Throws `Error` as `render_slice()`.
+Field_views field_views(const Volume_3& field, const std::array<int, 3>& voxel,
+                        bool with_minima = true);
+
+/// `render_heat_slice()` of the field of `views` on the grid of `grid`, slice through
+/// `views.voxel` perpendicular to `axis`. Throws `Error` (INVALID_PARAMETER) as
+/// `render_heat_slice()` or when `views` is not on the grid of `grid`.
+Rgb_image render_heat_slice(const Volume_3& grid, const Field_views& views, int axis, double vmin,
+                            double vmax);
+
+/// `draw_contour()` of the field of `views` on a picture of `grid` (slice through `views.voxel`
+/// perpendicular to `axis`). Throws `Error` as `draw_contour()` and `render_heat_slice()`.
+void draw_contour(Rgb_image& image, const Volume_3& grid, const Field_views& views, int axis,
+                  double level, Rgb_colour colour);
+
+/// `orthogonal_slices_before_after()` with the lens fields given by their views (through
+/// `voxel`; null: no lens curve in that row). Throws `Error` as the volume form, or
+/// (INVALID_PARAMETER) when views are not on their row's grid or not through `voxel`.
+Rgb_image orthogonal_slices_before_after_views(
+    const Volume_3& before, const Volume_3& after, const std::array<int, 3>& voxel,
+    const Field_views* lens_field_before, const Field_views* lens_field_after,
+    const std::pair<double, double>& window, const Volume_3* labels_before,
+    const Volume_3* labels_after, const std::vector<Object_outline>& objects);
+
+/// `mip_before_after()` with the lens fields given by their views (which need minima).
+/// Throws `Error` as the volume form, or (INVALID_PARAMETER) when views are not on their row's
+/// grid or have no minima.
+Rgb_image mip_before_after_views(const Volume_3& before, const Volume_3& after,
+                                 const Field_views* lens_field_before,
+                                 const Field_views* lens_field_after,
+                                 const std::pair<double, double>& window);
+
 // ---- side-by-side comparison of lenses (lens4d magnify --compare) ---------------------------
 
 /// One method's column of `lens_comparison_figure()`: a magnified volume and what it shows.
@@ -317,7 +398,6 @@ Rgb_image lens_comparison_figure(const std::vector<Lens_comparison_column>& colu
                                  const std::array<int, 3>& voxel,
                                  const std::pair<double, double>& window, double distortion_min,
                                  double distortion_max);
-
 
 /// \var Rgb_colour::r
 /// Red, 0..255.
