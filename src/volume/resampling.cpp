@@ -17,12 +17,26 @@ namespace Lens4D {
 
 namespace {
 
-// u snapped to the nearest integer when within 1e-9 of it. r is the nearest integer whenever u is
-// that close (and then equals std::round(u)); otherwise |u - r| >= 1e-9 whichever integer r is.
-inline double snap(double u) {
-  if (!(std::abs(u) < 1e9)) return u; // beyond, a double within 1e-9 of an integer is one
-  const double r = double((long long)(u + (u >= 0 ? 0.5 : -0.5)));
-  return std::abs(u - r) < 1e-9 ? r : u;
+// The corner t and the weight f along one axis of n voxels of the trilinear sample at voxel
+// coordinate u: u clamped to [0, n - 1], snapped to the nearest integer when within 1e-9 of it
+// (exact at voxel centres), t = min(n - 2, floor), f = the rest (0 when n == 1). The snap is
+// decided on the rest: x - int(x) is exact, and x is within 1e-9 of an integer exactly when the
+// rest or one minus it (also exact, for a rest above 1/2) is below 1e-9; so this equals clamping
+// the value rounded by a std::round (which it was until issue 10) bit for bit, for less work.
+inline void axis_corner(double u, int n, int& t, double& f) {
+  const double x = std::min(double(n - 1), std::max(0.0, u)); // NaN: 0
+  t = int(x);
+  f = x - t;
+  if (f < 1e-9) {
+    f = 0;
+  } else if (1.0 - f < 1e-9) {
+    ++t;
+    f = 0;
+  }
+  if (t > n - 2) { // at n - 1: the last cell at its far end
+    t = n > 1 ? n - 2 : 0;
+    f = n > 1 ? 1.0 : 0.0;
+  }
 }
 
 // std::min(n - 1, std::max(0, int(std::lround(u)))) (rounding half away from zero).
@@ -44,13 +58,11 @@ struct Trilinear_sampler {
         sz(std::size_t(nx) * std::size_t(ny)), ox(nx > 1 ? 1 : 0), oy(ny > 1 ? sy : 0),
         oz(nz > 1 ? sz : 0) {}
   double operator()(double ux, double uy, double uz) const {
-    const double x = std::min(double(nx - 1), std::max(0.0, snap(ux)));
-    const double y = std::min(double(ny - 1), std::max(0.0, snap(uy)));
-    const double z = std::min(double(nz - 1), std::max(0.0, snap(uz)));
-    const int i = std::min(nx - 2 < 0 ? 0 : nx - 2, int(x)),
-              j = std::min(ny - 2 < 0 ? 0 : ny - 2, int(y)),
-              k = std::min(nz - 2 < 0 ? 0 : nz - 2, int(z));
-    const double fx = nx > 1 ? x - i : 0, fy = ny > 1 ? y - j : 0, fz = nz > 1 ? z - k : 0;
+    int i, j, k;
+    double fx, fy, fz;
+    axis_corner(ux, nx, i, fx);
+    axis_corner(uy, ny, j, fy);
+    axis_corner(uz, nz, k, fz);
     const std::size_t o = std::size_t(i) + sy * j + sz * k;
     // (1 - f) a + f b is exact at f = 0 and f = 1 (a + f (b - a) is not at f = 1)
     auto lerp = [](double a, double b, double f) { return (1.0 - f) * a + f * b; };
