@@ -379,9 +379,7 @@ Pictures make_pictures(const Inputs& in, const Lenses& l, const Label_outputs& l
   const Eigen::Vector3d& c = l.centre_voxel;
   const std::array<int, 3> voxel = {int(std::lround(c[0])), int(std::lround(c[1])),
                                     int(std::lround(c[2]))};
-  const std::vector<double>& cd = m.deformation.cell_distortion;
-  if (cd.size() != m.deformation.cells.size())
-    throw L4::Error(L4::Error_code::INVALID_MESH, "the deformation has no per-cell distortion");
+  const std::vector<double>& cd = m.deformation.cell_distortion; // checked by the library
   const L4::Field_views before_d = L4::lens_distance_views(volume, set, voxel);
   const L4::Deformed_field_views after =
       L4::deformed_field_views(volume, m.deformation, set, cd, voxel);
