@@ -44,13 +44,7 @@ if [ -n "$core" ]; then
   "$build/test/test_core" --run_test="$core" --report_level=short
 fi
 tested=$(date +%s)
-# The surface fuzzers (OFF, OBJ, PLY, STL through OpenMesh) still find OpenMesh bugs that the
-# pre-scan does not yet guard (a PLY header that makes can_u_read crash, an OFF that makes it
-# allocate 3 GB; found by CI's runs on 2026-12-18): they run only with LENS4D_FUZZ_SURFACES=1
-# until those are guarded, so that a random seed does not fail CI on a known open weakness.
-skip_fuzz="fuzz_surface_"
-[ "${LENS4D_FUZZ_SURFACES:-0}" = 0 ] || skip_fuzz="^$"
-(cd "$build" && ctest --output-on-failure -L fuzz -E "$skip_fuzz")
+(cd "$build" && ctest --output-on-failure -L fuzz)
 end=$(date +%s)
 echo "sanitize.sh: build $((built - start)) s, tests $((tested - built)) s, fuzzers" \
   "$((end - tested)) s (core: ${core:-none}; fuzz: $runs inputs or $seconds s each)"

@@ -1,7 +1,8 @@
 # The lens on surface-only triangle meshes (issue 12): OpenMesh file IO, the polycube cover,
 # carrying the surface through the cover's deformation, surface measures and comparisons.
 target_sources(CGAL_Lens4D PRIVATE
-  ${CMAKE_CURRENT_SOURCE_DIR}/surface_io.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/surface_io.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/surface_scan.cpp)
 target_link_libraries(CGAL_Lens4D PUBLIC OpenMeshCore)
 target_sources(CGAL_Lens4D PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/polycube_cover.cpp

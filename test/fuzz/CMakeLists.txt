@@ -30,7 +30,7 @@ add_library(lens4d_fuzz_readers STATIC
   ${src}/io/volume_io.cpp ${src}/io/volume_io_nifti.cpp ${src}/io/volume_io_inr.cpp
   ${src}/io/volume_io_nrrd.cpp ${src}/io/volume_io_nrrd_scan.cpp ${src}/io/volume_io_limits.cpp
   ${src}/mesh_io/mesh_io.cpp ${src}/volume/deformation.cpp ${src}/volume/deformation_binary.cpp
-  ${src}/surface/surface_io.cpp
+  ${src}/surface/surface_io.cpp ${src}/surface/surface_scan.cpp
   ${src}/mesh.cpp)
 target_compile_options(lens4d_fuzz_readers PRIVATE -fsanitize=fuzzer-no-link,address,undefined
   -fno-sanitize-recover=all -g -O1)

@@ -39,14 +39,16 @@ add_executable(test_io
   test_volume_roundtrip.cpp
   test_volume_errors.cpp
   test_volume_real_data.cpp
-  test_hostile_readers.cpp)
+  test_hostile_readers.cpp
+  test_surface_readers.cpp)
 target_link_libraries(test_io PRIVATE CGAL_Lens4D::CGAL_Lens4D Boost::unit_test_framework)
 target_compile_definitions(test_io PRIVATE BOOST_TEST_DYN_LINK
   LENS4D_CH2_PATH="${LENS4D_MRICRON_DIR}/ch2.nii.gz"
   LENS4D_AAL_PATH="${LENS4D_MRICRON_DIR}/aal.nii.gz"
   LENS4D_LIVER_PATH="${lens4d_data_dir}/data/images/liver.inr.gz"
   LENS4D_SKULL_PATH="${lens4d_data_dir}/data/images/skull_2.9.inr"
-  LENS4D_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
+  LENS4D_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output"
+  LENS4D_IO_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_compile_options(test_io PRIVATE -Wall -Wextra)
 # test_volume_errors.cpp makes bad NIfTI files with libnifti (found by src/io/CMakeLists.txt).
 target_include_directories(test_io SYSTEM PRIVATE ${NIFTI2_INCLUDE_DIR} ${NIFTI2_INCLUDE_DIR}/nifti)

@@ -468,7 +468,7 @@ std::vector<Row> surface_and_budget_rows() {
                                            std::string(12, '\0'));
          return d + "/version.ply";
        },
-       read_surface, E::MALFORMED_FILE, "PLY format version '$.0'"},
+       read_surface, E::MALFORMED_FILE, "not 'format binary_little_endian $.0'"},
       {"ply element other than vertex/face (OpenMesh's header loop never ended; fuzz_surface_ply)",
        [](const std::string& d) {
          make_text(d + "/element.ply", "ply\nformat ascii 1.0\nelement vert3xp 3\n"
@@ -485,10 +485,11 @@ std::vector<Row> surface_and_budget_rows() {
       {"ply 2^30 vertices claimed in a short file",
        [](const std::string& d) {
          make_text(d + "/count.ply", "ply\nformat binary_little_endian 1.0\nelement vertex "
-                                     "1073741824\nproperty float x\nend_header\n0000");
+                                     "1073741824\n" +
+                                         kPlyHead.substr(38) + "end_header\n0000");
          return d + "/count.ply";
        },
-       read_surface, E::MALFORMED_FILE, "claims elements of at least 4294967296 bytes"},
+       read_surface, E::MALFORMED_FILE, "claims elements of at least 12884901888 bytes"},
       {"ply face list counted by a 32-bit int",
        [](const std::string& d) {
          make_text(d + "/list.ply", kPlyHead + "element face 1\nproperty list int int "
@@ -496,7 +497,7 @@ std::vector<Row> surface_and_budget_rows() {
                                                "0\n3 0 1 2\n");
          return d + "/list.ply";
        },
-       read_surface, E::MALFORMED_FILE, "wider than 16 bits"},
+       read_surface, E::MALFORMED_FILE, "a PLY list count of type 'int' is not read"},
       {"ply accepted: uchar list count", // the rule above refuses nothing usual
        [](const std::string& d) {
          make_text(d + "/ok.ply", kPlyHead + "element face 1\nproperty list uchar int "
@@ -617,19 +618,7 @@ BOOST_AUTO_TEST_CASE(hostile_reader_table) {
         BOOST_CHECK_NO_THROW(row.call(path));
         continue;
       }
-      try {
-        row.call(path);
-        BOOST_ERROR("no error");
-      } catch (const Error& e) {
-        const std::string what = e.what();
-        BOOST_TEST_MESSAGE("  " << row.name << ": " << what);
-        BOOST_CHECK_EQUAL(error_code_name(e.code()), error_code_name(row.code));
-        BOOST_CHECK_MESSAGE(what.find(row.fragment) != std::string::npos,
-                            "'" << what << "' lacks '" << row.fragment << "'");
-        BOOST_CHECK_MESSAGE(what.find('\n') == std::string::npos, "two lines: " << what);
-        BOOST_CHECK(what.find("bad_alloc") == std::string::npos);
-        BOOST_CHECK(what.find("18446744073709551615") == std::string::npos);
-      }
+      check_refused([&] { row.call(path); }, row.code, row.fragment, row.name);
     }
   }
 }

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <string>
 #include <vector>
@@ -163,6 +164,25 @@ inline void write_bytes(const std::string& path, const std::vector<char>& bytes)
 inline bool is_gzip(const std::string& path) {
   const std::vector<char> b = file_bytes(path);
   return b.size() >= 2 && (unsigned char)b[0] == 0x1f && (unsigned char)b[1] == 0x8b;
+}
+
+/// A row of a hostile-input table: `call()` must throw an Error of `code` whose message holds
+/// `fragment`, is one line and shows no raw library text (bad_alloc, a wrapped -1).
+inline void check_refused(const std::function<void()>& call, Error_code code,
+                          const std::string& fragment, const std::string& name) {
+  try {
+    call();
+    BOOST_ERROR("no error");
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    BOOST_TEST_MESSAGE("  " << name << ": " << what);
+    BOOST_CHECK_EQUAL(error_code_name(e.code()), error_code_name(code));
+    BOOST_CHECK_MESSAGE(what.find(fragment) != std::string::npos,
+                        "'" << what << "' lacks '" << fragment << "'");
+    BOOST_CHECK_MESSAGE(what.find('\n') == std::string::npos, "two lines: " << what);
+    BOOST_CHECK(what.find("bad_alloc") == std::string::npos);
+    BOOST_CHECK(what.find("18446744073709551615") == std::string::npos);
+  }
 }
 
 } // namespace lens4d_test
