@@ -10,6 +10,7 @@
 #include <CGAL_Lens4D/Object_lens_3.h>
 #include <CGAL_Lens4D/Skeleton_lens_3.h>
 #include <CGAL_Lens4D/comparison_lenses.h>
+#include <CGAL_Lens4D/object_lenses_cost.h>
 #include <CGAL_Lens4D/segmentation.h>
 #include <CGAL_Lens4D/volume_lens.h>
 
@@ -245,6 +246,8 @@ void add_object_lenses(const Magnify_request& r, const L4::Volume_3& volume, Len
   l.objects_volume = on_input_grid(L4::read_volume(l.objects_file, r.read_limits), volume,
                                    "the --lens-labels volume '" + l.objects_file + "'", progress);
   l.objects_volume.is_label_image = true;
+  const std::string c = L4::check_object_lenses_cost(l.objects_volume, l.ids, r.read_limits);
+  if (!c.empty()) throw Usage_error(c); // issue 14: the objects' cost, before any lens is made
   for (int id : l.ids)
     if (L4::count_label_voxels(l.objects_volume, {id}) == 0)
       throw Usage_error("--lens-labels: label " + std::to_string(id) + " is not in '" +

@@ -6,7 +6,9 @@
 #include "segmentation_common.h"
 #include "segmentation_internal.h"
 
+#include <CGAL_Lens4D/IO/volume_io.h>
 #include <CGAL_Lens4D/Skeleton_lens_3.h>
+#include <CGAL_Lens4D/object_lenses_cost.h>
 
 #include <Eigen/Dense>
 
@@ -16,6 +18,7 @@
 #include <iomanip>
 #include <limits>
 #include <map>
+#include <unordered_map>
 #include <ostream>
 #include <set>
 #include <sstream>
@@ -110,6 +113,54 @@ void check_closed_manifold_surface(const Triangle_surface_3& s) {
                " is pinched (its triangles form " +
                (steps < L.size() ? std::string("more than one fan") : std::string("no fan")) + ")");
   }
+}
+
+// ---- issue 14: the cost of the object lenses, before any is made -----------------------------
+
+std::string check_object_lenses_cost(const Volume_3& labels, const std::vector<int>& ids,
+                                     const Volume_read_limits& limits) {
+  const std::uint64_t budget =
+      limits.maximum_memory ? limits.maximum_memory : default_maximum_memory();
+  const std::uint64_t voxels = labels.number_of_voxels();
+  const std::uint64_t memory = std::uint64_t(ids.size()) * object_lens_bytes_per_voxel * voxels;
+  if (memory / object_lens_bytes_per_voxel / std::max<std::uint64_t>(voxels, 1) != ids.size() ||
+      memory > budget)
+    throw Error(Error_code::INVALID_PARAMETER,
+                "--lens-labels: " + std::to_string(ids.size()) + " object lenses need about " +
+                    memory_size_string(memory) + ", " +
+                    std::to_string(object_lens_bytes_per_voxel) + " bytes per voxel of the " +
+                    std::to_string(voxels) + "-voxel grid each; the memory budget is " +
+                    memory_size_string(budget) + " (give fewer labels or raise --max-memory)");
+  // the faces between a voxel of an object and a voxel (or the outside) not of that object
+  std::unordered_map<int, std::size_t> slot;
+  for (int id : ids)
+    slot.emplace(id, slot.size() + 1);
+  std::vector<std::uint32_t> object(labels.data.size());
+  for (std::size_t i = 0; i < object.size(); ++i) {
+    const auto it = slot.find(int(std::lround(labels.data[i])));
+    object[i] = it == slot.end() ? 0 : std::uint32_t(it->second);
+  }
+  std::size_t faces = 0;
+  const int n[3] = {labels.dims[0], labels.dims[1], labels.dims[2]};
+  const std::size_t step[3] = {1, std::size_t(n[0]), std::size_t(n[0]) * std::size_t(n[1])};
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i) {
+        const std::size_t x = labels.index(i, j, k);
+        if (object[x] == 0) continue;
+        const int c[3] = {i, j, k};
+        for (int a = 0; a < 3; ++a) {
+          faces += c[a] == 0 || object[x - step[a]] != object[x];
+          faces += c[a] == n[a] - 1 || object[x + step[a]] != object[x];
+        }
+      }
+  if (faces <= object_lenses_maximum_boundary_faces) return "";
+  std::ostringstream s;
+  s << "--lens-labels: " << ids.size() << " objects with " << faces
+    << " boundary voxel faces in all; at most " << object_lenses_maximum_boundary_faces
+    << " are meshed and skeletonized in one run (about 0.1 ms of processor time each): give "
+       "fewer or smaller labels";
+  return s.str();
 }
 
 namespace internal {

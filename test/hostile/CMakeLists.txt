@@ -5,8 +5,11 @@ find_package(nlohmann_json 3 REQUIRED)
 add_executable(test_hostile test_hostile.cpp test_options_list.cpp)
 target_link_libraries(test_hostile PRIVATE CGAL_Lens4D::CGAL_Lens4D Boost::unit_test_framework
   nlohmann_json::nlohmann_json)
+set(LENS4D_MRICRON_DIR "/usr/share/mricron/templates" CACHE PATH
+  "Directory of ch2.nii.gz and aal.nii.gz (Debian package mricron-data)")
 target_compile_definitions(test_hostile PRIVATE BOOST_TEST_DYN_LINK
-  LENS4D_PROGRAM="$<TARGET_FILE:lens4d>" LENS4D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  LENS4D_PROGRAM="$<TARGET_FILE:lens4d>" LENS4D_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  LENS4D_MRICRON_DIR="${LENS4D_MRICRON_DIR}")
 target_compile_options(test_hostile PRIVATE -Wall -Wextra)
 add_dependencies(test_hostile lens4d)
 add_test(NAME hostile COMMAND test_hostile --report_level=short --run_test=!options_list)

@@ -8,6 +8,7 @@
 #include "hostile_support.h"
 
 #include <CGAL_Lens4D/IO/deformation_io.h>
+#include <CGAL_Lens4D/object_lenses_cost.h>
 #include <CGAL_Lens4D/volume_lens.h>
 
 #include <sys/file.h>
@@ -617,6 +618,32 @@ BOOST_AUTO_TEST_CASE(memory_budget_and_surface) {
        "rows/b_surface",
        Expect::WRITTEN},
   });
+}
+
+// The number of object lenses (--lens-labels) against their cost (issue 14: all 116 AAL labels
+// timed out): refused before any lens is made, a handful still accepted.
+BOOST_AUTO_TEST_CASE(object_lens_budget) {
+  const std::string B = "budget", dir = LENS4D_MRICRON_DIR, o = "rows/b_objects";
+  std::string all = dir + "/aal.nii.gz:1";
+  for (int id = 2; id <= 116; ++id)
+    all += "," + std::to_string(id);
+  const Args ch2 = {"magnify", dir + "/ch2.nii.gz", "--no-pictures", "-q", "--lens-labels", all};
+  auto with = [&](Args a, const Args& more) {
+    a.insert(a.end(), more.begin(), more.end());
+    return a;
+  };
+  run_group({
+      {B, "116 AAL labels as object lenses", with(ch2, {"-o", o}), 2,
+       "boundary voxel faces in all; at most 200000 are meshed", o},
+      {B, "116 AAL labels over --max-memory 1G", with(ch2, {"--max-memory", "1G", "-o", o}), 1,
+       "116 object lenses need about", o},
+  });
+  const L4::Volume_3 aal = L4::read_volume(dir + "/aal.nii.gz");
+  BOOST_TEST(L4::check_object_lenses_cost(aal, {37, 38}, {}) == "");
+  BOOST_TEST(L4::check_object_lenses_cost(aal, {1, 2, 3, 4, 5, 6, 7, 8}, {}) == "");
+  L4::Volume_read_limits small;
+  small.maximum_memory = 20 << 20; // 2 objects of 4 bytes per voxel: 57 MB
+  BOOST_CHECK_THROW(L4::check_object_lenses_cost(aal, {37, 38}, small), L4::Error);
 }
 
 // One specific line per failure, the right exit status for each kind of fault.
