@@ -127,7 +127,7 @@ struct Surface_request : lens4d::Lens_request {
   std::string input;
   long centre_vertex = -1;
   std::vector<double> centre_mm;
-  double radius = -1, focus_zoom = 1.5, lens_support = 1.3, focus_fraction = 0.5;
+  double radius = -1, focus_zoom = 1.5, lens_support = 1.5, focus_fraction = 0.5;
   int polycube_resolution = 48, polycube_layers = 4;
   bool box_cover = false;
 };
@@ -192,7 +192,7 @@ const std::vector<lens4d::Option<Surface_request>>& surface_options() {
                "focus_zoom: area zoom of the focus patch (sqrt of its area ratio), > 1 (1; 1.5)",
                surface_number(&R::focus_zoom, 1, false, "> 1")),
            program({"--lens-support"}, "S",
-                   "lens_support: cover cells within S lens radii move (1; 1.3)",
+                   "lens_support: cover cells within S lens radii move (1; 1.5)",
                    surface_number(&R::lens_support, 0, false, "> 0")),
            program({"--focus-fraction"}, "F",
                    "focus_fraction: focus patch: triangles within F lens radii of the centre, in "

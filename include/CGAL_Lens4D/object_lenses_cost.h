@@ -23,7 +23,8 @@ namespace Lens4D {
 /// of processor time per boundary voxel face (8 labels of 91 150 faces: 12.4 s in all, 1 label of
 /// 4 762: 2.9 s), and the run keeps about 3.2 bytes per voxel of the grid per object (23 MB each).
 constexpr std::size_t object_lenses_maximum_boundary_faces = 200000; ///< about 20 s of skeletons
-constexpr std::uint64_t object_lens_bytes_per_voxel = 4;
+constexpr std::uint64_t object_lens_bytes_per_voxel =
+    4; ///< budgeted bytes per grid voxel per object
 
 /// Checks one lens per object of `label_ids` in `labels` against those costs, before any is
 /// made: throws `Error` (INVALID_PARAMETER) when the objects need more than

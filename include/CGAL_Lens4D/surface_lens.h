@@ -96,7 +96,7 @@ struct Surface_magnification_result {
 
 namespace internal {
 struct Surface_lens_options {
-  double lens_support = 1.3;   ///< cover cells with a vertex at normalized distance < this move
+  double lens_support = 1.5;   ///< cover cells with a vertex at normalized distance < this move
   double focus_fraction = 0.3; ///< focus patch: normalized distance < this
   double focus_zoom = 0;       ///< target area zoom of the focus patch (0: off)
   double zoom_tolerance = 0.01;
@@ -114,7 +114,7 @@ Surface_magnification_result magnify_surface(const Triangle_surface_3& s,
 /// `make_bounding_box_cover()` of the same surface).
 ///
 /// The cells of the cover with a vertex at normalized lens distance < `lens_support(double)`
-/// (default 1.3) form the support mesh, whose outer faces are fixed; `magnify()` deforms it with
+/// (default 1.5) form the support mesh, whose outer faces are fixed; `magnify()` deforms it with
 /// every named parameter of the core (profile, lens height, `magnification(m)`, ...). A surface
 /// vertex whose cover cell is in the support is located in the support's texture mesh (the cell
 /// whose phi contains it; barycentric coordinates) and moved to the same barycentric combination
@@ -139,7 +139,7 @@ magnify_surface(const Triangle_surface_3& surface, const Polycube_cover_3& cover
   using parameters::choose_parameter;
   using parameters::get_parameter;
   internal::Surface_lens_options o;
-  o.lens_support = choose_parameter(get_parameter(np, internal_np::lens_support), 1.3);
+  o.lens_support = choose_parameter(get_parameter(np, internal_np::lens_support), 1.5);
   o.focus_fraction = choose_parameter(get_parameter(np, internal_np::focus_fraction), 0.3);
   o.focus_zoom = choose_parameter(get_parameter(np, internal_np::focus_zoom), 0.0);
   internal::Core_magnifier core = [&np](const Tetrahedral_mesh_3& m, const Lens_set_3& l,

@@ -608,11 +608,17 @@ BOOST_AUTO_TEST_CASE(memory_budget_and_surface) {
        2,
        "--centre-vertex 8 is out of range (the surface has 8 vertices",
        o},
-      // the default run (man.off, lens on the head) flips one triangle of the surface
-      {B, "surface: flipped triangles are folds", {"surface", "-o", o}, 3, "flipped triangles", o},
+      // man.off with its lens on the head and the former default support 1.3 flips one
+      // triangle of the surface (the default 1.5 flips none)
+      {B,
+       "surface: flipped triangles are folds",
+       {"surface", "--lens-support", "1.3", "-o", o},
+       3,
+       "flipped triangles",
+       o},
       {B,
        "surface: flipped triangles with --allow-folds are written",
-       {"surface", "--allow-folds", "-o", "rows/b_surface"},
+       {"surface", "--lens-support", "1.3", "--allow-folds", "-o", "rows/b_surface"},
        0,
        "",
        "rows/b_surface",

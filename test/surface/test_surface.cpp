@@ -161,13 +161,13 @@ BOOST_AUTO_TEST_CASE(sphere_lens_at_a_vertex) {
   BOOST_CHECK_EQUAL(m.self_intersections_before, 0);
   BOOST_CHECK_EQUAL(m.self_intersections_after, 0);
   BOOST_CHECK_EQUAL(r.outside_texture_cells, 0u);
-  // vertices whose cover cell has every vertex beyond the lens support (1.3 radii) stay put
+  // vertices whose cover cell has every vertex beyond the lens support (1.5 radii, the default) stay put
   std::size_t still = 0, moved = 0;
   for (std::size_t v = 0; v < s.points.size(); ++v) {
     const L4::Cell& cell = c.mesh.cells[c.vertex_cell[v]];
     bool beyond = true;
     for (L4::Index k : cell)
-      beyond = beyond && lens.normalized_distance(c.mesh.points[k]) >= 1.3;
+      beyond = beyond && lens.normalized_distance(c.mesh.points[k]) >= 1.5;
     if (beyond) {
       ++still;
       BOOST_CHECK(r.points[v] == s.points[v]); // bit-exact
