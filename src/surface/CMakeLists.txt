@@ -13,6 +13,9 @@ target_sources(CGAL_Lens4D PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/surface_pictures.
 # Surface_mesh_deformation's default sparse solver is Eigen's (CGAL_EIGEN3_ENABLED)
 set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/surface_comparison.cpp
   APPEND PROPERTY COMPILE_DEFINITIONS CGAL_EIGEN3_ENABLED)
-# GCC 12 false positive inside OpenMesh's Property.hh (vector resize with a default value)
-set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/surface_io.cpp TARGET_DIRECTORY CGAL_Lens4D
-  APPEND PROPERTY COMPILE_OPTIONS -Wno-maybe-uninitialized)
+# GCC 12 false positive inside OpenMesh's Property.hh (vector resize with a default value);
+# GCC only: clang (the sanitized build) does not know the option and warns about it
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/surface_io.cpp TARGET_DIRECTORY CGAL_Lens4D
+    APPEND PROPERTY COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()
