@@ -479,14 +479,23 @@ void scan_obj_face(const std::string& path, const std::string& line, std::uint64
 void scan_obj(const std::string& path) {
   const std::size_t slash = path.find_last_of('/');
   const std::string folder = slash == std::string::npos ? "" : path.substr(0, slash + 1);
-  long long total = 0; // the vertices OpenMesh's first pass reads ("v x y z")
+  // The vertices OpenMesh's first pass reads ("v x y z", in single precision): a "v" line it
+  // would skip (a coordinate past the float range, or not three numbers) is refused, so that
+  // the face indices below are checked against the vertices OpenMesh really makes (a float
+  // overflow made it set the texture of a vertex it never made: fuzz_surface_obj).
+  long long total = 0;
   {
     std::ifstream in(path, std::ios::binary);
     std::string line, key;
-    while (std::getline(in, line)) {
+    for (std::uint64_t number = 1; std::getline(in, line); ++number) {
+      line.erase(0, line.find_first_not_of(" \t\r"));
       std::istringstream words(line);
-      double x, y, z;
-      if (words >> key && key == "v" && words >> x >> y >> z) ++total;
+      float x, y, z;
+      if (!(words >> key) || key != "v") continue;
+      if (!(words >> x >> y >> z))
+        malformed(path, "line " + std::to_string(number) +
+                            ": a vertex that is not three single-precision numbers");
+      ++total;
     }
   }
   std::ifstream in(path, std::ios::binary);

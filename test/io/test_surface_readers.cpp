@@ -91,6 +91,14 @@ std::vector<Surface_row> fuzz_rows() {
          return std::string(b, sizeof(b) - 1);
        },
        Error_code::MALFORMED_FILE, "a PLY element line is 'element NAME COUNT'"},
+      {"fuzz crash-39dead41: an OBJ vertex past the float range, skipped by OpenMesh, then a "
+       "face with a texture index on it (OpenMesh: assertion in set_texcoord)",
+       "crash_39de.obj",
+       [] { return std::string("vt 0 0\nv 0 0 0\nv 1 0 0\nv 0 1e60 0\nf 1/1 2/1 3/1\n"); },
+       Error_code::MALFORMED_FILE, "line 4: a vertex that is not three single-precision numbers"},
+      {"fuzz crash-39dead41: an OBJ vertex line that is not three numbers", "v_words.obj",
+       [] { return std::string("v 0vM-c1 0&0 1\nv 0 0 0\nv 1 0 0\nf 1 2 3\n"); },
+       Error_code::MALFORMED_FILE, "line 1: a vertex that is not three single-precision numbers"},
       {"fuzz oom-b66fc495 (the saved input): a vertex token a float read stops in", "oom_b66f.off",
        [] { return file_bytes(LENS4D_IO_TEST_DATA "/fuzz_off_oom_b66fc495.off"); },
        Error_code::MALFORMED_FILE, "OFF vertex 103: '-0.13235"},
