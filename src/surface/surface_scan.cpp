@@ -489,6 +489,9 @@ void scan_obj(const std::string& path) {
     std::string line, key;
     for (std::uint64_t number = 1; std::getline(in, line); ++number) {
       line.erase(0, line.find_first_not_of(" \t\r"));
+      // OpenMesh skips a line that still starts with white space (a form feed, ...) after
+      // trimming blanks, where a stream read would skip it: "\fv 0 0 0" is no vertex to it
+      if (!line.empty() && std::isspace(static_cast<unsigned char>(line[0]))) continue;
       std::istringstream words(line);
       float x, y, z;
       if (!(words >> key) || key != "v") continue;
@@ -503,6 +506,7 @@ void scan_obj(const std::string& path) {
   long long seen = 0;
   for (std::uint64_t number = 1; std::getline(in, line); ++number) {
     line.erase(0, line.find_first_not_of(" \t\r")); // OpenMesh trims the line first
+    if (!line.empty() && std::isspace(static_cast<unsigned char>(line[0]))) continue; // as above
     std::istringstream words(line);
     std::string key;
     words >> key;

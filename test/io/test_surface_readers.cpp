@@ -96,6 +96,13 @@ std::vector<Surface_row> fuzz_rows() {
        "crash_39de.obj",
        [] { return std::string("vt 0 0\nv 0 0 0\nv 1 0 0\nv 0 1e60 0\nf 1/1 2/1 3/1\n"); },
        Error_code::MALFORMED_FILE, "line 4: a vertex that is not three single-precision numbers"},
+      {"fuzz crash-5b81ac98: an OBJ vertex line after a form feed, which OpenMesh skips, then a "
+       "face naming it (OpenMesh: assertion in set_texcoord)",
+       "crash_5b81.obj",
+       [] {
+         return std::string("vt 0 0\n\t\f\fv 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 4/1 2/1 3/1\n");
+       },
+       Error_code::MALFORMED_FILE, "face vertex 4 is not one of the file's 3 vertices"},
       {"fuzz crash-39dead41: an OBJ vertex line that is not three numbers", "v_words.obj",
        [] { return std::string("v 0vM-c1 0&0 1\nv 0 0 0\nv 1 0 0\nf 1 2 3\n"); },
        Error_code::MALFORMED_FILE, "line 1: a vertex that is not three single-precision numbers"},
