@@ -1,6 +1,7 @@
 // lens4d magnify: reads the data, calls the library stage by stage with progress lines, writes
 // the outputs and the library's report. It computes nothing itself.
 #include "lens4d_compare.h"
+#include "lens4d_magnify_checks.h"
 #include "lens4d_options.h"
 #include "lens4d_output.h"
 
@@ -93,16 +94,6 @@ struct Inputs {
   double mean_spacing = 1, radius_mm = 30, mesh_size = -1;
 };
 
-/// The cell size of the mesh the run will use (mm): the grid's step along the longest axis, or
-/// the Mesh_3 cell size.
-double mesh_cell_size(const Magnify_request& r, const Inputs& in) {
-  if (r.mesh3()) return in.mesh_size;
-  double ext = 0;
-  for (int a = 0; a < 3; ++a)
-    ext = std::max(ext, (in.volume.dims[a] - 1) * in.volume.spacing[a]);
-  return ext / std::max(1, r.library.mesh_resolution - 1);
-}
-
 /// The radius when none is given: 30 mm, or a sixth of the volume's shortest side when that is
 /// smaller (ch2: min(30, 181 / 6) = 30 mm exactly; a 0.5 mm macaque template: 10.7 mm).
 double default_radius_mm(const L4::Volume_3& v) {
@@ -163,48 +154,10 @@ Inputs read_inputs(const Magnify_request& r, Progress& progress) {
     in.labels = on_input_grid(in.labels, v, "--labels '" + r.labels_path + "'", progress);
   in.mean_spacing = std::cbrt(v.spacing[0] * v.spacing[1] * v.spacing[2]);
   in.mesh_size = r.mesh_size.value_or(r.mesh3() ? 12 * in.mean_spacing : -1.0);
-  if (r.mesh3() && in.mesh_size < 4 * in.mean_spacing) {
-    std::ostringstream s;
-    s << "--mesh-size " << in.mesh_size << " mm is below 4 voxel spacings (" << 4 * in.mean_spacing
-      << " mm) of '" << r.input << "': too fine for Mesh_3 on this grid";
-    throw Usage_error(s.str());
-  }
   in.radius_mm = r.radius_voxels ? *r.radius_voxels * in.mean_spacing
                                  : r.radius_mm.value_or(default_radius_mm(v));
-  const double cell = mesh_cell_size(r, in);
-  if (r.lens_labels.empty() && in.radius_mm < cell) {
-    std::ostringstream s;
-    s << "the lens radius " << in.radius_mm << " mm is below one cell of the mesh (" << cell
-      << " mm): it would not magnify; give a larger radius or "
-      << (r.mesh3() ? "a smaller --mesh-size" : "a larger --mesh-resolution");
-    throw Usage_error(s.str());
-  }
-  double diagonal = 0;
-  for (int a = 0; a < 3; ++a)
-    diagonal += std::pow((v.dims[a] - 1) * v.spacing[a], 2);
-  diagonal = std::sqrt(diagonal);
-  if (r.lens_labels.empty() && in.radius_mm > diagonal)
-    std::cerr << "[lens4d] warning: the lens radius " << in.radius_mm
-              << " mm exceeds the volume's diagonal (" << diagonal
-              << " mm): the whole volume is in the lens, no cell in the context\n";
-  // ---- issue 14 (hardening): the mesh against the memory budget (--max-memory), before any
-  // work: the grid source's vertex count, or Mesh_3's (about 1.5 per cell_size^3 of labels)
-  const std::uint64_t budget = r.read_limits.maximum_memory;
-  if (!r.mesh3()) L4::check_volume_mesh_memory(v, r.library.mesh_resolution, budget);
-  if (r.mesh3()) {
-    const double labelled = double(std::count_if(in.labels.data.begin(), in.labels.data.end(),
-                                                 [](double x) { return x != 0; })) *
-                            std::pow(in.mean_spacing, 3); // mm^3 per voxel
-    const double bytes = 1.5 * labelled / std::pow(in.mesh_size, 3) * 3000.0;
-    const std::uint64_t available = budget ? budget : L4::default_maximum_memory();
-    if (bytes > double(available))
-      throw L4::Error(L4::Error_code::INVALID_PARAMETER,
-                      "--mesh-size " + std::to_string(in.mesh_size) + " mm over the labels of '" +
-                          r.labels_path + "' makes a mesh that needs about " +
-                          L4::memory_size_string(std::uint64_t(bytes)) + "; the memory budget is " +
-                          L4::memory_size_string(available) +
-                          " (give a larger --mesh-size or raise --max-memory)");
-  }
+  // issue 14: the mesh against the volume and the memory budget, before any work
+  check_mesh_request(r, v, in.labels, in.mesh_size, in.radius_mm);
   return in;
 }
 
@@ -306,6 +259,7 @@ Lenses make_lenses(const Magnify_request& r, const Inputs& in, Progress& progres
   }
   if (l.height != -1 && (!(l.height >= 0) || !std::isfinite(l.height)))
     throw Usage_error("the lens height must be finite and >= 0");
+  check_lenses_on_grid(r, in.volume, l.set); // issue 14: a lens that cannot magnify
   return l;
 }
 

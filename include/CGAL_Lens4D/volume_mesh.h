@@ -10,6 +10,7 @@
 #include <CGAL_Lens4D/Volume_3.h>
 #include <CGAL_Lens4D/named_parameters.h>
 
+#include <array>
 #include <cstdint>
 
 /// \file
@@ -25,6 +26,11 @@ namespace internal {
 Tetrahedral_mesh_3 make_volume_mesh(const Volume_3& volume, int resolution,
                                     std::uint64_t maximum_memory = 0);
 }
+
+/// The vertex counts along each axis of the grid `make_volume_mesh(volume, resolution)` makes:
+/// `resolution` along the longest axis of the extent (mm), the others proportionally fewer (at
+/// least 2). Throws INVALID_PARAMETER for a resolution < 2 or fewer than 2 voxels on an axis.
+std::array<int, 3> volume_mesh_grid_size(const Volume_3& volume, int resolution);
 
 /// Throws INVALID_PARAMETER when the magnification of the grid mesh `make_volume_mesh(volume,
 /// resolution)` would need more than `maximum_memory` bytes (0: `default_maximum_memory()`),

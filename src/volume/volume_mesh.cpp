@@ -15,10 +15,7 @@
 namespace CGAL {
 namespace Lens4D {
 
-namespace {
-
-/// The vertex counts of the grid of `make_volume_mesh(v, resolution)` along each axis.
-std::array<int, 3> volume_mesh_grid(const Volume_3& v, int resolution) {
+std::array<int, 3> volume_mesh_grid_size(const Volume_3& v, int resolution) {
   if (resolution < 2)
     throw Error(Error_code::INVALID_PARAMETER,
                 "mesh resolution must be >= 2, got " + std::to_string(resolution));
@@ -37,10 +34,8 @@ std::array<int, 3> volume_mesh_grid(const Volume_3& v, int resolution) {
   return n;
 }
 
-} // namespace
-
 void check_volume_mesh_memory(const Volume_3& v, int resolution, std::uint64_t maximum_memory) {
-  const std::array<int, 3> n = volume_mesh_grid(v, resolution);
+  const std::array<int, 3> n = volume_mesh_grid_size(v, resolution);
   // The magnification pipeline takes about 3 KB per grid vertex (mesh, 4D flattening, solver;
   // resolution 150, 3.4 million vertices, took 10 GB): refuse a grid the memory cannot hold.
   const double vertices = double(n[0]) * double(n[1]) * double(n[2]);
@@ -60,7 +55,7 @@ namespace internal {
 Tetrahedral_mesh_3 make_volume_mesh(const Volume_3& v, int resolution,
                                     std::uint64_t maximum_memory) {
   check_volume_mesh_memory(v, resolution, maximum_memory);
-  const std::array<int, 3> n = volume_mesh_grid(v, resolution);
+  const std::array<int, 3> n = volume_mesh_grid_size(v, resolution);
   // the grid in continuous voxel-index space, then mapped to world mm
   Tetrahedral_mesh_3 m = make_grid_tetrahedral_mesh(
       Point_3(0, 0, 0), Point_3(v.dims[0] - 1, v.dims[1] - 1, v.dims[2] - 1), n[0], n[1], n[2]);

@@ -584,11 +584,11 @@ BOOST_AUTO_TEST_CASE(memory_budget_and_surface) {
        magnify({"--max-memory", "64M"}, "rows/b_written"), 0, "", "rows/b_written",
        Expect::WRITTEN},
       {B,
-       "Mesh_3 mesh over --max-memory 200K",
+       "Mesh_3 mesh over --max-memory 100K",
        {"magnify", kV, "--mesh", "mesh3", "--labels", full, "--mesh-size", "4", "--radius-mm", "6",
-        "--max-memory", "200K", "--no-pictures", "-q", "-o", "rows/b_mesh3"},
+        "--max-memory", "100K", "--no-pictures", "-q", "-o", "rows/b_mesh3"},
        1,
-       "makes a mesh that needs about",
+       "cells that needs about",
        "rows/b_mesh3"},
       {B,
        "apply: deformation over --max-memory 64K",
@@ -656,18 +656,8 @@ BOOST_AUTO_TEST_CASE(object_lens_budget) {
 BOOST_AUTO_TEST_CASE(messages) {
   const std::string M = "messages";
   const std::string o = "rows/m_out";
-  Child_options small_memory;
-  small_memory.memory_limit = 600L << 20;
   run_group({
-      {M,
-       "out of memory names the stage",
-       magnify({"--mesh-resolution", "100"}, o), // within the budget, not within 600 MB
-       1,
-       "out of memory while",
-       o,
-       Expect::NOTHING_WRITTEN,
-       {},
-       small_memory},
+      // (out of memory: test_hostile_mesh.cpp)
       {M, "no cell in the context is said, not 0.000",
        magnify_raw({"--radius-mm", "100", "--allow-folds", "--no-mesh"}, "rows/m_context"), 0,
        "context s1/s3 mean no cell", "rows/m_context", Expect::WRITTEN},
