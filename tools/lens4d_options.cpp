@@ -117,31 +117,34 @@ std::vector<Option> lens_options() {
 
 std::vector<Option> mesh_and_solver_options() {
   return {
-      program({"--mesh"}, "NAME",
-              "grid | mesh3: the tetrahedral mesh of the volume's box (-; grid); grid: a uniform "
-              "grid of --mesh-resolution vertices per longest axis; mesh3: CGAL Mesh_3 on the "
-              "--labels volume (required), every cell carrying its label (subdomain), so label "
-              "boundaries are mesh faces; its statistics go to the progress lines and report.json",
-              [](R& r, const std::string&, const std::string& v) {
-                if (v != "grid" && v != "mesh3")
-                  throw Usage_error("--mesh: unknown '" + v + "' (grid, mesh3)");
-                r.mesh_kind = v;
-              }),
+      program(
+          {"--mesh"}, "NAME",
+          "grid | mesh3: the tetrahedral mesh of the volume's box (-; grid); grid: a uniform "
+          "grid of --mesh-resolution vertices per longest axis (at most max(40, voxels along it): "
+          "no cell smaller than a voxel); mesh3: CGAL Mesh_3 on the "
+          "--labels volume (required), every cell carrying its label (subdomain), so label "
+          "boundaries are mesh faces; its statistics go to the progress lines and report.json",
+          [](R& r, const std::string&, const std::string& v) {
+            if (v != "grid" && v != "mesh3")
+              throw Usage_error("--mesh: unknown '" + v + "' (grid, mesh3)");
+            r.mesh_kind = v;
+          }),
       param("mesh_resolution",
             marking(number(LENS4D_FIELD(library.mesh_resolution)), &R::mesh_resolution_given),
             "--mesh grid"),
-      program({"--mesh-size"}, "MM",
-              "mesh3: Mesh_3 cell size MM, facet size MM/2, facet distance MM/8, facet angle 30, "
-              "radius-edge ratio 3; at least 4 voxel spacings (mm; 12 voxel spacings, the "
-              "geometric mean of the spacing)",
-              [](R& r, const std::string& n, const std::string& v) {
-                try {
-                  r.mesh_size = parse_positive(n, v);
-                } catch (const Usage_error& e) {
-                  throw Usage_error(std::string(e.what()) +
-                                    " (--mesh-size must be a finite length > 0, mm)");
-                }
-              }),
+      program(
+          {"--mesh-size"}, "MM",
+          "mesh3: Mesh_3 cell size MM, facet size MM/2, facet distance MM/8, facet angle 30, "
+          "radius-edge ratio 3; at least 4 voxel spacings, its estimated cells (550 bytes each) "
+          "within --max-memory (mm; 12 voxel spacings, the geometric mean of the spacing)",
+          [](R& r, const std::string& n, const std::string& v) {
+            try {
+              r.mesh_size = parse_positive(n, v);
+            } catch (const Usage_error& e) {
+              throw Usage_error(std::string(e.what()) +
+                                " (--mesh-size must be a finite length > 0, mm)");
+            }
+          }),
       core_parameter<R>("laplacian_weights"),
       core_parameter<R>("flattening_weights"),
       core_parameter<R>("linear_solver"),
