@@ -5,6 +5,7 @@
 
 #include <CGAL_Lens4D/IO/volume_io.h>
 #include <CGAL_Lens4D/Volume_3.h>
+#include <CGAL_Lens4D/volume_mesh.h>
 
 #include <cmath>
 #include <filesystem>
@@ -144,6 +145,43 @@ BOOST_AUTO_TEST_CASE(mesh_and_lens_against_the_data) {
   for (const Row& r : rows)
     run_row(r);
   BOOST_TEST_MESSAGE("mesh and lens rows: " << rows.size());
+}
+
+// The grid the checks reason about without making it (volume_mesh_grid_size, vertex i of axis a
+// at voxel coordinate i (dims - 1) / (n - 1), free iff 0 < i < n - 1) is the grid
+// make_volume_mesh makes, with its boundary flags.
+BOOST_AUTO_TEST_CASE(checked_grid_is_the_mesh) {
+  const L4::Voxel_type f = L4::Voxel_type::FLOAT32;
+  struct Case {
+    L4::Volume_3 v;
+    int resolution;
+  };
+  const std::vector<Case> cases = {{ramp(16, 16, 16, {{1e-4, 100, 1}}, f), 40},
+                                   {ramp(32, 32, 8, {{1, 1, 1}}, f), 40},
+                                   {ramp(32, 32, 32, {{1, 1, 1}}, f), 32},
+                                   {ramp(20, 12, 9, {{0.5, 1, 2.5}}, f), 17}};
+  for (const Case& c : cases) {
+    const std::array<int, 3> n = L4::volume_mesh_grid_size(c.v, c.resolution);
+    const L4::Tetrahedral_mesh_3 m =
+        L4::make_volume_mesh(c.v, CGAL::Lens4D::parameters::mesh_resolution(c.resolution));
+    BOOST_TEST_REQUIRE(m.points.size() == std::size_t(n[0]) * n[1] * n[2]);
+    BOOST_TEST_REQUIRE(m.has_boundary_flags());
+    std::size_t free = 0, agree = 0;
+    for (std::size_t p = 0; p < m.points.size(); ++p) {
+      const Eigen::Vector3d x = c.v.voxel_of_world(m.points[p]);
+      bool inside = true, on_grid = true;
+      for (int a = 0; a < 3; ++a) {
+        const double i = x[a] * (n[a] - 1) / (c.v.dims[a] - 1);
+        on_grid = on_grid && std::abs(i - std::round(i)) < 1e-6;
+        inside = inside && std::round(i) > 0 && std::round(i) < n[a] - 1;
+      }
+      free += inside;
+      agree += on_grid && inside == !m.is_boundary[p];
+    }
+    BOOST_TEST(free == std::size_t(n[0] - 2) * (n[1] - 2) * (n[2] - 2));
+    BOOST_TEST(agree == m.points.size());
+  }
+  BOOST_TEST((L4::volume_mesh_grid_size(cases[0].v, 40) == std::array<int, 3>{{2, 40, 2}}));
 }
 
 BOOST_AUTO_TEST_SUITE_END()
