@@ -65,7 +65,8 @@ void check_grid_resolution(const Magnify_request& r, const L4::Volume_3& v) {
 
 /// The bytes per Mesh_3 cell of the whole run: the grid's 3 KB per vertex at the 5.4 cells per
 /// vertex of Mesh_3's liver meshes (measured on liver.inr.gz: 2.03 M cells took 1.66 GB of peak
-/// resident memory against 1.03 GB for 0.10 M cells, 323 bytes per cell more)
+/// resident memory against 1.03 GB for 0.10 M cells, 323 bytes per cell more: a margin of 1.7
+/// for the estimate's error, 9-13% low on AAL)
 constexpr double kBytesPerMesh3Cell = 550;
 
 void check_mesh_3_size(const Magnify_request& r, const L4::Volume_3& v, const L4::Volume_3& labels,

@@ -23,8 +23,10 @@ void check_mesh_request(const Magnify_request& r, const CGAL::Lens4D::Volume_3& 
                         const CGAL::Lens4D::Volume_3& labels, double mesh_size, double radius_mm);
 
 /// Mesh_3's cell count for the --labels volume `labels` meshed at `mesh_size` mm (cell size,
-/// facet size / 2, facet distance / 8, the background meshed too): an upper estimate from the
-/// box volume and the faces between voxels of different labels, calibrated on liver.inr.gz.
+/// facet size / 2, facet distance / 8, the background meshed too), estimated from the box volume
+/// and the faces between voxels of different labels; fitted on liver.inr.gz (within 1% from 3.2
+/// to 9.6 mm), 13% and 9% low on the 116 AAL labels at 12 and 8 mm (83 753 against 96 825,
+/// 208 472 against 229 156 cells).
 double estimate_mesh_3_cells(const CGAL::Lens4D::Volume_3& labels, double mesh_size);
 
 /// The lenses against the grid mesh (not made yet): each lens must hold a grid vertex that is
