@@ -630,7 +630,10 @@ int run_magnify(const std::vector<std::string>& args) {
   Lenses l = make_lenses(r, in, progress);
   L4::Labeled_tetrahedral_mesh lm;
   set_stage("meshing with Mesh_3");
-  if (r.mesh3()) lm = make_mesh_3(in, progress);
+  if (r.mesh3()) {
+    lm = make_mesh_3(in, progress);
+    check_lenses_on_mesh(lm.mesh, l.set); // issue 14: a lens that cannot magnify
+  }
   const L4::internal::Options& o = r.library;
   // the core's named parameters as solid and surface pass them (lens4d_cli.h), then magnify's
   const auto np = core_named_parameters(o, P::lens_height(l.height))

@@ -12,6 +12,7 @@
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace L4 = CGAL::Lens4D;
 
@@ -230,6 +231,23 @@ void check_lenses_on_grid(const Magnify_request& r, const L4::Volume_3& v,
     std::cerr << "[lens4d] warning: the lens (radius " << lenses[0].lens->radius()
               << " mm) covers the whole volume along " << covered.str()
               << ": the fixed boundary cuts it, it magnifies less than inside the volume\n";
+}
+
+void check_lenses_on_mesh(const L4::Tetrahedral_mesh_3& m, const L4::Lens_set_3& lenses) {
+  const std::vector<char> boundary =
+      m.has_boundary_flags() ? m.is_boundary : L4::compute_boundary_vertices(m);
+  for (std::size_t i = 0; i < lenses.size(); ++i) {
+    const L4::Lens_3& lens = *lenses[i].lens;
+    bool found = false;
+    for (std::size_t p = 0; p < m.points.size() && !found; ++p)
+      found = !boundary[p] && lens.normalized_distance(m.points[p]) < 1;
+    if (found) continue;
+    std::ostringstream s;
+    s << "the lens (" << lens.description() << ") holds no vertex of the Mesh_3 mesh ("
+      << m.points.size() << " vertices) that is free to move (the boundary is fixed): it cannot "
+      << "magnify; give a larger radius, move the centre or a smaller --mesh-size";
+    throw Usage_error(s.str());
+  }
 }
 
 } // namespace lens4d

@@ -6,6 +6,7 @@
 #include "lens4d_options.h"
 
 #include <CGAL_Lens4D/Lens_3.h>
+#include <CGAL_Lens4D/Tetrahedral_mesh_3.h>
 #include <CGAL_Lens4D/Volume_3.h>
 
 namespace lens4d {
@@ -34,6 +35,11 @@ double estimate_mesh_3_cells(const CGAL::Lens4D::Volume_3& labels, double mesh_s
 /// 2, naming the lens, the grid and the volume's extent); a warning when the sphere lens covers
 /// the whole volume along an axis (the fixed boundary cuts it: it magnifies less).
 void check_lenses_on_grid(const Magnify_request& r, const CGAL::Lens4D::Volume_3& volume,
+                          const CGAL::Lens4D::Lens_set_3& lenses);
+
+/// The lenses against the Mesh_3 mesh `mesh` (made, not yet magnified): each lens must hold a
+/// vertex off the mesh's boundary (Usage_error, exit 2).
+void check_lenses_on_mesh(const CGAL::Lens4D::Tetrahedral_mesh_3& mesh,
                           const CGAL::Lens4D::Lens_set_3& lenses);
 
 } // namespace lens4d

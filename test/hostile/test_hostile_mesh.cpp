@@ -137,6 +137,13 @@ BOOST_AUTO_TEST_CASE(mesh_and_lens_against_the_data) {
        magnify(kV32,
                {"--radius-mm", "1", "--centre-voxel", "0.2,0.2,0.2", "--mesh-resolution", "32"}, o),
        2, "give a larger radius or move the centre", o},
+      // exited 0 with zoom 1.000: every Mesh_3 vertex within 4 mm of the corner is on the box
+      {G, "lens at a corner holding no free Mesh_3 vertex",
+       magnify(kV16,
+               {"--mesh", "mesh3", "--labels", kLab16, "--mesh-size", "4", "--radius-mm", "4",
+                "--centre-voxel", "0.5,0.5,0.5"},
+               o),
+       2, "holds no vertex of the Mesh_3 mesh (352 vertices) that is free to move", o},
       // it still magnifies (centre zoom 1.59 against 1.90 for the same lens in 32^3): a warning
       {G, "lens covering a slab along z is written with a warning",
        magnify(kSlab, {"--radius-mm", "6"}, "mesh_rows/slab"), 0,
