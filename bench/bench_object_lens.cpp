@@ -4,7 +4,8 @@
 //
 // usage: bench_object_lens [--object ellipsoid|tube] [--resolution N] [--lenses L,...]
 //   L: skeleton | sphere | gaugeK/B/M/A (Object_lens_3) | shapeK/BETA/M (Object_lens_3 in its
-//   shape-keeping mode, height exponent BETA, default 1)
+//   shape-keeping mode, height exponent BETA, default 1) | calK/BETA/ITERATIONS/SLOPE/W0/W1/W2 (the
+//   shape-keeping mode with its per-axis calibration, a row per run)
 #include <CGAL_Lens4D/Object_lens_3.h>
 #include <CGAL_Lens4D/Skeleton_lens_3.h>
 #include <CGAL_Lens4D/region_magnification.h>
@@ -151,13 +152,34 @@ int main(int argc, char** argv) {
                 object.c_str(), resolution);
     std::printf("%-22s %7s %6s %6s %6s %6s %7s %7s %7s %7s %4s %3s\n", "lens", "H", "obj.v", "ax1",
                 "ax2", "ax3", "spread", "obj.mn", "shell", "ctx.mn", "inv", "ev");
-    for (const std::string& name : lenses) {
-      const Row r = grow(v, mesh, L4::Lens_set_3().add_shared(make_lens(v, name)), 2.0);
+    auto print = [](const std::string& name, const Row& r) {
       std::printf("%-22s %7.3f %6.3f %6.3f %6.3f %6.3f %7.3f %7.3f %7.3f %7.3f %4zu %3d\n",
                   name.c_str(), r.height, r.ratio, r.shape.axis_ratios[0], r.shape.axis_ratios[1],
                   r.shape.axis_ratios[2], r.shape.spread, r.cells.mean, r.shell, r.context,
                   r.inverted, r.evaluations);
       std::fflush(stdout);
+    };
+    for (const std::string& name : lenses) {
+      if (name.rfind("cal", 0) != 0) {
+        print(name, grow(v, mesh, L4::Lens_set_3().add_shared(make_lens(v, name)), 2.0));
+        continue;
+      }
+      // calK/BETA/ITERATIONS/SLOPE/W0/W1/W2: the shape-keeping mode with its per-axis calibration
+      double k = 2.0, beta = 1.0, slope = 0.3;
+      int iterations = 3;
+      Eigen::Vector3d start = Eigen::Vector3d::Ones();
+      std::sscanf(name.c_str() + 3, "%lf/%lf/%d/%lf/%lf/%lf/%lf", &k, &beta, &iterations, &slope,
+                  &start[0], &start[1], &start[2]);
+      const L4::Object_lens_3 shape(v, {1}, k, 0.5, 33, "", 0.0, 0.0, 0.0, beta);
+      L4::calibrate_object_axis_weights(
+          [&](const Eigen::Vector3d& w) {
+            const Row r = grow(v, mesh, L4::Lens_set_3().add(shape.with_axis_weights(w)), 2.0);
+            char label[64];
+            std::snprintf(label, sizeof label, "cal %.3f/%.3f/%.3f", w[0], w[1], w[2]);
+            print(label, r);
+            return r.shape;
+          },
+          iterations, 1.01, slope, start);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_object_lens: %s\n", e.what());

@@ -5,7 +5,8 @@
 // (moment ellipsoid axis ratios), its cells' distortion and the spill on the 10 mm shell. Also
 // the Mesh_3 mesh of CGAL's liver.inr.gz.
 //
-// usage: bench_segmentation [--ids 37,38] [--lenses skeleton,sphere,gauge2] [LIVER.inr.gz]
+// usage: bench_segmentation [--ids 37,38] [--lenses skeleton,sphere,gauge2] [--resolution 40]
+//        [LIVER.inr.gz]
 #include <CGAL_Lens4D/Object_lens_3.h>
 #include <CGAL_Lens4D/Skeleton_lens_3.h>
 #include <CGAL_Lens4D/region_magnification.h>
@@ -140,14 +141,15 @@ void print_row(const char* name, const L4::Lens_3& lens, const Row& r) {
 // sphere2: the plateau's flat top holds the object, a uniform zoom), "gaugeK", "gaugeK/B",
 // "gaugeK/B/M" or "gaugeK/B/M/A" (support scale K, fall-off exponent B, core margin M mm, axial
 // slope A), "shape", "shapeK/BETA/M" (the gauge lens's shape-keeping mode, height exponent BETA =
-// 1).
+// 1), "cal", "calK/BETA/ITERATIONS/SLOPE/W0/W1/W2" (the shape-keeping mode with its per-axis calibration:
+// every run's row, then the weights kept).
 void object_table(const L4::Volume_3& ch2, const L4::Volume_3& aal,
                   const L4::Tetrahedral_mesh_3& mesh, int id, double target,
                   const std::vector<std::string>& lenses) {
   const Object_setup o = object_setup(aal, id);
-  std::printf("\n== aal %d: object voxels x%.2f (plateau profile, fraction 0.5; searched height) "
-              "==\n",
-              id, target);
+  std::printf("\n== aal %d: object voxels x%.2f (plateau profile, fraction 0.5; searched height; "
+              "%zu mesh vertices) ==\n",
+              id, target, mesh.number_of_vertices());
   std::printf("moment semi-axes before: %.2f %.2f %.2f mm, %zu voxels\n", o.before.semi_axes[0],
               o.before.semi_axes[1], o.before.semi_axes[2], o.before.voxels);
   std::printf("%-22s %6s %7s %6s %6s %6s %7s %7s %7s %9s %7s %5s %3s\n", "lens", "r", "H/r",
@@ -175,6 +177,32 @@ void object_table(const L4::Volume_3& ch2, const L4::Volume_3& aal,
       char label[64];
       std::snprintf(label, sizeof label, "shape k%.2g beta%.2g m%.2g", k, beta, m);
       print_row(label, shape, at_object_growth(ch2, aal, mesh, shape, o, target));
+    } else if (name.rfind("cal", 0) == 0) { // calK/BETA/ITERATIONS/SLOPE/W0/W1/W2: calibrated shape mode
+      double k = 2.0, beta = 1.0, slope = 0.3;
+      int iterations = 3;
+      Eigen::Vector3d start = Eigen::Vector3d::Ones();
+      std::sscanf(name.c_str() + 3, "%lf/%lf/%d/%lf/%lf/%lf/%lf", &k, &beta, &iterations, &slope,
+                  &start[0], &start[1], &start[2]);
+      const L4::Object_lens_3 shape(aal, {id}, k, 0.5, 33, "", 0.0, 0.0, 0.0, beta);
+      std::vector<L4::Object_calibration_run> runs;
+      std::vector<Row> rows;
+      const Eigen::Vector3d w = L4::calibrate_object_axis_weights(
+          [&](const Eigen::Vector3d& weights) {
+            const auto t0 = std::chrono::steady_clock::now();
+            const L4::Object_lens_3 lens = shape.with_axis_weights(weights);
+            rows.push_back(at_object_growth(ch2, aal, mesh, lens, o, target));
+            char label[64];
+            std::snprintf(label, sizeof label, "cal w%.3f/%.3f/%.3f", weights[0], weights[1],
+                          weights[2]);
+            print_row(label, lens, rows.back());
+            std::printf("  (%.1f s)\n", seconds_since(t0));
+            std::fflush(stdout);
+            return rows.back().shape;
+          },
+          iterations, 1.01, slope, start, &runs);
+      std::printf("  calibrated k%.2g beta%.2g: weights %.3f %.3f %.3f (the run of least "
+                  "spread)\n",
+                  k, beta, w[0], w[1], w[2]);
     } else if (name.rfind("gauge", 0) == 0) {
       double k = 2.0, b = 0.0, m = 0.0, a = 0.0;
       std::sscanf(name.c_str() + 5, "%lf/%lf/%lf/%lf", &k, &b, &m, &a);
@@ -204,9 +232,12 @@ int main(int argc, char** argv) {
     std::vector<int> ids = {37, 38};
     std::vector<std::string> lenses = {"skeleton", "sphere", "gauge2"};
     const char* liver = nullptr;
+    int resolution = 40;
     for (int a = 1; a < argc; ++a) {
       const std::string arg = argv[a];
-      if ((arg == "--ids" || arg == "--lenses") && a + 1 < argc) {
+      if (arg == "--resolution" && a + 1 < argc)
+        resolution = std::stoi(argv[++a]);
+      else if ((arg == "--ids" || arg == "--lenses") && a + 1 < argc) {
         std::vector<std::string> items;
         std::string item;
         for (const char* c = argv[++a];; ++c) {
@@ -233,7 +264,7 @@ int main(int argc, char** argv) {
     const L4::Skeleton_lens_result sk = L4::make_skeleton_lens(aal, {37});
     const double t_lens = seconds_since(t0);
     const auto& st = sk.statistics;
-    const L4::Tetrahedral_mesh_3 mesh = L4::make_volume_mesh(ch2, P::mesh_resolution(40));
+    const L4::Tetrahedral_mesh_3 mesh = L4::make_volume_mesh(ch2, P::mesh_resolution(resolution));
     const auto t1 = std::chrono::steady_clock::now();
     const std::vector<double> h =
         L4::compute_lens_heights(mesh.points, sk.lens, P::lens_profile(L4::Lens_profile::PLATEAU));

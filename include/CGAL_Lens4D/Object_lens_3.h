@@ -93,14 +93,30 @@ public:
   /// The object's volume (mm^3: voxels x voxel volume).
   double object_volume() const { return volume_; }
 
+  /// The per-axis calibration of the shape-keeping mode (height exponent > 0): a copy whose drop
+  /// along a unit direction u is also scaled by the quadratic form q(u) = sum_i w_i (u . e_i)^2 /
+  /// max_i w_i, e_i the object's moment axes (largest semi-axis first, `moment_axes()`), so that
+  /// an axis that grows too much gets a lower drop (see `calibrate_object_axis_weights`).
+  /// Inside the object the factor is g^2 q(u) + (1 - g^2) mean(w) / max(w) (continuous at the
+  /// centre). `weights`: three finite values > 0, in the order of the moment axes. Throws `Error`
+  /// (INVALID_PARAMETER) for a weight out of range or when the height exponent is 0.
+  Object_lens_3 with_axis_weights(const Eigen::Vector3d& weights) const;
+  /// The weights w (1, 1, 1 unless calibrated).
+  const Eigen::Vector3d& axis_weights() const { return weights_; }
+  /// Column i: the object's moment axis i (largest semi-axis first).
+  const Eigen::Matrix3d& moment_axes() const { return frame_; }
+
 private:
   double width(double r) const;                     // w for R(u) = r
-  double shaped_distance(double t, double r) const; // the shape-keeping mode (beta > 0)
+  double shaped_distance(const Point_3& v, double t, double r) const; // beta > 0
+  double axis_factor(const Point_3& v, double g) const; // the calibration's q (1 without)
   struct Table;
   std::shared_ptr<const Table> table_;
   Point_3 centre_;
   double k_, f_, b_, slope_, beta_, semi_axis_ = 1;
   Point_3 axis_ = Point_3::UnitX();
+  Eigen::Matrix3d frame_ = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d weights_ = Eigen::Vector3d::Ones();
   double volume_ = 0, rmin_ = 0, rmax_ = 0, rmean_ = 0, reach_ = 0;
   std::string name_;
 };
@@ -155,6 +171,26 @@ Object_cell_distortion measure_object_cell_distortion(const Deformation_3& d,
 double search_lens_height(const std::function<double(double)>& ratio, double target,
                           double first_height, double tolerance = 0.01, int max_evaluations = 16,
                           int* evaluations = nullptr, double* reached = nullptr);
+
+/// The fixed point of the per-axis calibration (see `Object_lens_3::with_axis_weights`):
+/// `measure(w)` runs the pipeline with the weights w (its height searched to the wanted object
+/// growth) and returns the object's shape change; each iteration moves log w by -dev / s, dev_i =
+/// log a_i - mean_j log a_j (a_i the measured axis ratios), s the slope d dev / d log w (the
+/// least-squares secant of the last two runs when it has the sign of `initial_slope` and at least
+/// a tenth of its size, else `initial_slope`), a step at most a factor 3 on any weight, w scaled
+/// to a largest value 1. Runs `measure` at most `iterations` + 1 times (the first with `start`)
+/// and stops early when the spread is <= `spread_tolerance`. Returns the weights of the run with
+/// the smallest spread; `history` (if given) receives every run's weights and shape change.
+/// Throws `Error` (INVALID_PARAMETER) for iterations < 0 or an initial slope 0 or not finite.
+struct Object_calibration_run {
+  Eigen::Vector3d weights;     ///< the weights of this run
+  Object_shape_change shape;   ///< what `measure` returned for them
+};
+Eigen::Vector3d calibrate_object_axis_weights(
+    const std::function<Object_shape_change(const Eigen::Vector3d&)>& measure, int iterations = 3,
+    double spread_tolerance = 1.01, double initial_slope = 0.3,
+    const Eigen::Vector3d& start = Eigen::Vector3d::Ones(),
+    std::vector<Object_calibration_run>* history = nullptr);
 
 /// \fn Object_lens_3::support_scale
 /// k: the lens border is the object scaled by k about its centre.

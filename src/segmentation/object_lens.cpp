@@ -153,6 +153,7 @@ Object_lens_3::Object_lens_3(const Volume_3& labels, const std::vector<int>& ids
   centre_ = object_centre(labels, m);
   const Object_moments mo = measure_object_moments(labels, ids);
   axis_ = mo.axes.col(0);
+  frame_ = mo.axes;
   semi_axis_ = mo.semi_axes[0];
   volume_ = double(m.count) * labels.spacing[0] * labels.spacing[1] * labels.spacing[2];
   // R(u): the farthest object sample along the ray, + half a step (nearest-voxel boundary)
@@ -217,7 +218,7 @@ double Object_lens_3::normalized_distance(const Point_3& p) const {
   if (!(t > 0)) return 0.0;
   const double r = table_->value(v);
   if (slope_ == 0 && beta_ == 0) return t <= r ? f_ * t / r : f_ + (1 - f_) * (t - r) / width(r);
-  if (beta_ > 0) return shaped_distance(t, r);
+  if (beta_ > 0) return shaped_distance(v, t, r);
   // the axial slope: relative height (1 - slope |s|) (1 - S(x)), s the position along the long
   // axis over its semi-axis, x the position across the fall-off; the plateau profile's inverse
   const double x = t <= r ? 0.0 : std::min(1.0, (t - r) / width(r));
@@ -236,17 +237,41 @@ double Object_lens_3::normalized_distance(const Point_3& p) const {
 // which is R(u)^beta on the boundary (g = 1) and Rmin^beta at the centre, smooth there; beyond,
 // the boundary's value times the plateau's step over the fall-off. The normalized distance is
 // the plateau profile's inverse of that relative height.
-double Object_lens_3::shaped_distance(double t, double r) const {
+double Object_lens_3::shaped_distance(const Point_3& v, double t, double r) const {
   double eta;
   if (t <= r) {
     const double g = t / r;
-    eta = std::pow((t * t + (1 - g * g) * rmin_ * rmin_) / (rmax_ * rmax_), 0.5 * beta_);
+    eta = std::pow((t * t + (1 - g * g) * rmin_ * rmin_) / (rmax_ * rmax_), 0.5 * beta_) *
+          axis_factor(v, g);
   } else {
     const double x = std::min(1.0, (t - r) / width(r));
-    eta = std::pow(r / rmax_, beta_) * (1 - smooth_step(x));
+    eta = std::pow(r / rmax_, beta_) * axis_factor(v, 1.0) * (1 - smooth_step(x));
   }
   if (eta >= 1) return f_ * std::min(1.0, t / r);
   return f_ + (1 - f_) * inverse_smooth_step(1 - eta);
+}
+
+// The calibration's factor: g^2 q(u) + (1 - g^2) mean(w) / max(w), q(u) = sum_i w_i (u . e_i)^2 /
+// max(w) for the unit direction u of v (1 without calibration).
+double Object_lens_3::axis_factor(const Point_3& v, double g) const {
+  if (weights_ == Eigen::Vector3d::Ones()) return 1.0;
+  const double top = weights_.maxCoeff();
+  const Eigen::Vector3d c = frame_.transpose() * v.normalized();
+  const double q = c.cwiseProduct(c).dot(weights_) / top;
+  const double h = std::min(1.0, g * g);
+  return h * q + (1 - h) * weights_.mean() / top;
+}
+
+Object_lens_3 Object_lens_3::with_axis_weights(const Eigen::Vector3d& weights) const {
+  if (!(beta_ > 0))
+    fail(Error_code::INVALID_PARAMETER,
+         "the object lens's axis weights need the shape-keeping mode (height exponent > 0)");
+  for (int a = 0; a < 3; ++a)
+    if (!(weights[a] > 0) || !std::isfinite(weights[a]))
+      fail(Error_code::INVALID_PARAMETER, "the object lens's axis weights must be finite and > 0");
+  Object_lens_3 copy = *this;
+  copy.weights_ = weights;
+  return copy;
 }
 
 double Object_lens_3::radius() const {
@@ -265,7 +290,51 @@ std::string Object_lens_3::description() const {
     << volume_ << " mm^3, R in [" << rmin_ << ", " << rmax_ << "] mm, k=" << k_ << ", f=" << f_
     << ", b=" << b_ << ", slope=" << slope_;
   if (beta_ > 0) s << ", height exponent=" << beta_;
+  if (weights_ != Eigen::Vector3d::Ones())
+    s << ", axis weights=" << weights_[0] << "/" << weights_[1] << "/" << weights_[2];
   return s.str();
+}
+
+// The per-axis calibration's fixed point: the axes' log deviations from their mean divided by
+// one slope d dev / d log w (the least-squares secant of the last two runs when it has the sign
+// of the initial slope and is not smaller than a tenth of it, else the initial slope); log w
+// centred, a step of at most a factor 3; the weights scaled to a largest value 1.
+Eigen::Vector3d calibrate_object_axis_weights(
+    const std::function<Object_shape_change(const Eigen::Vector3d&)>& measure, int iterations,
+    double spread_tolerance, double initial_slope, const Eigen::Vector3d& start,
+    std::vector<Object_calibration_run>* history) {
+  if (iterations < 0 || !(initial_slope != 0) || !std::isfinite(initial_slope))
+    fail(Error_code::INVALID_PARAMETER,
+         "the object lens's calibration needs iterations >= 0 and a finite initial slope != 0");
+  auto centred = [](const Eigen::Vector3d& x) -> Eigen::Vector3d {
+    return x.array() - x.mean();
+  };
+  auto deviation = [&](const Object_shape_change& s) -> Eigen::Vector3d {
+    return centred(s.axis_ratios.array().log());
+  };
+  std::vector<Object_calibration_run> runs;
+  Eigen::Vector3d w = start / start.maxCoeff();
+  std::size_t best = 0;
+  for (int it = 0; it <= iterations; ++it) {
+    runs.push_back({w, measure(w)});
+    const Object_shape_change& s = runs.back().shape;
+    if (s.spread < runs[best].shape.spread) best = runs.size() - 1;
+    if (s.spread <= spread_tolerance || it == iterations || !(s.axis_ratios.minCoeff() > 0))
+      break;
+    double slope = initial_slope;
+    if (runs.size() >= 2) {
+      const Object_calibration_run& p = runs[runs.size() - 2];
+      const Eigen::Vector3d dw = centred(w.array().log()) - centred(p.weights.array().log());
+      const double secant = (deviation(s) - deviation(p.shape)).dot(dw) / dw.squaredNorm();
+      if (dw.squaredNorm() > 1e-12 && secant / initial_slope >= 0.1) slope = secant;
+    }
+    Eigen::Vector3d step = -deviation(s) / slope;
+    step *= std::min(1.0, std::log(3.0) / step.cwiseAbs().maxCoeff());
+    const Eigen::Vector3d next = w.array() * step.array().exp();
+    w = next / next.maxCoeff();
+  }
+  if (history) *history = runs;
+  return runs[best].weights;
 }
 
 } // namespace Lens4D

@@ -148,6 +148,83 @@ BOOST_AUTO_TEST_CASE(height_search_reaches_its_target_or_says_why) {
               L4::Error_code::INVALID_PARAMETER);
 }
 
+BOOST_AUTO_TEST_CASE(axis_weights_scale_the_drop_along_the_moment_axes) {
+  const L4::Volume_3 v = ellipsoid_label();
+  const L4::Object_lens_3 lens(v, {1}, 2.0, 0.5, 33, "", 0.0, 0.0, 0.0, 1.0);
+  BOOST_TEST(lens.axis_weights() == Eigen::Vector3d::Ones());
+  // the long moment axis is x
+  BOOST_TEST(std::abs(std::abs(lens.moment_axes().col(0)[0]) - 1) < 1e-6);
+  // weights 1: the same lens
+  const L4::Object_lens_3 same = lens.with_axis_weights(Eigen::Vector3d::Ones());
+  const L4::Object_lens_3 half = lens.with_axis_weights(Eigen::Vector3d(1, 0.5, 0.5));
+  const L4::Point_3 c = lens.centre();
+  for (const L4::Point_3& d : {L4::Point_3(9, 0, 0), L4::Point_3(0, 4, 1), L4::Point_3(3, 5, 6)})
+    BOOST_TEST(same.normalized_distance(c + d) == lens.normalized_distance(c + d));
+  // the plateau profile's relative height S at normalized distance d (the inverse of the lens's
+  // mapping): the drop on the boundary along y is halved by the weight 0.5, along x unchanged
+  auto height = [](double d) {
+    if (d <= 0.5) return 1.0;
+    const double x = (d - 0.5) / 0.5;
+    return 1 - x * x * x * (x * (6 * x - 15) + 10);
+  };
+  const L4::Point_3 on_x = c + L4::Point_3(lens.boundary_distance(L4::Point_3::UnitX()), 0, 0);
+  const L4::Point_3 on_y = c + L4::Point_3(0, lens.boundary_distance(L4::Point_3::UnitY()), 0);
+  BOOST_TEST(std::abs(height(half.normalized_distance(on_x)) -
+                      height(lens.normalized_distance(on_x))) < 1e-6);
+  BOOST_TEST(std::abs(height(half.normalized_distance(on_y)) -
+                      0.5 * height(lens.normalized_distance(on_y))) < 1e-6);
+  // continuous at the centre: the factor there is mean(w) / max(w) in every direction
+  const double e = 1e-4;
+  BOOST_TEST(std::abs(half.normalized_distance(c + L4::Point_3(e, 0, 0)) -
+                      half.normalized_distance(c + L4::Point_3(0, 0, e))) < 1e-3);
+  BOOST_TEST(half.description().find("axis weights=1/0.5/0.5") != std::string::npos);
+  check_error([&] { lens.with_axis_weights(Eigen::Vector3d(1, 0, 1)); },
+              L4::Error_code::INVALID_PARAMETER);
+  check_error([&] { lens.with_axis_weights(Eigen::Vector3d(1, NAN, 1)); },
+              L4::Error_code::INVALID_PARAMETER);
+  check_error([&] { L4::Object_lens_3(v, {1}).with_axis_weights(Eigen::Vector3d::Ones()); },
+              L4::Error_code::INVALID_PARAMETER);
+}
+
+BOOST_AUTO_TEST_CASE(axis_calibration_finds_the_fixed_point_of_a_model) {
+  // a model of the pipeline: axis i grows by c w_i^0.4 / (w_0 w_1 w_2)^(0.4/3) * b_i at a fixed
+  // volume (b: the uncalibrated bias); the fixed point equalizes the axes: w_i ~ b_i^(-1/0.4)
+  const Eigen::Vector3d b(1.0, 1.15, 1.2);
+  int calls = 0;
+  auto model = [&](const Eigen::Vector3d& w) {
+    ++calls;
+    Eigen::Vector3d a;
+    for (int i = 0; i < 3; ++i)
+      a[i] = b[i] * std::pow(w[i], 0.4) / std::pow(w.prod(), 0.4 / 3);
+    a *= std::cbrt(2.0 / a.prod());
+    L4::Object_shape_change s;
+    s.volume_ratio = 2.0;
+    s.axis_ratios = a;
+    s.spread = a.maxCoeff() / a.minCoeff();
+    return s;
+  };
+  std::vector<L4::Object_calibration_run> runs;
+  // a wrong initial slope (0.2 against 0.4): the secant corrects it
+  const Eigen::Vector3d w = L4::calibrate_object_axis_weights(model, 6, 1.001, 0.2,
+                                                              Eigen::Vector3d::Ones(), &runs);
+  for (const auto& r : runs)
+    BOOST_TEST_MESSAGE("calibration run: weights " << r.weights.transpose() << ", spread "
+                                                   << r.shape.spread);
+  BOOST_TEST(calls == int(runs.size()));
+  BOOST_TEST(runs.front().shape.spread > 1.19);
+  BOOST_TEST(model(w).spread <= 1.001);
+  BOOST_TEST(w.maxCoeff() == 1.0);
+  BOOST_TEST(std::abs(w[1] / w[2] - std::pow(1.2 / 1.15, 2.5)) < 0.01);
+  // no iteration: the start's run only
+  calls = 0;
+  L4::calibrate_object_axis_weights(model, 0);
+  BOOST_TEST(calls == 1);
+  check_error([&] { L4::calibrate_object_axis_weights(model, -1); },
+              L4::Error_code::INVALID_PARAMETER);
+  check_error([&] { L4::calibrate_object_axis_weights(model, 2, 1.01, 0.0); },
+              L4::Error_code::INVALID_PARAMETER);
+}
+
 BOOST_AUTO_TEST_CASE(bad_object_lens_parameters_are_errors) {
   const L4::Volume_3 v = ellipsoid_label();
   check_error([&] { L4::Object_lens_3(v, {2}); }, L4::Error_code::INVALID_PARAMETER);
