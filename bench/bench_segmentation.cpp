@@ -141,8 +141,8 @@ void print_row(const char* name, const L4::Lens_3& lens, const Row& r) {
 // sphere2: the plateau's flat top holds the object, a uniform zoom), "gaugeK", "gaugeK/B",
 // "gaugeK/B/M" or "gaugeK/B/M/A" (support scale K, fall-off exponent B, core margin M mm, axial
 // slope A), "shape", "shapeK/BETA/M" (the gauge lens's shape-keeping mode, height exponent BETA =
-// 1), "cal", "calK/BETA/ITERATIONS/SLOPE/W0/W1/W2" (the shape-keeping mode with its per-axis calibration:
-// every run's row, then the weights kept).
+// 1), "cal", "calK/BETA/ITERATIONS/SLOPE/W0/W1/W2" (the shape-keeping mode with its per-axis
+// calibration: every run's row, then the weights kept).
 void object_table(const L4::Volume_3& ch2, const L4::Volume_3& aal,
                   const L4::Tetrahedral_mesh_3& mesh, int id, double target,
                   const std::vector<std::string>& lenses) {
@@ -177,7 +177,8 @@ void object_table(const L4::Volume_3& ch2, const L4::Volume_3& aal,
       char label[64];
       std::snprintf(label, sizeof label, "shape k%.2g beta%.2g m%.2g", k, beta, m);
       print_row(label, shape, at_object_growth(ch2, aal, mesh, shape, o, target));
-    } else if (name.rfind("cal", 0) == 0) { // calK/BETA/ITERATIONS/SLOPE/W0/W1/W2: calibrated shape mode
+    } else if (name.rfind("cal", 0) ==
+               0) { // calK/BETA/ITERATIONS/SLOPE/W0/W1/W2: calibrated shape mode
       double k = 2.0, beta = 1.0, slope = 0.3;
       int iterations = 3;
       Eigen::Vector3d start = Eigen::Vector3d::Ones();

@@ -107,7 +107,7 @@ public:
   const Eigen::Matrix3d& moment_axes() const { return frame_; }
 
 private:
-  double width(double r) const;                     // w for R(u) = r
+  double width(double r) const;                                       // w for R(u) = r
   double shaped_distance(const Point_3& v, double t, double r) const; // beta > 0
   double axis_factor(const Point_3& v, double g) const; // the calibration's q (1 without)
   struct Table;
@@ -183,8 +183,8 @@ double search_lens_height(const std::function<double(double)>& ratio, double tar
 /// the smallest spread; `history` (if given) receives every run's weights and shape change.
 /// Throws `Error` (INVALID_PARAMETER) for iterations < 0 or an initial slope 0 or not finite.
 struct Object_calibration_run {
-  Eigen::Vector3d weights;     ///< the weights of this run
-  Object_shape_change shape;   ///< what `measure` returned for them
+  Eigen::Vector3d weights;   ///< the weights of this run
+  Object_shape_change shape; ///< what `measure` returned for them
 };
 Eigen::Vector3d calibrate_object_axis_weights(
     const std::function<Object_shape_change(const Eigen::Vector3d&)>& measure, int iterations = 3,

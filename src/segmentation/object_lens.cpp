@@ -306,9 +306,7 @@ Eigen::Vector3d calibrate_object_axis_weights(
   if (iterations < 0 || !(initial_slope != 0) || !std::isfinite(initial_slope))
     fail(Error_code::INVALID_PARAMETER,
          "the object lens's calibration needs iterations >= 0 and a finite initial slope != 0");
-  auto centred = [](const Eigen::Vector3d& x) -> Eigen::Vector3d {
-    return x.array() - x.mean();
-  };
+  auto centred = [](const Eigen::Vector3d& x) -> Eigen::Vector3d { return x.array() - x.mean(); };
   auto deviation = [&](const Object_shape_change& s) -> Eigen::Vector3d {
     return centred(s.axis_ratios.array().log());
   };
@@ -319,8 +317,7 @@ Eigen::Vector3d calibrate_object_axis_weights(
     runs.push_back({w, measure(w)});
     const Object_shape_change& s = runs.back().shape;
     if (s.spread < runs[best].shape.spread) best = runs.size() - 1;
-    if (s.spread <= spread_tolerance || it == iterations || !(s.axis_ratios.minCoeff() > 0))
-      break;
+    if (s.spread <= spread_tolerance || it == iterations || !(s.axis_ratios.minCoeff() > 0)) break;
     double slope = initial_slope;
     if (runs.size() >= 2) {
       const Object_calibration_run& p = runs[runs.size() - 2];

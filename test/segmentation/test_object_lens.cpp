@@ -205,8 +205,8 @@ BOOST_AUTO_TEST_CASE(axis_calibration_finds_the_fixed_point_of_a_model) {
   };
   std::vector<L4::Object_calibration_run> runs;
   // a wrong initial slope (0.2 against 0.4): the secant corrects it
-  const Eigen::Vector3d w = L4::calibrate_object_axis_weights(model, 6, 1.001, 0.2,
-                                                              Eigen::Vector3d::Ones(), &runs);
+  const Eigen::Vector3d w =
+      L4::calibrate_object_axis_weights(model, 6, 1.001, 0.2, Eigen::Vector3d::Ones(), &runs);
   for (const auto& r : runs)
     BOOST_TEST_MESSAGE("calibration run: weights " << r.weights.transpose() << ", spread "
                                                    << r.shape.spread);
