@@ -3,7 +3,7 @@
 // object's moment-ellipsoid axis ratios and spread, its cells' s1/s3, the 6-voxel shell's growth.
 //
 // usage: bench_object_lens [--object ellipsoid|tube] [--resolution N] [--lenses L,...]
-//   L: skeleton | sphere | gaugeK/B/M/A (Object_lens_3) | shapeK/BETA/M (Object_lens_3 in its
+//   L: skeleton | sphere | gaugeK/B/M/A (Object_lens_3) | shapeK/BETA/M/B (Object_lens_3 in its
 //   shape-keeping mode, height exponent BETA, default 1) | calK/BETA/ITERATIONS/SLOPE/W0/W1/W2 (the
 //   shape-keeping mode with its per-axis calibration, a row per run)
 #include <CGAL_Lens4D/Object_lens_3.h>
@@ -113,10 +113,10 @@ std::shared_ptr<const L4::Lens_3> make_lens(const L4::Volume_3& v, const std::st
     return std::make_shared<L4::Sphere_lens_3>(m.centroid, r + 1.0);
   }
   double k = 2.0, b = 0.0, m = 0.0, a = 0.0;
-  if (name.rfind("shape", 0) == 0) { // shapeK/BETA/M: Object_lens_3's shape-keeping mode
+  if (name.rfind("shape", 0) == 0) { // shapeK/BETA/M/B: Object_lens_3's shape-keeping mode
     double beta = 1.0;
-    std::sscanf(name.c_str() + 5, "%lf/%lf/%lf", &k, &beta, &m);
-    return std::make_shared<L4::Object_lens_3>(v, std::vector<int>{1}, k, 0.5, 33, "", 0.0, m, 0.0,
+    std::sscanf(name.c_str() + 5, "%lf/%lf/%lf/%lf", &k, &beta, &m, &b);
+    return std::make_shared<L4::Object_lens_3>(v, std::vector<int>{1}, k, 0.5, 33, "", b, m, 0.0,
                                                beta);
   }
   std::sscanf(name.c_str() + 5, "%lf/%lf/%lf/%lf", &k, &b, &m, &a);

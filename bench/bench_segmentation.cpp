@@ -140,7 +140,7 @@ void print_row(const char* name, const L4::Lens_3& lens, const Row& r) {
 // object growth. `lenses`: "skeleton", "sphere" ("sphereS": S times the enclosing radius, e.g.
 // sphere2: the plateau's flat top holds the object, a uniform zoom), "gaugeK", "gaugeK/B",
 // "gaugeK/B/M" or "gaugeK/B/M/A" (support scale K, fall-off exponent B, core margin M mm, axial
-// slope A), "shape", "shapeK/BETA/M" (the gauge lens's shape-keeping mode, height exponent BETA =
+// slope A), "shape", "shapeK/BETA/M/B" (the gauge lens's shape-keeping mode, height exponent BETA =
 // 1), "cal", "calK/BETA/ITERATIONS/SLOPE/W0/W1/W2" (the shape-keeping mode with its per-axis
 // calibration: every run's row, then the weights kept).
 void object_table(const L4::Volume_3& ch2, const L4::Volume_3& aal,
@@ -170,12 +170,12 @@ void object_table(const L4::Volume_3& ch2, const L4::Volume_3& aal,
       const L4::Sphere_lens_3 sphere(o.before.centroid, scale * (r + 1.0));
       print_row(scale == 1.0 ? "enclosing sphere" : name.c_str(), sphere,
                 at_object_growth(ch2, aal, mesh, sphere, o, target));
-    } else if (name.rfind("shape", 0) == 0) { // the shape-keeping mode: shapeK/BETA/M
-      double k = 2.0, beta = 1.0, m = 0.0;
-      std::sscanf(name.c_str() + 5, "%lf/%lf/%lf", &k, &beta, &m);
-      const L4::Object_lens_3 shape(aal, {id}, k, 0.5, 33, "", 0.0, m, 0.0, beta);
+    } else if (name.rfind("shape", 0) == 0) { // the shape-keeping mode: shapeK/BETA/M/B
+      double k = 2.0, beta = 1.0, m = 0.0, b = 0.0;
+      std::sscanf(name.c_str() + 5, "%lf/%lf/%lf/%lf", &k, &beta, &m, &b);
+      const L4::Object_lens_3 shape(aal, {id}, k, 0.5, 33, "", b, m, 0.0, beta);
       char label[64];
-      std::snprintf(label, sizeof label, "shape k%.2g beta%.2g m%.2g", k, beta, m);
+      std::snprintf(label, sizeof label, "shape k%.2g beta%.2g m%.2g b%.2g", k, beta, m, b);
       print_row(label, shape, at_object_growth(ch2, aal, mesh, shape, o, target));
     } else if (name.rfind("cal", 0) ==
                0) { // calK/BETA/ITERATIONS/SLOPE/W0/W1/W2: calibrated shape mode
