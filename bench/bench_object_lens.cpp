@@ -5,7 +5,8 @@
 // usage: bench_object_lens [--object ellipsoid|tube] [--resolution N] [--lenses L,...]
 //   L: skeleton | sphere | gaugeK/B/M/A (Object_lens_3) | shapeK/BETA/M/B (Object_lens_3 in its
 //   shape-keeping mode, height exponent BETA, default 1) | calK/BETA/ITERATIONS/SLOPE/W0/W1/W2 (the
-//   shape-keeping mode with its per-axis calibration, a row per run)
+//   shape-keeping mode with its per-axis calibration, a row per run) | offsetW/M/H
+//   (Object_offset_lens_3: band width W, core margin M, H = 1: harmonic band coordinate)
 #include <CGAL_Lens4D/Object_lens_3.h>
 #include <CGAL_Lens4D/Skeleton_lens_3.h>
 #include <CGAL_Lens4D/region_magnification.h>
@@ -113,6 +114,13 @@ std::shared_ptr<const L4::Lens_3> make_lens(const L4::Volume_3& v, const std::st
     return std::make_shared<L4::Sphere_lens_3>(m.centroid, r + 1.0);
   }
   double k = 2.0, b = 0.0, m = 0.0, a = 0.0;
+  if (name.rfind("offset", 0) == 0) { // offsetW/M/H: Object_offset_lens_3
+    double w = 6.0;
+    int harmonic = 0;
+    std::sscanf(name.c_str() + 6, "%lf/%lf/%d", &w, &m, &harmonic);
+    return std::make_shared<L4::Object_offset_lens_3>(v, std::vector<int>{1}, w, 0.5, m,
+                                                      harmonic != 0);
+  }
   if (name.rfind("shape", 0) == 0) { // shapeK/BETA/M/B: Object_lens_3's shape-keeping mode
     double beta = 1.0;
     std::sscanf(name.c_str() + 5, "%lf/%lf/%lf/%lf", &k, &beta, &m, &b);

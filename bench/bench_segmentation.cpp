@@ -204,6 +204,14 @@ void object_table(const L4::Volume_3& ch2, const L4::Volume_3& aal,
       std::printf("  calibrated k%.2g beta%.2g: weights %.3f %.3f %.3f (the run of least "
                   "spread)\n",
                   k, beta, w[0], w[1], w[2]);
+    } else if (name.rfind("offset", 0) == 0) { // offsetW/M/H: the offset lens, width W mm
+      double w = 10.0, m = 0.0;
+      int harmonic = 0;
+      std::sscanf(name.c_str() + 6, "%lf/%lf/%d", &w, &m, &harmonic);
+      const L4::Object_offset_lens_3 lens(aal, {id}, w, 0.5, m, harmonic != 0);
+      char label[64];
+      std::snprintf(label, sizeof label, "offset w%.3g m%.2g%s", w, m, harmonic ? " harm" : "");
+      print_row(label, lens, at_object_growth(ch2, aal, mesh, lens, o, target));
     } else if (name.rfind("gauge", 0) == 0) {
       double k = 2.0, b = 0.0, m = 0.0, a = 0.0;
       std::sscanf(name.c_str() + 5, "%lf/%lf/%lf/%lf", &k, &b, &m, &a);

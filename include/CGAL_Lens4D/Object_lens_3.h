@@ -28,6 +28,8 @@
 
 #include <Eigen/Dense>
 
+#include <array>
+
 #include <functional>
 #include <memory>
 #include <string>
@@ -118,6 +120,44 @@ private:
   Eigen::Matrix3d frame_ = Eigen::Matrix3d::Identity();
   Eigen::Vector3d weights_ = Eigen::Vector3d::Ones();
   double volume_ = 0, rmin_ = 0, rmax_ = 0, rmean_ = 0, reach_ = 0;
+  std::string name_;
+};
+
+/// The offset lens of a segmented object: its flat top is the object (dilated by `core_margin`
+/// mm) and its fall-off a band of constant width `width` (mm) around it, so that every boundary
+/// point of a curved or non-convex object gets the same fall-off (the gauge lens's fall-off is
+/// radial from one centre). The normalized distance is `core_fraction` f on the dilated object's
+/// boundary and 1 at `width` beyond it; across the band it is f + (1 - f) x with x the distance
+/// beyond the dilated boundary over the width (`harmonic` false) or the harmonic coordinate of the
+/// band (`harmonic` true: Laplace's equation on the label grid, 0 on the dilated object, 1 at the
+/// offset surface), trilinear between voxel centres. Distances: the Euclidean distance
+/// transform of the voxel centres (half a voxel to the nearest-voxel boundary). Throws `Error`
+/// (INVALID_PARAMETER) for an absent label or a parameter out of range.
+class Object_offset_lens_3 : public Lens_3 {
+public:
+  Object_offset_lens_3(const Volume_3& labels, const std::vector<int>& label_ids, double width,
+                       double core_fraction = 0.5, double core_margin = 0.0, bool harmonic = false,
+                       const std::string& name = "");
+  double normalized_distance(const Point_3& p) const override;
+  /// The radius of the ball of the object's volume plus the width (mm).
+  double radius() const override;
+  /// The object voxels' centroid.
+  Point_3 centre() const override { return centre_; }
+  /// "object NAME: offset band W mm (+ margin M mm), V mm^3, f=.., distance|harmonic".
+  std::string description() const override;
+  bool support_box(Point_3& lo, Point_3& hi) const override;
+  /// The signed distance (mm) to the object's boundary, negative inside (trilinear between
+  /// voxel centres; a large value beyond the band).
+  double signed_distance(const Point_3& p) const;
+
+private:
+  double trilinear(const std::vector<float>& f, const Point_3& p) const;
+  Eigen::Matrix4d world_to_voxel_;
+  std::array<int, 3> lo_{{0, 0, 0}}, n_{{0, 0, 0}}; // the field's sub-grid (label voxel indices)
+  std::shared_ptr<const std::vector<float>> sd_, band_; // signed distance, band coordinate
+  Point_3 centre_ = Point_3::Zero(), box_lo_, box_hi_;
+  double width_, f_, margin_, depth_ = 1, volume_ = 0;
+  bool harmonic_;
   std::string name_;
 };
 
