@@ -204,14 +204,36 @@ void object_table(const L4::Volume_3& ch2, const L4::Volume_3& aal,
       std::printf("  calibrated k%.2g beta%.2g: weights %.3f %.3f %.3f (the run of least "
                   "spread)\n",
                   k, beta, w[0], w[1], w[2]);
-    } else if (name.rfind("offset", 0) == 0) { // offsetW/M/H: the offset lens, width W mm
-      double w = 10.0, m = 0.0;
-      int harmonic = 0;
-      std::sscanf(name.c_str() + 6, "%lf/%lf/%d", &w, &m, &harmonic);
+    } else if (name.rfind("offset", 0) == 0 || name.rfind("ocal", 0) == 0) {
+      // offsetW/M/H: the offset lens, width W mm; ocalW/M/ITERATIONS/SLOPE/W0/W1/W2: calibrated
+      const bool cal = name[0] == 'o' && name[1] == 'c';
+      double w = 10.0, m = 0.0, slope = 0.08;
+      int harmonic = 0, iterations = 3;
+      Eigen::Vector3d start = Eigen::Vector3d::Ones();
+      if (cal)
+        std::sscanf(name.c_str() + 4, "%lf/%lf/%d/%lf/%lf/%lf/%lf", &w, &m, &iterations, &slope,
+                    &start[0], &start[1], &start[2]);
+      else
+        std::sscanf(name.c_str() + 6, "%lf/%lf/%d", &w, &m, &harmonic);
       const L4::Object_offset_lens_3 lens(aal, {id}, w, 0.5, m, harmonic != 0);
       char label[64];
       std::snprintf(label, sizeof label, "offset w%.3g m%.2g%s", w, m, harmonic ? " harm" : "");
-      print_row(label, lens, at_object_growth(ch2, aal, mesh, lens, o, target));
+      if (!cal)
+        print_row(label, lens, at_object_growth(ch2, aal, mesh, lens, o, target));
+      else
+        L4::calibrate_object_axis_weights(
+            [&](const Eigen::Vector3d& weights) {
+              const auto t0 = std::chrono::steady_clock::now();
+              const L4::Object_offset_lens_3 wl = lens.with_axis_weights(weights);
+              const Row r = at_object_growth(ch2, aal, mesh, wl, o, target);
+              std::snprintf(label, sizeof label, "ocal%.3g w%.2f/%.2f/%.2f", w, weights[0],
+                            weights[1], weights[2]);
+              print_row(label, wl, r);
+              std::printf("  (%.1f s)\n", seconds_since(t0));
+              std::fflush(stdout);
+              return r.shape;
+            },
+            iterations, 1.01, slope, start);
     } else if (name.rfind("gauge", 0) == 0) {
       double k = 2.0, b = 0.0, m = 0.0, a = 0.0;
       std::sscanf(name.c_str() + 5, "%lf/%lf/%lf/%lf", &k, &b, &m, &a);

@@ -149,6 +149,14 @@ public:
   /// The signed distance (mm) to the object's boundary, negative inside (trilinear between
   /// voxel centres; a large value beyond the band).
   double signed_distance(const Point_3& p) const;
+  /// The per-axis calibration (distance band only): a copy whose band width at p is `width`
+  /// times q(u) = sum_i w_i (u . e_i)^2 / max_i w_i, u the direction of p from the centre, e_i
+  /// the object's moment axes (largest semi-axis first), so that the fall-off is wider where an
+  /// axis must grow more (see `calibrate_object_axis_weights`). Throws `Error`
+  /// (INVALID_PARAMETER) for a weight not finite or <= 0 or a harmonic band.
+  Object_offset_lens_3 with_axis_weights(const Eigen::Vector3d& weights) const;
+  /// The weights w (1, 1, 1 unless calibrated).
+  const Eigen::Vector3d& axis_weights() const { return weights_; }
 
 private:
   double trilinear(const std::vector<float>& f, const Point_3& p) const;
@@ -156,6 +164,8 @@ private:
   std::array<int, 3> lo_{{0, 0, 0}}, n_{{0, 0, 0}}; // the field's sub-grid (label voxel indices)
   std::shared_ptr<const std::vector<float>> sd_, band_; // signed distance, band coordinate
   Point_3 centre_ = Point_3::Zero(), box_lo_, box_hi_;
+  Eigen::Matrix3d frame_ = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d weights_ = Eigen::Vector3d::Ones();
   double width_, f_, margin_, depth_ = 1, volume_ = 0;
   bool harmonic_;
   std::string name_;
@@ -218,7 +228,9 @@ double search_lens_height(const std::function<double(double)>& ratio, double tar
 /// log a_i - mean_j log a_j (a_i the measured axis ratios), s the slope d dev / d log w (the
 /// least-squares secant of the last two runs when it has the sign of `initial_slope` and at least
 /// a tenth of its size, else `initial_slope`), a step at most a factor 3 on any weight, w scaled
-/// to a largest value 1. Runs `measure` at most `iterations` + 1 times (the first with `start`)
+/// to a largest value 1; after a run whose spread is larger than the best one's, the next
+/// weights are half way (in log w) back to the best. Runs `measure` at most `iterations` + 1
+/// times (the first with `start`)
 /// and stops early when the spread is <= `spread_tolerance`. Returns the weights of the run with
 /// the smallest spread; `history` (if given) receives every run's weights and shape change.
 /// Throws `Error` (INVALID_PARAMETER) for iterations < 0 or an initial slope 0 or not finite.

@@ -4,7 +4,7 @@
 // The gauge lens of a segmented object: the distance R(u) from the object's centre to its
 // farthest boundary point along each direction of a cube map, and the gauge t / R(u).
 
-#include "segmentation_common.h"
+#include "object_lens_common.h"
 
 #include <CGAL_Lens4D/Object_lens_3.h>
 
@@ -256,8 +256,7 @@ double Object_lens_3::shaped_distance(const Point_3& v, double t, double r) cons
 double Object_lens_3::axis_factor(const Point_3& v, double g) const {
   if (weights_ == Eigen::Vector3d::Ones()) return 1.0;
   const double top = weights_.maxCoeff();
-  const Eigen::Vector3d c = frame_.transpose() * v.normalized();
-  const double q = c.cwiseProduct(c).dot(weights_) / top;
+  const double q = internal::axis_form(frame_, weights_, v);
   const double h = std::min(1.0, g * g);
   return h * q + (1 - h) * weights_.mean() / top;
 }
@@ -266,9 +265,7 @@ Object_lens_3 Object_lens_3::with_axis_weights(const Eigen::Vector3d& weights) c
   if (!(beta_ > 0))
     fail(Error_code::INVALID_PARAMETER,
          "the object lens's axis weights need the shape-keeping mode (height exponent > 0)");
-  for (int a = 0; a < 3; ++a)
-    if (!(weights[a] > 0) || !std::isfinite(weights[a]))
-      fail(Error_code::INVALID_PARAMETER, "the object lens's axis weights must be finite and > 0");
+  internal::check_axis_weights(weights, "object lens");
   Object_lens_3 copy = *this;
   copy.weights_ = weights;
   return copy;
@@ -298,7 +295,8 @@ std::string Object_lens_3::description() const {
 // The per-axis calibration's fixed point: the axes' log deviations from their mean divided by
 // one slope d dev / d log w (the least-squares secant of the last two runs when it has the sign
 // of the initial slope and is not smaller than a tenth of it, else the initial slope); log w
-// centred, a step of at most a factor 3; the weights scaled to a largest value 1.
+// centred, a step of at most a factor 3; the weights scaled to a largest value 1. A run worse
+// than the best so far is followed by the point half way (in log w) back to the best.
 Eigen::Vector3d calibrate_object_axis_weights(
     const std::function<Object_shape_change(const Eigen::Vector3d&)>& measure, int iterations,
     double spread_tolerance, double initial_slope, const Eigen::Vector3d& start,
@@ -318,6 +316,11 @@ Eigen::Vector3d calibrate_object_axis_weights(
     const Object_shape_change& s = runs.back().shape;
     if (s.spread < runs[best].shape.spread) best = runs.size() - 1;
     if (s.spread <= spread_tolerance || it == iterations || !(s.axis_ratios.minCoeff() > 0)) break;
+    if (best != runs.size() - 1) { // worse than the best run: back half way to it (in log w)
+      const Eigen::Vector3d back = (w.array() * runs[best].weights.array()).sqrt();
+      w = back / back.maxCoeff();
+      continue;
+    }
     double slope = initial_slope;
     if (runs.size() >= 2) {
       const Object_calibration_run& p = runs[runs.size() - 2];

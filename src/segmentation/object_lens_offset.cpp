@@ -4,7 +4,7 @@
 // The offset lens of a segmented object: a flat top on the object and a fall-off band of
 // constant width around it (the Euclidean distance, or the band's harmonic coordinate).
 
-#include "segmentation_common.h"
+#include "object_lens_common.h"
 
 #include <CGAL_Lens4D/Object_lens_3.h>
 
@@ -139,6 +139,7 @@ Object_offset_lens_3::Object_offset_lens_3(const Volume_3& labels, const std::ve
     fail(Error_code::INVALID_PARAMETER,
          "the offset lens's label(s) are absent from the label volume");
   centre_ /= double(count);
+  frame_ = measure_object_moments(labels, ids).axes;
   const std::array<double, 3>& s = labels.spacing;
   volume_ = double(count) * s[0] * s[1] * s[2];
   for (int a = 0; a < 3; ++a) {
@@ -212,8 +213,22 @@ double Object_offset_lens_3::signed_distance(const Point_3& p) const {
 double Object_offset_lens_3::normalized_distance(const Point_3& p) const {
   const double d = signed_distance(p) - margin_;
   if (d <= 0) return f_ * std::max(0.0, 1 + d / depth_);
+  if (weights_ != Eigen::Vector3d::Ones()) { // the calibrated width W q(u)
+    const double q = internal::axis_form(frame_, weights_, p - centre_);
+    return f_ + (1 - f_) * std::min(1.0, d / (width_ * q));
+  }
   const double b = trilinear(*band_, p);
   return f_ + (1 - f_) * (std::isnan(b) ? 1.0 : std::max(b, 1e-9));
+}
+
+Object_offset_lens_3 Object_offset_lens_3::with_axis_weights(const Eigen::Vector3d& w) const {
+  if (harmonic_)
+    fail(Error_code::INVALID_PARAMETER,
+         "the offset lens's axis weights need the distance band (not the harmonic one)");
+  internal::check_axis_weights(w, "offset lens");
+  Object_offset_lens_3 copy = *this;
+  copy.weights_ = w;
+  return copy;
 }
 
 double Object_offset_lens_3::radius() const {
@@ -231,6 +246,8 @@ std::string Object_offset_lens_3::description() const {
   s << "object" << (name_.empty() ? "" : " " + name_) << ": offset band " << width_ << " mm (+ "
     << margin_ << " mm), " << volume_ << " mm^3, f=" << f_
     << (harmonic_ ? ", harmonic" : ", distance");
+  if (weights_ != Eigen::Vector3d::Ones())
+    s << ", axis weights=" << weights_[0] << "/" << weights_[1] << "/" << weights_[2];
   return s.str();
 }
 

@@ -215,6 +215,16 @@ BOOST_AUTO_TEST_CASE(axis_calibration_finds_the_fixed_point_of_a_model) {
   BOOST_TEST(model(w).spread <= 1.001);
   BOOST_TEST(w.maxCoeff() == 1.0);
   BOOST_TEST(std::abs(w[1] / w[2] - std::pow(1.2 / 1.15, 2.5)) < 0.01);
+  // a model whose slope has the other sign than the initial one: the runs that get worse are
+  // followed by steps back, and the weights returned are those of the best run (the start's)
+  std::vector<L4::Object_calibration_run> wrong;
+  const Eigen::Vector3d kept = L4::calibrate_object_axis_weights(
+      [&](const Eigen::Vector3d& x) { return model(x.cwiseInverse()); }, 3, 1.001, 0.4,
+      Eigen::Vector3d::Ones(), &wrong);
+  BOOST_TEST(wrong.size() == 4u);
+  BOOST_TEST(wrong[1].shape.spread > wrong[0].shape.spread);
+  BOOST_TEST(wrong[2].shape.spread < wrong[1].shape.spread);
+  BOOST_TEST(kept == Eigen::Vector3d::Ones());
   // no iteration: the start's run only
   calls = 0;
   L4::calibrate_object_axis_weights(model, 0);
@@ -222,6 +232,52 @@ BOOST_AUTO_TEST_CASE(axis_calibration_finds_the_fixed_point_of_a_model) {
   check_error([&] { L4::calibrate_object_axis_weights(model, -1); },
               L4::Error_code::INVALID_PARAMETER);
   check_error([&] { L4::calibrate_object_axis_weights(model, 2, 1.01, 0.0); },
+              L4::Error_code::INVALID_PARAMETER);
+}
+
+BOOST_AUTO_TEST_CASE(offset_lens_band_is_the_distance_or_the_harmonic_coordinate) {
+  // a ball of radius 8 voxels about (24, 24, 24)
+  const L4::Volume_3 v = make_label_volume({{48, 48, 48}}, [](const Eigen::Vector3d& p) {
+    return (p - Eigen::Vector3d(24, 24, 24)).norm() <= 8;
+  });
+  const L4::Object_offset_lens_3 distance(v, {1}, 8.0), harmonic(v, {1}, 8.0, 0.5, 0.0, true);
+  const L4::Point_3 c(24, 24, 24);
+  BOOST_TEST((distance.centre() - c).norm() < 1e-9);
+  // the signed distance to the ball's nearest-voxel boundary (radius 8.5 within a voxel; inside,
+  // the nearest voxel out of the ball is (8, 1, 0) at 8.06 from the centre)
+  for (const L4::Point_3& u : {L4::Point_3(1, 0, 0), L4::Point_3(0, 0.6, 0.8)}) {
+    for (double t : {0.0, 4.0, 12.0, 15.0})
+      BOOST_TEST(std::abs(distance.signed_distance(c + t * u) - (t - 8.5)) < (t < 8 ? 1.0 : 0.6),
+                 "t " << t << ": " << distance.signed_distance(c + t * u));
+    // f on the boundary, 1 at the width beyond it, in between the distance over the width
+    BOOST_TEST(std::abs(distance.normalized_distance(c + 8.5 * u) - 0.5) < 0.05);
+    BOOST_TEST(std::abs(distance.normalized_distance(c + 12.5 * u) - 0.75) < 0.05);
+    BOOST_TEST(distance.normalized_distance(c + 17 * u) >= 1.0);
+    BOOST_TEST(distance.normalized_distance(c + 30 * u) >= 1.0);
+    BOOST_TEST(distance.normalized_distance(c + 2 * u) < 0.5);
+    // the harmonic coordinate between spheres of radii a and b: (1/a - 1/t) / (1/a - 1/b),
+    // 0.70 at mid-band against the distance's 0.5 (a = 8: the object's outermost voxel centres
+    // hold the 0; b = 16.5: the first voxel centres 8 beyond the boundary hold the 1)
+    const double a = 8, b = 16.5, t = 12.5;
+    const double exact = (1 / a - 1 / t) / (1 / a - 1 / b);
+    const double x = (harmonic.normalized_distance(c + t * u) - 0.5) / 0.5;
+    BOOST_TEST(std::abs(x - exact) < 0.04, "harmonic " << x << " against " << exact);
+  }
+  L4::Point_3 lo, hi;
+  BOOST_TEST(distance.support_box(lo, hi));
+  BOOST_TEST((lo.array() <= 24 - 16.5).all());
+  BOOST_TEST((hi.array() >= 24 + 16.5).all());
+  BOOST_TEST(std::abs(distance.radius() - (std::cbrt(3 * 2109.0 / (4 * M_PI)) + 8)) < 0.5);
+  // per-axis widths: the band along the weight-0.5 axis is half as wide
+  const L4::Object_offset_lens_3 w = distance.with_axis_weights(Eigen::Vector3d(1, 1, 0.5));
+  BOOST_TEST(w.description().find("axis weights=1/1/0.5") != std::string::npos);
+  check_error([&] { harmonic.with_axis_weights(Eigen::Vector3d::Ones()); },
+              L4::Error_code::INVALID_PARAMETER);
+  check_error([&] { distance.with_axis_weights(Eigen::Vector3d(1, -1, 1)); },
+              L4::Error_code::INVALID_PARAMETER);
+  check_error([&] { L4::Object_offset_lens_3(v, {1}, 0.0); }, L4::Error_code::INVALID_PARAMETER);
+  check_error([&] { L4::Object_offset_lens_3(v, {2}, 4.0); }, L4::Error_code::INVALID_PARAMETER);
+  check_error([&] { L4::Object_offset_lens_3(v, {1}, 4.0, 1.0); },
               L4::Error_code::INVALID_PARAMETER);
 }
 
