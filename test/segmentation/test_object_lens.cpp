@@ -1,6 +1,8 @@
 // Object (gauge) lenses: the gauge of an ellipsoid, the magnified ellipsoid's axis ratios (moment
 // fit) at volume x2 under the shape-keeping mode, the bent tube's cells are less distorted than
-// under its skeleton lens at the same growth, the height search for an object volume ratio, and bad
+// under its skeleton lens at the same growth (and under the offset lens than the shape-keeping
+// mode), the per-axis weights and their calibration (on a model), the offset lens's band (distance
+// and harmonic coordinate on a ball), the height search for an object volume ratio, and bad
 // inputs.
 #include "segmentation_test_support.h"
 
@@ -108,6 +110,7 @@ BOOST_AUTO_TEST_CASE(magnified_ellipsoid_keeps_its_axis_ratios_at_volume_x2) {
 }
 
 BOOST_AUTO_TEST_CASE(bent_tube_cells_are_less_distorted_than_under_the_skeleton_lens) {
+  // (and less under the offset lens than under the shape-keeping mode)
   const double R = 20, r = 5;
   auto arc = [&](const Eigen::Vector3d& p) {
     const double a = std::min(M_PI / 2, std::max(0.0, std::atan2(p[1] - 12, p[0] - 12)));
@@ -131,6 +134,16 @@ BOOST_AUTO_TEST_CASE(bent_tube_cells_are_less_distorted_than_under_the_skeleton_
   // measured: the shape-keeping mode 1.97 against the skeleton lens's 2.45 (spreads 1.24 and
   // 1.20; the gauge lens of constant height: 1.40, spread 1.29)
   BOOST_TEST(o.cells.mean < s.cells.mean);
+  // the offset lens (a band of 4 voxels around the tube): the same fall-off along the whole
+  // curved tube; measured 1.37, spread 1.20, no inverted cell
+  const Grown b = grow_object(v, mesh, L4::Object_offset_lens_3(v, {1}, 4.0), 2.0);
+  BOOST_TEST_MESSAGE("bent tube at voxels x2: offset lens object s1/s3 mean "
+                     << b.cells.mean << " (axes x" << b.shape.axis_ratios.transpose() << ", spread "
+                     << b.shape.spread << ")");
+  BOOST_TEST(std::abs(b.ratio / 2.0 - 1) < 0.02);
+  BOOST_TEST(b.cells.mean < o.cells.mean);
+  BOOST_TEST(b.cells.mean < 1.6);
+  BOOST_TEST(b.inverted == 0u);
 }
 
 BOOST_AUTO_TEST_CASE(height_search_reaches_its_target_or_says_why) {
