@@ -135,6 +135,9 @@ private:
 /// (INVALID_PARAMETER) for an absent label or a parameter out of range.
 class Object_offset_lens_3 : public Lens_3 {
 public:
+  /// The lens of the voxels of `labels` whose value is one of `label_ids`, band width `width`
+  /// (mm, > 0), `core_fraction` in (0, 1), `core_margin` (mm, >= 0), `harmonic`: the band's
+  /// harmonic coordinate instead of the distance (see the class comment).
   Object_offset_lens_3(const Volume_3& labels, const std::vector<int>& label_ids, double width,
                        double core_fraction = 0.5, double core_margin = 0.0, bool harmonic = false,
                        const std::string& name = "");
@@ -222,6 +225,11 @@ double search_lens_height(const std::function<double(double)>& ratio, double tar
                           double first_height, double tolerance = 0.01, int max_evaluations = 16,
                           int* evaluations = nullptr, double* reached = nullptr);
 
+/// One run of the per-axis calibration (`calibrate_object_axis_weights`).
+struct Object_calibration_run {
+  Eigen::Vector3d weights;   ///< the weights of this run
+  Object_shape_change shape; ///< what `measure` returned for them
+};
 /// The fixed point of the per-axis calibration (see `Object_lens_3::with_axis_weights`):
 /// `measure(w)` runs the pipeline with the weights w (its height searched to the wanted object
 /// growth) and returns the object's shape change; each iteration moves log w by -dev / s, dev_i =
@@ -230,14 +238,9 @@ double search_lens_height(const std::function<double(double)>& ratio, double tar
 /// a tenth of its size, else `initial_slope`), a step at most a factor 3 on any weight, w scaled
 /// to a largest value 1; after a run whose spread is larger than the best one's, the next
 /// weights are half way (in log w) back to the best. Runs `measure` at most `iterations` + 1
-/// times (the first with `start`)
-/// and stops early when the spread is <= `spread_tolerance`. Returns the weights of the run with
-/// the smallest spread; `history` (if given) receives every run's weights and shape change.
+/// times (the first with `start`) and stops early when the spread is <= `spread_tolerance`.
+/// Returns the weights of the run with the smallest spread; `history` (if given) receives every run's weights and shape change.
 /// Throws `Error` (INVALID_PARAMETER) for iterations < 0 or an initial slope 0 or not finite.
-struct Object_calibration_run {
-  Eigen::Vector3d weights;   ///< the weights of this run
-  Object_shape_change shape; ///< what `measure` returned for them
-};
 Eigen::Vector3d calibrate_object_axis_weights(
     const std::function<Object_shape_change(const Eigen::Vector3d&)>& measure, int iterations = 3,
     double spread_tolerance = 1.01, double initial_slope = 0.3,
