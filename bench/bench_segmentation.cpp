@@ -5,7 +5,8 @@
 // (moment ellipsoid axis ratios), its cells' distortion and the spill on the 10 mm shell. Also
 // the Mesh_3 mesh of CGAL's liver.inr.gz.
 //
-// usage: bench_segmentation [--ids 37,38] [--lenses skeleton,sphere,gauge2] [LIVER.inr.gz]
+// usage: bench_segmentation [--ids 37,38] [--lenses skeleton,sphere,gauge2] [--resolution 40]
+//        [LIVER.inr.gz]
 #include <CGAL_Lens4D/Object_lens_3.h>
 #include <CGAL_Lens4D/Skeleton_lens_3.h>
 #include <CGAL_Lens4D/region_magnification.h>
@@ -139,15 +140,16 @@ void print_row(const char* name, const L4::Lens_3& lens, const Row& r) {
 // object growth. `lenses`: "skeleton", "sphere" ("sphereS": S times the enclosing radius, e.g.
 // sphere2: the plateau's flat top holds the object, a uniform zoom), "gaugeK", "gaugeK/B",
 // "gaugeK/B/M" or "gaugeK/B/M/A" (support scale K, fall-off exponent B, core margin M mm, axial
-// slope A), "shape", "shapeK/BETA/M" (the gauge lens's shape-keeping mode, height exponent BETA =
-// 1).
+// slope A), "shape", "shapeK/BETA/M/B" (the gauge lens's shape-keeping mode, height exponent BETA =
+// 1), "cal", "calK/BETA/ITERATIONS/SLOPE/W0/W1/W2" (the shape-keeping mode with its per-axis
+// calibration: every run's row, then the weights kept).
 void object_table(const L4::Volume_3& ch2, const L4::Volume_3& aal,
                   const L4::Tetrahedral_mesh_3& mesh, int id, double target,
                   const std::vector<std::string>& lenses) {
   const Object_setup o = object_setup(aal, id);
-  std::printf("\n== aal %d: object voxels x%.2f (plateau profile, fraction 0.5; searched height) "
-              "==\n",
-              id, target);
+  std::printf("\n== aal %d: object voxels x%.2f (plateau profile, fraction 0.5; searched height; "
+              "%zu mesh vertices) ==\n",
+              id, target, mesh.number_of_vertices());
   std::printf("moment semi-axes before: %.2f %.2f %.2f mm, %zu voxels\n", o.before.semi_axes[0],
               o.before.semi_axes[1], o.before.semi_axes[2], o.before.voxels);
   std::printf("%-22s %6s %7s %6s %6s %6s %7s %7s %7s %9s %7s %5s %3s\n", "lens", "r", "H/r",
@@ -168,13 +170,70 @@ void object_table(const L4::Volume_3& ch2, const L4::Volume_3& aal,
       const L4::Sphere_lens_3 sphere(o.before.centroid, scale * (r + 1.0));
       print_row(scale == 1.0 ? "enclosing sphere" : name.c_str(), sphere,
                 at_object_growth(ch2, aal, mesh, sphere, o, target));
-    } else if (name.rfind("shape", 0) == 0) { // the shape-keeping mode: shapeK/BETA/M
-      double k = 2.0, beta = 1.0, m = 0.0;
-      std::sscanf(name.c_str() + 5, "%lf/%lf/%lf", &k, &beta, &m);
-      const L4::Object_lens_3 shape(aal, {id}, k, 0.5, 33, "", 0.0, m, 0.0, beta);
+    } else if (name.rfind("shape", 0) == 0) { // the shape-keeping mode: shapeK/BETA/M/B
+      double k = 2.0, beta = 1.0, m = 0.0, b = 0.0;
+      std::sscanf(name.c_str() + 5, "%lf/%lf/%lf/%lf", &k, &beta, &m, &b);
+      const L4::Object_lens_3 shape(aal, {id}, k, 0.5, 33, "", b, m, 0.0, beta);
       char label[64];
-      std::snprintf(label, sizeof label, "shape k%.2g beta%.2g m%.2g", k, beta, m);
+      std::snprintf(label, sizeof label, "shape k%.2g beta%.2g m%.2g b%.2g", k, beta, m, b);
       print_row(label, shape, at_object_growth(ch2, aal, mesh, shape, o, target));
+    } else if (name.rfind("cal", 0) ==
+               0) { // calK/BETA/ITERATIONS/SLOPE/W0/W1/W2: calibrated shape mode
+      double k = 2.0, beta = 1.0, slope = 0.3;
+      int iterations = 3;
+      Eigen::Vector3d start = Eigen::Vector3d::Ones();
+      std::sscanf(name.c_str() + 3, "%lf/%lf/%d/%lf/%lf/%lf/%lf", &k, &beta, &iterations, &slope,
+                  &start[0], &start[1], &start[2]);
+      const L4::Object_lens_3 shape(aal, {id}, k, 0.5, 33, "", 0.0, 0.0, 0.0, beta);
+      std::vector<L4::Object_calibration_run> runs;
+      std::vector<Row> rows;
+      const Eigen::Vector3d w = L4::calibrate_object_axis_weights(
+          [&](const Eigen::Vector3d& weights) {
+            const auto t0 = std::chrono::steady_clock::now();
+            const L4::Object_lens_3 lens = shape.with_axis_weights(weights);
+            rows.push_back(at_object_growth(ch2, aal, mesh, lens, o, target));
+            char label[64];
+            std::snprintf(label, sizeof label, "cal w%.3f/%.3f/%.3f", weights[0], weights[1],
+                          weights[2]);
+            print_row(label, lens, rows.back());
+            std::printf("  (%.1f s)\n", seconds_since(t0));
+            std::fflush(stdout);
+            return rows.back().shape;
+          },
+          iterations, 1.01, slope, start, &runs);
+      std::printf("  calibrated k%.2g beta%.2g: weights %.3f %.3f %.3f (the run of least "
+                  "spread)\n",
+                  k, beta, w[0], w[1], w[2]);
+    } else if (name.rfind("offset", 0) == 0 || name.rfind("ocal", 0) == 0) {
+      // offsetW/M/H: the offset lens, width W mm; ocalW/M/ITERATIONS/SLOPE/W0/W1/W2: calibrated
+      const bool cal = name[0] == 'o' && name[1] == 'c';
+      double w = 10.0, m = 0.0, slope = 0.08;
+      int harmonic = 0, iterations = 3;
+      Eigen::Vector3d start = Eigen::Vector3d::Ones();
+      if (cal)
+        std::sscanf(name.c_str() + 4, "%lf/%lf/%d/%lf/%lf/%lf/%lf", &w, &m, &iterations, &slope,
+                    &start[0], &start[1], &start[2]);
+      else
+        std::sscanf(name.c_str() + 6, "%lf/%lf/%d", &w, &m, &harmonic);
+      const L4::Object_offset_lens_3 lens(aal, {id}, w, 0.5, m, harmonic != 0);
+      char label[64];
+      std::snprintf(label, sizeof label, "offset w%.3g m%.2g%s", w, m, harmonic ? " harm" : "");
+      if (!cal)
+        print_row(label, lens, at_object_growth(ch2, aal, mesh, lens, o, target));
+      else
+        L4::calibrate_object_axis_weights(
+            [&](const Eigen::Vector3d& weights) {
+              const auto t0 = std::chrono::steady_clock::now();
+              const L4::Object_offset_lens_3 wl = lens.with_axis_weights(weights);
+              const Row r = at_object_growth(ch2, aal, mesh, wl, o, target);
+              std::snprintf(label, sizeof label, "ocal%.3g w%.2f/%.2f/%.2f", w, weights[0],
+                            weights[1], weights[2]);
+              print_row(label, wl, r);
+              std::printf("  (%.1f s)\n", seconds_since(t0));
+              std::fflush(stdout);
+              return r.shape;
+            },
+            iterations, 1.01, slope, start);
     } else if (name.rfind("gauge", 0) == 0) {
       double k = 2.0, b = 0.0, m = 0.0, a = 0.0;
       std::sscanf(name.c_str() + 5, "%lf/%lf/%lf/%lf", &k, &b, &m, &a);
@@ -204,9 +263,12 @@ int main(int argc, char** argv) {
     std::vector<int> ids = {37, 38};
     std::vector<std::string> lenses = {"skeleton", "sphere", "gauge2"};
     const char* liver = nullptr;
+    int resolution = 40;
     for (int a = 1; a < argc; ++a) {
       const std::string arg = argv[a];
-      if ((arg == "--ids" || arg == "--lenses") && a + 1 < argc) {
+      if (arg == "--resolution" && a + 1 < argc)
+        resolution = std::stoi(argv[++a]);
+      else if ((arg == "--ids" || arg == "--lenses") && a + 1 < argc) {
         std::vector<std::string> items;
         std::string item;
         for (const char* c = argv[++a];; ++c) {
@@ -233,7 +295,7 @@ int main(int argc, char** argv) {
     const L4::Skeleton_lens_result sk = L4::make_skeleton_lens(aal, {37});
     const double t_lens = seconds_since(t0);
     const auto& st = sk.statistics;
-    const L4::Tetrahedral_mesh_3 mesh = L4::make_volume_mesh(ch2, P::mesh_resolution(40));
+    const L4::Tetrahedral_mesh_3 mesh = L4::make_volume_mesh(ch2, P::mesh_resolution(resolution));
     const auto t1 = std::chrono::steady_clock::now();
     const std::vector<double> h =
         L4::compute_lens_heights(mesh.points, sk.lens, P::lens_profile(L4::Lens_profile::PLATEAU));

@@ -28,6 +28,8 @@
 
 #include <Eigen/Dense>
 
+#include <array>
+
 #include <functional>
 #include <memory>
 #include <string>
@@ -93,15 +95,82 @@ public:
   /// The object's volume (mm^3: voxels x voxel volume).
   double object_volume() const { return volume_; }
 
+  /// The per-axis calibration of the shape-keeping mode (height exponent > 0): a copy whose drop
+  /// along a unit direction u is also scaled by the quadratic form q(u) = sum_i w_i (u . e_i)^2 /
+  /// max_i w_i, e_i the object's moment axes (largest semi-axis first, `moment_axes()`), so that
+  /// an axis that grows too much gets a lower drop (see `calibrate_object_axis_weights`).
+  /// Inside the object the factor is g^2 q(u) + (1 - g^2) mean(w) / max(w) (continuous at the
+  /// centre). `weights`: three finite values > 0, in the order of the moment axes. Throws `Error`
+  /// (INVALID_PARAMETER) for a weight out of range or when the height exponent is 0.
+  Object_lens_3 with_axis_weights(const Eigen::Vector3d& weights) const;
+  /// The weights w (1, 1, 1 unless calibrated).
+  const Eigen::Vector3d& axis_weights() const { return weights_; }
+  /// Column i: the object's moment axis i (largest semi-axis first).
+  const Eigen::Matrix3d& moment_axes() const { return frame_; }
+
 private:
-  double width(double r) const;                     // w for R(u) = r
-  double shaped_distance(double t, double r) const; // the shape-keeping mode (beta > 0)
+  double width(double r) const;                                       // w for R(u) = r
+  double shaped_distance(const Point_3& v, double t, double r) const; // beta > 0
+  double axis_factor(const Point_3& v, double g) const; // the calibration's q (1 without)
   struct Table;
   std::shared_ptr<const Table> table_;
   Point_3 centre_;
   double k_, f_, b_, slope_, beta_, semi_axis_ = 1;
   Point_3 axis_ = Point_3::UnitX();
+  Eigen::Matrix3d frame_ = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d weights_ = Eigen::Vector3d::Ones();
   double volume_ = 0, rmin_ = 0, rmax_ = 0, rmean_ = 0, reach_ = 0;
+  std::string name_;
+};
+
+/// The offset lens of a segmented object: its flat top is the object (dilated by `core_margin`
+/// mm) and its fall-off a band of constant width `width` (mm) around it, so that every boundary
+/// point of a curved or non-convex object gets the same fall-off (the gauge lens's fall-off is
+/// radial from one centre). The normalized distance is `core_fraction` f on the dilated object's
+/// boundary and 1 at `width` beyond it; across the band it is f + (1 - f) x with x the distance
+/// beyond the dilated boundary over the width (`harmonic` false) or the harmonic coordinate of the
+/// band (`harmonic` true: Laplace's equation on the label grid, 0 on the dilated object, 1 at the
+/// offset surface), trilinear between voxel centres. Distances: the Euclidean distance
+/// transform of the voxel centres (half a voxel to the nearest-voxel boundary). Throws `Error`
+/// (INVALID_PARAMETER) for an absent label or a parameter out of range.
+class Object_offset_lens_3 : public Lens_3 {
+public:
+  /// The lens of the voxels of `labels` whose value is one of `label_ids`, band width `width`
+  /// (mm, > 0), `core_fraction` in (0, 1), `core_margin` (mm, >= 0), `harmonic`: the band's
+  /// harmonic coordinate instead of the distance (see the class comment).
+  Object_offset_lens_3(const Volume_3& labels, const std::vector<int>& label_ids, double width,
+                       double core_fraction = 0.5, double core_margin = 0.0, bool harmonic = false,
+                       const std::string& name = "");
+  double normalized_distance(const Point_3& p) const override;
+  /// The radius of the ball of the object's volume plus the width (mm).
+  double radius() const override;
+  /// The object voxels' centroid.
+  Point_3 centre() const override { return centre_; }
+  /// "object NAME: offset band W mm (+ margin M mm), V mm^3, f=.., distance|harmonic".
+  std::string description() const override;
+  bool support_box(Point_3& lo, Point_3& hi) const override;
+  /// The signed distance (mm) to the object's boundary, negative inside (trilinear between
+  /// voxel centres; a large value beyond the band).
+  double signed_distance(const Point_3& p) const;
+  /// The per-axis calibration (distance band only): a copy whose band width at p is `width`
+  /// times q(u) = sum_i w_i (u . e_i)^2 / max_i w_i, u the direction of p from the centre, e_i
+  /// the object's moment axes (largest semi-axis first), so that the fall-off is wider where an
+  /// axis must grow more (see `calibrate_object_axis_weights`). Throws `Error`
+  /// (INVALID_PARAMETER) for a weight not finite or <= 0 or a harmonic band.
+  Object_offset_lens_3 with_axis_weights(const Eigen::Vector3d& weights) const;
+  /// The weights w (1, 1, 1 unless calibrated).
+  const Eigen::Vector3d& axis_weights() const { return weights_; }
+
+private:
+  double trilinear(const std::vector<float>& f, const Point_3& p) const;
+  Eigen::Matrix4d world_to_voxel_;
+  std::array<int, 3> lo_{{0, 0, 0}}, n_{{0, 0, 0}}; // the field's sub-grid (label voxel indices)
+  std::shared_ptr<const std::vector<float>> sd_, band_; // signed distance, band coordinate
+  Point_3 centre_ = Point_3::Zero(), box_lo_, box_hi_;
+  Eigen::Matrix3d frame_ = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d weights_ = Eigen::Vector3d::Ones();
+  double width_, f_, margin_, depth_ = 1, volume_ = 0;
+  bool harmonic_;
   std::string name_;
 };
 
@@ -155,6 +224,28 @@ Object_cell_distortion measure_object_cell_distortion(const Deformation_3& d,
 double search_lens_height(const std::function<double(double)>& ratio, double target,
                           double first_height, double tolerance = 0.01, int max_evaluations = 16,
                           int* evaluations = nullptr, double* reached = nullptr);
+
+/// One run of the per-axis calibration (`calibrate_object_axis_weights`).
+struct Object_calibration_run {
+  Eigen::Vector3d weights;   ///< the weights of this run
+  Object_shape_change shape; ///< what `measure` returned for them
+};
+/// The fixed point of the per-axis calibration (see `Object_lens_3::with_axis_weights`):
+/// `measure(w)` runs the pipeline with the weights w (its height searched to the wanted object
+/// growth) and returns the object's shape change; each iteration moves log w by -dev / s, dev_i =
+/// log a_i - mean_j log a_j (a_i the measured axis ratios), s the slope d dev / d log w (the
+/// least-squares secant of the last two runs when it has the sign of `initial_slope` and at least
+/// a tenth of its size, else `initial_slope`), a step at most a factor 3 on any weight, w scaled
+/// to a largest value 1; after a run whose spread is larger than the best one's, the next
+/// weights are half way (in log w) back to the best. Runs `measure` at most `iterations` + 1
+/// times (the first with `start`) and stops early when the spread is <= `spread_tolerance`.
+/// Returns the weights of the run with the smallest spread; `history` (if given) receives every run's weights and shape change.
+/// Throws `Error` (INVALID_PARAMETER) for iterations < 0 or an initial slope 0 or not finite.
+Eigen::Vector3d calibrate_object_axis_weights(
+    const std::function<Object_shape_change(const Eigen::Vector3d&)>& measure, int iterations = 3,
+    double spread_tolerance = 1.01, double initial_slope = 0.3,
+    const Eigen::Vector3d& start = Eigen::Vector3d::Ones(),
+    std::vector<Object_calibration_run>* history = nullptr);
 
 /// \fn Object_lens_3::support_scale
 /// k: the lens border is the object scaled by k about its centre.

@@ -1,6 +1,8 @@
 // Object (gauge) lenses: the gauge of an ellipsoid, the magnified ellipsoid's axis ratios (moment
 // fit) at volume x2 under the shape-keeping mode, the bent tube's cells are less distorted than
-// under its skeleton lens at the same growth, the height search for an object volume ratio, and bad
+// under its skeleton lens at the same growth (and under the offset lens than the shape-keeping
+// mode), the per-axis weights and their calibration (on a model), the offset lens's band (distance
+// and harmonic coordinate on a ball), the height search for an object volume ratio, and bad
 // inputs.
 #include "segmentation_test_support.h"
 
@@ -108,6 +110,7 @@ BOOST_AUTO_TEST_CASE(magnified_ellipsoid_keeps_its_axis_ratios_at_volume_x2) {
 }
 
 BOOST_AUTO_TEST_CASE(bent_tube_cells_are_less_distorted_than_under_the_skeleton_lens) {
+  // (and less under the offset lens than under the shape-keeping mode)
   const double R = 20, r = 5;
   auto arc = [&](const Eigen::Vector3d& p) {
     const double a = std::min(M_PI / 2, std::max(0.0, std::atan2(p[1] - 12, p[0] - 12)));
@@ -131,6 +134,16 @@ BOOST_AUTO_TEST_CASE(bent_tube_cells_are_less_distorted_than_under_the_skeleton_
   // measured: the shape-keeping mode 1.97 against the skeleton lens's 2.45 (spreads 1.24 and
   // 1.20; the gauge lens of constant height: 1.40, spread 1.29)
   BOOST_TEST(o.cells.mean < s.cells.mean);
+  // the offset lens (a band of 4 voxels around the tube): the same fall-off along the whole
+  // curved tube; measured 1.37, spread 1.20, no inverted cell
+  const Grown b = grow_object(v, mesh, L4::Object_offset_lens_3(v, {1}, 4.0), 2.0);
+  BOOST_TEST_MESSAGE("bent tube at voxels x2: offset lens object s1/s3 mean "
+                     << b.cells.mean << " (axes x" << b.shape.axis_ratios.transpose() << ", spread "
+                     << b.shape.spread << ")");
+  BOOST_TEST(std::abs(b.ratio / 2.0 - 1) < 0.02);
+  BOOST_TEST(b.cells.mean < o.cells.mean);
+  BOOST_TEST(b.cells.mean < 1.6);
+  BOOST_TEST(b.inverted == 0u);
 }
 
 BOOST_AUTO_TEST_CASE(height_search_reaches_its_target_or_says_why) {
@@ -145,6 +158,139 @@ BOOST_AUTO_TEST_CASE(height_search_reaches_its_target_or_says_why) {
   check_error([] { L4::search_lens_height([](double) { return 1.5; }, 2.0, 1.0, 0.01, 8); },
               L4::Error_code::MAGNIFICATION_OUT_OF_REACH);
   check_error([] { L4::search_lens_height([](double x) { return 1 + x; }, 0.5, 1.0); },
+              L4::Error_code::INVALID_PARAMETER);
+}
+
+BOOST_AUTO_TEST_CASE(axis_weights_scale_the_drop_along_the_moment_axes) {
+  const L4::Volume_3 v = ellipsoid_label();
+  const L4::Object_lens_3 lens(v, {1}, 2.0, 0.5, 33, "", 0.0, 0.0, 0.0, 1.0);
+  BOOST_TEST(lens.axis_weights() == Eigen::Vector3d::Ones());
+  // the long moment axis is x
+  BOOST_TEST(std::abs(std::abs(lens.moment_axes().col(0)[0]) - 1) < 1e-6);
+  // weights 1: the same lens
+  const L4::Object_lens_3 same = lens.with_axis_weights(Eigen::Vector3d::Ones());
+  const L4::Object_lens_3 half = lens.with_axis_weights(Eigen::Vector3d(1, 0.5, 0.5));
+  const L4::Point_3 c = lens.centre();
+  for (const L4::Point_3& d : {L4::Point_3(9, 0, 0), L4::Point_3(0, 4, 1), L4::Point_3(3, 5, 6)})
+    BOOST_TEST(same.normalized_distance(c + d) == lens.normalized_distance(c + d));
+  // the plateau profile's relative height S at normalized distance d (the inverse of the lens's
+  // mapping): the drop on the boundary along y is halved by the weight 0.5, along x unchanged
+  auto height = [](double d) {
+    if (d <= 0.5) return 1.0;
+    const double x = (d - 0.5) / 0.5;
+    return 1 - x * x * x * (x * (6 * x - 15) + 10);
+  };
+  const L4::Point_3 on_x = c + L4::Point_3(lens.boundary_distance(L4::Point_3::UnitX()), 0, 0);
+  const L4::Point_3 on_y = c + L4::Point_3(0, lens.boundary_distance(L4::Point_3::UnitY()), 0);
+  BOOST_TEST(std::abs(height(half.normalized_distance(on_x)) -
+                      height(lens.normalized_distance(on_x))) < 1e-6);
+  BOOST_TEST(std::abs(height(half.normalized_distance(on_y)) -
+                      0.5 * height(lens.normalized_distance(on_y))) < 1e-6);
+  // continuous at the centre: the factor there is mean(w) / max(w) in every direction
+  const double e = 1e-4;
+  BOOST_TEST(std::abs(half.normalized_distance(c + L4::Point_3(e, 0, 0)) -
+                      half.normalized_distance(c + L4::Point_3(0, 0, e))) < 1e-3);
+  BOOST_TEST(half.description().find("axis weights=1/0.5/0.5") != std::string::npos);
+  check_error([&] { lens.with_axis_weights(Eigen::Vector3d(1, 0, 1)); },
+              L4::Error_code::INVALID_PARAMETER);
+  check_error([&] { lens.with_axis_weights(Eigen::Vector3d(1, NAN, 1)); },
+              L4::Error_code::INVALID_PARAMETER);
+  check_error([&] { L4::Object_lens_3(v, {1}).with_axis_weights(Eigen::Vector3d::Ones()); },
+              L4::Error_code::INVALID_PARAMETER);
+}
+
+BOOST_AUTO_TEST_CASE(axis_calibration_finds_the_fixed_point_of_a_model) {
+  // a model of the pipeline: axis i grows by c w_i^0.4 / (w_0 w_1 w_2)^(0.4/3) * b_i at a fixed
+  // volume (b: the uncalibrated bias); the fixed point equalizes the axes: w_i ~ b_i^(-1/0.4)
+  const Eigen::Vector3d b(1.0, 1.15, 1.2);
+  int calls = 0;
+  auto model = [&](const Eigen::Vector3d& w) {
+    ++calls;
+    Eigen::Vector3d a;
+    for (int i = 0; i < 3; ++i)
+      a[i] = b[i] * std::pow(w[i], 0.4) / std::pow(w.prod(), 0.4 / 3);
+    a *= std::cbrt(2.0 / a.prod());
+    L4::Object_shape_change s;
+    s.volume_ratio = 2.0;
+    s.axis_ratios = a;
+    s.spread = a.maxCoeff() / a.minCoeff();
+    return s;
+  };
+  std::vector<L4::Object_calibration_run> runs;
+  // a wrong initial slope (0.2 against 0.4): the secant corrects it
+  const Eigen::Vector3d w =
+      L4::calibrate_object_axis_weights(model, 6, 1.001, 0.2, Eigen::Vector3d::Ones(), &runs);
+  for (const auto& r : runs)
+    BOOST_TEST_MESSAGE("calibration run: weights " << r.weights.transpose() << ", spread "
+                                                   << r.shape.spread);
+  BOOST_TEST(calls == int(runs.size()));
+  BOOST_TEST(runs.front().shape.spread > 1.19);
+  BOOST_TEST(model(w).spread <= 1.001);
+  BOOST_TEST(w.maxCoeff() == 1.0);
+  BOOST_TEST(std::abs(w[1] / w[2] - std::pow(1.2 / 1.15, 2.5)) < 0.01);
+  // a model whose slope has the other sign than the initial one: the runs that get worse are
+  // followed by steps back, and the weights returned are those of the best run (the start's)
+  std::vector<L4::Object_calibration_run> wrong;
+  const Eigen::Vector3d kept = L4::calibrate_object_axis_weights(
+      [&](const Eigen::Vector3d& x) { return model(x.cwiseInverse()); }, 3, 1.001, 0.4,
+      Eigen::Vector3d::Ones(), &wrong);
+  BOOST_TEST(wrong.size() == 4u);
+  BOOST_TEST(wrong[1].shape.spread > wrong[0].shape.spread);
+  BOOST_TEST(wrong[2].shape.spread < wrong[1].shape.spread);
+  BOOST_TEST(kept == Eigen::Vector3d::Ones());
+  // no iteration: the start's run only
+  calls = 0;
+  L4::calibrate_object_axis_weights(model, 0);
+  BOOST_TEST(calls == 1);
+  check_error([&] { L4::calibrate_object_axis_weights(model, -1); },
+              L4::Error_code::INVALID_PARAMETER);
+  check_error([&] { L4::calibrate_object_axis_weights(model, 2, 1.01, 0.0); },
+              L4::Error_code::INVALID_PARAMETER);
+}
+
+BOOST_AUTO_TEST_CASE(offset_lens_band_is_the_distance_or_the_harmonic_coordinate) {
+  // a ball of radius 8 voxels about (24, 24, 24)
+  const L4::Volume_3 v = make_label_volume({{48, 48, 48}}, [](const Eigen::Vector3d& p) {
+    return (p - Eigen::Vector3d(24, 24, 24)).norm() <= 8;
+  });
+  const L4::Object_offset_lens_3 distance(v, {1}, 8.0), harmonic(v, {1}, 8.0, 0.5, 0.0, true);
+  const L4::Point_3 c(24, 24, 24);
+  BOOST_TEST((distance.centre() - c).norm() < 1e-9);
+  // the signed distance to the ball's nearest-voxel boundary (radius 8.5 within a voxel; inside,
+  // the nearest voxel out of the ball is (8, 1, 0) at 8.06 from the centre)
+  for (const L4::Point_3& u : {L4::Point_3(1, 0, 0), L4::Point_3(0, 0.6, 0.8)}) {
+    for (double t : {0.0, 4.0, 12.0, 15.0})
+      BOOST_TEST(std::abs(distance.signed_distance(c + t * u) - (t - 8.5)) < (t < 8 ? 1.0 : 0.6),
+                 "t " << t << ": " << distance.signed_distance(c + t * u));
+    // f on the boundary, 1 at the width beyond it, in between the distance over the width
+    BOOST_TEST(std::abs(distance.normalized_distance(c + 8.5 * u) - 0.5) < 0.05);
+    BOOST_TEST(std::abs(distance.normalized_distance(c + 12.5 * u) - 0.75) < 0.05);
+    BOOST_TEST(distance.normalized_distance(c + 17 * u) >= 1.0);
+    BOOST_TEST(distance.normalized_distance(c + 30 * u) >= 1.0);
+    BOOST_TEST(distance.normalized_distance(c + 2 * u) < 0.5);
+    // the harmonic coordinate between spheres of radii a and b: (1/a - 1/t) / (1/a - 1/b),
+    // 0.70 at mid-band against the distance's 0.5 (a = 8: the object's outermost voxel centres
+    // hold the 0; b = 16.5: the first voxel centres 8 beyond the boundary hold the 1)
+    const double a = 8, b = 16.5, t = 12.5;
+    const double exact = (1 / a - 1 / t) / (1 / a - 1 / b);
+    const double x = (harmonic.normalized_distance(c + t * u) - 0.5) / 0.5;
+    BOOST_TEST(std::abs(x - exact) < 0.04, "harmonic " << x << " against " << exact);
+  }
+  L4::Point_3 lo, hi;
+  BOOST_TEST(distance.support_box(lo, hi));
+  BOOST_TEST((lo.array() <= 24 - 16.5).all());
+  BOOST_TEST((hi.array() >= 24 + 16.5).all());
+  BOOST_TEST(std::abs(distance.radius() - (std::cbrt(3 * 2109.0 / (4 * M_PI)) + 8)) < 0.5);
+  // per-axis widths: the band along the weight-0.5 axis is half as wide
+  const L4::Object_offset_lens_3 w = distance.with_axis_weights(Eigen::Vector3d(1, 1, 0.5));
+  BOOST_TEST(w.description().find("axis weights=1/1/0.5") != std::string::npos);
+  check_error([&] { harmonic.with_axis_weights(Eigen::Vector3d::Ones()); },
+              L4::Error_code::INVALID_PARAMETER);
+  check_error([&] { distance.with_axis_weights(Eigen::Vector3d(1, -1, 1)); },
+              L4::Error_code::INVALID_PARAMETER);
+  check_error([&] { L4::Object_offset_lens_3(v, {1}, 0.0); }, L4::Error_code::INVALID_PARAMETER);
+  check_error([&] { L4::Object_offset_lens_3(v, {2}, 4.0); }, L4::Error_code::INVALID_PARAMETER);
+  check_error([&] { L4::Object_offset_lens_3(v, {1}, 4.0, 1.0); },
               L4::Error_code::INVALID_PARAMETER);
 }
 
