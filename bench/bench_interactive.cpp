@@ -6,8 +6,10 @@
 // then where the warm re-solve spends its time, what the precomputation holds, and how far the
 // warm results are from the cold ones.
 //
-// usage: bench_interactive [--quick] [--moves K] [--grid N]...   (--quick: 12^3 and 16^3,
-// 4 moves; --grid: only these grids)
+// usage: bench_interactive [--quick] [--moves K] [--grid N]... [--profile warm|cold]
+// (--quick: 12^3 and 16^3, 4 moves; --grid: only these grids; --profile: for callgrind, run
+// only the warm moves or only the cold runs and collect only inside them:
+//   valgrind --tool=callgrind --instr-atstart=no bench_interactive --grid 30 --profile warm)
 #include <CGAL_Lens4D/grid_tetrahedralization.h>
 #include <CGAL_Lens4D/magnify.h>
 
@@ -20,6 +22,15 @@
 #include <string>
 #include <sys/resource.h>
 #include <vector>
+#if defined(__has_include)
+#if __has_include(<valgrind/callgrind.h>)
+#include <valgrind/callgrind.h>
+#endif
+#endif
+#ifndef CALLGRIND_START_INSTRUMENTATION
+#define CALLGRIND_START_INSTRUMENTATION
+#define CALLGRIND_STOP_INSTRUMENTATION
+#endif
 
 namespace L4 = CGAL::Lens4D;
 namespace P = CGAL::Lens4D::parameters;
@@ -65,18 +76,28 @@ struct Totals {
   }
 };
 
+// --profile: 0 both (timings), 1 warm moves only, 2 cold runs only (callgrind collects only
+// inside the profiled calls).
+int profile = 0;
+
 void run(int n, int moves) {
   const L4::Tetrahedral_mesh_3 mesh = L4::make_grid_tetrahedral_mesh({0, 0, 0}, {1, 1, 1}, n, n, n);
   // cold: the one-call pipeline, every move from scratch (precomputation included)
   Totals cold;
   std::vector<L4::Magnification_result> cold_results;
-  for (int k = 0; k <= moves; ++k) {
+  for (int k = 0; k <= moves && profile != 1; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
     const std::clock_t c0 = std::clock();
     const long f0 = page_faults();
+    if (profile == 2 && k > 0) CALLGRIND_START_INSTRUMENTATION;
     cold_results.push_back(L4::magnify(mesh, lens_at(n, k)));
+    if (profile == 2) CALLGRIND_STOP_INSTRUMENTATION;
     cold_results.back().times.total = seconds(t0);
     if (k > 0) cold.add(cold_results.back(), c0, f0);
+  }
+  if (profile == 2) {
+    std::printf("%d^3: cold %.3f s per run (profiled)\n", n, cold.time / moves);
+    return;
   }
   // warm: one precomputation, then each move re-solved from the previous solution
   const auto tp = std::chrono::steady_clock::now();
@@ -89,9 +110,12 @@ void run(int n, int moves) {
     const auto t0 = std::chrono::steady_clock::now();
     const std::clock_t c0 = std::clock();
     const long f0 = page_faults();
+    if (profile == 1) CALLGRIND_START_INSTRUMENTATION;
     L4::Magnification_result r = L4::magnify(pre, lens_at(n, k));
+    if (profile == 1) CALLGRIND_STOP_INSTRUMENTATION;
     r.times.total = seconds(t0);
     warm.add(r, c0, f0);
+    if (profile == 1) continue;
     const L4::Magnification_result& c = cold_results[std::size_t(k)];
     for (std::size_t i = 0; i < r.points.size(); ++i)
       max_dx = std::max(max_dx, (r.points[i] - c.points[i]).norm());
@@ -101,6 +125,12 @@ void run(int n, int moves) {
         std::max(max_dzoom, std::abs(r.centre_magnification() / c.centre_magnification() - 1));
   }
   const double per_warm = warm.time / moves, per_cold = cold.time / moves;
+  if (profile == 1) {
+    std::printf("%d^3: warm %.3f s per move (profiled); %.1f flattening iterations, %.0f CG "
+                "iterations per move\n",
+                n, per_warm, double(warm.flatten_iterations) / moves, double(warm.cg) / moves);
+    return;
+  }
   std::printf("%d^3: %.1f re-solves per second, cold %.2f s\n", n, 1.0 / per_warm, per_cold);
   std::printf("    warm re-solve %.3f s (lift %.3f, weights %.3f, transfer %.3f, flatten %.3f, "
               "distortion %.3f); %.1f flattening iterations, %.0f CG iterations per move\n",
@@ -138,8 +168,16 @@ int main(int argc, char** argv) {
       moves = std::max(1, std::atoi(argv[++i]));
     else if (!std::strcmp(argv[i], "--grid") && i + 1 < argc)
       grids.push_back(std::max(4, std::atoi(argv[++i])));
-    else {
-      std::fprintf(stderr, "usage: bench_interactive [--quick] [--moves K] [--grid N]...\n");
+    else if (!std::strcmp(argv[i], "--profile") && i + 1 < argc) {
+      const std::string what = argv[++i];
+      profile = what == "warm" ? 1 : what == "cold" ? 2 : -1;
+      if (profile < 0) {
+        std::fprintf(stderr, "--profile takes warm or cold\n");
+        return 2;
+      }
+    } else {
+      std::fprintf(stderr, "usage: bench_interactive [--quick] [--moves K] [--grid N]... "
+                           "[--profile warm|cold]\n");
       return 2;
     }
   }

@@ -58,6 +58,17 @@ std::size_t Precomputation_data::update_geometry(const std::vector<Point_4>& p4,
   return changed;
 }
 
+void Precomputation_data::clear_previous() {
+  has_previous = false;
+  previous_points.clear();
+  previous_texture.clear();
+  previous_centres.clear();
+  previous_strengths.clear();
+  correction_points.clear();
+  correction_texture.clear();
+  correction_shift = Point_3::Zero();
+}
+
 std::size_t Precomputation_data::memory_bytes() const {
   const std::size_t n = mesh.points.size(), nc = mesh.cells.size();
   const Eigen::SparseMatrix<double>& A = laplacian.matrix();
@@ -65,6 +76,8 @@ std::size_t Precomputation_data::memory_bytes() const {
   b += std::size_t(A.nonZeros()) * (sizeof(double) + sizeof(int)) +              // pattern + values
        std::size_t(A.outerSize() + 1) * sizeof(int) + nc * 16 * sizeof(int) + n; // slots, flags
   b += (previous_points.size() + previous_texture.size()) * sizeof(Point_3);
+  b += (correction_points.size() + correction_texture.size()) * sizeof(Point_3) +
+       located_cell.size() * (sizeof(long) + sizeof(std::array<double, 4>));
   b += geometry.size() * (sizeof(Cell_weights) + sizeof(Cell_vectors) + sizeof(double)) +
        geometry_heights.size() * sizeof(double);
   return b + workspace.bytes();
@@ -72,11 +85,39 @@ std::size_t Precomputation_data::memory_bytes() const {
 
 namespace {
 
+// Locates the mesh points p at p - t (for the shifted guess), reusing the last shift's result.
+void locate_shifted(Precomputation_data& d, const Point_3& t) {
+  const std::size_t n = d.mesh.points.size();
+  if (d.located_cell.size() == n && d.located_shift == t) return;
+  if (!d.locator) d.locator.reset(new Cell_locator(d.mesh.points, d.mesh.cells));
+  d.located_cell.resize(n);
+  d.located_bary.resize(n);
+  for (std::size_t v = 0; v < n; ++v)
+    d.located_cell[v] = d.locator->locate(d.mesh.points[v] - t, d.located_bary[v]);
+  d.located_shift = t;
+}
+
+bool same_strengths(const std::vector<double>& s, const Lens_set_3& lenses) {
+  if (s.size() != lenses.size()) return false;
+  for (std::size_t l = 0; l < lenses.size(); ++l)
+    if (s[l] != lenses[l].strength) return false;
+  return true;
+}
+
 // The initial guesses of a warm start: the previous solution, shifted by t when every lens
 // moved by the same translation t (the displacement fields are moved with the lens: the guess
 // at a vertex p is p + D(p - t), D the previous displacement, 0 where p - t leaves the mesh).
+// A shifted guess misses what is tied to the fixed boundary, which does not move with the
+// lens (its error is largest next to the boundary). When the strengths did not change over the
+// last two moves, that part is extrapolated: the last move's correction C (its solution minus
+// its guess, for a shift t') is added where it was, scaled by the projection of t on t'
+// (clamped to [0, 1]). Measured at 30^3 (bench_interactive path, strengths kept): the first
+// flattening step moves 1.0e-4 to 3.2e-4 instead of 5e-4 to 1.4e-3, 2 outer iterations
+// instead of 3 or 4.
 int warm_guess(Precomputation_data& d, const Lens_set_3& lenses, std::vector<Point_3>& points,
                std::vector<Point_3>& texture) {
+  d.guess_shift = Point_3::Zero();
+  d.guess_alpha = 0.0;
   if (!d.has_previous || d.previous_centres.size() != lenses.size()) return 0;
   const Point_3 t = lenses[0].lens->centre() - d.previous_centres[0];
   const auto bb = bounding_box(d.mesh.points);
@@ -88,14 +129,18 @@ int warm_guess(Precomputation_data& d, const Lens_set_3& lenses, std::vector<Poi
     texture = d.previous_texture;
     return 1;
   }
-  if (!d.locator) d.locator.reset(new Cell_locator(d.mesh.points, d.mesh.cells));
+  locate_shifted(d, t);
   const std::size_t n = d.mesh.points.size();
   points.resize(n);
   texture.resize(n);
+  const double tt = d.correction_shift.squaredNorm();
+  const double alpha =
+      d.correction_points.size() == n && tt > 0 && same_strengths(d.previous_strengths, lenses)
+          ? std::max(0.0, std::min(1.0, t.dot(d.correction_shift) / tt))
+          : 0.0;
   for (std::size_t v = 0; v < n; ++v) {
-    const Point_3 q = d.mesh.points[v] - t;
-    std::array<double, 4> b;
-    const long c = d.locator->locate(q, b);
+    const long c = d.located_cell[v];
+    const std::array<double, 4>& b = d.located_bary[v];
     Point_3 dp = Point_3::Zero(), dt = Point_3::Zero();
     if (c >= 0)
       for (int k = 0; k < 4; ++k) {
@@ -103,9 +148,15 @@ int warm_guess(Precomputation_data& d, const Lens_set_3& lenses, std::vector<Poi
         dp += b[k] * (d.previous_points[w] - d.mesh.points[w]);
         dt += b[k] * (d.previous_texture[w] - d.mesh.texture[w]);
       }
+    if (alpha > 0) {
+      dp += alpha * d.correction_points[v];
+      dt += alpha * d.correction_texture[v];
+    }
     points[v] = d.mesh.points[v] + dp;
     texture[v] = d.mesh.texture[v] + dt;
   }
+  d.guess_shift = t;
+  d.guess_alpha = alpha;
   return 2;
 }
 
@@ -202,6 +253,29 @@ Magnification_result magnify_once_refined(Precomputation_data& d, const Lens_set
 
 void keep_solution(Precomputation_data& d, const Lens_set_3& lenses,
                    const Magnification_result& r) {
+  // the correction of a shifted warm move that kept the strengths (warm_guess)
+  const std::size_t n = r.points.size();
+  const std::vector<Point_3>& gp = d.workspace.guess_points;
+  const std::vector<Point_3>& gt = d.workspace.guess_texture;
+  if (r.warm_start == 2 && same_strengths(d.previous_strengths, lenses) && gp.size() == n &&
+      gt.size() == n && r.texture.size() == n) {
+    // relative to the shifted guess without the extrapolated part (alpha C of the last one)
+    const double a = d.correction_points.size() == n ? d.guess_alpha : 0.0;
+    d.correction_points.resize(n, Point_3::Zero());
+    d.correction_texture.resize(n, Point_3::Zero());
+    for (std::size_t v = 0; v < n; ++v) {
+      d.correction_points[v] = r.points[v] - gp[v] + a * d.correction_points[v];
+      d.correction_texture[v] = r.texture[v] - gt[v] + a * d.correction_texture[v];
+    }
+    d.correction_shift = d.guess_shift;
+  } else {
+    d.correction_points.clear();
+    d.correction_texture.clear();
+    d.correction_shift = Point_3::Zero();
+  }
+  d.previous_strengths.clear();
+  for (const auto& e : lenses.entries())
+    d.previous_strengths.push_back(e.strength);
   d.previous_points = r.points;
   d.previous_texture = r.texture;
   d.previous_centres.clear();
@@ -362,10 +436,7 @@ bool Magnification_precomputation::has_previous_solution() const {
   return d_->has_previous;
 }
 void Magnification_precomputation::clear_previous_solution() {
-  d_->has_previous = false;
-  d_->previous_points.clear();
-  d_->previous_texture.clear();
-  d_->previous_centres.clear();
+  d_->clear_previous();
 }
 
 } // namespace Lens4D

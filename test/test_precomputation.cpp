@@ -3,6 +3,7 @@
 #include "test_support.h"
 
 #include <CGAL_Lens4D/magnify.h>
+#include "internal/precomputation_data.h" // white box: the extrapolation's state (perf)
 
 using namespace lens4d_test;
 namespace P = CGAL::Lens4D::parameters;
@@ -94,6 +95,60 @@ BOOST_AUTO_TEST_CASE(a_strength_change_warm_starts_from_the_unshifted_solution) 
   BOOST_TEST(again.warm_start == 0);
   BOOST_TEST(max_difference(again.points, cold.points) == 0.0);
 }
+
+// ---- perf (issue 9 item 3): extrapolated guesses and the located shift --------------------
+namespace {
+// A drag at constant strength: one cell (1/15) per step.
+L4::Lens_set_3 drag(int k) {
+  return L4::Lens_set_3(L4::Sphere_lens_3({0.3 + k / 15.0, 0.5, 0.48}, 0.25));
+}
+} // namespace
+
+BOOST_AUTO_TEST_CASE(a_drag_extrapolates_the_boundary_correction_and_agrees_with_cold_runs) {
+  L4::Magnification_precomputation pre(grid16()), plain(grid16());
+  int iterations = 0, plain_iterations = 0;
+  for (int k = 0; k < 7; ++k) {
+    const L4::Magnification_result warm = L4::magnify(pre, drag(k));
+    plain.data().correction_points.clear(); // the shifted guess alone
+    const L4::Magnification_result p = L4::magnify(plain, drag(k));
+    // the correction exists once two shifted moves kept the strength
+    BOOST_TEST(pre.data().correction_points.empty() == (k < 1));
+    const L4::Magnification_result cold = L4::magnify(grid16(), drag(k));
+    BOOST_TEST(max_difference(cold.points, warm.points) < 2e-3);
+    BOOST_TEST(max_difference(cold.texture, warm.texture) < 2e-3);
+    BOOST_TEST(warm.centre_magnification() == cold.centre_magnification(),
+               boost::test_tools::tolerance(2e-3));
+    BOOST_TEST(warm.flattening.converged);
+    if (k >= 2) {
+      iterations += warm.flattening.iterations;
+      plain_iterations += p.flattening.iterations;
+    }
+  }
+  BOOST_TEST_MESSAGE("flattening iterations over moves 2..6: extrapolated "
+                     << iterations << ", shifted guess only " << plain_iterations);
+  BOOST_TEST(iterations < plain_iterations);
+  // a strength change drops the correction (it would not fit the new heights)
+  L4::Lens_set_3 s = drag(7);
+  s.set_strength(0, 1.1);
+  L4::magnify(pre, s);
+  BOOST_TEST(pre.data().correction_points.empty());
+  pre.clear_previous_solution();
+  BOOST_TEST(pre.data().correction_points.empty());
+}
+
+BOOST_AUTO_TEST_CASE(the_located_shift_is_reused_bit_for_bit) {
+  // equal steps locate the shifted points once; locating them again changes nothing
+  L4::Magnification_precomputation a(grid16()), b(grid16());
+  for (int k = 0; k < 4; ++k) {
+    b.data().located_cell.clear();
+    const L4::Magnification_result ra = L4::magnify(a, drag(k)), rb = L4::magnify(b, drag(k));
+    BOOST_TEST(max_difference(ra.points, rb.points) == 0.0);
+    BOOST_TEST(max_difference(ra.texture, rb.texture) == 0.0);
+  }
+  BOOST_TEST(a.data().located_cell.size() == grid16().points.size());
+  BOOST_TEST(a.data().located_shift[0] == 1.0 / 15.0, boost::test_tools::tolerance(1e-12));
+}
+// ---- end perf ----------------------------------------------------------------------------
 
 BOOST_AUTO_TEST_CASE(target_zoom_through_a_precomputation_equals_the_one_call_search) {
   L4::Magnification_precomputation pre(grid16());

@@ -39,7 +39,24 @@ struct Precomputation_data {
   // The last solution, for warm starts.
   bool has_previous = false;
   std::vector<Point_3> previous_points, previous_texture;
-  std::vector<Point_3> previous_centres; // one per lens
+  std::vector<Point_3> previous_centres;  // one per lens
+  std::vector<double> previous_strengths; // one per lens
+
+  // Extrapolated warm starts (perf, issue 9): what the last shifted warm move had to correct
+  // beyond its guess (solution minus guess: mostly the part of the displacement tied to the
+  // fixed boundary, which does not move with the lens) and the shift it made; empty unless
+  // that move kept the strengths of the one before it.
+  std::vector<Point_3> correction_points, correction_texture;
+  Point_3 correction_shift = Point_3::Zero();
+  Point_3 guess_shift = Point_3::Zero(); // the shift of the current run's guess
+  double guess_alpha = 0;                // and the factor of the correction it added
+
+  // The mesh points p located at p - t for the last shift t (cell, -1 outside, and
+  // barycentric coordinates): a lens dragged in equal steps locates them once.
+  Point_3 located_shift = Point_3::Zero();
+  std::vector<long> located_cell;
+  std::vector<std::array<double, 4>> located_bary;
+  void clear_previous();
 
   std::size_t memory_bytes() const;
 };
