@@ -85,6 +85,71 @@ void in_plane_block(const Eigen::Matrix3d& A, int axis, double& distortion, doub
   distortion = s2 > 0 ? s1 / s2 : std::numeric_limits<double>::max();
 }
 
+// ---- the map of one cell (perf, issue 9) -------------------------------------------------
+// A = Do Dp^-1 (Dp, Do: the edges from vertex 0 in phi and in the output) and what the
+// statistics read of it, as the Eigen expressions Dp.determinant(), Dp.colwise().norm().prod(),
+// Do * Dp.inverse(), A.transpose() * A and A.determinant() compute them in this build, without
+// their expression overhead (about half of this stage's instructions): the same operations in
+// the same order, so bit for bit the same values (test_core compares them with the Eigen
+// expressions). Eigen sums the three products of a coefficient of a 3 x 3 product as
+// (a + b) + c, except on the third row of Do * inverse (a + (b + c): its first two rows are
+// one SSE2 packet); a column norm is sqrt((x^2 + y^2) + z^2) and their product n0 (n1 n2).
+typedef double Mat3[3][3]; // [column][row], column-major as Eigen
+
+double det3(const Mat3& m) { // Eigen's bruteforce_det3_helper sum
+  return m[0][0] * (m[1][1] * m[2][2] - m[2][1] * m[1][2]) -
+         m[1][0] * (m[0][1] * m[2][2] - m[2][1] * m[0][2]) +
+         m[2][0] * (m[0][1] * m[1][2] - m[1][1] * m[0][2]);
+}
+
+struct Cell_map {
+  double det_p, det_o;
+  double edge[3]; // |Dp columns|: the lengths of the edges from vertex 0 in phi
+  double scale;   // their product
+  Mat3 A;
+  Eigen::Matrix3d M; // A^T A
+};
+
+// Dp, Do and the determinants only (enough when Dp is degenerate).
+void cell_edges(const Cell& c, const std::vector<Point_3>& phi, const std::vector<Point_3>& out,
+                Mat3& Dp, Mat3& Do, Cell_map& m) {
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) {
+      Dp[j][i] = phi[c[j + 1]][i] - phi[c[0]][i];
+      Do[j][i] = out[c[j + 1]][i] - out[c[0]][i];
+    }
+  m.det_p = det3(Dp);
+  m.det_o = det3(Do);
+  for (int j = 0; j < 3; ++j)
+    m.edge[j] = std::sqrt((Dp[j][0] * Dp[j][0] + Dp[j][1] * Dp[j][1]) + Dp[j][2] * Dp[j][2]);
+  m.scale = m.edge[0] * (m.edge[1] * m.edge[2]);
+}
+
+// A and A^T A from Dp, Do (Dp invertible).
+void cell_map(const Mat3& Dp, const Mat3& Do, Cell_map& m) {
+  // cofactor (i, j) of Dp, i1 = i + 1, i2 = i + 2 (mod 3), the same for j
+  auto cof = [&](int i, int j) {
+    const int i1 = (i + 1) % 3, i2 = (i + 2) % 3, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+    return Dp[j1][i1] * Dp[j2][i2] - Dp[j2][i1] * Dp[j1][i2];
+  };
+  const double c0[3] = {cof(0, 0), cof(1, 0), cof(2, 0)};
+  const double invdet = 1.0 / ((c0[0] * Dp[0][0] + c0[1] * Dp[0][1]) + c0[2] * Dp[0][2]);
+  Mat3 inv; // inv(r, c) = cofactor(c, r) / det
+  for (int r = 0; r < 3; ++r)
+    for (int k = 0; k < 3; ++k)
+      inv[k][r] = (r == 0 ? c0[k] : cof(k, r)) * invdet;
+  for (int k = 0; k < 3; ++k) {
+    for (int r = 0; r < 2; ++r)
+      m.A[k][r] = (Do[0][r] * inv[k][0] + Do[1][r] * inv[k][1]) + Do[2][r] * inv[k][2];
+    m.A[k][2] = Do[0][2] * inv[k][0] + (Do[1][2] * inv[k][1] + Do[2][2] * inv[k][2]);
+  }
+  for (int a = 0; a < 3; ++a)
+    for (int b = a; b < 3; ++b)
+      m.M(a, b) = m.M(b, a) =
+          (m.A[a][0] * m.A[b][0] + m.A[a][1] * m.A[b][1]) + m.A[a][2] * m.A[b][2];
+}
+// ---- end of the map of one cell -----------------------------------------------------------
+
 // In-plane accumulators of the slice mode, by output region.
 struct In_plane_accumulators {
   std::vector<Accumulator> focus, transition;
@@ -128,11 +193,10 @@ Distortion_report measure_distortion(const std::vector<Cell>& cells,
     for (Index v : c)
       if (v >= phi.size())
         throw Error(Error_code::INVALID_MESH, "distortion: vertex index out of range");
-    Eigen::Matrix3d Dp, Do;
-    Dp << phi[c[1]] - phi[c[0]], phi[c[2]] - phi[c[0]], phi[c[3]] - phi[c[0]];
-    Do << out[c[1]] - out[c[0]], out[c[2]] - out[c[0]], out[c[3]] - out[c[0]];
-    const double det_p = Dp.determinant(), det_o = Do.determinant();
-    const double scale = Dp.colwise().norm().prod();
+    Mat3 Dp, Do;
+    Cell_map cm;
+    cell_edges(c, phi, out, Dp, Do, cm);
+    const double det_p = cm.det_p, det_o = cm.det_o, scale = cm.scale;
     if (det_o <= 0) ++r.inverted_in_output;
     if (!(std::abs(det_p) > 1e-14 * scale)) {
       ++r.degenerate_in_texture;
@@ -141,13 +205,13 @@ Distortion_report measure_distortion(const std::vector<Cell>& cells,
     }
     if (det_p <= 0) ++r.inverted_in_texture;
     bool folded = det_p <= 0 || det_o <= 0; // counted above, kept out of the means
-    const Eigen::Matrix3d A = Do * Dp.inverse();
+    cell_map(Dp, Do, cm);
     // singular values from the eigenvalues of A^T A (closed form; ascending order)
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
-    eig.computeDirect(A.transpose() * A, Eigen::EigenvaluesOnly);
+    eig.computeDirect(cm.M, Eigen::EigenvaluesOnly);
     const Eigen::Vector3d ev = eig.eigenvalues();
     const double dist = ev[0] > 0 ? std::sqrt(ev[2] / ev[0]) : std::numeric_limits<double>::max();
-    const double mag = std::cbrt(A.determinant());
+    const double mag = std::cbrt(det3(cm.A));
     if (!folded &&
         !(dist < 1e6)) { // crushed to (almost) nothing in the texture: a fold in the making
       ++r.degenerate_in_texture;
@@ -158,7 +222,7 @@ Distortion_report measure_distortion(const std::vector<Cell>& cells,
     const double weight = std::abs(det_p);
     double dist2 = 0, det2 = 0; // slice mode: the in-plane block
     if (axis >= 0) {
-      in_plane_block(A, axis, dist2, det2);
+      in_plane_block(Eigen::Map<const Eigen::Matrix3d>(&cm.A[0][0]), axis, dist2, det2);
       r.in_plane_distortion[ci] = dist2;
     }
 
@@ -186,9 +250,7 @@ Distortion_report measure_distortion(const std::vector<Cell>& cells,
       // the region d < f of texture space, sampled inside the cells that can reach it
       // (d is 1/radius-Lipschitz): its output volume over its texture volume
       if (!folded) {
-        double diam = 0;
-        for (int a = 1; a < 4; ++a)
-          diam = std::max(diam, (phi[c[a]] - phi[c[0]]).norm());
+        const double diam = std::max(std::max(cm.edge[0], cm.edge[1]), cm.edge[2]);
         if (dl - 2.0 * diam / lens.radius() < centre_fraction) {
           const double w = std::abs(det_p) / 6.0 / double(samples.size());
           for (const Eigen::Vector4d& b : samples) {

@@ -301,4 +301,39 @@ BOOST_AUTO_TEST_CASE(failing_solvers_say_so) {
       L4::Error_code::SOLVER_FAILED);
 }
 
+// perf (issue 9): the distortion's per-cell map is computed without Eigen's expressions, with
+// the same operations in the same order: the values equal the Eigen expressions bit for bit.
+BOOST_AUTO_TEST_CASE(per_cell_distortion_equals_the_eigen_expressions_bit_for_bit) {
+  const L4::Tetrahedral_mesh_3 mesh =
+      L4::make_grid_tetrahedral_mesh({0, 0, 0}, {1, 1, 1}, 12, 12, 12);
+  L4::Lens_set_3 lenses;
+  lenses.add(L4::Sphere_lens_3({0.45, 0.5, 0.5}, 0.3), 3.0); // strong: some cells fold
+  const L4::Magnification_result r =
+      L4::magnify(mesh, lenses, P::preserved_axis(L4::Preserved_axis::Y));
+  const L4::Distortion_report& d = r.distortion;
+  std::size_t compared = 0;
+  for (std::size_t ci = 0; ci < mesh.cells.size(); ++ci) {
+    const L4::Cell& c = mesh.cells[ci];
+    const std::vector<L4::Point_3>&phi = r.texture, &out = r.points;
+    Eigen::Matrix3d Dp, Do;
+    Dp << phi[c[1]] - phi[c[0]], phi[c[2]] - phi[c[0]], phi[c[3]] - phi[c[0]];
+    Do << out[c[1]] - out[c[0]], out[c[2]] - out[c[0]], out[c[3]] - out[c[0]];
+    if (!(std::abs(Dp.determinant()) > 1e-14 * Dp.colwise().norm().prod())) continue;
+    const Eigen::Matrix3d A = Do * Dp.inverse();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+    eig.computeDirect(A.transpose() * A, Eigen::EigenvaluesOnly);
+    const Eigen::Vector3d ev = eig.eigenvalues();
+    const double dist = ev[0] > 0 ? std::sqrt(ev[2] / ev[0]) : std::numeric_limits<double>::max();
+    BOOST_TEST(d.distortion[ci] == dist);
+    BOOST_TEST(d.magnification[ci] == std::cbrt(A.determinant()));
+    const Eigen::Matrix2d B = (Eigen::Matrix2d() << A(2, 2), A(2, 0), A(0, 2), A(0, 0)).finished();
+    const double q = std::hypot(0.5 * (B(0, 0) + B(1, 1)), 0.5 * (B(1, 0) - B(0, 1)));
+    const double rr = std::hypot(0.5 * (B(0, 0) - B(1, 1)), 0.5 * (B(1, 0) + B(0, 1)));
+    BOOST_TEST(d.in_plane_distortion[ci] == (q + rr) / std::abs(q - rr));
+    ++compared;
+  }
+  BOOST_TEST(compared > mesh.cells.size() / 2);
+  BOOST_TEST(d.inverted_in_output + d.inverted_in_texture > 0); // the folded branch is taken
+}
+
 BOOST_AUTO_TEST_SUITE_END()
