@@ -20,15 +20,24 @@ namespace internal {
 
 namespace {
 
-// Warm starts (a previous solution as the initial guess): the conjugate gradients of each
-// global step stop once the residual is this factor times the one of their start (the previous
-// iterate), or at the solver tolerance. A warm result agrees with the cold one to the
-// convergence rule only (the outer iterations stop at another iterate), so the exact solve of
-// a step whose rotations are about to change is wasted work there; cold runs keep exact
-// solves (bit for bit the results of the one-call path, which agree across linear solvers to
-// 1e-6). Measured on cold runs at 30^3 (reference lenses): max |x - x_exact| 8e-5 for a box of
-// 1, below the 1.7e-4 of the rule, CG iterations 96 -> 48, outer iterations 5 -> 5 or 6.
+// Inexact inner solves: the conjugate gradients of each global step stop once the residual is
+// this factor times the one of their start (the previous iterate), or at the solver
+// tolerance. The outer iterations stop at a move of the convergence threshold, so an exact
+// solve of a step whose rotations are about to change is wasted work; as the outer loop
+// converges the start residuals shrink, and with them the absolute accuracy asked of a solve.
+// Direct solvers ignore the factor (exact solves).
+// Warm starts (a previous solution as the initial guess): 0.1. A warm result agrees with the
+// cold one to the convergence rule only (the outer iterations stop at another iterate).
+// Measured on cold runs at 30^3 (reference lenses): max |x - x_exact| 8e-5 for a box of 1,
+// below the 1.7e-4 of the rule, CG iterations 96 -> 48, outer iterations 5 -> 5 or 6.
 const double inner_residual_reduction = 0.1;
+// Cold runs (perf, issue 9 item 3; they solved exactly before): 0.05, which keeps the 5 outer
+// iterations of exact solves on the bench_interactive lenses at 30^3 (0.1 needs 6 there):
+// flattening CG iterations 75 -> 25-28, cold run instructions -25%; max |x - x_exact| 1.5e-4
+// (exact inner solves: 1.2e-4, x_exact at a threshold of 1e-9); against the exact inner
+// solves' results, centre zoom within 2e-5 relative, focus s1/s3 within 1.2e-4 (the two are
+// 1.8e-4 and 2.2e-4 from x_exact's), context s1/s3 within 3e-5.
+const double cold_inner_residual_reduction = 0.05;
 
 typedef std::array<Point_3, 4> Copy;
 typedef std::array<double, 6> Weights6;
@@ -193,8 +202,9 @@ Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vec
 
   Eigen::MatrixX3d& X = ws.X;
   const int axis = int(o.preserved_axis);
-  if (initial_positions(mesh, p4, fixed, initial, axis, X))
-    solver.set_relative_reduction(inner_residual_reduction);
+  solver.set_relative_reduction(initial_positions(mesh, p4, fixed, initial, axis, X)
+                                    ? inner_residual_reduction
+                                    : cold_inner_residual_reduction);
   const auto bb = bounding_box(mesh.points);
   const double diag = (bb.second - bb.first).norm();
   if (!(diag > 0))

@@ -97,11 +97,23 @@ BOOST_AUTO_TEST_CASE(each_parameter_changes_the_result) {
   const auto ldlt = L4::magnify(grid(), lens, P::linear_solver(L4::Linear_solver::SIMPLICIAL_LDLT));
   BOOST_TEST(ldlt.transfer_solve.solver == L4::Linear_solver::SIMPLICIAL_LDLT);
   BOOST_TEST(base.transfer_solve.solver == L4::Linear_solver::CONJUGATE_GRADIENT_SSOR);
-  // two solvers agree
-  double d = 0;
-  for (std::size_t i = 0; i < base.points.size(); ++i)
-    d = std::max(d, (ldlt.points[i] - base.points[i]).norm());
-  BOOST_TEST(d < 1e-6);
+  // two solvers agree: to the convergence rule by default (the conjugate gradients of a
+  // flattening step are inexact, perf issue 9), and to 1e-6 once the outer iterations converge
+  // tightly (both then reach the same fixed point)
+  auto max_difference = [](const L4::Magnification_result& a, const L4::Magnification_result& b) {
+    double d = 0;
+    for (std::size_t i = 0; i < a.points.size(); ++i)
+      d = std::max(d, (a.points[i] - b.points[i]).norm());
+    return d;
+  };
+  BOOST_TEST(max_difference(ldlt, base) < 5e-4);
+  const auto tight = P::convergence_threshold(1e-7);
+  const double d_tight = max_difference(
+      L4::magnify(grid(), lens, tight),
+      L4::magnify(grid(), lens, tight.linear_solver(L4::Linear_solver::SIMPLICIAL_LDLT)));
+  BOOST_TEST_MESSAGE("CG vs LDLT: " << max_difference(ldlt, base) << " by default, " << d_tight
+                                    << " at a convergence threshold of 1e-7");
+  BOOST_TEST(d_tight < 1e-6);
   const auto c1 = L4::magnify(grid(), lens,
                               P::lens_profile(L4::Lens_profile::CUT_GAUSSIAN).gaussian_width(0.3));
   const auto c2 = L4::magnify(grid(), lens,

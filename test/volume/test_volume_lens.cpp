@@ -257,8 +257,14 @@ BOOST_AUTO_TEST_CASE(grid_source_volume_path_is_bit_identical_to_the_reference) 
   const std::uint64_t hv = fnv1a(m.output.data.data(), m.output.data.size() * sizeof(double));
   std::uint64_t hp = fnv1a(m.result.points.data(), m.result.points.size() * sizeof(L4::Point_3));
   hp = fnv1a(m.result.texture.data(), m.result.texture.size() * sizeof(L4::Point_3), hp);
-  BOOST_TEST(hv == 0x8c0b3010716fabc1ull);
-  BOOST_TEST(hp == 0x9fd6d854ff6fe45aull);
+  // Moved by the inexact inner solves of cold flattenings (perf, issue 9 item 3: the CG of a
+  // step stops at 0.05 times its start residual; before 0x8c0b3010716fabc1, 0x9fd6d854ff6fe45a).
+  // Measured on ch2 with the default `lens4d magnify`: output voxels max |difference| 1 (of
+  // 255; 1.2% of the voxels), points 1.05e-2 mm (convergence rule: 1e-4 of the diagonal,
+  // 0.035 mm), texture unchanged; centre zoom 1.8577 (+7.6e-6 relative), focus s1/s3 mean
+  // +4.9e-5, context s1/s3 mean -2.9e-5 relative.
+  BOOST_TEST(hv == 0xb9ea1cd96f3a8dd4ull);
+  BOOST_TEST(hp == 0x6d95024f2796ffa7ull);
   // the same through a precomputation of the grid source, cold
   L4::Magnification_precomputation pre(L4::make_volume_mesh(ch2(), P::mesh_resolution(24)));
   const L4::Volume_magnification c = L4::magnify_volume(ch2(), pre, lens, P::warm_start(false));
