@@ -257,6 +257,14 @@ Flattening_result flatten_4d_mesh(const Tetrahedral_mesh_3& mesh, const std::vec
             Su[k].noalias() += x[a] * Gu[ci][a].transpose();
         }
       }
+      if (!rhs && weighted_local) { // the energy only: the largest trace, without rotations
+        for (std::size_t k = 0; k < m; ++k) {
+          double t;
+          if (!max_rotation_trace(Sw[k], t)) t = closest_rotation(Sw[k]).cwiseProduct(Sw[k]).sum();
+          energy += dd[k] - 2.0 * t + f_energy[c0 + k];
+        }
+        continue;
+      }
       closest_rotations(weighted_local ? Sw : Su, R, m);
       for (std::size_t k = 0; k < m; ++k)
         energy += dd[k] - 2.0 * R[k].cwiseProduct(Sw[k]).sum() + f_energy[c0 + k];

@@ -217,6 +217,20 @@ BOOST_AUTO_TEST_CASE(closest_rotations_match_the_svd) {
                                                            << orth);
   BOOST_TEST(worst < 1e-12);
   BOOST_TEST(orth < 1e-13);
+  // perf (issue 9): the largest trace without the rotation (the flattening's last energy)
+  double trace_error = 0;
+  int found = 0;
+  for (std::size_t i = 0; i < S.size(); ++i) {
+    double t;
+    if (!L4::internal::max_rotation_trace(S[i], t)) continue; // the caller uses R
+    ++found;
+    const double exact = L4::internal::closest_rotation_svd(S[i]).cwiseProduct(S[i]).sum();
+    trace_error = std::max(trace_error, std::abs(t - exact) / std::max(S[i].norm(), 1e-300));
+  }
+  BOOST_TEST_MESSAGE("largest trace: max relative error " << trace_error << ", " << found << " of "
+                                                          << S.size() << " found");
+  BOOST_TEST(trace_error < 1e-12);
+  BOOST_TEST(found > int(S.size()) * 3 / 4); // the det < 0 rotations (-Q) are not
 }
 
 BOOST_AUTO_TEST_CASE(block_cg_solvers_match_ldlt) {

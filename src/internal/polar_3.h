@@ -168,6 +168,37 @@ CGAL_LENS4D_POLAR_INLINE void closest_rotations_lanes(const Eigen::Matrix3d* S, 
     R[i] = closest_rotation(S[i]);
 }
 
+/// max over R in SO(3) of trace(R^T S) without R (perf, issue 9: the flattening's last energy
+/// needs no rotation): s1 + s2 + sign(det S) s3 for the singular values s1 >= s2 >= s3. It is
+/// the largest root of (p^2 - c1)^2 - 4 c2 - 8 r p, c1 = |S|^2 = sum s_i^2, c2 = |cof S|^2 =
+/// sum_{i<j} s_i^2 s_j^2, r = det S (from p^2 = c1 + 2 q, q^2 = c2 + 2 r p, q the sum of the
+/// products of pairs of the signed singular values), found by Newton's method from
+/// sqrt(3 c1) >= p, where the quartic is convex: the iterates decrease to the root. Its
+/// derivative there is 8 (s1 + s2')(s1 + s3')(s2' + s3') (s' signed): when two signed values
+/// nearly cancel (det S < 0 and s2 ~ s3: a reflection-like S, a folded cell) the root is
+/// (nearly) multiple and ill-conditioned, and the function returns false (the caller uses the
+/// rotation); otherwise the root has a relative error below 1e-12.
+inline bool max_rotation_trace(const Eigen::Matrix3d& S, double& p) {
+  const double c1 = S.squaredNorm();
+  if (!(c1 > 0)) {
+    p = 0;
+    return c1 == 0;
+  }
+  const Eigen::Vector3d a = S.col(0), b = S.col(1), c = S.col(2);
+  const double c2 = b.cross(c).squaredNorm() + c.cross(a).squaredNorm() + a.cross(b).squaredNorm();
+  const double r = a.dot(b.cross(c));
+  p = std::sqrt(3.0 * c1);
+  for (int it = 0; it < 40; ++it) {
+    const double u = p * p - c1;
+    const double f = u * u - 4.0 * c2 - 8.0 * r * p, df = 4.0 * p * u - 8.0 * r;
+    if (!(df > 1e-3 * p * p * p)) return false; // a (nearly) multiple root
+    const double step = f / df;
+    p -= step;
+    if (!(std::abs(step) > 1e-15 * p)) return true;
+  }
+  return false;
+}
+
 #ifdef CGAL_LENS4D_POLAR_AVX
 __attribute__((target("avx"))) inline void
 closest_rotations_avx(const Eigen::Matrix3d* S, Eigen::Matrix3d* R, std::size_t count) {
