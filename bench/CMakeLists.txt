@@ -3,7 +3,7 @@ lens4d_program(bench_volume bench_volume.cpp)
 lens4d_program(bench_compare bench_compare.cpp)
 lens4d_program(bench_refinement bench_refinement.cpp) # issue 13: refinement on/off
 lens4d_program(bench_distortion_bar bench_distortion_bar.cpp)
-lens4d_program(make_results make_results.cpp results_frontier.cpp)
+lens4d_program(make_results make_results.cpp results_frontier.cpp results_refinement.cpp)
 if(TARGET CGAL_Lens4D AND EXISTS ${PROJECT_SOURCE_DIR}/src/segmentation/CMakeLists.txt AND NOT "segmentation" IN_LIST CGAL_LENS4D_SKIP_AREAS)
   lens4d_program(bench_segmentation bench_segmentation.cpp)
   lens4d_program(bench_object_lens bench_object_lens.cpp) # issue 13: object lenses, synthetic

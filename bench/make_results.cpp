@@ -8,11 +8,11 @@
 // usage: make_results DATA_DIR DOC_DIR
 //   reads  DATA_DIR/comparison.csv, DATA_DIR/paper_table1.csv, DATA_DIR/slice_zoom2_*.csv,
 //          DATA_DIR/bar_radial.csv, DATA_DIR/bar_4d.csv and DATA_DIR/frontier.csv
-//          (bench_distortion_bar; optional)
+//          (bench_distortion_bar; optional), DATA_DIR/refinement.csv (bench_refinement; optional)
 //   writes DOC_DIR/results.md, DOC_DIR/images/results_distortion_vs_zoom.png,
 //          DOC_DIR/images/results_slice_zoom2.png, DOC_DIR/images/results_frontier.png
 // The CSV reading and drawing helpers are in results_support.h, the frontier section in
-// results_frontier.cpp.
+// results_frontier.cpp, the refinement section in results_refinement.cpp.
 // Every number and every verdict on the page comes from the CSV files: nothing is typed by hand.
 #include "results_support.h"
 
@@ -494,6 +494,7 @@ int main(int argc, char** argv) {
     // the tables
     bar_section(data, md);
     frontier_section(data, doc, md);
+    refinement_section(data, md);
 
     md << "## Tables\n\nColumns: the parameter found (H of the 4D lens, m of LaMar's lens, d of "
           "the fisheye), the centre zoom reached, s1/s3 mean / max per region (by output "

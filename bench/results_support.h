@@ -247,6 +247,10 @@ inline std::string short_label(const std::string& method, const std::string& lab
 /// DOC/images/results_frontier.png; nothing when the CSV is absent.
 void frontier_section(const std::string& data, const std::string& doc, std::ostringstream& md);
 
+/// The refinement section (results_refinement.cpp, issue 13): reads DATA/refinement.csv
+/// (bench_refinement); nothing when the CSV is absent.
+void refinement_section(const std::string& data, std::ostringstream& md);
+
 } // namespace results
 
 #endif

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 
 #include <CGAL_Lens4D/Lens_3.h>
+#include <CGAL_Lens4D/lens_heights.h>
 
 #include <algorithm>
 #include <cmath>
@@ -121,6 +122,11 @@ double Lens_set_3::normalized_distance(const Point_3& p, std::size_t* which) con
 }
 
 namespace internal {
+bool profile_has_rim_kink(Lens_profile p, const Profile_shape& shape) {
+  (void)shape; // the cut Gaussian's slope at 1 is not 0 for any width, the plateau's always is
+  return p == Lens_profile::SPHERICAL_CAP || p == Lens_profile::CUT_GAUSSIAN;
+}
+
 std::vector<double> compute_lens_heights(const std::vector<Point_3>& points,
                                          const Lens_set_3& lenses, Lens_profile profile,
                                          double lens_height, const Profile_shape& shape) {

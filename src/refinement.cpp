@@ -50,7 +50,8 @@ class Refiner {
 public:
   Refiner(Tetrahedral_mesh_3& m, std::vector<double>& h, std::vector<std::array<Index, 2>>& edges,
           const Lens_set_3& lenses, const Options& o)
-      : m_(m), h_(h), edges_(edges), lenses_(lenses), o_(o), incident_(m.points.size()) {
+      : m_(m), h_(h), edges_(edges), lenses_(lenses), o_(o), incident_(m.points.size()),
+        kink_(profile_has_rim_kink(o.profile, o.shape)) {
     rest_.reserve(m.cells.size() * 2);
     for (std::size_t c = 0; c < m.cells.size(); ++c) {
       const Cell& t = m.cells[c];
@@ -170,13 +171,29 @@ public:
     }
   }
 
+  // Whether segment ab meets the rim d = 1 of a lens whose profile's slope jumps there (its
+  // ends or its midpoint on either side of the rim: the lift has a kink inside the edge).
+  bool crosses_kink(Index a, Index b) const {
+    if (!kink_) return false;
+    const Point_3 m = 0.5 * (m_.points[a] + m_.points[b]);
+    for (const auto& e : lenses_.entries()) {
+      const bool ia = e.lens->normalized_distance(m_.points[a]) < 1;
+      const bool ib = e.lens->normalized_distance(m_.points[b]) < 1;
+      const bool im = e.lens->normalized_distance(m) < 1;
+      if (ia != ib || ia != im) return true;
+    }
+    return false;
+  }
+
   // One round: each marked cell (still marked when its turn comes) bisects the terminal edge
-  // of its propagation path. False when the cap stopped it.
+  // of its propagation path, unless that edge crosses a profile kink (the cell is left as it
+  // is). False when the cap stopped it.
   bool round(const std::vector<Index>& marked, double ratio, std::size_t cap,
              std::size_t& bisected) {
     for (Index c : marked) {
       if (!(cell_stretch(c) > ratio)) continue;
       const Edge e = terminal_edge(c);
+      if (crosses_kink(e.a, e.b)) continue; // a kink is not resolved: its wall would fold
       cells_around(e.a, e.b, around_);
       if (m_.cells.size() + around_.size() > cap) return false;
       bisect(e.a, e.b, around_);
@@ -206,6 +223,7 @@ private:
   std::vector<std::vector<Index>> incident_;
   std::unordered_map<Edge_key, double> rest_;
   std::vector<Index> around_;
+  bool kink_; // the profile's slope jumps at the rim (profile_has_rim_kink)
 };
 
 } // namespace
@@ -241,11 +259,13 @@ Refinement_result refine_stretched_cells(const Tetrahedral_mesh_3& mesh, const L
   std::vector<Index> marked = refiner.marked_cells(ratio, &s.largest_stretch_before);
   s.marked_cells = marked.size();
   while (!marked.empty()) {
+    const std::size_t before = s.bisected_edges;
     if (s.rounds == kMaximumRounds ||
         !refiner.round(marked, ratio, s.maximum_cells, s.bisected_edges)) {
       s.reached_cap = true;
       break;
     }
+    if (s.bisected_edges == before) break; // every marked cell ends at a kink
     ++s.rounds;
     marked = refiner.marked_cells(ratio, nullptr);
   }

@@ -2,9 +2,12 @@
 // conforming, new vertices are interpolated as documented, and the pipeline runs on it.
 #include "test_support.h"
 
+#include <CGAL_Lens4D/lens_heights.h>
 #include <CGAL_Lens4D/magnify.h>
 #include <CGAL_Lens4D/refinement.h>
 #include <CGAL_Lens4D/volume_lens.h>
+
+#include <set>
 
 using namespace lens4d_test;
 namespace P = CGAL::Lens4D::parameters;
@@ -223,6 +226,86 @@ BOOST_AUTO_TEST_CASE(zoom_3_that_folds_without_refinement_does_not_fold_with_it)
   BOOST_TEST(on.distortion.inverted_in_texture == 0u);
   BOOST_TEST(on.distortion.inverted_in_output == 0u);
   BOOST_TEST(on.centre_magnification() > 2.9);
+}
+
+// The kink rule: a profile whose slope jumps at the rim d = 1 (spherical cap, cut Gaussian) has
+// no edge bisected across the rim (checked on the bisected edges, and on the mesh: every input
+// edge across the rim is still an edge of the refined mesh, so the lift along it stays the
+// input's linear one); the cells whose propagation path ends at such an edge stay stretched
+// (not a cap stop). Profiles that are C1 at the rim are not concerned.
+BOOST_AUTO_TEST_CASE(edges_across_a_profile_kink_are_not_bisected) {
+  using L = L4::Lens_profile;
+  BOOST_TEST(L4::internal::profile_has_rim_kink(L::SPHERICAL_CAP, L4::Profile_shape()));
+  BOOST_TEST(L4::internal::profile_has_rim_kink(L::CUT_GAUSSIAN, L4::Profile_shape()));
+  BOOST_TEST(!L4::internal::profile_has_rim_kink(L::SMOOTH_BUMP, L4::Profile_shape()));
+  BOOST_TEST(!L4::internal::profile_has_rim_kink(L::PLATEAU, L4::Profile_shape()));
+  BOOST_TEST(!L4::internal::profile_has_rim_kink(L::PAPER, L4::Profile_shape()));
+  const L4::Tetrahedral_mesh_3 m = L4::make_grid_tetrahedral_mesh({0, 0, 0}, {1, 1, 1}, 20, 20, 20);
+  std::set<std::pair<L4::Index, L4::Index>> input_edges;
+  auto edges_of = [](const L4::Cell& t) {
+    std::vector<std::pair<L4::Index, L4::Index>> e;
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j)
+        e.emplace_back(std::min(t[i], t[j]), std::max(t[i], t[j]));
+    return e;
+  };
+  for (const L4::Cell& t : m.cells)
+    for (const auto& e : edges_of(t))
+      input_edges.insert(e);
+  auto inside = [](const L4::Point_3& p) { return kLens.normalized_distance(p) < 1; };
+  for (L p : {L::SPHERICAL_CAP, L::CUT_GAUSSIAN}) {
+    const auto np = P::lens_height(0.4).lens_profile(p).refinement_stretch_ratio(1.2);
+    const L4::Refinement_result r = L4::refine_stretched_cells(m, kLens, np);
+    const L4::Refinement_statistics& s = r.statistics;
+    BOOST_TEST_MESSAGE(L4::profile_name(p)
+                       << ": " << s.cells_before << " -> " << s.cells_after << " cells, "
+                       << s.stretched_cells_left << " left stretched, " << s.rounds << " rounds");
+    BOOST_TEST(s.refined());
+    BOOST_TEST(!s.reached_cap);
+    BOOST_TEST(s.stretched_cells_left > 0u); // the rim's cells: the kink is not resolved
+    const L4::Mesh_validity_report v = L4::check_tetrahedral_mesh(r.mesh, true);
+    BOOST_TEST(v.is_valid(), v.to_string());
+    const std::vector<L4::Point_3>& x = r.mesh.points;
+    for (const auto& e : r.bisected_edges) {
+      const L4::Point_3 mid = 0.5 * (x[e[0]] + x[e[1]]);
+      BOOST_TEST((inside(x[e[0]]) == inside(x[e[1]]) && inside(mid) == inside(x[e[0]])));
+    }
+    std::set<std::pair<L4::Index, L4::Index>> refined_edges;
+    for (const L4::Cell& t : r.mesh.cells)
+      for (const auto& e : edges_of(t))
+        refined_edges.insert(e);
+    std::size_t crossing = 0, split = 0; // input edges across the rim, and those split
+    for (const auto& e : input_edges)
+      if (inside(x[e.first]) != inside(x[e.second])) {
+        ++crossing;
+        if (!refined_edges.count(e)) ++split;
+      }
+    BOOST_TEST(crossing > 0u);
+    BOOST_TEST(split == 0u);
+  }
+}
+
+// The 30^3 reference set-up, spherical cap: with refinement (R = 1.5) it folded from zoom 1.15
+// on (its rim's wall resolved: negative 4D weights just outside the rim); with the kink rule
+// zoom 3 does not fold (bench_refinement: H = 0.471 reaches 2.97 without refinement 3.00).
+BOOST_AUTO_TEST_CASE(spherical_cap_zoom_3_with_refinement_does_not_fold) {
+  const L4::Tetrahedral_mesh_3 m = L4::make_grid_tetrahedral_mesh({0, 0, 0}, {1, 1, 1}, 30, 30, 30);
+  for (double H : {0.35, 0.471}) {
+    const L4::Magnification_result r =
+        L4::magnify(m, kLens,
+                    P::lens_height(H)
+                        .lens_profile(L4::Lens_profile::SPHERICAL_CAP)
+                        .refinement_stretch_ratio(1.5));
+    BOOST_TEST_MESSAGE("spherical cap H = " << H << ": zoom " << r.centre_magnification()
+                                            << ", cells " << r.refinement.cells_before << " -> "
+                                            << r.refinement.cells_after << ", inverted "
+                                            << r.distortion.inverted_in_texture << " / "
+                                            << r.distortion.inverted_in_output);
+    BOOST_REQUIRE(r.refined_mesh);
+    BOOST_TEST(r.distortion.inverted_in_texture == 0u);
+    BOOST_TEST(r.distortion.inverted_in_output == 0u);
+    BOOST_TEST(r.centre_magnification() > (H > 0.4 ? 2.9 : 1.9));
+  }
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -40,6 +40,14 @@ std::vector<double> compute_lens_heights(const std::vector<Point_3>& points,
 }
 
 /// @}
+
+namespace internal {
+/// Whether the slope of profile p jumps at the rim d = 1, so that the lift has a C0 kink there:
+/// true for `SPHERICAL_CAP` (vertical at the rim) and `CUT_GAUSSIAN` (cut at a non-zero
+/// slope); `SMOOTH_BUMP` and `PLATEAU` are C1 at the rim and `PAPER` has no rim (its cone tip
+/// at d = 0 is a peak, not a wall). The refinement keeps the linear lift across such a kink.
+bool profile_has_rim_kink(Lens_profile p, const Profile_shape& shape);
+} // namespace internal
 } // namespace Lens4D
 } // namespace CGAL
 

@@ -34,7 +34,7 @@ struct Refinement_statistics {
   std::size_t vertices_before = 0;      ///< vertices of the input mesh
   std::size_t vertices_after = 0;       ///< vertices of the refined mesh
   std::size_t marked_cells = 0;         ///< input cells with an edge stretched beyond the ratio
-  std::size_t stretched_cells_left = 0; ///< refined cells still stretched beyond it (cap)
+  std::size_t stretched_cells_left = 0; ///< refined cells still stretched beyond it (cap, kink)
   std::size_t bisected_edges = 0;       ///< edges split (each one a new vertex)
   std::size_t maximum_cells = 0;        ///< the cell-count cap that applied
   int rounds = 0;                       ///< marking rounds run
@@ -78,6 +78,13 @@ Refinement_result refine_stretched_cells(const Tetrahedral_mesh_3& mesh, const L
 /// a b k takes the mean of the rest lengths of a k and b k. So refinement stops when the lifted
 /// cells are at most R times the size of the input's, instead of splitting a constant slope
 /// for ever (a half of an edge has the same 4D/3D length ratio as the edge).
+///
+/// Kink rule: an edge across the rim d = 1 of a lens whose profile's slope jumps there
+/// (`SPHERICAL_CAP`, `CUT_GAUSSIAN`: ends or midpoint on either side) is never bisected, and a
+/// marked cell whose propagation path ends at such an edge is left as it is (it counts in
+/// `stretched_cells_left`; refinement stops when a round splits nothing). Resolving the cap's
+/// vertical rim puts edges with negative 4D cotangent weights just outside it and the harmonic
+/// transfer folds there (bench_refinement: the cap folded from zoom 1.15 on before this rule).
 ///
 /// New vertex at the midpoint m of edge ab: position and texture phi the means of the
 /// endpoints' (linear interpolation), height the lens's height at m (not interpolated),

@@ -1,0 +1,81 @@
+// The refinement section of doc/results.md: refinement of over-stretched cells on and off at
+// each target zoom and profile (from bench_refinement's refinement.csv).
+#include "results_support.h"
+
+namespace results {
+
+namespace {
+
+std::string ratio_label(double r) {
+  return r > 0 ? fmt(r, 2) : "off";
+}
+
+// Largest target zoom reached without folds, per profile and ratio.
+std::map<std::pair<std::string, double>, double> largest_reached(const std::vector<Record>& rows) {
+  std::map<std::pair<std::string, double>, double> best;
+  for (const Record& r : rows) {
+    double& b = best[{r.str("profile"), r.num("ratio")}];
+    const bool clean = r.ok() && r.num("inverted_texture") == 0 && r.num("inverted_output") == 0;
+    if (clean) b = std::max(b, r.num("target_zoom"));
+  }
+  return best;
+}
+
+} // namespace
+
+void refinement_section(const std::string& data, std::ostringstream& md) {
+  {
+    std::ifstream test(data + "/refinement.csv");
+    if (!test) return;
+  }
+  const std::vector<Record> rows = read_csv(data + "/refinement.csv");
+  if (rows.empty()) return;
+  md << "## Refinement of over-stretched cells\n\n"
+     << "*From `bench/bench_refinement` (regenerate: `build/bench/bench_refinement --csv "
+        "doc/results_data`, then `make_results`).* The reference set-up of the comparison (30^3 "
+        "grid, unit box, sphere r = 0.3 at the centre); for each profile and target centre zoom "
+        "the 4D lens's height is searched (1%) without refinement (R off) and with "
+        "`refinement_stretch_ratio` R (`--refinement-stretch-ratio`; each trial of the search "
+        "refines for its own heights). Longest-edge bisection in the lifted metric (Rivara's "
+        "LEPP), new vertices at edge midpoints with the lens's height, at most 4 times the input's "
+        "cells. The kink rule: an edge that crosses the rim d = 1 of a profile whose slope jumps "
+        "there (spherical cap, cut Gaussian) is not bisected, so the lift across the kink stays "
+        "the input's piecewise-linear one; resolving the cap's vertical rim made the harmonic "
+        "transfer fold just outside it (negative 4D cotangent weights).\n\n";
+  const auto best = largest_reached(rows);
+  md << "| profile | largest target zoom without folds, R off | with R |\n|---|---|---|\n";
+  std::vector<std::string> profiles;
+  for (const Record& r : rows)
+    if (std::find(profiles.begin(), profiles.end(), r.str("profile")) == profiles.end())
+      profiles.push_back(r.str("profile"));
+  for (const std::string& p : profiles) {
+    md << "| " << p << " | " << fmt(best.count({p, 0.0}) ? best.at({p, 0.0}) : kNaN, 1) << " |";
+    for (const auto& b : best)
+      if (b.first.first == p && b.first.second > 0)
+        md << " " << fmt(b.second, 1) << " (R = " << ratio_label(b.first.second) << ")";
+    md << " |\n";
+  }
+  md << "\n| profile | target zoom | R | H | zoom | cells | rounds | iter | focus mean | "
+        "transition mean | context mean | inverted t / o | time s | search s |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const Record& r : rows) {
+    md << "| " << r.str("profile") << " | " << fmt(r.num("target_zoom"), 1) << " | "
+       << ratio_label(r.num("ratio")) << " | ";
+    if (!r.ok()) {
+      md << r.str("status") << " | | | | | | | | | | " << fmt(r.num("search_s"), 1) << " |\n";
+      continue;
+    }
+    md << fmt(r.num("H")) << " | " << fmt(r.num("zoom")) << " | " << r.str("cells") << " | "
+       << r.str("rounds") << (r.num("cap") > 0 ? "*" : "") << " | " << r.str("iterations") << " | "
+       << fmt(r.num("focus_mean")) << " | " << fmt(r.num("transition_mean")) << " | "
+       << fmt(r.num("context_mean")) << " | " << r.str("inverted_texture") << " / "
+       << r.str("inverted_output") << " | " << fmt(r.num("time_s"), 2) << " | "
+       << fmt(r.num("search_s"), 1) << " |\n";
+  }
+  md << "\n*cells: of the mesh the result is on; rounds: refinement rounds of the final run (* "
+        "stopped by the cell cap); focus / transition / context: s1/s3 means by output position; "
+        "time: the final run with its refinement, search: the whole zoom search, processor "
+        "load as when measured.*\n\n";
+}
+
+} // namespace results
