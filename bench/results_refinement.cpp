@@ -2,12 +2,22 @@
 // each target zoom and profile (from bench_refinement's refinement.csv).
 #include "results_support.h"
 
+#include <cstdlib>
+
 namespace results {
 
 namespace {
 
 std::string ratio_label(double r) {
   return r > 0 ? fmt(r, 2) : "off";
+}
+
+// The largest zoom reached without folds, from an out-of-reach row's note ("" when absent).
+std::string reached_note(const Record& r) {
+  const std::string key = "without folds is ", note = r.str("note");
+  const std::size_t at = note.find(key);
+  if (at == std::string::npos) return "";
+  return " (largest " + fmt(std::atof(note.c_str() + at + key.size()), 2) + ")";
 }
 
 // Largest target zoom reached without folds, per profile and ratio.
@@ -55,6 +65,22 @@ void refinement_section(const std::string& data, std::ostringstream& md) {
         md << " " << fmt(b.second, 1) << " (R = " << ratio_label(b.first.second) << ")";
     md << " |\n";
   }
+  // zoom 2: the focus mean and the cell count with refinement against without
+  md << "\nAt target zoom 2, focus s1/s3 mean and cells with refinement against without:";
+  const char* sep = " ";
+  for (const Record& on : rows) {
+    if (!(on.num("ratio") > 0) || on.num("target_zoom") != 2 || !on.ok()) continue;
+    for (const Record& off : rows)
+      if (off.str("profile") == on.str("profile") && off.num("ratio") == 0 &&
+          off.num("target_zoom") == 2 && off.ok()) {
+        md << sep << on.str("profile") << " " << fmt(off.num("focus_mean")) << " -> "
+           << fmt(on.num("focus_mean")) << " ("
+           << fmt(100 * (on.num("focus_mean") / off.num("focus_mean") - 1), 1) << "%, cells x"
+           << fmt(on.num("cells") / off.num("cells"), 2) << ")";
+        sep = "; ";
+      }
+  }
+  md << ".\n";
   md << "\n| profile | target zoom | R | H | zoom | cells | rounds | iter | focus mean | "
         "transition mean | context mean | inverted t / o | time s | search s |\n"
      << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
@@ -62,7 +88,8 @@ void refinement_section(const std::string& data, std::ostringstream& md) {
     md << "| " << r.str("profile") << " | " << fmt(r.num("target_zoom"), 1) << " | "
        << ratio_label(r.num("ratio")) << " | ";
     if (!r.ok()) {
-      md << r.str("status") << " | | | | | | | | | | " << fmt(r.num("search_s"), 1) << " |\n";
+      md << r.str("status") << reached_note(r) << " | | | | | | | | | | "
+         << fmt(r.num("search_s"), 1) << " |\n";
       continue;
     }
     md << fmt(r.num("H")) << " | " << fmt(r.num("zoom")) << " | " << r.str("cells") << " | "
@@ -74,8 +101,8 @@ void refinement_section(const std::string& data, std::ostringstream& md) {
   }
   md << "\n*cells: of the mesh the result is on; rounds: refinement rounds of the final run (* "
         "stopped by the cell cap); focus / transition / context: s1/s3 means by output position; "
-        "time: the final run with its refinement, search: the whole zoom search, processor "
-        "load as when measured.*\n\n";
+        "time: the final run with its refinement, search: the whole zoom search, both "
+        "wall-clock seconds on a shared 2-core machine at load 5-8 (two benches at once).*\n\n";
 }
 
 } // namespace results
