@@ -123,20 +123,16 @@ int check_against_reference(const L4::Volume_3& in, const L4::Deformation_3& d, 
   return valued;
 }
 
-} // namespace
-
-BOOST_AUTO_TEST_SUITE(resampling_reference)
-
-// A grid mesh whose deformed points and texture are jittered independently (interior vertices
-// by up to 0.15 of a cell), on an oblique grid, with part of the grid outside the mesh.
-BOOST_AUTO_TEST_CASE(resampler_agrees_with_brute_force_on_a_jittered_mesh) {
+// A volume of random values on an oblique grid, and a grid mesh in its voxel space from
+// (1, 1, 1) to (dims - 2) (the outer voxels are in no cell) whose deformed points and texture
+// are jittered independently (interior vertices by up to `jitter_step` of a cell).
+std::pair<L4::Volume_3, L4::Deformation_3> jittered_deformation(double jitter_step) {
   L4::Volume_3 v = L4::make_volume({{23, 19, 17}}, {{1.0, 1.2, 0.9}}, Eigen::Vector3d(3, -2, 5),
                                    L4::Voxel_type::FLOAT64);
   std::mt19937 rng(11);
-  std::uniform_real_distribution<double> value(0, 50), jitter(-0.15, 0.15);
+  std::uniform_real_distribution<double> value(0, 50), jitter(-jitter_step, jitter_step);
   for (double& x : v.data)
     x = value(rng);
-  // the mesh in voxel space from (1, 1, 1) to (dims - 2): the outer voxels are in no cell
   const int n[3] = {6, 5, 5};
   L4::Tetrahedral_mesh_3 mesh = L4::make_grid_tetrahedral_mesh(
       L4::Point_3(1, 1, 1), L4::Point_3(v.dims[0] - 2, v.dims[1] - 2, v.dims[2] - 2), n[0], n[1],
@@ -162,8 +158,52 @@ BOOST_AUTO_TEST_CASE(resampler_agrees_with_brute_force_on_a_jittered_mesh) {
         d.points.push_back(v.world_of_voxel(a[0], a[1], a[2]));
         d.texture.push_back(v.world_of_voxel(b[0], b[1], b[2]));
       }
+  return {std::move(v), std::move(d)};
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_SUITE(resampling_reference)
+
+BOOST_AUTO_TEST_CASE(resampler_agrees_with_brute_force_on_a_jittered_mesh) {
+  const auto [v, d] = jittered_deformation(0.15);
   const int valued = check_against_reference(v, d, 600, 3);
   BOOST_TEST(valued > 250); // 292 of 600 with this seed: the others are outside or on faces
+}
+
+// The rasterizer goes through the grid by thin slabs of slices (issue 10: memory order); a
+// voxel on faces shared by cells still goes to the first of them, as when the cells are
+// rasterized one after the other over the whole grid (one slab of all the slices): same values,
+// same cells, for every thickness, on a jittered mesh and on the plain grid mesh (whose faces
+// go through many voxel centres).
+BOOST_AUTO_TEST_CASE(slab_thickness_does_not_change_the_resampling) {
+  for (const double jitter : {0.0, 0.15}) {
+    const auto [v, d] = jittered_deformation(jitter);
+    auto run = [&, &v = v, &d = d](int thickness, L4::Interpolation interpolation) {
+      L4::internal::set_volume_slab_thickness(thickness);
+      std::vector<int> cells;
+      L4::Resampling_statistics st;
+      L4::Volume_3 out = L4::resample_volume(v, d,
+                                             P::interpolation(interpolation)
+                                                 .background_value(-1.0)
+                                                 .voxel_cells(&cells)
+                                                 .resampling_statistics(&st));
+      L4::internal::set_volume_slab_thickness(0);
+      return std::make_tuple(std::move(out.data), std::move(cells), st.outside_voxels);
+    };
+    for (const L4::Interpolation interpolation :
+         {L4::Interpolation::TRILINEAR, L4::Interpolation::NEAREST}) {
+      const auto whole = run(v.dims[2], interpolation);
+      BOOST_TEST(std::get<2>(whole) > 0u); // the outer voxels
+      BOOST_TEST(std::get<2>(whole) < v.number_of_voxels() / 2);
+      for (const int thickness : {1, 2, 3, 0, 5, 16}) {
+        const auto slabs = run(thickness, interpolation);
+        BOOST_TEST((std::get<0>(slabs) == std::get<0>(whole)), "thickness " << thickness);
+        BOOST_TEST((std::get<1>(slabs) == std::get<1>(whole)), "thickness " << thickness);
+        BOOST_TEST(std::get<2>(slabs) == std::get<2>(whole));
+      }
+    }
+  }
 }
 
 // ch2 through a real magnification (mesh resolution 24): a few hundred voxels.
