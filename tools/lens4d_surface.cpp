@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <zlib.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -127,29 +128,20 @@ struct Surface_request : lens4d::Lens_request {
   std::string input;
   long centre_vertex = -1;
   std::vector<double> centre_mm;
-  double radius = -1, focus_zoom = 1.5, lens_support = 1.5, focus_fraction = 0.5;
+  double radius = -1;
+  // the surface rows' HELP_DEFAULT (parameter_list.h; options_list checks the default report)
+  double focus_zoom = 1.5, lens_support = 1.5, focus_fraction = 0.5;
   int polycube_resolution = 48, polycube_layers = 4;
   bool box_cover = false;
 };
-
-/// A number of the surface lens, in (low, inf) or [low, inf) (`closed`), or (0, 1] (`fraction`).
-template <typename T>
-lens4d::Setter<Surface_request> surface_number(T Surface_request::*field, double low, bool closed,
-                                               const char* what) {
-  return [=](Surface_request& r, const std::string& n, const std::string& v) {
-    const double x = parse_number(n, v);
-    if (std::is_integral<T>::value && x != std::floor(x))
-      throw Usage(n + ": '" + v + "' is not an integer");
-    if (closed ? !(x >= low) : !(x > low)) throw Usage(n + ": '" + v + "' must be " + what);
-    r.*field = T(x);
-  };
-}
 
 /// The options of `lens4d surface`, in the order of its --help: the core's named parameters
 /// come from the one list's rows (lens4d_cli.h), as in `lens4d magnify`.
 const std::vector<lens4d::Option<Surface_request>>& surface_options() {
   using R = Surface_request;
   using lens4d::core_parameter;
+  using lens4d::number;
+  using lens4d::param;
   using lens4d::program;
   using lens4d::shared_option;
   static const std::vector<lens4d::Option<R>> options = lens4d::joined<R>(
@@ -174,33 +166,15 @@ const std::vector<lens4d::Option<Surface_request>>& surface_options() {
                      r.radius = parse_number(n, v);
                      if (!(r.radius > 0)) throw Usage("--radius-mm must be > 0");
                    }),
-           // the surface lens's named parameters (surface_lens.h, polycube_cover.h), named after
-           // them
-           program({"--polycube-resolution"}, "N",
-                   "polycube_resolution: cubes along the longest axis of the surface (-; 48)",
-                   [](R& r, const std::string& n, const std::string& v) {
-                     surface_number(&R::polycube_resolution, 1, true, ">= 1")(r, n, v);
-                     if (r.polycube_resolution > L4::max_polycube_resolution)
-                       throw Usage("--polycube-resolution must be in [1, " +
-                                   std::to_string(L4::max_polycube_resolution) + "]");
-                   }),
-           program({"--polycube-layers"}, "K",
-                   "polycube_layers: dilation of the cover in cubes (-; 4)",
-                   surface_number(&R::polycube_layers, 0, true, ">= 0")),
-           program(
-               {"--focus-zoom", "--magnification"}, "Z",
-               "focus_zoom: area zoom of the focus patch (sqrt of its area ratio), > 1 (1; 1.5)",
-               surface_number(&R::focus_zoom, 1, false, "> 1")),
-           program({"--lens-support"}, "S",
-                   "lens_support: cover cells within S lens radii move (1; 1.5)",
-                   surface_number(&R::lens_support, 0, false, "> 0")),
-           program({"--focus-fraction"}, "F",
-                   "focus_fraction: focus patch: triangles within F lens radii of the centre, in "
-                   "(0, 1] (1; 0.5)",
-                   [](R& r, const std::string& n, const std::string& v) {
-                     surface_number(&R::focus_fraction, 0, false, "in (0, 1]")(r, n, v);
-                     if (r.focus_fraction > 1) throw Usage(n + ": '" + v + "' must be in (0, 1]");
-                   }),
+           // the surface lens's named parameters (surface_lens.h, polycube_cover.h): the rows of
+           // the list's surface block (parameter_list.h), with this program's defaults
+           param<R>("polycube_resolution",
+                    number([](R& r) -> int& { return r.polycube_resolution; })),
+           param<R>("polycube_layers", number([](R& r) -> int& { return r.polycube_layers; })),
+           param<R>("focus_zoom", number([](R& r) -> double& { return r.focus_zoom; }),
+                    "sqrt of the area ratio"),
+           param<R>("lens_support", number([](R& r) -> double& { return r.lens_support; })),
+           param<R>("focus_fraction", number([](R& r) -> double& { return r.focus_fraction; })),
            program({"--bounding-box-cover"}, "",
                    "cover the whole bounding box instead of the polycube",
                    lens4d::flag(&R::box_cover)),
@@ -244,8 +218,17 @@ Surface_request parse(const std::vector<std::string>& args) {
 
 /// The "parameters" of report.json: each named parameter once, under its name.
 nlohmann::ordered_json surface_parameters_json(const Surface_request& a) {
-  nlohmann::ordered_json j = nlohmann::ordered_json::parse(L4::internal::parameters_json(
-      a.library, a.segmentation, lens4d::parameter_names(surface_options())));
+  std::vector<std::string> core = lens4d::parameter_names(surface_options());
+  core.erase(std::remove_if(core.begin(), core.end(),
+                            [](const std::string& name) {
+                              for (const L4::internal::Parameter_info& p :
+                                   L4::internal::surface_parameters)
+                                if (name == p.name) return true;
+                              return false;
+                            }),
+             core.end());
+  nlohmann::ordered_json j =
+      nlohmann::ordered_json::parse(L4::internal::parameters_json(a.library, a.segmentation, core));
   j["polycube_resolution"] = a.polycube_resolution;
   j["polycube_layers"] = a.polycube_layers;
   j["focus_zoom"] = a.focus_zoom;

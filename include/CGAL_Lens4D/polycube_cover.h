@@ -10,6 +10,7 @@
 #define CGAL_LENS4D_POLYCUBE_COVER_H
 
 #include <CGAL_Lens4D/Triangle_surface_3.h>
+#include <CGAL_Lens4D/internal/parameter_list.h>
 #include <CGAL_Lens4D/named_parameters.h>
 
 #include <array>
@@ -43,8 +44,9 @@ struct Polycube_cover_3 {
 
 namespace internal {
 struct Cover_options {
-  int resolution = 32; ///< cubes along the longest axis of the surface's bounding box
-  int layers = 1;      ///< dilation by 26-neighbourhood layers
+  /// cubes along the longest axis of the surface's bounding box
+  int resolution = defaults::polycube_resolution;
+  int layers = defaults::polycube_layers; ///< dilation by 26-neighbourhood layers
 };
 Polycube_cover_3 make_polycube_cover(const Triangle_surface_3& s, const Cover_options& o);
 Polycube_cover_3 make_bounding_box_cover(const Triangle_surface_3& s, const Cover_options& o);
@@ -53,8 +55,10 @@ Cover_options read_cover_options(const NP& np) {
   using parameters::choose_parameter;
   using parameters::get_parameter;
   Cover_options o;
-  o.resolution = choose_parameter(get_parameter(np, internal_np::polycube_resolution), 32);
-  o.layers = choose_parameter(get_parameter(np, internal_np::polycube_layers), 1);
+  o.resolution = choose_parameter(get_parameter(np, internal_np::polycube_resolution),
+                                  defaults::polycube_resolution);
+  o.layers =
+      choose_parameter(get_parameter(np, internal_np::polycube_layers), defaults::polycube_layers);
   return o;
 }
 } // namespace internal

@@ -96,9 +96,10 @@ struct Surface_magnification_result {
 
 namespace internal {
 struct Surface_lens_options {
-  double lens_support = 1.5;   ///< cover cells with a vertex at normalized distance < this move
-  double focus_fraction = 0.3; ///< focus patch: normalized distance < this
-  double focus_zoom = 0;       ///< target area zoom of the focus patch (0: off)
+  /// cover cells with a vertex at normalized distance < this move
+  double lens_support = defaults::lens_support;
+  double focus_fraction = defaults::focus_fraction; ///< focus patch: normalized distance < this
+  double focus_zoom = defaults::focus_zoom; ///< target area zoom of the focus patch (0: off)
   double zoom_tolerance = 0.01;
 };
 typedef std::function<Magnification_result(const Tetrahedral_mesh_3&, const Lens_set_3&, double)>
@@ -139,9 +140,12 @@ magnify_surface(const Triangle_surface_3& surface, const Polycube_cover_3& cover
   using parameters::choose_parameter;
   using parameters::get_parameter;
   internal::Surface_lens_options o;
-  o.lens_support = choose_parameter(get_parameter(np, internal_np::lens_support), 1.5);
-  o.focus_fraction = choose_parameter(get_parameter(np, internal_np::focus_fraction), 0.3);
-  o.focus_zoom = choose_parameter(get_parameter(np, internal_np::focus_zoom), 0.0);
+  o.lens_support = choose_parameter(get_parameter(np, internal_np::lens_support),
+                                    internal::defaults::lens_support);
+  o.focus_fraction = choose_parameter(get_parameter(np, internal_np::focus_fraction),
+                                      internal::defaults::focus_fraction);
+  o.focus_zoom =
+      choose_parameter(get_parameter(np, internal_np::focus_zoom), internal::defaults::focus_zoom);
   internal::Core_magnifier core = [&np](const Tetrahedral_mesh_3& m, const Lens_set_3& l,
                                         double target) {
     // a tight core tolerance keeps the area zoom a smooth function of the target
@@ -150,7 +154,6 @@ magnify_surface(const Triangle_surface_3& surface, const Polycube_cover_3& cover
   };
   return internal::magnify_surface(surface, cover, lenses, o, core);
 }
-
 
 /// \var Surface_landmarks::height_axis
 /// The longest box axis.

@@ -12,6 +12,7 @@
 #include <CGAL_Lens4D/internal/options.h>
 #include <CGAL_Lens4D/internal/parameter_list.h>
 #include <CGAL_Lens4D/internal/segmentation_options.h>
+#include <CGAL_Lens4D/surface_lens.h>
 
 #include <nlohmann/json.hpp>
 
@@ -133,8 +134,31 @@ const std::map<std::string, std::pair<std::string, nlohmann::json>>& test_values
       {"lens_margin", {"1.5", 1.5}},
       {"centre_skeleton", {"false", false}},
       {"extend_skeleton", {"false", false}},
+      // the surface block (lens4d surface)
+      {"polycube_resolution", {"9", 9}},
+      {"polycube_layers", {"2", 2}},
+      {"lens_support", {"1.7", 1.7}},
+      {"focus_fraction", {"0.6", 0.6}},
+      {"focus_zoom", {"1.2", 1.2}},
   };
   return v;
+}
+
+/// The rows of the volume lens's list, then (`with_surface`) those of the surface lens's.
+std::vector<const I::Parameter_info*> all_rows(bool with_surface = true) {
+  std::vector<const I::Parameter_info*> rows;
+  for (const I::Parameter_info& p : I::user_parameters)
+    rows.push_back(&p);
+  if (with_surface)
+    for (const I::Parameter_info& p : I::surface_parameters)
+      rows.push_back(&p);
+  return rows;
+}
+
+bool is_surface_row(const std::string& name) {
+  for (const I::Parameter_info& p : I::surface_parameters)
+    if (name == p.name) return true;
+  return false;
 }
 
 const std::string kVolume = "options_list/v16.nii";
@@ -196,9 +220,21 @@ BOOST_AUTO_TEST_CASE(defaults_are_the_list) {
   BOOST_TEST(s.lens_margin == D::lens_margin);
   BOOST_TEST(s.centre_skeleton == D::centre_skeleton);
   BOOST_TEST(s.extend_skeleton == D::extend_skeleton);
+  const I::Cover_options c;
+  BOOST_TEST(c.resolution == D::polycube_resolution);
+  BOOST_TEST(c.layers == D::polycube_layers);
+  const I::Surface_lens_options sl;
+  BOOST_TEST(sl.lens_support == D::lens_support);
+  BOOST_TEST(sl.focus_fraction == D::focus_fraction);
+  BOOST_TEST(sl.focus_zoom == D::focus_zoom);
+  // the named-parameter readers start from the same defaults
+  const I::Cover_options read = I::read_cover_options(CGAL::parameters::default_values());
+  BOOST_TEST(read.resolution == D::polycube_resolution);
+  BOOST_TEST(read.layers == D::polycube_layers);
+  BOOST_TEST(I::ranges::polycube_resolution.high == L4::max_polycube_resolution);
   // the defaults are in their ranges, and the ranges are what validate() refuses
-  for (const I::Parameter_info& p : I::user_parameters)
-    BOOST_TEST(p.range.is_any() == (p.range.text[0] == '\0'));
+  for (const I::Parameter_info* p : all_rows())
+    BOOST_TEST(p->range.is_any() == (p->range.text[0] == '\0'));
   o.validate();
   I::Options bad;
   bad.solver_tolerance = 1;
@@ -210,14 +246,17 @@ BOOST_AUTO_TEST_CASE(defaults_are_the_list) {
 
 namespace {
 
-/// The rows of the list whose flag or an alias heads a block of `blocks` (a --help): each such
+/// The rows of the list (`with_surface`: and of the surface list) whose flag or an alias heads a
+/// block of `blocks` (a --help): each such
 /// block is headed by the row's flag (never by an alias), with the row's value name,
 /// documentation, unit and default (`defaults_here`: a subcommand's own default, by name), and
 /// lists every alias.
 std::set<std::string> check_help_rows(const std::map<std::string, std::string>& blocks,
-                                      const std::map<std::string, std::string>& defaults_here) {
+                                      const std::map<std::string, std::string>& defaults_here,
+                                      bool with_surface = false) {
   std::set<std::string> found;
-  for (const I::Parameter_info& p : I::user_parameters) {
+  for (const I::Parameter_info* row : all_rows(with_surface)) {
+    const I::Parameter_info& p = *row;
     if (p.flag[0] == '\0') continue;
     BOOST_TEST_CONTEXT("parameter " << p.name) {
       for (const std::string& a : words(p.aliases))
@@ -247,7 +286,8 @@ std::set<std::string> check_help_rows(const std::map<std::string, std::string>& 
 BOOST_AUTO_TEST_CASE(help_is_the_list) {
   const Result help = run({"magnify", "--help"});
   BOOST_TEST_REQUIRE(help.status == 0);
-  const std::set<std::string> found = check_help_rows(help_blocks(help.out), {});
+  const std::map<std::string, std::string> blocks = help_blocks(help.out);
+  const std::set<std::string> found = check_help_rows(blocks, {});
   std::set<std::string> names;
   for (const I::Parameter_info& p : I::user_parameters) {
     if (p.flag[0] == '\0') continue;
@@ -255,6 +295,15 @@ BOOST_AUTO_TEST_CASE(help_is_the_list) {
     BOOST_TEST(names.insert(p.flag).second, p.flag << " twice in the list");
     for (const std::string& a : words(p.aliases))
       BOOST_TEST(names.insert(a).second, a << " twice in the list");
+  }
+  // the surface rows are not options of magnify; their flags are not the volume list's
+  std::set<std::string> surface_names;
+  for (const I::Parameter_info& p : I::surface_parameters) {
+    BOOST_TEST(blocks.count(p.flag) == 0, p.flag << " is in lens4d magnify --help");
+    BOOST_TEST(names.count(p.flag) == 0, p.flag << " is a flag of both lists");
+    BOOST_TEST(surface_names.insert(p.flag).second, p.flag << " twice in the surface list");
+    for (const std::string& a : words(p.aliases))
+      BOOST_TEST(surface_names.insert(a).second, a << " twice in the surface list");
   }
 }
 
@@ -265,7 +314,8 @@ BOOST_AUTO_TEST_CASE(manual_table_is_the_list) {
   const std::map<std::string, std::string> aliases = doxygen_aliases(doc + "named_parameters.doxy");
   std::set<std::string> shown;
   used_rows(slurp(doc + "pages/named_parameters.md"), aliases, shown);
-  for (const I::Parameter_info& p : I::user_parameters) {
+  for (const I::Parameter_info* q : all_rows()) {
+    const I::Parameter_info& p = *q;
     BOOST_TEST_CONTEXT("parameter " << p.name) {
       const auto row = aliases.find(std::string("np_") + p.name);
       BOOST_TEST_REQUIRE((row != aliases.end()), "no row np_" << p.name);
@@ -391,8 +441,11 @@ std::vector<Subcommand_rows> subcommand_rows() {
   std::set<std::string> solid = core;
   solid.insert(
       {"magnification", "magnification_tolerance", "centre_radius_fraction", "texture_transfer"});
+  std::set<std::string> surface = core;
+  for (const I::Parameter_info& p : I::surface_parameters)
+    surface.insert(p.name);
   return {{"solid", solid, {{"lens_profile", "plateau"}}},
-          {"surface", core, {{"lens_profile", "plateau"}}},
+          {"surface", surface, {{"lens_profile", "plateau"}}},
           {"apply", {"interpolation"}, {}}};
 }
 
@@ -454,13 +507,14 @@ BOOST_AUTO_TEST_CASE(subcommand_help_is_the_list) {
       const Result help = run({c.name, "--help"});
       BOOST_TEST_REQUIRE(help.status == 0);
       const std::map<std::string, std::string> blocks = help_blocks(help.out);
-      const std::set<std::string> found = check_help_rows(blocks, c.defaults_here);
+      const std::set<std::string> found =
+          check_help_rows(blocks, c.defaults_here, c.name == "surface");
       for (const std::string& name : c.rows)
         BOOST_TEST(found.count(name) == 1, name << " is not in lens4d " << c.name << " --help");
       for (const std::string& name : found) {
         BOOST_TEST(c.rows.count(name) == 1, name << ": not expected in --help");
         const std::string flag = I::find_user_parameter(name.c_str())->flag;
-        if (c.defaults_here.count(name) == 0)
+        if (c.defaults_here.count(name) == 0 && !is_surface_row(name))
           BOOST_TEST(squeeze(blocks.at(flag)) == squeeze(magnify_blocks.at(flag)));
       }
     }
@@ -492,6 +546,13 @@ BOOST_AUTO_TEST_CASE(subcommand_flags_and_aliases_reach_the_report) {
       for (const std::string& name : c.rows)
         BOOST_TEST_CONTEXT("parameter " << name) {
           BOOST_TEST(d["parameters"].contains(name));
+          // a surface row's default here is the one its --help shows (the row's HELP_DEFAULT)
+          // (but the resolution, which subcommand_report() sets to 8 to keep the runs short)
+          if (is_surface_row(name) && name != "polycube_resolution")
+            BOOST_TEST(
+                d["parameters"][name] ==
+                    nlohmann::json::parse(I::find_user_parameter(name.c_str())->help_default),
+                d["parameters"][name].dump());
           if (name == "magnification") continue;
           BOOST_TEST(f["parameters"][name] == value(name).second,
                      f["parameters"][name].dump() << " instead of " << value(name).second.dump());

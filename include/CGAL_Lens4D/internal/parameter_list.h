@@ -4,7 +4,9 @@
 // Internal: THE list of the user-facing named parameters of the volume lens (`magnify`,
 // `magnify_volume`, skeleton lenses), each declared once: name, C++ type, default, the default
 // as the manual writes it, unit, valid range, `lens4d magnify` flag and its aliases, the value's
-// name and default in `lens4d --help`, and the one-line documentation.
+// name and default in `lens4d --help`, and the one-line documentation; and, in the same columns,
+// the list of the surface lens's own parameters (polycube cover, `magnify_surface`), which only
+// `lens4d surface` sets (CGAL_LENS4D_SURFACE_PARAMETER_LIST, `surface_parameters`).
 //
 // Made from this list (or checked against it):
 //   - the ranges that Options::validate() checks (`ranges::NAME`, src/options.cpp), with their
@@ -164,6 +166,32 @@
     "B", "true",                                                                                   \
     "extend the skeleton's leaf ends to the object's surface along the cross-sections")
 
+// ---- volspeed (issue 10 item 2): the surface lens's own named parameters ----------------------
+// The rows of `make_polycube_cover()` / `make_bounding_box_cover()` (polycube_cover.h) and of
+// `magnify_surface()` (surface_lens.h), which `lens4d surface` alone sets; same columns. DEFAULT
+// and MANUAL_DEFAULT are the library's; HELP_DEFAULT is the default of `lens4d surface`, which
+// differs (a finer cover, a zoom search by default); test_hostile's options_list checks both.
+#define CGAL_LENS4D_SURFACE_PARAMETER_LIST(X)                                                      \
+  X(polycube_resolution, int, 32, "`32`", "-",                                                     \
+    CGAL_LENS4D_RANGE(1, false, 1024, false, "in [1, 1024]"), "--polycube-resolution", "", "N",    \
+    "48", "grid cubes along the longest axis of the surface's bounding box, in [1, 1024]")         \
+  X(polycube_layers, int, 1, "`1`", "-", CGAL_LENS4D_RANGE(0, false, 64, false, "in [0, 64]"),     \
+    "--polycube-layers", "", "K", "4",                                                             \
+    "dilations of the cover by the 26 neighbours of each cube, in [0, 64]")                        \
+  X(lens_support, double, 1.5, "`1.5`", "1",                                                       \
+    CGAL_LENS4D_RANGE(1, false, CGAL_LENS4D_INF, true, "finite and >= 1"), "--lens-support", "",   \
+    "S", "1.5",                                                                                    \
+    "cover cells with a vertex at normalized lens distance below it move; the others stay "        \
+    "bit-exactly")                                                                                 \
+  X(focus_fraction, double, 0.3, "`0.3`", "1", CGAL_LENS4D_RANGE(0, true, 1, false, "in (0, 1]"),  \
+    "--focus-fraction", "", "F", "0.5",                                                            \
+    "the focus patch: triangles whose input centroid has normalized lens distance below it")       \
+  X(focus_zoom, double, 0.0, "`0` (no search)", "1",                                               \
+    CGAL_LENS4D_RANGE(1, false, CGAL_LENS4D_INF, true, "finite and >= 1"), "--focus-zoom",         \
+    "--magnification", "Z", "1.5",                                                                 \
+    "a target area zoom z >= 1 of the focus patch: the core's `magnification` is searched until "  \
+    "the patch's area zoom is within 1% of z; `0`: no search")
+
 namespace CGAL {
 namespace Lens4D {
 namespace internal {
@@ -220,6 +248,7 @@ struct Parameter_info {
 namespace defaults {
 #define CGAL_LENS4D_DEFAULT_CONSTANT(N, T, D, ...) inline constexpr T N = D;
 CGAL_LENS4D_USER_PARAMETER_LIST(CGAL_LENS4D_DEFAULT_CONSTANT)
+CGAL_LENS4D_SURFACE_PARAMETER_LIST(CGAL_LENS4D_DEFAULT_CONSTANT)
 #undef CGAL_LENS4D_DEFAULT_CONSTANT
 } // namespace defaults
 
@@ -227,6 +256,7 @@ CGAL_LENS4D_USER_PARAMETER_LIST(CGAL_LENS4D_DEFAULT_CONSTANT)
 namespace ranges {
 #define CGAL_LENS4D_RANGE_CONSTANT(N, T, D, MD, U, R, ...) inline constexpr Parameter_range N = R;
 CGAL_LENS4D_USER_PARAMETER_LIST(CGAL_LENS4D_RANGE_CONSTANT)
+CGAL_LENS4D_SURFACE_PARAMETER_LIST(CGAL_LENS4D_RANGE_CONSTANT)
 #undef CGAL_LENS4D_RANGE_CONSTANT
 } // namespace ranges
 
@@ -235,11 +265,16 @@ CGAL_LENS4D_USER_PARAMETER_LIST(CGAL_LENS4D_RANGE_CONSTANT)
   {#N, #T, MD, U, R, F, A, V, HD, DOC},
 inline constexpr Parameter_info user_parameters[] = {
     CGAL_LENS4D_USER_PARAMETER_LIST(CGAL_LENS4D_INFO_ROW)};
+/// Every row of the surface lens's list, in its order.
+inline constexpr Parameter_info surface_parameters[] = {
+    CGAL_LENS4D_SURFACE_PARAMETER_LIST(CGAL_LENS4D_INFO_ROW)};
 #undef CGAL_LENS4D_INFO_ROW
 
-/// The row named `name`, or null.
+/// The row named `name` in either list, or null.
 inline const Parameter_info* find_user_parameter(const char* name) {
   for (const Parameter_info& p : user_parameters)
+    if (std::strcmp(p.name, name) == 0) return &p;
+  for (const Parameter_info& p : surface_parameters)
     if (std::strcmp(p.name, name) == 0) return &p;
   return nullptr;
 }
