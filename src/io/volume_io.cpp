@@ -6,6 +6,8 @@
 
 #include "volume_io_internal.h"
 
+#include "../internal/fresh_buffer.h"
+
 #include <CGAL_Lens4D/internal/atomic_file.h>
 #include <CGAL_Lens4D/internal/byte_order.h>
 
@@ -281,7 +283,10 @@ bool uses_scaling(double slope, double inter) {
 
 std::vector<double> decode_values(const void* buffer, Voxel_type type, std::size_t n, double slope,
                                   double inter) {
-  std::vector<double> out(n);
+  // on huge pages: the zero fill of a fresh 57 MB buffer was 14 000 page faults, the larger
+  // part of reading ch2 on a virtual machine
+  std::vector<double> out;
+  assign_fresh(out, n, 0.0);
   const auto* in = static_cast<const unsigned char*>(buffer);
   const bool scale = uses_scaling(slope, inter);
   switch (type) {
