@@ -39,13 +39,9 @@ Volume_3 resample_volume(const Volume_3& input, const Deformation_3& d, Interpol
                          std::vector<int>* cell_of_voxel);
 /// The most threads the rasterization of deformed cells (resample_volume(), the pictures'
 /// fields) may use: n >= 1, or 0 for the hardware's (the default). The results do not depend
-/// on it (each thread takes a range of thin slabs of slices, each cell in the order of the
-/// cells); for benchmarks and tests.
+/// on it (each thread takes a slab of slices, each cell in the order of the cells); for
+/// benchmarks and tests.
 void set_maximum_volume_threads(int n);
-/// The slices of each slab the rasterization goes through the grid by: n >= 1, or 0 for the
-/// default (4). The results do not depend on it: n >= the grid's slices is the grid in one slab,
-/// the cells rasterized one after the other; for benchmarks and tests.
-void set_volume_slab_thickness(int n);
 } // namespace internal
 
 /// Resamples `input` through `d` onto `input`'s own grid (which must be `d`'s grid: same dims

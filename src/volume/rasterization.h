@@ -28,8 +28,6 @@ namespace Lens4D {
 namespace internal {
 /// The most threads the rasterizer may use (set_maximum_volume_threads(); 0: the hardware's).
 int maximum_volume_threads();
-/// The slices of a slab of the rasterizer (set_volume_slab_thickness(); 0: the default).
-int volume_slab_thickness();
 } // namespace internal
 
 // ---- rasterization ---------------------------------------------------------------------------
@@ -112,7 +110,7 @@ struct Cell_edges {
 struct Span {
   std::size_t idx;
   int ib, ie, cell;
-  int slab; // the thread of rasterize_spans rasterizing this row
+  int slab; // the slab (thread) of rasterize_spans this row is in
   Eigen::Vector3d a, b;
 };
 
@@ -125,177 +123,88 @@ std::vector<Point_3> points_in_voxels(const Deformation_3& d) {
   return q;
 }
 
-// The slices a cell is rasterized on: k0..k1 (k0 > k1: none), as rasterize_slab() finds them.
-inline void cell_slices(const std::vector<Point_3>& q, const Cell& c, int nz, int& k0, int& k1) {
-  const double eps = 1e-9;
-  double lo = q[c[0]][2], hi = lo;
-  for (int m = 1; m < 4; ++m) {
-    lo = std::min(lo, q[c[m]][2]);
-    hi = std::max(hi, q[c[m]][2]);
-  }
-  k0 = ceil_at_least(lo - eps, 0, nz - 1);
-  k1 = floor_at_most(hi + eps, 0, nz - 1);
-}
-
-// The thin slabs of slices the grid is rasterized by, and the cells of each (ascending): slab
-// b is the slices [b * thickness, (b + 1) * thickness) and its cells are
-// cells[start[b] .. start[b + 1]), those whose slice range meets it.
-struct Slab_bins {
-  int thickness = 1;
-  std::vector<std::size_t> start;
-  std::vector<int> cells;
-  int size() const { return int(start.size()) - 1; }
-  Slab_bins(const Deformation_3& d, const std::vector<Point_3>& q, int thickness_)
-      : thickness(thickness_) {
-    const int nz = d.dims[2], n = (nz + thickness - 1) / thickness;
-    std::vector<int> range(2 * d.cells.size());
-    start.assign(std::size_t(n) + 1, 0);
-    for (std::size_t ci = 0; ci < d.cells.size(); ++ci) {
-      int& k0 = range[2 * ci];
-      int& k1 = range[2 * ci + 1];
-      cell_slices(q, d.cells[ci], nz, k0, k1);
-      if (k0 > k1) continue;
-      for (int b = k0 / thickness; b <= k1 / thickness; ++b)
-        ++start[std::size_t(b) + 1];
-    }
-    for (int b = 0; b < n; ++b)
-      start[std::size_t(b) + 1] += start[std::size_t(b)];
-    cells.resize(start.back());
-    std::vector<std::size_t> next(start.begin(), start.end() - 1);
-    for (std::size_t ci = 0; ci < d.cells.size(); ++ci)
-      if (range[2 * ci] <= range[2 * ci + 1])
-        for (int b = range[2 * ci] / thickness; b <= range[2 * ci + 1] / thickness; ++b)
-          cells[next[std::size_t(b)]++] = int(ci);
-  }
-};
-
-// A row of voxels ib..ie of cell `slot` of a slab (Slab_scratch::cells), found by the first pass
-// of rasterize_slab().
-struct Row_span {
-  int slot, ib, ie;
-};
-
-// What the rows of a cell need: lambda_m(i, j, k) = base_m + k ck_m + j cj_m + i b_m, m = 1..3.
-struct Cell_rows {
-  Eigen::Vector3d base, cj, ck, b;
-  int cell;
-};
-
-// The buffers of one thread's slabs, kept from slab to slab.
-struct Slab_scratch {
-  std::vector<Cell_rows> cells;
-  std::vector<std::vector<Row_span>> rows; // row (j, k): rows[(k - kb) * ny + j]
-  std::vector<char> claimed;               // voxel idx: claimed[idx - kb * nx * ny]
-};
-
-// The rows of cell ci on the slices kb <= k < ke, appended to the rows of `scratch` (slot: the
-// next of scratch.cells). The rows and their barycentric coordinates are those of a cell's
-// scanlines of its voxel box, whatever the slices.
-inline void cell_rows(const Deformation_3& d, const std::vector<Point_3>& q, std::size_t ci, int kb,
-                      int ke, Slab_scratch& scratch) {
-  const int nx = d.dims[0], ny = d.dims[1], nz = d.dims[2];
-  const double eps = 1e-9;
-  const Cell& c = d.cells[ci];
-  Point_3 lo = q[c[0]], hi = q[c[0]];
-  for (int k = 1; k < 4; ++k) {
-    lo = lo.cwiseMin(q[c[k]]);
-    hi = hi.cwiseMax(q[c[k]]);
-  }
-  const int k0 = std::max(kb, ceil_at_least(lo[2] - eps, 0, nz - 1)),
-            k1 = std::min(ke - 1, floor_at_most(hi[2] + eps, 0, nz - 1));
-  if (k0 > k1) return; // not in this slab (or in no slice)
-  Eigen::Matrix3d D;
-  D << q[c[1]] - q[c[0]], q[c[2]] - q[c[0]], q[c[3]] - q[c[0]];
-  const double det = D.determinant();
-  if (!(std::abs(det) > 1e-14 * D.colwise().norm().prod())) return; // flat: covers no volume
-  const Eigen::Matrix3d T = D.inverse();
-  const int j0 = ceil_at_least(lo[1] - eps, 0, ny - 1), j1 = floor_at_most(hi[1] + eps, 0, ny - 1);
-  const int i0 = ceil_at_least(lo[0] - eps, 0, nx - 1), i1 = floor_at_most(hi[0] + eps, 0, nx - 1);
-  if (i0 > i1 || j0 > j1) return;
-  // lambda_m(i, j, k) = a_m + b_m i + c_m j + e_m k for m = 1..3, lambda_0 = 1 - sum
-  const Eigen::Vector3d b = T.col(0), cj = T.col(1), ck = T.col(2);
-  const Eigen::Vector3d base = -(T * q[c[0]]);
-  const double b0 = -b.sum();
-  double inv_b[4];
-  for (int m = 0; m < 4; ++m) {
-    const double bm = m < 3 ? b[m] : b0;
-    inv_b[m] = bm != 0 ? 1.0 / bm : 0.0;
-  }
-  const int slot = int(scratch.cells.size());
-  scratch.cells.push_back({base, cj, ck, b, int(ci)});
-  const Cell_edges edges(q, c);
-  for (int k = k0; k <= k1; ++k) {
-    double ylo, yhi;
-    edges.y_range(k, eps, ylo, yhi);
-    const int jb = ceil_at_least(ylo - eps, j0, j1), je = floor_at_most(yhi + eps, j0, j1);
-    const Eigen::Vector3d ak = base + double(k) * ck;
-    std::vector<Row_span>* row = scratch.rows.data() + std::size_t(k - kb) * std::size_t(ny);
-    for (int j = jb; j <= je; ++j) {
-      const Eigen::Vector3d a = ak + double(j) * cj;
-      const double a0 = 1.0 - a.sum();
-      double from = i0, to = i1;
-      const double am[4] = {a[0], a[1], a[2], a0}, bm[4] = {b[0], b[1], b[2], b0};
-      for (int m = 0; m < 4; ++m) {
-        if (bm[m] > 0)
-          from = std::max(from, (-eps - am[m]) * inv_b[m]);
-        else if (bm[m] < 0)
-          to = std::min(to, (-eps - am[m]) * inv_b[m]);
-        else if (am[m] < -eps)
-          to = -1;
-      }
-      const int ib = ceil_at_least(from, i0, i1), ie = floor_at_most(to, i0, i1);
-      if (ib <= ie) row[j].push_back({slot, ib, ie});
-    }
-  }
-}
-
-// Rasterizes the deformed cells of slab b of `bins` by scanlines of their voxel boxes: first the
-// rows of every cell of the slab (in cell order), then the voxels row by row in memory order,
-// each row's cells in cell order. For each row of a cell, span(s) is called once and returns
-// the per-voxel functor g, called as g(idx, i) for each voxel of the row not claimed by an
-// earlier cell: each voxel centre is visited once, by the first cell that contains it, the same
-// as when the cells are rasterized one after the other over the whole grid. Returns the number
-// of voxels visited. A voxel's cell and values depend only on the cells, never on the slabs.
+// Rasterizes, in cell order, every deformed cell by scanlines of its voxel box, restricted to the
+// slices kb <= k < ke; for each row of a cell, span(s) is called once and returns the per-voxel
+// functor g, called as g(idx, i) for each voxel of the row not claimed by an earlier cell (each
+// voxel centre is visited once, by the first cell that contains it). Returns the number of voxels
+// visited. A voxel's cell and values depend only on the cells, never on the slab: slabs that
+// cover the grid give exactly the whole grid's result, whatever their number.
 template <typename Span_functor>
-std::size_t rasterize_slab(const Deformation_3& d, const std::vector<Point_3>& q,
-                           const Slab_bins& bins, int b, int thread, Slab_scratch& scratch,
-                           Span_functor& span) {
-  const int nx = d.dims[0], ny = d.dims[1];
-  const int kb = b * bins.thickness, ke = std::min(d.dims[2], kb + bins.thickness);
-  const std::size_t slice = std::size_t(nx) * std::size_t(ny);
-  scratch.cells.clear();
-  scratch.rows.resize(std::size_t(bins.thickness) * std::size_t(ny));
-  for (std::size_t n = bins.start[std::size_t(b)]; n < bins.start[std::size_t(b) + 1]; ++n)
-    cell_rows(d, q, std::size_t(bins.cells[n]), kb, ke, scratch);
-  scratch.claimed.assign(slice * std::size_t(ke - kb), char(0));
-  char* claimed = scratch.claimed.data() - slice * std::size_t(kb);
+std::size_t rasterize_slab(const Deformation_3& d, const std::vector<Point_3>& q, char* claimed,
+                           int slab, int kb, int ke, Span_functor& span) {
+  const int nx = d.dims[0], ny = d.dims[1], nz = d.dims[2];
   std::size_t visited = 0;
+  const double eps = 1e-9;
   Span s;
-  s.slab = thread;
-  for (int k = kb; k < ke; ++k)
-    for (int j = 0; j < ny; ++j) {
-      std::vector<Row_span>& row = scratch.rows[std::size_t(k - kb) * std::size_t(ny) + j];
-      const std::size_t row_idx = std::size_t(nx) * (std::size_t(j) + std::size_t(ny) * k);
-      for (const Row_span& r : row) {
-        const Cell_rows& c = scratch.cells[std::size_t(r.slot)];
-        const Eigen::Vector3d ak = c.base + double(k) * c.ck; // as cell_rows()
-        s.a = ak + double(j) * c.cj;
-        s.b = c.b;
-        s.cell = c.cell;
-        s.ib = r.ib;
-        s.ie = r.ie;
-        s.idx = row_idx + std::size_t(r.ib);
+  s.slab = slab;
+  for (std::size_t ci = 0; ci < d.cells.size(); ++ci) {
+    const Cell& c = d.cells[ci];
+    Point_3 lo = q[c[0]], hi = q[c[0]];
+    for (int k = 1; k < 4; ++k) {
+      lo = lo.cwiseMin(q[c[k]]);
+      hi = hi.cwiseMax(q[c[k]]);
+    }
+    const int k0 = std::max(kb, ceil_at_least(lo[2] - eps, 0, nz - 1)),
+              k1 = std::min(ke - 1, floor_at_most(hi[2] + eps, 0, nz - 1));
+    if (k0 > k1) continue; // not in this slab (or in no slice)
+    Eigen::Matrix3d D;
+    D << q[c[1]] - q[c[0]], q[c[2]] - q[c[0]], q[c[3]] - q[c[0]];
+    const double det = D.determinant();
+    if (!(std::abs(det) > 1e-14 * D.colwise().norm().prod()))
+      continue; // flat cell: covers no volume
+    const Eigen::Matrix3d T = D.inverse();
+    const int j0 = ceil_at_least(lo[1] - eps, 0, ny - 1),
+              j1 = floor_at_most(hi[1] + eps, 0, ny - 1);
+    const int i0 = ceil_at_least(lo[0] - eps, 0, nx - 1),
+              i1 = floor_at_most(hi[0] + eps, 0, nx - 1);
+    if (i0 > i1 || j0 > j1) continue;
+    // lambda_m(i, j, k) = a_m + b_m i + c_m j + e_m k for m = 1..3, lambda_0 = 1 - sum
+    const Eigen::Vector3d b = T.col(0), cj = T.col(1), ck = T.col(2);
+    const Eigen::Vector3d base = -(T * q[c[0]]);
+    const double b0 = -b.sum();
+    double inv_b[4];
+    for (int m = 0; m < 4; ++m) {
+      const double bm = m < 3 ? b[m] : b0;
+      inv_b[m] = bm != 0 ? 1.0 / bm : 0.0;
+    }
+    s.cell = int(ci);
+    s.b = b;
+    const Cell_edges edges(q, c);
+    for (int k = k0; k <= k1; ++k) {
+      double ylo, yhi;
+      edges.y_range(k, eps, ylo, yhi);
+      const int jb = ceil_at_least(ylo - eps, j0, j1), je = floor_at_most(yhi + eps, j0, j1);
+      const Eigen::Vector3d ak = base + double(k) * ck;
+      for (int j = jb; j <= je; ++j) {
+        const Eigen::Vector3d a = ak + double(j) * cj;
+        const double a0 = 1.0 - a.sum();
+        double from = i0, to = i1;
+        const double am[4] = {a[0], a[1], a[2], a0}, bm[4] = {b[0], b[1], b[2], b0};
+        for (int m = 0; m < 4; ++m) {
+          if (bm[m] > 0)
+            from = std::max(from, (-eps - am[m]) * inv_b[m]);
+          else if (bm[m] < 0)
+            to = std::min(to, (-eps - am[m]) * inv_b[m]);
+          else if (am[m] < -eps)
+            to = -1;
+        }
+        const int ib = ceil_at_least(from, i0, i1), ie = floor_at_most(to, i0, i1);
+        if (ib > ie) continue;
+        s.idx = std::size_t(ib) + std::size_t(nx) * (std::size_t(j) + std::size_t(ny) * k);
+        s.ib = ib;
+        s.ie = ie;
+        s.a = a;
         auto voxel = span(s);
         std::size_t idx = s.idx;
-        for (int i = r.ib; i <= r.ie; ++i, ++idx) {
+        for (int i = ib; i <= ie; ++i, ++idx) {
           if (claimed[idx]) continue;
           claimed[idx] = 1;
           ++visited;
           voxel(idx, i);
         }
       }
-      row.clear();
     }
+  }
   return visited;
 }
 
@@ -334,30 +243,21 @@ int slabs_for(std::size_t n) {
   return std::min(m > 0 ? m : hw, 8);
 }
 
-// The slices of a slab of rasterize_spans() by default: a few, so that a slab's voxels, their
-// rows and the input they sample stay in cache while it is rasterized, and few cells are in
-// two slabs (a cell's setup is made again in each of its slabs).
-constexpr int default_slab_thickness = 4;
-
-// Rasterizes every deformed cell (see rasterize_slab) slab by slab of a few slices,
-// the slabs split into `slabs` consecutive ranges, each on its own thread (0: slabs_for() the
-// grid); make_span(thread) gives the span functor of a thread. The result does not depend on
-// the number of threads.
+// Rasterizes every deformed cell (see rasterize_slab) on `slabs` slabs of the grid, in parallel
+// (0: slabs_for() the grid); make_span(slab) gives the span functor of a slab. The result does
+// not depend on the slabs.
 template <typename Make_span>
 std::size_t rasterize_spans(const Deformation_3& d, int slabs, Make_span&& make_span) {
   check_grid(d);
   const std::vector<Point_3> q = points_in_voxels(d);
-  const int thickness = internal::volume_slab_thickness();
-  const Slab_bins bins(d, q, thickness > 0 ? thickness : default_slab_thickness);
-  if (slabs <= 0) slabs = slabs_for(std::size_t(d.dims[0]) * d.dims[1] * d.dims[2]);
+  std::vector<char> done;
+  assign_fresh(done, std::size_t(d.dims[0]) * d.dims[1] * d.dims[2], char(0));
+  if (slabs <= 0) slabs = slabs_for(done.size());
   slabs = std::max(1, std::min(slabs, d.dims[2]));
-  slabs = std::min(slabs, bins.size());
   std::vector<std::size_t> visited(std::size_t(slabs), 0);
-  run_slabs(bins.size(), slabs, [&](int thread, int bb, int be) {
-    auto span = make_span(thread);
-    Slab_scratch scratch;
-    for (int b = bb; b < be; ++b)
-      visited[std::size_t(thread)] += rasterize_slab(d, q, bins, b, thread, scratch, span);
+  run_slabs(d.dims[2], slabs, [&](int slab, int kb, int ke) {
+    auto span = make_span(slab);
+    visited[std::size_t(slab)] = rasterize_slab(d, q, done.data(), slab, kb, ke, span);
   });
   std::size_t total = 0;
   for (std::size_t v : visited)

@@ -108,17 +108,6 @@ int maximum_volume_threads() {
   return maximum_threads.load();
 }
 
-namespace {
-std::atomic<int> slab_thickness{0}; // 0: the rasterizer's default
-} // namespace
-
-void set_volume_slab_thickness(int n) {
-  slab_thickness.store(std::max(0, n));
-}
-int volume_slab_thickness() {
-  return slab_thickness.load();
-}
-
 Volume_3 resample_volume(const Volume_3& in, const Deformation_3& d, Interpolation interp,
                          const double* background, Resampling_statistics* stats,
                          std::vector<int>* cell_of_voxel) {

@@ -119,12 +119,11 @@ BOOST_AUTO_TEST_CASE(figures_from_views_have_the_pixels_of_figures_from_volumes)
       L4::Error_code::INVALID_PARAMETER);
 }
 
-BOOST_AUTO_TEST_CASE(rasterizer_results_do_not_depend_on_the_threads_or_slabs) {
+BOOST_AUTO_TEST_CASE(rasterizer_results_do_not_depend_on_the_number_of_threads) {
   const Ch2_run& r = ch2_run();
   const L4::Volume_3& v = ch2();
-  auto run = [&](int threads, int slab_thickness = 0) {
+  auto run = [&](int threads) {
     L4::internal::set_maximum_volume_threads(threads);
-    L4::internal::set_volume_slab_thickness(slab_thickness);
     std::vector<int> cells;
     L4::Resampling_statistics st;
     L4::Volume_3 out = L4::resample_volume(v, r.m.deformation,
@@ -134,18 +133,14 @@ BOOST_AUTO_TEST_CASE(rasterizer_results_do_not_depend_on_the_threads_or_slabs) {
     L4::Deformed_field_views views = L4::deformed_field_views(
         v, r.m.deformation, r.set, r.m.deformation.cell_distortion, r.voxel);
     L4::internal::set_maximum_volume_threads(0);
-    L4::internal::set_volume_slab_thickness(0);
     return std::make_tuple(std::move(out), std::move(cells), st.outside_voxels, std::move(views));
   };
-  // and of the slabs: the whole grid in one slab is the cells rasterized one after the other
-  const auto one = run(1), three = run(3), whole = run(1, v.dims[2]);
-  for (const auto* other : {&three, &whole}) {
-    BOOST_TEST(same(std::get<0>(one).data, std::get<0>(*other).data));
-    BOOST_TEST((std::get<1>(one) == std::get<1>(*other)));
-    BOOST_TEST(std::get<2>(one) == std::get<2>(*other));
-    check_same_views(std::get<3>(one).lens_distance, std::get<3>(*other).lens_distance, true);
-    check_same_views(std::get<3>(one).cell_values, std::get<3>(*other).cell_values, false);
-  }
+  const auto one = run(1), three = run(3);
+  BOOST_TEST(same(std::get<0>(one).data, std::get<0>(three).data));
+  BOOST_TEST((std::get<1>(one) == std::get<1>(three)));
+  BOOST_TEST(std::get<2>(one) == std::get<2>(three));
+  check_same_views(std::get<3>(one).lens_distance, std::get<3>(three).lens_distance, true);
+  check_same_views(std::get<3>(one).cell_values, std::get<3>(three).cell_values, false);
   // and equal to the magnification's own output
   BOOST_TEST(same(std::get<0>(one).data, r.m.output.data));
 }

@@ -171,41 +171,6 @@ BOOST_AUTO_TEST_CASE(resampler_agrees_with_brute_force_on_a_jittered_mesh) {
   BOOST_TEST(valued > 250); // 292 of 600 with this seed: the others are outside or on faces
 }
 
-// The rasterizer goes through the grid by thin slabs of slices (issue 10: memory order); a
-// voxel on faces shared by cells still goes to the first of them, as when the cells are
-// rasterized one after the other over the whole grid (one slab of all the slices): same values,
-// same cells, for every thickness, on a jittered mesh and on the plain grid mesh (whose faces
-// go through many voxel centres).
-BOOST_AUTO_TEST_CASE(slab_thickness_does_not_change_the_resampling) {
-  for (const double jitter : {0.0, 0.15}) {
-    const auto [v, d] = jittered_deformation(jitter);
-    auto run = [&, &v = v, &d = d](int thickness, L4::Interpolation interpolation) {
-      L4::internal::set_volume_slab_thickness(thickness);
-      std::vector<int> cells;
-      L4::Resampling_statistics st;
-      L4::Volume_3 out = L4::resample_volume(v, d,
-                                             P::interpolation(interpolation)
-                                                 .background_value(-1.0)
-                                                 .voxel_cells(&cells)
-                                                 .resampling_statistics(&st));
-      L4::internal::set_volume_slab_thickness(0);
-      return std::make_tuple(std::move(out.data), std::move(cells), st.outside_voxels);
-    };
-    for (const L4::Interpolation interpolation :
-         {L4::Interpolation::TRILINEAR, L4::Interpolation::NEAREST}) {
-      const auto whole = run(v.dims[2], interpolation);
-      BOOST_TEST(std::get<2>(whole) > 0u); // the outer voxels
-      BOOST_TEST(std::get<2>(whole) < v.number_of_voxels() / 2);
-      for (const int thickness : {1, 2, 3, 0, 5, 16}) {
-        const auto slabs = run(thickness, interpolation);
-        BOOST_TEST((std::get<0>(slabs) == std::get<0>(whole)), "thickness " << thickness);
-        BOOST_TEST((std::get<1>(slabs) == std::get<1>(whole)), "thickness " << thickness);
-        BOOST_TEST(std::get<2>(slabs) == std::get<2>(whole));
-      }
-    }
-  }
-}
-
 // ch2 through a real magnification (mesh resolution 24): a few hundred voxels.
 BOOST_AUTO_TEST_CASE(resampler_agrees_with_brute_force_on_ch2) {
   const L4::Sphere_lens_3 lens = L4::sphere_lens_in_mm(ch2(), {20.0, -20.0, 10.0}, 25.0);
