@@ -187,8 +187,8 @@
     "--focus-fraction", "", "F", "0.5",                                                            \
     "the focus patch: triangles whose input centroid has normalized lens distance below it")       \
   X(focus_zoom, double, 0.0, "`0` (no search)", "1",                                               \
-    CGAL_LENS4D_RANGE(1, false, CGAL_LENS4D_INF, true, "finite and >= 1"), "--focus-zoom",         \
-    "--magnification", "Z", "1.5",                                                                 \
+    CGAL_LENS4D_RANGE(1, true, CGAL_LENS4D_INF, true, "> 1"), "--focus-zoom", "--magnification",   \
+    "Z", "1.5",                                                                                    \
     "a target area zoom z >= 1 of the focus patch: the core's `magnification` is searched until "  \
     "the patch's area zoom is within 1% of z; `0`: no search")
 
