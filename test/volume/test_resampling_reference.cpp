@@ -123,20 +123,16 @@ int check_against_reference(const L4::Volume_3& in, const L4::Deformation_3& d, 
   return valued;
 }
 
-} // namespace
-
-BOOST_AUTO_TEST_SUITE(resampling_reference)
-
-// A grid mesh whose deformed points and texture are jittered independently (interior vertices
-// by up to 0.15 of a cell), on an oblique grid, with part of the grid outside the mesh.
-BOOST_AUTO_TEST_CASE(resampler_agrees_with_brute_force_on_a_jittered_mesh) {
+// A volume of random values on an oblique grid, and a grid mesh in its voxel space from
+// (1, 1, 1) to (dims - 2) (the outer voxels are in no cell) whose deformed points and texture
+// are jittered independently (interior vertices by up to `jitter_step` of a cell).
+std::pair<L4::Volume_3, L4::Deformation_3> jittered_deformation(double jitter_step) {
   L4::Volume_3 v = L4::make_volume({{23, 19, 17}}, {{1.0, 1.2, 0.9}}, Eigen::Vector3d(3, -2, 5),
                                    L4::Voxel_type::FLOAT64);
   std::mt19937 rng(11);
-  std::uniform_real_distribution<double> value(0, 50), jitter(-0.15, 0.15);
+  std::uniform_real_distribution<double> value(0, 50), jitter(-jitter_step, jitter_step);
   for (double& x : v.data)
     x = value(rng);
-  // the mesh in voxel space from (1, 1, 1) to (dims - 2): the outer voxels are in no cell
   const int n[3] = {6, 5, 5};
   L4::Tetrahedral_mesh_3 mesh = L4::make_grid_tetrahedral_mesh(
       L4::Point_3(1, 1, 1), L4::Point_3(v.dims[0] - 2, v.dims[1] - 2, v.dims[2] - 2), n[0], n[1],
@@ -162,6 +158,15 @@ BOOST_AUTO_TEST_CASE(resampler_agrees_with_brute_force_on_a_jittered_mesh) {
         d.points.push_back(v.world_of_voxel(a[0], a[1], a[2]));
         d.texture.push_back(v.world_of_voxel(b[0], b[1], b[2]));
       }
+  return {std::move(v), std::move(d)};
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_SUITE(resampling_reference)
+
+BOOST_AUTO_TEST_CASE(resampler_agrees_with_brute_force_on_a_jittered_mesh) {
+  const auto [v, d] = jittered_deformation(0.15);
   const int valued = check_against_reference(v, d, 600, 3);
   BOOST_TEST(valued > 250); // 292 of 600 with this seed: the others are outside or on faces
 }
