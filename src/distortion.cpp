@@ -3,6 +3,8 @@
 
 #include <CGAL_Lens4D/distortion.h>
 
+#include "internal/extreme_eigenvalues.h"
+
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
 
@@ -206,12 +208,18 @@ Distortion_report measure_distortion(const std::vector<Cell>& cells,
     if (det_p <= 0) ++r.inverted_in_texture;
     bool folded = det_p <= 0 || det_o <= 0; // counted above, kept out of the means
     cell_map(Dp, Do, cm);
-    // singular values from the eigenvalues of A^T A (closed form; ascending order)
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
-    eig.computeDirect(cm.M, Eigen::EigenvaluesOnly);
-    const Eigen::Vector3d ev = eig.eigenvalues();
-    const double dist = ev[0] > 0 ? std::sqrt(ev[2] / ev[0]) : std::numeric_limits<double>::max();
-    const double mag = std::cbrt(det3(cm.A));
+    // s1 / s3 from the largest and smallest eigenvalues of A^T A (without trigonometry)
+    const double det_a = det3(cm.A);
+    double ev_lo, ev_hi;
+    if (!internal::extreme_eigenvalues_3(cm.M(0, 0), cm.M(0, 1), cm.M(0, 2), cm.M(1, 1), cm.M(1, 2),
+                                         cm.M(2, 2), det_a * det_a, ev_lo, ev_hi)) {
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig; // two nearly equal: the closed form
+      eig.computeDirect(cm.M, Eigen::EigenvaluesOnly);
+      ev_lo = eig.eigenvalues()[0];
+      ev_hi = eig.eigenvalues()[2];
+    }
+    const double dist = ev_lo > 0 ? std::sqrt(ev_hi / ev_lo) : std::numeric_limits<double>::max();
+    const double mag = std::cbrt(det_a);
     if (!folded &&
         !(dist < 1e6)) { // crushed to (almost) nothing in the texture: a fold in the making
       ++r.degenerate_in_texture;
