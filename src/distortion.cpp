@@ -152,6 +152,19 @@ void cell_map(const Mat3& Dp, const Mat3& Do, Cell_map& m) {
 }
 // ---- end of the map of one cell -----------------------------------------------------------
 
+// How far the cell c reaches from its centroid cp in phi (the largest vertex distance, the cell
+// being their convex hull), a little enlarged (1e-9 relative, and 1e-12 on the normalized
+// distance) so that a cell it leaves out of the centre-ball sampling has no sample whose
+// rounded distance is inside (perf, issue 9: the
+// edge bound 2 diam taken first keeps about 9 times as many cells, all of whose samples are
+// outside; the samples taken are the same, so the figures are bit for bit the same).
+double reach(const std::vector<Point_3>& phi, const Cell& c, const Point_3& cp) {
+  double m = 0;
+  for (int k = 0; k < 4; ++k)
+    m = std::max(m, (phi[c[k]] - cp).squaredNorm());
+  return std::sqrt(m) * (1.0 + 1e-9);
+}
+
 // In-plane accumulators of the slice mode, by output region.
 struct In_plane_accumulators {
   std::vector<Accumulator> focus, transition;
@@ -259,7 +272,8 @@ Distortion_report measure_distortion(const std::vector<Cell>& cells,
       // (d is 1/radius-Lipschitz): its output volume over its texture volume
       if (!folded) {
         const double diam = std::max(std::max(cm.edge[0], cm.edge[1]), cm.edge[2]);
-        if (dl - 2.0 * diam / lens.radius() < centre_fraction) {
+        if (dl - 2.0 * diam / lens.radius() < centre_fraction &&
+            dl - reach(phi, c, cp) / lens.radius() < centre_fraction + 1e-12) {
           const double w = std::abs(det_p) / 6.0 / double(samples.size());
           for (const Eigen::Vector4d& b : samples) {
             const Point_3 y =
