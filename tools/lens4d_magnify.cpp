@@ -222,6 +222,13 @@ void add_object_lenses(const Magnify_request& r, const L4::Volume_3& volume, Len
                                   "label " + std::to_string(id), 0.0, 0.0, 0.0,
                                   r.object_lens == "shape" ? 1.0 : 0.0),
                 strength);
+    } else if (r.object_lens == "offset") { // objcli: the band of constant width around it
+      o.band_width = s.object_band_width;
+      o.band = r.object_band;
+      l.set.add(L4::Object_offset_lens_3(
+                    l.objects_volume, {id}, o.band_width, r.library.shape.plateau_fraction, 0.0,
+                    r.object_band == "harmonic", "label " + std::to_string(id)),
+                strength);
     } else {
       L4::Skeleton_lens_result sk = L4::make_skeleton_lens(l.objects_volume, {id},
                                                            P::lens_margin(s.lens_margin)
@@ -592,6 +599,7 @@ int magnify_and_write(const Magnify_request& r, Output_folder& folder, const Inp
   const auto report_np = np.lens_margin(s.lens_margin)
                              .centre_skeleton(s.centre_skeleton)
                              .extend_skeleton(s.extend_skeleton)
+                             .object_band_width(s.object_band_width)
                              .mesh_resolution(r.library.mesh_resolution);
   if (!r.compare) {
     L4::write_volume_report(folder.file("report.json"), report, report_np);

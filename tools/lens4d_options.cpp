@@ -195,15 +195,18 @@ std::vector<Option> data_options() {
             "--lens-labels; true | false"),
       // object lenses (issue 13): which lens, its support scale, the object volume ratio mode
       program({"--object-lens"}, "NAME",
-              "skeleton | gauge | shape: the lens of each --lens-labels object; shape: gauge "
+              "skeleton | gauge | shape | offset: the lens of each --lens-labels object; "
+              "offset: the flat top of the plateau profile is the object and the fall-off a band "
+              "of constant width --object-band-width around it; shape: gauge "
               "with a drop proportional to the object's extent along each direction, so that "
               "the object grows as a scaled copy (plateau profile); gauge: the flat top of "
               "the plateau profile is the object itself and the lens's level sets are scaled "
               "copies of it about its centre, out to the object scaled by --object-lens-scale "
               "(-; skeleton)",
               [](R& r, const std::string&, const std::string& v) {
-                if (v != "gauge" && v != "skeleton" && v != "shape") // shape: issue 13
-                  throw Usage_error("--object-lens: unknown '" + v + "' (gauge, shape, skeleton)");
+                if (v != "gauge" && v != "skeleton" && v != "shape" && v != "offset")
+                  throw Usage_error("--object-lens: unknown '" + v +
+                                    "' (gauge, offset, shape, skeleton)");
                 r.object_lens = v;
               }),
       program({"--object-lens-scale"}, "K",
@@ -212,6 +215,19 @@ std::vector<Option> data_options() {
                 r.object_lens_scale = parse_number(n, v);
                 if (!(r.object_lens_scale > 1) || !std::isfinite(r.object_lens_scale))
                   throw Usage_error(n + ": '" + v + "' must be a finite number > 1");
+              }),
+      param("object_band_width",
+            marking(number(LENS4D_FIELD(segmentation.object_band_width)), &R::object_band_given),
+            "--object-lens offset"),
+      program({"--object-band"}, "NAME",
+              "distance | harmonic: the coordinate across the offset lens's band, the distance "
+              "beyond the object over the width, or the band's harmonic coordinate (-; distance); "
+              "--object-lens offset",
+              [](R& r, const std::string&, const std::string& v) {
+                if (v != "distance" && v != "harmonic")
+                  throw Usage_error("--object-band: unknown '" + v + "' (distance, harmonic)");
+                r.object_band = v;
+                r.object_band_given = true;
               }),
       program({"--object-magnification"}, "V",
               "the requested volume ratio of every --lens-labels object (voxels of FILE "
@@ -285,6 +301,8 @@ void check_request(const Magnify_request& r) {
   // object lenses (issue 13)
   if (r.object_magnification && r.lens_labels.empty())
     throw Usage_error("--object-magnification needs --lens-labels FILE:ID[,ID...]");
+  if (r.object_band_given && r.object_lens != "offset")
+    throw Usage_error("--object-band-width and --object-band are for --object-lens offset");
   if (r.object_magnification && (r.magnification || r.height_mm || r.height_rel))
     throw Usage_error("give --object-magnification or --magnification / --height / "
                       "--height-mm, not both (the height is searched for the object's growth)");

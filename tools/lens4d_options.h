@@ -38,9 +38,12 @@ struct Magnify_request : Lens_request {
   bool mesh_resolution_given = false;
   bool background_given = false; ///< mesh3: voxels in no cell keep their value unless given
   /// --object-lens, --object-lens-scale, --object-magnification (object lenses, issue 13)
-  std::string object_lens = "skeleton"; ///< gauge | skeleton: the lens of each --lens-labels object
-  double object_lens_scale = 2.0;       ///< gauge: the lens border is the object scaled by it
+  std::string object_lens = "skeleton";       ///< skeleton | gauge | shape | offset (each object's)
+  double object_lens_scale = 2.0;             ///< gauge: the lens border is the object scaled by it
   std::optional<double> object_magnification; ///< requested object volume ratio (voxel counts)
+  /// --object-lens offset (objcli): the band's coordinate; whether a band option was given
+  std::string object_band = "distance"; ///< distance | harmonic
+  bool object_band_given = false;       ///< --object-band-width or --object-band given
 
   bool mesh3() const { return mesh_kind == "mesh3"; }
 };

@@ -42,6 +42,10 @@
 #define CGAL_LENS4D_SLICE_NAMED_PARAMETER_LIST(X)                                                  \
   X(preserved_axis_t, preserved_axis, preserved_axis)
 
+// ---- offset object lens from the command line (issue 13 item 1, objcli): its band width -----
+#define CGAL_LENS4D_OBJECT_LENS_NAMED_PARAMETER_LIST(X)                                            \
+  X(object_band_width_t, object_band_width, object_band_width)
+
 // X-macro list of the parameters that CGAL_Lens4D adds: (tag type, tag value, function name).
 #define CGAL_LENS4D_NAMED_PARAMETER_LIST(X)                                                        \
   X(lens_height_t, lens_height, lens_height)                                                       \
@@ -89,7 +93,8 @@
   CGAL_LENS4D_INTEROP_NAMED_PARAMETER_LIST(X)                                                      \
   CGAL_LENS4D_READER_NAMED_PARAMETER_LIST(X)                                                       \
   CGAL_LENS4D_REFINEMENT_NAMED_PARAMETER_LIST(X)                                                   \
-  CGAL_LENS4D_SLICE_NAMED_PARAMETER_LIST(X)
+  CGAL_LENS4D_SLICE_NAMED_PARAMETER_LIST(X)                                                        \
+  CGAL_LENS4D_OBJECT_LENS_NAMED_PARAMETER_LIST(X)
 
 /// \file
 /// \ingroup PkgLens4DErrors

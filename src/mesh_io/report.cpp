@@ -53,6 +53,10 @@ Json objects_json(const Volume_report& r) {
     // object lenses (issue 13): the lens kind and the shape of the object after it
     Json& j = objects.back();
     j["lens"] = o.lens;
+    if (o.lens == "offset") { // the offset lens's fall-off band (objcli)
+      j["band_width_mm"] = o.band_width;
+      j["band"] = o.band;
+    }
     j["axis_ratios"] = vector_json(o.axis_ratios);
     j["axis_spread"] = o.axis_spread;
     if (o.requested_volume_ratio > 0) j["requested_volume_ratio"] = o.requested_volume_ratio;
@@ -111,6 +115,7 @@ Json parameter_json(const Options& o, const Segmentation_options& s, const std::
       {"lens_margin", [&] { return Json(s.lens_margin); }},
       {"centre_skeleton", [&] { return Json(s.centre_skeleton); }},
       {"extend_skeleton", [&] { return Json(s.extend_skeleton); }},
+      {"object_band_width", [&] { return Json(s.object_band_width); }}, // --object-lens offset
   };
   const auto v = values.find(name);
   if (v == values.end())
@@ -126,7 +131,7 @@ Json parameters_json(const Volume_report& r, const Options& o, const Segmentatio
     j["mesh_size_mm"] = r.mesh_size; // the program's --mesh-size (Mesh_3 criteria: mesh.mesh_3)
   else
     j["mesh_resolution"] = o.mesh_resolution;
-  // skeleton lenses (--lens-labels, the last three): written for a sphere too, where they play
+  // skeleton lenses (--lens-labels, the last four): written for a sphere too, where they play
   // no part
   for (const char* name : {"lens_profile",
                            "lens_height",
@@ -148,7 +153,8 @@ Json parameters_json(const Volume_report& r, const Options& o, const Segmentatio
                            "background_value",
                            "lens_margin",
                            "centre_skeleton",
-                           "extend_skeleton"})
+                           "extend_skeleton",
+                           "object_band_width"})
     j[name] = parameter_json(o, s, name);
   return j;
 }

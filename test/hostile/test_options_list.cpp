@@ -134,6 +134,7 @@ const std::map<std::string, std::pair<std::string, nlohmann::json>>& test_values
       {"lens_margin", {"1.5", 1.5}},
       {"centre_skeleton", {"false", false}},
       {"extend_skeleton", {"false", false}},
+      {"object_band_width", {"7.5", 7.5}}, // with --object-lens offset (flags_and_aliases...)
       // the surface block (lens4d surface)
       {"polycube_resolution", {"9", 9}},
       {"polycube_layers", {"2", 2}},
@@ -220,6 +221,7 @@ BOOST_AUTO_TEST_CASE(defaults_are_the_list) {
   BOOST_TEST(s.lens_margin == D::lens_margin);
   BOOST_TEST(s.centre_skeleton == D::centre_skeleton);
   BOOST_TEST(s.extend_skeleton == D::extend_skeleton);
+  BOOST_TEST(s.object_band_width == D::object_band_width);
   const I::Cover_options c;
   BOOST_TEST(c.resolution == D::polycube_resolution);
   BOOST_TEST(c.layers == D::polycube_layers);
@@ -342,6 +344,9 @@ BOOST_AUTO_TEST_CASE(flags_and_aliases_reach_the_report) {
     const std::vector<std::string> a = words(p.aliases);
     by_alias.insert(by_alias.end(), {a.empty() ? p.flag : a.back(), v->second.first});
   }
+  // --object-band-width is for the offset object lens only (on a sphere run it plays no part)
+  for (Args* a : {&by_flag, &by_alias})
+    a->insert(a->end(), {"--object-lens", "offset"});
   const nlohmann::json f = report_of(by_flag, "by_flag");
   const nlohmann::json a = report_of(by_alias, "by_alias");
   const nlohmann::json m = report_of({"--magnification", "1.2"}, "magnification");
@@ -395,6 +400,12 @@ BOOST_AUTO_TEST_CASE(ranges_are_usage_errors) {
       {{"--tolerance", "-1"}, "--tolerance: '-1' must be finite and > 0"},
       {{"--plateau-fraction", "1"}, "must be in [0, 1)"},
       {{"--lens-margin", "-1"}, "must be finite and >= 0"},
+      {{"--object-band-width", "0"}, "--object-band-width: '0' must be finite and > 0"},
+      {{"--object-band-width", "-1"}, "--object-band-width: '-1' must be finite and > 0"},
+      {{"--object-band-width", "nan"}, "--object-band-width: 'nan' is not a finite number"},
+      {{"--object-band-width", "5"},
+       "--object-band-width and --object-band are for --object-lens offset"},
+      {{"--object-lens", "offset", "--object-band", "cubic"}, "--object-band: unknown 'cubic'"},
       {{"--number-of-iterations", "0"}, "must be >= 1"},
   });
 }

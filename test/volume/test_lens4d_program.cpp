@@ -403,6 +403,46 @@ BOOST_AUTO_TEST_CASE(new_names_reach_their_parameters) {
   BOOST_TEST(run("magnify --extend-skeleton maybe -o names_bad").status == 2);
 }
 
+// --object-lens offset (issue 13 item 1): the offset lens of the synthetic tube, with a distance
+// band and a harmonic one; the report names the lens, its band and width, the tube grows, no
+// cell inverts; the default stays the skeleton lens; a band option without it is exit 2.
+BOOST_AUTO_TEST_CASE(offset_object_lens_runs_and_is_reported) {
+  write_tube_volumes();
+  const std::string lens = "--lens-labels tube_labels.nii:5 --profile plateau --height 0.8 ";
+  for (const std::string band : {"distance", "harmonic"}) {
+    BOOST_TEST_CONTEXT("--object-band " << band) {
+      const nlohmann::json r = report_of(lens +
+                                             "--object-lens offset --object-band-width 6 "
+                                             "--object-band " +
+                                             band,
+                                         "offset_" + band);
+      BOOST_TEST(r["lens"]["kind"] == "offset");
+      BOOST_TEST(r["parameters"]["object_band_width"].get<double>() == 6.0);
+      const nlohmann::json& o = r["lens"]["objects"][0];
+      BOOST_TEST(o["lens"] == "offset");
+      BOOST_TEST(o["band"] == band);
+      BOOST_TEST(o["band_width_mm"].get<double>() == 6.0);
+      const double growth = o["voxels_after"].get<double>() / o["voxels_before"].get<double>();
+      BOOST_TEST_MESSAGE("offset lens, " << band << " band: tube volume x" << growth
+                                         << ", axis spread " << o["axis_spread"]);
+      BOOST_TEST(growth > 1.5); // x1.95 (distance), x1.84 (harmonic) seen
+      BOOST_TEST(r["results"]["inverted_cells_output"].get<double>() == 0);
+      BOOST_TEST(r["results"]["inverted_cells_texture"].get<double>() == 0);
+    }
+  }
+  const nlohmann::json d = report_of(lens, "offset_default");
+  BOOST_TEST(d["lens"]["kind"] == "skeleton");
+  BOOST_TEST(!d["lens"]["objects"][0].contains("band_width_mm"));
+  BOOST_TEST(d["parameters"]["object_band_width"].get<double>() == 12.0);
+  for (const std::string bad :
+       {"--object-band-width 0", "--object-band-width -1", "--object-band-width nan",
+        "--object-band-width 5", "--object-lens skeleton --object-band harmonic"}) {
+    const Run r = run("magnify tube.nii " + lens + bad + " -o offset_bad");
+    BOOST_TEST(r.status == 2, bad << ": " << r.err);
+    BOOST_TEST(r.err.find("--object-band") != std::string::npos, bad << ": " << r.err);
+  }
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(lens4d_methods)

@@ -41,11 +41,13 @@ struct Object_lens_report {
   double voxels_after = 0;     ///< and after the lens (label map resampled, nearest)
   double voxel_count_zoom = 0; ///< cbrt(voxels_after / voxels_before)
   // object lenses (issue 13): the lens kind and the object's shape after it
-  std::string lens = "skeleton";                         ///< skeleton | gauge (`Object_lens_3`)
+  std::string lens = "skeleton";                         ///< skeleton | gauge | shape | offset
   Eigen::Vector3d axis_ratios = Eigen::Vector3d::Zero(); ///< moment ellipsoid semi-axes after /
                                                          ///< before, largest first
   double axis_spread = 0;            ///< max / min of `axis_ratios` (1: a scaled copy)
   double requested_volume_ratio = 0; ///< --object-magnification (0: not given)
+  double band_width = 0;             ///< offset: the fall-off band's width (mm; 0: other lens)
+  std::string band;                  ///< offset: distance | harmonic (the band's coordinate)
 };
 
 /// What a report is made of besides the named parameters: the run's inputs and results.

@@ -164,7 +164,13 @@
     "move the mean-curvature-flow skeleton onto the object's medial ridge (spurs removed)")        \
   X(extend_skeleton, bool, true, "`true`", "-", CGAL_LENS4D_ANY_VALUE, "--extend-skeleton", "",    \
     "B", "true",                                                                                   \
-    "extend the skeleton's leaf ends to the object's surface along the cross-sections")
+    "extend the skeleton's leaf ends to the object's surface along the cross-sections")            \
+  /* ---- offset object lens (issue 13 item 1, objcli): --object-lens offset ---- */               \
+  X(object_band_width, double, 12.0, "`12`", "mm",                                                 \
+    CGAL_LENS4D_RANGE(0, true, CGAL_LENS4D_INF, true, "finite and > 0"), "--object-band-width",    \
+    "", "W", "12",                                                                                 \
+    "width of the offset object lens's fall-off band around each object (--object-lens offset), "  \
+    "> 0")
 
 // ---- volspeed (issue 10 item 2): the surface lens's own named parameters ----------------------
 // The rows of `make_polycube_cover()` / `make_bounding_box_cover()` (polycube_cover.h) and of

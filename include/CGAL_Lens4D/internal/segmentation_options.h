@@ -22,6 +22,7 @@ struct Segmentation_options {
   double lens_margin = 0.0;           ///< mm added to d_m (>= 0)
   bool extend_skeleton = true;        ///< extend skeleton ends along their tangent to the boundary
   bool centre_skeleton = true;        ///< move the flow's skeleton onto the medial ridge
+  double object_band_width = 12.0;    ///< mm: the offset object lens's fall-off band (> 0)
   double facet_angle = -1;            ///< degrees; default 25 (boundary) / 30 (tet mesh)
   double facet_size = -1;             ///< mm; default 2 s (boundary) / 6 s (tet mesh)
   double facet_distance = -1;         ///< mm; default 0.5 s (boundary) / 1.5 s (tet mesh)
@@ -47,6 +48,8 @@ Segmentation_options read_segmentation_options(const NP& np) {
       choose_parameter(get_parameter(np, internal_np::extend_skeleton), d.extend_skeleton);
   o.centre_skeleton =
       choose_parameter(get_parameter(np, internal_np::centre_skeleton), d.centre_skeleton);
+  o.object_band_width =
+      choose_parameter(get_parameter(np, internal_np::object_band_width), d.object_band_width);
   o.facet_angle = choose_parameter(get_parameter(np, internal_np::mesh_facet_angle), d.facet_angle);
   o.facet_size = choose_parameter(get_parameter(np, internal_np::mesh_facet_size), d.facet_size);
   o.facet_distance =
