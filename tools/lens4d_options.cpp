@@ -217,8 +217,7 @@ std::vector<Option> data_options() {
                   throw Usage_error(n + ": '" + v + "' must be a finite number > 1");
               }),
       param("object_band_width",
-            marking(number(LENS4D_FIELD(segmentation.object_band_width)), &R::object_band_given),
-            "--object-lens offset"),
+            marking(number(LENS4D_FIELD(segmentation.object_band_width)), &R::object_band_given)),
       program({"--object-band"}, "NAME",
               "distance | harmonic: the coordinate across the offset lens's band, the distance "
               "beyond the object over the width, or the band's harmonic coordinate (-; distance); "
