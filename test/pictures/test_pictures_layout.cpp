@@ -148,6 +148,18 @@ BOOST_AUTO_TEST_CASE(labels_stay_in_their_box) {
       BOOST_CHECK_MESSAGE(other != g.rgb, "'" << c << "' looks like another character");
     seen.push_back(g.rgb);
   }
+  // Exactly the rows of font_5x7.txt, in order and not mirrored: '1' and an unknown character
+  // (a hollow box).
+  const char* one_rows[] = {"..#..", ".##..", "..#..", "..#..", "..#..", "..#..", ".###.", "....."};
+  const char* box_rows[] = {"#####", "#...#", "#...#", "#...#", "#...#", "#...#", "#####", "....."};
+  for (const auto& [c, rows] : {std::pair<char, const char**>{'1', one_rows}, {'~', box_rows}}) {
+    Rgb_image g(5, 8);
+    draw_label(g, 0, 0, std::string(1, c), white, 1);
+    for (int r = 0; r < 8; ++r)
+      for (int col = 0; col < 5; ++col)
+        BOOST_CHECK_MESSAGE((g.pixel(col, r) == white) == (rows[r][col] == '#'),
+                            "'" << c << "' row " << r << " column " << col);
+  }
   // Clipped at the border, no crash.
   draw_label(im, 395, 35, "WWW", white, 3);
   draw_label(im, -20, -5, "WWW", white, 3);
