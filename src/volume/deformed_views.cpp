@@ -54,17 +54,14 @@ Deformed_field_views deformed_field_views(const Volume_3& grid, const Deformatio
       std::max(1, std::min(slabs_for(std::size_t(d.dims[0]) * d.dims[1] * d.dims[2]), d.dims[2]));
   std::vector<Field_views> lens(std::size_t(slabs), lens_empty),
       cells(std::size_t(slabs), cell_empty);
-  const std::size_t nx = std::size_t(d.dims[0]), ny = std::size_t(d.dims[1]);
-  rasterize_spans(d, slabs, [&](int slab) {
+  rasterize_spans(d, &d.texture, slabs, [&](int slab) {
     Field_views& fl = lens[std::size_t(slab)];
     Field_views& fc = cells[std::size_t(slab)];
     return [&](const Span& s) {
-      const Row_interpolant phi(d, d.texture, s); // as deformed_lens_distance()
-      const int j = int((s.idx / nx) % ny), k = int(s.idx / (nx * ny));
       const double value = cell_values[std::size_t(s.cell)];
-      return [&fl, &fc, &lenses, phi, j, k, value](std::size_t, int i) {
-        fl.add(i, j, k, lenses.normalized_distance(phi(i)));
-        fc.add(i, j, k, value);
+      return [&fl, &fc, &lenses, s, value](std::size_t, int i) {
+        fl.add(i, s.j, s.k, lenses.normalized_distance(s.at(i))); // as deformed_lens_distance()
+        fc.add(i, s.j, s.k, value);
       };
     };
   });

@@ -64,21 +64,25 @@ void check_grid(const Deformation_3& d) {
 
 // The six edges of a deformed cell, for the y-range of its cross-section by a slice z = k (the
 // cross-section's vertices lie on the edges). An edge whose z-range (widened by far more than
-// the tolerance) misses k is skipped before its division; the others give exactly the values of
-// the plain loop over the six edges.
+// the tolerance) misses k is skipped; the others give the values of the plain loop over the six
+// edges, the division by the edge's dz done once per cell as a product by its inverse.
 struct Cell_edges {
-  const Point_3* p[6];
-  const Point_3* r[6];
-  double zlo[6], zhi[6];
+  double py[6], dy[6], pz[6], inv_dz[6], zlo[6], zhi[6];
+  bool flat[6]; // |dz| < 1e-300: the edge lies in a slice
+  Cell_edges() = default;
   Cell_edges(const std::vector<Point_3>& q, const Cell& c) {
     static const int edge[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
     for (int e = 0; e < 6; ++e) {
-      p[e] = &q[c[edge[e][0]]];
-      r[e] = &q[c[edge[e][1]]];
-      const double a = (*p[e])[2], b = (*r[e])[2];
-      const double margin = 1e-6 + 1e-8 * std::abs(b - a);
+      const Point_3 &pe = q[c[edge[e][0]]], &re = q[c[edge[e][1]]];
+      const double a = pe[2], b = re[2], dz = b - a;
+      const double margin = 1e-6 + 1e-8 * std::abs(dz);
       zlo[e] = std::min(a, b) - margin;
       zhi[e] = std::max(a, b) + margin;
+      py[e] = pe[1];
+      dy[e] = re[1] - pe[1];
+      pz[e] = a;
+      flat[e] = std::abs(dz) < 1e-300;
+      inv_dz[e] = flat[e] ? 0.0 : 1.0 / dz;
     }
   }
   void y_range(int k, double eps, double& ylo, double& yhi) const {
@@ -86,32 +90,77 @@ struct Cell_edges {
     yhi = -ylo;
     for (int e = 0; e < 6; ++e) {
       if (k < zlo[e] || k > zhi[e]) continue;
-      const Point_3 &pe = *p[e], &re = *r[e];
-      const double dz = re[2] - pe[2];
-      if (std::abs(dz) < 1e-300) {
-        if (std::abs(pe[2] - k) <= eps) {
-          ylo = std::min({ylo, pe[1], re[1]});
-          yhi = std::max({yhi, pe[1], re[1]});
+      if (flat[e]) {
+        if (std::abs(pz[e] - k) <= eps) {
+          ylo = std::min({ylo, py[e], py[e] + dy[e]});
+          yhi = std::max({yhi, py[e], py[e] + dy[e]});
         }
         continue;
       }
-      const double t = (k - pe[2]) / dz;
+      const double t = (k - pz[e]) * inv_dz[e];
       if (t < -eps || t > 1 + eps) continue;
-      const double y = pe[1] + std::min(1.0, std::max(0.0, t)) * (re[1] - pe[1]);
+      const double y = py[e] + std::min(1.0, std::max(0.0, t)) * dy[e];
       ylo = std::min(ylo, y);
       yhi = std::max(yhi, y);
     }
   }
 };
 
+// The y-range of the cross-section of a cell by slice z = k from the vertices sorted by z
+// (z0 <= z1 <= z2 <= z3): the cross-section is the triangle on edges 01, 02, 03 below z1, the
+// quadrilateral on 02, 03, 12, 13 between z1 and z2, the triangle on 03, 13, 23 above z2; the
+// crossing point on an edge is clamped to the edge. A slice near z1 or z2 takes the edges of
+// its side, whose clamped points are the cross-section's (a superset of its rows, each tested
+// against the faces). Not for cells with an edge in a slice (Cell_edges does those).
+struct Sorted_cell_edges {
+  double z1, z2, py[6], dy[6], pz[6], inv_dz[6];
+  bool usable = true;
+  Sorted_cell_edges(const std::vector<Point_3>& q, const Cell& c) {
+    int v[4] = {0, 1, 2, 3};
+    std::sort(v, v + 4, [&](int a, int b) { return q[c[a]][2] < q[c[b]][2]; });
+    static const int edge[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+    for (int e = 0; e < 6; ++e) {
+      const Point_3 &pe = q[c[v[edge[e][0]]]], &re = q[c[v[edge[e][1]]]];
+      const double dz = re[2] - pe[2];
+      if (!(dz >= 1e-12)) usable = false;
+      py[e] = pe[1];
+      dy[e] = re[1] - pe[1];
+      pz[e] = pe[2];
+      inv_dz[e] = 1.0 / dz;
+    }
+    z1 = q[c[v[1]]][2];
+    z2 = q[c[v[2]]][2];
+  }
+  double y_on(int e, int k) const {
+    return py[e] + std::min(1.0, std::max(0.0, (k - pz[e]) * inv_dz[e])) * dy[e];
+  }
+  void y_range(int k, double& ylo, double& yhi) const {
+    const double a = y_on(2, k); // 03 crosses every slice
+    if (k <= z1) {
+      const double b = y_on(0, k), c = y_on(1, k);
+      ylo = std::min({a, b, c});
+      yhi = std::max({a, b, c});
+    } else if (k <= z2) {
+      const double b = y_on(1, k), c = y_on(3, k), e = y_on(4, k);
+      ylo = std::min({a, b, c, e});
+      yhi = std::max({a, b, c, e});
+    } else {
+      const double b = y_on(4, k), c = y_on(5, k);
+      ylo = std::min({a, b, c});
+      yhi = std::max({a, b, c});
+    }
+  }
+};
+
 // One row of voxels of a deformed cell: voxels i = ib..ie of row (j, k), first voxel at linear
-// index `idx`; the barycentric coordinates of voxel i are lambda_m = a[m] + b[m] * i (m = 1..3,
-// the vertices c[1..3]) and lambda_0 = 1 - lambda_1 - lambda_2 - lambda_3.
+// index `idx`. The interpolated attribute (rasterize_spans' `attr`, affine in the cell) at voxel
+// i of the row is u + g * i.
 struct Span {
   std::size_t idx;
-  int ib, ie, cell;
+  int ib, ie, j, k, cell;
   int slab; // the slab (thread) of rasterize_spans this row is in
-  Eigen::Vector3d a, b;
+  Eigen::Vector3d u, g;
+  Point_3 at(int i) const { return u + double(i) * g; }
 };
 
 // The deformed points in voxel-index coordinates of the deformation's grid.
@@ -123,20 +172,65 @@ std::vector<Point_3> points_in_voxels(const Deformation_3& d) {
   return q;
 }
 
+// The four faces of a deformed cell as bounds on i along a row (j, k): face m (barycentric
+// lambda_m = base_m + b_m i + cj_m j + ck_m k >= -eps) is i >= P_m + Q_m j + R_m k when b_m > 0
+// (lower bound; upper bound +inf), i <= that when b_m < 0 (lower bound -inf), and when b_m == 0
+// keeps the row whole or empties it: v_m = base_m + cj_m j + ck_m k + eps >= 0 or not (kept in
+// the zero arrays, which are rare: faces parallel to the rows).
+struct Cell_faces {
+  double Plo[4], Qlo[4], Rlo[4], Pup[4], Qup[4], Rup[4];
+  double Pz[4], Qz[4], Rz[4];
+  int nzero = 0;
+  Cell_faces(const Eigen::Matrix3d& T, const Point_3& q0, double eps) {
+    const Eigen::Vector3d base = -(T * q0);
+    double fb[4], fj[4], fk[4], f0[4];
+    for (int m = 0; m < 3; ++m) {
+      f0[m] = base[m];
+      fb[m] = T(m, 0);
+      fj[m] = T(m, 1);
+      fk[m] = T(m, 2);
+    }
+    f0[3] = 1.0 - base.sum();
+    fb[3] = -T.col(0).sum();
+    fj[3] = -T.col(1).sum();
+    fk[3] = -T.col(2).sum();
+    const double inf = std::numeric_limits<double>::infinity();
+    for (int m = 0; m < 4; ++m) {
+      Plo[m] = -inf;
+      Pup[m] = inf;
+      Qlo[m] = Rlo[m] = Qup[m] = Rup[m] = 0;
+      if (fb[m] == 0) {
+        Pz[nzero] = f0[m] + eps;
+        Qz[nzero] = fj[m];
+        Rz[nzero++] = fk[m];
+        continue;
+      }
+      const double inv = 1.0 / fb[m];
+      (fb[m] > 0 ? Plo : Pup)[m] = (-eps - f0[m]) * inv;
+      (fb[m] > 0 ? Qlo : Qup)[m] = -fj[m] * inv;
+      (fb[m] > 0 ? Rlo : Rup)[m] = -fk[m] * inv;
+    }
+  }
+};
+
 // Rasterizes, in cell order, every deformed cell by scanlines of its voxel box, restricted to the
 // slices kb <= k < ke; for each row of a cell, span(s) is called once and returns the per-voxel
 // functor g, called as g(idx, i) for each voxel of the row not claimed by an earlier cell (each
-// voxel centre is visited once, by the first cell that contains it). Returns the number of voxels
-// visited. A voxel's cell and values depend only on the cells, never on the slab: slabs that
-// cover the grid give exactly the whole grid's result, whatever their number.
+// voxel centre is visited once, by the first cell that contains it). `attr` (per vertex, may be
+// null) is interpolated affinely in each cell into the span's u and g. Returns the number of
+// voxels visited. A voxel's cell and values depend only on the cells, never on the slab: slabs
+// that cover the grid give exactly the whole grid's result, whatever their number.
 template <typename Span_functor>
-std::size_t rasterize_slab(const Deformation_3& d, const std::vector<Point_3>& q, char* claimed,
-                           int slab, int kb, int ke, Span_functor& span) {
+std::size_t rasterize_slab(const Deformation_3& d, const std::vector<Point_3>& q,
+                           const std::vector<Point_3>* attr, char* claimed, int slab, int kb,
+                           int ke, Span_functor& span) {
   const int nx = d.dims[0], ny = d.dims[1], nz = d.dims[2];
   std::size_t visited = 0;
   const double eps = 1e-9;
   Span s;
   s.slab = slab;
+  s.u.setZero();
+  s.g.setZero();
   for (std::size_t ci = 0; ci < d.cells.size(); ++ci) {
     const Cell& c = d.cells[ci];
     Point_3 lo = q[c[0]], hi = q[c[0]];
@@ -147,53 +241,66 @@ std::size_t rasterize_slab(const Deformation_3& d, const std::vector<Point_3>& q
     const int k0 = std::max(kb, ceil_at_least(lo[2] - eps, 0, nz - 1)),
               k1 = std::min(ke - 1, floor_at_most(hi[2] + eps, 0, nz - 1));
     if (k0 > k1) continue; // not in this slab (or in no slice)
+    const int j0 = ceil_at_least(lo[1] - eps, 0, ny - 1),
+              j1 = floor_at_most(hi[1] + eps, 0, ny - 1);
+    const int i0 = ceil_at_least(lo[0] - eps, 0, nx - 1),
+              i1 = floor_at_most(hi[0] + eps, 0, nx - 1);
+    if (i0 > i1 || j0 > j1) continue;
     Eigen::Matrix3d D;
     D << q[c[1]] - q[c[0]], q[c[2]] - q[c[0]], q[c[3]] - q[c[0]];
     const double det = D.determinant();
     if (!(std::abs(det) > 1e-14 * D.colwise().norm().prod()))
       continue; // flat cell: covers no volume
     const Eigen::Matrix3d T = D.inverse();
-    const int j0 = ceil_at_least(lo[1] - eps, 0, ny - 1),
-              j1 = floor_at_most(hi[1] + eps, 0, ny - 1);
-    const int i0 = ceil_at_least(lo[0] - eps, 0, nx - 1),
-              i1 = floor_at_most(hi[0] + eps, 0, nx - 1);
-    if (i0 > i1 || j0 > j1) continue;
-    // lambda_m(i, j, k) = a_m + b_m i + c_m j + e_m k for m = 1..3, lambda_0 = 1 - sum
-    const Eigen::Vector3d b = T.col(0), cj = T.col(1), ck = T.col(2);
-    const Eigen::Vector3d base = -(T * q[c[0]]);
-    const double b0 = -b.sum();
-    double inv_b[4];
-    for (int m = 0; m < 4; ++m) {
-      const double bm = m < 3 ? b[m] : b0;
-      inv_b[m] = bm != 0 ? 1.0 / bm : 0.0;
+    const Cell_faces f(T, q[c[0]], eps);
+    // attr(x) = A0 + A T (x - q0) = O + M x in the cell
+    Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d O = Eigen::Vector3d::Zero();
+    if (attr) {
+      const std::vector<Point_3>& a = *attr;
+      Eigen::Matrix3d A;
+      A << a[c[1]] - a[c[0]], a[c[2]] - a[c[0]], a[c[3]] - a[c[0]];
+      M = A * T;
+      O = a[c[0]] - M * q[c[0]];
+      s.g = M.col(0);
     }
     s.cell = int(ci);
-    s.b = b;
-    const Cell_edges edges(q, c);
+    const Sorted_cell_edges sorted(q, c);
+    Cell_edges edges;
+    if (!sorted.usable) edges = Cell_edges(q, c);
     for (int k = k0; k <= k1; ++k) {
       double ylo, yhi;
-      edges.y_range(k, eps, ylo, yhi);
+      if (sorted.usable)
+        sorted.y_range(k, ylo, yhi);
+      else
+        edges.y_range(k, eps, ylo, yhi);
       const int jb = ceil_at_least(ylo - eps, j0, j1), je = floor_at_most(yhi + eps, j0, j1);
-      const Eigen::Vector3d ak = base + double(k) * ck;
+      if (jb > je) continue;
+      double Lk[4], Uk[4], Zk[4];
+      for (int m = 0; m < 4; ++m) {
+        Lk[m] = f.Plo[m] + f.Rlo[m] * k;
+        Uk[m] = f.Pup[m] + f.Rup[m] * k;
+      }
+      for (int m = 0; m < f.nzero; ++m)
+        Zk[m] = f.Pz[m] + f.Rz[m] * k;
+      const Eigen::Vector3d Ok = O + double(k) * M.col(2);
+      s.k = k;
       for (int j = jb; j <= je; ++j) {
-        const Eigen::Vector3d a = ak + double(j) * cj;
-        const double a0 = 1.0 - a.sum();
-        double from = i0, to = i1;
-        const double am[4] = {a[0], a[1], a[2], a0}, bm[4] = {b[0], b[1], b[2], b0};
-        for (int m = 0; m < 4; ++m) {
-          if (bm[m] > 0)
-            from = std::max(from, (-eps - am[m]) * inv_b[m]);
-          else if (bm[m] < 0)
-            to = std::min(to, (-eps - am[m]) * inv_b[m]);
-          else if (am[m] < -eps)
-            to = -1;
-        }
+        const double from =
+            std::max(std::max(std::max(double(i0), Lk[0] + f.Qlo[0] * j), Lk[1] + f.Qlo[1] * j),
+                     std::max(Lk[2] + f.Qlo[2] * j, Lk[3] + f.Qlo[3] * j));
+        double to =
+            std::min(std::min(std::min(double(i1), Uk[0] + f.Qup[0] * j), Uk[1] + f.Qup[1] * j),
+                     std::min(Uk[2] + f.Qup[2] * j, Uk[3] + f.Qup[3] * j));
+        for (int m = 0; m < f.nzero; ++m)
+          if (Zk[m] + f.Qz[m] * j < 0) to = -1; // outside face m
         const int ib = ceil_at_least(from, i0, i1), ie = floor_at_most(to, i0, i1);
         if (ib > ie) continue;
         s.idx = std::size_t(ib) + std::size_t(nx) * (std::size_t(j) + std::size_t(ny) * k);
         s.ib = ib;
         s.ie = ie;
-        s.a = a;
+        s.j = j;
+        if (attr) s.u = Ok + double(j) * M.col(1);
         auto voxel = span(s);
         std::size_t idx = s.idx;
         for (int i = ib; i <= ie; ++i, ++idx) {
@@ -247,7 +354,8 @@ int slabs_for(std::size_t n) {
 // (0: slabs_for() the grid); make_span(slab) gives the span functor of a slab. The result does
 // not depend on the slabs.
 template <typename Make_span>
-std::size_t rasterize_spans(const Deformation_3& d, int slabs, Make_span&& make_span) {
+std::size_t rasterize_spans(const Deformation_3& d, const std::vector<Point_3>* attr, int slabs,
+                            Make_span&& make_span) {
   check_grid(d);
   const std::vector<Point_3> q = points_in_voxels(d);
   std::vector<char> done;
@@ -257,7 +365,7 @@ std::size_t rasterize_spans(const Deformation_3& d, int slabs, Make_span&& make_
   std::vector<std::size_t> visited(std::size_t(slabs), 0);
   run_slabs(d.dims[2], slabs, [&](int slab, int kb, int ke) {
     auto span = make_span(slab);
-    visited[std::size_t(slab)] = rasterize_slab(d, q, done.data(), slab, kb, ke, span);
+    visited[std::size_t(slab)] = rasterize_slab(d, q, attr, done.data(), slab, kb, ke, span);
   });
   std::size_t total = 0;
   for (std::size_t v : visited)
@@ -265,36 +373,16 @@ std::size_t rasterize_spans(const Deformation_3& d, int slabs, Make_span&& make_
   return total;
 }
 
-// The barycentric interpolation of a per-vertex 3-vector `attr` along the row of span s: at
-// voxel i of the row, lambda_m = a_m + b_m i (m = 1..3), lambda_0 = 1 - the others.
-struct Row_interpolant {
-  Point_3 A0, A1, A2, A3;
-  Eigen::Vector3d a, b;
-  Row_interpolant(const Deformation_3& d, const std::vector<Point_3>& attr, const Span& s)
-      : a(s.a), b(s.b) {
-    const Cell& c = d.cells[std::size_t(s.cell)];
-    A0 = attr[c[0]];
-    A1 = attr[c[1]];
-    A2 = attr[c[2]];
-    A3 = attr[c[3]];
-  }
-  Point_3 operator()(int i) const {
-    const double l1 = a[0] + b[0] * i, l2 = a[1] + b[1] * i, l3 = a[2] + b[2] * i;
-    const double l0 = 1.0 - l1 - l2 - l3;
-    return Point_3(l0 * A0 + l1 * A1 + l2 * A2 + l3 * A3);
-  }
-};
-
 // Visits every voxel centre in a deformed cell once; `attr` is a per-vertex 3-vector that is
-// interpolated barycentrically and handed to f together with the voxel index and the cell. With
-// slabs != 1, f is called from several threads at once (on distinct voxels).
+// interpolated affinely in each cell and handed to f together with the voxel index and the cell.
+// With slabs != 1, f is called from several threads at once (on distinct voxels).
 template <typename F>
 std::size_t rasterize(const Deformation_3& d, const std::vector<Point_3>& attr, int slabs, F&& f) {
-  return rasterize_spans(d, slabs, [&](int) {
+  return rasterize_spans(d, &attr, slabs, [&](int) {
     return [&](const Span& s) {
-      const Row_interpolant phi(d, attr, s);
+      const Eigen::Vector3d u = s.u, g = s.g;
       const int cell = s.cell;
-      return [&f, phi, cell](std::size_t idx, int i) { f(idx, cell, phi(i)); };
+      return [&f, u, g, cell](std::size_t idx, int i) { f(idx, cell, Point_3(u + double(i) * g)); };
     };
   });
 }

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 
 namespace CGAL {
 namespace Lens4D {
@@ -63,6 +64,37 @@ struct Trilinear_sampler {
     axis_corner(ux, nx, i, fx);
     axis_corner(uy, ny, j, fy);
     axis_corner(uz, nz, k, fz);
+    return at(i, j, k, fx, fy, fz);
+  }
+  // Whether every coordinate of u is in [-0.5, n - 1 - 1e-3] (on its axis): a cell whose four
+  // vertices are so has every voxel it claims in (-1, n - 1 - 1e-9) (a voxel is at most 1e-9
+  // outside the cell in barycentric terms), where interior() may be used.
+  bool is_interior(const Point_3& u) const {
+    return u[0] >= -0.5 && u[1] >= -0.5 && u[2] >= -0.5 && u[0] <= nx - 1 - 1e-3 &&
+           u[1] <= ny - 1 - 1e-3 && u[2] <= nz - 1 - 1e-3;
+  }
+  // The sample at u in (-1, n - 1 - 1e-9) on every axis: there the clamps of axis_corner() and
+  // its last-cell case do nothing, and its snap is done with one truncation.
+  double interior(double ux, double uy, double uz) const {
+    int i, j, k;
+    double fx, fy, fz;
+    interior_corner(ux, i, fx);
+    interior_corner(uy, j, fy);
+    interior_corner(uz, k, fz);
+    return at(i, j, k, fx, fy, fz);
+  }
+
+private:
+  // axis_corner() of x in (-1, n - 1 - 1e-9): x within 1e-9 below an integer truncates to it,
+  // then a rest below 1e-9 (negative for those) is 0. (It may differ from axis_corner() when
+  // x + 1e-9 rounds across an integer: x within 1e-16 of 1e-9 of it, a change of the value
+  // below 1e-9 of a voxel difference.)
+  static void interior_corner(double x, int& t, double& f) {
+    t = int(x + 1e-9);
+    f = x - t;
+    f = f < 1e-9 ? 0.0 : f;
+  }
+  double at(int i, int j, int k, double fx, double fy, double fz) const {
     const std::size_t o = std::size_t(i) + sy * j + sz * k;
     // (1 - f) a + f b is exact at f = 0 and f = 1 (a + f (b - a) is not at f = 1)
     auto lerp = [](double a, double b, double f) { return (1.0 - f) * a + f * b; };
@@ -139,37 +171,54 @@ Volume_3 resample_volume(const Volume_3& in, const Deformation_3& d, Interpolati
   const double* src = in.data.data();
   double* dst = out.data.data();
   std::size_t visited;
-  if (interp == Interpolation::NEAREST) {
-    visited = rasterize(d, phi_idx, 0, [&](std::size_t idx, int cell, const Point_3& u) {
-      const int i = round_clamped(u[0], nx), j = round_clamped(u[1], ny),
-                k = round_clamped(u[2], nz);
-      dst[idx] = src[std::size_t(i) + std::size_t(nx) * (std::size_t(j) + std::size_t(ny) * k)];
-      if (cell_of_voxel) (*cell_of_voxel)[idx] = cell;
-    });
-  } else {
-    const Trilinear_sampler sample(src, in.dims);
-#ifdef LENS4D_RESAMPLE_AFFINE
-    visited = rasterize_spans(d, 0, [&](int) {
+  // the per-voxel work, with or without the cell index (decided once, not per voxel)
+  const auto run = [&](auto value_at, auto with_cells) {
+    return rasterize_spans(d, &phi_idx, 0, [&](int) {
       return [&](const Span& s) {
-        const Cell& c = d.cells[std::size_t(s.cell)];
-        const Point_3 &A0 = phi_idx[c[0]], &A1 = phi_idx[c[1]], &A2 = phi_idx[c[2]],
-                      &A3 = phi_idx[c[3]];
-        const double a0 = 1.0 - s.a.sum(), b0 = -s.b.sum();
-        const Point_3 U = a0 * A0 + s.a[0] * A1 + s.a[1] * A2 + s.a[2] * A3;
-        const Point_3 G = b0 * A0 + s.b[0] * A1 + s.b[1] * A2 + s.b[2] * A3;
+        const Eigen::Vector3d u = s.u, g = s.g;
         const int cell = s.cell;
-        return [&, U, G, cell](std::size_t idx, int i) {
-          dst[idx] = sample(U[0] + G[0] * i, U[1] + G[1] * i, U[2] + G[2] * i);
-          if (cell_of_voxel) (*cell_of_voxel)[idx] = cell;
+        return [&, u, g, cell](std::size_t idx, int i) {
+          const double di = i;
+          dst[idx] = value_at(u[0] + g[0] * di, u[1] + g[1] * di, u[2] + g[2] * di);
+          if (decltype(with_cells)::value) (*cell_of_voxel)[idx] = cell;
         };
       };
     });
-#else
-    visited = rasterize(d, phi_idx, 0, [&](std::size_t idx, int cell, const Point_3& u) {
-      dst[idx] = sample(u[0], u[1], u[2]);
-      if (cell_of_voxel) (*cell_of_voxel)[idx] = cell;
+  };
+  const auto run_cells = [&](auto value_at) {
+    return cell_of_voxel ? run(value_at, std::true_type()) : run(value_at, std::false_type());
+  };
+  const auto run_trilinear = [&](const Trilinear_sampler& sample,
+                                 const std::vector<char>& interior_cell, auto with_cells) {
+    return rasterize_spans(d, &phi_idx, 0, [&](int) {
+      return [&](const Span& s) {
+        const Eigen::Vector3d u = s.u, g = s.g;
+        const int cell = s.cell;
+        const bool interior = interior_cell[std::size_t(cell)] != 0;
+        return [&, u, g, cell, interior](std::size_t idx, int i) {
+          const double di = i;
+          const double x = u[0] + g[0] * di, y = u[1] + g[1] * di, z = u[2] + g[2] * di;
+          dst[idx] = interior ? sample.interior(x, y, z) : sample(x, y, z);
+          if (decltype(with_cells)::value) (*cell_of_voxel)[idx] = cell;
+        };
+      };
     });
-#endif
+  };
+  if (interp == Interpolation::NEAREST) {
+    visited = run_cells([&](double x, double y, double z) {
+      const int i = round_clamped(x, nx), j = round_clamped(y, ny), k = round_clamped(z, nz);
+      return src[std::size_t(i) + std::size_t(nx) * (std::size_t(j) + std::size_t(ny) * k)];
+    });
+  } else {
+    const Trilinear_sampler sample(src, in.dims);
+    std::vector<char> interior_cell(d.cells.size());
+    for (std::size_t c = 0; c < d.cells.size(); ++c) {
+      const Cell& t = d.cells[c];
+      interior_cell[c] = sample.is_interior(phi_idx[t[0]]) && sample.is_interior(phi_idx[t[1]]) &&
+                         sample.is_interior(phi_idx[t[2]]) && sample.is_interior(phi_idx[t[3]]);
+    }
+    visited = cell_of_voxel ? run_trilinear(sample, interior_cell, std::true_type())
+                            : run_trilinear(sample, interior_cell, std::false_type());
   }
   if (stats) {
     stats->voxels = in.number_of_voxels();

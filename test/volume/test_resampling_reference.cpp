@@ -171,6 +171,27 @@ BOOST_AUTO_TEST_CASE(resampler_agrees_with_brute_force_on_a_jittered_mesh) {
   BOOST_TEST(valued > 250); // 292 of 600 with this seed: the others are outside or on faces
 }
 
+// The texture scaled by 1.6 about the volume's centre and tilted: cells whose texture leaves
+// the volume (the sampler's clamped path) next to cells inside it (its interior path), and
+// strongly jittered points (cells of every orientation, the rows and slices of each found from
+// its sorted vertices).
+BOOST_AUTO_TEST_CASE(resampler_agrees_with_brute_force_where_the_texture_leaves_the_volume) {
+  auto [v, d] = jittered_deformation(0.3);
+  const Eigen::Vector3d centre = v.world_of_voxel(11, 9, 8);
+  Eigen::Matrix3d A;
+  A << 1.6, 0.2, 0.0, -0.1, 1.6, 0.15, 0.05, 0.0, 1.6;
+  int outside = 0;
+  for (L4::Point_3& t : d.texture) {
+    t = centre + A * (t - centre);
+    const Eigen::Vector3d u = v.voxel_of_world(t);
+    for (int a = 0; a < 3; ++a)
+      outside += u[a] < 0 || u[a] > v.dims[a] - 1;
+  }
+  BOOST_TEST(outside > 50);                                   // the clamped path is exercised
+  const int valued = check_against_reference(v, d, 20000, 5); // about every voxel, 3 times
+  BOOST_TEST(valued > 5000);
+}
+
 // ch2 through a real magnification (mesh resolution 24): a few hundred voxels.
 BOOST_AUTO_TEST_CASE(resampler_agrees_with_brute_force_on_ch2) {
   const L4::Sphere_lens_3 lens = L4::sphere_lens_in_mm(ch2(), {20.0, -20.0, 10.0}, 25.0);
