@@ -6,6 +6,8 @@
 
 #include <CGAL_Lens4D/IO/pictures.h>
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <cstring>
 
@@ -76,6 +78,31 @@ BOOST_AUTO_TEST_CASE(views_made_voxel_by_voxel_equal_the_whole_volumes_views) {
   const auto& s = after.lens_distance.slices[2];
   BOOST_TEST(*std::min_element(s.begin(), s.end()) < 0.5);
   BOOST_TEST(*std::max_element(s.begin(), s.end()) > 1.0);
+}
+
+// lens_distance_views() computes only the voxels that may be in a support box and gives the
+// others 2: the same views as the whole volume's, on an oblique grid, for lenses inside it,
+// covering it along every axis, across its corner, outside it, and two lenses.
+BOOST_AUTO_TEST_CASE(lens_distance_views_outside_the_support_boxes) {
+  L4::Volume_3 v = L4::make_volume({{31, 24, 19}}, {{1.0, 1.5, 2.0}}, Eigen::Vector3d(-5, 3, 1),
+                                   L4::Voxel_type::FLOAT32);
+  Eigen::Matrix4d R = Eigen::Matrix4d::Identity();
+  R.topLeftCorner<3, 3>() = Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()).matrix();
+  v.voxel_to_world = R * v.voxel_to_world;
+  const L4::Point_3 mid = v.world_of_voxel(15, 12, 9), corner = v.world_of_voxel(0, 23, 18);
+  std::vector<L4::Lens_set_3> sets;
+  sets.emplace_back(L4::Sphere_lens_3(mid, 6.0));
+  sets.emplace_back(L4::Sphere_lens_3(mid, 80.0));
+  sets.emplace_back(L4::Sphere_lens_3(corner, 9.0));
+  sets.emplace_back(L4::Sphere_lens_3(corner + L4::Point_3(200, 0, 0), 5.0));
+  sets.emplace_back(L4::Sphere_lens_3(mid, 4.0));
+  sets.back().add(L4::Sphere_lens_3(corner, 7.0), 0.5);
+  const std::array<int, 3> voxel{{15, 0, 18}};
+  for (const L4::Lens_set_3& set : sets) {
+    const L4::Volume_3 whole =
+        L4::make_field_volume(v, [&](const L4::Point_3& p) { return set.normalized_distance(p); });
+    check_same_views(L4::lens_distance_views(v, set, voxel), L4::field_views(whole, voxel), true);
+  }
 }
 
 BOOST_AUTO_TEST_CASE(figures_from_views_have_the_pixels_of_figures_from_volumes) {
