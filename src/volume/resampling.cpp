@@ -81,7 +81,13 @@ struct Trilinear_sampler {
     interior_corner(ux, i, fx);
     interior_corner(uy, j, fy);
     interior_corner(uz, k, fz);
-    return at(i, j, k, fx, fy, fz);
+    // the rests are 0 or in [1e-9, 1 - 1e-9], never 1: a + f (b - a) is exact at 0 and one
+    // product shorter than at()'s form
+    const double* p = src + (std::size_t(i) + sy * std::size_t(j) + sz * std::size_t(k));
+    auto lerp = [](double a, double b, double f) { return a + f * (b - a); };
+    const double c00 = lerp(p[0], p[1], fx), c10 = lerp(p[sy], p[sy + 1], fx);
+    const double c01 = lerp(p[sz], p[sz + 1], fx), c11 = lerp(p[sz + sy], p[sz + sy + 1], fx);
+    return lerp(lerp(c00, c10, fy), lerp(c01, c11, fy), fz);
   }
 
 private:
@@ -192,12 +198,11 @@ Volume_3 resample_volume(const Volume_3& in, const Deformation_3& d, Interpolati
                                  const std::vector<char>& interior_cell, auto with_cells) {
     return rasterize_spans(d, &phi_idx, 0, [&](int) {
       return [&](const Span& s) {
-        const Eigen::Vector3d u = s.u, g = s.g;
         const int cell = s.cell;
         const bool interior = interior_cell[std::size_t(cell)] != 0;
-        return [&, u, g, cell, interior](std::size_t idx, int i) {
-          const double di = i;
-          const double x = u[0] + g[0] * di, y = u[1] + g[1] * di, z = u[2] + g[2] * di;
+        return [&, cell, interior](std::size_t idx, int i) {
+          const double di = i; // s lives while its row is visited
+          const double x = s.u[0] + s.g[0] * di, y = s.u[1] + s.g[1] * di, z = s.u[2] + s.g[2] * di;
           dst[idx] = interior ? sample.interior(x, y, z) : sample(x, y, z);
           if (decltype(with_cells)::value) (*cell_of_voxel)[idx] = cell;
         };

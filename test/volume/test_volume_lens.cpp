@@ -265,11 +265,12 @@ BOOST_AUTO_TEST_CASE(grid_source_volume_path_is_bit_identical_to_the_reference) 
   // +4.9e-5, context s1/s3 mean -2.9e-5 relative.
   // hv moved by the affine rasterizer (resamp, issue 10 item 5: phi = u + g i along a row of a
   // cell instead of barycentric mixes, face bounds and edge crossings pre-divided per cell, the
-  // trilinear snap by one truncation inside the volume; before 0xb9ea1cd96f3a8dd4): voxel
-  // values max |difference| 1.5e-11 (of 255) on ch2 with the default `lens4d magnify`, whose
+  // trilinear snap by one truncation and a + f (b - a) inside the volume; before
+  // 0xb9ea1cd96f3a8dd4): voxel values max |difference| 1.5e-11 (of 255) on ch2 with the
+  // default `lens4d magnify` (same lens and mesh as bench_volume's ch2 row), whose
   // written outputs (uint8 volume, deformation, mesh, pictures) are byte-identical to main's;
   // points, texture and the zoom/focus/context figures unchanged.
-  BOOST_TEST(hv == 0x472841701266d3e8ull);
+  BOOST_TEST(hv == 0xad239564d9d60d25ull);
   BOOST_TEST(hp == 0x6d95024f2796ffa7ull);
   // the same through a precomputation of the grid source, cold
   L4::Magnification_precomputation pre(L4::make_volume_mesh(ch2(), P::mesh_resolution(24)));
