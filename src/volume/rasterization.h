@@ -116,8 +116,15 @@ struct Sorted_cell_edges {
   double z1, z2, py[6], dy[6], pz[6], inv_dz[6];
   bool usable = true;
   Sorted_cell_edges(const std::vector<Point_3>& q, const Cell& c) {
-    int v[4] = {0, 1, 2, 3};
-    std::sort(v, v + 4, [&](int a, int b) { return q[c[a]][2] < q[c[b]][2]; });
+    int v[4] = {0, 1, 2, 3}; // sorted by z with the five exchanges of a sorting network
+    const auto order = [&](int a, int b) {
+      if (q[c[v[b]]][2] < q[c[v[a]]][2]) std::swap(v[a], v[b]);
+    };
+    order(0, 1);
+    order(2, 3);
+    order(0, 2);
+    order(1, 3);
+    order(1, 2);
     static const int edge[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
     for (int e = 0; e < 6; ++e) {
       const Point_3 &pe = q[c[v[edge[e][0]]]], &re = q[c[v[edge[e][1]]]];
