@@ -61,6 +61,10 @@ bool encode_png(std::FILE* file, const Rgb_image& image, Png_error_state* state)
   // zlib level 1: the figures are a few hundred KB; level 6 (the default) spent most of the
   // encoding time for a few percent of size. The pixels are the same.
   png_set_compression_level(png, 1);
+  // one row filter (Up) instead of libpng's adaptive choice among five per row, which cost more
+  // than the deflate (a third of write_png's instructions on the default run's figures); the
+  // figures (black backgrounds, flat panels) stay about as small
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
   png_write_info(png, info);
   const std::size_t row_bytes = 3 * std::size_t(image.width);
   for (int y = 0; y < image.height; ++y)
