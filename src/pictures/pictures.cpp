@@ -386,15 +386,16 @@ std::array<Rgb_image, 3> pictures_internal::render_mips(const Volume_3& v, doubl
     p[a].nv = m[a].nv;
     p[a].values.assign(std::size_t(p[a].nu) * p[a].nv, std::numeric_limits<double>::quiet_NaN());
   }
-  // project()'s fold, in its (memory) order, into the three planes at once
+  // project()'s fold, in its (memory) order, into the three planes at once (for a finite x,
+  // !(out >= x) is "out is NaN or x > out" in one comparison)
   const auto fold = [](double x, double& out) {
-    if (std::isnan(out) || x > out) out = x;
+    if (!(out >= x)) out = x;
   };
   const std::size_t nx = std::size_t(v.dims[0]), ny = std::size_t(v.dims[1]);
   const double* value = v.data.data();
   for (std::size_t k = 0; k < std::size_t(v.dims[2]); ++k)
     for (std::size_t j = 0; j < ny; ++j) {
-      double& ray0 = p[0].values[j + ny * k];
+      double ray0 = std::numeric_limits<double>::quiet_NaN(); // the row is the whole ray
       double* row1 = p[1].values.data() + nx * k;
       double* row2 = p[2].values.data() + nx * j;
       for (std::size_t i = 0; i < nx; ++i) {
@@ -404,6 +405,7 @@ std::array<Rgb_image, 3> pictures_internal::render_mips(const Volume_3& v, doubl
         fold(x, row1[i]);
         fold(x, row2[i]);
       }
+      p[0].values[j + ny * k] = ray0;
     }
   std::array<Rgb_image, 3> out;
   for (int a = 0; a < 3; ++a)

@@ -7,6 +7,11 @@
 
 #include "test_pictures_helpers.h"
 
+#include "../../src/pictures/pictures_internal.h" // render_mips(), the figures' one-pass MIPs
+
+#include <limits>
+#include <random>
+
 using namespace lens4d_pictures_test;
 
 namespace {
@@ -342,6 +347,23 @@ BOOST_AUTO_TEST_CASE(bad_arguments_throw) {
   broken.data.pop_back();
   BOOST_CHECK_EXCEPTION(render_slice(broken, 2, 0, 0, 1), Error, invalid);
   BOOST_CHECK_EXCEPTION(picture_size(v, 5), Error, invalid);
+}
+
+// The figures' MIPs of the three axes from one pass (row maxima kept in a register, one
+// comparison per fold) have the pixels of render_mip() of each axis (project()), on values with
+// NaNs, infinities, -0 and +0 and ties.
+BOOST_AUTO_TEST_CASE(one_pass_mips_equal_the_projections) {
+  Volume_3 v = synthetic_volume({{9, 7, 5}}, {{1, 1.5, 2}});
+  std::mt19937 rng(4);
+  const double specials[] = {std::numeric_limits<double>::quiet_NaN(),
+                             std::numeric_limits<double>::infinity(), -0.0, 0.0, 50.0};
+  for (double& x : v.data)
+    x = rng() % 4 == 0 ? specials[rng() % 5] : double(rng() % 100) - 20;
+  const std::array<Rgb_image, 3> mips = CGAL::Lens4D::pictures_internal::render_mips(v, -5, 90);
+  for (int axis = 0; axis < 3; ++axis) {
+    const Rgb_image ref = render_mip(v, axis, -5, 90);
+    BOOST_TEST(ref.rgb == mips[std::size_t(axis)].rgb, "axis " << axis);
+  }
 }
 
 BOOST_AUTO_TEST_SUITE_END()
