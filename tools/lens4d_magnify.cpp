@@ -152,7 +152,7 @@ Inputs read_inputs(const Magnify_request& r, Progress& progress) {
                              std::to_string(v.dims[1]) + "x" + std::to_string(v.dims[2]));
   if (!r.labels_path.empty())
     in.labels = on_input_grid(in.labels, v, "--labels '" + r.labels_path + "'", progress);
-  in.mean_spacing = std::cbrt(v.spacing[0] * v.spacing[1] * v.spacing[2]);
+  in.mean_spacing = L4::mean_spacing(v);
   in.mesh_size = r.mesh_size.value_or(r.mesh3() ? 12 * in.mean_spacing : -1.0);
   in.radius_mm = r.radius_voxels ? *r.radius_voxels * in.mean_spacing
                                  : r.radius_mm.value_or(default_radius_mm(v));

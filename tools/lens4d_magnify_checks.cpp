@@ -22,10 +22,6 @@ namespace {
 
 const char kAxis[3] = {'x', 'y', 'z'};
 
-double mean_spacing(const L4::Volume_3& v) {
-  return std::cbrt(v.spacing[0] * v.spacing[1] * v.spacing[2]);
-}
-
 double diagonal_mm(const L4::Volume_3& v) {
   double d = 0;
   for (int a = 0; a < 3; ++a)
@@ -72,7 +68,7 @@ constexpr double kBytesPerMesh3Cell = 550;
 
 void check_mesh_3_size(const Magnify_request& r, const L4::Volume_3& v, const L4::Volume_3& labels,
                        double mesh_size) {
-  const double h = mean_spacing(v);
+  const double h = L4::mean_spacing(v);
   if (mesh_size < 4 * h) {
     std::ostringstream s;
     s << "--mesh-size " << mesh_size << " mm is below 4 voxel spacings (" << 4 * h << " mm) of '"

@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -133,6 +134,12 @@ struct Volume_3 {
   std::pair<double, double> value_range() const;
 };
 
+/// The geometric mean of the voxel spacing of `v`, (sx sy sz)^(1/3) in mm: the length of "one
+/// voxel", with which lens radii and mesh sizes given in voxels are converted to mm.
+inline double mean_spacing(const Volume_3& v) {
+  return std::cbrt(v.spacing[0] * v.spacing[1] * v.spacing[2]);
+}
+
 /// An axis-aligned volume of `dims` voxels of `spacing` mm whose voxel (0, 0, 0) is at
 /// `origin` (mm), all values equal to `value`, stored as `type`.
 /// Throws `Error` (INVALID_PARAMETER) if a dim is < 1 or a spacing is not > 0,
@@ -145,7 +152,6 @@ Volume_3 make_volume(const std::array<int, 3>& dims, const std::array<double, 3>
 /// its column norms (relative tolerance 1e-6), `is_label_image` only with an integer type, every
 /// value finite. Throws `Error` (INVALID_PARAMETER) or, for non-finite values, (NON_FINITE_INPUT).
 void check_volume(const Volume_3& v);
-
 
 /// \var Nifti_header::quatern_b
 /// Qform quaternion b.

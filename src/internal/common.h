@@ -21,11 +21,6 @@ namespace CGAL {
 namespace Lens4D {
 namespace internal {
 
-/// The geometric mean of a volume's voxel spacing (mm): the length of "one voxel".
-inline double mean_spacing(const Volume_3& v) {
-  return std::cbrt(v.spacing[0] * v.spacing[1] * v.spacing[2]);
-}
-
 [[noreturn]] inline void fail(Error_code c, const std::string& s) {
   throw Error(c, s);
 }

@@ -12,7 +12,6 @@ namespace CGAL {
 namespace Lens4D {
 
 using internal::fail;
-using internal::mean_spacing;
 using internal::seconds_since;
 using internal::str;
 

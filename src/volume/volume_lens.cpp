@@ -38,7 +38,7 @@ Sphere_lens_3 sphere_lens_in_voxels(const Volume_3& v, const Point_3& centre_vox
   if (!centre_voxel.allFinite())
     throw Error(Error_code::INVALID_LENS, "the lens centre is not finite");
   return sphere_lens_in_mm(v, v.world_of_voxel(centre_voxel[0], centre_voxel[1], centre_voxel[2]),
-                           radius_voxels * internal::mean_spacing(v));
+                           radius_voxels * mean_spacing(v));
 }
 
 namespace internal {
