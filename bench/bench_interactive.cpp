@@ -6,8 +6,9 @@
 // then where the warm re-solve spends its time, what the precomputation holds, and how far the
 // warm results are from the cold ones.
 //
-// usage: bench_interactive [--quick] [--moves K] [--grid N]... [--profile warm|cold]
-// (--quick: 12^3 and 16^3, 4 moves; --grid: only these grids; --profile: for callgrind, run
+// usage: bench_interactive [--quick] [--moves K] [--grid N]... [--profile warm|cold] [--trace]
+// (--quick: 12^3 and 16^3, 4 moves; --grid: only these grids; --trace: one line per warm
+// move; --profile: for callgrind, run
 // only the warm moves or only the cold runs and collect only inside them:
 //   valgrind --tool=callgrind --instr-atstart=no bench_interactive --grid 30 --profile warm)
 #include <CGAL_Lens4D/grid_tetrahedralization.h>
@@ -79,6 +80,8 @@ struct Totals {
 // --profile: 0 both (timings), 1 warm moves only, 2 cold runs only (callgrind collects only
 // inside the profiled calls).
 int profile = 0;
+// --trace: one line per warm move (its guess, outer iterations, first move, CG iterations).
+bool trace = false;
 
 void run(int n, int moves) {
   const L4::Tetrahedral_mesh_3 mesh = L4::make_grid_tetrahedral_mesh({0, 0, 0}, {1, 1, 1}, n, n, n);
@@ -115,6 +118,12 @@ void run(int n, int moves) {
     if (profile == 1) CALLGRIND_STOP_INSTRUMENTATION;
     r.times.total = seconds(t0);
     warm.add(r, c0, f0);
+    if (trace)
+      std::printf("    move %d: guess %d, %d flattening iterations (first move %.2e), CG %d "
+                  "transfer + %d flattening\n",
+                  k, r.warm_start, r.flattening.iterations,
+                  r.flattening.moves.empty() ? 0.0 : r.flattening.moves[0],
+                  r.transfer_solve.iterations, r.flattening.solver_iterations);
     if (profile == 1) continue;
     const L4::Magnification_result& c = cold_results[std::size_t(k)];
     for (std::size_t i = 0; i < r.points.size(); ++i)
@@ -168,6 +177,8 @@ int main(int argc, char** argv) {
       moves = std::max(1, std::atoi(argv[++i]));
     else if (!std::strcmp(argv[i], "--grid") && i + 1 < argc)
       grids.push_back(std::max(4, std::atoi(argv[++i])));
+    else if (!std::strcmp(argv[i], "--trace"))
+      trace = true;
     else if (!std::strcmp(argv[i], "--profile") && i + 1 < argc) {
       const std::string what = argv[++i];
       profile = what == "warm" ? 1 : what == "cold" ? 2 : -1;
@@ -177,7 +188,7 @@ int main(int argc, char** argv) {
       }
     } else {
       std::fprintf(stderr, "usage: bench_interactive [--quick] [--moves K] [--grid N]... "
-                           "[--profile warm|cold]\n");
+                           "[--profile warm|cold] [--trace]\n");
       return 2;
     }
   }

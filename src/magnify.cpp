@@ -97,47 +97,62 @@ void locate_shifted(Precomputation_data& d, const Point_3& t) {
   d.located_shift = t;
 }
 
-bool same_strengths(const std::vector<double>& s, const Lens_set_3& lenses) {
-  if (s.size() != lenses.size()) return false;
-  for (std::size_t l = 0; l < lenses.size(); ++l)
-    if (s[l] != lenses[l].strength) return false;
-  return true;
+// The common factor of the lenses' strengths over the previous ones `s` (1 when they are the
+// same), 0 when they changed by different factors.
+double strength_ratio(const std::vector<double>& s, const Lens_set_3& lenses) {
+  if (s.size() != lenses.size() || lenses.empty()) return 0.0;
+  const double r = lenses[0].strength / s[0];
+  for (std::size_t l = 1; l < lenses.size(); ++l)
+    if (std::abs(lenses[l].strength / s[l] - r) > 1e-12 * r) return 0.0;
+  return r;
 }
 
 // The initial guesses of a warm start: the previous solution, shifted by t when every lens
 // moved by the same translation t (the displacement fields are moved with the lens: the guess
 // at a vertex p is p + D(p - t), D the previous displacement, 0 where p - t leaves the mesh).
 // A shifted guess misses what is tied to the fixed boundary, which does not move with the
-// lens (its error is largest next to the boundary). When the strengths did not change over the
-// last two moves, that part is extrapolated: the last move's correction C (its solution minus
-// its guess, for a shift t') is added where it was, scaled by the projection of t on t'
-// (clamped to [0, 1]). Measured at 30^3 (bench_interactive path, strengths kept): the first
-// flattening step moves 1.0e-4 to 3.2e-4 instead of 5e-4 to 1.4e-3, 2 outer iterations
-// instead of 3 or 4.
+// lens (its error is largest next to the boundary). That part is extrapolated: the last
+// shifted move's correction C (its solution minus its guess, for a shift t') is added where it
+// was, scaled by the projection of t on t' (clamped to [0, 1]). Measured at 30^3
+// (bench_interactive path, strengths kept): the first flattening step moves 1.0e-4 to 3.2e-4
+// instead of 5e-4 to 1.4e-3, 2 outer iterations instead of 3 or 4.
+// When every strength changed by the same factor q (perf, issue 9 item 3), the displacements
+// (shifted D and C) are multiplied by q: on the bench path (strength 1 <-> 1.1 every third
+// move) the first step after a change then moves 2.5e-4 to 3.5e-4 instead of 1.1e-3 to 1.2e-3
+// (q^2 gave 1.3e-3 to 1.7e-3, q^0.8 3.7e-4 to 4.9e-4, q^1.2 4.8e-4 to 5.5e-4), the moves after
+// a change keep their correction, and a warm move takes 2.2 outer iterations instead of 2.9.
+// Strengths changed by different factors: no scaling and no correction.
 int warm_guess(Precomputation_data& d, const Lens_set_3& lenses, std::vector<Point_3>& points,
                std::vector<Point_3>& texture) {
   d.guess_shift = Point_3::Zero();
   d.guess_alpha = 0.0;
+  d.guess_scale = 0.0;
   if (!d.has_previous || d.previous_centres.size() != lenses.size()) return 0;
   const Point_3 t = lenses[0].lens->centre() - d.previous_centres[0];
   const auto bb = bounding_box(d.mesh.points);
   const double eps = 1e-12 * (bb.second - bb.first).norm();
   for (std::size_t l = 1; l < lenses.size(); ++l)
     if ((lenses[l].lens->centre() - d.previous_centres[l] - t).norm() > eps) return 0;
+  const double ratio = strength_ratio(d.previous_strengths, lenses);
+  const double q = ratio > 0 ? ratio : 1.0;
+  const std::size_t n = d.mesh.points.size();
   if (t.norm() <= eps) {
     points = d.previous_points;
     texture = d.previous_texture;
+    if (q != 1.0)
+      for (std::size_t v = 0; v < n; ++v) {
+        points[v] = d.mesh.points[v] + q * (points[v] - d.mesh.points[v]);
+        texture[v] = d.mesh.texture[v] + q * (texture[v] - d.mesh.texture[v]);
+      }
     return 1;
   }
   locate_shifted(d, t);
-  const std::size_t n = d.mesh.points.size();
   points.resize(n);
   texture.resize(n);
   const double tt = d.correction_shift.squaredNorm();
-  const double alpha =
-      d.correction_points.size() == n && tt > 0 && same_strengths(d.previous_strengths, lenses)
-          ? std::max(0.0, std::min(1.0, t.dot(d.correction_shift) / tt))
-          : 0.0;
+  const double alpha = d.correction_points.size() == n && tt > 0 && ratio > 0
+                           ? std::max(0.0, std::min(1.0, t.dot(d.correction_shift) / tt))
+                           : 0.0;
   for (std::size_t v = 0; v < n; ++v) {
     const long c = d.located_cell[v];
     const std::array<double, 4>& b = d.located_bary[v];
@@ -152,11 +167,12 @@ int warm_guess(Precomputation_data& d, const Lens_set_3& lenses, std::vector<Poi
       dp += alpha * d.correction_points[v];
       dt += alpha * d.correction_texture[v];
     }
-    points[v] = d.mesh.points[v] + dp;
-    texture[v] = d.mesh.texture[v] + dt;
+    points[v] = d.mesh.points[v] + q * dp;
+    texture[v] = d.mesh.texture[v] + q * dt;
   }
   d.guess_shift = t;
   d.guess_alpha = alpha;
+  d.guess_scale = ratio > 0 ? q : 0.0;
   return 2;
 }
 
@@ -257,10 +273,10 @@ void keep_solution(Precomputation_data& d, const Lens_set_3& lenses,
   const std::size_t n = r.points.size();
   const std::vector<Point_3>& gp = d.workspace.guess_points;
   const std::vector<Point_3>& gt = d.workspace.guess_texture;
-  if (r.warm_start == 2 && same_strengths(d.previous_strengths, lenses) && gp.size() == n &&
-      gt.size() == n && r.texture.size() == n) {
-    // relative to the shifted guess without the extrapolated part (alpha C of the last one)
-    const double a = d.correction_points.size() == n ? d.guess_alpha : 0.0;
+  if (r.warm_start == 2 && d.guess_scale > 0 && gp.size() == n && gt.size() == n &&
+      r.texture.size() == n) {
+    // relative to the shifted guess without the extrapolated part (q alpha C of the last one)
+    const double a = d.correction_points.size() == n ? d.guess_scale * d.guess_alpha : 0.0;
     d.correction_points.resize(n, Point_3::Zero());
     d.correction_texture.resize(n, Point_3::Zero());
     for (std::size_t v = 0; v < n; ++v) {

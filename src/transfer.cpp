@@ -16,8 +16,10 @@ namespace internal {
 // one of the guess (the shifted previous texture). Measured at 30^3 (bench_interactive, 6
 // moves): max |phi_warm - phi_cold| 1.1e-7 -> 8.9e-6 for a box of 1 (the warm positions are
 // 2.1e-4 from the cold ones), transfer CG iterations 17 -> 12 per move; with 1e-2, 8 and 9e-5.
+// Since the guesses follow strength changes (magnify.cpp, warm_guess: 1e-3 then gave 4.2e-6),
+// 3e-3: the same 8.9e-6 as 1e-3 before, 12.2 -> 9.4 transfer CG iterations per move.
 // Cold runs (no guess) solve to the tolerance only.
-const double warm_residual_reduction = 1e-3;
+const double warm_residual_reduction = 3e-3;
 
 std::vector<Point_3>
 harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh, const std::vector<Point_4>& p4,

@@ -127,11 +127,28 @@ BOOST_AUTO_TEST_CASE(a_drag_extrapolates_the_boundary_correction_and_agrees_with
   BOOST_TEST_MESSAGE("flattening iterations over moves 2..6: extrapolated "
                      << iterations << ", shifted guess only " << plain_iterations);
   BOOST_TEST(iterations < plain_iterations);
-  // a strength change drops the correction (it would not fit the new heights)
+  // a strength change by q scales the guess's displacements by q and keeps the correction
+  // (perf, issue 9 item 3): in place, the guess is exactly rest + q (previous - rest)
+  const std::vector<L4::Point_3> previous = pre.data().previous_points;
+  L4::Lens_set_3 same_place = drag(6);
+  same_place.set_strength(0, 1.1);
+  const L4::Magnification_result in_place = L4::magnify(pre, same_place);
+  BOOST_TEST(in_place.warm_start == 1);
+  const std::vector<L4::Point_3>& guess = pre.data().workspace.guess_points;
+  double worst = 0;
+  for (std::size_t v = 0; v < previous.size(); ++v)
+    worst = std::max(
+        worst, (guess[v] - (grid16().points[v] + 1.1 * (previous[v] - grid16().points[v]))).norm());
+  BOOST_TEST(worst < 1e-15);
   L4::Lens_set_3 s = drag(7);
-  s.set_strength(0, 1.1);
-  L4::magnify(pre, s);
-  BOOST_TEST(pre.data().correction_points.empty());
+  s.set_strength(0, 1.21);
+  const L4::Magnification_result moved = L4::magnify(pre, s);
+  BOOST_TEST(moved.warm_start == 2);
+  BOOST_TEST(!pre.data().correction_points.empty());
+  const L4::Magnification_result cold = L4::magnify(grid16(), s);
+  BOOST_TEST(max_difference(cold.points, moved.points) < 2e-3);
+  BOOST_TEST(max_difference(cold.texture, moved.texture) < 2e-3);
+  BOOST_TEST(moved.flattening.converged);
   pre.clear_previous_solution();
   BOOST_TEST(pre.data().correction_points.empty());
 }

@@ -50,6 +50,7 @@ struct Precomputation_data {
   Point_3 correction_shift = Point_3::Zero();
   Point_3 guess_shift = Point_3::Zero(); // the shift of the current run's guess
   double guess_alpha = 0;                // and the factor of the correction it added
+  double guess_scale = 0; // the factor of its displacements (strength ratio), 0: not uniform
 
   // The mesh points p located at p - t for the last shift t (cell, -1 outside, and
   // barycentric coordinates): a lens dragged in equal steps locates them once.
