@@ -3,6 +3,7 @@
 
 #include <CGAL_Lens4D/cotangent_weights_4.h>
 #include "internal/dirichlet.h"
+#include "internal/fresh_buffer.h"
 
 #include <algorithm>
 
@@ -67,6 +68,7 @@ Dirichlet_laplacian::Dirichlet_laplacian(std::size_t n, const std::vector<Cell>&
   std::fill(A_.valuePtr(), A_.valuePtr() + inner.size(), 0.0);
   // Value positions per cell: column by column, the positions of the column's rows scattered
   // into `where`, then read for the cells around the column's vertex (no searches).
+  reserve_fresh(slot_, cells.size()); // 9 MB at 30^3: on huge pages (fresh_buffer.h)
   slot_.resize(cells.size());
   std::vector<int> where(n, -1);
   for (std::size_t i = 0; i < n; ++i) {
@@ -134,7 +136,10 @@ void Dirichlet_laplacian::fixed_rhs(const std::vector<Point_3>& values, Eigen::M
 
 Lifted_geometry compute_lifted_geometry(const std::vector<Cell>& cells,
                                         const std::vector<Point_4>& p4) {
-  Lifted_geometry g;
+  Lifted_geometry g; // 22 MB at 30^3, written once: on huge pages (fresh_buffer.h)
+  reserve_fresh(g.fem_weights, cells.size());
+  reserve_fresh(g.fem_g, cells.size());
+  reserve_fresh(g.fem_f_energy, cells.size());
   g.fem_weights.resize(cells.size());
   g.fem_g.resize(cells.size());
   g.fem_f_energy.resize(cells.size());
