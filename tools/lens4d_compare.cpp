@@ -135,22 +135,13 @@ double colour_bar_maximum(const Method_figures& a, const Method_figures& b) {
 
 } // namespace
 
-Deformed_fields deformed_fields(const L4::Volume_3& volume, const L4::Lens_set_3& set,
-                                const L4::Volume_magnification& m) {
-  // deformed_lens_distance() and cell_values_volume(cell_distortion) in one pass over the cells
+L4::Deformed_field_views figure_fields(const L4::Volume_3& volume, const L4::Lens_set_3& set,
+                                       const L4::Volume_magnification& m,
+                                       const std::array<int, 3>& voxel) {
   const std::vector<double>& cd = m.deformation.cell_distortion;
   if (cd.size() != m.deformation.cells.size())
     throw L4::Error(L4::Error_code::INVALID_MESH, "the deformation has no per-cell distortion");
-  Deformed_fields f;
-  f.lens_distance = L4::make_field_volume(volume, [](const L4::Point_3&) { return 0.0; });
-  std::fill(f.lens_distance.data.begin(), f.lens_distance.data.end(),
-            std::numeric_limits<double>::quiet_NaN());
-  f.distortion = f.lens_distance;
-  L4::for_each_deformed_voxel(m.deformation, [&](std::size_t i, int cell, const L4::Point_3& phi) {
-    f.lens_distance.data[i] = set.normalized_distance(phi);
-    f.distortion.data[i] = cd[std::size_t(cell)];
-  });
-  return f;
+  return L4::deformed_field_views(volume, m.deformation, set, cd, voxel, false);
 }
 
 Classical_magnification classical_magnification(const L4::Volume_3& volume,
@@ -186,7 +177,7 @@ Classical_magnification classical_magnification(const L4::Volume_3& volume,
 
 Comparison compare_methods(const L4::Volume_3& volume, const L4::Lens_set_3& lenses,
                            const Eigen::Vector3d& centre_voxel, const L4::Volume_magnification& m4d,
-                           const std::string& title_4d, const Deformed_fields* fields_4d,
+                           const std::string& title_4d, bool with_figure,
                            const L4::internal::Options& o, Progress& progress) {
   const L4::Lens_3& sphere = *lenses[0].lens;
   const double beyond = sphere.radius() + longest_edge(m4d.mesh);
@@ -244,18 +235,25 @@ Comparison compare_methods(const L4::Volume_3& volume, const L4::Lens_set_3& len
     out.summary += ", " + all[i].method + " " +
                    (all[i].status == "ok" ? fixed(all[i].lens_mean, 3) : "out of reach");
   out.summary += "; best classical: " + fb.method + "\n";
-  if (fields_4d != nullptr) {
-    const Deformed_fields fc = deformed_fields(volume, lenses, best.magnification);
+  if (with_figure) {
     const std::array<int, 3> voxel = {int(std::lround(centre_voxel[0])),
                                       int(std::lround(centre_voxel[1])),
                                       int(std::lround(centre_voxel[2]))};
+    const L4::Deformed_field_views v4 = figure_fields(volume, lenses, m4d, voxel);
+    const L4::Deformed_field_views vc = figure_fields(volume, lenses, best.magnification, voxel);
     const std::string best_title = fb.method + " (" + fb.parameter_name + " = " +
                                    fixed(fb.parameter, 2) + "): zoom " + fixed(fb.zoom, 2);
-    out.figure = L4::lens_comparison_figure(
-        {{title_4d + ": zoom " + fixed(f4.zoom, 2), &m4d.output, &fields_4d->lens_distance,
-          &fields_4d->distortion},
-         {best_title, &best.magnification.output, &fc.lens_distance, &fc.distortion}},
-        voxel, L4::percentile_window(volume), 1.0, colour_bar_maximum(f4, fb));
+    L4::Lens_comparison_column c4, cc;
+    c4.title = title_4d + ": zoom " + fixed(f4.zoom, 2);
+    c4.volume = &m4d.output;
+    c4.lens_field_views = &v4.lens_distance;
+    c4.distortion_views = &v4.cell_values;
+    cc.title = best_title;
+    cc.volume = &best.magnification.output;
+    cc.lens_field_views = &vc.lens_distance;
+    cc.distortion_views = &vc.cell_values;
+    out.figure = L4::lens_comparison_figure({c4, cc}, voxel, L4::percentile_window(volume), 1.0,
+                                            colour_bar_maximum(f4, fb));
     progress.stage("compare", "compare.png: 4d | " + fb.method);
   }
   out.best_output = std::move(best.magnification.output);

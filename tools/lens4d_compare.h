@@ -10,19 +10,19 @@
 #include <CGAL_Lens4D/internal/options.h>
 #include <CGAL_Lens4D/volume_lens.h>
 
+#include <array>
 #include <string>
 #include <vector>
 
 namespace lens4d {
 
-/// What the pictures draw from a magnification, on the grid of the input (NaN outside every
-/// cell): the lens distance of what each voxel shows, and the s1/s3 of its cell.
-struct Deformed_fields {
-  CGAL::Lens4D::Volume_3 lens_distance, distortion;
-};
-Deformed_fields deformed_fields(const CGAL::Lens4D::Volume_3& volume,
-                                const CGAL::Lens4D::Lens_set_3& lenses,
-                                const CGAL::Lens4D::Volume_magnification& m);
+/// What compare.png draws of a magnification, without the fields' volumes: the slices through
+/// `voxel` (no minima) of the lens distance of what each voxel shows and of the s1/s3 of its
+/// cell, computed at the voxels of those slices only.
+CGAL::Lens4D::Deformed_field_views figure_fields(const CGAL::Lens4D::Volume_3& volume,
+                                                 const CGAL::Lens4D::Lens_set_3& lenses,
+                                                 const CGAL::Lens4D::Volume_magnification& m,
+                                                 const std::array<int, 3>& voxel);
 
 /// A classical lens on the grid mesh of the volume (o.mesh_resolution) and the volume resampled
 /// through it (o.interpolation, o.background_value).
@@ -53,14 +53,14 @@ struct Comparison {
 
 /// Runs each classical lens at the measured centre zoom of the 4D result `m4d` on the same sphere
 /// (the only lens of `lenses`), measures every method with the same regions, chooses the best
-/// classical lens (lowest mean s1/s3 inside the lens) and, when `fields_4d` is given, draws the
-/// side-by-side figure. `title_4d` names the 4D lens in the figure. Throws Usage_error when no
-/// classical lens reaches the zoom.
+/// classical lens (lowest mean s1/s3 inside the lens) and, when `with_figure`, draws the
+/// side-by-side figure (from figure_fields() of both lenses: no field volume). `title_4d` names
+/// the 4D lens in the figure. Throws Usage_error when no classical lens reaches the zoom.
 Comparison compare_methods(const CGAL::Lens4D::Volume_3& volume,
                            const CGAL::Lens4D::Lens_set_3& lenses,
                            const Eigen::Vector3d& centre_voxel,
                            const CGAL::Lens4D::Volume_magnification& m4d,
-                           const std::string& title_4d, const Deformed_fields* fields_4d,
+                           const std::string& title_4d, bool with_figure,
                            const CGAL::Lens4D::internal::Options& o, Progress& progress);
 
 /// `report_json` (report.json's text) with `c.section_json` added under "compare", before

@@ -566,16 +566,13 @@ int magnify_and_write(const Magnify_request& r, Output_folder& folder, const Inp
   const Label_outputs labels = resample_labels(r, in, l, m, progress);
   // pictures are computed before writing, so that a failure writes nothing
   Pictures pictures = r.no_pictures ? Pictures() : make_pictures(in, l, labels, m, progress);
-  // --compare draws the fields' whole volumes
-  const Deformed_fields fields =
-      r.no_pictures || !r.compare ? Deformed_fields() : deformed_fields(in.volume, l.set, m);
   Comparison comparison;
   if (r.compare) {
     set_stage("comparing with the classical lenses");
     comparison =
         compare_methods(in.volume, l.set, l.centre_voxel, m,
                         std::string("4D lens (") + L4::profile_name(r.library.profile) + ")",
-                        r.no_pictures ? nullptr : &fields, r.library, progress);
+                        !r.no_pictures, r.library, progress);
     if (!r.no_pictures) pictures.emplace_back("compare.png", std::move(comparison.figure));
   }
   std::string ext = r.format.empty() ? extension_of(r.input) : r.format;

@@ -111,8 +111,10 @@ Field_views lens_distance_views(const Volume_3& grid, const Lens_set_3& lenses,
                                 const std::array<int, 3>& voxel);
 
 /// What the pictures draw of a deformation: the views of `deformed_lens_distance(grid, d,
-/// lenses)` (with minima) and of `cell_values_volume(grid, d, cell_values)` (slices only), from
-/// one pass over the deformed cells, the same values, without those volumes.
+/// lenses)` (with minima when `with_minima`) and of `cell_values_volume(grid, d, cell_values)`
+/// (slices only), from one pass over the deformed cells, the same values, without those
+/// volumes. Without minima the values are computed only at the voxels of the three slices (the
+/// side-by-side figure of `lens4d magnify --compare` draws no projection).
 struct Deformed_field_views {
   Field_views lens_distance; ///< lens distance of what each voxel shows
   Field_views cell_values;   ///< the value of the cell at each voxel (e.g. its s1/s3)
@@ -122,7 +124,7 @@ struct Deformed_field_views {
 Deformed_field_views deformed_field_views(const Volume_3& grid, const Deformation_3& d,
                                           const Lens_set_3& lenses,
                                           const std::vector<double>& cell_values,
-                                          const std::array<int, 3>& voxel);
+                                          const std::array<int, 3>& voxel, bool with_minima = true);
 
 /// @}
 } // namespace Lens4D

@@ -20,15 +20,21 @@ constexpr int column_title_height = 32, column_gap = 12, legend_height = 28;
 const char* const comparison_view_names[3] = {"sagittal", "coronal", "axial"};
 const char* const comparison_index_names[3] = {"i", "j", "k"};
 
-void check_column(const Lens_comparison_column& c, const std::array<int, 3>& dims) {
+void check_column(const Lens_comparison_column& c, const std::array<int, 3>& dims,
+                  const std::array<int, 3>& voxel) {
   const char* who = "lens_comparison_figure: ";
-  if (c.volume == nullptr || c.distortion == nullptr)
+  if (c.volume == nullptr || (c.distortion == nullptr) == (c.distortion_views == nullptr))
     fail(Error_code::INVALID_PARAMETER,
-         std::string(who) + "column '" + c.title + "' has no volume or no distortion field");
+         std::string(who) + "column '" + c.title + "' has no volume or not one distortion field");
+  if (c.lens_field != nullptr && c.lens_field_views != nullptr)
+    fail(Error_code::INVALID_PARAMETER,
+         std::string(who) + "column '" + c.title + "' has its lens field twice");
   for (const Volume_3* v : {c.volume, c.distortion, c.lens_field})
     if (v != nullptr && v->dims != dims)
       fail(Error_code::INVALID_PARAMETER, std::string(who) + "a volume or field of column '" +
                                               c.title + "' has other dims than the first volume");
+  for (const Field_views* f : {c.distortion_views, c.lens_field_views})
+    check_field_views(f, *c.volume, &voxel, "lens_comparison_figure");
 }
 
 // The row of one view in a column: the gray slice with the lens curves, the heat map with the
@@ -36,12 +42,18 @@ void check_column(const Lens_comparison_column& c, const std::array<int, 3>& dim
 Rgb_image view_row(const Lens_comparison_column& c, int axis, int index, int scale,
                    const std::pair<double, double>& window, double dmin, double dmax) {
   Rgb_image slice = render_slice(*c.volume, axis, index, window.first, window.second);
-  Rgb_image heat = render_heat_slice(*c.distortion, axis, index, dmin, dmax);
-  if (c.lens_field != nullptr) {
-    draw_contour(slice, *c.lens_field, axis, index, 0.5, lens_half_colour);
-    draw_contour(slice, *c.lens_field, axis, index, 1.0, lens_border_colour);
-    draw_contour(heat, *c.lens_field, axis, index, 1.0, white);
-  }
+  Rgb_image heat = c.distortion_views != nullptr
+                       ? render_heat_slice(*c.volume, *c.distortion_views, axis, dmin, dmax)
+                       : render_heat_slice(*c.distortion, axis, index, dmin, dmax);
+  const auto contour = [&](Rgb_image& image, double level, Rgb_colour colour) {
+    if (c.lens_field_views != nullptr)
+      draw_contour(image, *c.volume, *c.lens_field_views, axis, level, colour);
+    else if (c.lens_field != nullptr)
+      draw_contour(image, *c.lens_field, axis, index, level, colour);
+  };
+  contour(slice, 0.5, lens_half_colour);
+  contour(slice, 1.0, lens_border_colour);
+  contour(heat, 1.0, white);
   const Plane_mapping m = plane_mapping(*c.volume, axis);
   const Rgb_image a = with_direction_letters(scale_picture(slice, scale), m);
   const Rgb_image b = with_direction_letters(scale_picture(heat, scale), m);
@@ -108,14 +120,14 @@ Rgb_image lens_comparison_figure(const std::vector<Lens_comparison_column>& colu
   if (columns[0].volume == nullptr)
     fail(Error_code::INVALID_PARAMETER, "lens_comparison_figure: the first column has no volume");
   const std::array<int, 3> dims = columns[0].volume->dims;
-  for (const Lens_comparison_column& c : columns)
-    check_column(c, dims);
   for (int a = 0; a < 3; ++a)
     if (voxel[a] < 0 || voxel[a] >= dims[a])
       fail(Error_code::INVALID_PARAMETER,
            "lens_comparison_figure: voxel (" + std::to_string(voxel[0]) + ", " +
                std::to_string(voxel[1]) + ", " + std::to_string(voxel[2]) +
                ") is outside the volumes");
+  for (const Lens_comparison_column& c : columns)
+    check_column(c, dims, voxel);
   const int scale = lens_comparison_scale(*columns[0].volume);
   std::vector<Rgb_image> bodies;
   int text_scale = 3; // the column titles: larger letters when every one fits its column

@@ -43,13 +43,13 @@ Field_views lens_distance_views(const Volume_3& grid, const Lens_set_3& lenses,
 Deformed_field_views deformed_field_views(const Volume_3& grid, const Deformation_3& d,
                                           const Lens_set_3& lenses,
                                           const std::vector<double>& cell_values,
-                                          const std::array<int, 3>& voxel) {
+                                          const std::array<int, 3>& voxel, bool with_minima) {
   if (cell_values.size() != d.cells.size())
     throw Error(Error_code::INVALID_PARAMETER, "one value per deformed cell is needed");
   if (!grid.is_on_grid(d.dims, d.voxel_to_world))
     throw Error(Error_code::INVALID_PARAMETER,
                 "the pictures' grid is not the grid the deformation was computed for");
-  const Field_views lens_empty(grid.dims, voxel, true), cell_empty(grid.dims, voxel, false);
+  const Field_views lens_empty(grid.dims, voxel, with_minima), cell_empty(grid.dims, voxel, false);
   const int slabs =
       std::max(1, std::min(slabs_for(std::size_t(d.dims[0]) * d.dims[1] * d.dims[2]), d.dims[2]));
   std::vector<Field_views> lens(std::size_t(slabs), lens_empty),
@@ -62,7 +62,11 @@ Deformed_field_views deformed_field_views(const Volume_3& grid, const Deformatio
       const Row_interpolant phi(d, d.texture, s); // as deformed_lens_distance()
       const int j = int((s.idx / nx) % ny), k = int(s.idx / (nx * ny));
       const double value = cell_values[std::size_t(s.cell)];
-      return [&fl, &fc, &lenses, phi, j, k, value](std::size_t, int i) {
+      // without minima only the three slices count: off the two slices that hold whole rows,
+      // a row has one voxel on the third (i = voxel[0])
+      const int only_i = with_minima || j == voxel[1] || k == voxel[2] ? -1 : voxel[0];
+      return [&fl, &fc, &lenses, phi, j, k, value, only_i](std::size_t, int i) {
+        if (only_i >= 0 && i != only_i) return;
         fl.add(i, j, k, lenses.normalized_distance(phi(i)));
         fc.add(i, j, k, value);
       };

@@ -3,6 +3,8 @@
 #include "lens4d_program_support.h"
 
 #include <CGAL_Lens4D/IO/pictures.h>
+#include <CGAL_Lens4D/volume_lens.h>
+#include <CGAL_Lens4D/volume_resampling.h>
 
 #include <nlohmann/json.hpp>
 #include <png.h>
@@ -176,6 +178,51 @@ BOOST_AUTO_TEST_CASE(the_classical_lenses_at_the_4d_zoom_on_ch2) {
   const std::array<int, 2> size = png_size("compare_ch2/compare.png");
   BOOST_TEST(size[0] > 4 * (362 + 40));
   BOOST_TEST(size[1] > 3 * (362 + 40));
+}
+
+// compare.png is drawn from the fields' slices alone (deformed_field_views without minima,
+// computed at the voxels of the three slices only): its pixels are those of the figure drawn
+// from the whole field volumes (deformed_lens_distance, cell_values_volume), and the slices are
+// those of the views with minima (the pictures' full pass).
+BOOST_AUTO_TEST_CASE(the_figure_from_slices_is_the_figure_from_volumes) {
+  const L4::Volume_3& v = small_volume();
+  L4::Lens_set_3 set;
+  set.add(L4::Sphere_lens_3(v.world_of_voxel(30, 34, 31), 14.0));
+  const L4::Volume_magnification m =
+      L4::magnify_volume(v, set, L4::parameters::mesh_resolution(16).lens_height(10.0));
+  const std::vector<double>& cd = m.deformation.cell_distortion;
+  const std::array<int, 3> voxel = {{30, 34, 31}};
+  const L4::Deformed_field_views slices =
+      L4::deformed_field_views(v, m.deformation, set, cd, voxel, false);
+  const L4::Deformed_field_views full = L4::deformed_field_views(v, m.deformation, set, cd, voxel);
+  BOOST_TEST(slices.lens_distance.minima[0].empty());
+  for (std::size_t a = 0; a < 3; ++a) {
+    BOOST_TEST(slices.lens_distance.slices[a] == full.lens_distance.slices[a],
+               boost::test_tools::per_element());
+    BOOST_TEST(slices.cell_values.slices[a] == full.cell_values.slices[a],
+               boost::test_tools::per_element());
+  }
+  const L4::Volume_3 lens = L4::deformed_lens_distance(v, m.deformation, set);
+  const L4::Volume_3 dist = L4::cell_values_volume(v, m.deformation, cd);
+  L4::Lens_comparison_column by_volumes, by_slices;
+  by_volumes.title = by_slices.title = "4D lens";
+  by_volumes.volume = by_slices.volume = &m.output;
+  by_volumes.lens_field = &lens;
+  by_volumes.distortion = &dist;
+  by_slices.lens_field_views = &slices.lens_distance;
+  by_slices.distortion_views = &slices.cell_values;
+  const auto window = L4::percentile_window(v);
+  const L4::Rgb_image a = L4::lens_comparison_figure({by_volumes, by_volumes}, voxel, window, 1, 2);
+  const L4::Rgb_image b = L4::lens_comparison_figure({by_slices, by_slices}, voxel, window, 1, 2);
+  BOOST_TEST(a.width == b.width);
+  BOOST_TEST(a.height == b.height);
+  BOOST_TEST((a.rgb == b.rgb), "the figures differ");
+  // both forms of one field, or views through another voxel, are refused
+  L4::Lens_comparison_column both = by_slices;
+  both.distortion = &dist;
+  BOOST_CHECK_THROW(L4::lens_comparison_figure({both}, voxel, window, 1, 2), L4::Error);
+  BOOST_CHECK_THROW(L4::lens_comparison_figure({by_slices}, {{30, 34, 30}}, window, 1, 2),
+                    L4::Error);
 }
 
 // --compare is a sphere lens of the 4D method on the grid: anything else is a usage error.

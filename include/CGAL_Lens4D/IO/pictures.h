@@ -372,6 +372,11 @@ struct Lens_comparison_column {
   const Volume_3* volume = nullptr;     ///< the magnified volume (required)
   const Volume_3* lens_field = nullptr; ///< lens distance of what each voxel shows, or null
   const Volume_3* distortion = nullptr; ///< s1/s3 of the cell at each voxel, NaN outside
+  /// The lens field by its views through the figure's voxel, instead of `lens_field` (which
+  /// must then be null), or null: the figure draws only those slices, so they are all it needs.
+  const Field_views* lens_field_views = nullptr;
+  /// The distortion by its views through the figure's voxel, instead of `distortion` (null).
+  const Field_views* distortion_views = nullptr;
 };
 
 /// The integer factor by which `lens_comparison_figure()` enlarges the pictures of `v`: the
@@ -391,9 +396,11 @@ int lens_comparison_scale(const Volume_3& v);
 /// For n^3 voxels of 1 mm and two columns the figure is 2 (2 (P + 40) + 4) + 12 + B + 8 pixels
 /// wide and 32 + 4 + 3 (P + 64) + 8 + 4 + 28 + 8 tall, P = n `lens_comparison_scale()` and B =
 /// `colour_bar_width(distortion_min, distortion_max, "s1/s3")`, when the titles fit.
-/// Throws `Error` (INVALID_PARAMETER) for an empty list, a null volume or distortion field,
-/// fields or volumes of other dims than the first column's volume, `voxel` outside it, or as
-/// `render_slice()` and `add_colour_bar()`.
+/// A field given by its views (`Lens_comparison_column::lens_field_views`,
+/// `distortion_views`) draws the same pixels as its volume.
+/// Throws `Error` (INVALID_PARAMETER) for an empty list, a null volume, no distortion field or
+/// both forms of a field, fields or volumes of other dims than the first column's volume, views
+/// not through `voxel`, `voxel` outside the volume, or as `render_slice()` and `add_colour_bar()`.
 Rgb_image lens_comparison_figure(const std::vector<Lens_comparison_column>& columns,
                                  const std::array<int, 3>& voxel,
                                  const std::pair<double, double>& window, double distortion_min,
