@@ -586,4 +586,26 @@ BOOST_AUTO_TEST_CASE(subcommand_flags_and_aliases_reach_the_report) {
   }
 }
 
+// focus_zoom 0 is the library's "no search" on the command line too (the row's range: 0, or
+// finite and >= 1): `lens4d surface --focus-zoom 0` runs the core once at the lens height, no
+// target; a value between 0 and 1 or below 0 is a usage error naming the range.
+BOOST_AUTO_TEST_CASE(focus_zoom_0_is_no_search) {
+  BOOST_TEST(I::ranges::focus_zoom.contains(0.0));
+  BOOST_TEST(I::ranges::focus_zoom.contains(1.0)); // the library accepts 1 (the identity)
+  BOOST_TEST(!I::ranges::focus_zoom.contains(0.5));
+  BOOST_TEST(!I::ranges::focus_zoom.contains(-1.0));
+  const nlohmann::json z = subcommand_report("surface", {"--focus-zoom", "0"}, "surface_zoom_0");
+  BOOST_TEST(z["parameters"]["focus_zoom"] == 0.0);
+  BOOST_TEST(z["core_magnification_target"] == 0.0); // no search: the height given (H = r)
+  BOOST_TEST(z["parameters"]["lens_height"] == 3.0);
+  BOOST_TEST(z["focus_area_zoom"].get<double>() > 1.0);
+  for (const char* bad : {"0.5", "-1"}) {
+    const Result r = run({"surface", kSphere, "--centre-vertex", "0", "--radius-mm", "3",
+                          "--focus-zoom", bad, "-o", "options_list/surface_bad_zoom"});
+    BOOST_TEST(r.status == 2);
+    check_message(r, std::string("--focus-zoom: '") + bad +
+                         "' must be 0 (no search) or finite and >= 1");
+  }
+}
+
 BOOST_AUTO_TEST_SUITE_END()

@@ -62,6 +62,11 @@
   ::CGAL::Lens4D::internal::Parameter_range {                                                      \
     low, high, low_open, high_open, true, text                                                     \
   }
+// the same, or exactly 0 (the documented "off", e.g. focus_zoom's "no search")
+#define CGAL_LENS4D_RANGE_OR_ZERO(low, low_open, high, high_open, text)                            \
+  ::CGAL::Lens4D::internal::Parameter_range {                                                      \
+    low, high, low_open, high_open, false, text, true                                              \
+  }
 #define CGAL_LENS4D_INF std::numeric_limits<double>::infinity()
 
 // X(NAME, TYPE, DEFAULT, MANUAL_DEFAULT, UNIT, RANGE, FLAG, ALIASES, VALUE, HELP_DEFAULT, DOC)
@@ -193,8 +198,9 @@
     "--focus-fraction", "", "F", "0.5",                                                            \
     "the focus patch: triangles whose input centroid has normalized lens distance below it")       \
   X(focus_zoom, double, 0.0, "`0` (no search)", "1",                                               \
-    CGAL_LENS4D_RANGE(1, true, CGAL_LENS4D_INF, true, "> 1"), "--focus-zoom", "--magnification",   \
-    "Z", "1.5",                                                                                    \
+    CGAL_LENS4D_RANGE_OR_ZERO(1, false, CGAL_LENS4D_INF, true,                                     \
+                              "0 (no search) or finite and >= 1"),                                 \
+    "--focus-zoom", "--magnification", "Z", "1.5",                                                 \
     "a target area zoom z >= 1 of the focus patch: the core's `magnification` is searched until "  \
     "the patch's area zoom is within 1% of z; `0`: no search")
 
@@ -206,8 +212,9 @@ namespace internal {
 struct Parameter_range {
   double low, high;
   bool low_open, high_open;
-  bool or_omitted;  ///< -1 (the documented "omitted") is accepted too
-  const char* text; ///< completes "it must be ..." ("" for any value)
+  bool or_omitted;      ///< -1 (the documented "omitted") is accepted too
+  const char* text;     ///< completes "it must be ..." ("" for any value)
+  bool or_zero = false; ///< 0 (the documented "off") is accepted too
 
   static constexpr Parameter_range any() {
     return {-std::numeric_limits<double>::infinity(),
@@ -229,6 +236,7 @@ struct Parameter_range {
   bool contains(double v) const {
     if (is_any()) return true;
     if (or_omitted && v == -1.0) return true;
+    if (or_zero && v == 0.0) return true;
     if (std::isnan(v)) return false;
     if (low_open ? !(v > low) : !(v >= low)) return false;
     if (high_open ? !(v < high) : !(v <= high)) return false;
