@@ -225,9 +225,15 @@ void add_object_lenses(const Magnify_request& r, const L4::Volume_3& volume, Len
     } else if (r.object_lens == "offset") { // objcli: the band of constant width around it
       o.band_width = s.object_band_width;
       o.band = r.object_band;
-      l.set.add(L4::Object_offset_lens_3(
-                    l.objects_volume, {id}, o.band_width, r.library.shape.plateau_fraction, 0.0,
-                    r.object_band == "harmonic", "label " + std::to_string(id)),
+      o.core_margin = s.object_core_margin; // cliwork: the core margin, the per-axis weights
+      const L4::Axis_weights_3& w = s.object_band_axis_weights;
+      o.band_axis_weights = Eigen::Vector3d(w[0], w[1], w[2]);
+      const L4::Object_offset_lens_3 lens(
+          l.objects_volume, {id}, o.band_width, r.library.shape.plateau_fraction, o.core_margin,
+          r.object_band == "harmonic", "label " + std::to_string(id));
+      l.set.add(o.band_axis_weights == Eigen::Vector3d::Ones()
+                    ? lens
+                    : lens.with_axis_weights(o.band_axis_weights),
                 strength);
     } else {
       L4::Skeleton_lens_result sk = L4::make_skeleton_lens(l.objects_volume, {id},
@@ -597,6 +603,8 @@ int magnify_and_write(const Magnify_request& r, Output_folder& folder, const Inp
                              .centre_skeleton(s.centre_skeleton)
                              .extend_skeleton(s.extend_skeleton)
                              .object_band_width(s.object_band_width)
+                             .object_core_margin(s.object_core_margin)
+                             .object_band_axis_weights(s.object_band_axis_weights)
                              .mesh_resolution(r.library.mesh_resolution);
   if (!r.compare) {
     L4::write_volume_report(folder.file("report.json"), report, report_np);

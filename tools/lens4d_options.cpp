@@ -228,6 +228,23 @@ std::vector<Option> data_options() {
                 r.object_band = v;
                 r.object_band_given = true;
               }),
+      // the offset lens's core margin and per-axis band weights (issue 13, cliwork)
+      param("object_core_margin", marking(number(LENS4D_FIELD(segmentation.object_core_margin)),
+                                          &R::object_offset_given)),
+      param("object_band_axis_weights",
+            marking<R>(
+                [](const lens4d::Parameter_info& p) -> lens4d::Setter<R> {
+                  const L4::internal::Parameter_range range = p.range;
+                  return [range](R& r, const std::string& n, const std::string& v) {
+                    const std::vector<double> w = parse_list(n, v, 3);
+                    for (double x : w)
+                      if (!range.contains(x))
+                        throw Usage_error(n + ": '" + v + "' must be " + range.text);
+                    r.segmentation.object_band_axis_weights = {{w[0], w[1], w[2]}};
+                    r.object_band_axis_weights_given = true;
+                  };
+                },
+                &R::object_offset_given)),
       program({"--object-magnification"}, "V",
               "the requested volume ratio of every --lens-labels object (voxels of FILE "
               "resampled, nearest): each object's lens height is searched until it is within "
@@ -302,6 +319,12 @@ void check_request(const Magnify_request& r) {
     throw Usage_error("--object-magnification needs --lens-labels FILE:ID[,ID...]");
   if (r.object_band_given && r.object_lens != "offset")
     throw Usage_error("--object-band-width and --object-band are for --object-lens offset");
+  if (r.object_offset_given && r.object_lens != "offset")
+    throw Usage_error(
+        "--object-core-margin and --object-band-axis-weights are for --object-lens offset");
+  if (r.object_band_axis_weights_given && r.object_band == "harmonic")
+    throw Usage_error("--object-band-axis-weights is for --object-band distance (the harmonic "
+                      "band has no per-axis width)");
   if (r.object_magnification && (r.magnification || r.height_mm || r.height_rel))
     throw Usage_error("give --object-magnification or --magnification / --height / "
                       "--height-mm, not both (the height is searched for the object's growth)");

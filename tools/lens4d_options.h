@@ -44,6 +44,8 @@ struct Magnify_request : Lens_request {
   /// --object-lens offset (objcli): the band's coordinate; whether a band option was given
   std::string object_band = "distance"; ///< distance | harmonic
   bool object_band_given = false;       ///< --object-band-width or --object-band given
+  /// --object-core-margin or --object-band-axis-weights given (cliwork); the weights given
+  bool object_offset_given = false, object_band_axis_weights_given = false;
 
   bool mesh3() const { return mesh_kind == "mesh3"; }
 };

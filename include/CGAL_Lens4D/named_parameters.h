@@ -46,6 +46,11 @@
 #define CGAL_LENS4D_OBJECT_LENS_NAMED_PARAMETER_LIST(X)                                            \
   X(object_band_width_t, object_band_width, object_band_width)
 
+// ---- offset object lens's core margin and per-axis band widths (issue 13, cliwork) ---------
+#define CGAL_LENS4D_OBJECT_OFFSET_NAMED_PARAMETER_LIST(X)                                          \
+  X(object_core_margin_t, object_core_margin, object_core_margin)                                  \
+  X(object_band_axis_weights_t, object_band_axis_weights, object_band_axis_weights)
+
 // X-macro list of the parameters that CGAL_Lens4D adds: (tag type, tag value, function name).
 #define CGAL_LENS4D_NAMED_PARAMETER_LIST(X)                                                        \
   X(lens_height_t, lens_height, lens_height)                                                       \
@@ -94,7 +99,8 @@
   CGAL_LENS4D_READER_NAMED_PARAMETER_LIST(X)                                                       \
   CGAL_LENS4D_REFINEMENT_NAMED_PARAMETER_LIST(X)                                                   \
   CGAL_LENS4D_SLICE_NAMED_PARAMETER_LIST(X)                                                        \
-  CGAL_LENS4D_OBJECT_LENS_NAMED_PARAMETER_LIST(X)
+  CGAL_LENS4D_OBJECT_LENS_NAMED_PARAMETER_LIST(X)                                                  \
+  CGAL_LENS4D_OBJECT_OFFSET_NAMED_PARAMETER_LIST(X)
 
 /// \file
 /// \ingroup PkgLens4DErrors

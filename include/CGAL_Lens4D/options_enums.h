@@ -6,6 +6,7 @@
 #ifndef CGAL_LENS4D_OPTIONS_ENUMS_H
 #define CGAL_LENS4D_OPTIONS_ENUMS_H
 
+#include <array>
 #include <iosfwd>
 #include <string>
 
@@ -17,6 +18,11 @@ namespace CGAL {
 namespace Lens4D {
 /// \addtogroup PkgLens4DErrors
 /// @{
+
+/// Three values, one per moment axis of an object, largest semi-axis first (named parameter
+/// `object_band_axis_weights` of the offset object lens,
+/// `Object_offset_lens_3::with_axis_weights()`).
+using Axis_weights_3 = std::array<double, 3>;
 
 /// Edge weights of the Laplacian of the texture transfer (named parameter `laplacian_weights`).
 enum class Laplacian_weights {

@@ -56,6 +56,8 @@ Json objects_json(const Volume_report& r) {
     if (o.lens == "offset") { // the offset lens's fall-off band (objcli)
       j["band_width_mm"] = o.band_width;
       j["band"] = o.band;
+      j["core_margin_mm"] = o.core_margin; // cliwork: the flat top's margin, the band's weights
+      j["band_axis_weights"] = vector_json(o.band_axis_weights);
     }
     j["axis_ratios"] = vector_json(o.axis_ratios);
     j["axis_spread"] = o.axis_spread;
@@ -116,6 +118,9 @@ Json parameter_json(const Options& o, const Segmentation_options& s, const std::
       {"centre_skeleton", [&] { return Json(s.centre_skeleton); }},
       {"extend_skeleton", [&] { return Json(s.extend_skeleton); }},
       {"object_band_width", [&] { return Json(s.object_band_width); }}, // --object-lens offset
+      // offset object lens (cliwork): core margin, per-axis band weights
+      {"object_core_margin", [&] { return Json(s.object_core_margin); }},
+      {"object_band_axis_weights", [&] { return Json(s.object_band_axis_weights); }},
   };
   const auto v = values.find(name);
   if (v == values.end())
@@ -154,7 +159,9 @@ Json parameters_json(const Volume_report& r, const Options& o, const Segmentatio
                            "lens_margin",
                            "centre_skeleton",
                            "extend_skeleton",
-                           "object_band_width"})
+                           "object_band_width",
+                           "object_core_margin",
+                           "object_band_axis_weights"})
     j[name] = parameter_json(o, s, name);
   return j;
 }

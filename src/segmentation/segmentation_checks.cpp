@@ -175,6 +175,10 @@ void Segmentation_options::validate() const {
     bad("lens_margin", lens_margin, "finite and >= 0 (mm)");
   if (!(object_band_width > 0) || !std::isfinite(object_band_width))
     bad("object_band_width", object_band_width, "finite and > 0 (mm)");
+  if (!(object_core_margin >= 0) || !std::isfinite(object_core_margin))
+    bad("object_core_margin", object_core_margin, "finite and >= 0 (mm)");
+  for (double w : object_band_axis_weights)
+    if (!(w > 0) || !std::isfinite(w)) bad("object_band_axis_weights", w, "finite and > 0");
   if (facet_angle != -1 && !(facet_angle > 0 && facet_angle <= 30))
     bad("mesh_facet_angle", facet_angle, "in (0, 30] degrees (or omitted)");
   for (auto p : {std::make_pair("mesh_facet_size", facet_size),

@@ -135,6 +135,8 @@ const std::map<std::string, std::pair<std::string, nlohmann::json>>& test_values
       {"centre_skeleton", {"false", false}},
       {"extend_skeleton", {"false", false}},
       {"object_band_width", {"7.5", 7.5}}, // with --object-lens offset (flags_and_aliases...)
+      {"object_core_margin", {"1.5", 1.5}},
+      {"object_band_axis_weights", {"1,0.5,0.25", nlohmann::json::array({1.0, 0.5, 0.25})}},
       // the surface block (lens4d surface)
       {"polycube_resolution", {"9", 9}},
       {"polycube_layers", {"2", 2}},
@@ -222,6 +224,8 @@ BOOST_AUTO_TEST_CASE(defaults_are_the_list) {
   BOOST_TEST(s.centre_skeleton == D::centre_skeleton);
   BOOST_TEST(s.extend_skeleton == D::extend_skeleton);
   BOOST_TEST(s.object_band_width == D::object_band_width);
+  BOOST_TEST(s.object_core_margin == D::object_core_margin);
+  BOOST_TEST((s.object_band_axis_weights == D::object_band_axis_weights));
   const I::Cover_options c;
   BOOST_TEST(c.resolution == D::polycube_resolution);
   BOOST_TEST(c.layers == D::polycube_layers);
@@ -407,6 +411,25 @@ BOOST_AUTO_TEST_CASE(ranges_are_usage_errors) {
        "--object-band-width and --object-band are for --object-lens offset"},
       {{"--object-lens", "offset", "--object-band", "cubic"}, "--object-band: unknown 'cubic'"},
       {{"--number-of-iterations", "0"}, "must be >= 1"},
+      // the offset lens's core margin and per-axis band weights (cliwork)
+      {{"--object-lens", "offset", "--object-core-margin", "-1"},
+       "--object-core-margin: '-1' must be finite and >= 0"},
+      {{"--object-lens", "offset", "--object-core-margin", "inf"},
+       "--object-core-margin: 'inf' is not a finite number"},
+      {{"--object-core-margin", "1"},
+       "--object-core-margin and --object-band-axis-weights are for --object-lens offset"},
+      {{"--object-lens", "offset", "--object-band-axis-weights", "1,0,1"},
+       "--object-band-axis-weights: '1,0,1' must be three values finite and > 0"},
+      {{"--object-lens", "offset", "--object-band-axis-weights", "1,-2,1"},
+       "must be three values finite and > 0"},
+      {{"--object-lens", "offset", "--object-band-axis-weights", "1,1"},
+       "--object-band-axis-weights needs 3 comma-separated numbers"},
+      {{"--object-lens", "offset", "--object-band-axis-weights", "1,x,1"},
+       "is not a list of finite numbers"},
+      {{"--object-band-axis-weights", "1,1,1"}, "are for --object-lens offset"},
+      {{"--object-lens", "offset", "--object-band", "harmonic", "--object-band-axis-weights",
+        "1,2,1"},
+       "--object-band-axis-weights is for --object-band distance"},
   });
 }
 
@@ -432,6 +455,72 @@ BOOST_AUTO_TEST_CASE(parser_keeps_todays_rules) {
   BOOST_TEST(r["parameters"]["linear_solver"] == "ldlt");
   BOOST_TEST(r["parameters"]["lens_profile"] == "spherical_cap");
   BOOST_TEST(r["lens"]["centre_mm"] == nlohmann::json::array({7.0, 6.0, 5.0})); // old spelling
+}
+
+// The offset lens's core margin and per-axis band weights reach the lens: on an ellipsoid
+// object (semi-axes 6, 3, 3 voxels along x, y, z), the report shows each object's values, and
+// each changes the object's growth (a 2 mm margin: another voxel count; a narrower band across
+// the long axis than along it: that axis grows more relative to the others than with equal
+// weights).
+BOOST_AUTO_TEST_CASE(offset_lens_flags_reach_the_lens) {
+  const std::string labels = "options_list/ellipsoid.nii";
+  if (!fs::exists(labels)) {
+    fs::create_directories("options_list");
+    L4::Volume_3 v = L4::make_volume({{28, 28, 28}}, {{1.0, 1.0, 1.0}}, Eigen::Vector3d(0, 0, 0),
+                                     L4::Voxel_type::UINT8, 0.0);
+    for (int k = 0; k < 28; ++k)
+      for (int j = 0; j < 28; ++j)
+        for (int i = 0; i < 28; ++i) {
+          const double x = (i - 13.5) / 6, y = (j - 13.5) / 3, z = (k - 13.5) / 3;
+          v(i, j, k) = x * x + y * y + z * z <= 1 ? 1 : 0;
+        }
+    v.is_label_image = true;
+    L4::write_volume(v, labels);
+  }
+  const auto object = [&](const Args& extra, const std::string& dir) {
+    Args a = {"magnify",
+              labels,
+              "--lens-labels",
+              labels + ":1",
+              "--object-lens",
+              "offset",
+              "--object-band-width",
+              "4",
+              "--profile",
+              "plateau",
+              "--mesh-resolution",
+              "14",
+              "--height",
+              "0.5",
+              "-q",
+              "--no-pictures",
+              "--no-mesh",
+              "--overwrite",
+              "--allow-folds"};
+    a.insert(a.end(), extra.begin(), extra.end());
+    const nlohmann::json r = run_report(a, {}, dir);
+    BOOST_TEST_REQUIRE(r["lens"]["objects"].size() == 1u);
+    return std::make_pair(r["parameters"], r["lens"]["objects"][0]);
+  };
+  const auto base = object({}, "offset_base");
+  const auto margin = object({"--object-core-margin", "2"}, "offset_margin");
+  const auto weights = object({"--object-band-axis-weights", "1,0.4,0.4"}, "offset_weights");
+  BOOST_TEST(base.first["object_core_margin"] == 0.0);
+  BOOST_TEST(base.second["core_margin_mm"] == 0.0);
+  BOOST_TEST(base.second["band_axis_weights"] == nlohmann::json::array({1.0, 1.0, 1.0}));
+  BOOST_TEST(margin.first["object_core_margin"] == 2.0);
+  BOOST_TEST(margin.second["core_margin_mm"] == 2.0);
+  BOOST_TEST(weights.first["object_band_axis_weights"] == nlohmann::json::array({1.0, 0.4, 0.4}));
+  BOOST_TEST(weights.second["band_axis_weights"] == nlohmann::json::array({1.0, 0.4, 0.4}));
+  const auto voxels = [](const nlohmann::json& o) { return o["voxels_after"].get<double>(); };
+  // (measured: 232 voxels after with the margin, 324 without, 226 before)
+  BOOST_TEST(std::abs(voxels(margin.second) - voxels(base.second)) > 10,
+             voxels(margin.second) << " vs " << voxels(base.second));
+  const auto elongation = [](const nlohmann::json& o) {
+    return o["axis_ratios"][0].get<double>() / o["axis_ratios"][2].get<double>();
+  };
+  BOOST_TEST(elongation(weights.second) > elongation(base.second) + 1e-3,
+             elongation(weights.second) << " vs " << elongation(base.second));
 }
 
 namespace {

@@ -48,6 +48,9 @@ struct Object_lens_report {
   double requested_volume_ratio = 0; ///< --object-magnification (0: not given)
   double band_width = 0;             ///< offset: the fall-off band's width (mm; 0: other lens)
   std::string band;                  ///< offset: distance | harmonic (the band's coordinate)
+  double core_margin = 0;            ///< offset: mm by which the flat top extends the object
+  /// offset: the band's weights along the object's moment axes (largest semi-axis first)
+  Eigen::Vector3d band_axis_weights = Eigen::Vector3d::Ones();
 };
 
 /// What a report is made of besides the named parameters: the run's inputs and results.

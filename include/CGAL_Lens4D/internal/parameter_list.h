@@ -175,7 +175,18 @@
     CGAL_LENS4D_RANGE(0, true, CGAL_LENS4D_INF, true, "finite and > 0"), "--object-band-width",    \
     "", "W", "12",                                                                                 \
     "width of the offset object lens's fall-off band around each object (--object-lens offset), "  \
-    "> 0")
+    "> 0")                                                                                         \
+  /* ---- offset object lens: core margin, per-axis band widths (issue 13, cliwork) ---- */        \
+  X(object_core_margin, double, 0.0, "`0`", "mm",                                                  \
+    CGAL_LENS4D_RANGE(0, false, CGAL_LENS4D_INF, true, "finite and >= 0"), "--object-core-margin", \
+    "", "M", "0",                                                                                  \
+    "millimetres by which the offset object lens's flat top extends beyond each object "           \
+    "(--object-lens offset), >= 0")                                                                \
+  X(object_band_axis_weights, Axis_weights_3, (Axis_weights_3{{1.0, 1.0, 1.0}}), "`(1, 1, 1)`",    \
+    "1", CGAL_LENS4D_RANGE(0, true, CGAL_LENS4D_INF, true, "three values finite and > 0"),         \
+    "--object-band-axis-weights", "", "W1,W2,W3", "1,1,1",                                         \
+    "weights w of the object's moment axes (largest semi-axis first): the offset lens's band is "  \
+    "w_i / max w times its width along axis i (distance band only); equal weights: none")
 
 // ---- volspeed (issue 10 item 2): the surface lens's own named parameters ----------------------
 // The rows of `make_polycube_cover()` / `make_bounding_box_cover()` (polycube_cover.h) and of

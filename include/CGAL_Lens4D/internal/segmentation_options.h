@@ -10,6 +10,7 @@
 #define CGAL_LENS4D_INTERNAL_SEGMENTATION_OPTIONS_H
 
 #include <CGAL_Lens4D/named_parameters.h>
+#include <CGAL_Lens4D/options_enums.h>
 
 #include <iosfwd>
 #include <vector>
@@ -19,10 +20,13 @@ namespace Lens4D {
 namespace internal {
 
 struct Segmentation_options {
-  double lens_margin = 0.0;           ///< mm added to d_m (>= 0)
-  bool extend_skeleton = true;        ///< extend skeleton ends along their tangent to the boundary
-  bool centre_skeleton = true;        ///< move the flow's skeleton onto the medial ridge
-  double object_band_width = 12.0;    ///< mm: the offset object lens's fall-off band (> 0)
+  double lens_margin = 0.0;        ///< mm added to d_m (>= 0)
+  bool extend_skeleton = true;     ///< extend skeleton ends along their tangent to the boundary
+  bool centre_skeleton = true;     ///< move the flow's skeleton onto the medial ridge
+  double object_band_width = 12.0; ///< mm: the offset object lens's fall-off band (> 0)
+  // offset object lens (issue 13, cliwork): its core margin and per-axis band weights
+  double object_core_margin = 0.0; ///< mm added around the object for its flat top (>= 0)
+  Axis_weights_3 object_band_axis_weights{{1.0, 1.0, 1.0}}; ///< finite, > 0; ones: none
   double facet_angle = -1;            ///< degrees; default 25 (boundary) / 30 (tet mesh)
   double facet_size = -1;             ///< mm; default 2 s (boundary) / 6 s (tet mesh)
   double facet_distance = -1;         ///< mm; default 0.5 s (boundary) / 1.5 s (tet mesh)
@@ -50,6 +54,10 @@ Segmentation_options read_segmentation_options(const NP& np) {
       choose_parameter(get_parameter(np, internal_np::centre_skeleton), d.centre_skeleton);
   o.object_band_width =
       choose_parameter(get_parameter(np, internal_np::object_band_width), d.object_band_width);
+  o.object_core_margin =
+      choose_parameter(get_parameter(np, internal_np::object_core_margin), d.object_core_margin);
+  o.object_band_axis_weights = choose_parameter(
+      get_parameter(np, internal_np::object_band_axis_weights), d.object_band_axis_weights);
   o.facet_angle = choose_parameter(get_parameter(np, internal_np::mesh_facet_angle), d.facet_angle);
   o.facet_size = choose_parameter(get_parameter(np, internal_np::mesh_facet_size), d.facet_size);
   o.facet_distance =
