@@ -122,9 +122,28 @@ double Lens_set_3::normalized_distance(const Point_3& p, std::size_t* which) con
 }
 
 namespace internal {
+double profile_rim_slope_ratio(Lens_profile p, const Profile_shape& shape) {
+  switch (p) {
+  case Lens_profile::SPHERICAL_CAP:
+    return 1.0; // vertical at the rim: its steepest slope
+  case Lens_profile::CUT_GAUSSIAN: {
+    // f'(d) = -(2 d / w^2) exp(-d^2 / w^2) / (1 - exp(-1 / w^2)): |f'| is largest at
+    // d = w / sqrt(2) when that is inside the lens (else at the rim), and the ratio of the rim's
+    // slope to it, sqrt(2) / w exp(1/2 - 1 / w^2), needs no normalization (no underflow)
+    const double w = shape.gaussian_width;
+    if (w >= std::sqrt(2.0)) return 1.0;
+    return std::sqrt(2.0) / w * std::exp(0.5 - 1.0 / (w * w));
+  }
+  case Lens_profile::SMOOTH_BUMP: // (1 - d^2)^3: slope 0 at the rim
+  case Lens_profile::PLATEAU:     // the quintic smoothstep: slope 0 at both ends, any t
+  case Lens_profile::PAPER:       // no rim: exp(-(1 - d)^2) is smooth through d = 1
+    return 0.0;
+  }
+  return 0.0;
+}
+
 bool profile_has_rim_kink(Lens_profile p, const Profile_shape& shape) {
-  (void)shape; // the cut Gaussian's slope at 1 is not 0 for any width, the plateau's always is
-  return p == Lens_profile::SPHERICAL_CAP || p == Lens_profile::CUT_GAUSSIAN;
+  return profile_rim_slope_ratio(p, shape) > rim_kink_slope_ratio;
 }
 
 std::vector<double> compute_lens_heights(const std::vector<Point_3>& points,

@@ -1,7 +1,11 @@
 // Named parameters: defaults, chaining order, CGAL's parameters mixed in.
 #include "test_support.h"
 
+#include <CGAL_Lens4D/lens_heights.h>
 #include <CGAL_Lens4D/magnify.h>
+
+#include <algorithm>
+#include <cmath>
 
 using namespace lens4d_test;
 namespace P = CGAL::Lens4D::parameters;
@@ -134,6 +138,48 @@ BOOST_AUTO_TEST_CASE(enum_names_round_trip) {
                  L4::Linear_solver::SPARSE_LU})
     BOOST_TEST((L4::linear_solver_from_name(L4::linear_solver_name(s)) == s));
   check_error([] { L4::flattening_weights_from_name("arap"); }, L4::Error_code::INVALID_PARAMETER);
+}
+
+// profile_has_rim_kink() follows the profile's shape: its relative rim slope agrees with finite
+// differences of profile_value() (the rim slope over the steepest slope sampled on [0, 1]) for
+// every profile and several widths and plateau fractions, and the cut Gaussian's kink goes away
+// for narrow widths (its slope at the rim is then negligible) but not for wide ones.
+BOOST_AUTO_TEST_CASE(rim_kink_follows_the_profile_shape) {
+  using L = L4::Lens_profile;
+  const auto numeric_ratio = [](L p, const L4::Profile_shape& s) {
+    const double h = 1e-7;
+    const double rim = std::abs(L4::profile_value(p, 1 - h, s) - L4::profile_value(p, 1, s)) / h;
+    double steepest = rim;
+    for (int i = 0; i < 100000; ++i) {
+      const double d = (i + 0.5) / 100000;
+      steepest = std::max(
+          steepest,
+          std::abs(L4::profile_value(p, d + h, s) - L4::profile_value(p, d - h, s)) / (2 * h));
+    }
+    return rim / steepest;
+  };
+  for (L p : {L::CUT_GAUSSIAN, L::SMOOTH_BUMP, L::PLATEAU, L::PAPER, L::SPHERICAL_CAP})
+    for (double w : {0.1, 0.25, 0.3, 0.4, 0.6, 1.0, 2.0, 10.0})
+      for (double t : {0.0, 0.5, 0.9}) {
+        L4::Profile_shape s;
+        s.gaussian_width = w;
+        s.plateau_fraction = t;
+        const double a = L4::internal::profile_rim_slope_ratio(p, s), n = numeric_ratio(p, s);
+        BOOST_TEST_CONTEXT(L4::profile_name(p) << " w " << w << " t " << t) {
+          // the cap's numeric slope at 1 - h is sqrt(2 / h), not infinite: the ratio is 1 either
+          // way
+          BOOST_TEST(std::abs(a - n) <= 1e-3 + 1e-3 * a, a << " vs " << n);
+          BOOST_TEST(L4::internal::profile_has_rim_kink(p, s) ==
+                     (n > L4::internal::rim_kink_slope_ratio));
+        }
+      }
+  L4::Profile_shape narrow, wide;
+  narrow.gaussian_width = 0.25;
+  wide.gaussian_width = 3;
+  BOOST_TEST(!L4::internal::profile_has_rim_kink(L::CUT_GAUSSIAN, narrow));
+  BOOST_TEST(L4::internal::profile_has_rim_kink(L::CUT_GAUSSIAN, wide));
+  BOOST_TEST(L4::internal::profile_has_rim_kink(L::CUT_GAUSSIAN, L4::Profile_shape()));
+  BOOST_TEST(L4::internal::profile_rim_slope_ratio(L::CUT_GAUSSIAN, wide) == 1.0);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
