@@ -348,7 +348,7 @@ BOOST_AUTO_TEST_CASE(exit_0_on_nonsense) {
        {"surface", kCube, "--centre-vertex", "0", "--radius-mm", "3", "--magnification", "0.5",
         "-o", o},
        2,
-       "must be > 1",
+       "must be 0 (no search) or finite and >= 1", // focus_zoom's range (0: no search)
        o},
       {N, "apply: empty DEFORMATION", {"apply", "", kV, "-o", o}, 2, "empty path", o},
       {N, "info: empty INPUT", {"info", ""}, 2, "INPUT is empty", ""},
