@@ -4,15 +4,18 @@
 // The reference set-up of bench_compare: unit box, a grid of n^3 vertices (30^3; 12^3 with
 // --quick), a sphere lens of r = 0.3 at the centre. For each profile and target zoom (2, 3, 4)
 // the 4D lens's height is searched by `magnification(m)` (tolerance 1%), without refinement and
-// with `refinement_stretch_ratio(R)` for each R asked (each trial of the search refines for
-// its own heights). Per row: cells of the mesh the result was computed on, flattening
-// iterations, focus / transition / context s1/s3 mean by output position, inverted cells in
-// texture / output, the final run's time and the whole search's.
+// with `refinement_stretch_ratio(R)` for each R asked and with `refinement_curvature(K)` alone
+// for each K asked (each trial of the search refines for its own heights). Per row: cells of the
+// mesh the result was computed on, flattening iterations, focus / transition / context s1/s3 mean
+// by output position, inverted cells in texture / output, the final run's time and the whole
+// search's.
 //
-// usage: bench_refinement [--quick] [--csv DIR] [--ratios R1,R2,..] [--zooms Z1,..]
-//                         [--profiles NAME,..]
-//   --quick:   12^3 grid, zoom 2 and 3, cut_gaussian and smooth_bump, R = 1.5 (for ctest)
+// usage: bench_refinement [--quick] [--csv DIR] [--ratios R1,R2,..] [--curvatures K1,..]
+//                         [--zooms Z1,..] [--profiles NAME,..] [--grid N]
+//   --quick:   12^3 grid, zoom 2 and 3, cut_gaussian and smooth_bump, R = 1.5, K = 0.04 (ctest)
 //   --csv DIR: also write the table as DIR/refinement.csv
+//   --grid N:  an N^3 grid instead (the discretisation share of the focus figures: the focus
+//              mean of the unrefined mesh at 20, 30, 40, 50, 60 with --ratios 0 --curvatures 0)
 #include <CGAL_Lens4D/grid_tetrahedralization.h>
 #include <CGAL_Lens4D/magnify.h>
 
@@ -33,10 +36,11 @@ namespace {
 
 const L4::Sphere_lens_3 kLens(L4::Point_3(0.5, 0.5, 0.5), 0.3);
 constexpr double kTolerance = 0.01; // relative, of the measured centre zoom
+constexpr double kCurvature = 0.04; // the curvature criterion's row (refinement_curvature)
 
 struct Row {
   std::string profile, status = "ok", note;
-  double target = 0, ratio = 0, height = 0, zoom = 0;
+  double target = 0, ratio = 0, curvature = 0, height = 0, zoom = 0;
   std::size_t cells = 0, inv_t = 0, inv_o = 0;
   int iterations = 0, evaluations = 0, rounds = 0;
   bool cap = false;
@@ -47,18 +51,22 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-Row run(const L4::Tetrahedral_mesh_3& mesh, L4::Lens_profile profile, double target, double ratio) {
+// One row; a criterion is (R, K): `refinement_stretch_ratio` R, `refinement_curvature` K (0: off).
+Row run(const L4::Tetrahedral_mesh_3& mesh, L4::Lens_profile profile, double target, double ratio,
+        double curvature) {
   Row row;
   row.profile = L4::profile_name(profile);
   row.target = target;
   row.ratio = ratio;
+  row.curvature = curvature;
   const auto t0 = std::chrono::steady_clock::now();
   try {
     const L4::Magnification_result r = L4::magnify(mesh, kLens,
                                                    P::magnification(target)
                                                        .magnification_tolerance(kTolerance)
                                                        .lens_profile(profile)
-                                                       .refinement_stretch_ratio(ratio));
+                                                       .refinement_stretch_ratio(ratio)
+                                                       .refinement_curvature(curvature));
     row.search = seconds_since(t0);
     const L4::Distortion_report& d = r.distortion;
     row.height = r.lens_heights.at(0);
@@ -85,25 +93,28 @@ Row run(const L4::Tetrahedral_mesh_3& mesh, L4::Lens_profile profile, double tar
 }
 
 void print_row(const Row& r) {
-  char ratio[16] = "off";
+  char ratio[16] = "off", curvature[16] = "off";
   if (r.ratio > 0) std::snprintf(ratio, sizeof ratio, "%.2f", r.ratio);
+  if (r.curvature > 0) std::snprintf(curvature, sizeof curvature, "%.3f", r.curvature);
   if (r.status != "ok") {
-    std::printf("%-14s %4.1f %5s  %s (%.1f s): %.160s\n", r.profile.c_str(), r.target, ratio,
-                r.status.c_str(), r.search, r.note.c_str());
+    std::printf("%-14s %4.1f %5s %5s  %s (%.1f s): %.160s\n", r.profile.c_str(), r.target, ratio,
+                curvature, r.status.c_str(), r.search, r.note.c_str());
     return;
   }
-  std::printf("%-14s %4.1f %5s %6.3f %6.3f %8zu %3d%s %4d %6.3f %6.3f %6.3f %5zu %5zu %7.2f %7.1f "
-              "%3d\n",
-              r.profile.c_str(), r.target, ratio, r.height, r.zoom, r.cells, r.rounds,
-              r.cap ? "*" : " ", r.iterations, r.focus, r.transition, r.context, r.inv_t, r.inv_o,
-              r.time, r.search, r.evaluations);
+  std::printf(
+      "%-14s %4.1f %5s %5s %6.3f %6.3f %8zu %3d%s %4d %6.3f %6.3f %6.3f %5zu %5zu %7.2f %7.1f "
+      "%3d\n",
+      r.profile.c_str(), r.target, ratio, curvature, r.height, r.zoom, r.cells, r.rounds,
+      r.cap ? "*" : " ", r.iterations, r.focus, r.transition, r.context, r.inv_t, r.inv_o, r.time,
+      r.search, r.evaluations);
 }
 
 void csv_row(std::ostream& s, const Row& r) {
-  s << r.profile << "," << r.target << "," << r.ratio << ",\"" << r.status << "\"," << r.height
-    << "," << r.zoom << "," << r.cells << "," << r.rounds << "," << r.cap << "," << r.iterations
-    << "," << r.focus << "," << r.transition << "," << r.context << "," << r.inv_t << "," << r.inv_o
-    << "," << r.time << "," << r.search << "," << r.evaluations << ",\"" << r.note << "\"\n";
+  s << r.profile << "," << r.target << "," << r.ratio << "," << r.curvature << ",\"" << r.status
+    << "\"," << r.height << "," << r.zoom << "," << r.cells << "," << r.rounds << "," << r.cap
+    << "," << r.iterations << "," << r.focus << "," << r.transition << "," << r.context << ","
+    << r.inv_t << "," << r.inv_o << "," << r.time << "," << r.search << "," << r.evaluations
+    << ",\"" << r.note << "\"\n";
 }
 
 std::vector<std::string> split(const std::string& s) {
@@ -117,8 +128,9 @@ std::vector<std::string> split(const std::string& s) {
 
 struct Bench_refinement_options {
   bool quick = false;
+  int grid = 0; // vertices per axis (0: 30, 12 with --quick)
   std::string csv_dir;
-  std::vector<double> ratios, zooms;
+  std::vector<double> ratios, curvatures, zooms;
   std::vector<L4::Lens_profile> profiles;
 };
 
@@ -130,9 +142,14 @@ bool parse(int argc, char** argv, Bench_refinement_options& o) {
       o.quick = true;
     else if (a == "--csv" && has_value)
       o.csv_dir = argv[++i];
+    else if (a == "--grid" && has_value)
+      o.grid = std::stoi(argv[++i]);
     else if (a == "--ratios" && has_value)
       for (const std::string& x : split(argv[++i]))
         o.ratios.push_back(std::stod(x));
+    else if (a == "--curvatures" && has_value)
+      for (const std::string& x : split(argv[++i]))
+        o.curvatures.push_back(std::stod(x));
     else if (a == "--zooms" && has_value)
       for (const std::string& x : split(argv[++i]))
         o.zooms.push_back(std::stod(x));
@@ -141,12 +158,14 @@ bool parse(int argc, char** argv, Bench_refinement_options& o) {
         o.profiles.push_back(L4::profile_from_name(x));
     else {
       std::fprintf(stderr, "usage: bench_refinement [--quick] [--csv DIR] [--ratios R1,..] "
-                           "[--zooms Z1,..] [--profiles NAME,..]\n");
+                           "[--curvatures K1,..] [--zooms Z1,..] [--profiles NAME,..] "
+                           "[--grid N]\n");
       return false;
     }
   }
   using L = L4::Lens_profile;
-  if (o.ratios.empty()) o.ratios = o.quick ? std::vector<double>{1.5} : std::vector<double>{1.5};
+  if (o.ratios.empty()) o.ratios = {1.5};
+  if (o.curvatures.empty()) o.curvatures = {kCurvature};
   if (o.zooms.empty())
     o.zooms = o.quick ? std::vector<double>{2.0, 3.0} : std::vector<double>{2.0, 3.0, 4.0};
   if (o.profiles.empty())
@@ -162,7 +181,7 @@ int main(int argc, char** argv) {
   Bench_refinement_options o;
   try {
     if (!parse(argc, argv, o)) return 2;
-    const int n = o.quick ? 12 : 30;
+    const int n = o.grid > 1 ? o.grid : o.quick ? 12 : 30;
     const L4::Tetrahedral_mesh_3 mesh =
         L4::make_grid_tetrahedral_mesh({0, 0, 0}, {1, 1, 1}, n, n, n);
     std::unique_ptr<std::ofstream> csv;
@@ -172,28 +191,33 @@ int main(int argc, char** argv) {
       csv = std::make_unique<std::ofstream>(o.csv_dir + "/refinement.csv");
       if (!*csv) throw L4::Error(L4::Error_code::IO_ERROR, "cannot write into " + o.csv_dir);
       *csv << "# bench_refinement: " << n << "^3 grid, unit box, sphere r = 0.3 at the centre\n"
-           << "profile,target_zoom,ratio,status,H,zoom,cells,rounds,cap,iterations,focus_mean,"
+           << "profile,target_zoom,ratio,curvature,status,H,zoom,cells,rounds,cap,iterations,focus_"
+              "mean,"
               "transition_mean,context_mean,inverted_texture,inverted_output,time_s,search_s,"
               "evaluations,note\n";
     }
     std::printf("== Refinement of stretched cells: %d^3 grid (%zu cells), unit box, sphere r = "
                 "0.3 at the centre; s1/s3 means by output region ==\n",
                 n, mesh.number_of_cells());
-    std::printf("%-14s %4s %5s %6s %6s %8s %4s %4s %6s %6s %6s %5s %5s %7s %7s %3s\n", "profile",
-                "zoom", "R", "H", "zoom", "cells", "rnd", "iter", "foc.mn", "tr.mn", "ctx.mn",
-                "inv.t", "inv.o", "time", "search", "ev");
+    std::printf("%-14s %4s %5s %5s %6s %6s %8s %4s %4s %6s %6s %6s %5s %5s %7s %7s %3s\n",
+                "profile", "zoom", "R", "K", "H", "zoom", "cells", "rnd", "iter", "foc.mn", "tr.mn",
+                "ctx.mn", "inv.t", "inv.o", "time", "search", "ev");
     for (L4::Lens_profile p : o.profiles)
       for (double z : o.zooms) {
-        std::vector<double> ratios = {0.0};
-        ratios.insert(ratios.end(), o.ratios.begin(), o.ratios.end());
-        for (double R : ratios) {
-          const Row row = run(mesh, p, z, R);
+        std::vector<std::pair<double, double>> criteria = {{0.0, 0.0}};
+        for (double R : o.ratios)
+          if (R > 0) criteria.emplace_back(R, 0.0);
+        for (double K : o.curvatures)
+          if (K > 0) criteria.emplace_back(0.0, K);
+        for (const auto& RK : criteria) {
+          const Row row = run(mesh, p, z, RK.first, RK.second);
           print_row(row);
           std::fflush(stdout);
           if (csv) csv_row(*csv, row);
         }
       }
-    std::printf("(R: refinement_stretch_ratio, off: no refinement; zoom: centre magnification "
+    std::printf("(R: refinement_stretch_ratio, K: refinement_curvature, off: no refinement; zoom: "
+                "centre magnification "
                 "reached within %.0f%%; cells: of the mesh the result is on; rnd: refinement "
                 "rounds of the final run, * when stopped by the cell cap (4x); iter: flattening "
                 "iterations; time: final run incl. refinement (s); search: whole zoom search (s); "

@@ -8,8 +8,13 @@ namespace results {
 
 namespace {
 
-std::string ratio_label(double r) {
-  return r > 0 ? fmt(r, 2) : "off";
+// The row's criterion: "off", "R = 1.50" (stretch ratio) or "K = 0.030" (curvature).
+std::string criterion_label(const Record& r) {
+  const double R = r.num("ratio"), K = r.str("curvature").empty() ? 0 : r.num("curvature");
+  if (R > 0 && K > 0) return "R = " + fmt(R, 2) + ", K = " + fmt(K, 3);
+  if (R > 0) return "R = " + fmt(R, 2);
+  if (K > 0) return "K = " + fmt(K, 3);
+  return "off";
 }
 
 // The largest zoom reached without folds, from an out-of-reach row's note ("" when absent).
@@ -20,11 +25,12 @@ std::string reached_note(const Record& r) {
   return " (largest " + fmt(std::atof(note.c_str() + at + key.size()), 2) + ")";
 }
 
-// Largest target zoom reached without folds, per profile and ratio.
-std::map<std::pair<std::string, double>, double> largest_reached(const std::vector<Record>& rows) {
-  std::map<std::pair<std::string, double>, double> best;
+// Largest target zoom reached without folds, per profile and criterion.
+std::map<std::pair<std::string, std::string>, double>
+largest_reached(const std::vector<Record>& rows) {
+  std::map<std::pair<std::string, std::string>, double> best;
   for (const Record& r : rows) {
-    double& b = best[{r.str("profile"), r.num("ratio")}];
+    double& b = best[{r.str("profile"), criterion_label(r)}];
     const bool clean = r.ok() && r.num("inverted_texture") == 0 && r.num("inverted_output") == 0;
     if (clean) b = std::max(b, r.num("target_zoom"));
   }
@@ -53,40 +59,41 @@ void refinement_section(const std::string& data, std::ostringstream& md) {
         "the input's piecewise-linear one; resolving the cap's vertical rim made the harmonic "
         "transfer fold just outside it (negative 4D cotangent weights).\n\n";
   const auto best = largest_reached(rows);
-  md << "| profile | largest target zoom without folds, R off | with R |\n|---|---|---|\n";
+  md << "| profile | largest target zoom without folds, off | with refinement |\n|---|---|---|\n";
   std::vector<std::string> profiles;
   for (const Record& r : rows)
     if (std::find(profiles.begin(), profiles.end(), r.str("profile")) == profiles.end())
       profiles.push_back(r.str("profile"));
   for (const std::string& p : profiles) {
-    md << "| " << p << " | " << fmt(best.count({p, 0.0}) ? best.at({p, 0.0}) : kNaN, 1) << " |";
+    md << "| " << p << " | " << fmt(best.count({p, "off"}) ? best.at({p, "off"}) : kNaN, 1) << " |";
     for (const auto& b : best)
-      if (b.first.first == p && b.first.second > 0)
-        md << " " << fmt(b.second, 1) << " (R = " << ratio_label(b.first.second) << ")";
+      if (b.first.first == p && b.first.second != "off")
+        md << " " << fmt(b.second, 1) << " (" << b.first.second << ")";
     md << " |\n";
   }
   // zoom 2: the focus mean and the cell count with refinement against without
   md << "\nAt target zoom 2, focus s1/s3 mean and cells with refinement against without:";
   const char* sep = " ";
   for (const Record& on : rows) {
-    if (!(on.num("ratio") > 0) || on.num("target_zoom") != 2 || !on.ok()) continue;
+    if (criterion_label(on) == "off" || on.num("target_zoom") != 2 || !on.ok()) continue;
     for (const Record& off : rows)
-      if (off.str("profile") == on.str("profile") && off.num("ratio") == 0 &&
+      if (off.str("profile") == on.str("profile") && criterion_label(off) == "off" &&
           off.num("target_zoom") == 2 && off.ok()) {
-        md << sep << on.str("profile") << " " << fmt(off.num("focus_mean")) << " -> "
-           << fmt(on.num("focus_mean")) << " ("
+        md << sep << on.str("profile") << " " << criterion_label(on) << " "
+           << fmt(off.num("focus_mean")) << " -> " << fmt(on.num("focus_mean")) << " ("
            << fmt(100 * (on.num("focus_mean") / off.num("focus_mean") - 1), 1) << "%, cells x"
-           << fmt(on.num("cells") / off.num("cells"), 2) << ")";
+           << fmt(on.num("cells") / off.num("cells"), 2) << ", final run's time x"
+           << fmt(on.num("time_s") / off.num("time_s"), 1) << ")";
         sep = "; ";
       }
   }
   md << ".\n";
-  md << "\n| profile | target zoom | R | H | zoom | cells | rounds | iter | focus mean | "
+  md << "\n| profile | target zoom | criterion | H | zoom | cells | rounds | iter | focus mean | "
         "transition mean | context mean | inverted t / o | time s | search s |\n"
      << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const Record& r : rows) {
     md << "| " << r.str("profile") << " | " << fmt(r.num("target_zoom"), 1) << " | "
-       << ratio_label(r.num("ratio")) << " | ";
+       << criterion_label(r) << " | ";
     if (!r.ok()) {
       md << r.str("status") << reached_note(r) << " | | | | | | | | | | "
          << fmt(r.num("search_s"), 1) << " |\n";

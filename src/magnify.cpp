@@ -223,7 +223,8 @@ Magnification_result magnify_once(Precomputation_data& d, const Lens_set_3& lens
 // is the one without refinement, bit for bit.
 Magnification_result magnify_once_refined(Precomputation_data& d, const Lens_set_3& lenses,
                                           const Options& o, bool warm) {
-  if (o.refinement_stretch_ratio == 0) return magnify_once(d, lenses, o, warm);
+  if (o.refinement_stretch_ratio == 0 && o.refinement_curvature == 0)
+    return magnify_once(d, lenses, o, warm);
   const Time_point t0 = now();
   Refinement_result refined = refine_stretched_cells(d.mesh, lenses, o);
   if (!refined.statistics.refined()) {

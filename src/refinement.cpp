@@ -51,7 +51,8 @@ public:
   Refiner(Tetrahedral_mesh_3& m, std::vector<double>& h, std::vector<std::array<Index, 2>>& edges,
           const Lens_set_3& lenses, const Options& o)
       : m_(m), h_(h), edges_(edges), lenses_(lenses), o_(o), incident_(m.points.size()),
-        kink_(profile_has_rim_kink(o.profile, o.shape)) {
+        kink_(profile_has_rim_kink(o.profile, o.shape)), ratio_(o.refinement_stretch_ratio),
+        curvature_(o.refinement_curvature) {
     rest_.reserve(m.cells.size() * 2);
     for (std::size_t c = 0; c < m.cells.size(); ++c) {
       const Cell& t = m.cells[c];
@@ -68,6 +69,38 @@ public:
   }
   double rest(Index a, Index b) const { return rest_.at(edge_key(a, b)); }
   double stretch(Index a, Index b) const { return length4(a, b) / rest(a, b); }
+
+  // The lens's height at the midpoint of edge ab (kept: a bisection of ab gives it to the new
+  // vertex, and the curvature criterion asks for it every round).
+  double midpoint_height(Index a, Index b) {
+    const auto it = mid_h_.find(edge_key(a, b));
+    if (it != mid_h_.end()) return it->second;
+    const Point_3 p = 0.5 * (m_.points[a] + m_.points[b]);
+    const double h = compute_lens_heights({p}, lenses_, o_.profile, o_.lens_height, o_.shape)[0];
+    mid_h_.emplace(edge_key(a, b), h);
+    return h;
+  }
+
+  // Curvature of the lift along edge ab: the distance of the lifted midpoint from the lifted
+  // chord, |h(m) - (h_a + h_b) / 2|, over the edge's 3D length (about h'' L / 8: the error of
+  // the piecewise-linear lift's slope on the edge). Edges across a profile kink do not count:
+  // their deviation is the kink's, which the kink rule keeps.
+  double curvature(Index a, Index b) {
+    const double dev = std::abs(midpoint_height(a, b) - 0.5 * (h_[a] + h_[b]));
+    if (dev == 0 || crosses_kink(a, b)) return 0;
+    return dev / (m_.points[a] - m_.points[b]).norm();
+  }
+
+  // Whether cell c is marked: an edge stretched beyond the ratio R (when R > 0) or an edge
+  // whose lift is curved beyond the curvature threshold (when it is > 0).
+  bool marked(Index c) {
+    if (ratio_ > 0 && cell_stretch(c) > ratio_) return true;
+    if (!(curvature_ > 0)) return false;
+    const Cell& t = m_.cells[c];
+    for (const auto& e : kEdges)
+      if (curvature(t[e[0]], t[e[1]]) > curvature_) return true;
+    return false;
+  }
 
   // Largest stretch of the cell's edges.
   double cell_stretch(Index c) const {
@@ -141,7 +174,8 @@ public:
     m_.points.push_back(p);
     m_.texture.push_back(0.5 * (m_.texture[a] + m_.texture[b]));
     m_.is_boundary.push_back(boundary ? 1 : 0);
-    h_.push_back(compute_lens_heights({p}, lenses_, o_.profile, o_.lens_height, o_.shape)[0]);
+    h_.push_back(midpoint_height(a, b));
+    mid_h_.erase(edge_key(a, b));
     incident_.emplace_back();
     edges_.push_back({a, b});
     const double l = rest(a, b);
@@ -188,10 +222,9 @@ public:
   // One round: each marked cell (still marked when its turn comes) bisects the terminal edge
   // of its propagation path, unless that edge crosses a profile kink (the cell is left as it
   // is). False when the cap stopped it.
-  bool round(const std::vector<Index>& marked, double ratio, std::size_t cap,
-             std::size_t& bisected) {
-    for (Index c : marked) {
-      if (!(cell_stretch(c) > ratio)) continue;
+  bool round(const std::vector<Index>& cells, std::size_t cap, std::size_t& bisected) {
+    for (Index c : cells) {
+      if (!marked(c)) continue;
       const Edge e = terminal_edge(c);
       if (crosses_kink(e.a, e.b)) continue; // a kink is not resolved: its wall would fold
       cells_around(e.a, e.b, around_);
@@ -202,13 +235,13 @@ public:
     return true;
   }
 
-  std::vector<Index> marked_cells(double ratio, double* largest) const {
+  // The marked cells (`marked`); `largest`: the largest stretch of an edge.
+  std::vector<Index> marked_cells(double* largest) {
     std::vector<Index> out;
     double s_max = 1;
     for (std::size_t c = 0; c < m_.cells.size(); ++c) {
-      const double s = cell_stretch(Index(c));
-      s_max = std::max(s_max, s);
-      if (s > ratio) out.push_back(Index(c));
+      s_max = std::max(s_max, cell_stretch(Index(c)));
+      if (marked(Index(c))) out.push_back(Index(c));
     }
     if (largest) *largest = s_max;
     return out;
@@ -222,14 +255,24 @@ private:
   const Options& o_;
   std::vector<std::vector<Index>> incident_;
   std::unordered_map<Edge_key, double> rest_;
+  std::unordered_map<Edge_key, double> mid_h_; // lens height at an edge's midpoint
   std::vector<Index> around_;
-  bool kink_; // the profile's slope jumps at the rim (profile_has_rim_kink)
+  bool kink_;                // the profile's slope jumps at the rim (profile_has_rim_kink)
+  double ratio_, curvature_; // the criteria (0: that one is off)
 };
 
 } // namespace
 
 void validate_refinement_options(const Options& o) {
-  const double r = o.refinement_stretch_ratio;
+  const double r = o.refinement_stretch_ratio, k = o.refinement_curvature;
+  if (!(k >= 0) || !std::isfinite(k)) {
+    std::ostringstream s;
+    s << "parameter refinement_curvature = " << k
+      << " is invalid: it must be finite and >= 0 (a midpoint deviation over an edge length)";
+    throw Error(std::isnan(k) ? Error_code::NON_FINITE_INPUT : Error_code::INVALID_PARAMETER,
+                s.str());
+  }
+  if (r == 0 && k > 0) return; // the curvature criterion alone
   if (!(r > 1) || !std::isfinite(r)) {
     std::ostringstream s;
     s << "parameter refinement_stretch_ratio = " << r
@@ -250,26 +293,25 @@ Refinement_result refine_stretched_cells(const Tetrahedral_mesh_3& mesh, const L
   r.heights = compute_lens_heights(mesh.points, lenses, o.profile, o.lens_height, o.shape);
   Refinement_statistics& s = r.statistics;
   s.stretch_ratio = o.refinement_stretch_ratio;
+  s.curvature = o.refinement_curvature;
   s.cells_before = mesh.cells.size();
   s.vertices_before = mesh.points.size();
   s.maximum_cells =
       o.refinement_maximum_cells > 0 ? o.refinement_maximum_cells : 4 * mesh.cells.size();
   Refiner refiner(r.mesh, r.heights, r.bisected_edges, lenses, o);
-  const double ratio = o.refinement_stretch_ratio;
-  std::vector<Index> marked = refiner.marked_cells(ratio, &s.largest_stretch_before);
+  std::vector<Index> marked = refiner.marked_cells(&s.largest_stretch_before);
   s.marked_cells = marked.size();
   while (!marked.empty()) {
     const std::size_t before = s.bisected_edges;
-    if (s.rounds == kMaximumRounds ||
-        !refiner.round(marked, ratio, s.maximum_cells, s.bisected_edges)) {
+    if (s.rounds == kMaximumRounds || !refiner.round(marked, s.maximum_cells, s.bisected_edges)) {
       s.reached_cap = true;
       break;
     }
     if (s.bisected_edges == before) break; // every marked cell ends at a kink
     ++s.rounds;
-    marked = refiner.marked_cells(ratio, nullptr);
+    marked = refiner.marked_cells(nullptr);
   }
-  s.stretched_cells_left = refiner.marked_cells(ratio, &s.largest_stretch_after).size();
+  s.stretched_cells_left = refiner.marked_cells(&s.largest_stretch_after).size();
   s.cells_after = r.mesh.cells.size();
   s.vertices_after = r.mesh.points.size();
   s.seconds = seconds_since(t0);

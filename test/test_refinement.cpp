@@ -308,4 +308,108 @@ BOOST_AUTO_TEST_CASE(spherical_cap_zoom_3_with_refinement_does_not_fold) {
   }
 }
 
+// ---- refinement where the lift is curved (refinement_curvature, refine2: issue 13 item 2) ----
+
+namespace {
+// The curvature of edge ab as the criterion defines it, computed here from its definition:
+// |h(mid) - (h_a + h_b) / 2| / |a - b| with the lens's heights, 0 across the cut Gaussian's rim.
+double edge_curvature(const L4::Point_3& a, const L4::Point_3& b, double H) {
+  const L4::Point_3 mid = 0.5 * (a + b);
+  const auto inside = [](const L4::Point_3& p) { return kLens.normalized_distance(p) < 1; };
+  if (inside(a) != inside(b) || inside(mid) != inside(a)) return 0;
+  const std::vector<double> h = L4::internal::compute_lens_heights(
+      {a, b, mid}, kLens, L4::Lens_profile::CUT_GAUSSIAN, H, L4::Profile_shape());
+  return std::abs(h[2] - 0.5 * (h[0] + h[1])) / (a - b).norm();
+}
+
+double largest_edge_curvature(const L4::Tetrahedral_mesh_3& m, const L4::Cell& t, double H) {
+  double k = 0;
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j)
+      k = std::max(k, edge_curvature(m.points[t[i]], m.points[t[j]], H));
+  return k;
+}
+} // namespace
+
+// The curvature criterion alone (R = 0) marks exactly the cells that have an edge curved beyond
+// K (counted here from the definition: the default profile's centre, where the height bends
+// most, is marked and the flat context is not), splits conformingly and positively, leaves
+// no cell curved beyond K (no cap stop), and never touches a cell outside the lens.
+BOOST_AUTO_TEST_CASE(curvature_criterion_marks_only_where_the_lift_is_curved) {
+  const L4::Tetrahedral_mesh_3 m = L4::make_grid_tetrahedral_mesh({0, 0, 0}, {1, 1, 1}, 16, 16, 16);
+  const double H = 0.3, K = 0.03;
+  std::size_t expected = 0, centre = 0;
+  for (const L4::Cell& t : m.cells)
+    if (largest_edge_curvature(m, t, H) > K) {
+      ++expected;
+      const L4::Point_3 c =
+          0.25 * (m.points[t[0]] + m.points[t[1]] + m.points[t[2]] + m.points[t[3]]);
+      if (kLens.normalized_distance(c) < 0.3) ++centre;
+    }
+  const L4::Refinement_result r =
+      L4::refine_stretched_cells(m, kLens, P::lens_height(H).refinement_curvature(K));
+  const L4::Refinement_statistics& s = r.statistics;
+  BOOST_TEST_MESSAGE("curvature " << K << ": " << s.marked_cells << " marked (" << centre
+                                  << " at the centre), " << s.cells_before << " -> "
+                                  << s.cells_after << " cells, " << s.rounds << " rounds");
+  BOOST_TEST(expected > 0u);
+  BOOST_TEST(centre > 0u);
+  BOOST_TEST(s.marked_cells == expected);
+  BOOST_TEST(s.refined());
+  BOOST_TEST(!s.reached_cap);
+  BOOST_TEST(s.stretched_cells_left == 0u);
+  const L4::Mesh_validity_report v = L4::check_tetrahedral_mesh(r.mesh, true);
+  BOOST_TEST(v.is_valid(), v.to_string());
+  for (const L4::Cell& t : r.mesh.cells)
+    BOOST_TEST(largest_edge_curvature(r.mesh, t, H) <= K);
+  for (const auto& e : r.bisected_edges) // every split edge has an end inside the lens
+    BOOST_TEST(std::min(kLens.normalized_distance(r.mesh.points[e[0]]),
+                        kLens.normalized_distance(r.mesh.points[e[1]])) < 1);
+}
+
+// A threshold above every edge's curvature changes nothing, bit for bit; a negative or NaN one
+// is refused.
+BOOST_AUTO_TEST_CASE(curvature_above_every_edge_changes_nothing) {
+  const L4::Tetrahedral_mesh_3 m = L4::make_grid_tetrahedral_mesh({0, 0, 0}, {1, 1, 1}, 12, 12, 12);
+  double largest = 0;
+  for (const L4::Cell& t : m.cells)
+    largest = std::max(largest, largest_edge_curvature(m, t, 0.3));
+  BOOST_TEST(largest > 0.01);
+  const auto np = P::lens_height(0.3);
+  const L4::Refinement_result same =
+      L4::refine_stretched_cells(m, kLens, np.refinement_curvature(largest * 1.0001));
+  BOOST_TEST(!same.statistics.refined());
+  BOOST_TEST(same.mesh.points == m.points);
+  BOOST_TEST(same.mesh.cells == m.cells);
+  const L4::Magnification_result a = L4::magnify(m, kLens, np);
+  const L4::Magnification_result b =
+      L4::magnify(m, kLens, np.refinement_curvature(largest * 1.0001));
+  BOOST_TEST(!b.refined_mesh);
+  BOOST_TEST(a.points == b.points);
+  BOOST_TEST(a.texture == b.texture);
+  BOOST_TEST(a.distortion.distortion == b.distortion.distortion);
+  BOOST_CHECK_THROW(L4::refine_stretched_cells(m, kLens, np.refinement_curvature(-0.1)), L4::Error);
+  BOOST_CHECK_THROW(L4::magnify(m, kLens, np.refinement_curvature(std::nan(""))), L4::Error);
+}
+
+// What the criterion is for: the default profile at centre zoom 2 on a small grid has a lower
+// focus s1/s3 mean with the curvature criterion than without (the unrefined mesh's focus error
+// is partly discretisation of the height's curvature: finer uniform grids lower it too,
+// bench_refinement --grid), with no inverted cell.
+BOOST_AUTO_TEST_CASE(curvature_criterion_lowers_the_default_zoom_2_focus_mean) {
+  const L4::Tetrahedral_mesh_3 m = L4::make_grid_tetrahedral_mesh({0, 0, 0}, {1, 1, 1}, 16, 16, 16);
+  const auto np = P::magnification(2.0).magnification_tolerance(0.01);
+  const L4::Magnification_result off = L4::magnify(m, kLens, np);
+  const L4::Magnification_result on = L4::magnify(m, kLens, np.refinement_curvature(0.03));
+  const double f_off = off.distortion.lenses.at(0).focus.distortion_mean;
+  const double f_on = on.distortion.lenses.at(0).focus.distortion_mean;
+  BOOST_TEST_MESSAGE("16^3, zoom 2: focus mean " << f_off << " -> " << f_on << ", cells "
+                                                 << m.cells.size() << " -> "
+                                                 << on.refinement.cells_after);
+  BOOST_TEST(on.refinement.refined());
+  BOOST_TEST(f_on < f_off);
+  BOOST_TEST(on.distortion.inverted_in_texture == 0u);
+  BOOST_TEST(on.distortion.inverted_in_output == 0u);
+}
+
 BOOST_AUTO_TEST_SUITE_END()

@@ -38,6 +38,10 @@
   X(refinement_stretch_ratio_t, refinement_stretch_ratio, refinement_stretch_ratio)                \
   X(refinement_maximum_cells_t, refinement_maximum_cells, refinement_maximum_cells)
 
+// ---- refinement where the lift is curved (refinement.h, refine2: issue 13 item 2) -----------
+#define CGAL_LENS4D_REFINEMENT_CURVATURE_NAMED_PARAMETER_LIST(X)                                   \
+  X(refinement_curvature_t, refinement_curvature, refinement_curvature)
+
 // ---- slice-preserving mode (issue 13): flatten_4d_mesh.h, texture_transfer.h, distortion.h --
 #define CGAL_LENS4D_SLICE_NAMED_PARAMETER_LIST(X)                                                  \
   X(preserved_axis_t, preserved_axis, preserved_axis)
@@ -93,6 +97,7 @@
   CGAL_LENS4D_INTEROP_NAMED_PARAMETER_LIST(X)                                                      \
   CGAL_LENS4D_READER_NAMED_PARAMETER_LIST(X)                                                       \
   CGAL_LENS4D_REFINEMENT_NAMED_PARAMETER_LIST(X)                                                   \
+  CGAL_LENS4D_REFINEMENT_CURVATURE_NAMED_PARAMETER_LIST(X)                                         \
   CGAL_LENS4D_SLICE_NAMED_PARAMETER_LIST(X)                                                        \
   CGAL_LENS4D_OBJECT_LENS_NAMED_PARAMETER_LIST(X)
 

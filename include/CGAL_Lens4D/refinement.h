@@ -28,13 +28,14 @@ namespace Lens4D {
 /// What `refine_stretched_cells()` did. A stretch is an edge's 4D length divided by its rest
 /// length (see `refine_stretched_cells()`).
 struct Refinement_statistics {
-  double stretch_ratio = 0;             ///< the ratio asked (0: refinement off)
+  double stretch_ratio = 0;             ///< the ratio asked (0: that criterion off)
+  double curvature = 0;                 ///< the curvature threshold asked (0: off)
   std::size_t cells_before = 0;         ///< cells of the input mesh
   std::size_t cells_after = 0;          ///< cells of the refined mesh
   std::size_t vertices_before = 0;      ///< vertices of the input mesh
   std::size_t vertices_after = 0;       ///< vertices of the refined mesh
-  std::size_t marked_cells = 0;         ///< input cells with an edge stretched beyond the ratio
-  std::size_t stretched_cells_left = 0; ///< refined cells still stretched beyond it (cap, kink)
+  std::size_t marked_cells = 0;         ///< input cells marked (stretch beyond R, curvature > K)
+  std::size_t stretched_cells_left = 0; ///< refined cells still marked (cap, kink)
   std::size_t bisected_edges = 0;       ///< edges split (each one a new vertex)
   std::size_t maximum_cells = 0;        ///< the cell-count cap that applied
   int rounds = 0;                       ///< marking rounds run
@@ -79,6 +80,16 @@ Refinement_result refine_stretched_cells(const Tetrahedral_mesh_3& mesh, const L
 /// cells are at most R times the size of the input's, instead of splitting a constant slope
 /// for ever (a half of an edge has the same 4D/3D length ratio as the edge).
 ///
+/// Curvature criterion (`refinement_curvature` K > 0, with R or alone when R = 0): a cell is
+/// also marked when one of its edges ab has |h(m) - (h_a + h_b) / 2| > K |p_a - p_b|, h(m) the
+/// lens's height at the midpoint m: the lifted midpoint is far from the lifted chord, about
+/// h'' L / 8 > K, so the piecewise-linear lift's slope is wrong there by about that much. It
+/// marks where the height bends (the cut Gaussian's centre), which the stretch criterion does
+/// not (it marks the slope), and ends by itself (the deviation over the length halves with
+/// each bisection). Edges across a profile kink (below) do not count. On the 30^3 reference
+/// set-up at zoom 2 (bench_refinement) K = 0.04 lowers the default profile's focus s1/s3 mean
+/// from 1.383 to 1.328 with 1.18 times the cells (R = 1.5 raises it to 1.390).
+///
 /// Kink rule: an edge across the rim d = 1 of a lens whose profile's slope jumps there
 /// (`SPHERICAL_CAP`, `CUT_GAUSSIAN`: ends or midpoint on either side) is never bisected, and a
 /// marked cell whose propagation path ends at such an edge is left as it is (it counts in
@@ -104,13 +115,20 @@ Refinement_result refine_stretched_cells(const Tetrahedral_mesh_3& mesh, const L
 ///     \cgalParamType{double}
 ///     \cgalParamDefault{0 (off: `magnify` does not refine; this function requires R > 1)}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{refinement_curvature}
+///     \cgalParamDescription{K: cells with an edge whose lifted midpoint deviates from its
+///       lifted chord by more than K times its length are split too}
+///     \cgalParamType{double}
+///     \cgalParamDefault{0 (off)}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{refinement_maximum_cells}
 ///     \cgalParamDescription{cap on the refined mesh's cell count}
 ///     \cgalParamType{std::size_t}
 ///     \cgalParamDefault{0: 4 times the input's cells}
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
-/// \cgalThrows{INVALID_PARAMETER} when R is not > 1 (or is not finite)
+/// \cgalThrows{INVALID_PARAMETER} when R is not > 1 (or is not finite) and not 0 with K > 0,
+/// or when K is negative or not finite
 /// \cgalThrows{INVALID_MESH} and the other errors of `check_tetrahedral_mesh` for a bad mesh
 template <typename NP = parameters::Default_named_parameters>
 Refinement_result refine_stretched_cells(const Tetrahedral_mesh_3& mesh, const Lens_set_3& lenses,

@@ -211,6 +211,7 @@ BOOST_AUTO_TEST_CASE(defaults_are_the_list) {
   BOOST_TEST(o.magnification_tolerance == D::magnification_tolerance);
   BOOST_TEST(o.refinement_stretch_ratio == D::refinement_stretch_ratio);
   BOOST_TEST(o.refinement_maximum_cells == D::refinement_maximum_cells);
+  BOOST_TEST(o.refinement_curvature == D::refinement_curvature); // refine2
   BOOST_TEST((o.preserved_axis == D::preserved_axis));
   BOOST_TEST(o.progress == D::progress_stream);
   BOOST_TEST(o.warm_start == D::warm_start);

@@ -40,6 +40,8 @@ struct Options {
   // ---- refinement of over-stretched cells (refinement.h, issue 13) ----
   double refinement_stretch_ratio = 0.0;    // 0: off; else > 1 (4D length / rest length)
   std::size_t refinement_maximum_cells = 0; // 0: 4 times the input's cells
+  // ---- refinement where the lift is curved (refine2, issue 13 item 2) ----
+  double refinement_curvature = 0.0; // 0: off; else > 0 (midpoint deviation / edge length)
 
   // ---- slice-preserving mode (issue 13): the transfer and the flattening keep this
   // coordinate of every vertex at its rest value; the distortion adds in-plane measures.
@@ -125,6 +127,9 @@ Options read_options(const NP& np) {
       get_parameter(np, internal_np::refinement_stretch_ratio), d.refinement_stretch_ratio);
   o.refinement_maximum_cells = choose_parameter(
       get_parameter(np, internal_np::refinement_maximum_cells), d.refinement_maximum_cells);
+  // ---- refinement where the lift is curved (refine2, issue 13 item 2) ----
+  o.refinement_curvature = choose_parameter(get_parameter(np, internal_np::refinement_curvature),
+                                            d.refinement_curvature);
   // slice-preserving mode (issue 13)
   o.preserved_axis =
       choose_parameter(get_parameter(np, internal_np::preserved_axis), d.preserved_axis);

@@ -139,6 +139,10 @@
   X(refinement_maximum_cells, std::size_t, 0, "`0` (4 times the input's cells)", "-",              \
     CGAL_LENS4D_ANY_VALUE, "", "", "", "",                                                         \
     "cap on the refined mesh's cell count; `0`: 4 times the input's cells")                        \
+  /* ---- refinement where the lift is curved (refine2, issue 13 item 2) ---- */                   \
+  X(refinement_curvature, double, 0.0, "`0` (off)", "1",                                           \
+    CGAL_LENS4D_RANGE(0, false, CGAL_LENS4D_INF, true, "finite and >= 0"), "", "", "", "",         \
+    "split, before the transfer, the cells with an edge whose lifted midpoint deviates from its lifted chord by more than K times its length (the lens's curvature, not resolved by grid or stretch; edges across a profile kink excluded), with refinement_stretch_ratio or alone; `0`: off")                                                                                          \
   X(progress_stream, std::ostream*, nullptr, "`nullptr`", "-", CGAL_LENS4D_ANY_VALUE, "", "", "",  \
     "", "where one progress line per stage (with its time) is written; `nullptr`: nowhere")        \
   X(warm_start, bool, true, "`true`", "-", CGAL_LENS4D_ANY_VALUE, "", "", "", "",                  \
