@@ -57,7 +57,20 @@ void refinement_section(const std::string& data, std::ostringstream& md) {
         "cells. The kink rule: an edge that crosses the rim d = 1 of a profile whose slope jumps "
         "there (spherical cap, cut Gaussian) is not bisected, so the lift across the kink stays "
         "the input's piecewise-linear one; resolving the cap's vertical rim made the harmonic "
-        "transfer fold just outside it (negative 4D cotangent weights).\n\n";
+        "transfer fold just outside it (negative 4D cotangent weights). The curvature criterion "
+        "K (`refinement_curvature`, alone here: R off) also marks a cell when an edge's lifted "
+        "midpoint is more than K times its length from the lifted chord (|h(m) - (h_a + h_b) / 2| "
+        "> K |ab|, edges across a kink excluded): it splits where the height bends (the cut "
+        "Gaussian's centre), where the stretch ratio, which marks the slope, does not. Why the "
+        "default needs it: its zoom-2 focus mean on unrefined uniform grids is 1.435, 1.383, "
+        "1.363, 1.353, 1.347 at 20^3, 30^3, 40^3, 50^3, 60^3 (`bench_refinement --grid N "
+        "--zooms 2 --profiles cut_gaussian`), so part of it is discretisation; R = 1.5 lowers it "
+        "at 20^3 (1.406) but "
+        "raises it from 30^3 on (1.390, 1.378, 1.376, 1.373): its splits are in the slope, "
+        "not at the centre. K at 30^3, zoom 2 (`--ratios 0 --curvatures 0.06,0.04,0.03,0.02`): "
+        "focus mean 1.341, 1.328, 1.321, 1.319 with cells x1.02, x1.18, x1.67, x3.55 (below "
+        "the 60^3 grid's 1.347 from K = 0.06 on: the rest, about 1.32, is the continuum map's "
+        "own anisotropy); the rows below use K = 0.04.\n\n";
   const auto best = largest_reached(rows);
   md << "| profile | largest target zoom without folds, off | with refinement |\n|---|---|---|\n";
   std::vector<std::string> profiles;

@@ -31,6 +31,8 @@ Edge_key edge_key(Index a, Index b) {
 // The six edges of a cell, as pairs of positions in it.
 constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
 const int kMaximumRounds = 64;
+const double kShortestCurved =
+    0.25; // edges shorter than this times their rest length: no curvature
 
 struct Edge {
   Index a = 0, b = 0;
@@ -84,11 +86,15 @@ public:
   // Curvature of the lift along edge ab: the distance of the lifted midpoint from the lifted
   // chord, |h(m) - (h_a + h_b) / 2|, over the edge's 3D length (about h'' L / 8: the error of
   // the piecewise-linear lift's slope on the edge). Edges across a profile kink do not count:
-  // their deviation is the kink's, which the kink rule keeps.
+  // their deviation is the kink's, which the kink rule keeps; nor do edges shorter than a
+  // quarter of their rest length (the paper profile's cone tip at the centre, d = 0, is never
+  // resolved: without this floor it was split until the cell cap, into degenerate cells).
   double curvature(Index a, Index b) {
+    const double length = (m_.points[a] - m_.points[b]).norm();
+    if (length < kShortestCurved * rest(a, b)) return 0; // a cusp or kink: never flat enough
     const double dev = std::abs(midpoint_height(a, b) - 0.5 * (h_[a] + h_[b]));
     if (dev == 0 || crosses_kink(a, b)) return 0;
-    return dev / (m_.points[a] - m_.points[b]).norm();
+    return dev / length;
   }
 
   // Whether cell c is marked: an edge stretched beyond the ratio R (when R > 0) or an edge
