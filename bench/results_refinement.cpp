@@ -79,9 +79,18 @@ void refinement_section(const std::string& data, std::ostringstream& md) {
       profiles.push_back(r.str("profile"));
   for (const std::string& p : profiles) {
     md << "| " << p << " | " << fmt(best.count({p, "off"}) ? best.at({p, "off"}) : kNaN, 1) << " |";
+    const char* sep = " ";
     for (const auto& b : best)
-      if (b.first.first == p && b.first.second != "off")
-        md << " " << fmt(b.second, 1) << " (" << b.first.second << ")";
+      if (b.first.first == p && b.first.second != "off") {
+        double top = 0; // the largest target zoom measured with this criterion
+        for (const Record& r : rows)
+          if (r.str("profile") == p && criterion_label(r) == b.first.second)
+            top = std::max(top, r.num("target_zoom"));
+        md << sep << fmt(b.second, 1) << " (" << b.first.second;
+        if (top > b.second || top < 3) md << "; measured up to zoom " << fmt(top, 1);
+        md << ")";
+        sep = "; ";
+      }
     md << " |\n";
   }
   // zoom 2: the focus mean and the cell count with refinement against without
@@ -122,7 +131,9 @@ void refinement_section(const std::string& data, std::ostringstream& md) {
   md << "\n*cells: of the mesh the result is on; rounds: refinement rounds of the final run (* "
         "stopped by the cell cap); focus / transition / context: s1/s3 means by output position; "
         "time: the final run with its refinement, search: the whole zoom search, both "
-        "wall-clock seconds on a shared 2-core machine at load 5-8 (two benches at once).*\n\n";
+        "wall-clock seconds on a shared 2-core machine at load 5-8 (two benches at once); the "
+        "K rows were measured in another session, at load about 10, so their time ratios to the "
+        "off rows are overstated (in one process at that load, zoom 2: off 1.56 s, K 9.64 s).*\n\n";
 }
 
 } // namespace results

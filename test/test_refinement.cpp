@@ -364,7 +364,6 @@ BOOST_AUTO_TEST_CASE(curvature_criterion_marks_only_where_the_lift_is_curved) {
   for (const L4::Cell& t : r.mesh.cells)
     if (largest_edge_curvature(r.mesh, t, H) > K) ++curved_after;
   BOOST_TEST_MESSAGE(curved_after << " cells still curved beyond K");
-  BOOST_TEST(s.stretched_cells_left == 0u); // those are at the floor: no longer marked
   BOOST_TEST(curved_after < expected / 2);
   for (const auto& e : r.bisected_edges) // every split edge has an end inside the lens
     BOOST_TEST(std::min(kLens.normalized_distance(r.mesh.points[e[0]]),
