@@ -109,7 +109,7 @@ struct Cell_map {
   double edge[3]; // |Dp columns|: the lengths of the edges from vertex 0 in phi
   double scale;   // their product
   Mat3 A;
-  Eigen::Matrix3d M; // A^T A
+  double M[6]; // A^T A, upper triangle: m00 m01 m02 m11 m12 m22
 };
 
 // Dp, Do and the determinants only (enough when Dp is degenerate).
@@ -145,10 +145,11 @@ void cell_map(const Mat3& Dp, const Mat3& Do, Cell_map& m) {
       m.A[k][r] = (Do[0][r] * inv[k][0] + Do[1][r] * inv[k][1]) + Do[2][r] * inv[k][2];
     m.A[k][2] = Do[0][2] * inv[k][0] + (Do[1][2] * inv[k][1] + Do[2][2] * inv[k][2]);
   }
-  for (int a = 0; a < 3; ++a)
-    for (int b = a; b < 3; ++b)
-      m.M(a, b) = m.M(b, a) =
-          (m.A[a][0] * m.A[b][0] + m.A[a][1] * m.A[b][1]) + m.A[a][2] * m.A[b][2];
+  const auto dot = [&](int a, int b) {
+    return (m.A[a][0] * m.A[b][0] + m.A[a][1] * m.A[b][1]) + m.A[a][2] * m.A[b][2];
+  };
+  m.M[0] = dot(0, 0), m.M[1] = dot(0, 1), m.M[2] = dot(0, 2);
+  m.M[3] = dot(1, 1), m.M[4] = dot(1, 2), m.M[5] = dot(2, 2);
 }
 // ---- end of the map of one cell -----------------------------------------------------------
 
@@ -163,6 +164,15 @@ double reach(const std::vector<Point_3>& phi, const Cell& c, const Point_3& cp) 
   for (int k = 0; k < 4; ++k)
     m = std::max(m, (phi[c[k]] - cp).squaredNorm());
   return std::sqrt(m) * (1.0 + 1e-9);
+}
+
+// lenses.normalized_distance(p, which), without its loop for one lens (perf, issue 9: two calls
+// per cell); the same value, 2 where the lens gives no finite distance or p is out of its box.
+double set_distance(const Lens_set_3& lenses, const Point_3& p, std::size_t* which) {
+  if (lenses.size() != 1) return lenses.normalized_distance(p, which);
+  *which = 0;
+  const double d = lenses[0].may_contain(p) ? lenses[0].lens->normalized_distance(p) : 2.0;
+  return std::isfinite(d) ? d : 2.0;
 }
 
 // In-plane accumulators of the slice mode, by output region.
@@ -224,10 +234,13 @@ Distortion_report measure_distortion(const std::vector<Cell>& cells,
     // s1 / s3 from the largest and smallest eigenvalues of A^T A (without trigonometry)
     const double det_a = det3(cm.A);
     double ev_lo, ev_hi;
-    if (!internal::extreme_eigenvalues_3(cm.M(0, 0), cm.M(0, 1), cm.M(0, 2), cm.M(1, 1), cm.M(1, 2),
-                                         cm.M(2, 2), det_a * det_a, ev_lo, ev_hi)) {
+    const double* M = cm.M;
+    if (!internal::extreme_eigenvalues_3(M[0], M[1], M[2], M[3], M[4], M[5], det_a * det_a, ev_lo,
+                                         ev_hi)) {
+      Eigen::Matrix3d Ms;
+      Ms << M[0], M[1], M[2], M[1], M[3], M[4], M[2], M[4], M[5];
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig; // two nearly equal: the closed form
-      eig.computeDirect(cm.M, Eigen::EigenvaluesOnly);
+      eig.computeDirect(Ms, Eigen::EigenvaluesOnly);
       ev_lo = eig.eigenvalues()[0];
       ev_hi = eig.eigenvalues()[2];
     }
@@ -250,8 +263,8 @@ Distortion_report measure_distortion(const std::vector<Cell>& cells,
     const Point_3 co = 0.25 * (out[c[0]] + out[c[1]] + out[c[2]] + out[c[3]]);
     const Point_3 cp = 0.25 * (phi[c[0]] + phi[c[1]] + phi[c[2]] + phi[c[3]]);
     std::size_t lo = 0, lp = 0;
-    const double d_out = lenses.normalized_distance(co, &lo);
-    const double d_phi = lenses.normalized_distance(cp, &lp);
+    const double d_out = set_distance(lenses, co, &lo);
+    const double d_phi = set_distance(lenses, cp, &lp);
     const int ro = region_of(d_out), rp = region_of(d_phi);
     r.region[ci] = static_cast<signed char>(ro);
     for (std::size_t l = 0; l < nl; ++l) {
