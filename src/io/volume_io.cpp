@@ -7,6 +7,7 @@
 #include "volume_io_internal.h"
 
 #include "../internal/fresh_buffer.h"
+#include "../internal/rounding.h"
 
 #include <CGAL_Lens4D/internal/atomic_file.h>
 #include <CGAL_Lens4D/internal/byte_order.h>
@@ -324,7 +325,7 @@ std::vector<unsigned char> encode_values(const Volume_3& v, Out_of_range_policy 
   double lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
   for (std::size_t i = 0; i < n; ++i) {
     double x = scale ? (v.data[i] - inter) / slope : v.data[i];
-    if (integer) x = std::round(x);
+    if (integer) x = internal::round_half_away(x);
     if (!(x >= range.first && x <= range.second)) {
       ++outside;
       lowest = std::min(lowest, x);

@@ -6,6 +6,14 @@
 
 #include "test_io_helpers.h"
 
+#include "internal/rounding.h"
+
+#include <cfloat>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <random>
+
 using namespace lens4d_test;
 
 BOOST_AUTO_TEST_SUITE(volume_roundtrip)
@@ -282,6 +290,61 @@ BOOST_AUTO_TEST_CASE(overwrite_is_atomic) {
   write_volume(w, dir + "/a.nii.gz");
   BOOST_CHECK_EQUAL(read_volume(dir + "/a.nii.gz").data[3], 7.0);
   BOOST_CHECK_EQUAL(entries(dir).size(), 1u);
+}
+
+// The writer's rounding of integer-typed volumes (internal::round_half_away) is std::round bit
+// for bit: halves both ways, the doubles next to them, -0, the 2^52/2^53 boundaries, huge
+// values, infinities, NaN, subnormals, and random values over every exponent.
+BOOST_AUTO_TEST_CASE(writer_rounding_is_std_round) {
+  using CGAL::Lens4D::internal::round_half_away;
+  std::vector<double> xs = {0.0,
+                            0.5,
+                            1.5,
+                            2.5,
+                            3.5,
+                            0.49999999999999994,
+                            1.4999999999999998,
+                            2.4999999999999996,
+                            0.5000000000000001,
+                            4503599627370495.5,
+                            4503599627370496.0,
+                            4503599627370497.0,
+                            9007199254740993.0,
+                            2147483647.5,
+                            2147483648.5,
+                            65535.5,
+                            32767.5,
+                            255.5,
+                            DBL_MAX,
+                            DBL_MIN,
+                            4.9e-324,
+                            1e-300,
+                            0.7,
+                            1e300,
+                            std::numeric_limits<double>::infinity()};
+  for (double h = 0.5; h < 1e7; h = 2 * h + 1) // halves and their neighbours
+    for (double x : {h, std::nextafter(h, 0.0), std::nextafter(h, 1e300)})
+      xs.push_back(x);
+  std::mt19937_64 random(7);
+  for (int i = 0; i < 200000; ++i) {
+    std::uint64_t bits = random();
+    double x;
+    std::memcpy(&x, &bits, sizeof x); // every exponent
+    xs.push_back(x);
+    xs.push_back(std::ldexp(double(random() % 4096), -int(random() % 12))); // multiples of 2^-k
+  }
+  const std::size_t n = xs.size();
+  for (std::size_t i = 0; i < n; ++i)
+    xs.push_back(-xs[i]);
+  xs.push_back(std::numeric_limits<double>::quiet_NaN());
+  std::size_t differ = 0;
+  for (double x : xs) {
+    const double a = round_half_away(x), b = std::round(x);
+    if (std::isnan(b) ? !std::isnan(a) : std::memcmp(&a, &b, sizeof a) != 0) {
+      if (++differ < 5) BOOST_ERROR("round_half_away(" << x << ") = " << a << ", round: " << b);
+    }
+  }
+  BOOST_CHECK_EQUAL(differ, 0u);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
