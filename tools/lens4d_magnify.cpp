@@ -11,6 +11,7 @@
 #include <CGAL_Lens4D/Object_lens_3.h>
 #include <CGAL_Lens4D/Skeleton_lens_3.h>
 #include <CGAL_Lens4D/comparison_lenses.h>
+#include <CGAL_Lens4D/internal/folded_views.h>
 #include <CGAL_Lens4D/object_lenses_cost.h>
 #include <CGAL_Lens4D/segmentation.h>
 #include <CGAL_Lens4D/volume_lens.h>
@@ -340,18 +341,26 @@ using Pictures = std::vector<std::pair<std::string, L4::Rgb_image>>;
 /// The pictures of the run. The lens fields before and after and the distortion are computed
 /// only where the pictures show them (slices through the lens centre, minima along the axes for
 /// the MIP outlines): three whole volumes of them cost more than the rest of the pictures.
+/// The voxel the pictures' slices go through: the lens centre's.
+std::array<int, 3> picture_voxel(const Lenses& l) {
+  const Eigen::Vector3d& c = l.centre_voxel;
+  return {int(std::lround(c[0])), int(std::lround(c[1])), int(std::lround(c[2]))};
+}
+
+/// `folded`: the views of the deformed fields when the resampling made them (done).
 Pictures make_pictures(const Inputs& in, const Lenses& l, const Label_outputs& labels,
-                       const L4::Volume_magnification& m, Progress& progress) {
+                       const L4::Volume_magnification& m,
+                       const L4::internal::Folded_views_request& folded, Progress& progress) {
   const L4::Volume_3& volume = in.volume;
   const L4::Lens_set_3& set = l.set;
   const auto& window = in.window;
-  const Eigen::Vector3d& c = l.centre_voxel;
-  const std::array<int, 3> voxel = {int(std::lround(c[0])), int(std::lround(c[1])),
-                                    int(std::lround(c[2]))};
+  const std::array<int, 3> voxel = picture_voxel(l);
   const std::vector<double>& cd = m.deformation.cell_distortion; // checked by the library
   const L4::Field_views before_d = L4::lens_distance_views(volume, set, voxel);
   const L4::Deformed_field_views after =
-      L4::deformed_field_views(volume, m.deformation, set, cd, voxel);
+      folded.done && folded.voxel == voxel
+          ? folded.views
+          : L4::deformed_field_views(volume, m.deformation, set, cd, voxel);
   const L4::Field_views& after_d = after.lens_distance;
   std::vector<L4::Object_outline> outlines;
   for (std::size_t i = 0; i < l.ids.size(); ++i)
@@ -551,10 +560,18 @@ int magnify_and_write(const Magnify_request& r, Output_folder& folder, const Inp
     return lm ? L4::magnify_volume(in.volume, lm->mesh, l.set, np)
               : L4::magnify_volume(in.volume, l.set, np.mesh_resolution(r.library.mesh_resolution));
   };
+  // the pictures' deformed views made by the resampling pass (one pipeline run only)
+  L4::internal::Folded_views_request folded;
+  folded.voxel = picture_voxel(l);
+  const auto pipeline_with_views = [&] {
+    const L4::internal::Folded_views_scope scope(folded);
+    return pipeline();
+  };
   const L4::Volume_magnification m =
       r.method != "4d"         ? classical()
       : r.object_magnification ? object_magnification(r, l, progress, pipeline) // issue 13
-                               : pipeline();
+      : r.no_pictures          ? pipeline()
+                               : pipeline_with_views();
   const L4::Distortion_report& d = m.result.distortion;
   if (d.inverted_in_output + d.inverted_in_texture > 0 && !r.allow_folds)
     throw Fold_error(
@@ -565,7 +582,8 @@ int magnify_and_write(const Magnify_request& r, Output_folder& folder, const Inp
   set_stage("resampling the labels and drawing the pictures");
   const Label_outputs labels = resample_labels(r, in, l, m, progress);
   // pictures are computed before writing, so that a failure writes nothing
-  Pictures pictures = r.no_pictures ? Pictures() : make_pictures(in, l, labels, m, progress);
+  Pictures pictures =
+      r.no_pictures ? Pictures() : make_pictures(in, l, labels, m, folded, progress);
   // --compare draws the fields' whole volumes
   const Deformed_fields fields =
       r.no_pictures || !r.compare ? Deformed_fields() : deformed_fields(in.volume, l.set, m);

@@ -161,13 +161,14 @@ struct Sorted_cell_edges {
 
 // One row of voxels of a deformed cell: voxels i = ib..ie of row (j, k), first voxel at linear
 // index `idx`. The interpolated attribute (rasterize_spans' `attr`, affine in the cell) at voxel
-// i of the row is u + g * i.
+// i of the row is u + g * i; that of the second attribute (`attr2`, when given) u2 + g2 * i.
 struct Span {
   std::size_t idx;
   int ib, ie, j, k, cell;
   int slab; // the slab (thread) of rasterize_spans this row is in
-  Eigen::Vector3d u, g;
+  Eigen::Vector3d u, g, u2, g2;
   Point_3 at(int i) const { return u + double(i) * g; }
+  Point_3 at2(int i) const { return u2 + double(i) * g2; }
 };
 
 // The deformed points in voxel-index coordinates of the deformation's grid.
@@ -224,13 +225,23 @@ struct Cell_faces {
 // slices kb <= k < ke; for each row of a cell, span(s) is called once and returns the per-voxel
 // functor g, called as g(idx, i) for each voxel of the row not claimed by an earlier cell (each
 // voxel centre is visited once, by the first cell that contains it). `attr` (per vertex, may be
-// null) is interpolated affinely in each cell into the span's u and g. Returns the number of
-// voxels visited. A voxel's cell and values depend only on the cells, never on the slab: slabs
-// that cover the grid give exactly the whole grid's result, whatever their number.
+// null) is interpolated affinely in each cell into the span's u and g, `attr2` into u2 and g2.
+// Returns the number of voxels visited. A voxel's cell and values depend only on the cells, never
+// on the slab: slabs that cover the grid give exactly the whole grid's result, whatever their
+// number. The affine map O + M x of per-vertex attribute `a` in cell c (T: the inverse of its edge
+// matrix, q0 its first vertex in voxels).
+inline void cell_affine(const std::vector<Point_3>& a, const Cell& c, const Eigen::Matrix3d& T,
+                        const Point_3& q0, Eigen::Matrix3d& M, Eigen::Vector3d& O) {
+  Eigen::Matrix3d A;
+  A << a[c[1]] - a[c[0]], a[c[2]] - a[c[0]], a[c[3]] - a[c[0]];
+  M = A * T;
+  O = a[c[0]] - M * q0;
+}
+
 template <typename Span_functor>
 std::size_t rasterize_slab(const Deformation_3& d, const std::vector<Point_3>& q,
-                           const std::vector<Point_3>* attr, char* claimed, int slab, int kb,
-                           int ke, Span_functor& span) {
+                           const std::vector<Point_3>* attr, const std::vector<Point_3>* attr2,
+                           char* claimed, int slab, int kb, int ke, Span_functor& span) {
   const int nx = d.dims[0], ny = d.dims[1], nz = d.dims[2];
   std::size_t visited = 0;
   const double eps = 1e-9;
@@ -238,6 +249,8 @@ std::size_t rasterize_slab(const Deformation_3& d, const std::vector<Point_3>& q
   s.slab = slab;
   s.u.setZero();
   s.g.setZero();
+  s.u2.setZero();
+  s.g2.setZero();
   for (std::size_t ci = 0; ci < d.cells.size(); ++ci) {
     const Cell& c = d.cells[ci];
     Point_3 lo = q[c[0]], hi = q[c[0]];
@@ -261,15 +274,15 @@ std::size_t rasterize_slab(const Deformation_3& d, const std::vector<Point_3>& q
     const Eigen::Matrix3d T = D.inverse();
     const Cell_faces f(T, q[c[0]], eps);
     // attr(x) = A0 + A T (x - q0) = O + M x in the cell
-    Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
-    Eigen::Vector3d O = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d M = Eigen::Matrix3d::Zero(), M2 = M;
+    Eigen::Vector3d O = Eigen::Vector3d::Zero(), O2 = O;
     if (attr) {
-      const std::vector<Point_3>& a = *attr;
-      Eigen::Matrix3d A;
-      A << a[c[1]] - a[c[0]], a[c[2]] - a[c[0]], a[c[3]] - a[c[0]];
-      M = A * T;
-      O = a[c[0]] - M * q[c[0]];
+      cell_affine(*attr, c, T, q[c[0]], M, O);
       s.g = M.col(0);
+    }
+    if (attr2) {
+      cell_affine(*attr2, c, T, q[c[0]], M2, O2);
+      s.g2 = M2.col(0);
     }
     s.cell = int(ci);
     const Sorted_cell_edges sorted(q, c);
@@ -290,7 +303,7 @@ std::size_t rasterize_slab(const Deformation_3& d, const std::vector<Point_3>& q
       }
       for (int m = 0; m < f.nzero; ++m)
         Zk[m] = f.Pz[m] + f.Rz[m] * k;
-      const Eigen::Vector3d Ok = O + double(k) * M.col(2);
+      const Eigen::Vector3d Ok = O + double(k) * M.col(2), Ok2 = O2 + double(k) * M2.col(2);
       s.k = k;
       for (int j = jb; j <= je; ++j) {
         const double from =
@@ -308,6 +321,7 @@ std::size_t rasterize_slab(const Deformation_3& d, const std::vector<Point_3>& q
         s.ie = ie;
         s.j = j;
         if (attr) s.u = Ok + double(j) * M.col(1);
+        if (attr2) s.u2 = Ok2 + double(j) * M2.col(1);
         auto voxel = span(s);
         std::size_t idx = s.idx;
         for (int i = ib; i <= ie; ++i, ++idx) {
@@ -362,7 +376,7 @@ int slabs_for(std::size_t n) {
 // not depend on the slabs.
 template <typename Make_span>
 std::size_t rasterize_spans(const Deformation_3& d, const std::vector<Point_3>* attr, int slabs,
-                            Make_span&& make_span) {
+                            Make_span&& make_span, const std::vector<Point_3>* attr2 = nullptr) {
   check_grid(d);
   const std::vector<Point_3> q = points_in_voxels(d);
   std::vector<char> done;
@@ -372,7 +386,7 @@ std::size_t rasterize_spans(const Deformation_3& d, const std::vector<Point_3>* 
   std::vector<std::size_t> visited(std::size_t(slabs), 0);
   run_slabs(d.dims[2], slabs, [&](int slab, int kb, int ke) {
     auto span = make_span(slab);
-    visited[std::size_t(slab)] = rasterize_slab(d, q, attr, done.data(), slab, kb, ke, span);
+    visited[std::size_t(slab)] = rasterize_slab(d, q, attr, attr2, done.data(), slab, kb, ke, span);
   });
   std::size_t total = 0;
   for (std::size_t v : visited)

@@ -2,8 +2,10 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 
 #include "../internal/stage_clock.h"
+#include "deformed_views_internal.h"
 #include "rasterization.h"
 
+#include <CGAL_Lens4D/internal/folded_views.h>
 #include <CGAL_Lens4D/volume_resampling.h>
 
 #include <array>
@@ -137,7 +139,35 @@ namespace internal {
 
 namespace {
 std::atomic<int> maximum_threads{0}; // 0: the hardware's
+
+// The pictures' views of a Folded_views_request made in the resampling pass: per slab, the views
+// deformed_field_views() makes in its own rasterization (same cells, same voxels, same order).
+struct Pass_views {
+  const Lens_set_3* lenses;
+  const std::vector<double>* cell_values;
+  std::vector<char> outside; // cells_outside_lenses()
+  std::vector<Field_views> lens, cells;
+  std::vector<Row_views> rows;
+  Pass_views(const Volume_3& grid, const Deformation_3& d, const Lens_set_3& l,
+             const std::array<int, 3>& voxel, int slabs)
+      : lenses(&l), cell_values(&d.cell_distortion), outside(cells_outside_lenses(d, l)),
+        lens(std::size_t(slabs), Field_views(grid.dims, voxel, true)),
+        cells(std::size_t(slabs), Field_views(grid.dims, voxel, false)) {
+    for (int s = 0; s < slabs; ++s)
+      rows.emplace_back(lens[std::size_t(s)], cells[std::size_t(s)]);
+  }
+  Deformed_field_views finish() {
+    for (Row_views& r : rows)
+      r.finish();
+    return {merged(lens), merged(cells)};
+  }
+};
 } // namespace
+
+Folded_views_request*& folded_views_request() {
+  thread_local Folded_views_request* request = nullptr;
+  return request;
+}
 
 void set_maximum_volume_threads(int n) {
   maximum_threads.store(std::max(0, n));
@@ -146,9 +176,11 @@ int maximum_volume_threads() {
   return maximum_threads.load();
 }
 
-Volume_3 resample_volume(const Volume_3& in, const Deformation_3& d, Interpolation interp,
-                         const double* background, Resampling_statistics* stats,
-                         std::vector<int>* cell_of_voxel) {
+namespace {
+// resample_volume(); with `views`, the trilinear pass also fills them (at every voxel it visits).
+Volume_3 resample_with(const Volume_3& in, const Deformation_3& d, Interpolation interp,
+                       const double* background, Resampling_statistics* stats,
+                       std::vector<int>* cell_of_voxel, Pass_views* views) {
   const Time_point t0 = now();
   if (!in.is_on_grid(d.dims, d.voxel_to_world))
     throw Error(Error_code::INVALID_PARAMETER, "the volume is not on the grid the deformation was "
@@ -195,19 +227,32 @@ Volume_3 resample_volume(const Volume_3& in, const Deformation_3& d, Interpolati
     return cell_of_voxel ? run(value_at, std::true_type()) : run(value_at, std::false_type());
   };
   const auto run_trilinear = [&](const Trilinear_sampler& sample,
-                                 const std::vector<char>& interior_cell, auto with_cells) {
-    return rasterize_spans(d, &phi_idx, 0, [&](int) {
+                                 const std::vector<char>& interior_cell, auto with_cells,
+                                 auto with_views) {
+    constexpr bool viewed = decltype(with_views)::value;
+    const auto make_span = [&](int) {
       return [&](const Span& s) {
         const int cell = s.cell;
         const bool interior = interior_cell[std::size_t(cell)] != 0;
-        return [&, cell, interior](std::size_t idx, int i) {
+        Row_views* row = nullptr;
+        bool outside_lenses = false;
+        if (viewed) { // as deformed_field_views()
+          row = &views->rows[std::size_t(s.slab)];
+          row->start(s.j, s.k, (*views->cell_values)[std::size_t(cell)]);
+          outside_lenses = views->outside[std::size_t(cell)] != 0;
+        }
+        return [&, cell, interior, row, outside_lenses](std::size_t idx, int i) {
           const double di = i; // s lives while its row is visited
           const double x = s.u[0] + s.g[0] * di, y = s.u[1] + s.g[1] * di, z = s.u[2] + s.g[2] * di;
           dst[idx] = interior ? sample.interior(x, y, z) : sample(x, y, z);
           if (decltype(with_cells)::value) (*cell_of_voxel)[idx] = cell;
+          if (viewed)
+            row->add(i, outside_lenses ? 2.0 : views->lenses->normalized_distance(s.at2(i)));
         };
       };
-    });
+    };
+    return viewed ? rasterize_spans(d, &phi_idx, int(views->rows.size()), make_span, &d.texture)
+                  : rasterize_spans(d, &phi_idx, 0, make_span);
   };
   if (interp == Interpolation::NEAREST) {
     visited = run_cells([&](double x, double y, double z) {
@@ -222,14 +267,45 @@ Volume_3 resample_volume(const Volume_3& in, const Deformation_3& d, Interpolati
       interior_cell[c] = sample.is_interior(phi_idx[t[0]]) && sample.is_interior(phi_idx[t[1]]) &&
                          sample.is_interior(phi_idx[t[2]]) && sample.is_interior(phi_idx[t[3]]);
     }
-    visited = cell_of_voxel ? run_trilinear(sample, interior_cell, std::true_type())
-                            : run_trilinear(sample, interior_cell, std::false_type());
+    const std::false_type no;
+    visited = cell_of_voxel ? run_trilinear(sample, interior_cell, std::true_type(), no)
+              : views       ? run_trilinear(sample, interior_cell, no, std::true_type())
+                            : run_trilinear(sample, interior_cell, no, no);
   }
   if (stats) {
     stats->voxels = in.number_of_voxels();
     stats->outside_voxels = stats->voxels - visited;
     stats->seconds = seconds_since(t0);
   }
+  return out;
+}
+} // namespace
+
+Volume_3 resample_volume(const Volume_3& in, const Deformation_3& d, Interpolation interp,
+                         const double* background, Resampling_statistics* stats,
+                         std::vector<int>* cell_of_voxel) {
+  return resample_with(in, d, interp, background, stats, cell_of_voxel, nullptr);
+}
+
+Volume_3 resample_volume_with_views(const Volume_3& in, const Deformation_3& d,
+                                    Interpolation interp, const double* background,
+                                    Resampling_statistics* stats, const Lens_set_3& lenses,
+                                    Folded_views_request& request) {
+  request.done = false;
+  const Interpolation used = interp != Interpolation::AUTOMATIC ? interp
+                             : in.is_label_image                ? Interpolation::NEAREST
+                                                                : Interpolation::TRILINEAR;
+  bool fits = used == Interpolation::TRILINEAR && d.cell_distortion.size() == d.cells.size() &&
+              in.is_on_grid(d.dims, d.voxel_to_world);
+  for (int a = 0; a < 3; ++a)
+    fits = fits && request.voxel[std::size_t(a)] >= 0 &&
+           request.voxel[std::size_t(a)] < in.dims[std::size_t(a)];
+  if (!fits) return resample_with(in, d, interp, background, stats, nullptr, nullptr);
+  const int slabs = std::max(1, std::min(slabs_for(in.number_of_voxels()), d.dims[2]));
+  Pass_views views(in, d, lenses, request.voxel, slabs);
+  Volume_3 out = resample_with(in, d, interp, background, stats, nullptr, &views);
+  request.views = views.finish();
+  request.done = true;
   return out;
 }
 

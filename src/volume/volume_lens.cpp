@@ -3,6 +3,7 @@
 
 #include "../internal/common.h"
 
+#include <CGAL_Lens4D/internal/folded_views.h>
 #include <CGAL_Lens4D/volume_lens.h>
 
 #include <cmath>
@@ -58,8 +59,12 @@ Volume_magnification magnify_checked_volume(const Volume_3& volume, const Tetrah
   if (r.result.refined_mesh) r.mesh = *r.result.refined_mesh;
   r.deformation = make_deformation(volume, r.mesh, &r.result);
   const double* background = o.has_background_value ? &o.background_value : nullptr;
-  r.output =
-      resample_volume(volume, r.deformation, o.interpolation, background, &r.resampling, nullptr);
+  // the lens4d program's pictures' views, made in the resampling pass (internal hook)
+  Folded_views_request* views = folded_views_request();
+  r.output = views ? resample_volume_with_views(volume, r.deformation, o.interpolation, background,
+                                                &r.resampling, lenses, *views)
+                   : resample_volume(volume, r.deformation, o.interpolation, background,
+                                     &r.resampling, nullptr);
   if (o.progress)
     *o.progress << "[lens4d] resample    " << std::fixed << std::setprecision(3)
                 << r.resampling.seconds << " s (" << r.resampling.outside_voxels

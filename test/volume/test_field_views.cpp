@@ -5,6 +5,7 @@
 #include "volume_test_support.h"
 
 #include <CGAL_Lens4D/IO/pictures.h>
+#include <CGAL_Lens4D/internal/folded_views.h>
 
 #include <Eigen/Geometry>
 
@@ -170,6 +171,40 @@ BOOST_AUTO_TEST_CASE(rasterizer_results_do_not_depend_on_the_number_of_threads) 
   check_same_views(std::get<3>(one).cell_values, std::get<3>(three).cell_values, false);
   // and equal to the magnification's own output
   BOOST_TEST(same(std::get<0>(one).data, r.m.output.data));
+}
+
+// The lens4d program's hook (internal::Folded_views_request): the views the trilinear resampling
+// pass of magnify_volume() makes are those of a separate deformed_field_views() pixel for pixel,
+// whatever the number of threads, and the magnification is the same; the request is left undone
+// (the caller rasterizes itself) with nearest interpolation and with a voxel outside the grid.
+BOOST_AUTO_TEST_CASE(views_folded_into_the_resampling_equal_the_separate_views) {
+  const Ch2_run& r = ch2_run();
+  const L4::Volume_3& v = ch2();
+  const L4::Deformed_field_views separate =
+      L4::deformed_field_views(v, r.m.deformation, r.set, r.m.deformation.cell_distortion, r.voxel);
+  auto folded_run = [&](const std::array<int, 3>& voxel, L4::Interpolation interpolation) {
+    L4::internal::Folded_views_request request;
+    request.voxel = voxel;
+    const L4::internal::Folded_views_scope scope(request);
+    L4::Volume_magnification m =
+        L4::magnify_volume(v, r.set, P::mesh_resolution(24).interpolation(interpolation));
+    return std::make_pair(std::move(m), std::move(request));
+  };
+  for (int threads : {1, 3}) {
+    L4::internal::set_maximum_volume_threads(threads);
+    const auto folded = folded_run(r.voxel, L4::Interpolation::TRILINEAR);
+    L4::internal::set_maximum_volume_threads(0);
+    BOOST_TEST_REQUIRE(folded.second.done);
+    check_same_views(folded.second.views.lens_distance, separate.lens_distance, true);
+    check_same_views(folded.second.views.cell_values, separate.cell_values, false);
+    BOOST_TEST(same(folded.first.output.data, r.m.output.data));
+  }
+  BOOST_TEST(L4::internal::folded_views_request() == nullptr); // the scope ended
+  const auto nearest = folded_run(r.voxel, L4::Interpolation::NEAREST);
+  BOOST_TEST(!nearest.second.done);
+  const auto outside = folded_run({{v.dims[0], 0, 0}}, L4::Interpolation::TRILINEAR);
+  BOOST_TEST(!outside.second.done);
+  BOOST_TEST(same(outside.first.output.data, r.m.output.data));
 }
 
 BOOST_AUTO_TEST_SUITE_END()
