@@ -26,6 +26,7 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <type_traits>
 
 #include <unistd.h>
 
@@ -313,47 +314,63 @@ std::vector<double> decode_values(const void* buffer, Voxel_type type, std::size
   return out;
 }
 
+namespace {
+// The values out of a voxel type's range met by encode_as().
+struct Outside_values {
+  std::size_t count = 0;
+  double lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
+};
+
+// encode_values() for one voxel type T: the type's switch out of the per-voxel loop.
+template <typename T>
+void encode_as(const std::vector<double>& data, bool scale, double slope, double inter,
+               const std::pair<double, double>& range, unsigned char* out, Outside_values& o) {
+  const std::size_t n = data.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    double x = scale ? (data[i] - inter) / slope : data[i];
+    if (std::is_integral<T>::value) x = internal::round_half_away(x);
+    if (!(x >= range.first && x <= range.second)) {
+      ++o.count;
+      o.lowest = std::min(o.lowest, x);
+      o.highest = std::max(o.highest, x);
+      x = std::clamp(x, range.first, range.second);
+    }
+    store_as<T>(x, out + i * sizeof(T));
+  }
+}
+} // namespace
+
 std::vector<unsigned char> encode_values(const Volume_3& v, Out_of_range_policy policy,
                                          double slope, double inter) {
   const std::size_t size = voxel_type_size(v.type);
   const std::size_t n = v.data.size();
   std::vector<unsigned char> out(n * size);
   const bool scale = uses_scaling(slope, inter);
-  const bool integer = is_integer_voxel_type(v.type);
   const auto range = voxel_type_range(v.type);
-  std::size_t outside = 0;
-  double lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
-  for (std::size_t i = 0; i < n; ++i) {
-    double x = scale ? (v.data[i] - inter) / slope : v.data[i];
-    if (integer) x = internal::round_half_away(x);
-    if (!(x >= range.first && x <= range.second)) {
-      ++outside;
-      lowest = std::min(lowest, x);
-      highest = std::max(highest, x);
-      x = std::clamp(x, range.first, range.second);
-    }
-    unsigned char* o = out.data() + i * size;
-    switch (v.type) {
-    case Voxel_type::UINT8:
-      store_as<std::uint8_t>(x, o);
-      break;
-    case Voxel_type::INT16:
-      store_as<std::int16_t>(x, o);
-      break;
-    case Voxel_type::UINT16:
-      store_as<std::uint16_t>(x, o);
-      break;
-    case Voxel_type::INT32:
-      store_as<std::int32_t>(x, o);
-      break;
-    case Voxel_type::FLOAT32:
-      store_as<float>(x, o);
-      break;
-    case Voxel_type::FLOAT64:
-      store_as<double>(x, o);
-      break;
-    }
+  Outside_values o;
+  unsigned char* b = out.data();
+  switch (v.type) {
+  case Voxel_type::UINT8:
+    encode_as<std::uint8_t>(v.data, scale, slope, inter, range, b, o);
+    break;
+  case Voxel_type::INT16:
+    encode_as<std::int16_t>(v.data, scale, slope, inter, range, b, o);
+    break;
+  case Voxel_type::UINT16:
+    encode_as<std::uint16_t>(v.data, scale, slope, inter, range, b, o);
+    break;
+  case Voxel_type::INT32:
+    encode_as<std::int32_t>(v.data, scale, slope, inter, range, b, o);
+    break;
+  case Voxel_type::FLOAT32:
+    encode_as<float>(v.data, scale, slope, inter, range, b, o);
+    break;
+  case Voxel_type::FLOAT64:
+    encode_as<double>(v.data, scale, slope, inter, range, b, o);
+    break;
   }
+  const std::size_t outside = o.count;
+  const double lowest = o.lowest, highest = o.highest;
   if (outside > 0 && policy == Out_of_range_policy::THROW) {
     std::ostringstream os;
     os << outside << " of " << n << " values" << (scale ? " (after scl_slope/scl_inter)" : "")
