@@ -27,6 +27,17 @@ const double ssor_relaxation = 1.5;
 // more iterations per solve (30^3: 20 + 9 instead of 18 + 7; Jacobi 63 + 27).
 const double ssor_residual_factor = 0.1;
 
+// The three sums of a sparse row times a 3-column block, one term at a time (in the caller's
+// order, so every kernel adds in the order it always did).
+struct Row_sum_3 {
+  double s[3] = {0, 0, 0};
+  void add(double a, const double* xj) {
+    s[0] += a * xj[0];
+    s[1] += a * xj[1];
+    s[2] += a * xj[2];
+  }
+};
+
 namespace {
 // Preconditioned conjugate gradient on the three right-hand sides at once: each column runs its
 // own recurrence, but the matrix is read once per iteration for all three. The vectors are
@@ -80,23 +91,18 @@ struct Csr {
     const int* idx = inner;
     const double* v = values;
     for (Eigen::Index i = 0; i < n; ++i) {
-      double y0 = 0, y1 = 0, y2 = 0;
-      for (int k = o[i]; k < o[i + 1]; ++k) {
-        const double a = v[k];
-        const double* xj = x + 3 * std::size_t(idx[k]);
-        y0 += a * xj[0];
-        y1 += a * xj[1];
-        y2 += a * xj[2];
-      }
+      Row_sum_3 yr;
+      for (int k = o[i]; k < o[i + 1]; ++k)
+        yr.add(v[k], x + 3 * std::size_t(idx[k]));
       double* yi = y + 3 * i;
-      yi[0] = y0;
-      yi[1] = y1;
-      yi[2] = y2;
+      yi[0] = yr.s[0];
+      yi[1] = yr.s[1];
+      yi[2] = yr.s[2];
       if (w) {
         const double* wi = w + 3 * i;
-        d0 += wi[0] * y0;
-        d1 += wi[1] * y1;
-        d2 += wi[2] * y2;
+        d0 += wi[0] * yr.s[0];
+        d1 += wi[1] * yr.s[1];
+        d2 += wi[2] * yr.s[2];
       }
     }
     d[0] = d0;
@@ -124,9 +130,11 @@ struct Column_recurrences {
   bool any() const { return active[0] || active[1] || active[2]; }
   /// alpha = r.z / p.Ap of the active columns; false when some p.Ap <= 0 (A is not positive
   /// definite).
-  bool step_sizes(const double pq[3], double alpha[3]) const {
+  /// Also starts the new sums: rr and rz_new are zeroed.
+  bool step_sizes(const double pq[3], double alpha[3], double rr[3], double rz_new[3]) const {
     bool ok = true;
     for (int c = 0; c < 3; ++c) {
+      rr[c] = rz_new[c] = 0;
       alpha[c] = 0;
       if (!active[c]) continue;
       if (!(pq[c] > 0)) ok = false;
@@ -155,6 +163,22 @@ struct Column_recurrences {
     return ok;
   }
 };
+
+// One CG update of the three columns: x += alpha d, r -= alpha Ad, rr = |r|^2 and rz_new the
+// sums of z_term(i, c, k) (the preconditioned r.z, which may update its own vectors first).
+template <typename Z_term>
+inline void block_update(std::size_t n, const double alpha[3], double* x, const double* d,
+                         double* r, const double* ad, double rr[3], double rz_new[3],
+                         const Z_term& z_term) {
+  for (std::size_t i = 0; i < n; ++i)
+    for (int c = 0; c < 3; ++c) {
+      const std::size_t k = 3 * i + std::size_t(c);
+      x[k] += alpha[c] * d[k];
+      r[k] -= alpha[c] * ad[k];
+      rr[c] += r[k] * r[k];
+      rz_new[c] += z_term(i, c, k);
+    }
+}
 
 // Jacobi: z = r / d, fused into the update pass.
 int block_pcg(const Csr& A, const Eigen::VectorXd& inv_diag, const Eigen::MatrixX3d& B,
@@ -187,25 +211,14 @@ int block_pcg(const Csr& A, const Eigen::VectorXd& inv_diag, const Eigen::Matrix
   Column_recurrences cg(bb, rr, rz0, tol, reduction);
   int it = 0;
   for (; it < max_iterations && cg.any(); ++it) {
-    double pq[3], alpha[3];
+    double pq[3], alpha[3], rz_new[3];
     A.multiply(p, q, p, pq);
-    if (!cg.step_sizes(pq, alpha)) {
-      it = max_iterations;
+    if (!cg.step_sizes(pq, alpha, rr, rz_new)) {
+      it = max_iterations; // a breakdown: not converged
       break;
     }
-    double rz_new[3] = {0, 0, 0};
-    for (int c = 0; c < 3; ++c)
-      rr[c] = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double d = id[i];
-      for (int c = 0; c < 3; ++c) {
-        const std::size_t k = 3 * i + std::size_t(c);
-        x[k] += alpha[c] * p[k];
-        r[k] -= alpha[c] * q[k];
-        rr[c] += r[k] * r[k];
-        rz_new[c] += d * r[k] * r[k];
-      }
-    }
+    block_update(n, alpha, x, p, r, q, rr, rz_new,
+                 [&](std::size_t i, int, std::size_t k) { return id[i] * r[k] * r[k]; });
     double beta[3];
     bool update;
     if (!cg.directions(rr, rz_new, beta, &update)) {
@@ -308,18 +321,13 @@ int block_pcg_eisenstat(const Csr& A, const Eigen::VectorXd& diag, const double*
         for (int c = 0; c < 3; ++c)
           if (cg.active[c]) pi[c] = dt * rh[3 * i + std::size_t(c)] + beta[c] * pi[c];
       }
-      double s0 = 0, s1 = 0, s2 = 0;
-      for (int k = o[i + 1] - 1; k > dp[i]; --k) { // descending: row i + 1 comes last
-        const double a = v[k];
-        const double* tj = t + 3 * std::size_t(idx[k]);
-        s0 += a * tj[0];
-        s1 += a * tj[1];
-        s2 += a * tj[2];
-      }
+      Row_sum_3 sr;
+      for (int k = o[i + 1] - 1; k > dp[i]; --k) // descending: row i + 1 comes last
+        sr.add(v[k], t + 3 * std::size_t(idx[k]));
       double* ti = t + 3 * i;
-      ti[0] = (pi[0] - s0) * wd[i];
-      ti[1] = (pi[1] - s1) * wd[i];
-      ti[2] = (pi[2] - s2) * wd[i];
+      ti[0] = (pi[0] - sr.s[0]) * wd[i];
+      ti[1] = (pi[1] - sr.s[1]) * wd[i];
+      ti[2] = (pi[2] - sr.s[2]) * wd[i];
     }
     // u = E^-1 (p + (D - 2D/w) t), w = A t = L t + p + (D - D/w) t, p.(t + u)
     double pq[3] = {0, 0, 0};
@@ -352,25 +360,15 @@ int block_pcg_eisenstat(const Csr& A, const Eigen::VectorXd& diag, const double*
       pq[1] += pi[1] * (ti[1] + ui[1]);
       pq[2] += pi[2] * (ti[2] + ui[2]);
     }
-    double alpha[3];
-    if (!cg.step_sizes(pq, alpha)) {
+    double alpha[3], rz_new[3];
+    if (!cg.step_sizes(pq, alpha, rr, rz_new)) {
       it = max_iterations;
       break;
     }
-    double rz_new[3] = {0, 0, 0};
-    for (int c = 0; c < 3; ++c)
-      rr[c] = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double dt = dtl[i];
-      for (int c = 0; c < 3; ++c) {
-        const std::size_t k = 3 * i + std::size_t(c);
-        x[k] += alpha[c] * t[k];
-        r[k] -= alpha[c] * w[k];
-        rh[k] -= alpha[c] * (t[k] + u[k]);
-        rr[c] += r[k] * r[k];
-        rz_new[c] += dt * rh[k] * rh[k];
-      }
-    }
+    block_update(n, alpha, x, t, r, w, rr, rz_new, [&](std::size_t i, int c, std::size_t k) {
+      rh[k] -= alpha[c] * (t[k] + u[k]);
+      return dtl[i] * rh[k] * rh[k];
+    });
     bool update;
     if (!cg.directions(rr, rz_new, beta, &update)) {
       it = max_iterations;

@@ -25,20 +25,15 @@ if(NOT TARGET CGAL::CGAL_ImageIO)
   message(FATAL_ERROR "CGAL_Lens4D volume I/O: CGAL::CGAL_ImageIO is missing (libcgal-dev).")
 endif()
 
-target_sources(CGAL_Lens4D PRIVATE
-  ${CMAKE_CURRENT_SOURCE_DIR}/volume_io.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/volume_io_nifti.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/volume_io_inr.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/volume_io_nrrd.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/volume_io_nrrd_scan.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/volume_io_limits.cpp
-)
+target_sources(CGAL_Lens4D PRIVATE volume_io.cpp volume_io_nifti.cpp volume_io_inr.cpp
+  volume_io_nrrd.cpp volume_io_nrrd_scan.cpp volume_io_limits.cpp)
 # The public header IO/volume_io.h includes none of these libraries: their headers stay private.
 # nifti2_io.h includes "znzlib.h" and "nifti2.h" without the nifti/ prefix.
 target_include_directories(CGAL_Lens4D SYSTEM PRIVATE ${NIFTI2_INCLUDE_DIR}
   ${NIFTI2_INCLUDE_DIR}/nifti ${TEEM_INCLUDE_DIR})
 # libnifti2 is built with zlib (HAVE_ZLIB changes znzFile); match it.
-set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/volume_io_nifti.cpp
+# (A source property set here reaches the target made at the top level only with TARGET_DIRECTORY.)
+set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/volume_io_nifti.cpp TARGET_DIRECTORY CGAL_Lens4D
   APPEND PROPERTY COMPILE_DEFINITIONS HAVE_ZLIB)
 # PUBLIC: CGAL_Lens4D is a static library, so its users link these too.
 target_link_libraries(CGAL_Lens4D PUBLIC CGAL::CGAL_ImageIO ${NIFTI2_LIB} ${ZNZ_LIB} ${TEEM_LIB}

@@ -4,14 +4,8 @@
 
 find_package(PNG REQUIRED)
 
-target_sources(CGAL_Lens4D PRIVATE
-  ${CMAKE_CURRENT_SOURCE_DIR}/pictures.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/layout.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/field_views.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/comparison_figure.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/font.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/png_writer.cpp
-)
+target_sources(CGAL_Lens4D PRIVATE pictures.cpp layout.cpp field_views.cpp comparison_figure.cpp
+  font.cpp png_writer.cpp)
 # The font's glyphs are a data file; font.cpp includes them as one string literal. configure_file
 # rewrites font_5x7.inc only when the text changed, so font.cpp recompiles only then.
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/font_5x7.txt)

@@ -1,15 +1,8 @@
 # Solid area of CGAL_Lens4D (issue 11): closed surfaces meshed by TetGen or Mesh_3, solid
 # textures, outputs of solid models. Added to the CGAL_Lens4D target by the top-level
 # CMakeLists.txt. Mesh_3 and TetGen each stay in one translation unit (compile time, licence).
-target_sources(CGAL_Lens4D PRIVATE
-  ${CMAKE_CURRENT_SOURCE_DIR}/surface.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/solid_mesh.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/mesh_3.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/solid_texture.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/seed_tracking.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/texture_composition.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/solid_io.cpp
-)
+target_sources(CGAL_Lens4D PRIVATE surface.cpp solid_mesh.cpp mesh_3.cpp solid_texture.cpp
+  seed_tracking.cpp texture_composition.cpp solid_io.cpp)
 if(CGAL_LENS4D_WITH_TETGEN)
   find_path(LENS4D_TETGEN_INCLUDE_DIR tetgen.h)
   find_library(LENS4D_TETGEN_LIBRARY tet)
