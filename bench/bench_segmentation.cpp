@@ -5,8 +5,10 @@
 // (moment ellipsoid axis ratios), its cells' distortion and the spill on the 10 mm shell. Also
 // the Mesh_3 mesh of CGAL's liver.inr.gz.
 //
-// usage: bench_segmentation [--ids 37,38] [--lenses skeleton,sphere,gauge2] [--resolution 40]
+// usage: bench_segmentation [--ids 37,38] [--lenses skeleton,sphere,gauge2,simoffset12]
+//        [--resolution 40] [--png PREFIX]
 //        [LIVER.inr.gz]
+#include <CGAL_Lens4D/IO/pictures.h>
 #include <CGAL_Lens4D/Object_lens_3.h>
 #include <CGAL_Lens4D/Skeleton_lens_3.h>
 #include <CGAL_Lens4D/region_magnification.h>
@@ -19,6 +21,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -136,6 +139,81 @@ void print_row(const char* name, const L4::Lens_3& lens, const Row& r) {
               r.shell_ratio, r.context_mean, r.inverted, r.evaluations);
 }
 
+const char* png_prefix = nullptr; // --png PREFIX: pictures of the similarity rows
+
+// PREFIX_aalID_NAME.png: the axial slice of the magnified ch2 through the object's centroid, the
+// magnified object's outline in red, the input object's in green.
+void write_object_picture(const L4::Volume_3& ch2, const L4::Volume_3& aal,
+                          const L4::Tetrahedral_mesh_3& mesh, const L4::Lens_set_3& lens,
+                          double height, const Object_setup& o, const std::string& name) {
+  const auto np = P::lens_profile(L4::Lens_profile::PLATEAU).lens_height(height);
+  const L4::Volume_magnification m = L4::magnify_volume(ch2, mesh, lens, np);
+  const L4::Volume_3 lab =
+      L4::resample_volume(aal, m.deformation, P::interpolation(L4::Interpolation::NEAREST));
+  const int k = int(std::lround(ch2.voxel_of_world(o.before.centroid)[2]));
+  const std::pair<double, double> w = L4::percentile_window(m.output);
+  L4::Rgb_image img = L4::render_slice(m.output, 2, k, w.first, w.second);
+  L4::draw_label_outline(img, aal, 2, k, {o.id}, L4::Rgb_colour{0, 200, 0});
+  L4::draw_label_outline(img, lab, 2, k, {o.id}, L4::Rgb_colour{230, 0, 0});
+  std::string file = std::string(png_prefix) + "_aal" + std::to_string(o.id) + "_" + name + ".png";
+  std::replace(file.begin() + long(std::string(png_prefix).size()), file.end(), '/', '-');
+  L4::write_png(L4::scale_picture(img, L4::readable_scale(m.output)), file);
+  std::printf("  (picture %s, axial slice %d)\n", file.c_str(), k);
+}
+
+// The radius of the sphere about the object's centroid that holds its voxels (+ 1 mm).
+double enclosing_radius(const L4::Volume_3& aal, const Object_setup& o) {
+  double r = 0;
+  for (int k = 0; k < aal.dims[2]; ++k)
+    for (int j = 0; j < aal.dims[1]; ++j)
+      for (int i = 0; i < aal.dims[0]; ++i)
+        if (o.object[aal.index(i, j, k)])
+          r = std::max(r, (aal.world_of_voxel(i, j, k) - o.before.centroid).norm());
+  return r + 1.0;
+}
+
+// The similarity lens (issue 13): "simBASE[/RINGS[/HF[/C]]]", BASE the lift lens ("offsetW",
+// "gaugeK", "skeleton", "sphere"), RINGS the rings of constrained cells (1), HF a factor on the
+// lift's height (1), C 'f' (the flattened centre, default) or 'r' (the rest centroid). The lift's
+// height is searched without the constraint to the object growth (its row is printed first), then
+// the constrained run at HF times that height with the linear zoom cbrt(target) (the request: the
+// constrained object's volume hardly depends on the height).
+void similarity_rows(const L4::Volume_3& ch2, const L4::Volume_3& aal,
+                     const L4::Tetrahedral_mesh_3& mesh, const Object_setup& o, double target,
+                     const std::string& name) {
+  const std::string spec = name.substr(3);
+  const std::string base = spec.substr(0, spec.find('/'));
+  int rings = 1;
+  double hf = 1.0;
+  char where = 'f';
+  if (spec.find('/') != std::string::npos)
+    std::sscanf(spec.c_str() + spec.find('/'), "/%d/%lf/%c", &rings, &hf, &where);
+  std::shared_ptr<const L4::Lens_3> lift;
+  if (base.rfind("offset", 0) == 0) {
+    double w = 12.0;
+    std::sscanf(base.c_str() + 6, "%lf", &w);
+    lift = std::make_shared<L4::Object_offset_lens_3>(aal, std::vector<int>{o.id}, w);
+  } else if (base.rfind("gauge", 0) == 0) { // gaugeK: the gauge lens of support scale K
+    double k = 2.0;
+    std::sscanf(base.c_str() + 5, "%lf", &k);
+    lift = std::make_shared<L4::Object_lens_3>(aal, std::vector<int>{o.id}, k);
+  } else if (base == "skeleton")
+    lift = std::make_shared<L4::Skeleton_lens_3>(L4::make_skeleton_lens(aal, {o.id}).lens);
+  else
+    lift = std::make_shared<L4::Sphere_lens_3>(o.before.centroid, enclosing_radius(aal, o));
+  L4::Lens_set_3 lift_set;
+  lift_set.add_shared(lift);
+  const Row free = at_object_growth(ch2, aal, mesh, lift_set, o, target);
+  print_row(("(lift " + base + ")").c_str(), *lift, free);
+  const L4::Object_similarity_lens_3 sim(aal, {o.id}, lift, std::cbrt(target), rings,
+                                         where == 'r' ? L4::Similarity_centre::REST
+                                                      : L4::Similarity_centre::FLATTENED);
+  Row r = run(ch2, aal, mesh, sim, hf * free.height, o);
+  r.evaluations = 1;
+  print_row(name.c_str(), sim, r);
+  if (png_prefix) write_object_picture(ch2, aal, mesh, sim, hf * free.height, o, name);
+}
+
 // The skeleton lens, the enclosing sphere and object (gauge) lenses of one object at the same
 // object growth. `lenses`: "skeleton", "sphere" ("sphereS": S times the enclosing radius, e.g.
 // sphere2: the plateau's flat top holds the object, a uniform zoom), "gaugeK", "gaugeK/B",
@@ -158,16 +236,12 @@ void object_table(const L4::Volume_3& ch2, const L4::Volume_3& aal,
     if (name == "skeleton") {
       const L4::Skeleton_lens_result sk = L4::make_skeleton_lens(aal, {id});
       print_row("skeleton", sk.lens, at_object_growth(ch2, aal, mesh, sk.lens, o, target));
+    } else if (name.rfind("sim", 0) == 0) {
+      similarity_rows(ch2, aal, mesh, o, target, name);
     } else if (name.rfind("sphere", 0) == 0) { // sphereS: S times the enclosing radius
       double scale = 1.0;
       std::sscanf(name.c_str() + 6, "%lf", &scale);
-      double r = 0;
-      for (int k = 0; k < aal.dims[2]; ++k)
-        for (int j = 0; j < aal.dims[1]; ++j)
-          for (int i = 0; i < aal.dims[0]; ++i)
-            if (o.object[aal.index(i, j, k)])
-              r = std::max(r, (aal.world_of_voxel(i, j, k) - o.before.centroid).norm());
-      const L4::Sphere_lens_3 sphere(o.before.centroid, scale * (r + 1.0));
+      const L4::Sphere_lens_3 sphere(o.before.centroid, scale * enclosing_radius(aal, o));
       print_row(scale == 1.0 ? "enclosing sphere" : name.c_str(), sphere,
                 at_object_growth(ch2, aal, mesh, sphere, o, target));
     } else if (name.rfind("shape", 0) == 0) { // the shape-keeping mode: shapeK/BETA/M/B
@@ -268,6 +342,8 @@ int main(int argc, char** argv) {
       const std::string arg = argv[a];
       if (arg == "--resolution" && a + 1 < argc)
         resolution = std::stoi(argv[++a]);
+      else if (arg == "--png" && a + 1 < argc)
+        png_prefix = argv[++a];
       else if ((arg == "--ids" || arg == "--lenses") && a + 1 < argc) {
         std::vector<std::string> items;
         std::string item;

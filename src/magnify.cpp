@@ -188,18 +188,37 @@ Magnification_result magnify_once(Precomputation_data& d, const Lens_set_3& lens
   res.times.weights = clock.lap("weights");
 
   const bool has_guess = res.warm_start > 0;
-  if (o.texture_transfer)
-    res.texture = harmonic_texture_transfer(m, p4, o, &res.transfer_solve, &geometry, &d.laplacian,
-                                            has_guess ? &guess_texture : nullptr, &ws);
-  else
-    res.texture = m.texture;
-  res.times.transfer = clock.lap("transfer");
+  // lenses that prescribe phi from the flattened positions (Texture_constraint_3, issue 13):
+  // then the flattening (which does not read phi) runs first
+  std::vector<const Texture_constraint_3*> constraining;
+  for (const auto& e : lenses.entries())
+    if (auto c = dynamic_cast<const Texture_constraint_3*>(e.lens.get())) constraining.push_back(c);
+  if (constraining.empty()) {
+    if (o.texture_transfer)
+      res.texture =
+          harmonic_texture_transfer(m, p4, o, &res.transfer_solve, &geometry, &d.laplacian,
+                                    has_guess ? &guess_texture : nullptr, &ws);
+    else
+      res.texture = m.texture;
+    res.times.transfer = clock.lap("transfer");
+  }
 
   res.flattening =
       flatten_4d_mesh(m, p4, o, &geometry, &d.laplacian, has_guess ? &guess_points : nullptr, &ws);
   res.points = std::move(res.flattening.points);
   res.flattening.points.clear();
   res.times.flatten = clock.lap("flatten");
+  if (!constraining.empty()) {
+    Texture_constraints tc;
+    for (const Texture_constraint_3* c : constraining)
+      c->texture_constraints(m, res.points, tc.vertices, tc.values);
+    res.texture =
+        o.texture_transfer
+            ? harmonic_texture_transfer(m, p4, o, &res.transfer_solve, &geometry, &d.laplacian,
+                                        has_guess ? &guess_texture : nullptr, &ws, tc)
+            : m.texture;
+    res.times.transfer = clock.lap("transfer");
+  }
 
   res.distortion = internal::measure_distortion(m.cells, res.texture, res.points, lenses,
                                                 o.centre_radius_fraction, int(o.preserved_axis));

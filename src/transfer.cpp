@@ -19,17 +19,49 @@ namespace internal {
 // Cold runs (no guess) solve to the tolerance only.
 const double warm_residual_reduction = 1e-3;
 
-std::vector<Point_3>
-harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh, const std::vector<Point_4>& p4,
-                          const Options& o, Solve_statistics* stats,
-                          const Lifted_geometry* geometry, Dirichlet_laplacian* laplacian,
-                          const std::vector<Point_3>* initial, Workspace* workspace) {
+namespace {
+
+// Texture constraints (issue 13): the fixed flags of the outer boundary plus the constrained
+// vertices, and the Dirichlet values (the rest texture, the prescribed phi where constrained).
+std::vector<char> constrained_flags(const Tetrahedral_mesh_3& mesh, const Dirichlet_laplacian* lap,
+                                    const Texture_constraints& c, std::vector<Point_3>& values) {
+  const std::size_t n = mesh.points.size();
+  if (c.values.size() != c.vertices.size())
+    throw Error(Error_code::INVALID_PARAMETER,
+                "texture transfer: one prescribed value per constrained vertex needed");
+  std::vector<char> fixed = lap ? lap->fixed() : boundary_flags_or_compute(mesh);
+  values = mesh.texture;
+  for (std::size_t i = 0; i < c.vertices.size(); ++i) {
+    const Index v = c.vertices[i];
+    if (v >= n || !c.values[i].allFinite())
+      throw Error(Error_code::INVALID_PARAMETER,
+                  "texture transfer: a constrained vertex is not a vertex of the mesh or its "
+                  "prescribed value is not finite");
+    if (fixed[v]) continue; // the outer boundary keeps the rest texture; the first value wins
+    fixed[v] = 1;
+    values[v] = c.values[i];
+  }
+  return fixed;
+}
+
+std::vector<Point_3> transfer(const Tetrahedral_mesh_3& mesh, const std::vector<Point_4>& p4,
+                              const Options& o, Solve_statistics* stats,
+                              const Lifted_geometry* geometry, Dirichlet_laplacian* laplacian,
+                              const std::vector<Point_3>* initial, Workspace* workspace,
+                              const Texture_constraints* constraints) {
   const std::size_t n = mesh.points.size();
   if (p4.size() != n || mesh.texture.size() != n)
     throw Error(Error_code::INVALID_MESH,
                 "texture transfer: one 4D point and one texture value per vertex needed");
   std::unique_ptr<Dirichlet_laplacian> own_lap;
-  if (!laplacian) {
+  std::vector<Point_3> constrained_values; // the Dirichlet values with constraints
+  const std::vector<Point_3>* values = &mesh.texture;
+  if (constraints && !constraints->empty()) { // a system of its own, the shared one unchanged
+    std::vector<char> fixed = constrained_flags(mesh, laplacian, *constraints, constrained_values);
+    own_lap.reset(new Dirichlet_laplacian(n, mesh.cells, std::move(fixed)));
+    laplacian = own_lap.get();
+    values = &constrained_values;
+  } else if (!laplacian) {
     own_lap.reset(new Dirichlet_laplacian(n, mesh.cells, boundary_flags_or_compute(mesh)));
     laplacian = own_lap.get();
   }
@@ -51,7 +83,7 @@ harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh, const std::vector<Poin
     workspace = own_ws.get();
   }
   Eigen::MatrixX3d& B = workspace->transfer_rhs;
-  laplacian->fixed_rhs(mesh.texture, B);
+  laplacian->fixed_rhs(*values, B);
   Sparse_system_solver solver(laplacian->matrix(), o.linear_solver,
                               o.laplacian_weights == Laplacian_weights::FEM, o.solver_tolerance,
                               "harmonic texture transfer", /*symmetric=*/true, &workspace->solver);
@@ -61,7 +93,7 @@ harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh, const std::vector<Poin
   const std::vector<char>& fixed = laplacian->fixed();
   const bool warm = initial && initial->size() == n;
   for (std::size_t i = 0; i < n; ++i)
-    X.row(Eigen::Index(i)) = (warm && !fixed[i] ? (*initial)[i] : mesh.texture[i]).transpose();
+    X.row(Eigen::Index(i)) = (warm && !fixed[i] ? (*initial)[i] : (*values)[i]).transpose();
   if (warm) solver.set_relative_reduction(warm_residual_reduction);
   solver.solve(B, X, stats);
   // Slice-preserving mode (issue 13): the preserved coordinate of phi is not the harmonic one
@@ -77,6 +109,25 @@ harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh, const std::vector<Poin
   for (std::size_t i = 0; i < n; ++i)
     phi[i] = X.row(Eigen::Index(i)).transpose();
   return phi;
+}
+
+} // namespace
+
+std::vector<Point_3>
+harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh, const std::vector<Point_4>& p4,
+                          const Options& o, Solve_statistics* stats,
+                          const Lifted_geometry* geometry, Dirichlet_laplacian* laplacian,
+                          const std::vector<Point_3>* initial, Workspace* workspace) {
+  return transfer(mesh, p4, o, stats, geometry, laplacian, initial, workspace, nullptr);
+}
+
+std::vector<Point_3>
+harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh, const std::vector<Point_4>& p4,
+                          const Options& o, Solve_statistics* stats,
+                          const Lifted_geometry* geometry, Dirichlet_laplacian* laplacian,
+                          const std::vector<Point_3>* initial, Workspace* workspace,
+                          const Texture_constraints& constraints) {
+  return transfer(mesh, p4, o, stats, geometry, laplacian, initial, workspace, &constraints);
 }
 
 std::vector<Point_3> harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh,

@@ -25,6 +25,7 @@
 #include <CGAL_Lens4D/Lens_3.h>
 #include <CGAL_Lens4D/Deformation_3.h>
 #include <CGAL_Lens4D/Volume_3.h>
+#include <CGAL_Lens4D/texture_transfer.h>
 
 #include <Eigen/Dense>
 
@@ -174,6 +175,68 @@ private:
   std::string name_;
 };
 
+/// Where the similarity of an `Object_similarity_lens_3` is centred in the output.
+enum class Similarity_centre {
+  REST,     ///< at the object's centroid c: phi(v) = c + (p'(v) - c) / s
+  FLATTENED ///< at c moved by the mean flattening displacement of the object's vertices
+};
+
+/// The similarity lens of a segmented object (issue 13): a lift lens (any `Lens_3`, e.g. the
+/// object's offset or skeleton lens) shapes the heights, hence the flattening and the context,
+/// and the harmonic transfer is also constrained on the object (`Texture_constraint_3`): with
+/// c the object voxels' centroid, c' the output centre (`Similarity_centre`), s the linear zoom
+/// and p'(v) the flattened position of vertex v, phi(v) = c + (p'(v) - c') / s on every vertex
+/// whose phi so defined is in the object (nearest voxel), and on `rings` rings of cells around
+/// them, so that every cell meeting the magnified object's image is an exact similarity (the
+/// displayed object is the object scaled by s about c', its volume s^3 times the input's). The
+/// transfer stays harmonic elsewhere. Several objects are several lenses (a vertex constrained
+/// by two is given the first one's value). Throws `Error` (INVALID_PARAMETER) for an absent
+/// label, no lift lens, a zoom not finite or < 1, or rings < 0.
+class Object_similarity_lens_3 : public Lens_3, public Texture_constraint_3 {
+public:
+  /// The lens of the voxels of `labels` whose value is one of `label_ids`, lifted by `lift`,
+  /// magnified by the linear zoom `zoom` (e.g. cbrt(2) for an object volume x2).
+  Object_similarity_lens_3(const Volume_3& labels, const std::vector<int>& label_ids,
+                           std::shared_ptr<const Lens_3> lift, double zoom, int rings = 1,
+                           Similarity_centre centre = Similarity_centre::FLATTENED,
+                           const std::string& name = "");
+  /// The lift lens's.
+  double normalized_distance(const Point_3& p) const override;
+  /// The lift lens's.
+  double radius() const override;
+  /// The object voxels' centroid c.
+  Point_3 centre() const override { return centroid_; }
+  /// "object NAME: similarity x s about (..), R rings, centre rest|flattened; lift: ...".
+  std::string description() const override;
+  /// The lift lens's.
+  bool support_box(Point_3& lo, Point_3& hi) const override;
+  void texture_constraints(const Tetrahedral_mesh_3& mesh, const std::vector<Point_3>& flattened,
+                           std::vector<Index>& vertices,
+                           std::vector<Point_3>& values) const override;
+  /// The linear zoom s.
+  double zoom() const { return zoom_; }
+  /// A copy with the linear zoom `s` (>= 1).
+  Object_similarity_lens_3 with_zoom(double s) const;
+  /// True when the nearest voxel of `p` (world mm) is in the object.
+  bool in_object(const Point_3& p) const;
+  /// c' for the flattened positions `flattened` of `mesh` (see `Similarity_centre`; c when no
+  /// vertex is in the object).
+  Point_3 output_centre(const Tetrahedral_mesh_3& mesh,
+                        const std::vector<Point_3>& flattened) const;
+  const Lens_3& lift() const { return *lift_; }
+
+private:
+  std::shared_ptr<const Lens_3> lift_;
+  std::shared_ptr<const std::vector<char>> mask_; // per voxel of the label grid
+  Eigen::Matrix4d world_to_voxel_;
+  std::array<int, 3> dims_{{0, 0, 0}};
+  Point_3 centroid_ = Point_3::Zero();
+  double zoom_;
+  int rings_;
+  Similarity_centre where_;
+  std::string name_;
+};
+
 // ---- the measures of an object's shape change (used by the object lens's tests, bench and tool)
 /// The moment ellipsoid of an object of a label volume: the ellipsoid with the same volume
 /// centroid and second moments (a solid ellipsoid has variance a^2 / 5 along a semi-axis a).
@@ -239,8 +302,9 @@ struct Object_calibration_run {
 /// to a largest value 1; after a run whose spread is larger than the best one's, the next
 /// weights are half way (in log w) back to the best. Runs `measure` at most `iterations` + 1
 /// times (the first with `start`) and stops early when the spread is <= `spread_tolerance`.
-/// Returns the weights of the run with the smallest spread; `history` (if given) receives every run's weights and shape change.
-/// Throws `Error` (INVALID_PARAMETER) for iterations < 0 or an initial slope 0 or not finite.
+/// Returns the weights of the run with the smallest spread; `history` (if given) receives every
+/// run's weights and shape change. Throws `Error` (INVALID_PARAMETER) for iterations < 0 or an
+/// initial slope 0 or not finite.
 Eigen::Vector3d calibrate_object_axis_weights(
     const std::function<Object_shape_change(const Eigen::Vector3d&)>& measure, int iterations = 3,
     double spread_tolerance = 1.01, double initial_slope = 0.3,

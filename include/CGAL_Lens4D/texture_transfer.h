@@ -25,9 +25,43 @@ struct Solve_statistics {
   double residual = 0.0; ///< largest relative residual |b - Ax| / |b| over the right-hand sides
 };
 
+/// A lens (or anything) that also prescribes the texture phi on some vertices of the harmonic
+/// transfer (issue 13, `Object_similarity_lens_3`): `magnify()` asks every lens of its set that
+/// derives from this class, after the flattening (which does not depend on phi), for extra
+/// Dirichlet vertices and their values; the transfer then fixes them as it fixes the outer
+/// boundary. Without such a lens the transfer is unchanged (bit for bit).
+class Texture_constraint_3 {
+public:
+  virtual ~Texture_constraint_3() = default;
+  /// Appends to `vertices` and `values` the vertices of `mesh` whose phi is prescribed and phi
+  /// there, for the flattened positions `flattened` (one per vertex). Outer-boundary vertices
+  /// are skipped by the transfer (their phi is the rest texture).
+  virtual void texture_constraints(const Tetrahedral_mesh_3& mesh,
+                                   const std::vector<Point_3>& flattened,
+                                   std::vector<Index>& vertices,
+                                   std::vector<Point_3>& values) const = 0;
+};
+
 namespace internal {
 struct Lifted_geometry;
 class Dirichlet_laplacian;
+/// Extra Dirichlet vertices of the harmonic transfer: phi(vertices[i]) = values[i] (the first
+/// value wins for a vertex given twice; outer-boundary vertices keep the rest texture).
+struct Texture_constraints {
+  std::vector<Index> vertices;
+  std::vector<Point_3> values;
+  bool empty() const { return vertices.empty(); }
+};
+struct Workspace;
+/// The transfer with extra Dirichlet vertices (an empty set: the transfer without them, bit for
+/// bit). `laplacian`, when given, is the shared one of the mesh: its pattern is not changed (a
+/// system with the extra fixed vertices is built for this solve).
+std::vector<Point_3>
+harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh, const std::vector<Point_4>& points4,
+                          const Options& o, Solve_statistics* stats,
+                          const Lifted_geometry* geometry, Dirichlet_laplacian* laplacian,
+                          const std::vector<Point_3>* initial, Workspace* workspace,
+                          const Texture_constraints& constraints);
 /// `geometry` and `laplacian`, when given, are the ones of this mesh and lift (shared with the
 /// flattening by `magnify()`); otherwise they are computed here.
 std::vector<Point_3> harmonic_texture_transfer(const Tetrahedral_mesh_3& mesh,

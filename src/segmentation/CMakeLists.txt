@@ -15,6 +15,7 @@ target_sources(CGAL_Lens4D PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/region_magnification.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/object_lens.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/object_lens_offset.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/object_lens_similarity.cpp
 )
 # The mean curvature flow's default sparse solver is Eigen's (CGAL_EIGEN3_ENABLED), and Eigen3
 # is already a public dependency of CGAL_Lens4D.

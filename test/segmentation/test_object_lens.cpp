@@ -11,16 +11,17 @@
 #include <CGAL_Lens4D/volume_lens.h>
 
 #include <cmath>
+#include <memory>
 
 using namespace segmentation_test;
 namespace P = CGAL::Lens4D::parameters;
 
 namespace {
 
-// Semi-axes 12, 6, 6 voxels about (32, 24, 24), the long axis along x.
-L4::Volume_3 ellipsoid_label() {
-  return make_label_volume({{64, 48, 48}}, [](const Eigen::Vector3d& p) {
-    const Eigen::Vector3d q = p - Eigen::Vector3d(32, 24, 24);
+// Semi-axes 12, 6, 6 voxels about (32, 24, 24) + `offset`, the long axis along x.
+L4::Volume_3 ellipsoid_label(const Eigen::Vector3d& offset = Eigen::Vector3d::Zero()) {
+  return make_label_volume({{64, 48, 48}}, [&](const Eigen::Vector3d& p) {
+    const Eigen::Vector3d q = p - Eigen::Vector3d(32, 24, 24) - offset;
     return std::pow(q[0] / 12, 2) + std::pow(q[1] / 6, 2) + std::pow(q[2] / 6, 2) <= 1;
   });
 }
@@ -53,6 +54,38 @@ Grown grow_object(const L4::Volume_3& labels, const L4::Tetrahedral_mesh_3& mesh
   g.cells = L4::measure_object_cell_distortion(last.deformation, labels, {1});
   g.inverted =
       last.result.distortion.inverted_in_output + last.result.distortion.inverted_in_texture;
+  return g;
+}
+
+} // namespace
+
+// ---- the similarity lens (issue 13): the transfer constrained to a similarity on the object
+
+namespace {
+
+// The similarity lens of linear zoom cbrt(target) over `lift` at a low height (0.05 times the
+// lift's radius: on the hippocampi the lower the height, the less the 10 mm shell and the
+// context are distorted, bench_segmentation).
+Grown grow_similar(const L4::Volume_3& labels, const L4::Tetrahedral_mesh_3& mesh,
+                   std::shared_ptr<const L4::Lens_3> lift, double target,
+                   L4::Volume_magnification* out = nullptr) {
+  const L4::Object_similarity_lens_3 sim(labels, {1}, lift, std::cbrt(target));
+  // the 0/1 label resampled trilinearly and cut at 1/2: the object's boundary to a fraction of
+  // a voxel (the nearest voxel of a 6-voxel radius aliases by up to 5 % per axis)
+  L4::Volume_magnification m = L4::magnify_volume(labels, mesh, sim,
+                                                  P::lens_profile(L4::Lens_profile::PLATEAU)
+                                                      .lens_height(0.05 * lift->radius())
+                                                      .interpolation(L4::Interpolation::TRILINEAR));
+  for (double& x : m.output.data)
+    x = x >= 0.5 ? 1.0 : 0.0;
+  Grown g;
+  g.height = 0.05 * lift->radius();
+  g.shape = L4::object_shape_change(L4::measure_object_moments(labels, {1}),
+                                    L4::measure_object_moments(m.output, {1}));
+  g.ratio = g.shape.volume_ratio;
+  g.cells = L4::measure_object_cell_distortion(m.deformation, labels, {1});
+  g.inverted = m.result.distortion.inverted_in_output + m.result.distortion.inverted_in_texture;
+  if (out) *out = m;
   return g;
 }
 
@@ -144,6 +177,15 @@ BOOST_AUTO_TEST_CASE(bent_tube_cells_are_less_distorted_than_under_the_skeleton_
   BOOST_TEST(b.cells.mean < o.cells.mean);
   BOOST_TEST(b.cells.mean < 1.6);
   BOOST_TEST(b.inverted == 0u);
+  // the similarity lens over that offset lens (issue 13): the object's cells are similarities
+  const Grown q = grow_similar(
+      v, mesh, std::make_shared<L4::Object_offset_lens_3>(v, std::vector<int>{1}, 4.0), 2.0);
+  BOOST_TEST_MESSAGE("bent tube at voxels x2: similarity lens object s1/s3 mean "
+                     << q.cells.mean << " (axes x" << q.shape.axis_ratios.transpose() << ", spread "
+                     << q.shape.spread << ", inverted " << q.inverted << ")");
+  BOOST_TEST(q.cells.mean < s.cells.mean);
+  BOOST_TEST(q.cells.mean < b.cells.mean);
+  BOOST_TEST(q.inverted == 0u);
 }
 
 BOOST_AUTO_TEST_CASE(height_search_reaches_its_target_or_says_why) {
@@ -294,6 +336,94 @@ BOOST_AUTO_TEST_CASE(offset_lens_band_is_the_distance_or_the_harmonic_coordinate
               L4::Error_code::INVALID_PARAMETER);
 }
 
+BOOST_AUTO_TEST_CASE(similarity_lens_magnifies_the_ellipsoid_as_a_scaled_copy) {
+  // about a voxel centre, the nearest-voxel label of the exact similarity x1.26 has axes x1.288
+  // 1.215 1.215 and 1.886 times the voxels (the grid's aliasing, measured; see grow_similar):
+  // the ellipsoid is off the grid here
+  const L4::Volume_3 v = ellipsoid_label(Eigen::Vector3d(0.37, 0.21, 0.43));
+  const L4::Tetrahedral_mesh_3 mesh = L4::make_volume_mesh(v, P::mesh_resolution(40));
+  auto lift = std::make_shared<L4::Object_offset_lens_3>(v, std::vector<int>{1}, 6.0);
+  L4::Volume_magnification m;
+  const Grown g = grow_similar(v, mesh, lift, 2.0, &m);
+  BOOST_TEST_MESSAGE("ellipsoid 12x6x6, similarity lens (offset lift 6 mm): voxels x"
+                     << g.ratio << " at H=" << g.height << " mm, axes x"
+                     << g.shape.axis_ratios.transpose() << ", spread " << g.shape.spread
+                     << ", object s1/s3 mean " << g.cells.mean << ", inverted " << g.inverted);
+  // the zoom is the request's: the volume grows by s^3 = 2 (voxel quantization aside)
+  BOOST_TEST(std::abs(g.ratio / 2.0 - 1) < 0.03);
+  // the moment ellipsoid's axis ratios are the input's within 5 %: each axis grows by cbrt(2)
+  BOOST_TEST(g.shape.spread <= 1.05);
+  for (int a = 0; a < 3; ++a)
+    BOOST_TEST(std::abs(g.shape.axis_ratios[a] / std::cbrt(2.0) - 1) < 0.05);
+  // the object's cells are similarities (s1/s3 = 1) but for the ones straddling its border
+  BOOST_TEST(g.cells.mean < 1.1);
+  BOOST_TEST(g.inverted == 0u);
+}
+
+BOOST_AUTO_TEST_CASE(similarity_lens_prescribes_phi_exactly_and_only_there) {
+  // two balls (several objects at once), radius 5 voxels, on the grid mesh
+  const L4::Volume_3 v = make_label_volume({{48, 32, 32}}, [](const Eigen::Vector3d& p) {
+    return (p - Eigen::Vector3d(14, 16, 16)).norm() <= 5 ||
+           (p - Eigen::Vector3d(34, 16, 16)).norm() <= 5;
+  });
+  L4::Volume_3 two = v; // the second ball is label 2
+  for (int k = 0; k < v.dims[2]; ++k)
+    for (int j = 0; j < v.dims[1]; ++j)
+      for (int i = 24; i < v.dims[0]; ++i)
+        if (v(i, j, k) == 1) two(i, j, k) = 2;
+  const L4::Tetrahedral_mesh_3 mesh = L4::make_volume_mesh(two, P::mesh_resolution(32));
+  L4::Lens_set_3 lenses;
+  std::vector<L4::Object_similarity_lens_3> sims;
+  for (int id : {1, 2}) {
+    auto lift = std::make_shared<L4::Object_offset_lens_3>(two, std::vector<int>{id}, 4.0);
+    sims.emplace_back(two, std::vector<int>{id}, lift, 1.2);
+    lenses.add(sims.back());
+  }
+  const auto np = P::lens_profile(L4::Lens_profile::PLATEAU).lens_height(6.0);
+  L4::Magnification_precomputation pre(mesh);
+  const L4::Magnification_result r = L4::magnify(pre, lenses, np);
+  std::vector<char> on(mesh.points.size(), 0);
+  for (const auto& s : sims) {
+    std::vector<L4::Index> vs;
+    std::vector<L4::Point_3> phi;
+    s.texture_constraints(pre.mesh(), r.points, vs, phi);
+    BOOST_TEST(vs.size() > 20u);
+    std::size_t exact = 0;
+    const L4::Point_3 c2 = s.output_centre(pre.mesh(), r.points);
+    for (std::size_t i = 0; i < vs.size(); ++i) {
+      exact += r.texture[vs[i]] == phi[i];
+      on[vs[i]] = 1;
+      // the value is the similarity c + (p' - c') / s
+      BOOST_TEST((phi[i] - (s.centre() + (r.points[vs[i]] - c2) / 1.2)).norm() < 1e-12);
+    }
+    BOOST_TEST(exact == vs.size()); // bit for bit
+  }
+  // the other vertices are free: the same lenses without the constraint give another phi there
+  // but for the outer boundary, and the same flattening (the flattening does not read phi)
+  L4::Lens_set_3 lifts;
+  for (const auto& s : sims)
+    lifts.add_shared(std::shared_ptr<const L4::Lens_3>(&s.lift(), [](const L4::Lens_3*) {}));
+  const L4::Magnification_result f = L4::magnify(mesh, lifts, np);
+  BOOST_TEST(f.points == r.points);
+  std::size_t moved = 0, free = 0;
+  for (std::size_t i = 0; i < mesh.points.size(); ++i)
+    if (!on[i] && !pre.mesh().is_boundary[i]) {
+      ++free;
+      moved += (f.texture[i] - r.texture[i]).norm() > 1e-6;
+    }
+  BOOST_TEST(moved > free / 4);
+  BOOST_TEST(r.distortion.inverted_in_output + r.distortion.inverted_in_texture == 0u);
+  // an empty constraint set is the transfer without constraints, bit for bit
+  const std::vector<L4::Point_4> p4 = L4::lift_to_4d(mesh.points, f.heights);
+  const L4::internal::Options o = L4::internal::read_options(np);
+  const std::vector<L4::Point_3> plain =
+      L4::internal::harmonic_texture_transfer(mesh, p4, o, nullptr);
+  const std::vector<L4::Point_3> empty =
+      L4::internal::harmonic_texture_transfer(mesh, p4, o, nullptr, nullptr, nullptr, nullptr,
+                                              nullptr, L4::internal::Texture_constraints());
+  BOOST_TEST(plain == empty);
+}
+
 BOOST_AUTO_TEST_CASE(bad_object_lens_parameters_are_errors) {
   const L4::Volume_3 v = ellipsoid_label();
   check_error([&] { L4::Object_lens_3(v, {2}); }, L4::Error_code::INVALID_PARAMETER);
@@ -303,6 +433,15 @@ BOOST_AUTO_TEST_CASE(bad_object_lens_parameters_are_errors) {
   check_error([&] { L4::Object_lens_3(v, {1}, 2.0, 0.5, 33, "", 0.0, 0.0, 0.0, -1.0); },
               L4::Error_code::INVALID_PARAMETER);
   check_error([&] { L4::Object_lens_3(v, {1}, 2.0, 0.5, 33, "", 0.0, 0.0, 0.5, 1.0); },
+              L4::Error_code::INVALID_PARAMETER);
+  auto lift = std::make_shared<L4::Sphere_lens_3>(Eigen::Vector3d(32, 24, 24), 20.0);
+  check_error([&] { L4::Object_similarity_lens_3(v, {2}, lift, 1.2); },
+              L4::Error_code::INVALID_PARAMETER);
+  check_error([&] { L4::Object_similarity_lens_3(v, {1}, nullptr, 1.2); },
+              L4::Error_code::INVALID_PARAMETER);
+  check_error([&] { L4::Object_similarity_lens_3(v, {1}, lift, 0.9); },
+              L4::Error_code::INVALID_PARAMETER);
+  check_error([&] { L4::Object_similarity_lens_3(v, {1}, lift, 1.2, -1); },
               L4::Error_code::INVALID_PARAMETER);
 }
 
