@@ -38,6 +38,10 @@
   X(refinement_stretch_ratio_t, refinement_stretch_ratio, refinement_stretch_ratio)                \
   X(refinement_maximum_cells_t, refinement_maximum_cells, refinement_maximum_cells)
 
+// ---- refinement where the lift is curved (refinement.h, refine2: issue 13 item 2) -----------
+#define CGAL_LENS4D_REFINEMENT_CURVATURE_NAMED_PARAMETER_LIST(X)                                   \
+  X(refinement_curvature_t, refinement_curvature, refinement_curvature)
+
 // ---- slice-preserving mode (issue 13): flatten_4d_mesh.h, texture_transfer.h, distortion.h --
 #define CGAL_LENS4D_SLICE_NAMED_PARAMETER_LIST(X)                                                  \
   X(preserved_axis_t, preserved_axis, preserved_axis)
@@ -45,6 +49,11 @@
 // ---- offset object lens from the command line (issue 13 item 1, objcli): its band width -----
 #define CGAL_LENS4D_OBJECT_LENS_NAMED_PARAMETER_LIST(X)                                            \
   X(object_band_width_t, object_band_width, object_band_width)
+
+// ---- offset object lens's core margin and per-axis band widths (issue 13, cliwork) ---------
+#define CGAL_LENS4D_OBJECT_OFFSET_NAMED_PARAMETER_LIST(X)                                          \
+  X(object_core_margin_t, object_core_margin, object_core_margin)                                  \
+  X(object_band_axis_weights_t, object_band_axis_weights, object_band_axis_weights)
 
 // X-macro list of the parameters that CGAL_Lens4D adds: (tag type, tag value, function name).
 #define CGAL_LENS4D_NAMED_PARAMETER_LIST(X)                                                        \
@@ -93,8 +102,10 @@
   CGAL_LENS4D_INTEROP_NAMED_PARAMETER_LIST(X)                                                      \
   CGAL_LENS4D_READER_NAMED_PARAMETER_LIST(X)                                                       \
   CGAL_LENS4D_REFINEMENT_NAMED_PARAMETER_LIST(X)                                                   \
+  CGAL_LENS4D_REFINEMENT_CURVATURE_NAMED_PARAMETER_LIST(X)                                         \
   CGAL_LENS4D_SLICE_NAMED_PARAMETER_LIST(X)                                                        \
-  CGAL_LENS4D_OBJECT_LENS_NAMED_PARAMETER_LIST(X)
+  CGAL_LENS4D_OBJECT_LENS_NAMED_PARAMETER_LIST(X)                                                  \
+  CGAL_LENS4D_OBJECT_OFFSET_NAMED_PARAMETER_LIST(X)
 
 /// \file
 /// \ingroup PkgLens4DErrors

@@ -115,7 +115,7 @@ struct Row_views {
     if (!(minimum <= v)) minimum = v; // as Field_views: NaN is none yet, the first equal stays
   }
   void finish() {
-    if (j >= 0 && !std::isnan(row_minimum))
+    if (j >= 0 && !std::isnan(row_minimum) && !fl->minima[0].empty())
       fold(fl->minima[0][std::size_t(j) + ny * std::size_t(k)], row_minimum);
     row_minimum = std::numeric_limits<double>::quiet_NaN();
   }
@@ -129,8 +129,10 @@ struct Row_views {
       const std::size_t o1 = nx * std::size_t(k), o2 = nx * std::size_t(j);
       s1 = fl->slices[1].data() + o1;
       s2 = fl->slices[2].data() + o2;
-      m1 = fl->minima[1].data() + o1;
-      m2 = fl->minima[2].data() + o2;
+      if (!fl->minima[0].empty()) {
+        m1 = fl->minima[1].data() + o1;
+        m2 = fl->minima[2].data() + o2;
+      }
       c1 = fc->slices[1].data() + o1;
       c2 = fc->slices[2].data() + o2;
     }
@@ -151,7 +153,7 @@ struct Row_views {
       s2[ui] = v;
       c2[ui] = value;
     }
-    if (!std::isfinite(v)) return;
+    if (m1 == nullptr || !std::isfinite(v)) return;
     fold(m1[ui], v);
     fold(m2[ui], v);
     fold(row_minimum, v);
@@ -164,7 +166,9 @@ struct Row_voxel {
   const Lens_set_3* lenses;
   Span s;
   bool outside_lenses;
+  int only_i; // >= 0: without minima, a row off slices 1 and 2 has one voxel on slice 0
   void operator()(std::size_t, int i) const {
+    if (only_i >= 0 && i != only_i) return;
     r->add(i, outside_lenses ? 2.0 : lenses->normalized_distance(s.at(i)));
   }
 };
@@ -196,13 +200,13 @@ Field_views lens_distance_views(const Volume_3& grid, const Lens_set_3& lenses,
 Deformed_field_views deformed_field_views(const Volume_3& grid, const Deformation_3& d,
                                           const Lens_set_3& lenses,
                                           const std::vector<double>& cell_values,
-                                          const std::array<int, 3>& voxel) {
+                                          const std::array<int, 3>& voxel, bool with_minima) {
   if (cell_values.size() != d.cells.size())
     throw Error(Error_code::INVALID_PARAMETER, "one value per deformed cell is needed");
   if (!grid.is_on_grid(d.dims, d.voxel_to_world))
     throw Error(Error_code::INVALID_PARAMETER,
                 "the pictures' grid is not the grid the deformation was computed for");
-  const Field_views lens_empty(grid.dims, voxel, true), cell_empty(grid.dims, voxel, false);
+  const Field_views lens_empty(grid.dims, voxel, with_minima), cell_empty(grid.dims, voxel, false);
   const int slabs =
       std::max(1, std::min(slabs_for(std::size_t(d.dims[0]) * d.dims[1] * d.dims[2]), d.dims[2]));
   std::vector<Field_views> lens(std::size_t(slabs), lens_empty),
@@ -215,9 +219,11 @@ Deformed_field_views deformed_field_views(const Volume_3& grid, const Deformatio
     Row_views& r = rows[std::size_t(slab)];
     return [&](const Span& s) {
       r.start(s.j, s.k, cell_values[std::size_t(s.cell)]);
-      if (outside[std::size_t(s.cell)]) // as deformed_lens_distance(): 2 outside every box
-        return Row_voxel{&r, &lenses, s, true};
-      return Row_voxel{&r, &lenses, s, false};
+      // without minima only the three slices count: off the two slices that hold whole rows,
+      // a row has one voxel on the third (i = voxel[0])
+      const int only_i = with_minima || r.on1 || r.on2 ? -1 : voxel[0];
+      // as deformed_lens_distance(): 2 outside every box
+      return Row_voxel{&r, &lenses, s, outside[std::size_t(s.cell)] != 0, only_i};
     };
   });
   for (Row_views& r : rows)

@@ -135,6 +135,8 @@ const std::map<std::string, std::pair<std::string, nlohmann::json>>& test_values
       {"centre_skeleton", {"false", false}},
       {"extend_skeleton", {"false", false}},
       {"object_band_width", {"7.5", 7.5}}, // with --object-lens offset (flags_and_aliases...)
+      {"object_core_margin", {"1.5", 1.5}},
+      {"object_band_axis_weights", {"1,0.5,0.25", nlohmann::json::array({1.0, 0.5, 0.25})}},
       // the surface block (lens4d surface)
       {"polycube_resolution", {"9", 9}},
       {"polycube_layers", {"2", 2}},
@@ -211,6 +213,7 @@ BOOST_AUTO_TEST_CASE(defaults_are_the_list) {
   BOOST_TEST(o.magnification_tolerance == D::magnification_tolerance);
   BOOST_TEST(o.refinement_stretch_ratio == D::refinement_stretch_ratio);
   BOOST_TEST(o.refinement_maximum_cells == D::refinement_maximum_cells);
+  BOOST_TEST(o.refinement_curvature == D::refinement_curvature); // refine2
   BOOST_TEST((o.preserved_axis == D::preserved_axis));
   BOOST_TEST(o.progress == D::progress_stream);
   BOOST_TEST(o.warm_start == D::warm_start);
@@ -222,6 +225,8 @@ BOOST_AUTO_TEST_CASE(defaults_are_the_list) {
   BOOST_TEST(s.centre_skeleton == D::centre_skeleton);
   BOOST_TEST(s.extend_skeleton == D::extend_skeleton);
   BOOST_TEST(s.object_band_width == D::object_band_width);
+  BOOST_TEST(s.object_core_margin == D::object_core_margin);
+  BOOST_TEST((s.object_band_axis_weights == D::object_band_axis_weights));
   const I::Cover_options c;
   BOOST_TEST(c.resolution == D::polycube_resolution);
   BOOST_TEST(c.layers == D::polycube_layers);
@@ -407,6 +412,25 @@ BOOST_AUTO_TEST_CASE(ranges_are_usage_errors) {
        "--object-band-width and --object-band are for --object-lens offset"},
       {{"--object-lens", "offset", "--object-band", "cubic"}, "--object-band: unknown 'cubic'"},
       {{"--number-of-iterations", "0"}, "must be >= 1"},
+      // the offset lens's core margin and per-axis band weights (cliwork)
+      {{"--object-lens", "offset", "--object-core-margin", "-1"},
+       "--object-core-margin: '-1' must be finite and >= 0"},
+      {{"--object-lens", "offset", "--object-core-margin", "inf"},
+       "--object-core-margin: 'inf' is not a finite number"},
+      {{"--object-core-margin", "1"},
+       "--object-core-margin and --object-band-axis-weights are for --object-lens offset"},
+      {{"--object-lens", "offset", "--object-band-axis-weights", "1,0,1"},
+       "--object-band-axis-weights: '1,0,1' must be three values finite and > 0"},
+      {{"--object-lens", "offset", "--object-band-axis-weights", "1,-2,1"},
+       "must be three values finite and > 0"},
+      {{"--object-lens", "offset", "--object-band-axis-weights", "1,1"},
+       "--object-band-axis-weights needs 3 comma-separated numbers"},
+      {{"--object-lens", "offset", "--object-band-axis-weights", "1,x,1"},
+       "is not a list of finite numbers"},
+      {{"--object-band-axis-weights", "1,1,1"}, "are for --object-lens offset"},
+      {{"--object-lens", "offset", "--object-band", "harmonic", "--object-band-axis-weights",
+        "1,2,1"},
+       "--object-band-axis-weights is for --object-band distance"},
   });
 }
 
@@ -432,6 +456,72 @@ BOOST_AUTO_TEST_CASE(parser_keeps_todays_rules) {
   BOOST_TEST(r["parameters"]["linear_solver"] == "ldlt");
   BOOST_TEST(r["parameters"]["lens_profile"] == "spherical_cap");
   BOOST_TEST(r["lens"]["centre_mm"] == nlohmann::json::array({7.0, 6.0, 5.0})); // old spelling
+}
+
+// The offset lens's core margin and per-axis band weights reach the lens: on an ellipsoid
+// object (semi-axes 6, 3, 3 voxels along x, y, z), the report shows each object's values, and
+// each changes the object's growth (a 2 mm margin: another voxel count; a narrower band across
+// the long axis than along it: that axis grows more relative to the others than with equal
+// weights).
+BOOST_AUTO_TEST_CASE(offset_lens_flags_reach_the_lens) {
+  const std::string labels = "options_list/ellipsoid.nii";
+  if (!fs::exists(labels)) {
+    fs::create_directories("options_list");
+    L4::Volume_3 v = L4::make_volume({{28, 28, 28}}, {{1.0, 1.0, 1.0}}, Eigen::Vector3d(0, 0, 0),
+                                     L4::Voxel_type::UINT8, 0.0);
+    for (int k = 0; k < 28; ++k)
+      for (int j = 0; j < 28; ++j)
+        for (int i = 0; i < 28; ++i) {
+          const double x = (i - 13.5) / 6, y = (j - 13.5) / 3, z = (k - 13.5) / 3;
+          v(i, j, k) = x * x + y * y + z * z <= 1 ? 1 : 0;
+        }
+    v.is_label_image = true;
+    L4::write_volume(v, labels);
+  }
+  const auto object = [&](const Args& extra, const std::string& dir) {
+    Args a = {"magnify",
+              labels,
+              "--lens-labels",
+              labels + ":1",
+              "--object-lens",
+              "offset",
+              "--object-band-width",
+              "4",
+              "--profile",
+              "plateau",
+              "--mesh-resolution",
+              "14",
+              "--height",
+              "0.5",
+              "-q",
+              "--no-pictures",
+              "--no-mesh",
+              "--overwrite",
+              "--allow-folds"};
+    a.insert(a.end(), extra.begin(), extra.end());
+    const nlohmann::json r = run_report(a, {}, dir);
+    BOOST_TEST_REQUIRE(r["lens"]["objects"].size() == 1u);
+    return std::make_pair(r["parameters"], r["lens"]["objects"][0]);
+  };
+  const auto base = object({}, "offset_base");
+  const auto margin = object({"--object-core-margin", "2"}, "offset_margin");
+  const auto weights = object({"--object-band-axis-weights", "1,0.4,0.4"}, "offset_weights");
+  BOOST_TEST(base.first["object_core_margin"] == 0.0);
+  BOOST_TEST(base.second["core_margin_mm"] == 0.0);
+  BOOST_TEST(base.second["band_axis_weights"] == nlohmann::json::array({1.0, 1.0, 1.0}));
+  BOOST_TEST(margin.first["object_core_margin"] == 2.0);
+  BOOST_TEST(margin.second["core_margin_mm"] == 2.0);
+  BOOST_TEST(weights.first["object_band_axis_weights"] == nlohmann::json::array({1.0, 0.4, 0.4}));
+  BOOST_TEST(weights.second["band_axis_weights"] == nlohmann::json::array({1.0, 0.4, 0.4}));
+  const auto voxels = [](const nlohmann::json& o) { return o["voxels_after"].get<double>(); };
+  // (measured: 232 voxels after with the margin, 324 without, 226 before)
+  BOOST_TEST(std::abs(voxels(margin.second) - voxels(base.second)) > 10,
+             voxels(margin.second) << " vs " << voxels(base.second));
+  const auto elongation = [](const nlohmann::json& o) {
+    return o["axis_ratios"][0].get<double>() / o["axis_ratios"][2].get<double>();
+  };
+  BOOST_TEST(elongation(weights.second) > elongation(base.second) + 1e-3,
+             elongation(weights.second) << " vs " << elongation(base.second));
 }
 
 namespace {
@@ -583,6 +673,28 @@ BOOST_AUTO_TEST_CASE(subcommand_flags_and_aliases_reach_the_report) {
         BOOST_TEST(d["parameters"]["magnification"] == nullptr);
       }
     }
+  }
+}
+
+// focus_zoom 0 is the library's "no search" on the command line too (the row's range: 0, or
+// finite and >= 1): `lens4d surface --focus-zoom 0` runs the core once at the lens height, no
+// target; a value between 0 and 1 or below 0 is a usage error naming the range.
+BOOST_AUTO_TEST_CASE(focus_zoom_0_is_no_search) {
+  BOOST_TEST(I::ranges::focus_zoom.contains(0.0));
+  BOOST_TEST(I::ranges::focus_zoom.contains(1.0)); // the library accepts 1 (the identity)
+  BOOST_TEST(!I::ranges::focus_zoom.contains(0.5));
+  BOOST_TEST(!I::ranges::focus_zoom.contains(-1.0));
+  const nlohmann::json z = subcommand_report("surface", {"--focus-zoom", "0"}, "surface_zoom_0");
+  BOOST_TEST(z["parameters"]["focus_zoom"] == 0.0);
+  BOOST_TEST(z["core_magnification_target"] == 0.0); // no search: the height given (H = r)
+  BOOST_TEST(z["parameters"]["lens_height"] == 3.0);
+  BOOST_TEST(z["focus_area_zoom"].get<double>() > 1.0);
+  for (const char* bad : {"0.5", "-1"}) {
+    const Result r = run({"surface", kSphere, "--centre-vertex", "0", "--radius-mm", "3",
+                          "--focus-zoom", bad, "-o", "options_list/surface_bad_zoom"});
+    BOOST_TEST(r.status == 2);
+    check_message(r, std::string("--focus-zoom: '") + bad +
+                         "' must be 0 (no search) or finite and >= 1");
   }
 }
 

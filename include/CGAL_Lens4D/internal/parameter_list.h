@@ -62,6 +62,11 @@
   ::CGAL::Lens4D::internal::Parameter_range {                                                      \
     low, high, low_open, high_open, true, text                                                     \
   }
+// the same, or exactly 0 (the documented "off", e.g. focus_zoom's "no search")
+#define CGAL_LENS4D_RANGE_OR_ZERO(low, low_open, high, high_open, text)                            \
+  ::CGAL::Lens4D::internal::Parameter_range {                                                      \
+    low, high, low_open, high_open, false, text, true                                              \
+  }
 #define CGAL_LENS4D_INF std::numeric_limits<double>::infinity()
 
 // X(NAME, TYPE, DEFAULT, MANUAL_DEFAULT, UNIT, RANGE, FLAG, ALIASES, VALUE, HELP_DEFAULT, DOC)
@@ -139,6 +144,10 @@
   X(refinement_maximum_cells, std::size_t, 0, "`0` (4 times the input's cells)", "-",              \
     CGAL_LENS4D_ANY_VALUE, "", "", "", "",                                                         \
     "cap on the refined mesh's cell count; `0`: 4 times the input's cells")                        \
+  /* ---- refinement where the lift is curved (refine2, issue 13 item 2) ---- */                   \
+  X(refinement_curvature, double, 0.0, "`0` (off)", "1",                                           \
+    CGAL_LENS4D_RANGE(0, false, CGAL_LENS4D_INF, true, "finite and >= 0"), "", "", "", "",         \
+    "split, before the transfer, the cells with an edge whose lifted midpoint deviates from its lifted chord by more than K times its length (the lens's curvature, not resolved by grid or stretch; edges across a profile kink excluded), with refinement_stretch_ratio or alone; `0`: off")                                                                                          \
   X(progress_stream, std::ostream*, nullptr, "`nullptr`", "-", CGAL_LENS4D_ANY_VALUE, "", "", "",  \
     "", "where one progress line per stage (with its time) is written; `nullptr`: nowhere")        \
   X(warm_start, bool, true, "`true`", "-", CGAL_LENS4D_ANY_VALUE, "", "", "", "",                  \
@@ -170,7 +179,18 @@
     CGAL_LENS4D_RANGE(0, true, CGAL_LENS4D_INF, true, "finite and > 0"), "--object-band-width",    \
     "", "W", "12",                                                                                 \
     "width of the offset object lens's fall-off band around each object (--object-lens offset), "  \
-    "> 0")
+    "> 0")                                                                                         \
+  /* ---- offset object lens: core margin, per-axis band widths (issue 13, cliwork) ---- */        \
+  X(object_core_margin, double, 0.0, "`0`", "mm",                                                  \
+    CGAL_LENS4D_RANGE(0, false, CGAL_LENS4D_INF, true, "finite and >= 0"), "--object-core-margin", \
+    "", "M", "0",                                                                                  \
+    "millimetres by which the offset object lens's flat top extends beyond each object "           \
+    "(--object-lens offset), >= 0")                                                                \
+  X(object_band_axis_weights, Axis_weights_3, (Axis_weights_3{{1.0, 1.0, 1.0}}), "`(1, 1, 1)`",    \
+    "1", CGAL_LENS4D_RANGE(0, true, CGAL_LENS4D_INF, true, "three values finite and > 0"),         \
+    "--object-band-axis-weights", "", "W1,W2,W3", "1,1,1",                                         \
+    "weights w of the object's moment axes (largest semi-axis first): the offset lens's band is "  \
+    "w_i / max w times its width along axis i (distance band only); equal weights: none")
 
 // ---- volspeed (issue 10 item 2): the surface lens's own named parameters ----------------------
 // The rows of `make_polycube_cover()` / `make_bounding_box_cover()` (polycube_cover.h) and of
@@ -193,8 +213,9 @@
     "--focus-fraction", "", "F", "0.5",                                                            \
     "the focus patch: triangles whose input centroid has normalized lens distance below it")       \
   X(focus_zoom, double, 0.0, "`0` (no search)", "1",                                               \
-    CGAL_LENS4D_RANGE(1, true, CGAL_LENS4D_INF, true, "> 1"), "--focus-zoom", "--magnification",   \
-    "Z", "1.5",                                                                                    \
+    CGAL_LENS4D_RANGE_OR_ZERO(1, false, CGAL_LENS4D_INF, true,                                     \
+                              "0 (no search) or finite and >= 1"),                                 \
+    "--focus-zoom", "--magnification", "Z", "1.5",                                                 \
     "a target area zoom z >= 1 of the focus patch: the core's `magnification` is searched until "  \
     "the patch's area zoom is within 1% of z; `0`: no search")
 
@@ -206,8 +227,9 @@ namespace internal {
 struct Parameter_range {
   double low, high;
   bool low_open, high_open;
-  bool or_omitted;  ///< -1 (the documented "omitted") is accepted too
-  const char* text; ///< completes "it must be ..." ("" for any value)
+  bool or_omitted;      ///< -1 (the documented "omitted") is accepted too
+  const char* text;     ///< completes "it must be ..." ("" for any value)
+  bool or_zero = false; ///< 0 (the documented "off") is accepted too
 
   static constexpr Parameter_range any() {
     return {-std::numeric_limits<double>::infinity(),
@@ -229,6 +251,7 @@ struct Parameter_range {
   bool contains(double v) const {
     if (is_any()) return true;
     if (or_omitted && v == -1.0) return true;
+    if (or_zero && v == 0.0) return true;
     if (std::isnan(v)) return false;
     if (low_open ? !(v > low) : !(v >= low)) return false;
     if (high_open ? !(v < high) : !(v <= high)) return false;
