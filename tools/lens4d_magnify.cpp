@@ -182,6 +182,27 @@ Eigen::Vector3d sphere_centre_voxel(const Magnify_request& r, const L4::Volume_3
   return Eigen::Vector3d((v.dims[0] - 1) / 2.0, (v.dims[1] - 1) / 2.0, (v.dims[2] - 1) / 2.0);
 }
 
+/// --object-lens similarity (issue 13 item 1): the linear zoom s is cbrt(V) of
+/// --object-magnification V, M of --magnification M, else cbrt(2); the lift is the object's
+/// offset lens at --object-lift-height-factor times the strength.
+void add_similarity_lens(const Magnify_request& r, Lenses& l, L4::Object_lens_report& o, int id,
+                         double strength) {
+  o.similarity_zoom = r.object_magnification ? std::cbrt(*r.object_magnification)
+                      : r.magnification      ? *r.magnification
+                                             : std::cbrt(2.0);
+  o.similarity_rings = r.object_similarity_rings;
+  o.lift_height_factor = r.object_lift_height_factor;
+  o.band_width = r.segmentation.object_band_width;
+  const std::string name = "label " + std::to_string(id);
+  auto lift = std::make_shared<L4::Object_offset_lens_3>(
+      l.objects_volume, std::vector<int>{id}, o.band_width, r.library.shape.plateau_fraction, 0.0,
+      false, name);
+  l.set.add(L4::Object_similarity_lens_3(l.objects_volume, {id}, lift, o.similarity_zoom,
+                                         o.similarity_rings, L4::Similarity_centre::FLATTENED,
+                                         name));
+  l.set.set_strength(l.set.size() - 1, o.lift_height_factor * strength); // 0: no lift
+}
+
 void add_object_lenses(const Magnify_request& r, const L4::Volume_3& volume, Lenses& l,
                        Progress& progress) {
   const std::string& spec = r.lens_labels;
@@ -222,6 +243,8 @@ void add_object_lenses(const Magnify_request& r, const L4::Volume_3& volume, Len
                                   "label " + std::to_string(id), 0.0, 0.0, 0.0,
                                   r.object_lens == "shape" ? 1.0 : 0.0),
                 strength);
+    } else if (r.object_lens == "similarity") { // objshape: phi fixed to a similarity on it
+      add_similarity_lens(r, l, o, id, strength);
     } else if (r.object_lens == "offset") { // objcli: the band of constant width around it
       o.band_width = s.object_band_width;
       o.band = r.object_band;
@@ -253,6 +276,10 @@ void add_object_lenses(const Magnify_request& r, const L4::Volume_3& volume, Len
   l.centre_voxel = volume.voxel_of_world(l.set[0].lens->centre());
   progress.stage("objects", std::to_string(l.ids.size()) + " " + r.object_lens + " lens(es) from " +
                                 l.objects_file);
+}
+
+bool is_similarity(const Magnify_request& r) {
+  return !r.lens_labels.empty() && r.object_lens == "similarity";
 }
 
 Lenses make_lenses(const Magnify_request& r, const Inputs& in, Progress& progress) {
@@ -558,9 +585,10 @@ int magnify_and_write(const Magnify_request& r, Output_folder& folder, const Inp
               : L4::magnify_volume(in.volume, l.set, np.mesh_resolution(r.library.mesh_resolution));
   };
   const L4::Volume_magnification m =
-      r.method != "4d"         ? classical()
-      : r.object_magnification ? object_magnification(r, l, progress, pipeline) // issue 13
-                               : pipeline();
+      r.method != "4d" ? classical()
+      : r.object_magnification && r.object_lens != "similarity" // similarity: s = cbrt(V)
+          ? object_magnification(r, l, progress, pipeline)      // issue 13
+          : pipeline();
   const L4::Distortion_report& d = m.result.distortion;
   if (d.inverted_in_output + d.inverted_in_texture > 0 && !r.allow_folds)
     throw Fold_error(
@@ -650,7 +678,8 @@ int run_magnify(const std::vector<std::string>& args) {
   const L4::internal::Options& o = r.library;
   // the core's named parameters as solid and surface pass them (lens4d_cli.h), then magnify's
   const auto np = core_named_parameters(o, P::lens_height(l.height))
-                      .magnification(o.magnification)
+                      // similarity: --magnification is the object's zoom, no height search
+                      .magnification(is_similarity(r) ? -1.0 : o.magnification)
                       .interpolation(o.interpolation)
                       .refinement_stretch_ratio(o.refinement_stretch_ratio) // issue 13
                       .preserved_axis(o.preserved_axis)                     // slice mode (issue 13)

@@ -195,18 +195,24 @@ std::vector<Option> data_options() {
             "--lens-labels; true | false"),
       // object lenses (issue 13): which lens, its support scale, the object volume ratio mode
       program({"--object-lens"}, "NAME",
-              "skeleton | gauge | shape | offset: the lens of each --lens-labels object; "
+              "similarity | skeleton | gauge | shape | offset: the lens of each --lens-labels "
+              "object; similarity: the transfer is fixed on the object to an exact similarity "
+              "(the object shown is the object scaled by the linear zoom cbrt(V) of "
+              "--object-magnification V, or M of --magnification M, else cbrt(2)), lifted by an "
+              "offset lens of band --object-band-width at --object-lift-height-factor times the "
+              "height; "
               "offset: the flat top of the plateau profile is the object and the fall-off a band "
               "of constant width --object-band-width around it; shape: gauge "
               "with a drop proportional to the object's extent along each direction, so that "
               "the object grows as a scaled copy (plateau profile); gauge: the flat top of "
               "the plateau profile is the object itself and the lens's level sets are scaled "
               "copies of it about its centre, out to the object scaled by --object-lens-scale "
-              "(-; skeleton)",
+              "(-; similarity)",
               [](R& r, const std::string&, const std::string& v) {
-                if (v != "gauge" && v != "skeleton" && v != "shape" && v != "offset")
+                if (v != "gauge" && v != "skeleton" && v != "shape" && v != "offset" &&
+                    v != "similarity")
                   throw Usage_error("--object-lens: unknown '" + v +
-                                    "' (gauge, offset, shape, skeleton)");
+                                    "' (gauge, offset, shape, similarity, skeleton)");
                 r.object_lens = v;
               }),
       program({"--object-lens-scale"}, "K",
@@ -215,6 +221,26 @@ std::vector<Option> data_options() {
                 r.object_lens_scale = parse_number(n, v);
                 if (!(r.object_lens_scale > 1) || !std::isfinite(r.object_lens_scale))
                   throw Usage_error(n + ": '" + v + "' must be a finite number > 1");
+              }),
+      program({"--object-similarity-rings"}, "N",
+              "similarity: rings of cells around each object where phi is also fixed, an "
+              "integer in [0, 16] (-; 1)",
+              [](R& r, const std::string& n, const std::string& v) {
+                const double x = parse_number(n, v);
+                if (!(x >= 0 && x <= 16) || x != std::floor(x))
+                  throw Usage_error(n + ": '" + v + "' must be an integer in [0, 16]");
+                r.object_similarity_rings = int(x);
+                r.object_similarity_given = true;
+              }),
+      program({"--object-lift-height-factor"}, "F",
+              "similarity: the lift lens's height is F times the height, finite and >= 0 "
+              "(0: no lift, as good on the hippocampi) (-; 0)",
+              [](R& r, const std::string& n, const std::string& v) {
+                r.object_lift_height_factor = parse_number(n, v);
+                if (!(r.object_lift_height_factor >= 0) ||
+                    !std::isfinite(r.object_lift_height_factor))
+                  throw Usage_error(n + ": '" + v + "' must be finite and >= 0");
+                r.object_similarity_given = true;
               }),
       param("object_band_width",
             marking(number(LENS4D_FIELD(segmentation.object_band_width)), &R::object_band_given)),
@@ -317,8 +343,13 @@ void check_request(const Magnify_request& r) {
   // object lenses (issue 13)
   if (r.object_magnification && r.lens_labels.empty())
     throw Usage_error("--object-magnification needs --lens-labels FILE:ID[,ID...]");
-  if (r.object_band_given && r.object_lens != "offset")
-    throw Usage_error("--object-band-width and --object-band are for --object-lens offset");
+  const bool similarity = r.object_lens == "similarity" && !r.lens_labels.empty();
+  if (r.object_band_given && r.object_lens != "offset" && !similarity)
+    throw Usage_error("--object-band-width and --object-band are for --object-lens offset "
+                      "(or similarity with --lens-labels: its lift)");
+  if (r.object_similarity_given && !similarity)
+    throw Usage_error("--object-similarity-rings and --object-lift-height-factor are for "
+                      "--object-lens similarity with --lens-labels");
   if (r.object_offset_given && r.object_lens != "offset")
     throw Usage_error(
         "--object-core-margin and --object-band-axis-weights are for --object-lens offset");

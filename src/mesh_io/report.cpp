@@ -59,6 +59,12 @@ Json objects_json(const Volume_report& r) {
       j["core_margin_mm"] = o.core_margin; // cliwork: the flat top's margin, the band's weights
       j["band_axis_weights"] = vector_json(o.band_axis_weights);
     }
+    if (o.lens == "similarity") { // the similarity lens (objshape): its zoom, rings and lift
+      j["similarity_zoom"] = o.similarity_zoom;
+      j["similarity_rings"] = o.similarity_rings;
+      j["lift_height_factor"] = o.lift_height_factor;
+      j["band_width_mm"] = o.band_width;
+    }
     j["axis_ratios"] = vector_json(o.axis_ratios);
     j["axis_spread"] = o.axis_spread;
     if (o.requested_volume_ratio > 0) j["requested_volume_ratio"] = o.requested_volume_ratio;

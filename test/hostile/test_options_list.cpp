@@ -411,6 +411,15 @@ BOOST_AUTO_TEST_CASE(ranges_are_usage_errors) {
       {{"--object-band-width", "5"},
        "--object-band-width and --object-band are for --object-lens offset"},
       {{"--object-lens", "offset", "--object-band", "cubic"}, "--object-band: unknown 'cubic'"},
+      // --object-lens similarity (objshape): its rings and its lift's height factor
+      {{"--object-lens", "cubic"}, "--object-lens: unknown 'cubic'"},
+      {{"--object-similarity-rings", "-1"}, "--object-similarity-rings: '-1' must be an integer"},
+      {{"--object-similarity-rings", "17"}, "--object-similarity-rings: '17' must be an integer"},
+      {{"--object-similarity-rings", "1.5"}, "'1.5' must be an integer in [0, 16]"},
+      {{"--object-lift-height-factor", "-0.1"}, "'-0.1' must be finite and >= 0"},
+      {{"--object-lift-height-factor", "inf"}, "--object-lift-height-factor: 'inf'"},
+      {{"--object-similarity-rings", "2"}, "are for --object-lens similarity with --lens-labels"},
+      {{"--object-lift-height-factor", "0.1"}, "are for --object-lens similarity"},
       {{"--number-of-iterations", "0"}, "must be >= 1"},
       // the offset lens's core margin and per-axis band weights (cliwork)
       {{"--object-lens", "offset", "--object-core-margin", "-1"},

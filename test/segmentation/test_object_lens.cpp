@@ -8,6 +8,7 @@
 
 #include <CGAL_Lens4D/Object_lens_3.h>
 #include <CGAL_Lens4D/region_magnification.h>
+#include <CGAL_Lens4D/segmentation.h>
 #include <CGAL_Lens4D/volume_lens.h>
 
 #include <cmath>
@@ -358,6 +359,33 @@ BOOST_AUTO_TEST_CASE(similarity_lens_magnifies_the_ellipsoid_as_a_scaled_copy) {
   // the object's cells are similarities (s1/s3 = 1) but for the ones straddling its border
   BOOST_TEST(g.cells.mean < 1.1);
   BOOST_TEST(g.inverted == 0u);
+}
+
+// On a labelled Mesh_3 mesh of the ellipsoid (objshape: the lens of `lens4d magnify --mesh
+// mesh3`): the magnified mesh and its texture pass check_tetrahedral_mesh, no cell inverts, and
+// the ellipsoid is a scaled copy (spread <= 1.05) of volume x2 (within 3 %).
+BOOST_AUTO_TEST_CASE(similarity_lens_on_a_mesh_3_mesh_keeps_it_valid) {
+  const L4::Volume_3 v = ellipsoid_label(Eigen::Vector3d(0.37, 0.21, 0.43));
+  const L4::Labeled_tetrahedral_mesh lm =
+      L4::make_labeled_tetrahedral_mesh(v, P::mesh_cell_size(3.0).mesh_facet_size(2.0));
+  auto lift = std::make_shared<L4::Object_offset_lens_3>(v, std::vector<int>{1}, 6.0);
+  L4::Volume_magnification m;
+  const Grown g = grow_similar(v, lm.mesh, lift, 2.0, &m);
+  BOOST_TEST_MESSAGE("Mesh_3 ellipsoid ("
+                     << lm.mesh.number_of_cells() << " cells), similarity lens: voxels x" << g.ratio
+                     << ", spread " << g.shape.spread << ", inverted " << g.inverted);
+  L4::Tetrahedral_mesh_3 out = lm.mesh, texture = lm.mesh;
+  out.points = m.result.points;
+  out.texture = m.result.texture;
+  texture.points = m.result.texture;
+  for (const L4::Tetrahedral_mesh_3* t : {&out, &texture}) {
+    const L4::Mesh_validity_report rep = L4::check_tetrahedral_mesh(*t);
+    BOOST_TEST(rep.is_valid(), rep.to_string());
+    BOOST_TEST(rep.inverted_cells == 0u);
+  }
+  BOOST_TEST(g.inverted == 0u);
+  BOOST_TEST(std::abs(g.ratio / 2.0 - 1) < 0.03);
+  BOOST_TEST(g.shape.spread <= 1.05);
 }
 
 BOOST_AUTO_TEST_CASE(similarity_lens_prescribes_phi_exactly_and_only_there) {

@@ -111,7 +111,8 @@ BOOST_AUTO_TEST_CASE(a_real_run_writes_every_output) {
   // segmented objects: one skeleton lens per label of aal (left hippocampus)
   const Run o =
       run("magnify " + mricron("ch2.nii.gz") + " --lens-labels " + mricron("aal.nii.gz") +
-          ":37 --mesh-resolution 20 --no-pictures --no-mesh -q -o " + dir + "_hippocampus");
+          ":37 --object-lens skeleton --mesh-resolution 20 --no-pictures --no-mesh -q -o " + dir +
+          "_hippocampus");
   BOOST_TEST(o.status == 0, o.err);
   const std::string hr = slurp(dir + "_hippocampus/report.json");
   BOOST_TEST(hr.find("\"kind\": \"skeleton\"") != std::string::npos);
@@ -200,7 +201,8 @@ BOOST_AUTO_TEST_CASE(mesh3_runs_with_skeleton_and_sphere_lenses) {
   write_tube_volumes();
   const L4::Volume_3 labels = L4::read_volume("tube_labels.nii");
   const Run r = run("magnify tube.nii --mesh mesh3 --mesh-size 4 --labels tube_labels.nii "
-                    "--lens-labels tube_labels.nii:5 --profile plateau --height 1.5 -o m3_tube");
+                    "--lens-labels tube_labels.nii:5 --object-lens skeleton --profile plateau "
+                    "--height 1.5 -o m3_tube");
   BOOST_TEST_REQUIRE(r.status == 0, r.err);
   BOOST_TEST(r.err.find("[lens4d] mesh_3") != std::string::npos, r.err);
   BOOST_TEST(r.err.find("label 5: ") != std::string::npos, r.err); // cells per label
@@ -390,7 +392,8 @@ BOOST_AUTO_TEST_CASE(new_names_reach_their_parameters) {
   BOOST_TEST(n["results"]["centre_magnification"].get<double>() <
              d["results"]["centre_magnification"].get<double>());
   // the skeleton parameters: a margin of 2 mm makes d_m 2 mm larger
-  const std::string lens = "--lens-labels tube_labels.nii:5 --centre-skeleton false "
+  const std::string lens = "--lens-labels tube_labels.nii:5 --object-lens skeleton "
+                           "--centre-skeleton false "
                            "--extend-skeleton false";
   const nlohmann::json s0 = report_of(lens, "names_skeleton0");
   const nlohmann::json s2 = report_of(lens + " --lens-margin 2", "names_skeleton2");
@@ -430,17 +433,66 @@ BOOST_AUTO_TEST_CASE(offset_object_lens_runs_and_is_reported) {
       BOOST_TEST(r["results"]["inverted_cells_texture"].get<double>() == 0);
     }
   }
-  const nlohmann::json d = report_of(lens, "offset_default");
+  const nlohmann::json d = report_of(lens + "--object-lens skeleton", "offset_default");
   BOOST_TEST(d["lens"]["kind"] == "skeleton");
   BOOST_TEST(!d["lens"]["objects"][0].contains("band_width_mm"));
   BOOST_TEST(d["parameters"]["object_band_width"].get<double>() == 12.0);
   for (const std::string bad :
        {"--object-band-width 0", "--object-band-width -1", "--object-band-width nan",
-        "--object-band-width 5", "--object-lens skeleton --object-band harmonic"}) {
+        "--object-lens skeleton --object-band-width 5",
+        "--object-lens skeleton --object-band harmonic"}) {
     const Run r = run("magnify tube.nii " + lens + bad + " -o offset_bad");
     BOOST_TEST(r.status == 2, bad << ": " << r.err);
     BOOST_TEST(r.err.find("--object-band") != std::string::npos, bad << ": " << r.err);
   }
+}
+
+// --object-lens similarity (issue 13 item 1, objshape), the default of --lens-labels: on the
+// synthetic tube, on the grid and on a Mesh_3 mesh, the magnified tube is a scaled copy (axis
+// spread <= 1.05), its volume the requested ratio within 2% (--object-magnification V: s =
+// cbrt(V), no search), no cell inverts, and report.json names the lens and its parameters.
+BOOST_AUTO_TEST_CASE(similarity_object_lens_is_the_default_and_keeps_the_shape) {
+  write_tube_volumes();
+  const std::string lens = "--lens-labels tube_labels.nii:5 --no-pictures ";
+  struct Case {
+    std::string options, dir;
+    double volume_ratio;
+  };
+  for (const Case& c :
+       {Case{"", "sim_default", 2.0},
+        Case{"--object-magnification 1.6 --object-similarity-rings 2 "
+             "--object-lift-height-factor 0.05",
+             "sim_v16", 1.6},
+        Case{"--mesh mesh3 --mesh-size 3 --labels tube_labels.nii", "sim_mesh3", 2.0}}) {
+    BOOST_TEST_CONTEXT(c.dir) {
+      nlohmann::json r;
+      if (c.dir != "sim_mesh3") {
+        r = report_of(lens + c.options, c.dir);
+      } else { // report_of's --mesh-resolution is for the grid
+        const Run m = run("magnify tube.nii --no-mesh -q " + lens + c.options + " -o " + c.dir);
+        BOOST_TEST_REQUIRE(m.status == 0, m.err);
+        r = nlohmann::json::parse(slurp(c.dir + "/report.json"));
+      }
+      BOOST_TEST(r["lens"]["kind"] == "similarity");
+      const nlohmann::json& o = r["lens"]["objects"][0];
+      BOOST_TEST(o["lens"] == "similarity");
+      BOOST_TEST(o["similarity_zoom"].get<double>() == std::cbrt(c.volume_ratio),
+                 boost::test_tools::tolerance(1e-12));
+      BOOST_TEST(o["axis_ratios"].size() == 3u);
+      const double growth = o["voxels_after"].get<double>() / o["voxels_before"].get<double>();
+      BOOST_TEST_MESSAGE(c.dir << ": tube volume x" << growth << ", axes x" << o["axis_ratios"]
+                               << ", spread " << o["axis_spread"]);
+      BOOST_TEST(std::abs(growth / c.volume_ratio - 1) <= 0.02, "volume x" << growth);
+      BOOST_TEST(o["axis_spread"].get<double>() <= 1.05);
+      BOOST_TEST(r["results"]["inverted_cells_output"].get<double>() == 0);
+      BOOST_TEST(r["results"]["inverted_cells_texture"].get<double>() == 0);
+    }
+  }
+  const nlohmann::json d = report_of(lens, "sim_params");
+  BOOST_TEST(d["lens"]["objects"][0]["similarity_rings"].get<int>() == 1);
+  BOOST_TEST(d["lens"]["objects"][0]["lift_height_factor"].get<double>() == 0.0);
+  BOOST_TEST(run("magnify tube.nii " + lens + "--object-similarity-rings x -o sim_bad").status ==
+             2);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
