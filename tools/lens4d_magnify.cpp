@@ -11,6 +11,7 @@
 #include <CGAL_Lens4D/Object_lens_3.h>
 #include <CGAL_Lens4D/Skeleton_lens_3.h>
 #include <CGAL_Lens4D/comparison_lenses.h>
+#include <CGAL_Lens4D/internal/folded_views.h>
 #include <CGAL_Lens4D/object_lenses_cost.h>
 #include <CGAL_Lens4D/segmentation.h>
 #include <CGAL_Lens4D/volume_lens.h>
@@ -182,24 +183,21 @@ Eigen::Vector3d sphere_centre_voxel(const Magnify_request& r, const L4::Volume_3
   return Eigen::Vector3d((v.dims[0] - 1) / 2.0, (v.dims[1] - 1) / 2.0, (v.dims[2] - 1) / 2.0);
 }
 
-/// --object-lens similarity (issue 13 item 1): the linear zoom s is cbrt(V) of
-/// --object-magnification V, M of --magnification M, else cbrt(2); the lift is the object's
-/// offset lens at --object-lift-height-factor times the strength.
+/// --object-lens similarity (issue 13 item 1): s = cbrt(V) of --object-magnification V, M of
+/// --magnification M, else cbrt(2); the lift (offset lens) at F times the strength (F = 0: none).
 void add_similarity_lens(const Magnify_request& r, Lenses& l, L4::Object_lens_report& o, int id,
                          double strength) {
   o.similarity_zoom = r.object_magnification ? std::cbrt(*r.object_magnification)
-                      : r.magnification      ? *r.magnification
-                                             : std::cbrt(2.0);
+                                             : r.magnification.value_or(std::cbrt(2.0));
   o.similarity_rings = r.object_similarity_rings;
   o.lift_height_factor = r.object_lift_height_factor;
   o.band_width = r.segmentation.object_band_width;
   const std::string name = "label " + std::to_string(id);
-  auto lift = std::make_shared<L4::Object_offset_lens_3>(
-      l.objects_volume, std::vector<int>{id}, o.band_width, r.library.shape.plateau_fraction, 0.0,
-      false, name);
-  l.set.add(L4::Object_similarity_lens_3(l.objects_volume, {id}, lift, o.similarity_zoom,
-                                         o.similarity_rings, L4::Similarity_centre::FLATTENED,
-                                         name));
+  l.set.add(L4::Object_similarity_lens_3(
+      l.objects_volume, {id},
+      std::make_shared<L4::Object_offset_lens_3>(l.objects_volume, std::vector<int>{id},
+                                                 o.band_width, r.library.shape.plateau_fraction),
+      o.similarity_zoom, o.similarity_rings, L4::Similarity_centre::FLATTENED, name));
   l.set.set_strength(l.set.size() - 1, o.lift_height_factor * strength); // 0: no lift
 }
 
@@ -276,10 +274,6 @@ void add_object_lenses(const Magnify_request& r, const L4::Volume_3& volume, Len
   l.centre_voxel = volume.voxel_of_world(l.set[0].lens->centre());
   progress.stage("objects", std::to_string(l.ids.size()) + " " + r.object_lens + " lens(es) from " +
                                 l.objects_file);
-}
-
-bool is_similarity(const Magnify_request& r) {
-  return !r.lens_labels.empty() && r.object_lens == "similarity";
 }
 
 Lenses make_lenses(const Magnify_request& r, const Inputs& in, Progress& progress) {
@@ -373,18 +367,26 @@ using Pictures = std::vector<std::pair<std::string, L4::Rgb_image>>;
 /// The pictures of the run. The lens fields before and after and the distortion are computed
 /// only where the pictures show them (slices through the lens centre, minima along the axes for
 /// the MIP outlines): three whole volumes of them cost more than the rest of the pictures.
+/// The voxel the pictures' slices go through: the lens centre's.
+std::array<int, 3> picture_voxel(const Lenses& l) {
+  const Eigen::Vector3d& c = l.centre_voxel;
+  return {int(std::lround(c[0])), int(std::lround(c[1])), int(std::lround(c[2]))};
+}
+
+/// `folded`: the views of the deformed fields when the resampling made them (done).
 Pictures make_pictures(const Inputs& in, const Lenses& l, const Label_outputs& labels,
-                       const L4::Volume_magnification& m, Progress& progress) {
+                       const L4::Volume_magnification& m,
+                       const L4::internal::Folded_views_request& folded, Progress& progress) {
   const L4::Volume_3& volume = in.volume;
   const L4::Lens_set_3& set = l.set;
   const auto& window = in.window;
-  const Eigen::Vector3d& c = l.centre_voxel;
-  const std::array<int, 3> voxel = {int(std::lround(c[0])), int(std::lround(c[1])),
-                                    int(std::lround(c[2]))};
+  const std::array<int, 3> voxel = picture_voxel(l);
   const std::vector<double>& cd = m.deformation.cell_distortion; // checked by the library
   const L4::Field_views before_d = L4::lens_distance_views(volume, set, voxel);
   const L4::Deformed_field_views after =
-      L4::deformed_field_views(volume, m.deformation, set, cd, voxel);
+      folded.done && folded.voxel == voxel
+          ? folded.views
+          : L4::deformed_field_views(volume, m.deformation, set, cd, voxel);
   const L4::Field_views& after_d = after.lens_distance;
   std::vector<L4::Object_outline> outlines;
   for (std::size_t i = 0; i < l.ids.size(); ++i)
@@ -584,11 +586,18 @@ int magnify_and_write(const Magnify_request& r, Output_folder& folder, const Inp
     return lm ? L4::magnify_volume(in.volume, lm->mesh, l.set, np)
               : L4::magnify_volume(in.volume, l.set, np.mesh_resolution(r.library.mesh_resolution));
   };
+  // the pictures' deformed views made by the resampling pass (one pipeline run only)
+  L4::internal::Folded_views_request folded;
+  folded.voxel = picture_voxel(l);
+  const auto pipeline_with_views = [&] {
+    const L4::internal::Folded_views_scope scope(folded);
+    return pipeline();
+  };
   const L4::Volume_magnification m =
       r.method != "4d" ? classical()
       : r.object_magnification && r.object_lens != "similarity" // similarity: s = cbrt(V)
           ? object_magnification(r, l, progress, pipeline)      // issue 13
-          : pipeline();
+          : r.no_pictures ? pipeline() : pipeline_with_views();
   const L4::Distortion_report& d = m.result.distortion;
   if (d.inverted_in_output + d.inverted_in_texture > 0 && !r.allow_folds)
     throw Fold_error(
@@ -599,7 +608,8 @@ int magnify_and_write(const Magnify_request& r, Output_folder& folder, const Inp
   set_stage("resampling the labels and drawing the pictures");
   const Label_outputs labels = resample_labels(r, in, l, m, progress);
   // pictures are computed before writing, so that a failure writes nothing
-  Pictures pictures = r.no_pictures ? Pictures() : make_pictures(in, l, labels, m, progress);
+  Pictures pictures =
+      r.no_pictures ? Pictures() : make_pictures(in, l, labels, m, folded, progress);
   Comparison comparison;
   if (r.compare) {
     set_stage("comparing with the classical lenses");
@@ -677,13 +687,15 @@ int run_magnify(const std::vector<std::string>& args) {
   }
   const L4::internal::Options& o = r.library;
   // the core's named parameters as solid and surface pass them (lens4d_cli.h), then magnify's
-  const auto np = core_named_parameters(o, P::lens_height(l.height))
-                      // similarity: --magnification is the object's zoom, no height search
-                      .magnification(is_similarity(r) ? -1.0 : o.magnification)
-                      .interpolation(o.interpolation)
-                      .refinement_stretch_ratio(o.refinement_stretch_ratio) // issue 13
-                      .preserved_axis(o.preserved_axis)                     // slice mode (issue 13)
-                      .progress_stream(progress.stream());
+  const auto np =
+      core_named_parameters(o, P::lens_height(l.height))
+          // similarity: --magnification is the object's zoom, no height search
+          .magnification(!r.lens_labels.empty() && r.object_lens == "similarity" ? -1.0
+                                                                                 : o.magnification)
+          .interpolation(o.interpolation)
+          .refinement_stretch_ratio(o.refinement_stretch_ratio) // issue 13
+          .preserved_axis(o.preserved_axis)                     // slice mode (issue 13)
+          .progress_stream(progress.stream());
   const L4::Labeled_tetrahedral_mesh* mesh = r.mesh3() ? &lm : nullptr;
   // with Mesh_3, voxels in no cell keep their input value unless --background is given
   if (r.mesh3() && !r.background_given)
