@@ -6,6 +6,4 @@
 # skeleton.cpp; no public header includes their CGAL headers, so nothing else recompiles them.
 target_sources(CGAL_Lens4D PRIVATE mesh_3.cpp skeleton.cpp segmentation_checks.cpp skeleton_lens.cpp
   skeleton_centring.cpp object_boundary.cpp labeled_mesh.cpp region_magnification.cpp
-  object_lens.cpp object_lens_offset.cpp)
-# The mean curvature flow's default sparse solver is Eigen's: CGAL/config.h defines
-# CGAL_EIGEN3_ENABLED itself when Eigen's headers are found.
+  object_lens.cpp object_lens_offset.cpp object_lens_similarity.cpp)
