@@ -129,6 +129,10 @@ void Options::validate() const {
   check("magnification", magnification, ranges::magnification);
   check("mesh_resolution", mesh_resolution, ranges::mesh_resolution);
   check("background_value", background_value, ranges::background_value);
+  // the comparison lenses' own parameters (cliwork2, issue 10 item 3)
+  check("lamar_focus_radius_fraction", lamar_focus_radius_fraction,
+        ranges::lamar_focus_radius_fraction);
+  check("fisheye_distortion", fisheye_distortion, ranges::fisheye_distortion);
   check("magnification_tolerance", magnification_tolerance, ranges::magnification_tolerance);
 }
 

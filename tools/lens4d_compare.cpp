@@ -150,14 +150,21 @@ Classical_magnification classical_magnification(const L4::Volume_3& volume,
   Classical_magnification c;
   L4::Volume_magnification& m = c.magnification;
   m.mesh = L4::make_volume_mesh(volume, P::mesh_resolution(o.mesh_resolution));
+  // cliwork2 (issue 10 item 3): the method's own parameters; a given fisheye d is applied as is
   const L4::Comparison_lens lens =
-      method == "fisheye"
-          ? L4::Comparison_lens::fisheye(sphere.centre(), sphere.radius(), 0.0)
-          : L4::Comparison_lens::lamar(sphere.centre(), 0.5 * sphere.radius(), sphere.radius(), 1.0,
-                                       method == "lamar" ? L4::Comparison_lens_kind::LAMAR_LINEAR
-                                                         : L4::Comparison_lens_kind::LAMAR_CUBIC);
-  L4::Comparison_match match = L4::match_centre_magnification(
-      m.mesh, lens, target, o.centre_radius_fraction, o.magnification_tolerance);
+      L4::make_comparison_lens(method == "fisheye" ? L4::Comparison_lens_kind::FISHEYE
+                               : method == "lamar" ? L4::Comparison_lens_kind::LAMAR_LINEAR
+                                                   : L4::Comparison_lens_kind::LAMAR_CUBIC,
+                               sphere.centre(), sphere.radius(),
+                               P::lamar_focus_radius_fraction(o.lamar_focus_radius_fraction)
+                                   .fisheye_distortion(o.fisheye_distortion));
+  L4::Comparison_match match =
+      method == "fisheye" && o.fisheye_distortion > 0
+          ? L4::Comparison_match{lens,
+                                 L4::apply_comparison_lens(m.mesh, lens, o.centre_radius_fraction),
+                                 1}
+          : L4::match_centre_magnification(m.mesh, lens, target, o.centre_radius_fraction,
+                                           o.magnification_tolerance);
   c.parameter_name = match.lens.parameter_name();
   c.parameter = match.lens.parameter();
   c.evaluations = match.evaluations;
@@ -192,7 +199,9 @@ Comparison compare_methods(const L4::Volume_3& volume, const L4::Lens_set_3& len
   for (const char* method : kClassicalMethods) {
     Method_figures f;
     try {
-      Classical_magnification c = classical_magnification(volume, sphere, method, target, o);
+      L4::internal::Options searched = o; // --compare matches the 4D zoom: d is searched
+      searched.fisheye_distortion = 0;
+      Classical_magnification c = classical_magnification(volume, sphere, method, target, searched);
       f = figures_of(method, c.magnification, volume, sphere.centre(), beyond);
       f.parameter_name = c.parameter_name;
       f.parameter = c.parameter;

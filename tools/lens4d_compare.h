@@ -33,10 +33,11 @@ struct Classical_magnification {
   int evaluations = 0; ///< lens applications of the parameter search
 };
 
-/// `method` (lamar | lamar_cubic | fisheye) on `sphere` (LaMar: focus radius r/2, outer radius
-/// r), its parameter found so that the measured centre zoom is `target` within
-/// o.magnification_tolerance. Throws CGAL::Lens4D::Error (INVALID_PARAMETER) when the lens
-/// cannot reach `target`.
+/// `method` (lamar | lamar_cubic | fisheye) on `sphere` (LaMar: focus radius
+/// o.lamar_focus_radius_fraction r, outer radius r), its parameter found so that the measured
+/// centre zoom is `target` within o.magnification_tolerance; the fisheye with
+/// o.fisheye_distortion > 0 is that d, with no search (`target` unused). Throws CGAL::Lens4D::Error
+/// (INVALID_PARAMETER) when the lens cannot reach `target`.
 Classical_magnification classical_magnification(const CGAL::Lens4D::Volume_3& volume,
                                                 const CGAL::Lens4D::Lens_3& sphere,
                                                 const std::string& method, double target,

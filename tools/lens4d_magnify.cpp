@@ -605,7 +605,10 @@ int magnify_and_write(const Magnify_request& r, Output_folder& folder, const Inp
                              .object_band_width(s.object_band_width)
                              .object_core_margin(s.object_core_margin)
                              .object_band_axis_weights(s.object_band_axis_weights)
-                             .mesh_resolution(r.library.mesh_resolution);
+                             .mesh_resolution(r.library.mesh_resolution)
+                             // cliwork2: the classical lenses' own (--method)
+                             .lamar_focus_radius_fraction(r.library.lamar_focus_radius_fraction)
+                             .fisheye_distortion(r.library.fisheye_distortion);
   if (!r.compare) {
     L4::write_volume_report(folder.file("report.json"), report, report_np);
   } else { // the library's report with the "compare" section added
@@ -653,6 +656,7 @@ int run_magnify(const std::vector<std::string>& args) {
                       .magnification(o.magnification)
                       .interpolation(o.interpolation)
                       .refinement_stretch_ratio(o.refinement_stretch_ratio) // issue 13
+                      .refinement_curvature(o.refinement_curvature)         // cliwork2
                       .preserved_axis(o.preserved_axis)                     // slice mode (issue 13)
                       .progress_stream(progress.stream());
   const L4::Labeled_tetrahedral_mesh* mesh = r.mesh3() ? &lm : nullptr;

@@ -89,19 +89,27 @@ std::vector<Option> lens_options() {
       core_parameter<R>("magnification_tolerance"),
       // issue 13: refinement of stretched cells (refinement.h)
       core_parameter<R>("refinement_stretch_ratio"),
+      // cliwork2: the curvature criterion of the refinement (refine2's named parameter)
+      param("refinement_curvature", number(LENS4D_FIELD(library.refinement_curvature))),
       // issue 13: slice-preserving mode
       core_parameter<R>("preserved_axis"),
       core_parameter<R>("centre_radius_fraction"),
       program({"--method"}, "NAME",
               "4d | lamar | lamar_cubic | fisheye: the 4D lens, or a classical lens (LaMar et al. "
-              "2001 with a linear or C1 cubic border, focus radius r/2; Sarkar-Brown fisheye) on "
-              "the same sphere, its m or d found for --magnification M (required) (-; 4d)",
+              "2001 with a linear or C1 cubic border, focus radius --lamar-focus-radius-fraction "
+              "times r; Sarkar-Brown fisheye) on the same sphere, its m or d found for "
+              "--magnification M (required, but for the fisheye with --fisheye-distortion D) "
+              "(-; 4d)",
               [](R& r, const std::string&, const std::string& v) {
                 if (v != "4d" && v != "lamar" && v != "lamar_cubic" && v != "fisheye")
                   throw Usage_error("--method: unknown '" + v +
                                     "' (4d, lamar, lamar_cubic, fisheye)");
                 r.method = v;
               }),
+      // cliwork2 (issue 10 item 3): the classical lenses' own parameters (no part elsewhere)
+      param("lamar_focus_radius_fraction",
+            number(LENS4D_FIELD(library.lamar_focus_radius_fraction))),
+      param("fisheye_distortion", number(LENS4D_FIELD(library.fisheye_distortion))),
       // --compare (issue 10): the 4D lens against the classical lenses at its measured zoom
       program({"--compare"}, "",
               "the 4D lens against each classical lens (lamar, lamar_cubic, fisheye) at its "
@@ -308,7 +316,14 @@ void check_request(const Magnify_request& r) {
     throw Usage_error("--mesh-resolution is for --mesh grid; give --mesh-size with mesh3");
   if (!r.mesh3() && r.mesh_size)
     throw Usage_error("--mesh-size is for --mesh mesh3 (the grid takes --mesh-resolution)");
-  if (r.method != "4d" && !r.magnification)
+  // cliwork2: a fisheye d given is applied as is; the search for M would override it
+  const bool fisheye_fixed = r.method == "fisheye" && r.library.fisheye_distortion > 0;
+  if (fisheye_fixed && r.magnification)
+    throw Usage_error("give --fisheye-distortion D or --magnification M, not both (D fixes "
+                      "the fisheye's zoom; M searches d)");
+  if (r.method == "fisheye" && !r.magnification && !fisheye_fixed)
+    throw Usage_error("--method fisheye needs --magnification M or --fisheye-distortion D");
+  if (r.method != "4d" && !r.magnification && !fisheye_fixed)
     throw Usage_error("--method " + r.method + " needs --magnification M");
   if (r.method != "4d" && (r.mesh3() || !r.lens_labels.empty()))
     throw Usage_error("--method " + r.method +

@@ -39,8 +39,10 @@
 #ifndef CGAL_LENS4D_COMPARISON_LENSES_H
 #define CGAL_LENS4D_COMPARISON_LENSES_H
 
+#include <CGAL_Lens4D/Error.h>
 #include <CGAL_Lens4D/Tetrahedral_mesh_3.h>
 #include <CGAL_Lens4D/distortion.h>
+#include <CGAL_Lens4D/named_parameters.h>
 
 #include <string>
 #include <vector>
@@ -166,6 +168,48 @@ Comparison_match match_centre_magnification(const Tetrahedral_mesh_3& mesh,
                                             double centre_radius_fraction = 0.1,
                                             double tolerance = 0.02);
 
+// ---- the lenses from their own named parameters (cliwork2, issue 10 item 3) ----------------
+
+/// The classical lens of kind `kind` on the sphere (`centre`, `radius`) with its own parameters
+/// read from `np`: LaMar's focus radius is `lamar_focus_radius_fraction` times `radius` (its
+/// zoom m = 1, to be set by `Comparison_lens::with_parameter()` or
+/// `match_centre_magnification()`); the fisheye's distortion factor is `fisheye_distortion`.
+///
+/// \param kind LAMAR_LINEAR, LAMAR_CUBIC or FISHEYE
+/// \param centre the lens's centre
+/// \param radius the outer radius r_o (mm)
+/// \param np the named parameters below
+/// \return the lens
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{lamar_focus_radius_fraction}
+///     \cgalParamDescription{LaMar's focus radius over `radius`, in (0, 1)}
+///     \cgalParamType{double}
+///     \cgalParamDefault{0.5}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{fisheye_distortion}
+///     \cgalParamDescription{the fisheye's distortion factor d >= 0 (centre point zoom d + 1)}
+///     \cgalParamType{double}
+///     \cgalParamDefault{0 (the identity, to be set or searched)}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+/// \cgalThrows{INVALID_PARAMETER} when the fraction is not in (0, 1) or d is negative or not
+/// finite; the factories' errors otherwise
+template <typename NP = parameters::Default_named_parameters>
+Comparison_lens make_comparison_lens(Comparison_lens_kind kind, const Point_3& centre,
+                                     double radius, const NP& np = parameters::default_values()) {
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  if (kind == Comparison_lens_kind::FISHEYE)
+    return Comparison_lens::fisheye(
+        centre, radius, choose_parameter(get_parameter(np, internal_np::fisheye_distortion), 0.0));
+  const double f =
+      choose_parameter(get_parameter(np, internal_np::lamar_focus_radius_fraction), 0.5);
+  if (!(f > 0 && f < 1))
+    throw Error(Error_code::INVALID_PARAMETER, "parameter lamar_focus_radius_fraction = " +
+                                                   std::to_string(f) + " must be in (0, 1)");
+  return Comparison_lens::lamar(centre, f * radius, radius, 1.0, kind);
+}
 
 /// \var Comparison_lens::kind
 /// Which classical lens.

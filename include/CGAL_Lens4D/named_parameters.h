@@ -55,6 +55,11 @@
   X(object_core_margin_t, object_core_margin, object_core_margin)                                  \
   X(object_band_axis_weights_t, object_band_axis_weights, object_band_axis_weights)
 
+// ---- the comparison lenses' own parameters (comparison_lenses.h, cliwork2: issue 10 item 3) --
+#define CGAL_LENS4D_COMPARISON_NAMED_PARAMETER_LIST(X)                                             \
+  X(lamar_focus_radius_fraction_t, lamar_focus_radius_fraction, lamar_focus_radius_fraction)       \
+  X(fisheye_distortion_t, fisheye_distortion, fisheye_distortion)
+
 // X-macro list of the parameters that CGAL_Lens4D adds: (tag type, tag value, function name).
 #define CGAL_LENS4D_NAMED_PARAMETER_LIST(X)                                                        \
   X(lens_height_t, lens_height, lens_height)                                                       \
@@ -105,7 +110,8 @@
   CGAL_LENS4D_REFINEMENT_CURVATURE_NAMED_PARAMETER_LIST(X)                                         \
   CGAL_LENS4D_SLICE_NAMED_PARAMETER_LIST(X)                                                        \
   CGAL_LENS4D_OBJECT_LENS_NAMED_PARAMETER_LIST(X)                                                  \
-  CGAL_LENS4D_OBJECT_OFFSET_NAMED_PARAMETER_LIST(X)
+  CGAL_LENS4D_OBJECT_OFFSET_NAMED_PARAMETER_LIST(X)                                                \
+  CGAL_LENS4D_COMPARISON_NAMED_PARAMETER_LIST(X)
 
 /// \file
 /// \ingroup PkgLens4DErrors

@@ -101,6 +101,10 @@ Json parameter_json(const Options& o, const Segmentation_options& s, const std::
       {"magnification", [&] { return or_omitted(o.magnification); }}, // null: no search
       {"magnification_tolerance", [&] { return Json(o.magnification_tolerance); }},
       {"refinement_stretch_ratio", [&] { return Json(o.refinement_stretch_ratio); }}, // 0: off
+      {"refinement_curvature", [&] { return Json(o.refinement_curvature); }},         // 0: off
+      // the classical lenses' own (cliwork2): fisheye d 0 = searched
+      {"lamar_focus_radius_fraction", [&] { return Json(o.lamar_focus_radius_fraction); }},
+      {"fisheye_distortion", [&] { return Json(o.fisheye_distortion); }},
       {"preserved_axis", [&] { return Json(preserved_axis_name(o.preserved_axis)); }},
       {"centre_radius_fraction", [&] { return Json(o.centre_radius_fraction); }},
       {"texture_transfer", [&] { return Json(o.texture_transfer); }},
@@ -145,6 +149,7 @@ Json parameters_json(const Volume_report& r, const Options& o, const Segmentatio
                            "magnification",
                            "magnification_tolerance",
                            "refinement_stretch_ratio",
+                           "refinement_curvature",
                            "preserved_axis",
                            "centre_radius_fraction",
                            "texture_transfer",
@@ -161,7 +166,9 @@ Json parameters_json(const Volume_report& r, const Options& o, const Segmentatio
                            "extend_skeleton",
                            "object_band_width",
                            "object_core_margin",
-                           "object_band_axis_weights"})
+                           "object_band_axis_weights",
+                           "lamar_focus_radius_fraction",
+                           "fisheye_distortion"})
     j[name] = parameter_json(o, s, name);
   return j;
 }
@@ -198,8 +205,9 @@ Json mesh_json(const Volume_report& r) {
   if (r.mesh_3) j["mesh_3"] = mesh_3_json(r);
   // issue 13, refinement of stretched cells: "vertices"/"cells" above are the refined mesh's
   const Refinement_statistics& f = r.magnification->result.refinement;
-  if (f.stretch_ratio > 0)
+  if (f.stretch_ratio > 0 || f.curvature > 0) // cliwork2: the curvature criterion alone too
     j["refinement"] = Json{{"stretch_ratio", f.stretch_ratio},
+                           {"curvature", f.curvature},
                            {"cells_before", f.cells_before},
                            {"cells_after", f.cells_after},
                            {"vertices_before", f.vertices_before},
@@ -254,7 +262,8 @@ Json times_json(const Volume_report& r) {
   j["transfer"] = m.times.transfer;
   j["flatten"] = m.times.flatten;
   j["distortion"] = m.times.distortion;
-  if (m.refinement.stretch_ratio > 0) j["refine"] = m.times.refine; // issue 13
+  if (m.refinement.stretch_ratio > 0 || m.refinement.curvature > 0)
+    j["refine"] = m.times.refine; // issue 13
   j["resample"] = r.magnification->resampling.seconds;
   return j;
 }

@@ -127,6 +127,7 @@ const std::map<std::string, std::pair<std::string, nlohmann::json>>& test_values
       {"magnification", {"1.2", 1.2}}, // a run of its own (not with a height)
       {"magnification_tolerance", {"0.05", 0.05}},
       {"refinement_stretch_ratio", {"1.5", 1.5}},
+      {"refinement_curvature", {"0.05", 0.05}}, // cliwork2: its flag
       {"preserved_axis", {"z", "z"}},
       {"mesh_resolution", {"9", 9}},
       {"interpolation", {"nearest", "nearest"}},
@@ -137,6 +138,9 @@ const std::map<std::string, std::pair<std::string, nlohmann::json>>& test_values
       {"object_band_width", {"7.5", 7.5}}, // with --object-lens offset (flags_and_aliases...)
       {"object_core_margin", {"1.5", 1.5}},
       {"object_band_axis_weights", {"1,0.5,0.25", nlohmann::json::array({1.0, 0.5, 0.25})}},
+      // the classical lenses' own (cliwork2; on the 4D run they play no part)
+      {"lamar_focus_radius_fraction", {"0.4", 0.4}},
+      {"fisheye_distortion", {"1.5", 1.5}},
       // the surface block (lens4d surface)
       {"polycube_resolution", {"9", 9}},
       {"polycube_layers", {"2", 2}},
@@ -220,6 +224,8 @@ BOOST_AUTO_TEST_CASE(defaults_are_the_list) {
   BOOST_TEST(o.mesh_resolution == D::mesh_resolution);
   BOOST_TEST((o.interpolation == D::interpolation));
   BOOST_TEST(o.background_value == D::background_value);
+  BOOST_TEST(o.lamar_focus_radius_fraction == D::lamar_focus_radius_fraction); // cliwork2
+  BOOST_TEST(o.fisheye_distortion == D::fisheye_distortion);
   const I::Segmentation_options s;
   BOOST_TEST(s.lens_margin == D::lens_margin);
   BOOST_TEST(s.centre_skeleton == D::centre_skeleton);
@@ -431,6 +437,21 @@ BOOST_AUTO_TEST_CASE(ranges_are_usage_errors) {
       {{"--object-lens", "offset", "--object-band", "harmonic", "--object-band-axis-weights",
         "1,2,1"},
        "--object-band-axis-weights is for --object-band distance"},
+      // the classical lenses' own parameters (cliwork2) and the curvature criterion's flag
+      {{"--lamar-focus-radius-fraction", "1"},
+       "--lamar-focus-radius-fraction: '1' must be in (0, 1)"},
+      {{"--lamar-focus-radius-fraction", "0"}, "must be in (0, 1)"},
+      {{"--fisheye-distortion", "-1"},
+       "--fisheye-distortion: '-1' must be 0 (searched) or finite and > 0"},
+      {{"--fisheye-distortion", "inf"}, "--fisheye-distortion: 'inf'"},
+      {{"--method", "fisheye", "--fisheye-distortion", "2", "--magnification", "2"},
+       "give --fisheye-distortion D or --magnification M, not both"},
+      {{"--method", "fisheye"},
+       "--method fisheye needs --magnification M or --fisheye-distortion D"},
+      {{"--method", "lamar", "--fisheye-distortion", "2"},
+       "--method lamar needs --magnification M"},
+      {{"--refinement-curvature", "-0.1"},
+       "--refinement-curvature: '-0.1' must be finite and >= 0"},
   });
 }
 

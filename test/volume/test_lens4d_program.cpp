@@ -474,4 +474,55 @@ BOOST_AUTO_TEST_CASE(classical_methods_reach_the_zoom_and_keep_the_outside) {
   BOOST_TEST(run("magnify --method bifocal --magnification 2 -o method_bad").status == 2);
 }
 
+// cliwork2 (issue 10 item 3): the classical lenses' own parameters reach their lens. The
+// fisheye's --fisheye-distortion D is applied as given (no search): the report writes d = D and
+// the measured zoom grows with D, near the analytic (D + 1) / (0.1 D + 1) of the ball d < 0.1 r
+// (3% off on ch2's grid at D = 1.34). LaMar's --lamar-focus-radius-fraction F: the zoom still
+// reaches --magnification 2, and a larger focus (F = 0.7: the whole focus region at zoom m)
+// has a larger mean zoom in the focus region than F = 0.3.
+BOOST_AUTO_TEST_CASE(classical_lens_parameters_reach_their_lens) {
+  const auto report = [](const std::string& args, const std::string& dir) {
+    const Run r = run("magnify " + args + " --no-pictures --no-mesh -q -o " + dir);
+    BOOST_TEST_REQUIRE(r.status == 0, r.err);
+    return nlohmann::json::parse(slurp(dir + "/report.json"));
+  };
+  double previous = 1.0;
+  for (const double d : {1.0, 3.0}) {
+    const std::string text = d == 1.0 ? "1" : "3";
+    const nlohmann::json rep =
+        report("--method fisheye --fisheye-distortion " + text, "method_fisheye_d" + text);
+    BOOST_TEST(rep["parameters"]["fisheye_distortion"].get<double>() == d);
+    BOOST_TEST(rep["lens"]["d"].get<double>() == d);
+    const double zoom = rep["results"]["centre_magnification"].get<double>();
+    BOOST_TEST(std::abs(zoom / ((d + 1) / (0.1 * d + 1)) - 1) <= 0.06, "zoom " << zoom);
+    BOOST_TEST(zoom > previous);
+    previous = zoom;
+  }
+  const nlohmann::json narrow = report(
+      "--method lamar --magnification 2 --lamar-focus-radius-fraction 0.3", "method_lamar_f03");
+  const nlohmann::json wide = report(
+      "--method lamar --magnification 2 --lamar-focus-radius-fraction 0.7", "method_lamar_f07");
+  BOOST_TEST(narrow["parameters"]["lamar_focus_radius_fraction"].get<double>() == 0.3);
+  BOOST_TEST(wide["parameters"]["lamar_focus_radius_fraction"].get<double>() == 0.7);
+  for (const nlohmann::json* rep : {&narrow, &wide})
+    BOOST_TEST(std::abs((*rep)["results"]["centre_magnification"].get<double>() / 2 - 1) <= 0.02);
+  BOOST_TEST(wide["results"]["focus"]["magnification_mean"].get<double>() >
+             narrow["results"]["focus"]["magnification_mean"].get<double>() + 0.05);
+}
+
+// cliwork2: --refinement-curvature K reaches the named parameter refinement_curvature (the
+// report) and the run refines (more cells than the run without it).
+BOOST_AUTO_TEST_CASE(refinement_curvature_flag_reaches_the_report) {
+  const Run off = run("magnify --mesh-resolution 16 --no-pictures --no-mesh -q -o curv_off");
+  const Run on = run("magnify --mesh-resolution 16 --refinement-curvature 0.08 --no-pictures "
+                     "--no-mesh -q -o curv_on");
+  BOOST_TEST_REQUIRE(off.status == 0, off.err);
+  BOOST_TEST_REQUIRE(on.status == 0, on.err);
+  const nlohmann::json a = nlohmann::json::parse(slurp("curv_off/report.json"));
+  const nlohmann::json b = nlohmann::json::parse(slurp("curv_on/report.json"));
+  BOOST_TEST(a["parameters"]["refinement_curvature"].get<double>() == 0.0);
+  BOOST_TEST(b["parameters"]["refinement_curvature"].get<double>() == 0.08);
+  BOOST_TEST(b["mesh"]["cells"].get<double>() > a["mesh"]["cells"].get<double>());
+}
+
 BOOST_AUTO_TEST_SUITE_END()

@@ -47,6 +47,11 @@ struct Options {
   // coordinate of every vertex at its rest value; the distortion adds in-plane measures.
   Preserved_axis preserved_axis = Preserved_axis::NONE;
 
+  // ---- the comparison lenses' own parameters (cliwork2, issue 10 item 3; `lens4d magnify
+  // --method`): LaMar's focus radius over its outer radius; the fisheye's d (0: searched)
+  double lamar_focus_radius_fraction = 0.5;
+  double fisheye_distortion = 0.0;
+
   /// Throws `Error` (INVALID_PARAMETER or NON_FINITE_INPUT) naming the bad parameter.
   void validate() const;
 };
@@ -134,6 +139,11 @@ Options read_options(const NP& np) {
   o.preserved_axis =
       choose_parameter(get_parameter(np, internal_np::preserved_axis), d.preserved_axis);
   check_preserved_axis(o.preserved_axis);
+  // the comparison lenses' own parameters (cliwork2, issue 10 item 3)
+  o.lamar_focus_radius_fraction = choose_parameter(
+      get_parameter(np, internal_np::lamar_focus_radius_fraction), d.lamar_focus_radius_fraction);
+  o.fisheye_distortion =
+      choose_parameter(get_parameter(np, internal_np::fisheye_distortion), d.fisheye_distortion);
   o.validate();
   return o;
 }

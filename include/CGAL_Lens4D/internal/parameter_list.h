@@ -146,8 +146,12 @@
     "cap on the refined mesh's cell count; `0`: 4 times the input's cells")                        \
   /* ---- refinement where the lift is curved (refine2, issue 13 item 2) ---- */                   \
   X(refinement_curvature, double, 0.0, "`0` (off)", "1",                                           \
-    CGAL_LENS4D_RANGE(0, false, CGAL_LENS4D_INF, true, "finite and >= 0"), "", "", "", "",         \
-    "split, before the transfer, the cells with an edge whose lifted midpoint deviates from its lifted chord by more than K times its length (the lens's curvature, not resolved by grid or stretch; edges across a profile kink excluded), with refinement_stretch_ratio or alone; `0`: off")                                                                                          \
+    CGAL_LENS4D_RANGE(0, false, CGAL_LENS4D_INF, true, "finite and >= 0"),                         \
+    "--refinement-curvature", "", "K", "off",                                                      \
+    "split, before the transfer, the cells with an edge whose lifted midpoint deviates from its "  \
+    "lifted chord by more than K times its length (the lens's curvature, not resolved by grid or " \
+    "stretch; edges across a profile kink excluded), with refinement_stretch_ratio or alone; "     \
+    "`0`: off")                                                                                    \
   X(progress_stream, std::ostream*, nullptr, "`nullptr`", "-", CGAL_LENS4D_ANY_VALUE, "", "", "",  \
     "", "where one progress line per stage (with its time) is written; `nullptr`: nowhere")        \
   X(warm_start, bool, true, "`true`", "-", CGAL_LENS4D_ANY_VALUE, "", "", "", "",                  \
@@ -190,7 +194,19 @@
     "1", CGAL_LENS4D_RANGE(0, true, CGAL_LENS4D_INF, true, "three values finite and > 0"),         \
     "--object-band-axis-weights", "", "W1,W2,W3", "1,1,1",                                         \
     "weights w of the object's moment axes (largest semi-axis first): the offset lens's band is "  \
-    "w_i / max w times its width along axis i (distance band only); equal weights: none")
+    "w_i / max w times its width along axis i (distance band only); equal weights: none")          \
+  /* ---- the comparison lenses' own parameters (comparison_lenses.h, cliwork2, issue 10) ---- */  \
+  X(lamar_focus_radius_fraction, double, 0.5, "`0.5`", "1",                                        \
+    CGAL_LENS4D_RANGE(0, true, 1, true, "in (0, 1)"), "--lamar-focus-radius-fraction", "", "F",    \
+    "0.5",                                                                                         \
+    "LaMar's focus radius over its outer radius (the lens radius), in (0, 1) (--method lamar, "    \
+    "lamar_cubic)")                                                                                \
+  X(fisheye_distortion, double, 0.0, "`0` (searched from `magnification`)", "1",                   \
+    CGAL_LENS4D_RANGE_OR_ZERO(0, true, CGAL_LENS4D_INF, true, "0 (searched) or finite and > 0"),   \
+    "--fisheye-distortion", "", "D", "searched",                                                   \
+    "the fisheye's distortion factor d > 0 (centre point zoom d + 1), applied as given, without "  \
+    "`magnification` (--method fisheye); `0`: d is searched until the centre zoom is "             \
+    "`magnification`")
 
 // ---- volspeed (issue 10 item 2): the surface lens's own named parameters ----------------------
 // The rows of `make_polycube_cover()` / `make_bounding_box_cover()` (polycube_cover.h) and of
