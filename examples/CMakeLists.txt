@@ -4,6 +4,15 @@ if(CGAL_LENS4D_BUILD_TESTS)
 endif()
 lens4d_program(skeleton_lens_hippocampus skeleton_lens_hippocampus.cpp)
 lens4d_program(liver_mesh3_skeleton_lens liver_mesh3_skeleton_lens.cpp)
+if(CGAL_LENS4D_BUILD_TESTS)
+  # cliwork2 (issue 10 item 1): the skeleton-lens examples on mricron-data's AAL/ch2, on the
+  # liver of CGAL's data (extracted below); each exits non-zero when its checks fail
+  add_test(NAME example_skeleton_lens_hippocampus COMMAND skeleton_lens_hippocampus
+    /usr/share/mricron/templates/aal.nii.gz /usr/share/mricron/templates/ch2.nii.gz 37 1.5 plateau 40)
+  add_test(NAME example_liver_mesh3_skeleton_lens COMMAND liver_mesh3_skeleton_lens
+    data/images/liver.inr.gz ${CMAKE_CURRENT_BINARY_DIR}/liver_magnified.inr.gz
+    WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+endif()
 lens4d_program(lens_flipbook lens_flipbook.cpp)
 if(CGAL_LENS4D_BUILD_TESTS)
   add_test(NAME example_lens_flipbook COMMAND lens_flipbook ${CMAKE_CURRENT_BINARY_DIR}/flipbook 3

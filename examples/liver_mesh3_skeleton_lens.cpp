@@ -47,6 +47,13 @@ int main(int argc, char** argv) {
               << ", inverted cells " << m.result.distortion.inverted_in_output << ", "
               << m.result.flattening.iterations << " flattening iterations\n";
     if (argc > 2) L4::write_volume(m.output, argv[2], L4::Out_of_range_policy::CLAMP);
+    // the checks that make this example a test (ctest example_liver_mesh3_skeleton_lens): the
+    // organ grows, no cell is inverted, every Mesh_3 cell carries a label
+    if (!(grow > 1.05) || m.result.distortion.inverted_in_output != 0 || lm.statistics.cells == 0) {
+      std::cerr << "liver_mesh3_skeleton_lens: check failed (organ volume x" << grow
+                << ", inverted cells " << m.result.distortion.inverted_in_output << ")\n";
+      return EXIT_FAILURE;
+    }
     return EXIT_SUCCESS;
   } catch (const std::exception& e) {
     std::cerr << "liver_mesh3_skeleton_lens: " << e.what() << "\n";

@@ -66,6 +66,16 @@ int main(int argc, char** argv) {
               << m.result.distortion.inverted_in_texture << " / "
               << m.result.distortion.inverted_in_output << ", context s1/s3 mean "
               << m.result.distortion.context.distortion_mean << "\n";
+    // the checks that make this example a test (ctest example_skeleton_lens_hippocampus): the
+    // object grows, counted in voxels and integrated over the mesh, with no inverted cell
+    const bool grows = after > before && z.volume_ratio() > 1.1;
+    const bool unfolded =
+        m.result.distortion.inverted_in_texture + m.result.distortion.inverted_in_output == 0;
+    if (!grows || !unfolded) {
+      std::cerr << "skeleton_lens_hippocampus: check failed: "
+                << (!grows ? "the object does not grow" : "inverted cells") << "\n";
+      return 1;
+    }
   } catch (const L4::Error& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 1;
