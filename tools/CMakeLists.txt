@@ -2,7 +2,7 @@
 # subcommand.
 include(${PROJECT_SOURCE_DIR}/cmake/Lens4DDemoMeshes.cmake)
 lens4d_extract_demo_meshes(ellipsoid)
-lens4d_program(lens4d lens4d.cpp lens4d_common.cpp lens4d_cli.cpp lens4d_options.cpp lens4d_magnify.cpp lens4d_magnify_checks.cpp
+lens4d_program(lens4d lens4d.cpp lens4d_common.cpp lens4d_cli.cpp lens4d_options.cpp lens4d_magnify.cpp lens4d_magnify_checks.cpp lens4d_objects.cpp
   lens4d_apply.cpp lens4d_surface.cpp lens4d_solid.cpp lens4d_output.cpp lens4d_compare.cpp)
 set_property(SOURCE lens4d_solid.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   LENS4D_DEFAULT_MESH_DIR="${LENS4D_DEMO_MESH_DIR}")

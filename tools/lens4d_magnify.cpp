@@ -2,6 +2,7 @@
 // the outputs and the library's report. It computes nothing itself.
 #include "lens4d_compare.h"
 #include "lens4d_magnify_checks.h"
+#include "lens4d_objects.h"
 #include "lens4d_options.h"
 #include "lens4d_output.h"
 
@@ -183,24 +184,6 @@ Eigen::Vector3d sphere_centre_voxel(const Magnify_request& r, const L4::Volume_3
   return Eigen::Vector3d((v.dims[0] - 1) / 2.0, (v.dims[1] - 1) / 2.0, (v.dims[2] - 1) / 2.0);
 }
 
-/// --object-lens similarity (issue 13 item 1): s = cbrt(V) of --object-magnification V, M of
-/// --magnification M, else cbrt(2); the lift (offset lens) at F times the strength (F = 0: none).
-void add_similarity_lens(const Magnify_request& r, Lenses& l, L4::Object_lens_report& o, int id,
-                         double strength) {
-  o.similarity_zoom = r.object_magnification ? std::cbrt(*r.object_magnification)
-                                             : r.magnification.value_or(std::cbrt(2.0));
-  o.similarity_rings = r.object_similarity_rings;
-  o.lift_height_factor = r.object_lift_height_factor;
-  o.band_width = r.segmentation.object_band_width;
-  const std::string name = "label " + std::to_string(id);
-  l.set.add(L4::Object_similarity_lens_3(
-      l.objects_volume, {id},
-      std::make_shared<L4::Object_offset_lens_3>(l.objects_volume, std::vector<int>{id},
-                                                 o.band_width, r.library.shape.plateau_fraction),
-      o.similarity_zoom, o.similarity_rings, L4::Similarity_centre::FLATTENED, name));
-  l.set.set_strength(l.set.size() - 1, o.lift_height_factor * strength); // 0: no lift
-}
-
 void add_object_lenses(const Magnify_request& r, const L4::Volume_3& volume, Lenses& l,
                        Progress& progress) {
   const std::string& spec = r.lens_labels;
@@ -225,45 +208,12 @@ void add_object_lenses(const Magnify_request& r, const L4::Volume_3& volume, Len
     if (L4::count_label_voxels(l.objects_volume, {id}) == 0)
       throw Usage_error("--lens-labels: label " + std::to_string(id) + " is not in '" +
                         l.objects_file + "' (no voxel has it)");
-  const L4::internal::Segmentation_options& s = r.segmentation;
   const double strength = r.height_mm ? 1.0 : r.height() > 0 ? r.height() : 1.0;
   for (int id : l.ids) {
     L4::Object_lens_report o;
     o.label = id;
     o.lens = r.object_lens;
-    if (r.object_lens == "gauge" || r.object_lens == "shape") { // object lenses (issue 13)
-      // shape: the gauge lens in its shape-keeping mode (height exponent 1), plateau only
-      if (r.object_lens == "shape" && r.library.profile != L4::Lens_profile::PLATEAU)
-        throw Usage_error("--object-lens shape needs --profile plateau (its heights are the "
-                          "plateau profile's)");
-      l.set.add(L4::Object_lens_3(l.objects_volume, {id}, r.object_lens_scale,
-                                  r.library.shape.plateau_fraction, 33,
-                                  "label " + std::to_string(id), 0.0, 0.0, 0.0,
-                                  r.object_lens == "shape" ? 1.0 : 0.0),
-                strength);
-    } else if (r.object_lens == "similarity") { // objshape: phi fixed to a similarity on it
-      add_similarity_lens(r, l, o, id, strength);
-    } else if (r.object_lens == "offset") { // objcli: the band of constant width around it
-      o.band_width = s.object_band_width;
-      o.band = r.object_band;
-      o.core_margin = s.object_core_margin; // cliwork: the core margin, the per-axis weights
-      const L4::Axis_weights_3& w = s.object_band_axis_weights;
-      o.band_axis_weights = Eigen::Vector3d(w[0], w[1], w[2]);
-      const L4::Object_offset_lens_3 lens(
-          l.objects_volume, {id}, o.band_width, r.library.shape.plateau_fraction, o.core_margin,
-          r.object_band == "harmonic", "label " + std::to_string(id));
-      l.set.add(o.band_axis_weights == Eigen::Vector3d::Ones()
-                    ? lens
-                    : lens.with_axis_weights(o.band_axis_weights),
-                strength);
-    } else {
-      L4::Skeleton_lens_result sk = L4::make_skeleton_lens(l.objects_volume, {id},
-                                                           P::lens_margin(s.lens_margin)
-                                                               .centre_skeleton(s.centre_skeleton)
-                                                               .extend_skeleton(s.extend_skeleton));
-      l.set.add(sk.lens, strength);
-      o.statistics = sk.statistics;
-    }
+    add_object_lens(r, l.objects_volume, id, strength, l.set, o);
     o.requested_volume_ratio = r.object_magnification.value_or(0.0);
     l.objects.push_back(o);
   }

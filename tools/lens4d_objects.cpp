@@ -1,0 +1,78 @@
+// lens4d magnify: the lens of one object of --lens-labels, of the kind --object-lens names
+// (split out of lens4d_magnify.cpp).
+#include "lens4d_objects.h"
+
+#include <CGAL_Lens4D/Object_lens_3.h>
+#include <CGAL_Lens4D/Skeleton_lens_3.h>
+#include <CGAL_Lens4D/segmentation.h>
+
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace L4 = CGAL::Lens4D;
+namespace P = CGAL::Lens4D::parameters;
+
+namespace lens4d {
+
+namespace {
+
+/// --object-lens similarity (issue 13 item 1): s = cbrt(V) of --object-magnification V, M of
+/// --magnification M, else cbrt(2); the lift (offset lens) at F times the strength (F = 0: none).
+void add_similarity_lens(const Magnify_request& r, const L4::Volume_3& objects, L4::Lens_set_3& set,
+                         L4::Object_lens_report& o, int id, double strength) {
+  o.similarity_zoom = r.object_magnification ? std::cbrt(*r.object_magnification)
+                                             : r.magnification.value_or(std::cbrt(2.0));
+  o.similarity_rings = r.object_similarity_rings;
+  o.lift_height_factor = r.object_lift_height_factor;
+  o.band_width = r.segmentation.object_band_width;
+  const std::string name = "label " + std::to_string(id);
+  set.add(L4::Object_similarity_lens_3(
+      objects, {id},
+      std::make_shared<L4::Object_offset_lens_3>(objects, std::vector<int>{id}, o.band_width,
+                                                 r.library.shape.plateau_fraction),
+      o.similarity_zoom, o.similarity_rings, L4::Similarity_centre::FLATTENED, name));
+  set.set_strength(set.size() - 1, o.lift_height_factor * strength); // 0: no lift
+}
+
+} // namespace
+
+void add_object_lens(const Magnify_request& r, const L4::Volume_3& objects, int id, double strength,
+                     L4::Lens_set_3& set, L4::Object_lens_report& o) {
+  const L4::internal::Segmentation_options& s = r.segmentation;
+  if (r.object_lens == "gauge" || r.object_lens == "shape") { // object lenses (issue 13)
+    // shape: the gauge lens in its shape-keeping mode (height exponent 1), plateau only
+    if (r.object_lens == "shape" && r.library.profile != L4::Lens_profile::PLATEAU)
+      throw Usage_error("--object-lens shape needs --profile plateau (its heights are the "
+                        "plateau profile's)");
+    set.add(L4::Object_lens_3(objects, {id}, r.object_lens_scale, r.library.shape.plateau_fraction,
+                              33, "label " + std::to_string(id), 0.0, 0.0, 0.0,
+                              r.object_lens == "shape" ? 1.0 : 0.0),
+            strength);
+  } else if (r.object_lens == "similarity") { // objshape: phi fixed to a similarity on it
+    add_similarity_lens(r, objects, set, o, id, strength);
+  } else if (r.object_lens == "offset") { // objcli: the band of constant width around it
+    o.band_width = s.object_band_width;
+    o.band = r.object_band;
+    o.core_margin = s.object_core_margin; // cliwork: the core margin, the per-axis weights
+    const L4::Axis_weights_3& w = s.object_band_axis_weights;
+    o.band_axis_weights = Eigen::Vector3d(w[0], w[1], w[2]);
+    const L4::Object_offset_lens_3 lens(objects, {id}, o.band_width,
+                                        r.library.shape.plateau_fraction, o.core_margin,
+                                        r.object_band == "harmonic", "label " + std::to_string(id));
+    set.add(o.band_axis_weights == Eigen::Vector3d::Ones()
+                ? lens
+                : lens.with_axis_weights(o.band_axis_weights),
+            strength);
+  } else {
+    L4::Skeleton_lens_result sk = L4::make_skeleton_lens(objects, {id},
+                                                         P::lens_margin(s.lens_margin)
+                                                             .centre_skeleton(s.centre_skeleton)
+                                                             .extend_skeleton(s.extend_skeleton));
+    set.add(sk.lens, strength);
+    o.statistics = sk.statistics;
+  }
+}
+
+} // namespace lens4d
