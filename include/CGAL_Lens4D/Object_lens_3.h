@@ -223,6 +223,8 @@ public:
   /// vertex is in the object).
   Point_3 output_centre(const Tetrahedral_mesh_3& mesh,
                         const std::vector<Point_3>& flattened) const;
+  /// The lens whose heights lift the mesh around the object (its strength is set in the lens
+  /// set; 0: no lift, the program's default).
   const Lens_3& lift() const { return *lift_; }
 
 private:

@@ -51,10 +51,9 @@ struct Object_lens_report {
   double core_margin = 0;            ///< offset: mm by which the flat top extends the object
   /// offset: the band's weights along the object's moment axes (largest semi-axis first)
   Eigen::Vector3d band_axis_weights = Eigen::Vector3d::Ones();
-  /// similarity (objshape): the linear zoom s, rings of fixed cells, the lift's height factor
-  double similarity_zoom = 0;
-  int similarity_rings = 0;
-  double lift_height_factor = 0;
+  double similarity_zoom = 0;    ///< similarity: the linear zoom s of the object (0: other lens)
+  int similarity_rings = 0;      ///< similarity: rings of cells around the object with phi fixed
+  double lift_height_factor = 0; ///< similarity: the lift's height over the searched one (0: none)
 };
 
 /// What a report is made of besides the named parameters: the run's inputs and results.
