@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <memory>
 #include <vector>
 
@@ -180,20 +181,22 @@ inline void block_update(std::size_t n, const double alpha[3], double* x, const 
     }
 }
 
+// The kernels' start: x = Xc, b = B, and the vectors they use sized like them.
+inline void start_workspace(Solver_workspace& ws, const Eigen::MatrixX3d& Xc,
+                            const Eigen::MatrixX3d& B, std::initializer_list<Rows_3*> vectors) {
+  ws.x = Xc;
+  ws.b = B;
+  for (Rows_3* v : vectors)
+    v->resize(Xc.rows(), 3);
+}
+
 // Jacobi: z = r / d, fused into the update pass.
 int block_pcg(const Csr& A, const Eigen::VectorXd& inv_diag, const Eigen::MatrixX3d& B,
               Eigen::MatrixX3d& Xc, double tol, double reduction, int max_iterations,
               double* max_residual, Solver_workspace& ws) {
   const std::size_t n = std::size_t(A.n);
-  ws.x = Xc;
-  ws.r.resize(A.n, 3);
-  ws.p.resize(A.n, 3);
-  ws.t.resize(A.n, 3);
-  ws.b = B;
-  double* x = ws.x.data();
-  double* r = ws.r.data();
-  double* p = ws.p.data();
-  double* q = ws.t.data();
+  start_workspace(ws, Xc, B, {&ws.r, &ws.p, &ws.t});
+  double *x = ws.x.data(), *r = ws.r.data(), *p = ws.p.data(), *q = ws.t.data();
   const double* b = ws.b.data();
   const double* id = inv_diag.data();
   double dummy[3];
@@ -260,10 +263,7 @@ int block_pcg_eisenstat(const Csr& A, const Eigen::VectorXd& diag, const double*
                         double tol, double reduction, int max_iterations, double* max_residual,
                         Solver_workspace& ws) {
   const std::size_t n = std::size_t(A.n);
-  ws.x = Xc;
-  for (Rows_3* v : {&ws.r, &ws.rh, &ws.p, &ws.t, &ws.u, &ws.w})
-    v->resize(A.n, 3);
-  ws.b = B;
+  start_workspace(ws, Xc, B, {&ws.r, &ws.rh, &ws.p, &ws.t, &ws.u, &ws.w});
   double* x = ws.x.data();
   double* r = ws.r.data();
   double* rh = ws.rh.data();

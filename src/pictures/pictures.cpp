@@ -178,6 +178,18 @@ Plane project(const Volume_3& vol, const Plane_mapping& m, bool maximum) {
   return p;
 }
 
+namespace {
+// Throws unless `image` has the size of the pictures along m.axis of the volume named `what`.
+void require_picture_grid(const Rgb_image& image, const Plane_mapping& m, const std::string& what) {
+  if (image.width == m.width && image.height == m.height) return;
+  fail(Error_code::INVALID_PARAMETER,
+       "pictures: the picture is " + std::to_string(image.width) + " x " +
+           std::to_string(image.height) + " pixels but the " + what + "'s pictures along axis " +
+           std::to_string(m.axis) + " are " + std::to_string(m.width) + " x " +
+           std::to_string(m.height) + ": the " + what + " is not on the picture's grid");
+}
+} // namespace
+
 std::vector<double> sample_pixels(const Plane& p, const Plane_mapping& m) {
   std::vector<double> out(std::size_t(m.width) * m.height);
   for (int y = 0; y < m.height; ++y)
@@ -193,12 +205,7 @@ void contour_on_picture(Rgb_image& image, const Plane& p, const Plane_mapping& m
                         Rgb_colour colour) {
   if (!std::isfinite(level))
     fail(Error_code::INVALID_PARAMETER, "pictures: the contour level is not finite");
-  if (image.width != m.width || image.height != m.height)
-    fail(Error_code::INVALID_PARAMETER,
-         "pictures: the picture is " + std::to_string(image.width) + " x " +
-             std::to_string(image.height) + " pixels but the field's pictures along axis " +
-             std::to_string(m.axis) + " are " + std::to_string(m.width) + " x " +
-             std::to_string(m.height) + ": the field is not on the picture's grid");
+  require_picture_grid(image, m, "field");
   const std::vector<double> f = sample_pixels(p, m);
   std::vector<char> on(f.size(), 0);
   const auto mark = [&](std::size_t a, std::size_t b) {
@@ -463,12 +470,7 @@ std::size_t draw_label_outline(Rgb_image& image, const Volume_3& labels, int axi
                                const std::vector<int>& label_ids, Rgb_colour colour) {
   const Plane_mapping m = plane_mapping(labels, axis);
   const Plane p = extract_slice(labels, m, index);
-  if (image.width != m.width || image.height != m.height)
-    fail(Error_code::INVALID_PARAMETER,
-         "pictures: the picture is " + std::to_string(image.width) + " x " +
-             std::to_string(image.height) + " pixels but the label volume's pictures along axis " +
-             std::to_string(m.axis) + " are " + std::to_string(m.width) + " x " +
-             std::to_string(m.height) + ": the labels are not on the picture's grid");
+  require_picture_grid(image, m, "label volume");
   // which voxels of the slice belong to the object
   std::vector<char> voxel_in(p.values.size(), 0);
   bool any = false;

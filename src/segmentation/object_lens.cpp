@@ -262,12 +262,9 @@ double Object_lens_3::axis_factor(const Point_3& v, double g) const {
 }
 
 Object_lens_3 Object_lens_3::with_axis_weights(const Eigen::Vector3d& weights) const {
-  if (!(beta_ > 0))
-    fail(Error_code::INVALID_PARAMETER,
-         "the object lens's axis weights need the shape-keeping mode (height exponent > 0)");
-  internal::check_axis_weights(weights, "object lens");
   Object_lens_3 copy = *this;
-  copy.weights_ = weights;
+  copy.weights_ = internal::checked_axis_weights(weights, "object lens", beta_ > 0,
+                                                 "the shape-keeping mode (height exponent > 0)");
   return copy;
 }
 

@@ -17,11 +17,16 @@ namespace CGAL {
 namespace Lens4D {
 namespace internal {
 
-/// Throws `Error` (INVALID_PARAMETER) unless the three weights are finite and > 0.
-inline void check_axis_weights(const Eigen::Vector3d& w, const std::string& lens) {
+/// Returns `w`, the axis weights of the lens named `lens`; throws `Error` (INVALID_PARAMETER)
+/// unless the lens's mode allows them (`allowed`; `need` names that mode) and the three weights are
+/// finite and > 0.
+inline Eigen::Vector3d checked_axis_weights(const Eigen::Vector3d& w, const std::string& lens,
+                                            bool allowed, const std::string& need) {
+  if (!allowed) fail(Error_code::INVALID_PARAMETER, "the " + lens + "'s axis weights need " + need);
   for (int a = 0; a < 3; ++a)
     if (!(w[a] > 0) || !std::isfinite(w[a]))
       fail(Error_code::INVALID_PARAMETER, "the " + lens + "'s axis weights must be finite and > 0");
+  return w;
 }
 
 /// q(u) = sum_i w_i (u . e_i)^2 / max_i w_i for the unit direction u of `v`, e_i the columns of

@@ -222,12 +222,9 @@ double Object_offset_lens_3::normalized_distance(const Point_3& p) const {
 }
 
 Object_offset_lens_3 Object_offset_lens_3::with_axis_weights(const Eigen::Vector3d& w) const {
-  if (harmonic_)
-    fail(Error_code::INVALID_PARAMETER,
-         "the offset lens's axis weights need the distance band (not the harmonic one)");
-  internal::check_axis_weights(w, "offset lens");
   Object_offset_lens_3 copy = *this;
-  copy.weights_ = w;
+  copy.weights_ = internal::checked_axis_weights(w, "offset lens", !harmonic_,
+                                                 "the distance band (not the harmonic one)");
   return copy;
 }
 

@@ -430,15 +430,8 @@ Skeleton_3 internal::compute_skeleton(const Triangle_surface_3& surface, bool ex
   const std::size_t pruned = centre ? prune_spurs(sk.polylines, surface) : 0;
   const double moved = centre ? centre_polylines(sk.polylines, surface) : 0.0;
   std::size_t extended = extend_ends ? extend_leaf_ends(sk.polylines, surface, centre) : 0;
-  if (stats) {
-    stats->vertices = nv;
-    stats->edges = ne;
-    stats->polylines = sk.polylines.size();
-    stats->extended_ends = extended;
-    stats->centring_shift = moved;
-    stats->pruned_spurs = pruned;
-    stats->seconds = seconds_since(t0);
-  }
+  // in the order of Skeleton_statistics's members
+  if (stats) *stats = {nv, ne, sk.polylines.size(), extended, pruned, moved, seconds_since(t0)};
   return sk;
 }
 

@@ -18,5 +18,10 @@ target_compile_options(test_hostile PRIVATE -Wall -Wextra)
 add_dependencies(test_hostile lens4d)
 add_test(NAME hostile COMMAND test_hostile --report_level=short --run_test=!options_list)
 add_test(NAME options_list COMMAND test_hostile --report_level=short --run_test=options_list)
-set_tests_properties(hostile options_list PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+# One working directory each: both spawn lens4d with the same scratch names (child.err, rows/...),
+# so under `ctest -j` they would read each other's output.
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/hostile ${CMAKE_CURRENT_BINARY_DIR}/options_list)
+set_tests_properties(hostile PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/hostile
   TIMEOUT 120)
+set_tests_properties(options_list PROPERTIES
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/options_list TIMEOUT 120)

@@ -14,7 +14,10 @@ add_test(NAME volume COMMAND test_volume --report_level=short)
 set_tests_properties(volume PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 # lens4d magnify --compare: its own entry (each entry < 60 s; the suite is disabled in `volume`)
 add_test(NAME volume_compare COMMAND test_volume --report_level=short --run_test=lens4d_compare)
-set_tests_properties(volume_compare PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# its own working directory, so that `ctest -j` never lets the two entries share scratch files
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/compare)
+set_tests_properties(volume_compare PROPERTIES
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/compare)
 # the program tests read report.json with nlohmann-json (Debian nlohmann-json3-dev)
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(test_volume PRIVATE nlohmann_json::nlohmann_json)
