@@ -6,6 +6,7 @@
 
 #include <CGAL_Lens4D/magnify.h>
 
+#include <algorithm>
 #include <cmath>
 #include <ostream>
 #include <sstream>
@@ -371,6 +372,12 @@ void next_strength(Search& x, double m, bool folds, double target, std::size_t l
   x.t = next;
 }
 
+// A lens that fixes phi itself (Texture_constraint_3, e.g. the similarity object lens) has its
+// own zoom: its strength only lifts the context, and the zoom search leaves it as it is.
+bool searched_lens(const Lens_set_3::Entry& e) {
+  return dynamic_cast<const Texture_constraint_3*>(e.lens.get()) == nullptr;
+}
+
 // Target zoom: find each lens's strength so that its measured centre magnification is within
 // the tolerance of the requested one. Each lens's zoom depends mostly on its own strength, so
 // every lens runs its own bracketed secant search, all updated together from one pipeline run.
@@ -379,6 +386,9 @@ Magnification_result search_magnification(Precomputation_data& d, const Lens_set
                                           const Options& o) {
   const double target = o.magnification, tol = o.magnification_tolerance;
   const std::size_t nl = lenses.size();
+  std::vector<char> searched(nl);
+  for (std::size_t l = 0; l < nl; ++l)
+    searched[l] = searched_lens(lenses[l]);
   Options run = o;
   run.magnification = -1.0;
   run.progress = nullptr;
@@ -396,7 +406,7 @@ Magnification_result search_magnification(Precomputation_data& d, const Lens_set
     for (std::size_t l = 0; l < nl; ++l) {
       const double m = searched_zoom(r.distortion.lenses[l], o);
       state << (l ? ", " : "") << "lens " << l << ": H = " << r.lens_heights[l] << " -> zoom " << m;
-      if (std::abs(m / target - 1.0) > tol) done = false;
+      if (searched[l] && std::abs(m / target - 1.0) > tol) done = false;
     }
     last_state = state.str();
     if (o.progress)
@@ -408,6 +418,7 @@ Magnification_result search_magnification(Precomputation_data& d, const Lens_set
     }
     for (std::size_t l = 0; l < nl; ++l) {
       const double m = searched_zoom(r.distortion.lenses[l], o);
+      if (!searched[l]) continue;
       if (std::abs(m / target - 1.0) <= tol && !folds) continue; // there: keep its strength
       next_strength(s[l], m, folds, target, l);
     }
@@ -420,8 +431,10 @@ Magnification_result search_magnification(Precomputation_data& d, const Lens_set
 Magnification_result run(Precomputation_data& d, const Lens_set_3& lenses, const Options& o,
                          bool warm) {
   if (lenses.empty()) throw Error(Error_code::INVALID_LENS, "magnify: no lens given");
-  Magnification_result r = o.magnification > 0 ? search_magnification(d, lenses, o)
-                                               : magnify_once_refined(d, lenses, o, warm);
+  const auto& e = lenses.entries();
+  const bool search = o.magnification > 0 && std::any_of(e.begin(), e.end(), searched_lens);
+  Magnification_result r =
+      search ? search_magnification(d, lenses, o) : magnify_once_refined(d, lenses, o, warm);
   if (!r.refined_mesh) keep_solution(d, lenses, r); // a refined result is on another mesh
   return r;
 }

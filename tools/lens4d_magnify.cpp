@@ -214,7 +214,7 @@ void add_object_lenses(const Magnify_request& r, const L4::Volume_3& volume, Len
     o.label = id;
     o.lens = r.object_lens;
     add_object_lens(r, l.objects_volume, id, strength, l.set, o);
-    o.requested_volume_ratio = r.object_magnification.value_or(0.0);
+    o.requested_volume_ratio = r.segmentation.object_magnification;
     l.objects.push_back(o);
   }
   if (r.height_mm)
@@ -436,6 +436,14 @@ void print_summary(const Magnify_request& r, const std::string& ext, const Lense
               << ")\n";
 }
 
+/// True when a lens of `set` has its zoom set by its strength: the lenses that fix phi themselves
+/// (the similarity lens, Texture_constraint_3) take their zoom as given, without a search.
+bool has_searched_lens(const L4::Lens_set_3& set) {
+  for (const L4::Lens_set_3::Entry& e : set.entries())
+    if (!dynamic_cast<const L4::Texture_constraint_3*>(e.lens.get())) return true;
+  return false;
+}
+
 /// --object-magnification V (issue 13): the strengths of the object lenses searched until every
 /// object's voxel count grows by V within 2%: a common factor first (geometric mean of the
 /// objects' ratios), then each object's own by the secant method on log(ratio - 1) vs
@@ -443,7 +451,7 @@ void print_summary(const Magnify_request& r, const std::string& ext, const Lense
 template <typename Run>
 L4::Volume_magnification object_magnification(const Magnify_request& r, Lenses& l,
                                               Progress& progress, const Run& run) {
-  const double target = *r.object_magnification;
+  const double target = r.segmentation.object_magnification;
   const std::size_t n = l.set.size();
   std::vector<double> base(n), before(n), ratio(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -545,9 +553,10 @@ int magnify_and_write(const Magnify_request& r, Output_folder& folder, const Inp
   };
   const L4::Volume_magnification m =
       r.method != "4d" ? classical()
-      : r.object_magnification && r.object_lens != "similarity" // similarity: s = cbrt(V)
-          ? object_magnification(r, l, progress, pipeline)      // issue 13
-          : r.no_pictures ? pipeline() : pipeline_with_views();
+      : r.segmentation.object_magnification > 0 && has_searched_lens(l.set)
+          ? object_magnification(r, l, progress, pipeline) // issue 13
+      : r.no_pictures ? pipeline()
+                      : pipeline_with_views();
   const L4::Distortion_report& d = m.result.distortion;
   if (d.inverted_in_output + d.inverted_in_texture > 0 && !r.allow_folds)
     throw Fold_error(
@@ -593,6 +602,10 @@ int magnify_and_write(const Magnify_request& r, Output_folder& folder, const Inp
                              .object_band_width(s.object_band_width)
                              .object_core_margin(s.object_core_margin)
                              .object_band_axis_weights(s.object_band_axis_weights)
+                             // simparams: the similarity lens's rows
+                             .object_similarity_rings(s.object_similarity_rings)
+                             .object_lift_height_factor(s.object_lift_height_factor)
+                             .object_magnification(s.object_magnification)
                              .mesh_resolution(r.library.mesh_resolution)
                              // cliwork2: the classical lenses' own (--method)
                              .lamar_focus_radius_fraction(r.library.lamar_focus_radius_fraction)
@@ -640,16 +653,13 @@ int run_magnify(const std::vector<std::string>& args) {
   }
   const L4::internal::Options& o = r.library;
   // the core's named parameters as solid and surface pass them (lens4d_cli.h), then magnify's
-  const auto np =
-      core_named_parameters(o, P::lens_height(l.height))
-          // similarity: --magnification is the object's zoom, no height search
-          .magnification(!r.lens_labels.empty() && r.object_lens == "similarity" ? -1.0
-                                                                                 : o.magnification)
-          .interpolation(o.interpolation)
-          .refinement_stretch_ratio(o.refinement_stretch_ratio) // issue 13
-          .refinement_curvature(o.refinement_curvature)         // issue 13 item 2
-          .preserved_axis(o.preserved_axis)                     // slice mode (issue 13)
-          .progress_stream(progress.stream());
+  const auto np = core_named_parameters(o, P::lens_height(l.height))
+                      .magnification(o.magnification)
+                      .interpolation(o.interpolation)
+                      .refinement_stretch_ratio(o.refinement_stretch_ratio) // issue 13
+                      .refinement_curvature(o.refinement_curvature)         // issue 13 item 2
+                      .preserved_axis(o.preserved_axis)                     // slice mode (issue 13)
+                      .progress_stream(progress.stream());
   const L4::Labeled_tetrahedral_mesh* mesh = r.mesh3() ? &lm : nullptr;
   // with Mesh_3, voxels in no cell keep their input value unless --background is given
   if (r.mesh3() && !r.background_given)

@@ -18,22 +18,26 @@ namespace lens4d {
 
 namespace {
 
-/// --object-lens similarity (issue 13 item 1): s = cbrt(V) of --object-magnification V, M of
-/// --magnification M, else cbrt(2); the lift (offset lens) at F times the strength (F = 0: none).
+/// --object-lens similarity (issue 13 item 1): the library's lens of the user's named parameters
+/// (its zoom from object_magnification or magnification, its rings, its lift), the lift at its
+/// factor times the strength (0: none).
 void add_similarity_lens(const Magnify_request& r, const L4::Volume_3& objects, L4::Lens_set_3& set,
                          L4::Object_lens_report& o, int id, double strength) {
-  o.similarity_zoom = r.object_magnification ? std::cbrt(*r.object_magnification)
-                                             : r.magnification.value_or(std::cbrt(2.0));
-  o.similarity_rings = r.object_similarity_rings;
-  o.lift_height_factor = r.object_lift_height_factor;
-  o.band_width = r.segmentation.object_band_width;
-  const std::string name = "label " + std::to_string(id);
-  set.add(L4::Object_similarity_lens_3(
-      objects, {id},
-      std::make_shared<L4::Object_offset_lens_3>(objects, std::vector<int>{id}, o.band_width,
-                                                 r.library.shape.plateau_fraction),
-      o.similarity_zoom, o.similarity_rings, L4::Similarity_centre::FLATTENED, name));
-  set.set_strength(set.size() - 1, o.lift_height_factor * strength); // 0: no lift
+  const L4::internal::Segmentation_options& s = r.segmentation;
+  const L4::Object_similarity_lens_3 lens =
+      L4::make_object_similarity_lens(objects, {id},
+                                      P::object_magnification(s.object_magnification)
+                                          .magnification(r.library.magnification)
+                                          .object_similarity_rings(s.object_similarity_rings)
+                                          .object_lift_height_factor(s.object_lift_height_factor)
+                                          .object_band_width(s.object_band_width)
+                                          .plateau_fraction(r.library.shape.plateau_fraction));
+  o.similarity_zoom = lens.zoom();
+  o.similarity_rings = lens.rings();
+  o.lift_height_factor = lens.lift_height_factor();
+  o.band_width = s.object_band_width;
+  set.add(lens);
+  set.set_strength(set.size() - 1, lens.lift_height_factor() * strength); // 0: no lift
 }
 
 } // namespace

@@ -230,26 +230,13 @@ std::vector<Option> data_options() {
                 if (!(r.object_lens_scale > 1) || !std::isfinite(r.object_lens_scale))
                   throw Usage_error(n + ": '" + v + "' must be a finite number > 1");
               }),
-      program({"--object-similarity-rings"}, "N",
-              "similarity: rings of cells around each object where phi is also fixed, an "
-              "integer in [0, 16] (-; 1)",
-              [](R& r, const std::string& n, const std::string& v) {
-                const double x = parse_number(n, v);
-                if (!(x >= 0 && x <= 16) || x != std::floor(x))
-                  throw Usage_error(n + ": '" + v + "' must be an integer in [0, 16]");
-                r.object_similarity_rings = int(x);
-                r.object_similarity_given = true;
-              }),
-      program({"--object-lift-height-factor"}, "F",
-              "similarity: the lift lens's height is F times the height, finite and >= 0 "
-              "(0: no lift, as good on the hippocampi) (-; 0)",
-              [](R& r, const std::string& n, const std::string& v) {
-                r.object_lift_height_factor = parse_number(n, v);
-                if (!(r.object_lift_height_factor >= 0) ||
-                    !std::isfinite(r.object_lift_height_factor))
-                  throw Usage_error(n + ": '" + v + "' must be finite and >= 0");
-                r.object_similarity_given = true;
-              }),
+      // the similarity lens's own rows (simparams: named parameters of the one list)
+      param("object_similarity_rings",
+            marking(number(LENS4D_FIELD(segmentation.object_similarity_rings)),
+                    &R::object_similarity_given)),
+      param("object_lift_height_factor",
+            marking(number(LENS4D_FIELD(segmentation.object_lift_height_factor)),
+                    &R::object_similarity_given)),
       param("object_band_width",
             marking(number(LENS4D_FIELD(segmentation.object_band_width)), &R::object_band_given)),
       program({"--object-band"}, "NAME",
@@ -279,15 +266,8 @@ std::vector<Option> data_options() {
                   };
                 },
                 &R::object_offset_given)),
-      program({"--object-magnification"}, "V",
-              "the requested volume ratio of every --lens-labels object (voxels of FILE "
-              "resampled, nearest): each object's lens height is searched until it is within "
-              "2% of V (1; -); not with --magnification or --height",
-              [](R& r, const std::string& n, const std::string& v) {
-                r.object_magnification = parse_number(n, v);
-                if (!(*r.object_magnification > 1) || !std::isfinite(*r.object_magnification))
-                  throw Usage_error(n + ": '" + v + "' must be > 1 (an object volume ratio)");
-              }),
+      param("object_magnification", number(LENS4D_FIELD(segmentation.object_magnification)),
+            "--lens-labels; not with --magnification or --height"),
   };
 }
 
@@ -356,7 +336,8 @@ void check_request(const Magnify_request& r) {
                       " is a sphere lens on the grid: not with --mesh "
                       "mesh3 or --lens-labels");
   // object lenses (issue 13)
-  if (r.object_magnification && r.lens_labels.empty())
+  const bool object_magnification = r.segmentation.object_magnification > 0;
+  if (object_magnification && r.lens_labels.empty())
     throw Usage_error("--object-magnification needs --lens-labels FILE:ID[,ID...]");
   const bool similarity = r.object_lens == "similarity" && !r.lens_labels.empty();
   if (r.object_band_given && r.object_lens != "offset" && !similarity)
@@ -371,7 +352,7 @@ void check_request(const Magnify_request& r) {
   if (r.object_band_axis_weights_given && r.object_band == "harmonic")
     throw Usage_error("--object-band-axis-weights is for --object-band distance (the harmonic "
                       "band has no per-axis width)");
-  if (r.object_magnification && (r.magnification || r.height_mm || r.height_rel))
+  if (object_magnification && (r.magnification || r.height_mm || r.height_rel))
     throw Usage_error("give --object-magnification or --magnification / --height / "
                       "--height-mm, not both (the height is searched for the object's growth)");
   // --compare (issue 10): one sphere lens, the 4D method, the grid mesh

@@ -25,6 +25,9 @@
 #include <CGAL_Lens4D/Lens_3.h>
 #include <CGAL_Lens4D/Deformation_3.h>
 #include <CGAL_Lens4D/Volume_3.h>
+#include <CGAL_Lens4D/internal/parameter_list.h>
+#include <CGAL_Lens4D/internal/segmentation_options.h>
+#include <CGAL_Lens4D/named_parameters.h>
 #include <CGAL_Lens4D/texture_transfer.h>
 
 #include <Eigen/Dense>
@@ -190,16 +193,21 @@ enum class Similarity_centre {
 /// them, so that every cell meeting the magnified object's image is an exact similarity (the
 /// displayed object is the object scaled by s about c', its volume s^3 times the input's). The
 /// transfer stays harmonic elsewhere. Several objects are several lenses (a vertex constrained
-/// by two is given the first one's value). Throws `Error` (INVALID_PARAMETER) for an absent
-/// label, no lift lens, a zoom not finite or < 1, or rings < 0.
+/// by two is given the first one's value). The zoom is the lens's own: a `magnification`
+/// target of `magnify()` does not search the strength of a lens that fixes phi (the strength
+/// only lifts the context). Throws `Error` (INVALID_PARAMETER) for an absent label, no lift
+/// lens, a zoom not finite or < 1, rings < 0 or a lift height factor not finite or < 0.
+/// `make_object_similarity_lens()` makes it from named parameters.
 class Object_similarity_lens_3 : public Lens_3, public Texture_constraint_3 {
 public:
   /// The lens of the voxels of `labels` whose value is one of `label_ids`, lifted by `lift`,
-  /// magnified by the linear zoom `zoom` (e.g. cbrt(2) for an object volume x2).
+  /// magnified by the linear zoom `zoom` (e.g. cbrt(2) for an object volume x2);
+  /// `lift_height_factor` (>= 0) is the strength it is meant to be added to a set with, relative
+  /// to the set's other lenses (`Lens_set_3::set_strength()`; 0: no lift).
   Object_similarity_lens_3(const Volume_3& labels, const std::vector<int>& label_ids,
                            std::shared_ptr<const Lens_3> lift, double zoom, int rings = 1,
                            Similarity_centre centre = Similarity_centre::FLATTENED,
-                           const std::string& name = "");
+                           const std::string& name = "", double lift_height_factor = 0.0);
   /// The lift lens's.
   double normalized_distance(const Point_3& p) const override;
   /// The lift lens's.
@@ -215,6 +223,12 @@ public:
                            std::vector<Point_3>& values) const override;
   /// The linear zoom s.
   double zoom() const { return zoom_; }
+  /// The rings of cells around the object's image on which phi is fixed too.
+  int rings() const { return rings_; }
+  /// Where the similarity is centred in the output.
+  Similarity_centre similarity_centre() const { return where_; }
+  /// The lift's strength relative to the set's lenses (0: no lift; see the constructor).
+  double lift_height_factor() const { return lift_factor_; }
   /// A copy with the linear zoom `s` (>= 1).
   Object_similarity_lens_3 with_zoom(double s) const;
   /// True when the nearest voxel of `p` (world mm) is in the object.
@@ -237,7 +251,57 @@ private:
   int rings_;
   Similarity_centre where_;
   std::string name_;
+  double lift_factor_;
 };
+
+namespace internal {
+/// make_object_similarity_lens() on the values read (`magnification`: -1 when not given).
+Object_similarity_lens_3 make_object_similarity_lens(const Volume_3& labels,
+                                                     const std::vector<int>& label_ids,
+                                                     const Segmentation_options& s,
+                                                     double magnification, double plateau_fraction);
+} // namespace internal
+
+/// The similarity lens (`Object_similarity_lens_3`) of the voxels of `labels` (world mm, nearest
+/// voxel) whose value is one of `label_ids`, from named parameters: its linear zoom s is
+/// cbrt(`object_magnification`) when that is given, else `magnification` when given, else
+/// cbrt(2) (the object's volume x2), taken as is, without a search; its lift is the objects'
+/// offset lens (`Object_offset_lens_3`, band `object_band_width`, core fraction
+/// `plateau_fraction`), its strength `object_lift_height_factor` (add the lens to a set, then
+/// `set_strength(i, lens.lift_height_factor() * strength)`); phi is fixed on the object's image
+/// and `object_similarity_rings` rings of cells around it, about the flattened centre
+/// (`Similarity_centre::FLATTENED`). The lens's name is "label ID" (ids joined by commas).
+/// The same as the constructor with these values, bit for bit.
+///
+/// \param labels a label volume (any grid; values rounded to the nearest integer)
+/// \param label_ids the labels of the object (one or more)
+/// \param np the named parameters below
+/// \return the lens
+///
+/// \cgalNamedParamsBegin
+///   \np_object_magnification
+///   \np_magnification
+///   \np_object_similarity_rings
+///   \np_object_lift_height_factor
+///   \np_object_band_width
+///   \np_plateau_fraction
+/// \cgalNamedParamsEnd
+/// \exception Error INVALID_PARAMETER, naming the parameter and its value, for a parameter out
+/// of its range (`magnification` must be >= 1 or omitted; `object_magnification` and
+/// `magnification` are not given together), an empty or absent label
+template <typename NP = parameters::Default_named_parameters>
+Object_similarity_lens_3 make_object_similarity_lens(const Volume_3& labels,
+                                                     const std::vector<int>& label_ids,
+                                                     const NP& np = parameters::default_values()) {
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  return internal::make_object_similarity_lens(
+      labels, label_ids, internal::read_segmentation_options(np),
+      choose_parameter(get_parameter(np, internal_np::magnification),
+                       internal::defaults::magnification),
+      choose_parameter(get_parameter(np, internal_np::plateau_fraction),
+                       internal::defaults::plateau_fraction));
+}
 
 // ---- the measures of an object's shape change (used by the object lens's tests, bench and tool)
 /// The moment ellipsoid of an object of a label volume: the ellipsoid with the same volume

@@ -33,27 +33,26 @@
   X(maximum_memory_t, maximum_memory, maximum_memory)                                              \
   X(allow_external_data_t, allow_external_data, allow_external_data)
 
-// ---- refinement of over-stretched cells (refinement.h, issue 13) -----------------------------
+// ---- refinement of over-stretched cells and where the lift is curved (refinement.h, issue 13) --
 #define CGAL_LENS4D_REFINEMENT_NAMED_PARAMETER_LIST(X)                                             \
   X(refinement_stretch_ratio_t, refinement_stretch_ratio, refinement_stretch_ratio)                \
-  X(refinement_maximum_cells_t, refinement_maximum_cells, refinement_maximum_cells)
-
-// ---- refinement where the lift is curved (refinement.h, refine2: issue 13 item 2) -----------
-#define CGAL_LENS4D_REFINEMENT_CURVATURE_NAMED_PARAMETER_LIST(X)                                   \
+  X(refinement_maximum_cells_t, refinement_maximum_cells, refinement_maximum_cells)                \
   X(refinement_curvature_t, refinement_curvature, refinement_curvature)
 
 // ---- slice-preserving mode (issue 13): flatten_4d_mesh.h, texture_transfer.h, distortion.h --
 #define CGAL_LENS4D_SLICE_NAMED_PARAMETER_LIST(X)                                                  \
   X(preserved_axis_t, preserved_axis, preserved_axis)
 
-// ---- offset object lens from the command line (issue 13 item 1, objcli): its band width -----
+// ---- object lenses of a label volume (Object_lens_3.h, issue 13): the offset lens's band width,
+// core margin and per-axis band widths; the similarity lens's rings, lift and volume ratio
 #define CGAL_LENS4D_OBJECT_LENS_NAMED_PARAMETER_LIST(X)                                            \
-  X(object_band_width_t, object_band_width, object_band_width)
-
-// ---- offset object lens's core margin and per-axis band widths (issue 13, cliwork) ---------
-#define CGAL_LENS4D_OBJECT_OFFSET_NAMED_PARAMETER_LIST(X)                                          \
+  X(object_band_width_t, object_band_width, object_band_width)                                     \
   X(object_core_margin_t, object_core_margin, object_core_margin)                                  \
-  X(object_band_axis_weights_t, object_band_axis_weights, object_band_axis_weights)
+  X(object_band_axis_weights_t, object_band_axis_weights, object_band_axis_weights)                \
+  /* simparams (issue 10 item 2): make_object_similarity_lens() */                                 \
+  X(object_similarity_rings_t, object_similarity_rings, object_similarity_rings)                   \
+  X(object_lift_height_factor_t, object_lift_height_factor, object_lift_height_factor)             \
+  X(object_magnification_t, object_magnification, object_magnification)
 
 // ---- the comparison lenses' own parameters (comparison_lenses.h, cliwork2: issue 10 item 3) --
 #define CGAL_LENS4D_COMPARISON_NAMED_PARAMETER_LIST(X)                                             \
@@ -107,10 +106,8 @@
   CGAL_LENS4D_INTEROP_NAMED_PARAMETER_LIST(X)                                                      \
   CGAL_LENS4D_READER_NAMED_PARAMETER_LIST(X)                                                       \
   CGAL_LENS4D_REFINEMENT_NAMED_PARAMETER_LIST(X)                                                   \
-  CGAL_LENS4D_REFINEMENT_CURVATURE_NAMED_PARAMETER_LIST(X)                                         \
   CGAL_LENS4D_SLICE_NAMED_PARAMETER_LIST(X)                                                        \
   CGAL_LENS4D_OBJECT_LENS_NAMED_PARAMETER_LIST(X)                                                  \
-  CGAL_LENS4D_OBJECT_OFFSET_NAMED_PARAMETER_LIST(X)                                                \
   CGAL_LENS4D_COMPARISON_NAMED_PARAMETER_LIST(X)
 
 /// \file

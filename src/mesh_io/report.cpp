@@ -131,6 +131,10 @@ Json parameter_json(const Options& o, const Segmentation_options& s, const std::
       // offset object lens (cliwork): core margin, per-axis band weights
       {"object_core_margin", [&] { return Json(s.object_core_margin); }},
       {"object_band_axis_weights", [&] { return Json(s.object_band_axis_weights); }},
+      // similarity object lens (simparams): rings, lift, volume ratio (0: none)
+      {"object_similarity_rings", [&] { return Json(s.object_similarity_rings); }},
+      {"object_lift_height_factor", [&] { return Json(s.object_lift_height_factor); }},
+      {"object_magnification", [&] { return Json(s.object_magnification); }},
   };
   const auto v = values.find(name);
   if (v == values.end())
@@ -173,6 +177,9 @@ Json parameters_json(const Volume_report& r, const Options& o, const Segmentatio
                            "object_band_width",
                            "object_core_margin",
                            "object_band_axis_weights",
+                           "object_similarity_rings",
+                           "object_lift_height_factor",
+                           "object_magnification",
                            "lamar_focus_radius_fraction",
                            "fisheye_distortion"})
     j[name] = parameter_json(o, s, name);

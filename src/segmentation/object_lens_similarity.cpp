@@ -19,13 +19,17 @@ Object_similarity_lens_3::Object_similarity_lens_3(const Volume_3& labels,
                                                    const std::vector<int>& ids,
                                                    std::shared_ptr<const Lens_3> lift, double zoom,
                                                    int rings, Similarity_centre centre,
-                                                   const std::string& name)
+                                                   const std::string& name,
+                                                   double lift_height_factor)
     : lift_(std::move(lift)), world_to_voxel_(labels.world_to_voxel()), dims_(labels.dims),
-      zoom_(zoom), rings_(rings), where_(centre), name_(name) {
+      zoom_(zoom), rings_(rings), where_(centre), name_(name), lift_factor_(lift_height_factor) {
   if (!lift_) fail(Error_code::INVALID_PARAMETER, "the similarity lens needs a lift lens");
   if (!(zoom >= 1) || !std::isfinite(zoom))
     fail(Error_code::INVALID_PARAMETER, "the similarity lens's zoom must be finite and >= 1");
   if (rings < 0) fail(Error_code::INVALID_PARAMETER, "the similarity lens's rings must be >= 0");
+  if (!(lift_height_factor >= 0) || !std::isfinite(lift_height_factor))
+    fail(Error_code::INVALID_PARAMETER,
+         "the similarity lens's lift height factor must be finite and >= 0");
   if (ids.empty()) fail(Error_code::INVALID_PARAMETER, "no label id given for the similarity lens");
   centroid_ = measure_object_moments(labels, ids).centroid; // throws for an absent label
   const std::set<int> want(ids.begin(), ids.end());
@@ -115,6 +119,44 @@ void Object_similarity_lens_3::texture_constraints(const Tetrahedral_mesh_3& mes
       values.push_back(similarity(v));
     }
 }
+
+namespace internal {
+
+// s = cbrt(V) of object_magnification V, else M of magnification M, else cbrt(2); the lift is
+// the objects' offset lens of band object_band_width (validated by read_segmentation_options).
+Object_similarity_lens_3 make_object_similarity_lens(const Volume_3& labels,
+                                                     const std::vector<int>& ids,
+                                                     const Segmentation_options& s,
+                                                     double magnification,
+                                                     double plateau_fraction) {
+  auto bad = [](const std::string& what) { fail(Error_code::INVALID_PARAMETER, what); };
+  std::ostringstream v;
+  v << magnification;
+  if (magnification != -1 && (!(magnification >= 1) || !std::isfinite(magnification)))
+    bad("named parameter magnification = " + v.str() + ": must be >= 1 (or omitted)");
+  if (s.object_magnification > 0 && magnification != -1)
+    bad("named parameters object_magnification and magnification = " + v.str() +
+        ": give one (both set the similarity lens's zoom)");
+  if (!(plateau_fraction > 0 && plateau_fraction < 1)) {
+    std::ostringstream f;
+    f << "named parameter plateau_fraction = " << plateau_fraction
+      << ": must be in (0, 1) for the similarity lens's lift";
+    bad(f.str());
+  }
+  const double zoom = s.object_magnification > 0 ? std::cbrt(s.object_magnification)
+                      : magnification != -1      ? magnification
+                                                 : std::cbrt(2.0);
+  std::string name = "label";
+  for (std::size_t i = 0; i < ids.size(); ++i)
+    name += (i ? "," : " ") + std::to_string(ids[i]);
+  return Object_similarity_lens_3(
+      labels, ids,
+      std::make_shared<Object_offset_lens_3>(labels, ids, s.object_band_width, plateau_fraction),
+      zoom, s.object_similarity_rings, Similarity_centre::FLATTENED, name,
+      s.object_lift_height_factor);
+}
+
+} // namespace internal
 
 } // namespace Lens4D
 } // namespace CGAL

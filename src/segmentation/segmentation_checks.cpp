@@ -179,6 +179,13 @@ void Segmentation_options::validate() const {
     bad("object_core_margin", object_core_margin, "finite and >= 0 (mm)");
   for (double w : object_band_axis_weights)
     if (!(w > 0) || !std::isfinite(w)) bad("object_band_axis_weights", w, "finite and > 0");
+  if (!(object_similarity_rings >= 0 && object_similarity_rings <= 16))
+    bad("object_similarity_rings", object_similarity_rings, "in [0, 16]");
+  if (!(object_lift_height_factor >= 0) || !std::isfinite(object_lift_height_factor))
+    bad("object_lift_height_factor", object_lift_height_factor, "finite and >= 0");
+  if (object_magnification != 0 &&
+      (!(object_magnification > 1) || !std::isfinite(object_magnification)))
+    bad("object_magnification", object_magnification, "0 (none) or finite and > 1");
   if (facet_angle != -1 && !(facet_angle > 0 && facet_angle <= 30))
     bad("mesh_facet_angle", facet_angle, "in (0, 30] degrees (or omitted)");
   for (auto p : {std::make_pair("mesh_facet_size", facet_size),

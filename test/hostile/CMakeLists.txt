@@ -5,7 +5,8 @@ find_package(nlohmann_json 3 REQUIRED)
 # liver.inr.gz for the Mesh_3 budget row (also extracted by test/io and test/segmentation)
 include(${PROJECT_SOURCE_DIR}/cmake/Lens4DDemoMeshes.cmake)
 lens4d_extract_cgal_data(data/images/liver.inr.gz)
-add_executable(test_hostile test_hostile.cpp test_hostile_mesh.cpp test_options_list.cpp)
+add_executable(test_hostile test_hostile.cpp test_hostile_mesh.cpp test_options_list.cpp
+  test_object_options.cpp)
 target_link_libraries(test_hostile PRIVATE CGAL_Lens4D::CGAL_Lens4D Boost::unit_test_framework
   nlohmann_json::nlohmann_json)
 set(LENS4D_MRICRON_DIR "/usr/share/mricron/templates" CACHE PATH

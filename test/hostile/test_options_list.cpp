@@ -5,6 +5,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include "hostile_support.h"
+#include "options_support.h"
 
 #include <CGAL_Lens4D/IO/mesh_io.h>
 #include <CGAL_Lens4D/IO/volume_io.h>
@@ -108,49 +109,6 @@ void used_rows(const std::string& text, const std::map<std::string, std::string>
   }
 }
 
-// A value other than the default for each parameter the program sets, as given on the command
-// line and as report.json writes it. A new row of the list needs one here.
-const std::map<std::string, std::pair<std::string, nlohmann::json>>& test_values() {
-  static const std::map<std::string, std::pair<std::string, nlohmann::json>> v = {
-      {"lens_profile", {"plateau", "plateau"}},
-      {"lens_height", {"2", 2.0}},
-      {"gaussian_width", {"0.8", 0.8}},
-      {"plateau_fraction", {"0.4", 0.4}},
-      {"laplacian_weights", {"paper", "paper"}},
-      {"flattening_weights", {"scaled_cotangent", "scaled_cotangent"}},
-      {"linear_solver", {"ldlt", "ldlt"}},
-      {"solver_tolerance", {"1e-6", 1e-6}},
-      {"convergence_threshold", {"3e-4", 3e-4}},
-      {"number_of_iterations", {"7", 7}},
-      {"texture_transfer", {"false", false}},
-      {"centre_radius_fraction", {"0.5", 0.5}},
-      {"magnification", {"1.2", 1.2}}, // a run of its own (not with a height)
-      {"magnification_tolerance", {"0.05", 0.05}},
-      {"refinement_stretch_ratio", {"1.5", 1.5}},
-      {"refinement_curvature", {"0.05", 0.05}}, // cliwork2: its flag
-      {"preserved_axis", {"z", "z"}},
-      {"mesh_resolution", {"9", 9}},
-      {"interpolation", {"nearest", "nearest"}},
-      {"background_value", {"5", 5.0}},
-      {"lens_margin", {"1.5", 1.5}},
-      {"centre_skeleton", {"false", false}},
-      {"extend_skeleton", {"false", false}},
-      {"object_band_width", {"7.5", 7.5}}, // with --object-lens offset (flags_and_aliases...)
-      {"object_core_margin", {"1.5", 1.5}},
-      {"object_band_axis_weights", {"1,0.5,0.25", nlohmann::json::array({1.0, 0.5, 0.25})}},
-      // the classical lenses' own (cliwork2; on the 4D run they play no part)
-      {"lamar_focus_radius_fraction", {"0.4", 0.4}},
-      {"fisheye_distortion", {"1.5", 1.5}},
-      // the surface block (lens4d surface)
-      {"polycube_resolution", {"9", 9}},
-      {"polycube_layers", {"2", 2}},
-      {"lens_support", {"1.7", 1.7}},
-      {"focus_fraction", {"0.6", 0.6}},
-      {"focus_zoom", {"1.2", 1.2}},
-  };
-  return v;
-}
-
 /// The rows of the volume lens's list, then (`with_surface`) those of the surface lens's.
 std::vector<const I::Parameter_info*> all_rows(bool with_surface = true) {
   std::vector<const I::Parameter_info*> rows;
@@ -169,15 +127,6 @@ bool is_surface_row(const std::string& name) {
 }
 
 const std::string kVolume = "options_list/v16.nii";
-
-/// report.json of the run `a` with `options` and `-o options_list/DIR` added (exit status 0).
-nlohmann::json run_report(Args a, const Args& options, const std::string& dir) {
-  a.insert(a.end(), options.begin(), options.end());
-  a.insert(a.end(), {"-o", "options_list/" + dir});
-  const Result r = run(a);
-  BOOST_TEST_REQUIRE(r.status == 0, r.err);
-  return nlohmann::json::parse(slurp("options_list/" + dir + "/report.json"));
-}
 
 nlohmann::json report_of(const Args& options, const std::string& dir) {
   if (!fs::exists(kVolume)) {
@@ -348,7 +297,8 @@ BOOST_AUTO_TEST_CASE(manual_table_is_the_list) {
 BOOST_AUTO_TEST_CASE(flags_and_aliases_reach_the_report) {
   Args by_flag, by_alias;
   for (const I::Parameter_info& p : I::user_parameters) {
-    if (p.flag[0] == '\0' || std::string(p.name) == "magnification") continue;
+    if (p.flag[0] == '\0' || std::string(p.name) == "magnification" || needs_objects(p.name))
+      continue;
     const auto v = test_values().find(p.name);
     BOOST_TEST_REQUIRE((v != test_values().end()), "no test value for " << p.name);
     by_flag.insert(by_flag.end(), {p.flag, v->second.first});
@@ -364,7 +314,13 @@ BOOST_AUTO_TEST_CASE(flags_and_aliases_reach_the_report) {
   for (const I::Parameter_info& p : I::user_parameters) {
     if (p.flag[0] == '\0') continue;
     BOOST_TEST_CONTEXT("parameter " << p.name) {
-      const nlohmann::json& want = test_values().at(p.name).second;
+      BOOST_TEST_REQUIRE(test_values().count(p.name) == 1u, "no test value for " << p.name);
+      // the sphere run writes the similarity lens's rows at their defaults (given: a test of
+      // their own, similarity_flags_reach_the_report)
+      const nlohmann::json& want =
+          needs_objects(p.name)
+              ? nlohmann::json::parse(p.help_default == std::string("none") ? "0" : p.help_default)
+              : test_values().at(p.name).second;
       const nlohmann::json& got =
           std::string(p.name) == "magnification" ? m["parameters"] : f["parameters"];
       BOOST_TEST_REQUIRE(got.contains(p.name));
@@ -419,11 +375,19 @@ BOOST_AUTO_TEST_CASE(ranges_are_usage_errors) {
       {{"--object-lens", "offset", "--object-band", "cubic"}, "--object-band: unknown 'cubic'"},
       // --object-lens similarity (objshape): its rings and its lift's height factor
       {{"--object-lens", "cubic"}, "--object-lens: unknown 'cubic'"},
-      {{"--object-similarity-rings", "-1"}, "--object-similarity-rings: '-1' must be an integer"},
-      {{"--object-similarity-rings", "17"}, "--object-similarity-rings: '17' must be an integer"},
-      {{"--object-similarity-rings", "1.5"}, "'1.5' must be an integer in [0, 16]"},
+      // (simparams: rows of the list, their range's messages)
+      {{"--object-similarity-rings", "-1"}, "--object-similarity-rings: '-1' must be in [0, 16]"},
+      {{"--object-similarity-rings", "17"}, "--object-similarity-rings: '17' must be in [0, 16]"},
+      {{"--object-similarity-rings", "1.5"}, "'1.5' is not an integer"},
+      {{"--object-similarity-rings", "nan"}, "'nan' is not a finite number"},
       {{"--object-lift-height-factor", "-0.1"}, "'-0.1' must be finite and >= 0"},
       {{"--object-lift-height-factor", "inf"}, "--object-lift-height-factor: 'inf'"},
+      {{"--object-lift-height-factor", "nan"}, "'nan' is not a finite number"},
+      {{"--object-magnification", "1"},
+       "--object-magnification: '1' must be 0 (none) or finite and > 1"},
+      {{"--object-magnification", "-2"}, "'-2' must be 0 (none) or finite and > 1"},
+      {{"--object-magnification", "nan"}, "--object-magnification: 'nan' is not a finite"},
+      {{"--object-magnification", "2"}, "--object-magnification needs --lens-labels"},
       {{"--object-similarity-rings", "2"}, "are for --object-lens similarity with --lens-labels"},
       {{"--object-lift-height-factor", "0.1"}, "are for --object-lens similarity"},
       {{"--number-of-iterations", "0"}, "must be >= 1"},
@@ -486,72 +450,6 @@ BOOST_AUTO_TEST_CASE(parser_keeps_todays_rules) {
   BOOST_TEST(r["parameters"]["linear_solver"] == "ldlt");
   BOOST_TEST(r["parameters"]["lens_profile"] == "spherical_cap");
   BOOST_TEST(r["lens"]["centre_mm"] == nlohmann::json::array({7.0, 6.0, 5.0})); // old spelling
-}
-
-// The offset lens's core margin and per-axis band weights reach the lens: on an ellipsoid
-// object (semi-axes 6, 3, 3 voxels along x, y, z), the report shows each object's values, and
-// each changes the object's growth (a 2 mm margin: another voxel count; a narrower band across
-// the long axis than along it: that axis grows more relative to the others than with equal
-// weights).
-BOOST_AUTO_TEST_CASE(offset_lens_flags_reach_the_lens) {
-  const std::string labels = "options_list/ellipsoid.nii";
-  if (!fs::exists(labels)) {
-    fs::create_directories("options_list");
-    L4::Volume_3 v = L4::make_volume({{28, 28, 28}}, {{1.0, 1.0, 1.0}}, Eigen::Vector3d(0, 0, 0),
-                                     L4::Voxel_type::UINT8, 0.0);
-    for (int k = 0; k < 28; ++k)
-      for (int j = 0; j < 28; ++j)
-        for (int i = 0; i < 28; ++i) {
-          const double x = (i - 13.5) / 6, y = (j - 13.5) / 3, z = (k - 13.5) / 3;
-          v(i, j, k) = x * x + y * y + z * z <= 1 ? 1 : 0;
-        }
-    v.is_label_image = true;
-    L4::write_volume(v, labels);
-  }
-  const auto object = [&](const Args& extra, const std::string& dir) {
-    Args a = {"magnify",
-              labels,
-              "--lens-labels",
-              labels + ":1",
-              "--object-lens",
-              "offset",
-              "--object-band-width",
-              "4",
-              "--profile",
-              "plateau",
-              "--mesh-resolution",
-              "14",
-              "--height",
-              "0.5",
-              "-q",
-              "--no-pictures",
-              "--no-mesh",
-              "--overwrite",
-              "--allow-folds"};
-    a.insert(a.end(), extra.begin(), extra.end());
-    const nlohmann::json r = run_report(a, {}, dir);
-    BOOST_TEST_REQUIRE(r["lens"]["objects"].size() == 1u);
-    return std::make_pair(r["parameters"], r["lens"]["objects"][0]);
-  };
-  const auto base = object({}, "offset_base");
-  const auto margin = object({"--object-core-margin", "2"}, "offset_margin");
-  const auto weights = object({"--object-band-axis-weights", "1,0.4,0.4"}, "offset_weights");
-  BOOST_TEST(base.first["object_core_margin"] == 0.0);
-  BOOST_TEST(base.second["core_margin_mm"] == 0.0);
-  BOOST_TEST(base.second["band_axis_weights"] == nlohmann::json::array({1.0, 1.0, 1.0}));
-  BOOST_TEST(margin.first["object_core_margin"] == 2.0);
-  BOOST_TEST(margin.second["core_margin_mm"] == 2.0);
-  BOOST_TEST(weights.first["object_band_axis_weights"] == nlohmann::json::array({1.0, 0.4, 0.4}));
-  BOOST_TEST(weights.second["band_axis_weights"] == nlohmann::json::array({1.0, 0.4, 0.4}));
-  const auto voxels = [](const nlohmann::json& o) { return o["voxels_after"].get<double>(); };
-  // (measured: 232 voxels after with the margin, 324 without, 226 before)
-  BOOST_TEST(std::abs(voxels(margin.second) - voxels(base.second)) > 10,
-             voxels(margin.second) << " vs " << voxels(base.second));
-  const auto elongation = [](const nlohmann::json& o) {
-    return o["axis_ratios"][0].get<double>() / o["axis_ratios"][2].get<double>();
-  };
-  BOOST_TEST(elongation(weights.second) > elongation(base.second) + 1e-3,
-             elongation(weights.second) << " vs " << elongation(base.second));
 }
 
 namespace {

@@ -12,7 +12,12 @@
 #include <CGAL_Lens4D/volume_lens.h>
 
 #include <cmath>
+#include <functional>
+#include <limits>
 #include <memory>
+#include <string>
+#include <utility>
+#include <vector>
 
 using namespace segmentation_test;
 namespace P = CGAL::Lens4D::parameters;
@@ -471,6 +476,143 @@ BOOST_AUTO_TEST_CASE(bad_object_lens_parameters_are_errors) {
               L4::Error_code::INVALID_PARAMETER);
   check_error([&] { L4::Object_similarity_lens_3(v, {1}, lift, 1.2, -1); },
               L4::Error_code::INVALID_PARAMETER);
+}
+
+// ---- make_object_similarity_lens() (simparams): the lens from named parameters
+
+namespace {
+
+// The constraints of `lens` on `mesh` for the flattened positions `flat`.
+std::pair<std::vector<L4::Index>, std::vector<L4::Point_3>>
+constraints_of(const L4::Object_similarity_lens_3& lens, const L4::Tetrahedral_mesh_3& mesh,
+               const std::vector<L4::Point_3>& flat) {
+  std::pair<std::vector<L4::Index>, std::vector<L4::Point_3>> c;
+  lens.texture_constraints(mesh, flat, c.first, c.second);
+  return c;
+}
+
+// Flattened positions that move the ellipsoid's vertices outward (x 1.2 about its centre, so
+// that its image reaches past the object) and the others not at all.
+std::vector<L4::Point_3> grown_positions(const L4::Tetrahedral_mesh_3& mesh) {
+  std::vector<L4::Point_3> flat = mesh.points;
+  const L4::Point_3 c(32, 24, 24);
+  for (L4::Point_3& p : flat)
+    if ((p - c).norm() < 14) p = c + 1.2 * (p - c);
+  return flat;
+}
+
+// The message of the Error that `f` throws ("" when none).
+template <typename F>
+std::string error_message(F&& f) {
+  try {
+    f();
+  } catch (const L4::Error& e) {
+    BOOST_TEST((e.code() == L4::Error_code::INVALID_PARAMETER));
+    return e.what();
+  }
+  return "";
+}
+
+} // namespace
+
+// The entry point reads the named parameters into exactly the constructor's lens: the same
+// zoom (cbrt(object_magnification), else magnification, else cbrt(2)), rings, lift (the offset
+// lens of band object_band_width, core fraction plateau_fraction), lift factor and name, and
+// the same phi constraints bit for bit.
+BOOST_AUTO_TEST_CASE(similarity_lens_from_named_parameters_is_the_constructors) {
+  const L4::Volume_3 v = ellipsoid_label();
+  const L4::Tetrahedral_mesh_3 mesh = L4::make_volume_mesh(v, P::mesh_resolution(24));
+  const std::vector<L4::Point_3> flat = grown_positions(mesh);
+  const L4::Object_similarity_lens_3 made =
+      L4::make_object_similarity_lens(v, {1},
+                                      P::object_similarity_rings(2)
+                                          .object_lift_height_factor(0.25)
+                                          .object_band_width(5.0)
+                                          .plateau_fraction(0.4)
+                                          .magnification(1.3));
+  const L4::Object_similarity_lens_3 built(
+      v, {1}, std::make_shared<L4::Object_offset_lens_3>(v, std::vector<int>{1}, 5.0, 0.4), 1.3, 2,
+      L4::Similarity_centre::FLATTENED, "label 1", 0.25);
+  BOOST_TEST(made.zoom() == 1.3);
+  BOOST_TEST(made.rings() == 2);
+  BOOST_TEST(made.lift_height_factor() == 0.25);
+  BOOST_TEST(made.description() == built.description());
+  BOOST_TEST(made.radius() == built.radius());
+  for (const L4::Point_3& p : mesh.points)
+    if (made.normalized_distance(p) != built.normalized_distance(p)) {
+      BOOST_ERROR("the lifts differ at " << p.transpose());
+      break;
+    }
+  const auto a = constraints_of(made, mesh, flat), b = constraints_of(built, mesh, flat);
+  BOOST_TEST(a.first.size() > 50u);
+  BOOST_TEST(a.first == b.first);
+  BOOST_TEST(a.second == b.second); // bit for bit
+  // the zoom's sources, and the defaults (rings 1, no lift, band 12, s = cbrt(2))
+  BOOST_TEST(L4::make_object_similarity_lens(v, {1}, P::object_magnification(1.8)).zoom() ==
+             std::cbrt(1.8));
+  const L4::Object_similarity_lens_3 d = L4::make_object_similarity_lens(v, {1});
+  BOOST_TEST(d.zoom() == std::cbrt(2.0));
+  BOOST_TEST(d.rings() == 1);
+  BOOST_TEST(d.lift_height_factor() == 0.0);
+  BOOST_TEST(d.lift().radius() == L4::Object_offset_lens_3(v, {1}, 12.0, 0.5).radius());
+}
+
+// object_similarity_rings k fixes phi on the vertices whose similarity image is in the object
+// (k = 0) and on k rings of cells around them: each ring adds exactly the vertices of the cells
+// that touch the previous set.
+BOOST_AUTO_TEST_CASE(similarity_rings_add_one_ring_of_cells_each) {
+  const L4::Volume_3 v = ellipsoid_label();
+  const L4::Tetrahedral_mesh_3 mesh = L4::make_volume_mesh(v, P::mesh_resolution(24));
+  const std::vector<L4::Point_3> flat = grown_positions(mesh);
+  std::vector<std::size_t> counts;
+  std::vector<char> expected;
+  for (int k = 0; k <= 3; ++k) {
+    const auto c = constraints_of(
+        L4::make_object_similarity_lens(v, {1}, P::object_similarity_rings(k)), mesh, flat);
+    std::vector<char> on(mesh.points.size(), 0);
+    for (L4::Index i : c.first)
+      on[i] = 1;
+    if (k > 0) BOOST_TEST((on == expected), "ring " << k << " is not the previous set's ring");
+    expected = on; // the next ring: every vertex of a cell that touches the set
+    for (const L4::Cell& cell : mesh.cells)
+      if (on[cell[0]] || on[cell[1]] || on[cell[2]] || on[cell[3]])
+        for (L4::Index i : cell)
+          expected[i] = 1;
+    counts.push_back(c.first.size());
+  }
+  BOOST_TEST(counts[0] > 10u);
+  for (std::size_t k = 1; k < counts.size(); ++k)
+    BOOST_TEST(counts[k] > counts[k - 1], "rings " << k << ": " << counts[k]);
+}
+
+// A bad value is an Error naming the named parameter and the value.
+BOOST_AUTO_TEST_CASE(similarity_lens_bad_named_parameters_name_themselves) {
+  const L4::Volume_3 v = ellipsoid_label();
+  const double nan = std::nan("");
+  const auto make = [&](const auto& np) { L4::make_object_similarity_lens(v, {1}, np); };
+  const std::vector<std::pair<std::string, std::function<void()>>> rows = {
+      {"object_similarity_rings = -1", [&] { make(P::object_similarity_rings(-1)); }},
+      {"object_similarity_rings = 17", [&] { make(P::object_similarity_rings(17)); }},
+      {"object_lift_height_factor = -0.5", [&] { make(P::object_lift_height_factor(-0.5)); }},
+      {"object_lift_height_factor = nan", [&] { make(P::object_lift_height_factor(nan)); }},
+      {"object_lift_height_factor = inf",
+       [&] { make(P::object_lift_height_factor(std::numeric_limits<double>::infinity())); }},
+      {"object_magnification = 0.5", [&] { make(P::object_magnification(0.5)); }},
+      {"object_magnification = nan", [&] { make(P::object_magnification(nan)); }},
+      {"object_magnification = -2", [&] { make(P::object_magnification(-2.0)); }},
+      {"magnification = 0.5", [&] { make(P::magnification(0.5)); }},
+      {"magnification = nan", [&] { make(P::magnification(nan)); }},
+      {"object_magnification and magnification = 1.2",
+       [&] { make(P::object_magnification(1.5).magnification(1.2)); }},
+      {"object_band_width = 0", [&] { make(P::object_band_width(0.0)); }},
+      {"plateau_fraction = 0", [&] { make(P::plateau_fraction(0.0)); }},
+  };
+  for (const auto& row : rows) {
+    const std::string m = error_message(row.second);
+    BOOST_TEST(m.find(row.first) != std::string::npos, "'" << m << "' does not name " << row.first);
+    BOOST_TEST(m.find('\n') == std::string::npos);
+  }
+  BOOST_TEST(error_message([&] { L4::make_object_similarity_lens(v, {2}); }) != "");
 }
 
 BOOST_AUTO_TEST_SUITE_END()

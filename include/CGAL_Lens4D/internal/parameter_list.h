@@ -195,6 +195,24 @@
     "--object-band-axis-weights", "", "W1,W2,W3", "1,1,1",                                         \
     "weights w of the object's moment axes (largest semi-axis first): the offset lens's band is "  \
     "w_i / max w times its width along axis i (distance band only); equal weights: none")          \
+  /* ---- similarity object lens (simparams, issue 10): make_object_similarity_lens() ---- */      \
+  X(object_similarity_rings, int, 1, "`1`", "-",                                                   \
+    CGAL_LENS4D_RANGE(0, false, 16, false, "in [0, 16]"), "--object-similarity-rings", "", "N",    \
+    "1",                                                                                           \
+    "rings of cells around each object on which the similarity lens also fixes phi to its "        \
+    "similarity (--object-lens similarity), an integer in [0, 16]")                                \
+  X(object_lift_height_factor, double, 0.0, "`0` (no lift)", "1",                                  \
+    CGAL_LENS4D_RANGE(0, false, CGAL_LENS4D_INF, true, "finite and >= 0"),                         \
+    "--object-lift-height-factor", "", "F", "0",                                                   \
+    "the similarity lens's lift (the object's offset lens, band `object_band_width`) is F times "  \
+    "the lens height (--object-lens similarity); `0`: no lift")                                    \
+  X(object_magnification, double, 0.0, "`0` (none)", "1",                                          \
+    CGAL_LENS4D_RANGE_OR_ZERO(1, true, CGAL_LENS4D_INF, true, "0 (none) or finite and > 1"),       \
+    "--object-magnification", "", "V", "none",                                                     \
+    "the volume ratio V of every object: the similarity lens's linear zoom is cbrt(V), without "   \
+    "search; for the other object lenses lens4d magnify searches the heights until each object's " \
+    "voxel count is within 2% of V; `0`: none (the similarity lens's zoom is then "                \
+    "`magnification`, or cbrt(2))")                                                                \
   /* ---- the comparison lenses' own parameters (comparison_lenses.h, cliwork2, issue 10) ---- */  \
   X(lamar_focus_radius_fraction, double, 0.5, "`0.5`", "1",                                        \
     CGAL_LENS4D_RANGE(0, true, 1, true, "in (0, 1)"), "--lamar-focus-radius-fraction", "", "F",    \

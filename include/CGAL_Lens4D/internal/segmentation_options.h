@@ -27,14 +27,18 @@ struct Segmentation_options {
   // offset object lens (issue 13, cliwork): its core margin and per-axis band weights
   double object_core_margin = 0.0; ///< mm added around the object for its flat top (>= 0)
   Axis_weights_3 object_band_axis_weights{{1.0, 1.0, 1.0}}; ///< finite, > 0; ones: none
-  double facet_angle = -1;            ///< degrees; default 25 (boundary) / 30 (tet mesh)
-  double facet_size = -1;             ///< mm; default 2 s (boundary) / 6 s (tet mesh)
-  double facet_distance = -1;         ///< mm; default 0.5 s (boundary) / 1.5 s (tet mesh)
-  double cell_size = -1;              ///< mm; default 12 s (tet mesh only)
-  double cell_radius_edge_ratio = -1; ///< default 3 (tet mesh only)
-  bool mesh_background = true;        ///< tet mesh: label 0 is a subdomain (the whole box)
-  std::vector<int> mesh_label_ids;    ///< tet mesh: labels kept (empty: all); others -> 0
-  unsigned random_seed = 0;           ///< Mesh_3's random generator
+  // similarity object lens (simparams): its rings, its lift's height factor, the volume ratio
+  int object_similarity_rings = 1;        ///< rings of cells with phi fixed, in [0, 16]
+  double object_lift_height_factor = 0.0; ///< the lift's height over the lens height (>= 0)
+  double object_magnification = 0.0;      ///< the objects' volume ratio V > 1 (0: none)
+  double facet_angle = -1;                ///< degrees; default 25 (boundary) / 30 (tet mesh)
+  double facet_size = -1;                 ///< mm; default 2 s (boundary) / 6 s (tet mesh)
+  double facet_distance = -1;             ///< mm; default 0.5 s (boundary) / 1.5 s (tet mesh)
+  double cell_size = -1;                  ///< mm; default 12 s (tet mesh only)
+  double cell_radius_edge_ratio = -1;     ///< default 3 (tet mesh only)
+  bool mesh_background = true;            ///< tet mesh: label 0 is a subdomain (the whole box)
+  std::vector<int> mesh_label_ids;        ///< tet mesh: labels kept (empty: all); others -> 0
+  unsigned random_seed = 0;               ///< Mesh_3's random generator
   std::ostream* progress = nullptr;
 
   /// Throws `Error` (INVALID_PARAMETER) naming a bad value.
@@ -58,6 +62,12 @@ Segmentation_options read_segmentation_options(const NP& np) {
       choose_parameter(get_parameter(np, internal_np::object_core_margin), d.object_core_margin);
   o.object_band_axis_weights = choose_parameter(
       get_parameter(np, internal_np::object_band_axis_weights), d.object_band_axis_weights);
+  o.object_similarity_rings = choose_parameter(
+      get_parameter(np, internal_np::object_similarity_rings), d.object_similarity_rings);
+  o.object_lift_height_factor = choose_parameter(
+      get_parameter(np, internal_np::object_lift_height_factor), d.object_lift_height_factor);
+  o.object_magnification = choose_parameter(get_parameter(np, internal_np::object_magnification),
+                                            d.object_magnification);
   o.facet_angle = choose_parameter(get_parameter(np, internal_np::mesh_facet_angle), d.facet_angle);
   o.facet_size = choose_parameter(get_parameter(np, internal_np::mesh_facet_size), d.facet_size);
   o.facet_distance =
