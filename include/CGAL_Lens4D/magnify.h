@@ -49,14 +49,14 @@ struct Stage_times {
 /// What `magnify()` returns: per vertex of the mesh its output position and the texture it
 /// shows, the heights, and the distortion, solver statistics and times.
 struct Magnification_result {
-  std::vector<Point_3> points;  ///< output positions (the magnified mesh), one per vertex
-  std::vector<Point_3> texture; ///< texture parameters phi shown at each output vertex
-  std::vector<double> heights;  ///< lens heights h of the 4D lift
-  Distortion_report distortion; ///< per-cell distortion and region statistics
-  Flattening_result flattening; ///< iterations, energy per iteration (its `points` is moved out)
+  std::vector<Point_3> points;     ///< output positions (the magnified mesh), one per vertex
+  std::vector<Point_3> texture;    ///< texture parameters phi shown at each output vertex
+  std::vector<double> heights;     ///< lens heights h of the 4D lift
+  Distortion_report distortion;    ///< per-cell distortion and region statistics
+  Flattening_result flattening;    ///< iterations, energy per iteration (its `points` is moved out)
   Solve_statistics transfer_solve; ///< the texture transfer's solve
   Stage_times times;               ///< wall-clock seconds per stage
-  double lens_height_used = 0;       ///< H actually used (of the first lens when H defaults)
+  double lens_height_used = 0;     ///< H actually used (of the first lens when H defaults)
   std::vector<double> lens_heights;  ///< per lens: its H times its strength (what reached the zoom)
   int magnification_evaluations = 1; ///< pipeline runs (more than 1 with `magnification(m)`)
   /// How the solves started: 0 cold (the rest texture, the projection of the 4D mesh), 1 from
@@ -144,7 +144,10 @@ Magnification_result magnify(Magnification_precomputation& pre, const Lens_set_3
 /// shifted to vanish at d = 1), was chosen by `bench_distortion_bar` (\ref results). With
 /// `magnification(m)`, each lens's strength is searched so that its measured centre
 /// magnification is within `magnification_tolerance` of m with no inverted cell; several
-/// lenses end up equal, and the heights found are in `Magnification_result::lens_heights`.
+/// lenses end up equal, and the heights found are in `Magnification_result::lens_heights`. A
+/// lens that fixes phi itself (`Texture_constraint_3`, e.g. `Object_similarity_lens_3`) has its
+/// own zoom and keeps its strength; when no lens of the set is searched, the run is the one
+/// without `magnification`, bit for bit.
 ///
 /// With `refinement_stretch_ratio(R)` (R > 1; default 0, off) the cells whose lifted edges are
 /// stretched beyond R times their rest lengths are split first (`refine_stretched_cells()`, cap
@@ -178,8 +181,8 @@ Magnification_result magnify(Magnification_precomputation& pre, const Lens_set_3
 /// \cgalThrows{INVALID_PARAMETER} for a parameter out of its range
 /// \cgalThrows{NO_FIXED_VERTEX} when the mesh has no boundary vertex
 /// \cgalThrows{SOLVER_FAILED} when a sparse solve fails
-/// \cgalThrows{MAGNIFICATION_OUT_OF_REACH} when <code>magnification(m)</code> cannot be reached without
-/// inverted cells (the harmonic map folds first, at the centre)
+/// \cgalThrows{MAGNIFICATION_OUT_OF_REACH} when <code>magnification(m)</code> cannot be reached
+/// without inverted cells (the harmonic map folds first, at the centre)
 template <typename NP = parameters::Default_named_parameters>
 Magnification_result magnify(const Tetrahedral_mesh_3& mesh, const Lens_set_3& lenses,
                              const NP& np = parameters::default_values()) {
@@ -207,8 +210,8 @@ Magnification_result magnify(const Tetrahedral_mesh_3& mesh, const Lens_set_3& l
 ///   \np_core
 ///   \np_warm_start
 /// \cgalNamedParamsEnd
-/// \exception Error the errors of <code>magnify(mesh, lenses, np)</code>, but those of the mesh checks,
-/// done by the precomputation
+/// \exception Error the errors of <code>magnify(mesh, lenses, np)</code>, but those of the mesh
+/// checks, done by the precomputation
 template <typename NP = parameters::Default_named_parameters>
 Magnification_result magnify(Magnification_precomputation& precomputation, const Lens_set_3& lenses,
                              const NP& np = parameters::default_values()) {

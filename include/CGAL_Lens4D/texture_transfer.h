@@ -29,7 +29,8 @@ struct Solve_statistics {
 /// transfer (issue 13, `Object_similarity_lens_3`): `magnify()` asks every lens of its set that
 /// derives from this class, after the flattening (which does not depend on phi), for extra
 /// Dirichlet vertices and their values; the transfer then fixes them as it fixes the outer
-/// boundary. Without such a lens the transfer is unchanged (bit for bit).
+/// boundary. Without such a lens the transfer is unchanged (bit for bit). Such a lens sets its
+/// own zoom: a `magnification` target does not search its strength (`magnify()`).
 class Texture_constraint_3 {
 public:
   virtual ~Texture_constraint_3() = default;

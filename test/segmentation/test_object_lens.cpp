@@ -585,6 +585,35 @@ BOOST_AUTO_TEST_CASE(similarity_rings_add_one_ring_of_cells_each) {
     BOOST_TEST(counts[k] > counts[k - 1], "rings " << k << ": " << counts[k]);
 }
 
+// magnification(m) does not search the strength of a lens that fixes phi: alone, the run is the
+// one without a target, bit for bit (one evaluation, the similarity's zoom); beside a sphere lens,
+// the sphere's strength is searched to m and the similarity lens keeps its own.
+BOOST_AUTO_TEST_CASE(magnification_search_leaves_the_similarity_lens_its_zoom) {
+  const L4::Volume_3 v = ellipsoid_label();
+  const L4::Tetrahedral_mesh_3 mesh = L4::make_volume_mesh(v, P::mesh_resolution(32));
+  const L4::Object_similarity_lens_3 sim = L4::make_object_similarity_lens(
+      v, {1}, P::magnification(1.3).object_lift_height_factor(0.05).object_band_width(4.0));
+  L4::Lens_set_3 alone;
+  alone.add(sim);
+  alone.set_strength(0, sim.lift_height_factor());
+  const auto np = P::lens_profile(L4::Lens_profile::PLATEAU);
+  const L4::Magnification_result a = L4::magnify(mesh, alone, np.magnification(1.3));
+  const L4::Magnification_result b = L4::magnify(mesh, alone, np);
+  BOOST_TEST(a.magnification_evaluations == 1);
+  BOOST_TEST(a.points == b.points);
+  BOOST_TEST(a.texture == b.texture);
+  BOOST_TEST(a.lens_heights == b.lens_heights);
+  BOOST_TEST(std::abs(a.centre_magnification(0) / 1.3 - 1) < 0.01, a.centre_magnification(0));
+  // a sphere lens away from the object (its ball ends 15 mm from it), searched to m = 1.25
+  L4::Lens_set_3 both = alone;
+  both.add(L4::Sphere_lens_3(L4::Point_3(10, 10, 10), 8.0));
+  const L4::Magnification_result c = L4::magnify(mesh, both, np.magnification(1.25));
+  BOOST_TEST(c.magnification_evaluations > 1);
+  BOOST_TEST(std::abs(c.centre_magnification(1) / 1.25 - 1) <= 0.02, c.centre_magnification(1));
+  BOOST_TEST(c.lens_heights[0] == b.lens_heights[0]); // the similarity lens's strength is kept
+  BOOST_TEST(std::abs(c.centre_magnification(0) / 1.3 - 1) < 0.01, c.centre_magnification(0));
+}
+
 // A bad value is an Error naming the named parameter and the value.
 BOOST_AUTO_TEST_CASE(similarity_lens_bad_named_parameters_name_themselves) {
   const L4::Volume_3 v = ellipsoid_label();

@@ -122,8 +122,9 @@
     CGAL_LENS4D_RANGE_OR_OMITTED(1, false, CGAL_LENS4D_INF, true, ">= 1 (or omitted)"),            \
     "--magnification", "", "M", "-",                                                               \
     "a target centre zoom m >= 1: each lens's strength is searched until its measured centre "     \
-    "magnification is within `magnification_tolerance` of m; `-1`: no search (the heights "        \
-    "follow `lens_height`)")                                                                       \
+    "magnification is within `magnification_tolerance` of m (but a lens that fixes phi, such as "  \
+    "the similarity object lens, whose zoom is its own); `-1`: no search (the heights follow "     \
+    "`lens_height`)")                                                                              \
   X(magnification_tolerance, double, 0.02, "`0.02`", "1",                                          \
     CGAL_LENS4D_RANGE(0, true, 0.5, true, "in (0, 0.5)"), "--magnification-tolerance", "", "T",    \
     "0.02", "relative tolerance of the `magnification` search, in (0, 0.5)")                       \
