@@ -16,11 +16,13 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <exception>
 #include <limits>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -141,6 +143,27 @@ struct Sorted_cell_edges {
   double y_on(int e, int k) const {
     return py[e] + std::min(1.0, std::max(0.0, (k - pz[e]) * inv_dz[e])) * dy[e];
   }
+  // f(k, ylo, yhi) for the slices k0..k1 with y_range()'s values: its three cases, each on its
+  // own run of slices (k <= z1, then k <= z2, then the others) instead of a test per slice.
+  template <typename F>
+  void for_each_slice(int k0, int k1, F&& f) const {
+    const auto last_at_most = [&](double z) { // the last slice k <= z in k0 - 1..k1
+      return int(std::min(double(k1), std::max(double(k0) - 1.0, std::floor(z))));
+    };
+    const int a = last_at_most(z1), b = std::max(a, last_at_most(z2));
+    for (int k = k0; k <= a; ++k) {
+      const double p = y_on(2, k), q = y_on(0, k), r = y_on(1, k);
+      f(k, std::min({p, q, r}), std::max({p, q, r}));
+    }
+    for (int k = a + 1; k <= b; ++k) {
+      const double p = y_on(2, k), q = y_on(1, k), r = y_on(3, k), t = y_on(4, k);
+      f(k, std::min({p, q, r, t}), std::max({p, q, r, t}));
+    }
+    for (int k = b + 1; k <= k1; ++k) {
+      const double p = y_on(2, k), q = y_on(4, k), r = y_on(5, k);
+      f(k, std::min({p, q, r}), std::max({p, q, r}));
+    }
+  }
   void y_range(int k, double& ylo, double& yhi) const {
     const double a = y_on(2, k); // 03 crosses every slice
     if (k <= z1) {
@@ -185,10 +208,17 @@ std::vector<Point_3> points_in_voxels(const Deformation_3& d) {
 // (lower bound; upper bound +inf), i <= that when b_m < 0 (lower bound -inf), and when b_m == 0
 // keeps the row whole or empties it: v_m = base_m + cj_m j + ck_m k + eps >= 0 or not (kept in
 // the zero arrays, which are rare: faces parallel to the rows).
+//
+// The same bounds in three slots each (LP, LQ, LR below, UP, UQ, UR above: a cell has one to three
+// of each, the others -inf / +inf with no j and k terms), `compact` when all are below 1e290 in
+// magnitude: then no bound of a row overflows, and their maximum (minimum) taken in any order is
+// the four faces' (no NaN in it, and one value whatever the order).
 struct Cell_faces {
   double Plo[4], Qlo[4], Rlo[4], Pup[4], Qup[4], Rup[4];
   double Pz[4], Qz[4], Rz[4];
+  double LP[3], LQ[3], LR[3], UP[3], UQ[3], UR[3];
   int nzero = 0;
+  bool compact = true;
   Cell_faces(const Eigen::Matrix3d& T, const Point_3& q0, double eps) {
     const Eigen::Vector3d base = -(T * q0);
     double fb[4], fj[4], fk[4], f0[4];
@@ -218,17 +248,63 @@ struct Cell_faces {
       (fb[m] > 0 ? Qlo : Qup)[m] = -fj[m] * inv;
       (fb[m] > 0 ? Rlo : Rup)[m] = -fk[m] * inv;
     }
+    int nl = 0, nu = 0;
+    for (int m = 0; m < 4; ++m) {
+      const bool lower = fb[m] > 0;
+      if (fb[m] == 0 || (lower ? nl : nu) == 3) {
+        compact = compact && fb[m] == 0;
+        continue;
+      }
+      const double P = lower ? Plo[m] : Pup[m], Q = lower ? Qlo[m] : Qup[m],
+                   R = lower ? Rlo[m] : Rup[m];
+      compact = compact && std::abs(P) < 1e290 && std::abs(Q) < 1e290 && std::abs(R) < 1e290;
+      const int at = lower ? nl++ : nu++;
+      (lower ? LP : UP)[at] = P;
+      (lower ? LQ : UQ)[at] = Q;
+      (lower ? LR : UR)[at] = R;
+    }
+    for (; nl < 3; ++nl) {
+      LP[nl] = -inf;
+      LQ[nl] = LR[nl] = 0;
+    }
+    for (; nu < 3; ++nu) {
+      UP[nu] = inf;
+      UQ[nu] = UR[nu] = 0;
+    }
   }
 };
 
-// Rasterizes, in cell order, every deformed cell by scanlines of its voxel box, restricted to the
-// slices kb <= k < ke; for each row of a cell, span(s) is called once and returns the per-voxel
-// functor g, called as g(idx, i) for each voxel of the row not claimed by an earlier cell (each
-// voxel centre is visited once, by the first cell that contains it). `attr` (per vertex, may be
-// null) is interpolated affinely in each cell into the span's u and g, `attr2` into u2 and g2.
-// Returns the number of voxels visited. A voxel's cell and values depend only on the cells, never
-// on the slab: slabs that cover the grid give exactly the whole grid's result, whatever their
-// number. The affine map O + M x of per-vertex attribute `a` in cell c (T: the inverse of its edge
+// The voxel box k0..k1, j0..j1, i0..i1 of a deformed cell (q: the points in voxels) in the slices
+// kb <= k < ke, and T the inverse of its edge matrix; set() is false when the cell has no voxel
+// there or is flat (covers no volume).
+struct Cell_box {
+  int k0, k1, j0, j1, i0, i1;
+  Eigen::Matrix3d T;
+  bool set(const std::array<int, 3>& dims, const std::vector<Point_3>& q, const Cell& c, int kb,
+           int ke, double eps) {
+    Point_3 lo = q[c[0]], hi = q[c[0]];
+    for (int k = 1; k < 4; ++k) {
+      lo = lo.cwiseMin(q[c[k]]);
+      hi = hi.cwiseMax(q[c[k]]);
+    }
+    k0 = std::max(kb, ceil_at_least(lo[2] - eps, 0, dims[2] - 1));
+    k1 = std::min(ke - 1, floor_at_most(hi[2] + eps, 0, dims[2] - 1));
+    if (k0 > k1) return false; // not in this slab (or in no slice)
+    j0 = ceil_at_least(lo[1] - eps, 0, dims[1] - 1);
+    j1 = floor_at_most(hi[1] + eps, 0, dims[1] - 1);
+    i0 = ceil_at_least(lo[0] - eps, 0, dims[0] - 1);
+    i1 = floor_at_most(hi[0] + eps, 0, dims[0] - 1);
+    if (i0 > i1 || j0 > j1) return false;
+    Eigen::Matrix3d D;
+    D << q[c[1]] - q[c[0]], q[c[2]] - q[c[0]], q[c[3]] - q[c[0]];
+    const double det = D.determinant();
+    if (!(std::abs(det) > 1e-14 * D.colwise().norm().prod())) return false;
+    T = D.inverse();
+    return true;
+  }
+};
+
+// The affine map O + M x of per-vertex attribute `a` in cell c (T: the inverse of its edge
 // matrix, q0 its first vertex in voxels).
 inline void cell_affine(const std::vector<Point_3>& a, const Cell& c, const Eigen::Matrix3d& T,
                         const Point_3& q0, Eigen::Matrix3d& M, Eigen::Vector3d& O) {
@@ -238,103 +314,148 @@ inline void cell_affine(const std::vector<Point_3>& a, const Cell& c, const Eige
   O = a[c[0]] - M * q0;
 }
 
-template <typename Span_functor>
-std::size_t rasterize_slab(const Deformation_3& d, const std::vector<Point_3>& q,
-                           const std::vector<Point_3>* attr, const std::vector<Point_3>* attr2,
-                           char* claimed, int slab, int kb, int ke, Span_functor& span) {
-  const int nx = d.dims[0], ny = d.dims[1], nz = d.dims[2];
-  std::size_t visited = 0;
+// The rows of slice k of a cell (box b, faces f, attribute map O + M x) whose y-range is
+// ylo..yhi: rows.row(j, k, ib, ie, idx, u) for each row j holding voxels ib..ie (first at linear
+// index idx; u = O + k M.col(2) + j M.col(1), the attribute at i = 0).
+template <typename Rows>
+void rasterize_slice(const Cell_box& b, const Cell_faces& f, const Eigen::Matrix3d& M,
+                     const Eigen::Vector3d& O, const std::array<int, 3>& dims, int k, double ylo,
+                     double yhi, Rows& rows) {
   const double eps = 1e-9;
-  Span s;
-  s.slab = slab;
-  s.u.setZero();
-  s.g.setZero();
-  s.u2.setZero();
-  s.g2.setZero();
+  const int jb = ceil_at_least(ylo - eps, b.j0, b.j1), je = floor_at_most(yhi + eps, b.j0, b.j1);
+  if (jb > je) return;
+  double Lk[4], Uk[4], Zk[4];
+  for (int m = 0; m < 4; ++m) {
+    Lk[m] = f.Plo[m] + f.Rlo[m] * k;
+    Uk[m] = f.Pup[m] + f.Rup[m] * k;
+  }
+  const double L0 = f.LP[0] + f.LR[0] * k, L1 = f.LP[1] + f.LR[1] * k, L2 = f.LP[2] + f.LR[2] * k;
+  const double U0 = f.UP[0] + f.UR[0] * k, U1 = f.UP[1] + f.UR[1] * k, U2 = f.UP[2] + f.UR[2] * k;
+  for (int m = 0; m < f.nzero; ++m)
+    Zk[m] = f.Pz[m] + f.Rz[m] * k;
+  const Eigen::Vector3d Ok = O + double(k) * M.col(2);
+  const double i0 = b.i0, i1 = b.i1;
+  const std::size_t nx = std::size_t(dims[0]), ny = std::size_t(dims[1]);
+  for (int j = jb; j <= je; ++j) {
+    double from, to;
+    if (f.compact) {
+      from = std::max(std::max(i0, L0 + f.LQ[0] * j), std::max(L1 + f.LQ[1] * j, L2 + f.LQ[2] * j));
+      to = std::min(std::min(i1, U0 + f.UQ[0] * j), std::min(U1 + f.UQ[1] * j, U2 + f.UQ[2] * j));
+    } else {
+      from = std::max(std::max(std::max(i0, Lk[0] + f.Qlo[0] * j), Lk[1] + f.Qlo[1] * j),
+                      std::max(Lk[2] + f.Qlo[2] * j, Lk[3] + f.Qlo[3] * j));
+      to = std::min(std::min(std::min(i1, Uk[0] + f.Qup[0] * j), Uk[1] + f.Qup[1] * j),
+                    std::min(Uk[2] + f.Qup[2] * j, Uk[3] + f.Qup[3] * j));
+    }
+    for (int m = 0; m < f.nzero; ++m)
+      if (Zk[m] + f.Qz[m] * j < 0) to = -1; // outside face m
+    // ceil_at_least(from, b.i0, b.i1) and floor_at_most(to, b.i0, b.i1) without branches: from
+    // >= i0 and to <= i1 (neither is NaN: std::max and std::min keep their first argument then)
+    const double from_c = std::min(from, i1 + 1.0);
+    const int ib = int(from_c) + int(double(int(from_c)) < from_c);
+    const int ie = to < i0 ? b.i0 - 1 : int(to);
+    if (ib > ie) continue;
+    rows.row(j, k, ib, ie, std::size_t(ib) + nx * (std::size_t(j) + ny * std::size_t(k)),
+             Ok + double(j) * M.col(1));
+  }
+}
+
+// Rasterizes, in cell order, every deformed cell by scanlines of its voxel box, restricted to the
+// slices kb <= k < ke: rows.cell(ci, c, T, q0, M, O) for each cell with voxels there (T: the
+// inverse of its edge matrix, q0 its first vertex in voxels, O + M x: `attr`'s affine map in it,
+// zero without `attr`), then rasterize_slice()'s rows.row() for each of its rows; returns
+// rows.finish(). Each voxel centre is meant to be visited once, by the first cell that contains
+// it (rows keep the claimed flags: Span_rows, Row_loop). A voxel's cell and values depend only
+// on the cells, never on the slab: slabs that cover the grid give exactly the whole grid's
+// result, whatever their number.
+template <typename Rows>
+std::size_t rasterize_slab(const Deformation_3& d, const std::vector<Point_3>& q,
+                           const std::vector<Point_3>* attr, int kb, int ke, Rows& rows) {
+  const double eps = 1e-9;
+  Cell_box b;
   for (std::size_t ci = 0; ci < d.cells.size(); ++ci) {
     const Cell& c = d.cells[ci];
-    Point_3 lo = q[c[0]], hi = q[c[0]];
-    for (int k = 1; k < 4; ++k) {
-      lo = lo.cwiseMin(q[c[k]]);
-      hi = hi.cwiseMax(q[c[k]]);
-    }
-    const int k0 = std::max(kb, ceil_at_least(lo[2] - eps, 0, nz - 1)),
-              k1 = std::min(ke - 1, floor_at_most(hi[2] + eps, 0, nz - 1));
-    if (k0 > k1) continue; // not in this slab (or in no slice)
-    const int j0 = ceil_at_least(lo[1] - eps, 0, ny - 1),
-              j1 = floor_at_most(hi[1] + eps, 0, ny - 1);
-    const int i0 = ceil_at_least(lo[0] - eps, 0, nx - 1),
-              i1 = floor_at_most(hi[0] + eps, 0, nx - 1);
-    if (i0 > i1 || j0 > j1) continue;
-    Eigen::Matrix3d D;
-    D << q[c[1]] - q[c[0]], q[c[2]] - q[c[0]], q[c[3]] - q[c[0]];
-    const double det = D.determinant();
-    if (!(std::abs(det) > 1e-14 * D.colwise().norm().prod()))
-      continue; // flat cell: covers no volume
-    const Eigen::Matrix3d T = D.inverse();
-    const Cell_faces f(T, q[c[0]], eps);
-    // attr(x) = A0 + A T (x - q0) = O + M x in the cell
-    Eigen::Matrix3d M = Eigen::Matrix3d::Zero(), M2 = M;
-    Eigen::Vector3d O = Eigen::Vector3d::Zero(), O2 = O;
-    if (attr) {
-      cell_affine(*attr, c, T, q[c[0]], M, O);
-      s.g = M.col(0);
-    }
-    if (attr2) {
-      cell_affine(*attr2, c, T, q[c[0]], M2, O2);
-      s.g2 = M2.col(0);
-    }
-    s.cell = int(ci);
+    if (!b.set(d.dims, q, c, kb, ke, eps)) continue;
+    const Cell_faces f(b.T, q[c[0]], eps);
+    Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d O = Eigen::Vector3d::Zero();
+    if (attr) cell_affine(*attr, c, b.T, q[c[0]], M, O);
+    rows.cell(ci, c, b.T, q[c[0]], M, O);
+    const auto slice = [&](int k, double ylo, double yhi) {
+      rasterize_slice(b, f, M, O, d.dims, k, ylo, yhi, rows);
+    };
     const Sorted_cell_edges sorted(q, c);
-    Cell_edges edges;
-    if (!sorted.usable) edges = Cell_edges(q, c);
-    for (int k = k0; k <= k1; ++k) {
+    if (sorted.usable) {
+      sorted.for_each_slice(b.k0, b.k1, slice);
+      continue;
+    }
+    const Cell_edges edges(q, c);
+    for (int k = b.k0; k <= b.k1; ++k) {
       double ylo, yhi;
-      if (sorted.usable)
-        sorted.y_range(k, ylo, yhi);
-      else
-        edges.y_range(k, eps, ylo, yhi);
-      const int jb = ceil_at_least(ylo - eps, j0, j1), je = floor_at_most(yhi + eps, j0, j1);
-      if (jb > je) continue;
-      double Lk[4], Uk[4], Zk[4];
-      for (int m = 0; m < 4; ++m) {
-        Lk[m] = f.Plo[m] + f.Rlo[m] * k;
-        Uk[m] = f.Pup[m] + f.Rup[m] * k;
-      }
-      for (int m = 0; m < f.nzero; ++m)
-        Zk[m] = f.Pz[m] + f.Rz[m] * k;
-      const Eigen::Vector3d Ok = O + double(k) * M.col(2), Ok2 = O2 + double(k) * M2.col(2);
-      s.k = k;
-      for (int j = jb; j <= je; ++j) {
-        const double from =
-            std::max(std::max(std::max(double(i0), Lk[0] + f.Qlo[0] * j), Lk[1] + f.Qlo[1] * j),
-                     std::max(Lk[2] + f.Qlo[2] * j, Lk[3] + f.Qlo[3] * j));
-        double to =
-            std::min(std::min(std::min(double(i1), Uk[0] + f.Qup[0] * j), Uk[1] + f.Qup[1] * j),
-                     std::min(Uk[2] + f.Qup[2] * j, Uk[3] + f.Qup[3] * j));
-        for (int m = 0; m < f.nzero; ++m)
-          if (Zk[m] + f.Qz[m] * j < 0) to = -1; // outside face m
-        const int ib = ceil_at_least(from, i0, i1), ie = floor_at_most(to, i0, i1);
-        if (ib > ie) continue;
-        s.idx = std::size_t(ib) + std::size_t(nx) * (std::size_t(j) + std::size_t(ny) * k);
-        s.ib = ib;
-        s.ie = ie;
-        s.j = j;
-        if (attr) s.u = Ok + double(j) * M.col(1);
-        if (attr2) s.u2 = Ok2 + double(j) * M2.col(1);
-        auto voxel = span(s);
-        std::size_t idx = s.idx;
-        for (int i = ib; i <= ie; ++i, ++idx) {
-          if (claimed[idx]) continue;
-          claimed[idx] = 1;
-          ++visited;
-          voxel(idx, i);
-        }
-      }
+      edges.y_range(k, eps, ylo, yhi);
+      slice(k, ylo, yhi);
     }
   }
-  return visited;
+  return rows.finish();
 }
+
+// A slab's row visitor that visits the rows' voxels itself (a span functor that derives from it
+// is given to rasterize_slab() as it is; see there): it claims (claimed[idx] = 1) and processes
+// each voxel i = ib..ie (idx + i - ib) of each row whose claimed[idx] is 0, in the order of the
+// rows and of i (it may do so later than row(), by finish()), and finish() returns how many.
+struct Row_loop {
+  char* claimed = nullptr; // set by rasterize_spans()
+};
+
+// The row visitor of a span functor `span`: for each row, span(s) is called once and returns the
+// per-voxel functor g, called as g(idx, i) for each voxel of the row not claimed by an earlier
+// cell. `attr2` (may be null) is interpolated affinely in each cell into the span's u2 and g2.
+template <typename Span_functor>
+struct Span_rows {
+  Span_functor* span;
+  const std::vector<Point_3>* attr2;
+  char* claimed;
+  Span s;
+  Eigen::Matrix3d M2 = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d O2 = Eigen::Vector3d::Zero();
+  std::size_t visited = 0;
+  Span_rows(Span_functor& f, const std::vector<Point_3>* a2, char* c, int slab)
+      : span(&f), attr2(a2), claimed(c) {
+    s.slab = slab;
+    s.u.setZero();
+    s.g.setZero();
+    s.u2.setZero();
+    s.g2.setZero();
+  }
+  void cell(std::size_t ci, const Cell& c, const Eigen::Matrix3d& T, const Point_3& q0,
+            const Eigen::Matrix3d& M, const Eigen::Vector3d&) {
+    s.cell = int(ci);
+    s.g = M.col(0);
+    if (!attr2) return;
+    cell_affine(*attr2, c, T, q0, M2, O2);
+    s.g2 = M2.col(0);
+  }
+  void row(int j, int k, int ib, int ie, std::size_t idx, const Eigen::Vector3d& u) {
+    s.idx = idx;
+    s.ib = ib;
+    s.ie = ie;
+    s.j = j;
+    s.k = k;
+    s.u = u;
+    if (attr2) {
+      const Eigen::Vector3d Ok2 = O2 + double(k) * M2.col(2);
+      s.u2 = Ok2 + double(j) * M2.col(1);
+    }
+    auto voxel = (*span)(s);
+    for (int i = ib; i <= ie; ++i, ++idx) {
+      if (claimed[idx]) continue;
+      claimed[idx] = 1;
+      ++visited;
+      voxel(idx, i);
+    }
+  }
+  std::size_t finish() const { return visited; }
+};
 
 // Runs f(slab, kb, ke) for `slabs` consecutive ranges of [0, nz), slab 0 on the calling thread
 // and each other on its own thread; an exception of a slab is rethrown after all have ended.
@@ -386,7 +507,15 @@ std::size_t rasterize_spans(const Deformation_3& d, const std::vector<Point_3>* 
   std::vector<std::size_t> visited(std::size_t(slabs), 0);
   run_slabs(d.dims[2], slabs, [&](int slab, int kb, int ke) {
     auto span = make_span(slab);
-    visited[std::size_t(slab)] = rasterize_slab(d, q, attr, attr2, done.data(), slab, kb, ke, span);
+    using S = decltype(span);
+    std::size_t& v = visited[std::size_t(slab)];
+    if constexpr (std::is_base_of<Row_loop, S>::value) {
+      span.claimed = done.data();
+      v = rasterize_slab(d, q, attr, kb, ke, span);
+    } else {
+      Span_rows<S> rows(span, attr2, done.data(), slab);
+      v = rasterize_slab(d, q, attr, kb, ke, rows);
+    }
   });
   std::size_t total = 0;
   for (std::size_t v : visited)

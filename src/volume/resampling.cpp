@@ -15,6 +15,10 @@
 #include <limits>
 #include <type_traits>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace CGAL {
 namespace Lens4D {
 
@@ -72,8 +76,8 @@ struct Trilinear_sampler {
   // vertices are so has every voxel it claims in (-1, n - 1 - 1e-9) (a voxel is at most 1e-9
   // outside the cell in barycentric terms), where interior() may be used.
   bool is_interior(const Point_3& u) const {
-    return u[0] >= -0.5 && u[1] >= -0.5 && u[2] >= -0.5 && u[0] <= nx - 1 - 1e-3 &&
-           u[1] <= ny - 1 - 1e-3 && u[2] <= nz - 1 - 1e-3;
+    return nx > 1 && ny > 1 && nz > 1 && u[0] >= -0.5 && u[1] >= -0.5 && u[2] >= -0.5 &&
+           u[0] <= nx - 1 - 1e-3 && u[1] <= ny - 1 - 1e-3 && u[2] <= nz - 1 - 1e-3;
   }
   // The sample at u in (-1, n - 1 - 1e-9) on every axis: there the clamps of axis_corner() and
   // its last-cell case do nothing, and its snap is done with one truncation.
@@ -90,6 +94,58 @@ struct Trilinear_sampler {
     const double c00 = lerp(p[0], p[1], fx), c10 = lerp(p[sy], p[sy + 1], fx);
     const double c01 = lerp(p[sz], p[sz + 1], fx), c11 = lerp(p[sz + sy], p[sz + sy + 1], fx);
     return lerp(lerp(c00, c10, fy), lerp(c01, c11, fy), fz);
+  }
+
+  // interior() at u + g i for the voxels i = ib..ie of a row whose claimed[idx] is 0 (idx =
+  // idx0 + i - ib), written to dst[idx] and claimed; returns their number. The same operations
+  // in the same order as interior() (bit for bit its values), on two lanes where it has two
+  // independent ones: x and y, the rows (j, k) and (j, k + 1), then (j + 1, k) and (j + 1, k + 1).
+  std::size_t interior_row(const double* u, const double* g, int ib, int ie, std::size_t idx0,
+                           char* claimed, double* dst) const {
+    std::size_t visited = 0, idx = idx0;
+#if defined(__SSE2__)
+    const __m128d uxy = _mm_set_pd(u[1], u[0]), gxy = _mm_set_pd(g[1], g[0]);
+    const __m128d tiny = _mm_set1_pd(1e-9);
+    const double uz = u[2], gz = g[2];
+    const double* const values = src;
+    const std::size_t row = sy, slice = sz;
+    for (int i = ib; i <= ie; ++i, ++idx) {
+      if (claimed[idx]) continue;
+      claimed[idx] = 1;
+      ++visited;
+      const double di = i;
+      const __m128d xy = _mm_add_pd(uxy, _mm_mul_pd(gxy, _mm_set1_pd(di)));
+      const double z = uz + gz * di;
+      const __m128i t = _mm_cvttpd_epi32(_mm_add_pd(xy, tiny)); // interior_corner() of x, y
+      __m128d f = _mm_sub_pd(xy, _mm_cvtepi32_pd(t));
+      f = _mm_andnot_pd(_mm_cmplt_pd(f, tiny), f);
+      int tk;
+      double fz;
+      interior_corner(z, tk, fz);
+      const int ti = _mm_cvtsi128_si32(t), tj = _mm_cvtsi128_si32(_mm_shuffle_epi32(t, 1));
+      const double* p =
+          values + (std::size_t(ti) + row * std::size_t(tj) + slice * std::size_t(tk));
+      const __m128d fx = _mm_unpacklo_pd(f, f), fy = _mm_unpackhi_pd(f, f);
+      const __m128d r0 = _mm_loadu_pd(p), r1 = _mm_loadu_pd(p + slice);
+      const __m128d r2 = _mm_loadu_pd(p + row), r3 = _mm_loadu_pd(p + row + slice);
+      const __m128d a0 = _mm_unpacklo_pd(r0, r1), b0 = _mm_unpackhi_pd(r0, r1);
+      const __m128d a1 = _mm_unpacklo_pd(r2, r3), b1 = _mm_unpackhi_pd(r2, r3);
+      const __m128d c0 = _mm_add_pd(a0, _mm_mul_pd(fx, _mm_sub_pd(b0, a0))); // c00, c01
+      const __m128d c1 = _mm_add_pd(a1, _mm_mul_pd(fx, _mm_sub_pd(b1, a1))); // c10, c11
+      const __m128d c = _mm_add_pd(c0, _mm_mul_pd(fy, _mm_sub_pd(c1, c0)));
+      const double lo = _mm_cvtsd_f64(c), hi = _mm_cvtsd_f64(_mm_unpackhi_pd(c, c));
+      dst[idx] = lo + fz * (hi - lo);
+    }
+#else
+    for (int i = ib; i <= ie; ++i, ++idx) {
+      if (claimed[idx]) continue;
+      claimed[idx] = 1;
+      ++visited;
+      const double di = i;
+      dst[idx] = interior(u[0] + g[0] * di, u[1] + g[1] * di, u[2] + g[2] * di);
+    }
+#endif
+    return visited;
   }
 
 private:
@@ -111,6 +167,68 @@ private:
     const double c01 = lerp(src[o + oz], src[o + oz + ox], fx);
     const double c11 = lerp(src[o + oz + oy], src[o + oz + oy + ox], fx);
     return lerp(lerp(c00, c10, fy), lerp(c01, c11, fy), fz);
+  }
+};
+
+// The trilinear pass without cells or views asked for: the rows of interior cells by
+// Trilinear_sampler::interior_row(), the others voxel by voxel.
+struct Trilinear_rows : Row_loop {
+  const Trilinear_sampler* sample;
+  const std::vector<char>* interior_cell;
+  double* dst;
+  // the rows are queued and sampled by batches (the sampling loop then runs without the
+  // rasterizer's branches between its voxels)
+  struct Row {
+    double u[3], g[3];
+    std::size_t idx;
+    int ib, ie;
+    bool interior;
+  };
+  static constexpr int capacity = 128;
+  Row rows[capacity];
+  int n = 0;
+  std::size_t visited = 0;
+  double g[3] = {0, 0, 0};
+  bool interior = false;
+  void flush() {
+    for (int r = 0; r < n; ++r) {
+      const Row& w = rows[r];
+      if (w.interior) {
+        visited += sample->interior_row(w.u, w.g, w.ib, w.ie, w.idx, claimed, dst);
+        continue;
+      }
+      std::size_t idx = w.idx;
+      for (int i = w.ib; i <= w.ie; ++i, ++idx) {
+        if (claimed[idx]) continue;
+        claimed[idx] = 1;
+        ++visited;
+        const double di = i;
+        dst[idx] = (*sample)(w.u[0] + w.g[0] * di, w.u[1] + w.g[1] * di, w.u[2] + w.g[2] * di);
+      }
+    }
+    n = 0;
+  }
+  std::size_t finish() {
+    flush();
+    return visited;
+  }
+  void cell(std::size_t ci, const Cell&, const Eigen::Matrix3d&, const Point_3&,
+            const Eigen::Matrix3d& M, const Eigen::Vector3d&) {
+    interior = (*interior_cell)[ci] != 0;
+    for (int a = 0; a < 3; ++a)
+      g[a] = M(a, 0);
+  }
+  void row(int, int, int ib, int ie, std::size_t idx, const Eigen::Vector3d& u) {
+    Row& w = rows[n];
+    for (int a = 0; a < 3; ++a) {
+      w.u[a] = u[a];
+      w.g[a] = g[a];
+    }
+    w.idx = idx;
+    w.ib = ib;
+    w.ie = ie;
+    w.interior = interior;
+    if (++n == capacity) flush();
   }
 };
 
@@ -270,7 +388,13 @@ Volume_3 resample_with(const Volume_3& in, const Deformation_3& d, Interpolation
     const std::false_type no;
     visited = cell_of_voxel ? run_trilinear(sample, interior_cell, std::true_type(), no)
               : views       ? run_trilinear(sample, interior_cell, no, std::true_type())
-                            : run_trilinear(sample, interior_cell, no, no);
+                            : rasterize_spans(d, &phi_idx, 0, [&](int) {
+                          Trilinear_rows rows;
+                          rows.sample = &sample;
+                          rows.interior_cell = &interior_cell;
+                          rows.dst = dst;
+                          return rows;
+                        });
   }
   if (stats) {
     stats->voxels = in.number_of_voxels();
