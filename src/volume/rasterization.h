@@ -212,7 +212,8 @@ std::vector<Point_3> points_in_voxels(const Deformation_3& d) {
 // The same bounds in three slots each (LP, LQ, LR below, UP, UQ, UR above: a cell has one to three
 // of each, the others -inf / +inf with no j and k terms), `compact` when all are below 1e290 in
 // magnitude: then no bound of a row overflows, and their maximum (minimum) taken in any order is
-// the four faces' (no NaN in it, and one value whatever the order).
+// the four faces' (no NaN in it, and one value whatever the order). The four-face arrays Plo..Rup
+// are set only when the cell is not compact.
 struct Cell_faces {
   double Plo[4], Qlo[4], Rlo[4], Pup[4], Qup[4], Rup[4];
   double Pz[4], Qz[4], Rz[4];
@@ -232,37 +233,30 @@ struct Cell_faces {
     fb[3] = -T.col(0).sum();
     fj[3] = -T.col(1).sum();
     fk[3] = -T.col(2).sum();
-    const double inf = std::numeric_limits<double>::infinity();
+    double P[4] = {0, 0, 0, 0}, Q[4] = {0, 0, 0, 0}, R[4] = {0, 0, 0, 0};
+    int side[4], nl = 0, nu = 0; // side: 1 lower bound, -1 upper, 0 parallel to the rows
     for (int m = 0; m < 4; ++m) {
-      Plo[m] = -inf;
-      Pup[m] = inf;
-      Qlo[m] = Rlo[m] = Qup[m] = Rup[m] = 0;
-      if (fb[m] == 0) {
+      side[m] = fb[m] > 0 ? 1 : fb[m] < 0 ? -1 : 0;
+      if (side[m] == 0) {
         Pz[nzero] = f0[m] + eps;
         Qz[nzero] = fj[m];
         Rz[nzero++] = fk[m];
         continue;
       }
       const double inv = 1.0 / fb[m];
-      (fb[m] > 0 ? Plo : Pup)[m] = (-eps - f0[m]) * inv;
-      (fb[m] > 0 ? Qlo : Qup)[m] = -fj[m] * inv;
-      (fb[m] > 0 ? Rlo : Rup)[m] = -fk[m] * inv;
+      P[m] = (-eps - f0[m]) * inv;
+      Q[m] = -fj[m] * inv;
+      R[m] = -fk[m] * inv;
+      compact =
+          compact && std::abs(P[m]) < 1e290 && std::abs(Q[m]) < 1e290 && std::abs(R[m]) < 1e290;
+      const int at = side[m] > 0 ? nl++ : nu++;
+      if (at >= 3) continue;
+      (side[m] > 0 ? LP : UP)[at] = P[m];
+      (side[m] > 0 ? LQ : UQ)[at] = Q[m];
+      (side[m] > 0 ? LR : UR)[at] = R[m];
     }
-    int nl = 0, nu = 0;
-    for (int m = 0; m < 4; ++m) {
-      const bool lower = fb[m] > 0;
-      if (fb[m] == 0 || (lower ? nl : nu) == 3) {
-        compact = compact && fb[m] == 0;
-        continue;
-      }
-      const double P = lower ? Plo[m] : Pup[m], Q = lower ? Qlo[m] : Qup[m],
-                   R = lower ? Rlo[m] : Rup[m];
-      compact = compact && std::abs(P) < 1e290 && std::abs(Q) < 1e290 && std::abs(R) < 1e290;
-      const int at = lower ? nl++ : nu++;
-      (lower ? LP : UP)[at] = P;
-      (lower ? LQ : UQ)[at] = Q;
-      (lower ? LR : UR)[at] = R;
-    }
+    compact = compact && nl <= 3 && nu <= 3;
+    const double inf = std::numeric_limits<double>::infinity();
     for (; nl < 3; ++nl) {
       LP[nl] = -inf;
       LQ[nl] = LR[nl] = 0;
@@ -270,6 +264,15 @@ struct Cell_faces {
     for (; nu < 3; ++nu) {
       UP[nu] = inf;
       UQ[nu] = UR[nu] = 0;
+    }
+    if (compact) return;
+    for (int m = 0; m < 4; ++m) {
+      Plo[m] = side[m] > 0 ? P[m] : -inf;
+      Pup[m] = side[m] < 0 ? P[m] : inf;
+      Qlo[m] = side[m] > 0 ? Q[m] : 0;
+      Qup[m] = side[m] < 0 ? Q[m] : 0;
+      Rlo[m] = side[m] > 0 ? R[m] : 0;
+      Rup[m] = side[m] < 0 ? R[m] : 0;
     }
   }
 };
@@ -325,7 +328,7 @@ void rasterize_slice(const Cell_box& b, const Cell_faces& f, const Eigen::Matrix
   const int jb = ceil_at_least(ylo - eps, b.j0, b.j1), je = floor_at_most(yhi + eps, b.j0, b.j1);
   if (jb > je) return;
   double Lk[4], Uk[4], Zk[4];
-  for (int m = 0; m < 4; ++m) {
+  for (int m = 0; m < 4 && !f.compact; ++m) {
     Lk[m] = f.Plo[m] + f.Rlo[m] * k;
     Uk[m] = f.Pup[m] + f.Rup[m] * k;
   }
