@@ -143,25 +143,27 @@ struct Sorted_cell_edges {
   double y_on(int e, int k) const {
     return py[e] + std::min(1.0, std::max(0.0, (k - pz[e]) * inv_dz[e])) * dy[e];
   }
-  // f(k, ylo, yhi) for the slices k0..k1 with y_range()'s values: its three cases, each on its
+  // y_range() of the slices k0..k1 into ylo[k - k0], yhi[k - k0]: its three cases, each on its
   // own run of slices (k <= z1, then k <= z2, then the others) instead of a test per slice.
-  template <typename F>
-  void for_each_slice(int k0, int k1, F&& f) const {
+  void y_ranges(int k0, int k1, double* ylo, double* yhi) const {
     const auto last_at_most = [&](double z) { // the last slice k <= z in k0 - 1..k1
       return int(std::min(double(k1), std::max(double(k0) - 1.0, std::floor(z))));
     };
     const int a = last_at_most(z1), b = std::max(a, last_at_most(z2));
     for (int k = k0; k <= a; ++k) {
       const double p = y_on(2, k), q = y_on(0, k), r = y_on(1, k);
-      f(k, std::min({p, q, r}), std::max({p, q, r}));
+      ylo[k - k0] = std::min({p, q, r});
+      yhi[k - k0] = std::max({p, q, r});
     }
     for (int k = a + 1; k <= b; ++k) {
       const double p = y_on(2, k), q = y_on(1, k), r = y_on(3, k), t = y_on(4, k);
-      f(k, std::min({p, q, r, t}), std::max({p, q, r, t}));
+      ylo[k - k0] = std::min({p, q, r, t});
+      yhi[k - k0] = std::max({p, q, r, t});
     }
     for (int k = b + 1; k <= k1; ++k) {
       const double p = y_on(2, k), q = y_on(4, k), r = y_on(5, k);
-      f(k, std::min({p, q, r}), std::max({p, q, r}));
+      ylo[k - k0] = std::min({p, q, r});
+      yhi[k - k0] = std::max({p, q, r});
     }
   }
   void y_range(int k, double& ylo, double& yhi) const {
@@ -233,8 +235,14 @@ struct Cell_faces {
     fb[3] = -T.col(0).sum();
     fj[3] = -T.col(1).sum();
     fk[3] = -T.col(2).sum();
+    const double inf = std::numeric_limits<double>::infinity();
+    LP[0] = LP[1] = LP[2] = -inf;
+    UP[0] = UP[1] = UP[2] = inf;
+    LQ[0] = LQ[1] = LQ[2] = LR[0] = LR[1] = LR[2] = 0;
+    UQ[0] = UQ[1] = UQ[2] = UR[0] = UR[1] = UR[2] = 0;
     double P[4] = {0, 0, 0, 0}, Q[4] = {0, 0, 0, 0}, R[4] = {0, 0, 0, 0};
     int side[4], nl = 0, nu = 0; // side: 1 lower bound, -1 upper, 0 parallel to the rows
+    bool big = false;            // a coefficient not below 1e290 (or NaN)
     for (int m = 0; m < 4; ++m) {
       side[m] = fb[m] > 0 ? 1 : fb[m] < 0 ? -1 : 0;
       if (side[m] == 0) {
@@ -247,24 +255,14 @@ struct Cell_faces {
       P[m] = (-eps - f0[m]) * inv;
       Q[m] = -fj[m] * inv;
       R[m] = -fk[m] * inv;
-      compact =
-          compact && std::abs(P[m]) < 1e290 && std::abs(Q[m]) < 1e290 && std::abs(R[m]) < 1e290;
+      big = big | !(std::abs(P[m]) < 1e290) | !(std::abs(Q[m]) < 1e290) | !(std::abs(R[m]) < 1e290);
       const int at = side[m] > 0 ? nl++ : nu++;
       if (at >= 3) continue;
       (side[m] > 0 ? LP : UP)[at] = P[m];
       (side[m] > 0 ? LQ : UQ)[at] = Q[m];
       (side[m] > 0 ? LR : UR)[at] = R[m];
     }
-    compact = compact && nl <= 3 && nu <= 3;
-    const double inf = std::numeric_limits<double>::infinity();
-    for (; nl < 3; ++nl) {
-      LP[nl] = -inf;
-      LQ[nl] = LR[nl] = 0;
-    }
-    for (; nu < 3; ++nu) {
-      UP[nu] = inf;
-      UQ[nu] = UR[nu] = 0;
-    }
+    compact = !big && nl <= 3 && nu <= 3;
     if (compact) return;
     for (int m = 0; m < 4; ++m) {
       Plo[m] = side[m] > 0 ? P[m] : -inf;
@@ -384,19 +382,19 @@ std::size_t rasterize_slab(const Deformation_3& d, const std::vector<Point_3>& q
     Eigen::Vector3d O = Eigen::Vector3d::Zero();
     if (attr) cell_affine(*attr, c, b.T, q[c[0]], M, O);
     rows.cell(ci, c, b.T, q[c[0]], M, O);
-    const auto slice = [&](int k, double ylo, double yhi) {
-      rasterize_slice(b, f, M, O, d.dims, k, ylo, yhi, rows);
-    };
     const Sorted_cell_edges sorted(q, c);
-    if (sorted.usable) {
-      sorted.for_each_slice(b.k0, b.k1, slice);
-      continue;
-    }
-    const Cell_edges edges(q, c);
-    for (int k = b.k0; k <= b.k1; ++k) {
-      double ylo, yhi;
-      edges.y_range(k, eps, ylo, yhi);
-      slice(k, ylo, yhi);
+    Cell_edges edges;
+    if (!sorted.usable) edges = Cell_edges(q, c);
+    for (int kc = b.k0; kc <= b.k1; kc += 32) { // the slices' y-ranges 32 at a time
+      const int kl = std::min(b.k1, kc + 31);
+      double ylo[32], yhi[32];
+      if (sorted.usable)
+        sorted.y_ranges(kc, kl, ylo, yhi);
+      else
+        for (int k = kc; k <= kl; ++k)
+          edges.y_range(k, eps, ylo[k - kc], yhi[k - kc]);
+      for (int k = kc; k <= kl; ++k)
+        rasterize_slice(b, f, M, O, d.dims, k, ylo[k - kc], yhi[k - kc], rows);
     }
   }
   return rows.finish();
