@@ -146,8 +146,10 @@ struct Sorted_cell_edges {
   // y_range() of the slices k0..k1 into ylo[k - k0], yhi[k - k0]: its three cases, each on its
   // own run of slices (k <= z1, then k <= z2, then the others) instead of a test per slice.
   void y_ranges(int k0, int k1, double* ylo, double* yhi) const {
-    const auto last_at_most = [&](double z) { // the last slice k <= z in k0 - 1..k1
-      return int(std::min(double(k1), std::max(double(k0) - 1.0, std::floor(z))));
+    const auto last_at_most = [&](double z) { // the last slice k <= z in k0 - 1..k1 (>= -1)
+      const double c = std::min(double(k1), std::max(double(k0) - 1.0, z)); // floor(c) is it
+      const int t = int(c);
+      return t - int(double(t) > c);
     };
     const int a = last_at_most(z1), b = std::max(a, last_at_most(z2));
     for (int k = k0; k <= a; ++k) {

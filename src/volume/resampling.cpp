@@ -184,7 +184,7 @@ struct Trilinear_rows : Row_loop {
     int ib, ie;
     bool interior;
   };
-  static constexpr int capacity = 128;
+  static constexpr int capacity = 512;
   Row rows[capacity];
   int n = 0;
   std::size_t visited = 0;
