@@ -10,7 +10,10 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
+#include <limits>
 #include <fstream>
 #include <random>
 #include <vector>
@@ -126,14 +129,16 @@ int check_against_reference(const L4::Volume_3& in, const L4::Deformation_3& d, 
 // A volume of random values on an oblique grid, and a grid mesh in its voxel space from
 // (1, 1, 1) to (dims - 2) (the outer voxels are in no cell) whose deformed points and texture
 // are jittered independently (interior vertices by up to `jitter_step` of a cell).
-std::pair<L4::Volume_3, L4::Deformation_3> jittered_deformation(double jitter_step) {
-  L4::Volume_3 v = L4::make_volume({{23, 19, 17}}, {{1.0, 1.2, 0.9}}, Eigen::Vector3d(3, -2, 5),
-                                   L4::Voxel_type::FLOAT64);
+// (`dims` voxels, n[0] x n[1] x n[2] vertices.)
+std::pair<L4::Volume_3, L4::Deformation_3>
+jittered_deformation(double jitter_step, const std::array<int, 3>& dims = {{23, 19, 17}},
+                     const std::array<int, 3>& n = {{6, 5, 5}}) {
+  L4::Volume_3 v =
+      L4::make_volume(dims, {{1.0, 1.2, 0.9}}, Eigen::Vector3d(3, -2, 5), L4::Voxel_type::FLOAT64);
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> value(0, 50), jitter(-jitter_step, jitter_step);
   for (double& x : v.data)
     x = value(rng);
-  const int n[3] = {6, 5, 5};
   L4::Tetrahedral_mesh_3 mesh = L4::make_grid_tetrahedral_mesh(
       L4::Point_3(1, 1, 1), L4::Point_3(v.dims[0] - 2, v.dims[1] - 2, v.dims[2] - 2), n[0], n[1],
       n[2]);
@@ -159,6 +164,44 @@ std::pair<L4::Volume_3, L4::Deformation_3> jittered_deformation(double jitter_st
         d.texture.push_back(v.world_of_voxel(b[0], b[1], b[2]));
       }
   return {std::move(v), std::move(d)};
+}
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+// Brute-force point location of voxel (i, j, k): the barycentrics of its centre in every cell
+// whose points are finite; `inside` lists the cells with all of them >= -1e-7, `margin` is the
+// largest smallest barycentric over the cells (negative: outside every cell).
+struct Located {
+  std::vector<int> inside;
+  double margin = -std::numeric_limits<double>::infinity();
+  Eigen::Vector4d lambda; ///< in the cell of the largest margin
+  int cell = -1;          ///< that cell
+};
+Located locate(const L4::Volume_3& in, const L4::Deformation_3& d, int i, int j, int k) {
+  Located r;
+  const Eigen::Vector3d x = in.world_of_voxel(i, j, k);
+  for (std::size_t c = 0; c < d.cells.size(); ++c) {
+    const L4::Cell& t = d.cells[c];
+    bool finite = true;
+    for (int m = 0; m < 4; ++m)
+      finite = finite && d.points[t[m]].allFinite();
+    if (!finite) continue;
+    Eigen::Matrix3d D;
+    D << d.points[t[1]] - d.points[t[0]], d.points[t[2]] - d.points[t[0]],
+        d.points[t[3]] - d.points[t[0]];
+    if (std::abs(D.determinant()) < 1e-12) continue;
+    const Eigen::Vector3d l = D.partialPivLu().solve(x - d.points[t[0]]);
+    const Eigen::Vector4d lambda(1 - l.sum(), l[0], l[1], l[2]);
+    if (lambda.minCoeff() >= -1e-7) r.inside.push_back(int(c));
+    if (lambda.minCoeff() > r.margin) {
+      r.margin = lambda.minCoeff();
+      r.lambda = lambda;
+      r.cell = int(c);
+    }
+  }
+  return r;
 }
 
 } // namespace
@@ -198,6 +241,84 @@ BOOST_AUTO_TEST_CASE(resampler_agrees_with_brute_force_on_ch2) {
   const L4::Volume_magnification m = L4::magnify_volume(ch2(), lens, P::mesh_resolution(24));
   const int valued = check_against_reference(ch2(), m.deformation, 300, 7);
   BOOST_TEST(valued > 200);
+}
+
+// The plain trilinear pass (no cells, no views asked for: rows queued and sampled by batches)
+// against the per-voxel pass (voxel cells asked for), on 1 and 3 threads, and both against a
+// brute-force point location, on a volume large enough for 3 slabs (2^18 voxels) whose mesh has
+// every kind of cell: jittered, a texture leaving the volume (the sampler's clamped path next to
+// its interior one), a NaN texture vertex, a NaN point (its cells cover nothing), and voxels in
+// no cell (the background). Nearest interpolation too (its own pass: threads, brute force).
+BOOST_AUTO_TEST_CASE(batched_trilinear_rows_agree_with_the_per_voxel_pass_and_brute_force) {
+  auto [v, d] = jittered_deformation(0.3, {{70, 64, 60}}, {{12, 11, 10}});
+  const Eigen::Vector3d centre = v.world_of_voxel(35, 32, 30);
+  for (L4::Point_3& t : d.texture)
+    t = centre + 1.3 * (t - centre);
+  const std::size_t nan_texture = 5 + 12 * (5 + 11 * 4), nan_point = 7 + 12 * (3 + 11 * 6);
+  d.texture[nan_texture] = L4::Point_3::Constant(std::numeric_limits<double>::quiet_NaN());
+  d.points[nan_point][1] = std::numeric_limits<double>::quiet_NaN();
+  BOOST_TEST_REQUIRE(v.number_of_voxels() >= (std::size_t(1) << 18));
+  std::vector<L4::Volume_3> out[2]; // [interpolation][threads 1, 3]
+  for (int threads : {1, 3}) {
+    L4::internal::set_maximum_volume_threads(threads);
+    for (int nearest = 0; nearest < 2; ++nearest) {
+      const auto np =
+          P::interpolation(nearest ? L4::Interpolation::NEAREST : L4::Interpolation::TRILINEAR)
+              .background_value(-1.0);
+      L4::Volume_3 rows = L4::resample_volume(v, d, np);
+      std::vector<int> cells;
+      const L4::Volume_3 voxels = L4::resample_volume(v, d, np.voxel_cells(&cells));
+      BOOST_TEST(same_bits(rows.data, voxels.data),
+                 "threads " << threads << " nearest " << nearest);
+      out[nearest].push_back(std::move(rows));
+    }
+  }
+  L4::internal::set_maximum_volume_threads(0);
+  BOOST_TEST(same_bits(out[0][0].data, out[0][1].data));
+  BOOST_TEST(same_bits(out[1][0].data, out[1][1].data));
+  double range = 0;
+  for (double x : v.data)
+    range = std::max(range, std::abs(x));
+  std::mt19937 rng(17);
+  int valued = 0, outside = 0, clamped = 0, in_nan = 0;
+  for (int s = 0; s < 1500; ++s) {
+    const int i = int(rng() % unsigned(v.dims[0])), j = int(rng() % unsigned(v.dims[1])),
+              k = int(rng() % unsigned(v.dims[2]));
+    const std::size_t idx = v.index(i, j, k);
+    const Located r = locate(v, d, i, j, k);
+    if (r.margin < -1e-6) { // in no cell
+      BOOST_TEST(out[0][0].data[idx] == -1.0);
+      BOOST_TEST(out[1][0].data[idx] == -1.0);
+      ++outside;
+      continue;
+    }
+    if (r.inside.size() != 1 || r.margin < 1e-6) continue; // on a face: either cell
+    const L4::Cell& t = d.cells[std::size_t(r.cell)];
+    Eigen::Vector3d phi = Eigen::Vector3d::Zero();
+    for (int m = 0; m < 4; ++m)
+      phi += r.lambda[m] * d.texture[t[m]];
+    if (!phi.allFinite()) { // a cell of the NaN texture vertex: both passes agree (above)
+      ++in_nan;
+      continue;
+    }
+    const Eigen::Vector3d u = v.voxel_of_world(phi);
+    clamped += (u.array() < 0).any() || (u.array() > (Eigen::Array3d(69, 63, 59))).any();
+    BOOST_TEST(std::abs(out[0][0].data[idx] - reference_trilinear(v, u)) <= 1e-9 * (1 + range),
+               "voxel " << i << "," << j << "," << k);
+    int nearest[3];
+    bool tie = false;
+    for (int a = 0; a < 3; ++a) {
+      const double x = std::clamp(u[a], 0.0, double(v.dims[a] - 1));
+      tie = tie || std::abs(x - std::floor(x) - 0.5) < 1e-6;
+      nearest[a] = int(std::lround(x));
+    }
+    if (!tie) BOOST_TEST(out[1][0].data[idx] == v(nearest[0], nearest[1], nearest[2]));
+    ++valued;
+  }
+  BOOST_TEST(valued > 1000); // 1226 of 1500 with these seeds; 129 outside, 613 clamped, 5 NaN
+  BOOST_TEST(outside > 50);
+  BOOST_TEST(clamped > 200);
+  BOOST_TEST(in_nan > 0);
 }
 
 // The .nii.gz writer deflates with zlib's run-length strategy: still a gzip file, and it reads
