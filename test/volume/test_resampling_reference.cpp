@@ -43,6 +43,18 @@ double reference_trilinear(const L4::Volume_3& v, const Eigen::Vector3d& u) {
   return sum;
 }
 
+// The barycentrics of x in cell t of d's points; false when the cell is flat.
+bool barycentrics(const L4::Deformation_3& d, const L4::Cell& t, const Eigen::Vector3d& x,
+                  Eigen::Vector4d& lambda) {
+  Eigen::Matrix3d D;
+  D << d.points[t[1]] - d.points[t[0]], d.points[t[2]] - d.points[t[0]],
+      d.points[t[3]] - d.points[t[0]];
+  if (std::abs(D.determinant()) < 1e-12) return false;
+  const Eigen::Vector3d l = D.partialPivLu().solve(x - d.points[t[0]]);
+  lambda = Eigen::Vector4d(1 - l.sum(), l[0], l[1], l[2]);
+  return true;
+}
+
 struct Reference_voxel {
   std::vector<int> cells; ///< every cell containing the voxel centre (barycentrics >= -1e-7)
   bool clear = false;     ///< exactly one cell, with every barycentric >= 1e-6
@@ -65,12 +77,8 @@ Reference_voxel reference_voxel(const L4::Volume_3& in, const L4::Deformation_3&
       hi = hi.cwiseMax(d.points[t[m]]);
     }
     if ((x.array() < lo.array() - 1e-6).any() || (x.array() > hi.array() + 1e-6).any()) continue;
-    Eigen::Matrix3d D;
-    D << d.points[t[1]] - d.points[t[0]], d.points[t[2]] - d.points[t[0]],
-        d.points[t[3]] - d.points[t[0]];
-    if (std::abs(D.determinant()) < 1e-12) continue;
-    const Eigen::Vector3d l = D.partialPivLu().solve(x - d.points[t[0]]);
-    const Eigen::Vector4d lambda(1 - l.sum(), l[0], l[1], l[2]);
+    Eigen::Vector4d lambda;
+    if (!barycentrics(d, t, x, lambda)) continue;
     if (lambda.minCoeff() < -1e-7) continue;
     r.cells.push_back(int(c));
     if (lambda.minCoeff() > best_margin) {
@@ -188,12 +196,8 @@ Located locate(const L4::Volume_3& in, const L4::Deformation_3& d, int i, int j,
     for (int m = 0; m < 4; ++m)
       finite = finite && d.points[t[m]].allFinite();
     if (!finite) continue;
-    Eigen::Matrix3d D;
-    D << d.points[t[1]] - d.points[t[0]], d.points[t[2]] - d.points[t[0]],
-        d.points[t[3]] - d.points[t[0]];
-    if (std::abs(D.determinant()) < 1e-12) continue;
-    const Eigen::Vector3d l = D.partialPivLu().solve(x - d.points[t[0]]);
-    const Eigen::Vector4d lambda(1 - l.sum(), l[0], l[1], l[2]);
+    Eigen::Vector4d lambda;
+    if (!barycentrics(d, t, x, lambda)) continue;
     if (lambda.minCoeff() >= -1e-7) r.inside.push_back(int(c));
     if (lambda.minCoeff() > r.margin) {
       r.margin = lambda.minCoeff();
