@@ -1,5 +1,9 @@
 lens4d_program(bench_core bench_core.cpp)
 lens4d_program(bench_volume bench_volume.cpp)
+if(TARGET bench_volume AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  # the baseline copy compiled as the resampler is (src/volume/CMakeLists.txt)
+  set_source_files_properties(bench_volume.cpp PROPERTIES COMPILE_OPTIONS "-fno-rounding-math")
+endif()
 lens4d_program(bench_compare bench_compare.cpp)
 lens4d_program(bench_refinement bench_refinement.cpp) # issue 13: refinement on/off
 lens4d_program(bench_distortion_bar bench_distortion_bar.cpp)
