@@ -402,6 +402,20 @@ std::size_t rasterize_slab(const Deformation_3& d, const std::vector<Point_3>& q
   return rows.finish();
 }
 
+// f(i, idx) for the voxels i = ib..ie of a row (idx = idx0 + i - ib) whose claimed[idx] is 0,
+// each claimed first; returns their number.
+template <typename F>
+std::size_t for_unclaimed(int ib, int ie, std::size_t idx0, char* claimed, F&& f) {
+  std::size_t visited = 0, idx = idx0;
+  for (int i = ib; i <= ie; ++i, ++idx) {
+    if (claimed[idx]) continue;
+    claimed[idx] = 1;
+    ++visited;
+    f(i, idx);
+  }
+  return visited;
+}
+
 // A slab's row visitor that visits the rows' voxels itself (a span functor that derives from it
 // is given to rasterize_slab() as it is; see there): it claims (claimed[idx] = 1) and processes
 // each voxel i = ib..ie (idx + i - ib) of each row whose claimed[idx] is 0, in the order of the
@@ -450,12 +464,7 @@ struct Span_rows {
       s.u2 = Ok2 + double(j) * M2.col(1);
     }
     auto voxel = (*span)(s);
-    for (int i = ib; i <= ie; ++i, ++idx) {
-      if (claimed[idx]) continue;
-      claimed[idx] = 1;
-      ++visited;
-      voxel(idx, i);
-    }
+    visited += for_unclaimed(ib, ie, idx, claimed, [&](int i, std::size_t at) { voxel(at, i); });
   }
   std::size_t finish() const { return visited; }
 };

@@ -109,10 +109,7 @@ struct Trilinear_sampler {
     const double uz = u[2], gz = g[2];
     const double* const values = src;
     const std::size_t row = sy, slice = sz;
-    for (int i = ib; i <= ie; ++i, ++idx) {
-      if (claimed[idx]) continue;
-      claimed[idx] = 1;
-      ++visited;
+    visited += for_unclaimed(ib, ie, idx, claimed, [&](int i, std::size_t idx) {
       const double di = i;
       const __m128d xy = _mm_add_pd(uxy, _mm_mul_pd(gxy, _mm_set1_pd(di)));
       const double z = uz + gz * di;
@@ -135,15 +132,74 @@ struct Trilinear_sampler {
       const __m128d c = _mm_add_pd(c0, _mm_mul_pd(fy, _mm_sub_pd(c1, c0)));
       const double lo = _mm_cvtsd_f64(c), hi = _mm_cvtsd_f64(_mm_unpackhi_pd(c, c));
       dst[idx] = lo + fz * (hi - lo);
-    }
+    });
 #else
-    for (int i = ib; i <= ie; ++i, ++idx) {
-      if (claimed[idx]) continue;
-      claimed[idx] = 1;
-      ++visited;
+    visited += for_unclaimed(ib, ie, idx, claimed, [&](int i, std::size_t idx) {
       const double di = i;
       dst[idx] = interior(u[0] + g[0] * di, u[1] + g[1] * di, u[2] + g[2] * di);
+    });
+#endif
+    return visited;
+  }
+
+  // Whether u + g i is in (-1 + 1e-6, n - 1 - 1e-6) on every axis for i = ib and i = ie, so
+  // for every voxel between (the coordinates are affine in i): there operator() needs no clamp.
+  bool row_in_range(const double* u, const double* g, int ib, int ie) const {
+    const int n[3] = {nx, ny, nz};
+    bool in = nx > 1 && ny > 1 && nz > 1;
+    for (int a = 0; a < 3; ++a) {
+      const double b = u[a] + g[a] * ib, e = u[a] + g[a] * ie, hi = n[a] - 1 - 1e-6;
+      in = in && b > -1 + 1e-6 && e > -1 + 1e-6 && b < hi && e < hi;
     }
+    return in;
+  }
+  // operator() at u + g i for the unclaimed voxels i = ib..ie of a row_in_range() row, as
+  // interior_row(): there axis_corner()'s clamps and last-cell case do nothing (below 0 its
+  // truncation and snap give t = 0, f = 0 as the clamp does), and its snap and at()'s lerps,
+  // (1 - f) a + f b, are done on two lanes in the same operations.
+  std::size_t unclamped_row(const double* u, const double* g, int ib, int ie, std::size_t idx,
+                            char* claimed, double* dst) const {
+    std::size_t visited = 0;
+#if defined(__SSE2__)
+    const __m128d uxy = _mm_set_pd(u[1], u[0]), gxy = _mm_set_pd(g[1], g[0]);
+    const __m128d tiny = _mm_set1_pd(1e-9), one = _mm_set1_pd(1.0);
+    visited += for_unclaimed(ib, ie, idx, claimed, [&](int i, std::size_t idx) {
+      const double di = i;
+      const __m128d xy = _mm_add_pd(uxy, _mm_mul_pd(gxy, _mm_set1_pd(di)));
+      __m128i t = _mm_cvttpd_epi32(xy);
+      __m128d f = _mm_sub_pd(xy, _mm_cvtepi32_pd(t));
+      const __m128d snap = _mm_cmplt_pd(f, tiny);
+      const __m128d up = _mm_andnot_pd(snap, _mm_cmplt_pd(_mm_sub_pd(one, f), tiny));
+      t = _mm_sub_epi32(t, _mm_shuffle_epi32(_mm_castpd_si128(up), _MM_SHUFFLE(3, 3, 2, 0)));
+      f = _mm_andnot_pd(_mm_or_pd(snap, up), f);
+      const double z = u[2] + g[2] * di;
+      int tk = int(z);
+      double fz = z - tk;
+      if (fz < 1e-9) {
+        fz = 0;
+      } else if (1.0 - fz < 1e-9) {
+        ++tk;
+        fz = 0;
+      }
+      const int ti = _mm_cvtsi128_si32(t), tj = _mm_cvtsi128_si32(_mm_shuffle_epi32(t, 1));
+      const double* p = src + (std::size_t(ti) + sy * std::size_t(tj) + sz * std::size_t(tk));
+      const __m128d fx = _mm_unpacklo_pd(f, f), fy = _mm_unpackhi_pd(f, f);
+      const __m128d gx = _mm_sub_pd(one, fx), gy = _mm_sub_pd(one, fy);
+      const __m128d r0 = _mm_loadu_pd(p), r1 = _mm_loadu_pd(p + sz);
+      const __m128d r2 = _mm_loadu_pd(p + sy), r3 = _mm_loadu_pd(p + sy + sz);
+      const __m128d c0 = _mm_add_pd(_mm_mul_pd(gx, _mm_unpacklo_pd(r0, r1)),
+                                    _mm_mul_pd(fx, _mm_unpackhi_pd(r0, r1))); // c00, c01
+      const __m128d c1 = _mm_add_pd(_mm_mul_pd(gx, _mm_unpacklo_pd(r2, r3)),
+                                    _mm_mul_pd(fx, _mm_unpackhi_pd(r2, r3))); // c10, c11
+      const __m128d c = _mm_add_pd(_mm_mul_pd(gy, c0), _mm_mul_pd(fy, c1));
+      const double lo = _mm_cvtsd_f64(c), hi = _mm_cvtsd_f64(_mm_unpackhi_pd(c, c));
+      dst[idx] = (1.0 - fz) * lo + fz * hi;
+    });
+#else
+    visited += for_unclaimed(ib, ie, idx, claimed, [&](int i, std::size_t idx) {
+      const double di = i;
+      dst[idx] = (*this)(u[0] + g[0] * di, u[1] + g[1] * di, u[2] + g[2] * di);
+    });
 #endif
     return visited;
   }
@@ -171,7 +227,8 @@ private:
 };
 
 // The trilinear pass without cells or views asked for: the rows of interior cells by
-// Trilinear_sampler::interior_row(), the others voxel by voxel.
+// Trilinear_sampler::interior_row(), the other rows that need no clamp by unclamped_row(), the
+// rest voxel by voxel (operator()).
 struct Trilinear_rows : Row_loop {
   const Trilinear_sampler* sample;
   const std::vector<char>* interior_cell;
@@ -197,14 +254,15 @@ struct Trilinear_rows : Row_loop {
         visited += sample->interior_row(w.u, w.g, w.ib, w.ie, w.idx, claimed, dst);
         continue;
       }
+      if (sample->row_in_range(w.u, w.g, w.ib, w.ie)) {
+        visited += sample->unclamped_row(w.u, w.g, w.ib, w.ie, w.idx, claimed, dst);
+        continue;
+      }
       std::size_t idx = w.idx;
-      for (int i = w.ib; i <= w.ie; ++i, ++idx) {
-        if (claimed[idx]) continue;
-        claimed[idx] = 1;
-        ++visited;
+      visited += for_unclaimed(w.ib, w.ie, idx, claimed, [&](int i, std::size_t idx) {
         const double di = i;
         dst[idx] = (*sample)(w.u[0] + w.g[0] * di, w.u[1] + w.g[1] * di, w.u[2] + w.g[2] * di);
-      }
+      });
     }
     n = 0;
   }
