@@ -214,7 +214,6 @@ void add_object_lenses(const Magnify_request& r, const L4::Volume_3& volume, Len
     o.label = id;
     o.lens = r.object_lens;
     add_object_lens(r, l.objects_volume, id, strength, l.set, o);
-    o.requested_volume_ratio = r.segmentation.object_magnification;
     l.objects.push_back(o);
   }
   if (r.height_mm)

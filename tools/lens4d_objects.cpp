@@ -33,9 +33,6 @@ void add_similarity_lens(const Magnify_request& r, const L4::Volume_3& objects, 
                                           .object_band_width(s.object_band_width)
                                           .plateau_fraction(r.library.shape.plateau_fraction));
   o.similarity_zoom = lens.zoom();
-  o.similarity_rings = lens.rings();
-  o.lift_height_factor = lens.lift_height_factor();
-  o.band_width = s.object_band_width;
   set.add(lens);
   set.set_strength(set.size() - 1, lens.lift_height_factor() * strength); // 0: no lift
 }
@@ -57,18 +54,13 @@ void add_object_lens(const Magnify_request& r, const L4::Volume_3& objects, int 
   } else if (r.object_lens == "similarity") { // objshape: phi fixed to a similarity on it
     add_similarity_lens(r, objects, set, o, id, strength);
   } else if (r.object_lens == "offset") { // objcli: the band of constant width around it
-    o.band_width = s.object_band_width;
     o.band = r.object_band;
-    o.core_margin = s.object_core_margin; // cliwork: the core margin, the per-axis weights
-    const L4::Axis_weights_3& w = s.object_band_axis_weights;
-    o.band_axis_weights = Eigen::Vector3d(w[0], w[1], w[2]);
-    const L4::Object_offset_lens_3 lens(objects, {id}, o.band_width,
-                                        r.library.shape.plateau_fraction, o.core_margin,
+    const L4::Axis_weights_3& w = s.object_band_axis_weights; // cliwork: the per-axis weights
+    const Eigen::Vector3d weights(w[0], w[1], w[2]);
+    const L4::Object_offset_lens_3 lens(objects, {id}, s.object_band_width,
+                                        r.library.shape.plateau_fraction, s.object_core_margin,
                                         r.object_band == "harmonic", "label " + std::to_string(id));
-    set.add(o.band_axis_weights == Eigen::Vector3d::Ones()
-                ? lens
-                : lens.with_axis_weights(o.band_axis_weights),
-            strength);
+    set.add(weights == Eigen::Vector3d::Ones() ? lens : lens.with_axis_weights(weights), strength);
   } else {
     L4::Skeleton_lens_result sk = L4::make_skeleton_lens(objects, {id},
                                                          P::lens_margin(s.lens_margin)

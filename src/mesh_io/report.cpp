@@ -53,21 +53,12 @@ Json objects_json(const Volume_report& r) {
     // object lenses (issue 13): the lens kind and the shape of the object after it
     Json& j = objects.back();
     j["lens"] = o.lens;
-    if (o.lens == "offset") { // the offset lens's fall-off band (objcli)
-      j["band_width_mm"] = o.band_width;
-      j["band"] = o.band;
-      j["core_margin_mm"] = o.core_margin; // cliwork: the flat top's margin, the band's weights
-      j["band_axis_weights"] = vector_json(o.band_axis_weights);
-    }
-    if (o.lens == "similarity") { // the similarity lens (objshape): its zoom, rings and lift
-      j["similarity_zoom"] = o.similarity_zoom;
-      j["similarity_rings"] = o.similarity_rings;
-      j["lift_height_factor"] = o.lift_height_factor;
-      j["band_width_mm"] = o.band_width;
-    }
+    // the lenses' named parameters (band width, core margin, axis weights, rings, lift factor,
+    // volume ratio) are under "parameters", once; here what is the object's own
+    if (o.lens == "offset") j["band"] = o.band; // the offset lens's fall-off band (objcli)
+    if (o.lens == "similarity") j["similarity_zoom"] = o.similarity_zoom; // s (objshape)
     j["axis_ratios"] = vector_json(o.axis_ratios);
     j["axis_spread"] = o.axis_spread;
-    if (o.requested_volume_ratio > 0) j["requested_volume_ratio"] = o.requested_volume_ratio;
   }
   return objects;
 }

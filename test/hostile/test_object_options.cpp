@@ -14,6 +14,7 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <tuple>
 
 namespace L4 = CGAL::Lens4D;
 
@@ -80,12 +81,12 @@ BOOST_AUTO_TEST_CASE(offset_lens_flags_reach_the_lens) {
   const auto margin = object({"--object-core-margin", "2"}, "offset_margin");
   const auto weights = object({"--object-band-axis-weights", "1,0.4,0.4"}, "offset_weights");
   BOOST_TEST(base.first["object_core_margin"] == 0.0);
-  BOOST_TEST(base.second["core_margin_mm"] == 0.0);
-  BOOST_TEST(base.second["band_axis_weights"] == nlohmann::json::array({1.0, 1.0, 1.0}));
+  BOOST_TEST(base.first["object_band_axis_weights"] == nlohmann::json::array({1.0, 1.0, 1.0}));
   BOOST_TEST(margin.first["object_core_margin"] == 2.0);
-  BOOST_TEST(margin.second["core_margin_mm"] == 2.0);
   BOOST_TEST(weights.first["object_band_axis_weights"] == nlohmann::json::array({1.0, 0.4, 0.4}));
-  BOOST_TEST(weights.second["band_axis_weights"] == nlohmann::json::array({1.0, 0.4, 0.4}));
+  // each parameter once, under its name in "parameters" (issue 10 item 2), not again per object
+  for (const char* copy : {"core_margin_mm", "band_axis_weights", "band_width_mm"})
+    BOOST_TEST(!weights.second.contains(copy), copy << " written again for the object");
   const auto voxels = [](const nlohmann::json& o) { return o["voxels_after"].get<double>(); };
   // (measured: 232 voxels after with the margin, 324 without, 226 before)
   BOOST_TEST(std::abs(voxels(margin.second) - voxels(base.second)) > 10,
@@ -111,7 +112,11 @@ BOOST_AUTO_TEST_CASE(similarity_flags_reach_the_report) {
     const nlohmann::json r = run_report(a, {}, dir);
     BOOST_TEST_REQUIRE(r["lens"]["objects"].size() == 1u);
     BOOST_TEST(r["lens"]["objects"][0]["lens"] == "similarity");
-    return std::make_pair(r["parameters"], r["lens"]["objects"][0]);
+    return std::make_tuple(r["parameters"], r["lens"]["objects"][0], r["results"]);
+  };
+  using Run = std::tuple<nlohmann::json, nlohmann::json, nlohmann::json>;
+  const auto transition = [](const Run& run) {
+    return std::get<2>(run)["transition"]["distortion_mean"].get<double>();
   };
   Args given;
   for (const char* name : {"object_similarity_rings", "object_lift_height_factor"})
@@ -119,23 +124,27 @@ BOOST_AUTO_TEST_CASE(similarity_flags_reach_the_report) {
   for (std::string& a : given)
     for (char& c : a)
       if (c == '_') c = '-';
+  const auto plain = object({}, "similarity_plain");
   const auto rings = object(given, "similarity_rings"); // --object-similarity-rings 2, lift 0.5
-  BOOST_TEST(rings.first["object_similarity_rings"] == 2);
-  BOOST_TEST(rings.first["object_lift_height_factor"] == 0.5);
-  BOOST_TEST(rings.first["object_magnification"] == 0.0);
-  BOOST_TEST(rings.second["similarity_rings"] == 2);
-  BOOST_TEST(rings.second["lift_height_factor"] == 0.5);
-  BOOST_TEST(rings.second["similarity_zoom"] == std::cbrt(2.0));
-  for (const auto& item : rings.second.items())
-    BOOST_TEST(!rings.first.contains(item.key()), item.key() << " twice");
+  BOOST_TEST(std::get<0>(rings)["object_similarity_rings"] == 2);
+  BOOST_TEST(std::get<0>(rings)["object_lift_height_factor"] == 0.5);
+  BOOST_TEST(std::get<0>(rings)["object_magnification"] == 0.0);
+  BOOST_TEST(std::get<1>(rings)["similarity_zoom"] == std::cbrt(2.0));
+  // they reach the lens: a second ring and a lift change the transition's distortion
+  BOOST_TEST(std::abs(transition(rings) - transition(plain)) > 1e-3,
+             transition(rings) << " vs " << transition(plain));
+  for (const auto& item : std::get<1>(rings).items())
+    BOOST_TEST(!std::get<0>(rings).contains(item.key()), item.key() << " twice");
+  for (const char* copy : {"similarity_rings", "lift_height_factor", "band_width_mm"})
+    BOOST_TEST(!std::get<1>(rings).contains(copy), copy << " written again for the object");
   const auto volume = object({"--object-magnification", "1.5"}, "similarity_volume");
-  BOOST_TEST(volume.first["object_magnification"] == 1.5);
-  BOOST_TEST(volume.first["object_similarity_rings"] == 1);
-  BOOST_TEST(volume.second["similarity_zoom"] == std::cbrt(1.5));
+  BOOST_TEST(std::get<0>(volume)["object_magnification"] == 1.5);
+  BOOST_TEST(std::get<0>(volume)["object_similarity_rings"] == 1);
+  BOOST_TEST(std::get<1>(volume)["similarity_zoom"] == std::cbrt(1.5));
   const auto zoom = object({"--magnification", "1.3"}, "similarity_zoom");
-  BOOST_TEST(zoom.first["magnification"] == 1.3); // as given (it was -1 for this lens)
-  BOOST_TEST(zoom.second["similarity_zoom"] == 1.3);
-  BOOST_TEST(std::abs(zoom.second["centre_magnification"].get<double>() / 1.3 - 1) < 0.02);
+  BOOST_TEST(std::get<0>(zoom)["magnification"] == 1.3); // as given (it was -1 for this lens)
+  BOOST_TEST(std::get<1>(zoom)["similarity_zoom"] == 1.3);
+  BOOST_TEST(std::abs(std::get<1>(zoom)["centre_magnification"].get<double>() / 1.3 - 1) < 0.02);
   // the program passes the user's parameters through: no -1 put in place of magnification
   for (const auto& f : fs::directory_iterator(LENS4D_SOURCE_DIR "/tools"))
     BOOST_TEST(slurp(f.path().string()).find("magnification(-1") == std::string::npos,

@@ -424,7 +424,7 @@ BOOST_AUTO_TEST_CASE(offset_object_lens_runs_and_is_reported) {
       const nlohmann::json& o = r["lens"]["objects"][0];
       BOOST_TEST(o["lens"] == "offset");
       BOOST_TEST(o["band"] == band);
-      BOOST_TEST(o["band_width_mm"].get<double>() == 6.0);
+      BOOST_TEST(!o.contains("band_width_mm")); // under "parameters", once
       const double growth = o["voxels_after"].get<double>() / o["voxels_before"].get<double>();
       BOOST_TEST_MESSAGE("offset lens, " << band << " band: tube volume x" << growth
                                          << ", axis spread " << o["axis_spread"]);
@@ -435,7 +435,7 @@ BOOST_AUTO_TEST_CASE(offset_object_lens_runs_and_is_reported) {
   }
   const nlohmann::json d = report_of(lens + "--object-lens skeleton", "offset_default");
   BOOST_TEST(d["lens"]["kind"] == "skeleton");
-  BOOST_TEST(!d["lens"]["objects"][0].contains("band_width_mm"));
+  BOOST_TEST(!d["lens"]["objects"][0].contains("band"));
   BOOST_TEST(d["parameters"]["object_band_width"].get<double>() == 12.0);
   for (const std::string bad :
        {"--object-band-width 0", "--object-band-width -1", "--object-band-width nan",
@@ -500,8 +500,9 @@ BOOST_AUTO_TEST_CASE(similarity_object_lens_is_the_default_and_keeps_the_shape) 
     }
   }
   const nlohmann::json d = report_of(lens, "sim_params");
-  BOOST_TEST(d["lens"]["objects"][0]["similarity_rings"].get<int>() == 1);
-  BOOST_TEST(d["lens"]["objects"][0]["lift_height_factor"].get<double>() == 0.0);
+  BOOST_TEST(d["parameters"]["object_similarity_rings"].get<int>() == 1);
+  BOOST_TEST(d["parameters"]["object_lift_height_factor"].get<double>() == 0.0);
+  BOOST_TEST(!d["lens"]["objects"][0].contains("similarity_rings")); // once, under "parameters"
   BOOST_TEST(run("magnify tube.nii " + lens + "--object-similarity-rings x -o sim_bad").status ==
              2);
 }

@@ -44,16 +44,9 @@ struct Object_lens_report {
   std::string lens = "skeleton";                         ///< skeleton | gauge | shape | offset
   Eigen::Vector3d axis_ratios = Eigen::Vector3d::Zero(); ///< moment ellipsoid semi-axes after /
                                                          ///< before, largest first
-  double axis_spread = 0;            ///< max / min of `axis_ratios` (1: a scaled copy)
-  double requested_volume_ratio = 0; ///< --object-magnification (0: not given)
-  double band_width = 0;             ///< offset: the fall-off band's width (mm; 0: other lens)
-  std::string band;                  ///< offset: distance | harmonic (the band's coordinate)
-  double core_margin = 0;            ///< offset: mm by which the flat top extends the object
-  /// offset: the band's weights along the object's moment axes (largest semi-axis first)
-  Eigen::Vector3d band_axis_weights = Eigen::Vector3d::Ones();
-  double similarity_zoom = 0;    ///< similarity: the linear zoom s of the object (0: other lens)
-  int similarity_rings = 0;      ///< similarity: rings of cells around the object with phi fixed
-  double lift_height_factor = 0; ///< similarity: the lift's height over the searched one (0: none)
+  double axis_spread = 0;     ///< max / min of `axis_ratios` (1: a scaled copy)
+  std::string band;           ///< offset: distance | harmonic (the band's coordinate)
+  double similarity_zoom = 0; ///< similarity: the linear zoom s of the object (0: other lens)
 };
 
 /// What a report is made of besides the named parameters: the run's inputs and results.
