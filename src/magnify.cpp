@@ -372,10 +372,10 @@ void next_strength(Search& x, double m, bool folds, double target, std::size_t l
   x.t = next;
 }
 
-// A lens that fixes phi itself (Texture_constraint_3, e.g. the similarity object lens) has its
-// own zoom: its strength only lifts the context, and the zoom search leaves it as it is.
+// A lens that fixes phi itself has its own zoom: its strength only lifts the context, and the
+// zoom search leaves it as it is (is_zoom_searched(), texture_transfer.h).
 bool searched_lens(const Lens_set_3::Entry& e) {
-  return dynamic_cast<const Texture_constraint_3*>(e.lens.get()) == nullptr;
+  return is_zoom_searched(*e.lens);
 }
 
 // Target zoom: find each lens's strength so that its measured centre magnification is within

@@ -435,12 +435,12 @@ void print_summary(const Magnify_request& r, const std::string& ext, const Lense
               << ")\n";
 }
 
-/// True when a lens of `set` has its zoom set by its strength: the lenses that fix phi themselves
-/// (the similarity lens, Texture_constraint_3) take their zoom as given, without a search.
+/// True when a lens of `set` has its zoom set by its strength (the library's rule,
+/// L4::is_zoom_searched(): the similarity lens takes its zoom as given, without a search).
 bool has_searched_lens(const L4::Lens_set_3& set) {
-  for (const L4::Lens_set_3::Entry& e : set.entries())
-    if (!dynamic_cast<const L4::Texture_constraint_3*>(e.lens.get())) return true;
-  return false;
+  const auto& e = set.entries();
+  return std::any_of(e.begin(), e.end(),
+                     [](const L4::Lens_set_3::Entry& x) { return L4::is_zoom_searched(*x.lens); });
 }
 
 /// --object-magnification V (issue 13): the strengths of the object lenses searched until every

@@ -6,6 +6,7 @@
 #ifndef CGAL_LENS4D_TEXTURE_TRANSFER_H
 #define CGAL_LENS4D_TEXTURE_TRANSFER_H
 
+#include <CGAL_Lens4D/Lens_3.h>
 #include <CGAL_Lens4D/internal/options.h>
 #include <CGAL_Lens4D/cotangent_weights_4.h>
 
@@ -42,6 +43,13 @@ public:
                                    std::vector<Index>& vertices,
                                    std::vector<Point_3>& values) const = 0;
 };
+
+/// True when the `magnification(m)` search of `magnify()` sets the strength of `lens`: every
+/// lens but those that fix phi themselves (`Texture_constraint_3`, e.g.
+/// `Object_similarity_lens_3`), whose zoom is their own.
+inline bool is_zoom_searched(const Lens_3& lens) {
+  return dynamic_cast<const Texture_constraint_3*>(&lens) == nullptr;
+}
 
 namespace internal {
 struct Lifted_geometry;

@@ -593,6 +593,8 @@ BOOST_AUTO_TEST_CASE(magnification_search_leaves_the_similarity_lens_its_zoom) {
   const L4::Tetrahedral_mesh_3 mesh = L4::make_volume_mesh(v, P::mesh_resolution(32));
   const L4::Object_similarity_lens_3 sim = L4::make_object_similarity_lens(
       v, {1}, P::magnification(1.3).object_lift_height_factor(0.05).object_band_width(4.0));
+  BOOST_TEST(!L4::is_zoom_searched(sim)); // the rule magnify() and lens4d both ask
+  BOOST_TEST(L4::is_zoom_searched(sim.lift()));
   L4::Lens_set_3 alone;
   alone.add(sim);
   alone.set_strength(0, sim.lift_height_factor());
