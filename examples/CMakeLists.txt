@@ -13,6 +13,14 @@ if(CGAL_LENS4D_BUILD_TESTS)
     data/images/liver.inr.gz ${CMAKE_CURRENT_BINARY_DIR}/liver_magnified.inr.gz
     WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 endif()
+# A segmented object magnified as a scaled copy of itself (the similarity object lens), on
+# mricron-data's AAL/ch2; exits non-zero when its checks fail
+lens4d_program(object_similarity_hippocampus object_similarity_hippocampus.cpp)
+if(CGAL_LENS4D_BUILD_TESTS)
+  add_test(NAME example_object_similarity_hippocampus COMMAND object_similarity_hippocampus
+    /usr/share/mricron/templates/aal.nii.gz /usr/share/mricron/templates/ch2.nii.gz 37 2
+    ${CMAKE_CURRENT_BINARY_DIR}/hippocampus_similarity.nii.gz)
+endif()
 lens4d_program(lens_flipbook lens_flipbook.cpp)
 if(CGAL_LENS4D_BUILD_TESTS)
   add_test(NAME example_lens_flipbook COMMAND lens_flipbook ${CMAKE_CURRENT_BINARY_DIR}/flipbook 3
