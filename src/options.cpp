@@ -102,6 +102,17 @@ std::ostream& operator<<(std::ostream& s, Linear_solver v) {
   return s << linear_solver_name(v);
 }
 
+const char* object_band_name(Object_band b) {
+  return b == Object_band::HARMONIC ? "harmonic" : "distance";
+}
+Object_band object_band_from_name(const std::string& s) {
+  return from_name(s, object_band_name, {Object_band::DISTANCE, Object_band::HARMONIC},
+                   "object_band");
+}
+std::ostream& operator<<(std::ostream& s, Object_band b) {
+  return s << object_band_name(b);
+}
+
 Interpolation interpolation_from_name(const std::string& s) {
   return from_name(s, interpolation_name,
                    {Interpolation::AUTOMATIC, Interpolation::TRILINEAR, Interpolation::NEAREST},

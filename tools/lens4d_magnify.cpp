@@ -601,6 +601,9 @@ int magnify_and_write(const Magnify_request& r, Output_folder& folder, const Inp
                              .object_band_width(s.object_band_width)
                              .object_core_margin(s.object_core_margin)
                              .object_band_axis_weights(s.object_band_axis_weights)
+                             // objnp: the gauge and shape lenses' border, the offset's band
+                             .object_lens_scale(s.object_lens_scale)
+                             .object_band(s.object_band)
                              // simparams: the similarity lens's rows
                              .object_similarity_rings(s.object_similarity_rings)
                              .object_lift_height_factor(s.object_lift_height_factor)

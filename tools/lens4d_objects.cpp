@@ -47,20 +47,22 @@ void add_object_lens(const Magnify_request& r, const L4::Volume_3& objects, int 
     if (r.object_lens == "shape" && r.library.profile != L4::Lens_profile::PLATEAU)
       throw Usage_error("--object-lens shape needs --profile plateau (its heights are the "
                         "plateau profile's)");
-    set.add(L4::Object_lens_3(objects, {id}, r.object_lens_scale, r.library.shape.plateau_fraction,
-                              33, "label " + std::to_string(id), 0.0, 0.0, 0.0,
-                              r.object_lens == "shape" ? 1.0 : 0.0),
+    // the library's lenses of the user's named parameters (objnp)
+    const auto np = P::object_lens_scale(s.object_lens_scale)
+                        .plateau_fraction(r.library.shape.plateau_fraction);
+    set.add(r.object_lens == "shape" ? L4::make_object_shape_lens(objects, {id}, np)
+                                     : L4::make_object_gauge_lens(objects, {id}, np),
             strength);
   } else if (r.object_lens == "similarity") { // objshape: phi fixed to a similarity on it
     add_similarity_lens(r, objects, set, o, id, strength);
   } else if (r.object_lens == "offset") { // objcli: the band of constant width around it
-    o.band = r.object_band;
-    const L4::Axis_weights_3& w = s.object_band_axis_weights; // cliwork: the per-axis weights
-    const Eigen::Vector3d weights(w[0], w[1], w[2]);
-    const L4::Object_offset_lens_3 lens(objects, {id}, s.object_band_width,
-                                        r.library.shape.plateau_fraction, s.object_core_margin,
-                                        r.object_band == "harmonic", "label " + std::to_string(id));
-    set.add(weights == Eigen::Vector3d::Ones() ? lens : lens.with_axis_weights(weights), strength);
+    set.add(L4::make_object_offset_lens(objects, {id},
+                                        P::object_band_width(s.object_band_width)
+                                            .object_core_margin(s.object_core_margin)
+                                            .object_band(s.object_band)
+                                            .object_band_axis_weights(s.object_band_axis_weights)
+                                            .plateau_fraction(r.library.shape.plateau_fraction)),
+            strength);
   } else {
     L4::Skeleton_lens_result sk = L4::make_skeleton_lens(objects, {id},
                                                          P::lens_margin(s.lens_margin)

@@ -223,13 +223,7 @@ std::vector<Option> data_options() {
                                     "' (gauge, offset, shape, similarity, skeleton)");
                 r.object_lens = v;
               }),
-      program({"--object-lens-scale"}, "K",
-              "gauge: the lens border is the object scaled by K > 1 (1; 2)",
-              [](R& r, const std::string& n, const std::string& v) {
-                r.object_lens_scale = parse_number(n, v);
-                if (!(r.object_lens_scale > 1) || !std::isfinite(r.object_lens_scale))
-                  throw Usage_error(n + ": '" + v + "' must be a finite number > 1");
-              }),
+      param("object_lens_scale", number(LENS4D_FIELD(segmentation.object_lens_scale))),
       // the similarity lens's own rows (simparams: named parameters of the one list)
       param("object_similarity_rings",
             marking(number(LENS4D_FIELD(segmentation.object_similarity_rings)),
@@ -239,16 +233,13 @@ std::vector<Option> data_options() {
                     &R::object_similarity_given)),
       param("object_band_width",
             marking(number(LENS4D_FIELD(segmentation.object_band_width)), &R::object_band_given)),
-      program({"--object-band"}, "NAME",
-              "distance | harmonic: the coordinate across the offset lens's band, the distance "
-              "beyond the object over the width, or the band's harmonic coordinate (-; distance); "
-              "--object-lens offset",
-              [](R& r, const std::string&, const std::string& v) {
-                if (v != "distance" && v != "harmonic")
-                  throw Usage_error("--object-band: unknown '" + v + "' (distance, harmonic)");
-                r.object_band = v;
-                r.object_band_given = true;
-              }),
+      param("object_band", fixed([](R& r, const std::string& n, const std::string& v) {
+              if (v != "distance" && v != "harmonic")
+                throw Usage_error(n + ": unknown '" + v + "' (distance, harmonic)");
+              r.segmentation.object_band = L4::object_band_from_name(v);
+              r.object_band_given = true;
+            }),
+            "distance | harmonic"),
       // the offset lens's core margin and per-axis band weights (issue 13, cliwork)
       param("object_core_margin", marking(number(LENS4D_FIELD(segmentation.object_core_margin)),
                                           &R::object_offset_given)),
@@ -349,7 +340,7 @@ void check_request(const Magnify_request& r) {
   if (r.object_offset_given && r.object_lens != "offset")
     throw Usage_error(
         "--object-core-margin and --object-band-axis-weights are for --object-lens offset");
-  if (r.object_band_axis_weights_given && r.object_band == "harmonic")
+  if (r.object_band_axis_weights_given && r.segmentation.object_band == L4::Object_band::HARMONIC)
     throw Usage_error("--object-band-axis-weights is for --object-band distance (the harmonic "
                       "band has no per-axis width)");
   if (object_magnification && (r.magnification || r.height_mm || r.height_rel))

@@ -37,12 +37,10 @@ struct Magnify_request : Lens_request {
   std::optional<double> mesh_size; ///< mm; not given: 12 voxel spacings
   bool mesh_resolution_given = false;
   bool background_given = false; ///< mesh3: voxels in no cell keep their value unless given
-  /// --object-lens, --object-lens-scale (object lenses, issue 13)
+  /// --object-lens (object lenses, issue 13; --object-lens-scale and --object-band are named
+  /// parameters: `segmentation`)
   std::string object_lens = "similarity"; ///< similarity | skeleton | gauge | shape | offset
-  double object_lens_scale = 2.0;         ///< gauge: the lens border is the object scaled by it
-  /// --object-lens offset (objcli): the band's coordinate; whether a band option was given
-  std::string object_band = "distance"; ///< distance | harmonic
-  bool object_band_given = false;       ///< --object-band-width or --object-band given
+  bool object_band_given = false;         ///< --object-band-width or --object-band given
   /// --object-core-margin or --object-band-axis-weights given (cliwork); the weights given
   bool object_offset_given = false, object_band_axis_weights_given = false;
   /// --object-similarity-rings or --object-lift-height-factor given (their values, and

@@ -303,6 +303,97 @@ Object_similarity_lens_3 make_object_similarity_lens(const Volume_3& labels,
                        internal::defaults::plateau_fraction));
 }
 
+namespace internal {
+/// make_object_gauge_lens() / make_object_shape_lens() (`shape`) on the values read.
+Object_lens_3 make_object_gauge_lens(const Volume_3& labels, const std::vector<int>& label_ids,
+                                     const Segmentation_options& s, double plateau_fraction,
+                                     bool shape);
+/// make_object_offset_lens() on the values read.
+Object_offset_lens_3 make_object_offset_lens(const Volume_3& labels,
+                                             const std::vector<int>& label_ids,
+                                             const Segmentation_options& s,
+                                             double plateau_fraction);
+/// `plateau_fraction` of `np` (the object lenses' core fraction), or its default.
+template <typename NP>
+double read_plateau_fraction(const NP& np) {
+  return parameters::choose_parameter(parameters::get_parameter(np, internal_np::plateau_fraction),
+                                      defaults::plateau_fraction);
+}
+} // namespace internal
+
+/// The gauge lens (`Object_lens_3`) of the voxels of `labels` (world mm, nearest voxel) whose
+/// value is one of `label_ids`, from named parameters: its border is the object scaled by
+/// `object_lens_scale` about its centre, the object's boundary at the normalized distance
+/// `plateau_fraction` (so that the plateau profile's flat top is the object), 33 cube-map nodes
+/// per face edge, radial fall-off, no core margin. The lens's name is "label ID" (ids joined by
+/// commas). The same as the constructor
+/// `Object_lens_3(labels, label_ids, object_lens_scale, plateau_fraction, 33, name)`, bit for bit.
+///
+/// \param labels a label volume (any grid; values rounded to the nearest integer)
+/// \param label_ids the labels of the object (one or more)
+/// \param np the named parameters below
+/// \return the lens
+///
+/// \cgalNamedParamsBegin
+///   \np_object_lens_scale
+///   \np_plateau_fraction
+/// \cgalNamedParamsEnd
+/// \exception Error INVALID_PARAMETER, naming the parameter and its value, for a parameter out
+/// of its range, an empty or absent label
+template <typename NP = parameters::Default_named_parameters>
+Object_lens_3 make_object_gauge_lens(const Volume_3& labels, const std::vector<int>& label_ids,
+                                     const NP& np = parameters::default_values()) {
+  return internal::make_object_gauge_lens(labels, label_ids,
+                                          internal::read_segmentation_options(np),
+                                          internal::read_plateau_fraction(np), false);
+}
+
+/// The gauge lens in its shape-keeping mode (height exponent 1, see `Object_lens_3`), for the
+/// plateau profile (`lens_profile` `Lens_profile::PLATEAU` of the magnification): along every
+/// direction the lift is the same profile scaled by the object's extent, so that the object grows
+/// as a scaled copy of itself. It is `make_object_gauge_lens()`'s lens with the constructor's
+/// `height_exponent` 1, bit for bit, and takes the same arguments and named parameters
+/// (`object_lens_scale`, `plateau_fraction`) and throws the same errors.
+template <typename NP = parameters::Default_named_parameters>
+Object_lens_3 make_object_shape_lens(const Volume_3& labels, const std::vector<int>& label_ids,
+                                     const NP& np = parameters::default_values()) {
+  const internal::Segmentation_options s = internal::read_segmentation_options(np);
+  return internal::make_object_gauge_lens(labels, label_ids, s, internal::read_plateau_fraction(np),
+                                          true);
+}
+
+/// The offset lens (`Object_offset_lens_3`) of the voxels of `labels` (world mm, nearest voxel)
+/// whose value is one of `label_ids`, from named parameters: its flat top is the object dilated
+/// by `object_core_margin`, its fall-off a band of width `object_band_width` around it, across
+/// which the coordinate is the distance or the band's harmonic coordinate (`object_band`); with
+/// `object_band_axis_weights` other than (1, 1, 1), the band's per-axis calibration
+/// (`Object_offset_lens_3::with_axis_weights()`, distance band only). The lens's name is
+/// "label ID" (ids joined by commas). The same as the constructor (then `with_axis_weights()`),
+/// bit for bit.
+///
+/// \param labels a label volume (any grid; values rounded to the nearest integer)
+/// \param label_ids the labels of the object (one or more)
+/// \param np the named parameters below
+/// \return the lens
+///
+/// \cgalNamedParamsBegin
+///   \np_object_band_width
+///   \np_object_core_margin
+///   \np_object_band
+///   \np_object_band_axis_weights
+///   \np_plateau_fraction
+/// \cgalNamedParamsEnd
+/// \exception Error INVALID_PARAMETER, naming the parameter and its value, for a parameter out
+/// of its range (axis weights with the harmonic band), an empty or absent label
+template <typename NP = parameters::Default_named_parameters>
+Object_offset_lens_3 make_object_offset_lens(const Volume_3& labels,
+                                             const std::vector<int>& label_ids,
+                                             const NP& np = parameters::default_values()) {
+  return internal::make_object_offset_lens(labels, label_ids,
+                                           internal::read_segmentation_options(np),
+                                           internal::read_plateau_fraction(np));
+}
+
 // ---- the measures of an object's shape change (used by the object lens's tests, bench and tool)
 /// The moment ellipsoid of an object of a label volume: the ellipsoid with the same volume
 /// centroid and second moments (a solid ellipsoid has variance a^2 / 5 along a semi-axis a).

@@ -49,6 +49,9 @@
   X(object_band_width_t, object_band_width, object_band_width)                                     \
   X(object_core_margin_t, object_core_margin, object_core_margin)                                  \
   X(object_band_axis_weights_t, object_band_axis_weights, object_band_axis_weights)                \
+  /* objnp: make_object_gauge_lens(), make_object_shape_lens(), make_object_offset_lens() */       \
+  X(object_lens_scale_t, object_lens_scale, object_lens_scale)                                     \
+  X(object_band_t, object_band, object_band)                                                       \
   /* simparams (issue 10 item 2): make_object_similarity_lens() */                                 \
   X(object_similarity_rings_t, object_similarity_rings, object_similarity_rings)                   \
   X(object_lift_height_factor_t, object_lift_height_factor, object_lift_height_factor)             \

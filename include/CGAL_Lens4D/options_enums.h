@@ -79,6 +79,20 @@ std::ostream& operator<<(std::ostream& s, Flattening_weights w);
 /// Prints `linear_solver_name(v)`.
 std::ostream& operator<<(std::ostream& s, Linear_solver v);
 
+// ---- the offset object lens's band (objnp): named parameter `object_band` ------------------
+
+/// The coordinate across the offset object lens's fall-off band (`Object_offset_lens_3`).
+enum class Object_band {
+  DISTANCE, ///< the distance beyond the (dilated) object over the band's width
+  HARMONIC  ///< the band's harmonic coordinate (0 on the object, 1 at the offset surface)
+};
+/// "distance", "harmonic".
+const char* object_band_name(Object_band b);
+/// Inverse of `object_band_name()`; throws `Error` (INVALID_PARAMETER) for an unknown name.
+Object_band object_band_from_name(const std::string& s);
+/// Prints `object_band_name(b)`.
+std::ostream& operator<<(std::ostream& s, Object_band b);
+
 // ---- slice-preserving mode (issue 13): the coordinate every vertex keeps ---------------------
 
 /// The axis whose coordinate every vertex keeps at its rest value (named parameter

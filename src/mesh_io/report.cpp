@@ -53,9 +53,9 @@ Json objects_json(const Volume_report& r) {
     // object lenses (issue 13): the lens kind and the shape of the object after it
     Json& j = objects.back();
     j["lens"] = o.lens;
-    // the lenses' named parameters (band width, core margin, axis weights, rings, lift factor,
-    // volume ratio) are under "parameters", once; here what is the object's own
-    if (o.lens == "offset") j["band"] = o.band; // the offset lens's fall-off band (objcli)
+    // the lenses' named parameters (band width, core margin, axis weights, band coordinate,
+    // support scale, rings, lift factor, volume ratio) are under "parameters", once; here what
+    // is the object's own
     if (o.lens == "similarity") j["similarity_zoom"] = o.similarity_zoom; // s (objshape)
     j["axis_ratios"] = vector_json(o.axis_ratios);
     j["axis_spread"] = o.axis_spread;
@@ -122,6 +122,9 @@ Json parameter_json(const Options& o, const Segmentation_options& s, const std::
       // offset object lens (cliwork): core margin, per-axis band weights
       {"object_core_margin", [&] { return Json(s.object_core_margin); }},
       {"object_band_axis_weights", [&] { return Json(s.object_band_axis_weights); }},
+      // the gauge and shape lenses' border, the offset lens's band coordinate (objnp)
+      {"object_lens_scale", [&] { return Json(s.object_lens_scale); }},
+      {"object_band", [&] { return Json(object_band_name(s.object_band)); }},
       // similarity object lens (simparams): rings, lift, volume ratio (0: none)
       {"object_similarity_rings", [&] { return Json(s.object_similarity_rings); }},
       {"object_lift_height_factor", [&] { return Json(s.object_lift_height_factor); }},
@@ -168,6 +171,8 @@ Json parameters_json(const Volume_report& r, const Options& o, const Segmentatio
                            "object_band_width",
                            "object_core_margin",
                            "object_band_axis_weights",
+                           "object_lens_scale",
+                           "object_band",
                            "object_similarity_rings",
                            "object_lift_height_factor",
                            "object_magnification",

@@ -334,5 +334,18 @@ Eigen::Vector3d calibrate_object_axis_weights(
   return runs[best].weights;
 }
 
+namespace internal {
+
+// The constructor's lens of object_lens_scale and plateau_fraction (validated by
+// read_segmentation_options and the constructor), 33 directions, the shape mode's exponent 1.
+Object_lens_3 make_object_gauge_lens(const Volume_3& labels, const std::vector<int>& ids,
+                                     const Segmentation_options& s, double plateau_fraction,
+                                     bool shape) {
+  return Object_lens_3(labels, ids, s.object_lens_scale, plateau_fraction, 33,
+                       object_lens_name(ids), 0.0, 0.0, 0.0, shape ? 1.0 : 0.0);
+}
+
+} // namespace internal
+
 } // namespace Lens4D
 } // namespace CGAL

@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 namespace CGAL {
 namespace Lens4D {
@@ -27,6 +28,15 @@ inline Eigen::Vector3d checked_axis_weights(const Eigen::Vector3d& w, const std:
     if (!(w[a] > 0) || !std::isfinite(w[a]))
       fail(Error_code::INVALID_PARAMETER, "the " + lens + "'s axis weights must be finite and > 0");
   return w;
+}
+
+/// "label ID" for the object of `ids` (ids joined by commas): the name of the object lenses
+/// made from named parameters.
+inline std::string object_lens_name(const std::vector<int>& ids) {
+  std::string name = "label";
+  for (std::size_t i = 0; i < ids.size(); ++i)
+    name += (i ? "," : " ") + std::to_string(ids[i]);
+  return name;
 }
 
 /// q(u) = sum_i w_i (u . e_i)^2 / max_i w_i for the unit direction u of `v`, e_i the columns of

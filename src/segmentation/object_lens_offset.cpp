@@ -248,5 +248,22 @@ std::string Object_offset_lens_3::description() const {
   return s.str();
 }
 
+namespace internal {
+
+// The constructor's lens of the band width, core margin and band coordinate (validated by
+// read_segmentation_options and the constructor), calibrated when the weights are not ones.
+Object_offset_lens_3 make_object_offset_lens(const Volume_3& labels, const std::vector<int>& ids,
+                                             const Segmentation_options& s,
+                                             double plateau_fraction) {
+  const Object_offset_lens_3 lens(labels, ids, s.object_band_width, plateau_fraction,
+                                  s.object_core_margin, s.object_band == Object_band::HARMONIC,
+                                  object_lens_name(ids));
+  const Axis_weights_3& w = s.object_band_axis_weights;
+  const Eigen::Vector3d weights(w[0], w[1], w[2]);
+  return weights == Eigen::Vector3d::Ones() ? lens : lens.with_axis_weights(weights);
+}
+
+} // namespace internal
+
 } // namespace Lens4D
 } // namespace CGAL

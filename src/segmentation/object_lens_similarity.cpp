@@ -146,9 +146,7 @@ Object_similarity_lens_3 make_object_similarity_lens(const Volume_3& labels,
   const double zoom = s.object_magnification > 0 ? std::cbrt(s.object_magnification)
                       : magnification != -1      ? magnification
                                                  : std::cbrt(2.0);
-  std::string name = "label";
-  for (std::size_t i = 0; i < ids.size(); ++i)
-    name += (i ? "," : " ") + std::to_string(ids[i]);
+  const std::string name = object_lens_name(ids);
   return Object_similarity_lens_3(
       labels, ids,
       std::make_shared<Object_offset_lens_3>(labels, ids, s.object_band_width, plateau_fraction),

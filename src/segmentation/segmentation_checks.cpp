@@ -177,6 +177,8 @@ void Segmentation_options::validate() const {
     bad("object_band_width", object_band_width, "finite and > 0 (mm)");
   if (!(object_core_margin >= 0) || !std::isfinite(object_core_margin))
     bad("object_core_margin", object_core_margin, "finite and >= 0 (mm)");
+  if (!(object_lens_scale > 1) || !std::isfinite(object_lens_scale))
+    bad("object_lens_scale", object_lens_scale, "finite and > 1");
   for (double w : object_band_axis_weights)
     if (!(w > 0) || !std::isfinite(w)) bad("object_band_axis_weights", w, "finite and > 0");
   if (!(object_similarity_rings >= 0 && object_similarity_rings <= 16))

@@ -43,6 +43,10 @@ inline const std::map<std::string, std::pair<std::string, nlohmann::json>>& test
       {"object_band_width", {"7.5", 7.5}}, // with --object-lens offset (flags_and_aliases...)
       {"object_core_margin", {"1.5", 1.5}},
       {"object_band_axis_weights", {"1,0.5,0.25", nlohmann::json::array({1.0, 0.5, 0.25})}},
+      // objnp: the gauge and shape lenses' border; the offset lens's band (a run of its own,
+      // own_run(): the harmonic band takes no axis weights)
+      {"object_lens_scale", {"3", 3.0}},
+      {"object_band", {"harmonic", "harmonic"}},
       // the similarity lens's (simparams): runs with --lens-labels (needs_objects())
       {"object_similarity_rings", {"2", 2}},
       {"object_lift_height_factor", {"0.5", 0.5}},
@@ -65,6 +69,13 @@ inline const std::map<std::string, std::pair<std::string, nlohmann::json>>& test
 inline bool needs_objects(const std::string& name) {
   return name == "object_similarity_rings" || name == "object_lift_height_factor" ||
          name == "object_magnification";
+}
+
+/// The rows that the drift test's sphere run leaves at their defaults because they conflict with
+/// another row's test value (object_band harmonic with the axis weights); test_lens4d_program's
+/// offset_object_lens_runs_and_is_reported gives them.
+inline bool own_run(const std::string& name) {
+  return name == "object_band";
 }
 
 /// report.json of the run `a` with `options` and `-o options_list/DIR` added (exit status 0).

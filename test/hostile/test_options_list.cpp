@@ -182,6 +182,8 @@ BOOST_AUTO_TEST_CASE(defaults_are_the_list) {
   BOOST_TEST(s.object_band_width == D::object_band_width);
   BOOST_TEST(s.object_core_margin == D::object_core_margin);
   BOOST_TEST((s.object_band_axis_weights == D::object_band_axis_weights));
+  BOOST_TEST(s.object_lens_scale == D::object_lens_scale);
+  BOOST_TEST(s.object_band == D::object_band);
   const I::Cover_options c;
   BOOST_TEST(c.resolution == D::polycube_resolution);
   BOOST_TEST(c.layers == D::polycube_layers);
@@ -297,7 +299,8 @@ BOOST_AUTO_TEST_CASE(manual_table_is_the_list) {
 BOOST_AUTO_TEST_CASE(flags_and_aliases_reach_the_report) {
   Args by_flag, by_alias;
   for (const I::Parameter_info& p : I::user_parameters) {
-    if (p.flag[0] == '\0' || std::string(p.name) == "magnification" || needs_objects(p.name))
+    if (p.flag[0] == '\0' || std::string(p.name) == "magnification" || needs_objects(p.name) ||
+        own_run(p.name))
       continue;
     const auto v = test_values().find(p.name);
     BOOST_TEST_REQUIRE((v != test_values().end()), "no test value for " << p.name);
@@ -317,10 +320,11 @@ BOOST_AUTO_TEST_CASE(flags_and_aliases_reach_the_report) {
       BOOST_TEST_REQUIRE(test_values().count(p.name) == 1u, "no test value for " << p.name);
       // the sphere run writes the similarity lens's rows at their defaults (given: a test of
       // their own, similarity_flags_reach_the_report)
-      const nlohmann::json& want =
+      const nlohmann::json want =
           needs_objects(p.name)
               ? nlohmann::json::parse(p.help_default == std::string("none") ? "0" : p.help_default)
-              : test_values().at(p.name).second;
+          : own_run(p.name) ? nlohmann::json(p.help_default)
+                            : test_values().at(p.name).second;
       const nlohmann::json& got =
           std::string(p.name) == "magnification" ? m["parameters"] : f["parameters"];
       BOOST_TEST_REQUIRE(got.contains(p.name));

@@ -11,7 +11,7 @@ if(NOT EXISTS ${CMAKE_BINARY_DIR}/data/images/liver.inr.gz AND EXISTS ${LENS4D_C
     data/images/liver.inr.gz WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 endif()
 add_executable(test_segmentation test_segmentation_main.cpp test_skeleton_lens.cpp
-  test_labeled_mesh.cpp test_object_lens.cpp)
+  test_labeled_mesh.cpp test_object_lens.cpp test_object_lens_entry.cpp)
 target_link_libraries(test_segmentation PRIVATE CGAL_Lens4D::CGAL_Lens4D Boost::unit_test_framework)
 target_compile_definitions(test_segmentation PRIVATE BOOST_TEST_DYN_LINK
   LENS4D_MRICRON_DIR="${LENS4D_MRICRON_DIR}"

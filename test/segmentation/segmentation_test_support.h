@@ -9,6 +9,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <array>
+#include <cmath>
 #include <fstream>
 #include <string>
 
@@ -58,6 +59,26 @@ L4::Volume_3 make_label_volume(const std::array<int, 3>& dims, F inside) {
 }
 
 using lens4d_test::check_error;
+
+// Semi-axes 12, 6, 6 voxels about (32, 24, 24) + `offset`, the long axis along x (label 1).
+inline L4::Volume_3 ellipsoid_label(const Eigen::Vector3d& offset = Eigen::Vector3d::Zero()) {
+  return make_label_volume({{64, 48, 48}}, [&](const Eigen::Vector3d& p) {
+    const Eigen::Vector3d q = p - Eigen::Vector3d(32, 24, 24) - offset;
+    return std::pow(q[0] / 12, 2) + std::pow(q[1] / 6, 2) + std::pow(q[2] / 6, 2) <= 1;
+  });
+}
+
+// The message of the Error that `f` throws ("" when none); the error is INVALID_PARAMETER.
+template <typename F>
+std::string error_message(F&& f) {
+  try {
+    f();
+  } catch (const L4::Error& e) {
+    BOOST_TEST((e.code() == L4::Error_code::INVALID_PARAMETER));
+    return e.what();
+  }
+  return "";
+}
 
 } // namespace segmentation_test
 

@@ -24,14 +24,6 @@ namespace P = CGAL::Lens4D::parameters;
 
 namespace {
 
-// Semi-axes 12, 6, 6 voxels about (32, 24, 24) + `offset`, the long axis along x.
-L4::Volume_3 ellipsoid_label(const Eigen::Vector3d& offset = Eigen::Vector3d::Zero()) {
-  return make_label_volume({{64, 48, 48}}, [&](const Eigen::Vector3d& p) {
-    const Eigen::Vector3d q = p - Eigen::Vector3d(32, 24, 24) - offset;
-    return std::pow(q[0] / 12, 2) + std::pow(q[1] / 6, 2) + std::pow(q[2] / 6, 2) <= 1;
-  });
-}
-
 struct Grown {
   double height = 0, ratio = 0;
   int evaluations = 0;
@@ -499,18 +491,6 @@ std::vector<L4::Point_3> grown_positions(const L4::Tetrahedral_mesh_3& mesh) {
   for (L4::Point_3& p : flat)
     if ((p - c).norm() < 14) p = c + 1.2 * (p - c);
   return flat;
-}
-
-// The message of the Error that `f` throws ("" when none).
-template <typename F>
-std::string error_message(F&& f) {
-  try {
-    f();
-  } catch (const L4::Error& e) {
-    BOOST_TEST((e.code() == L4::Error_code::INVALID_PARAMETER));
-    return e.what();
-  }
-  return "";
 }
 
 } // namespace

@@ -423,8 +423,9 @@ BOOST_AUTO_TEST_CASE(offset_object_lens_runs_and_is_reported) {
       BOOST_TEST(r["parameters"]["object_band_width"].get<double>() == 6.0);
       const nlohmann::json& o = r["lens"]["objects"][0];
       BOOST_TEST(o["lens"] == "offset");
-      BOOST_TEST(o["band"] == band);
-      BOOST_TEST(!o.contains("band_width_mm")); // under "parameters", once
+      BOOST_TEST(r["parameters"]["object_band"] == band); // a named parameter (objnp)
+      BOOST_TEST(!o.contains("band"));                    // under "parameters", once
+      BOOST_TEST(!o.contains("band_width_mm"));           // under "parameters", once
       const double growth = o["voxels_after"].get<double>() / o["voxels_before"].get<double>();
       BOOST_TEST_MESSAGE("offset lens, " << band << " band: tube volume x" << growth
                                          << ", axis spread " << o["axis_spread"]);
@@ -436,6 +437,7 @@ BOOST_AUTO_TEST_CASE(offset_object_lens_runs_and_is_reported) {
   const nlohmann::json d = report_of(lens + "--object-lens skeleton", "offset_default");
   BOOST_TEST(d["lens"]["kind"] == "skeleton");
   BOOST_TEST(!d["lens"]["objects"][0].contains("band"));
+  BOOST_TEST(d["parameters"]["object_band"] == "distance");
   BOOST_TEST(d["parameters"]["object_band_width"].get<double>() == 12.0);
   for (const std::string bad :
        {"--object-band-width 0", "--object-band-width -1", "--object-band-width nan",

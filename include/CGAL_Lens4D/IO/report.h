@@ -45,7 +45,6 @@ struct Object_lens_report {
   Eigen::Vector3d axis_ratios = Eigen::Vector3d::Zero(); ///< moment ellipsoid semi-axes after /
                                                          ///< before, largest first
   double axis_spread = 0;     ///< max / min of `axis_ratios` (1: a scaled copy)
-  std::string band;           ///< offset: distance | harmonic (the band's coordinate)
   double similarity_zoom = 0; ///< similarity: the linear zoom s of the object (0: other lens)
 };
 

@@ -196,6 +196,16 @@
     "--object-band-axis-weights", "", "W1,W2,W3", "1,1,1",                                         \
     "weights w of the object's moment axes (largest semi-axis first): the offset lens's band is "  \
     "w_i / max w times its width along axis i (distance band only); equal weights: none")          \
+  /* ---- the gauge, shape and offset object lenses' entry points (objnp) ---- */                  \
+  X(object_lens_scale, double, 2.0, "`2`", "1",                                                    \
+    CGAL_LENS4D_RANGE(1, true, CGAL_LENS4D_INF, true, "finite and > 1"), "--object-lens-scale",    \
+    "", "K", "2",                                                                                  \
+    "the gauge and shape object lenses' border: each object scaled by K about its centre "         \
+    "(--object-lens gauge, shape), > 1")                                                           \
+  X(object_band, Object_band, Object_band::DISTANCE, "`Object_band::DISTANCE`", "-",               \
+    CGAL_LENS4D_ANY_VALUE, "--object-band", "", "NAME", "distance",                                \
+    "the coordinate across the offset object lens's band: `distance` beyond the object over the "  \
+    "width, or the band's `harmonic` coordinate (--object-lens offset)")                           \
   /* ---- similarity object lens (simparams, issue 10): make_object_similarity_lens() ---- */      \
   X(object_similarity_rings, int, 1, "`1`", "-",                                                   \
     CGAL_LENS4D_RANGE(0, false, 16, false, "in [0, 16]"), "--object-similarity-rings", "", "N",    \

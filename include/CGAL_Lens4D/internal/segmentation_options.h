@@ -27,6 +27,9 @@ struct Segmentation_options {
   // offset object lens (issue 13, cliwork): its core margin and per-axis band weights
   double object_core_margin = 0.0; ///< mm added around the object for its flat top (>= 0)
   Axis_weights_3 object_band_axis_weights{{1.0, 1.0, 1.0}}; ///< finite, > 0; ones: none
+  // the gauge, shape and offset lenses' entry points (objnp): support scale, band coordinate
+  double object_lens_scale = 2.0;                  ///< the lens border: the object scaled (> 1)
+  Object_band object_band = Object_band::DISTANCE; ///< offset lens: the band's coordinate
   // similarity object lens (simparams): its rings, its lift's height factor, the volume ratio
   int object_similarity_rings = 1;        ///< rings of cells with phi fixed, in [0, 16]
   double object_lift_height_factor = 0.0; ///< the lift's height over the lens height (>= 0)
@@ -62,6 +65,9 @@ Segmentation_options read_segmentation_options(const NP& np) {
       choose_parameter(get_parameter(np, internal_np::object_core_margin), d.object_core_margin);
   o.object_band_axis_weights = choose_parameter(
       get_parameter(np, internal_np::object_band_axis_weights), d.object_band_axis_weights);
+  o.object_lens_scale =
+      choose_parameter(get_parameter(np, internal_np::object_lens_scale), d.object_lens_scale);
+  o.object_band = choose_parameter(get_parameter(np, internal_np::object_band), d.object_band);
   o.object_similarity_rings = choose_parameter(
       get_parameter(np, internal_np::object_similarity_rings), d.object_similarity_rings);
   o.object_lift_height_factor = choose_parameter(
