@@ -260,6 +260,12 @@ Object_similarity_lens_3 make_object_similarity_lens(const Volume_3& labels,
                                                      const std::vector<int>& label_ids,
                                                      const Segmentation_options& s,
                                                      double magnification, double plateau_fraction);
+/// `plateau_fraction` of `np` (the object lenses' core fraction), or its default.
+template <typename NP>
+double read_plateau_fraction(const NP& np) {
+  return parameters::choose_parameter(parameters::get_parameter(np, internal_np::plateau_fraction),
+                                      defaults::plateau_fraction);
+}
 } // namespace internal
 
 /// The similarity lens (`Object_similarity_lens_3`) of the voxels of `labels` (world mm, nearest
@@ -299,8 +305,7 @@ Object_similarity_lens_3 make_object_similarity_lens(const Volume_3& labels,
       labels, label_ids, internal::read_segmentation_options(np),
       choose_parameter(get_parameter(np, internal_np::magnification),
                        internal::defaults::magnification),
-      choose_parameter(get_parameter(np, internal_np::plateau_fraction),
-                       internal::defaults::plateau_fraction));
+      internal::read_plateau_fraction(np));
 }
 
 namespace internal {
@@ -313,12 +318,6 @@ Object_offset_lens_3 make_object_offset_lens(const Volume_3& labels,
                                              const std::vector<int>& label_ids,
                                              const Segmentation_options& s,
                                              double plateau_fraction);
-/// `plateau_fraction` of `np` (the object lenses' core fraction), or its default.
-template <typename NP>
-double read_plateau_fraction(const NP& np) {
-  return parameters::choose_parameter(parameters::get_parameter(np, internal_np::plateau_fraction),
-                                      defaults::plateau_fraction);
-}
 } // namespace internal
 
 /// The gauge lens (`Object_lens_3`) of the voxels of `labels` (world mm, nearest voxel) whose
