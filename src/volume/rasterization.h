@@ -25,6 +25,10 @@
 #include <type_traits>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace CGAL {
 namespace Lens4D {
 namespace internal {
@@ -152,6 +156,38 @@ struct Sorted_cell_edges {
       return t - int(double(t) > c);
     };
     const int a = last_at_most(z1), b = std::max(a, last_at_most(z2));
+#if defined(__SSE2__)
+    // the same on two slices at a time (k, k + 1) in the lanes of SSE2 registers: y_on() is
+    // py + min(1, max(0, (k - pz) inv_dz)) dy in the same operations (maxpd and minpd give
+    // std::max(0, t) and std::min(1, t), NaN included), and the minimum and maximum of the
+    // three or four values are order-free (none is NaN: the cell's points are finite)
+    const auto on = [&](int e, __m128d vk) {
+      const __m128d t = _mm_mul_pd(_mm_sub_pd(vk, _mm_set1_pd(pz[e])), _mm_set1_pd(inv_dz[e]));
+      const __m128d c = _mm_min_pd(_mm_max_pd(t, _mm_setzero_pd()), _mm_set1_pd(1.0));
+      return _mm_add_pd(_mm_set1_pd(py[e]), _mm_mul_pd(c, _mm_set1_pd(dy[e])));
+    };
+    const auto run = [&](int from, int to, int e0, int e1, int e2, int e3) {
+      for (int k = from; k <= to; k += 2) {
+        const __m128d vk = _mm_set_pd(double(k + 1), double(k));
+        const __m128d p = on(e0, vk), q = on(e1, vk), r = on(e2, vk);
+        __m128d lo = _mm_min_pd(_mm_min_pd(p, q), r), hi = _mm_max_pd(_mm_max_pd(p, q), r);
+        if (e3 >= 0) {
+          const __m128d t = on(e3, vk);
+          lo = _mm_min_pd(lo, t);
+          hi = _mm_max_pd(hi, t);
+        }
+        _mm_storel_pd(ylo + (k - k0), lo);
+        _mm_storel_pd(yhi + (k - k0), hi);
+        if (k + 1 > to) break;
+        _mm_storeh_pd(ylo + (k + 1 - k0), lo);
+        _mm_storeh_pd(yhi + (k + 1 - k0), hi);
+      }
+    };
+    run(k0, a, 2, 0, 1, -1);
+    run(a + 1, b, 2, 1, 3, 4);
+    run(b + 1, k1, 2, 4, 5, -1);
+    return;
+#endif
     for (int k = k0; k <= a; ++k) {
       const double p = y_on(2, k), q = y_on(0, k), r = y_on(1, k);
       ylo[k - k0] = std::min({p, q, r});
@@ -363,6 +399,71 @@ void rasterize_slice(const Cell_box& b, const Cell_faces& f, const Eigen::Matrix
   }
 }
 
+#if defined(__SSE2__)
+// rasterize_slice() for a compact cell with no face parallel to the rows, for a queued-rows
+// visitor (Rows::queued_rows: rows.row_if()): the same operations in the same order (the same
+// rows, bit for bit the same attribute), the rows two at a time (j, j + 1) in the two lanes of
+// SSE2 registers and every constant of the cell broadcast once.
+struct Compact_cell_rows {
+  __m128d vi0, vi1, vi1p, vi0m, lq0, lq1, lq2, uq0, uq1, uq2;
+  const Cell_box* b;
+  const Cell_faces* f;
+  Compact_cell_rows(const Cell_box& box, const Cell_faces& faces) : b(&box), f(&faces) {
+    vi0 = _mm_set1_pd(double(box.i0));
+    vi1 = _mm_set1_pd(double(box.i1));
+    vi1p = _mm_set1_pd(double(box.i1) + 1.0);
+    vi0m = _mm_set1_pd(double(box.i0) - 1.0);
+    lq0 = _mm_set1_pd(faces.LQ[0]);
+    lq1 = _mm_set1_pd(faces.LQ[1]);
+    lq2 = _mm_set1_pd(faces.LQ[2]);
+    uq0 = _mm_set1_pd(faces.UQ[0]);
+    uq1 = _mm_set1_pd(faces.UQ[1]);
+    uq2 = _mm_set1_pd(faces.UQ[2]);
+  }
+  template <typename Rows>
+  void slice(const Eigen::Matrix3d& M, const Eigen::Vector3d& O, const std::array<int, 3>& dims,
+             int k, double ylo, double yhi, Rows& rows) const {
+    const double eps = 1e-9;
+    const int jb = ceil_at_least(ylo - eps, b->j0, b->j1);
+    const int je = floor_at_most(yhi + eps, b->j0, b->j1);
+    if (jb > je) return;
+    const Cell_faces& c = *f;
+    const __m128d l0 = _mm_set1_pd(c.LP[0] + c.LR[0] * k), l1 = _mm_set1_pd(c.LP[1] + c.LR[1] * k),
+                  l2 = _mm_set1_pd(c.LP[2] + c.LR[2] * k);
+    const __m128d u0 = _mm_set1_pd(c.UP[0] + c.UR[0] * k), u1 = _mm_set1_pd(c.UP[1] + c.UR[1] * k),
+                  u2 = _mm_set1_pd(c.UP[2] + c.UR[2] * k);
+    const Eigen::Vector3d Ok = O + double(k) * M.col(2);
+    const std::size_t nx = std::size_t(dims[0]), ny = std::size_t(dims[1]);
+    const std::size_t base = nx * ny * std::size_t(k);
+    for (int j = jb; j <= je; j += 2) {
+      const __m128d vj = _mm_set_pd(double(j + 1), double(j));
+      const __m128d from = _mm_max_pd(
+          _mm_max_pd(vi0, _mm_add_pd(l0, _mm_mul_pd(lq0, vj))),
+          _mm_max_pd(_mm_add_pd(l1, _mm_mul_pd(lq1, vj)), _mm_add_pd(l2, _mm_mul_pd(lq2, vj))));
+      const __m128d to = _mm_min_pd(
+          _mm_min_pd(vi1, _mm_add_pd(u0, _mm_mul_pd(uq0, vj))),
+          _mm_min_pd(_mm_add_pd(u1, _mm_mul_pd(uq1, vj)), _mm_add_pd(u2, _mm_mul_pd(uq2, vj))));
+      // ib = ceil(min(from, i1 + 1)), ie = floor(max(to, i0 - 1)): rasterize_slice()'s values
+      const __m128d from_c = _mm_min_pd(from, vi1p), to_c = _mm_max_pd(to, vi0m);
+      const __m128i tb = _mm_cvttpd_epi32(from_c), te = _mm_cvttpd_epi32(to_c);
+      const __m128i up = _mm_castpd_si128(_mm_cmplt_pd(_mm_cvtepi32_pd(tb), from_c));
+      const __m128i down = _mm_castpd_si128(_mm_cmpgt_pd(_mm_cvtepi32_pd(te), to_c));
+      // the comparisons' 64-bit masks to 32-bit lanes 0 and 1, then -1 / 0 added
+      const __m128i ib2 = _mm_sub_epi32(tb, _mm_shuffle_epi32(up, _MM_SHUFFLE(3, 3, 2, 0)));
+      const __m128i ie2 = _mm_add_epi32(te, _mm_shuffle_epi32(down, _MM_SHUFFLE(3, 3, 2, 0)));
+      const int ib = _mm_cvtsi128_si32(ib2), ie = _mm_cvtsi128_si32(ie2);
+      rows.row_if(ib <= ie, j, k, ib, ie, std::size_t(ib) + nx * std::size_t(j) + base,
+                  Ok + double(j) * M.col(1));
+      if (j + 1 > je) break;
+      const int ib1 = _mm_cvtsi128_si32(_mm_shuffle_epi32(ib2, 1));
+      const int ie1 = _mm_cvtsi128_si32(_mm_shuffle_epi32(ie2, 1));
+      rows.row_if(ib1 <= ie1, j + 1, k, ib1, ie1, std::size_t(ib1) + nx * std::size_t(j + 1) + base,
+                  Ok + double(j + 1) * M.col(1));
+    }
+  }
+};
+#endif
+
 // Rasterizes, in cell order, every deformed cell by scanlines of its voxel box, restricted to the
 // slices kb <= k < ke: rows.cell(ci, c, T, q0, M, O) for each cell with voxels there (T: the
 // inverse of its edge matrix, q0 its first vertex in voxels, O + M x: `attr`'s affine map in it,
@@ -395,6 +496,16 @@ std::size_t rasterize_slab(const Deformation_3& d, const std::vector<Point_3>& q
       else
         for (int k = kc; k <= kl; ++k)
           edges.y_range(k, eps, ylo[k - kc], yhi[k - kc]);
+#if defined(__SSE2__)
+      if constexpr (Rows::queued_rows) {
+        if (f.compact && f.nzero == 0) {
+          const Compact_cell_rows compact(b, f);
+          for (int k = kc; k <= kl; ++k)
+            compact.slice(M, O, d.dims, k, ylo[k - kc], yhi[k - kc], rows);
+          continue;
+        }
+      }
+#endif
       for (int k = kc; k <= kl; ++k)
         rasterize_slice(b, f, M, O, d.dims, k, ylo[k - kc], yhi[k - kc], rows);
     }
@@ -422,6 +533,7 @@ std::size_t for_unclaimed(int ib, int ie, std::size_t idx0, char* claimed, F&& f
 // rows and of i (it may do so later than row(), by finish()), and finish() returns how many.
 struct Row_loop {
   char* claimed = nullptr; // set by rasterize_spans()
+  static constexpr bool queued_rows = false;
 };
 
 // The row visitor of a span functor `span`: for each row, span(s) is called once and returns the
@@ -433,6 +545,7 @@ struct Span_rows {
   const std::vector<Point_3>* attr2;
   char* claimed;
   Span s;
+  static constexpr bool queued_rows = false;
   Eigen::Matrix3d M2 = Eigen::Matrix3d::Zero();
   Eigen::Vector3d O2 = Eigen::Vector3d::Zero();
   std::size_t visited = 0;

@@ -276,7 +276,10 @@ struct Trilinear_rows : Row_loop {
     for (int a = 0; a < 3; ++a)
       g[a] = M(a, 0);
   }
-  void row(int, int, int ib, int ie, std::size_t idx, const Eigen::Vector3d& u) {
+  static constexpr bool queued_rows = true;
+  // row() when `keep`, without a branch on it (the row is written to the queue either way and
+  // counted only when kept), for Compact_cell_rows
+  void row_if(bool keep, int, int, int ib, int ie, std::size_t idx, const Eigen::Vector3d& u) {
     Row& w = rows[n];
     for (int a = 0; a < 3; ++a) {
       w.u[a] = u[a];
@@ -286,7 +289,11 @@ struct Trilinear_rows : Row_loop {
     w.ib = ib;
     w.ie = ie;
     w.interior = interior;
-    if (++n == capacity) flush();
+    n += int(keep);
+    if (n == capacity) flush();
+  }
+  void row(int j, int k, int ib, int ie, std::size_t idx, const Eigen::Vector3d& u) {
+    row_if(true, j, k, ib, ie, idx, u);
   }
 };
 
