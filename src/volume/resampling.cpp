@@ -270,8 +270,42 @@ struct Trilinear_rows : Row_loop {
     flush();
     return visited;
   }
+  // For the source prefetch: the cells and the texture in input voxels.
+  const std::vector<Cell>* cells = nullptr;
+  const std::vector<Point_3>* texture = nullptr;
+  // Asks for the input rows that cell c samples to be brought into the cache: the lines from
+  // its texture box's first voxel, in each row (j, k) of the box widened by the sample's second
+  // corner; nothing for a box of more than 16 x 16 rows or 4 lines (a large cell, whose rows the
+  // prefetch would not cover in time). Only a hint: no value depends on it.
+  void prefetch_source(const Cell& c) const {
+    const std::vector<Point_3>& t = *texture;
+    Point_3 lo = t[c[0]], hi = t[c[0]];
+    for (int a = 1; a < 4; ++a) {
+      lo = lo.cwiseMin(t[c[a]]);
+      hi = hi.cwiseMax(t[c[a]]);
+    }
+    const int n[3] = {sample->nx, sample->ny, sample->nz};
+    int b0[3], b1[3];
+    for (int a = 0; a < 3; ++a) {
+      if (!(lo[a] > -1.0 && hi[a] < double(n[a]))) return; // also NaN
+      b0[a] = std::max(0, int(lo[a]));
+      b1[a] = std::min(n[a] - 1, int(hi[a]) + 1);
+    }
+    if (b1[1] - b0[1] >= 16 || b1[2] - b0[2] >= 16 || b1[0] - b0[0] >= 32) return;
+    for (int k = b0[2]; k <= b1[2]; ++k)
+      for (int j = b0[1]; j <= b1[1]; ++j) {
+        const double* row =
+            sample->src + (std::size_t(j) * sample->sy + std::size_t(k) * sample->sz);
+        for (int i = b0[0]; i <= b1[0] + 7; i += 8)
+          __builtin_prefetch(row + std::min(i, b1[0]));
+      }
+  }
   void cell(std::size_t ci, const Cell&, const Eigen::Matrix3d&, const Point_3&,
             const Eigen::Matrix3d& M, const Eigen::Vector3d&) {
+    // every sixth cell, the source of the cell twelve ahead: a grid tetrahedralization's cells
+    // come six per cube along the rows of cubes, so this is the cube two ahead (measured best
+    // on the 256^3 benchmark: 2% faster; the input lines are not yet in the cache there)
+    if (ci % 6 == 0 && ci + 12 < cells->size()) prefetch_source((*cells)[ci + 12]);
     interior = (*interior_cell)[ci] != 0;
     for (int a = 0; a < 3; ++a)
       g[a] = M(a, 0);
@@ -458,6 +492,8 @@ Volume_3 resample_with(const Volume_3& in, const Deformation_3& d, Interpolation
                           rows.sample = &sample;
                           rows.interior_cell = &interior_cell;
                           rows.dst = dst;
+                          rows.cells = &d.cells;
+                          rows.texture = &phi_idx;
                           return rows;
                         });
   }
