@@ -280,7 +280,7 @@ struct Cell_faces {
     UQ[0] = UQ[1] = UQ[2] = UR[0] = UR[1] = UR[2] = 0;
     double P[4] = {0, 0, 0, 0}, Q[4] = {0, 0, 0, 0}, R[4] = {0, 0, 0, 0};
     int side[4], nl = 0, nu = 0; // side: 1 lower bound, -1 upper, 0 parallel to the rows
-    bool big = false;            // a coefficient not below 1e290 (or NaN)
+    int big = 0;                 // nonzero: a coefficient not below 1e290 (or NaN)
     for (int m = 0; m < 4; ++m) {
       side[m] = fb[m] > 0 ? 1 : fb[m] < 0 ? -1 : 0;
       if (side[m] == 0) {
@@ -293,7 +293,8 @@ struct Cell_faces {
       P[m] = (-eps - f0[m]) * inv;
       Q[m] = -fj[m] * inv;
       R[m] = -fk[m] * inv;
-      big = big | !(std::abs(P[m]) < 1e290) | !(std::abs(Q[m]) < 1e290) | !(std::abs(R[m]) < 1e290);
+      big |= int(!(std::abs(P[m]) < 1e290)) | int(!(std::abs(Q[m]) < 1e290)) |
+             int(!(std::abs(R[m]) < 1e290));
       const int at = side[m] > 0 ? nl++ : nu++;
       if (at >= 3) continue;
       (side[m] > 0 ? LP : UP)[at] = P[m];
