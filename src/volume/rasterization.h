@@ -147,8 +147,9 @@ struct Sorted_cell_edges {
   double y_on(int e, int k) const {
     return py[e] + std::min(1.0, std::max(0.0, (k - pz[e]) * inv_dz[e])) * dy[e];
   }
-  // y_range() of the slices k0..k1 into ylo[k - k0], yhi[k - k0]: its three cases, each on its
-  // own run of slices (k <= z1, then k <= z2, then the others) instead of a test per slice.
+  // The y-ranges of the slices k0..k1 into ylo[k - k0], yhi[k - k0]: the least and greatest y_on()
+  // of the edges of the slice's case (above), each case on its own run of slices (k <= z1, then
+  // k <= z2, then the others) instead of a test per slice.
   void y_ranges(int k0, int k1, double* ylo, double* yhi) const {
     const auto last_at_most = [&](double z) { // the last slice k <= z in k0 - 1..k1 (>= -1)
       const double c = std::min(double(k1), std::max(double(k0) - 1.0, z)); // floor(c) is it
@@ -186,8 +187,7 @@ struct Sorted_cell_edges {
     run(k0, a, 2, 0, 1, -1);
     run(a + 1, b, 2, 1, 3, 4);
     run(b + 1, k1, 2, 4, 5, -1);
-    return;
-#endif
+#else
     for (int k = k0; k <= a; ++k) {
       const double p = y_on(2, k), q = y_on(0, k), r = y_on(1, k);
       ylo[k - k0] = std::min({p, q, r});
@@ -203,22 +203,7 @@ struct Sorted_cell_edges {
       ylo[k - k0] = std::min({p, q, r});
       yhi[k - k0] = std::max({p, q, r});
     }
-  }
-  void y_range(int k, double& ylo, double& yhi) const {
-    const double a = y_on(2, k); // 03 crosses every slice
-    if (k <= z1) {
-      const double b = y_on(0, k), c = y_on(1, k);
-      ylo = std::min({a, b, c});
-      yhi = std::max({a, b, c});
-    } else if (k <= z2) {
-      const double b = y_on(1, k), c = y_on(3, k), e = y_on(4, k);
-      ylo = std::min({a, b, c, e});
-      yhi = std::max({a, b, c, e});
-    } else {
-      const double b = y_on(4, k), c = y_on(5, k);
-      ylo = std::min({a, b, c});
-      yhi = std::max({a, b, c});
-    }
+#endif
   }
 };
 
@@ -498,6 +483,8 @@ std::size_t rasterize_slab(const Deformation_3& d, const std::vector<Point_3>& q
         for (int k = kc; k <= kl; ++k)
           edges.y_range(k, eps, ylo[k - kc], yhi[k - kc]);
 #if defined(__SSE2__)
+      // the other visitors (the per-voxel pass, the pictures' fields) keep rasterize_slice(),
+      // which the resampling tests compare with this path bit for bit
       if constexpr (Rows::queued_rows) {
         if (f.compact && f.nzero == 0) {
           const Compact_cell_rows compact(b, f);
